@@ -1,0 +1,55 @@
+# fixlight - top-level build.
+#   make            build/libfixlight.a and build/host_sim
+#   make test       every test (unit, eval contract, accuracy budget, OSMesa)
+#   make check-nofloat   prove the library has no floating point (Cortex-M0+)
+# Per-area rules live in mk/*.mk; each adds its test runners to TESTS.
+
+CC      ?= cc
+BUILD   ?= build
+OPT     ?= -O2
+WARN    := -std=c99 -pedantic -Wall -Wextra -Werror -Wundef -Wshadow
+CFLAGS  ?=
+LIB_CFLAGS  = $(WARN) $(OPT) -Iinclude $(CFLAGS)
+HOST_CFLAGS = -std=c11 -Wall -Wextra -Werror $(OPT) -g -Iinclude -Ihost_sim -Itests -D_POSIX_C_SOURCE=200809L $(CFLAGS)
+HOST_LIBS   = -lm
+
+LIB_SRC := $(wildcard src/*.c)
+LIB_OBJ := $(patsubst src/%.c,$(BUILD)/lib/%.o,$(LIB_SRC))
+LIB     := $(BUILD)/libfixlight.a
+LIB_HDR := $(wildcard include/fixlight/*.h) $(wildcard src/*.h)
+
+HOST_SRC := $(wildcard host_sim/*.c)
+HOST_HDR := $(wildcard host_sim/*.h)
+
+TESTS :=
+
+.PHONY: all lib test clean check-nofloat
+all: $(LIB) $(BUILD)/host_sim
+
+lib: $(LIB)
+
+$(BUILD)/lib/%.o: src/%.c $(LIB_HDR) | $(BUILD)/lib
+	$(CC) $(LIB_CFLAGS) -c $< -o $@
+
+$(LIB): $(LIB_OBJ)
+	rm -f $@
+	$(AR) rcs $@ $^
+
+$(BUILD)/lib:
+	mkdir -p $@
+
+$(BUILD)/host_sim: $(HOST_SRC) $(HOST_HDR) $(LIB)
+	$(CC) $(HOST_CFLAGS) $(HOST_SRC) $(LIB) $(HOST_LIBS) -o $@
+
+include $(wildcard mk/*.mk)
+
+test: all $(TESTS)
+	@sh tests/run_all.sh $(TESTS)
+
+# No float/double helper, libm symbol or FPU instruction in the library
+# built for Cortex-M0+ at -Os.
+check-nofloat:
+	sh tools/check_nofloat.sh
+
+clean:
+	rm -rf $(BUILD)
