@@ -1,0 +1,233 @@
+/*
+ * fxl_compile.c - a lighting state to the smallest per-vertex program.
+ *
+ * Folded here, once per scene: every material x light colour product (exact
+ * 64-bit products, saturated to the Q16.16 range), e_cm + a_cm*a_cs, a
+ * constant attenuation 1/k0, unit light and spot directions, constant half
+ * vectors, cos(cutoff). Lights that cannot contribute are dropped; each kept
+ * light gets flags that select only the steps it needs.
+ */
+#include "fxl_internal.h"
+#include "fxl_program.h"
+
+#define Q32_SAT (((int64_t)1 << 47) - 1) /* 32767.99999 in Q32.32 */
+
+static int64_t sat_q32(int64_t v)
+{
+    return v > Q32_SAT ? Q32_SAT : v < -Q32_SAT ? -Q32_SAT : v;
+}
+
+/* a * b of two Q16.16 values as Q32.32, saturated to +-32768. */
+static int64_t product_q32(fxl_fixed a, fxl_fixed b)
+{
+    return sat_q32((int64_t)a * b);
+}
+
+/* p / k (k > 0, Q16.16) for p in Q32.32, saturated. */
+static int64_t divide_q32(int64_t p, fxl_fixed k)
+{
+    int64_t q = p / k, r = p % k;
+    if (q > ((int64_t)1 << 31)) q = (int64_t)1 << 31;
+    if (q < -((int64_t)1 << 31)) q = -((int64_t)1 << 31);
+    return sat_q32(q * 65536 + (r * 65536) / k);
+}
+
+static const fxl_fixed *color_ptr(const fxl_color *c)
+{
+    return &c->r;
+}
+
+static int64_t bitlen64(uint64_t v)
+{
+    return v ? 64 - fxl_clz64(v) : 0;
+}
+
+static fxl_fixed clamp01(fxl_fixed v)
+{
+    return v < 0 ? 0 : v > FXL_ONE ? FXL_ONE : v;
+}
+
+/* Does face f take material colour `which` (FXL_AMBIENT...) from the vertex? */
+static int from_vertex(const fxl_state *st, unsigned f, fxl_pname which)
+{
+    unsigned cm = st->color_material;
+    if (cm == FXL_NONE || !(st->color_material_face & (1u << f)))
+        return 0;
+    if (cm == FXL_AMBIENT_AND_DIFFUSE)
+        return which == FXL_AMBIENT || which == FXL_DIFFUSE;
+    return cm == (unsigned)which;
+}
+
+static void unit_q30(fxl_fixed x, fxl_fixed y, fxl_fixed z, int32_t out[3])
+{
+    int64_t v[3];
+    v[0] = x;
+    v[1] = y;
+    v[2] = z;
+    fxl_normalize3(v, out, 0);
+}
+
+/* The light's colour products, folded with a constant attenuation; returns
+ * nonzero if any is nonzero. */
+static int compile_colors(const fxl_state *st, const fxl_light *l, fxl_fixed k0,
+                          fxl_program_light *pl)
+{
+    static const fxl_pname which[3] = {FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR};
+    int64_t p[2][3][3];
+    unsigned f, t, c;
+    int any = 0;
+
+    for (f = 0; f < 2; f++) {
+        const fxl_material *m = &st->material[f];
+        const fxl_fixed *mat[3], *lig[3];
+        uint64_t maxmag = 0;
+        int s;
+        mat[0] = color_ptr(&m->ambient);
+        mat[1] = color_ptr(&m->diffuse);
+        mat[2] = color_ptr(&m->specular);
+        lig[0] = color_ptr(&l->ambient);
+        lig[1] = color_ptr(&l->diffuse);
+        lig[2] = color_ptr(&l->specular);
+        for (t = 0; t < 3; t++) {
+            int vc = from_vertex(st, f, which[t]);
+            for (c = 0; c < 3; c++) {
+                int64_t v = vc ? (int64_t)lig[t][c] * 65536 : product_q32(mat[t][c], lig[t][c]);
+                if (k0 != FXL_ONE)
+                    v = divide_q32(v, k0);
+                p[f][t][c] = v;
+                if ((uint64_t)(v < 0 ? -v : v) > maxmag)
+                    maxmag = (uint64_t)(v < 0 ? -v : v);
+            }
+        }
+        /* mantissa = p * 2^(s-32) with |mantissa| < 2^29: s = 61 - bits */
+        s = (int)(61 - bitlen64(maxmag));
+        if (s > 32)
+            s = 32;
+        pl->cshift[f] = (int8_t)(s - 2);
+        for (t = 0; t < 3; t++) {
+            int nonzero = 0;
+            for (c = 0; c < 3; c++) {
+                int32_t mant = (int32_t)fxl_rshift_round64(p[f][t][c], 32 - s);
+                pl->col[f][t][c] = mant;
+                nonzero |= mant != 0;
+            }
+            if (nonzero) {
+                pl->flags |= FXL_PL_TERM(f, t);
+                any = 1;
+            }
+        }
+    }
+    return any;
+}
+
+static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_light *pl)
+{
+    fxl_fixed k0 = FXL_ONE;
+    unsigned i;
+
+    pl->flags = 0;
+    for (i = 0; i < 3; i++) {
+        pl->dir[i] = pl->half[i] = pl->spot_dir[i] = 0;
+        pl->pos[i] = 0;
+        pl->att[i] = l->attenuation[i];
+    }
+    pl->spot_cos = 0;
+    pl->spot_exp = l->spot_exponent;
+
+    if (l->position.w != 0) {
+        const fxl_fixed *pv = &l->position.x;
+        pl->flags |= FXL_PL_POSITIONAL;
+        for (i = 0; i < 3; i++) {
+            /* x / w in Q32.32, saturated to the Q16.16 range */
+            int64_t q = ((int64_t)pv[i] * 65536) / l->position.w;
+            int64_t r = ((int64_t)pv[i] * 65536) % l->position.w;
+            if (q > ((int64_t)1 << 31)) q = (int64_t)1 << 31;
+            if (q < -((int64_t)1 << 31)) q = -((int64_t)1 << 31);
+            pl->pos[i] = sat_q32(q * 65536 + (r * 65536) / l->position.w);
+        }
+        if (l->attenuation[1] != 0 || l->attenuation[2] != 0)
+            pl->flags |= FXL_PL_ATT;
+        else
+            k0 = l->attenuation[0]; /* constant: folded into the colours */
+        if (l->spot_cutoff != FXL_INT(180)) {
+            pl->flags |= FXL_PL_SPOT;
+            if (l->spot_exponent != 0)
+                pl->flags |= FXL_PL_SPOT_POW;
+            unit_q30(l->spot_direction.x, l->spot_direction.y, l->spot_direction.z,
+                     pl->spot_dir);
+            pl->spot_cos = fxl_cos_deg_q30(l->spot_cutoff);
+        }
+    } else {
+        /* GL ignores attenuation and spot for directional lights */
+        unit_q30(l->position.x, l->position.y, l->position.z, pl->dir);
+        if (!st->local_viewer) {
+            int64_t h[3];
+            h[0] = pl->dir[0];
+            h[1] = pl->dir[1];
+            h[2] = (int64_t)pl->dir[2] + FXL_Q30_ONE;
+            fxl_normalize3(h, pl->half, 0);
+            pl->flags |= FXL_PL_HALF_CONST;
+        }
+    }
+    return compile_colors(st, l, k0, pl);
+}
+
+fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
+{
+    unsigned i, f, c, n = 0;
+    if (!st || !prog)
+        return FXL_ERR_NULL;
+
+    prog->flags = 0;
+    if (st->two_side)
+        prog->flags |= FXL_PG_TWO_SIDE;
+    if (st->local_viewer)
+        prog->flags |= FXL_PG_LOCAL_VIEWER | FXL_PG_NEED_POS;
+    if (st->separate_specular)
+        prog->flags |= FXL_PG_SEPARATE;
+
+    for (f = 0; f < 2; f++) {
+        const fxl_material *m = &st->material[f];
+        const fxl_fixed *e = color_ptr(&m->emission), *a = color_ptr(&m->ambient);
+        const fxl_fixed *acs = color_ptr(&st->model_ambient);
+        int amb_vc = from_vertex(st, f, FXL_AMBIENT);
+        int em_vc = from_vertex(st, f, FXL_EMISSION);
+        prog->shininess[f] = m->shininess;
+        prog->alpha[f] = clamp01(m->diffuse.a);
+        if (from_vertex(st, f, FXL_DIFFUSE))
+            prog->flags |= f ? FXL_PG_CM_ALPHA_B : FXL_PG_CM_ALPHA_F;
+        if (em_vc)
+            prog->flags |= f ? FXL_PG_CM_EMISSION_B : FXL_PG_CM_EMISSION_F;
+        for (c = 0; c < 3; c++) {
+            int64_t b = em_vc ? 0 : (int64_t)e[c] * 65536;
+            if (!amb_vc)
+                b += product_q32(a[c], acs[c]);
+            prog->base[f][c] = b;
+            prog->cm_base[f][c] = amb_vc ? (int64_t)acs[c] * 65536 : 0;
+        }
+        prog->route[f][0] = from_vertex(st, f, FXL_AMBIENT) ? FXL_ACC_PRIMARY_VC : FXL_ACC_PRIMARY;
+        prog->route[f][1] = from_vertex(st, f, FXL_DIFFUSE) ? FXL_ACC_PRIMARY_VC : FXL_ACC_PRIMARY;
+        prog->route[f][2] = (uint8_t)((from_vertex(st, f, FXL_SPECULAR) ? FXL_ACC_PRIMARY_VC : FXL_ACC_PRIMARY) +
+                                      (st->separate_specular ? FXL_ACC_SECONDARY : 0));
+    }
+    if (st->color_material != FXL_NONE)
+        prog->flags |= FXL_PG_CM;
+
+    for (i = 0; i < FXL_MAX_LIGHTS; i++) {
+        fxl_program_light *pl = &prog->light[n];
+        if (!st->light[i].enabled)
+            continue;
+        if (!compile_light(st, &st->light[i], pl))
+            continue; /* every product is zero: the light adds nothing */
+        if (pl->flags & FXL_PL_POSITIONAL)
+            prog->flags |= FXL_PG_NEED_POS;
+        n++;
+    }
+    prog->nlights = (uint8_t)n;
+    return FXL_OK;
+}
+
+int fxl_program_needs_position(const fxl_program *prog)
+{
+    return prog && (prog->flags & FXL_PG_NEED_POS) != 0;
+}

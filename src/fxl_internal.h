@@ -1,0 +1,77 @@
+/*
+ * fxl_internal.h - fixed-point primitives shared by the library's files.
+ *
+ * Internal number formats (all two's complement, held in int32/int64):
+ *   Q16.16  API values: colours, positions, exponents          (fxl_fixed)
+ *   Q2.30   unit vectors, dot products, powers, spot factors   (1.0 = 2^30)
+ *   Q1.31   table values and reciprocal mantissas, unsigned    (1.0 = 2^31)
+ *   Q32.32  colour accumulators (int64), 1.0 = 2^32
+ * Right shifts of negative values are implementation-defined in C99 (not
+ * undefined); fixlight requires them to be arithmetic, which every
+ * supported compiler does and FXL_ASSERT_ARITH_SHIFT checks at build time.
+ * Left shifts are only applied to non-negative values.
+ */
+#ifndef FXL_INTERNAL_H
+#define FXL_INTERNAL_H
+
+#include <stdint.h>
+#include "fixlight/fixlight.h"
+
+#define FXL_Q30_ONE ((int32_t)1 << 30)
+
+typedef char fxl_assert_arith_shift[((-1) >> 1) == -1 ? 1 : -1];
+
+/* A positive number m * 2^e (m != 0 unless the value is 0). */
+typedef struct {
+    uint32_t m;
+    int e;
+} fxl_ufloat;
+
+extern const uint32_t fxl_log_table[(1 << FXL_POW_LOG_BITS) + 1];
+extern const uint32_t fxl_exp_table[(1 << FXL_POW_EXP_BITS) + 1];
+extern const uint32_t fxl_rsqrt_table[49];
+extern const uint32_t fxl_recip_table[33];
+
+/* Leading zero bits; x != 0. */
+int fxl_clz32(uint32_t x);
+int fxl_clz64(uint64_t x);
+
+/* Rounded arithmetic right shift by s (0..63) of a signed 64-bit value. */
+static inline int64_t fxl_rshift_round64(int64_t v, int s)
+{
+#if FXL_ROUND
+    if (s > 0)
+        v += (int64_t)1 << (s - 1);
+#endif
+    return v >> s;
+}
+
+/* a * b for two Q2.30 values, Q2.30 result (|a|,|b| <= 2^31). */
+static inline int32_t fxl_mul_q30(int32_t a, int32_t b)
+{
+    return (int32_t)fxl_rshift_round64((int64_t)a * b, 30);
+}
+
+/* Dot product of two Q2.30 3-vectors, Q2.30 (|result| <= 2^31 - 1 for unit
+ * vectors; saturated otherwise). */
+int32_t fxl_dot_q30(const int32_t a[3], const int32_t b[3]);
+
+/* 1/sqrt(t / 2^30) for t in [2^30, 2^32), as Q1.31 (in (2^30, 2^31]). */
+uint32_t fxl_rsqrt_norm(uint32_t t);
+
+/* 2^31 / (m / 2^31) for m in [2^31, 2^32): 1/x as Q1.31 in (2^30, 2^31]. */
+uint32_t fxl_recip_norm(uint32_t m);
+
+/* v / |v| as Q2.30 into out. |v| must be < 2^62 per component. Returns 0 and
+ * writes the zero vector if v is zero; else 1. When len is not NULL it gets
+ * |v| in v's own units as len->m * 2^len->e with len->m in [2^30, 2^31). */
+int fxl_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len);
+
+/* x^s for x in Q2.30 (clamped to [0, 1]) and s in Q16.16 (0..128), Q2.30.
+ * 0^0 = 1. Exponent-independent log2/exp2 tables: no set-up, no RAM. */
+int32_t fxl_pow_q30(int32_t x, fxl_fixed s);
+
+/* cos(deg) for deg in Q16.16 degrees, 0..90, as Q2.30. */
+int32_t fxl_cos_deg_q30(fxl_fixed deg);
+
+#endif

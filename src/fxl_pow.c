@@ -1,0 +1,58 @@
+/*
+ * fxl_pow.c - x^s for x in [0, 1] (Q2.30) and s in [0, 128] (Q16.16).
+ *
+ * x^s = 2^(s * log2 x). The log is taken as log2 x = -k + log2 m with
+ * m = x * 2^k in (0.5, 1], and log2 m = -(1 - m) * H(1 - m): H varies only
+ * from 1.44 to 2, so a short table of it gives a *relative* error in the log,
+ * and x near 1 (where x^128 is steep) keeps full precision. 2^-g for the
+ * fractional part g of the exponent comes from a second table. Both tables
+ * are exponent-independent flash constants (fxl_tables.c): no set-up and no
+ * RAM per exponent, and every real exponent is served, 0.5 and 0.15 too.
+ * Error (tools/power_error): below 0.02/255 everywhere for the default sizes.
+ */
+#include "fxl_internal.h"
+
+#define LOG_FB (29 - FXL_POW_LOG_BITS) /* fraction bits below a log index */
+#define EXP_FB (30 - FXL_POW_EXP_BITS) /* fraction bits below an exp index */
+
+int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
+{
+    uint32_t m, d, h, i, f;
+    uint64_t nlog, ne;
+    int k;
+    int64_t diff;
+
+    if (s <= 0)
+        return FXL_Q30_ONE; /* x^0 = 1, also 0^0 */
+    if (x <= 0)
+        return 0;
+    if (x >= FXL_Q30_ONE)
+        return FXL_Q30_ONE;
+
+    /* m = x * 2^k in [2^29, 2^30); m = 2^29 taken as 2^30 with k + 1. */
+    k = fxl_clz32((uint32_t)x) - 2;
+    m = (uint32_t)x << k;
+    if (m == (1u << 29)) {
+        m = 1u << 30;
+        k++;
+    }
+    d = (1u << 30) - m; /* 1 - m in Q2.30, [0, 2^29) */
+    i = d >> LOG_FB;
+    f = d & ((1u << LOG_FB) - 1);
+    diff = (int64_t)fxl_log_table[i + 1] - fxl_log_table[i];
+    h = (uint32_t)((int64_t)fxl_log_table[i] + ((diff * f) >> LOG_FB));
+    /* -log2 x in Q30: k + d * H; at most 31 * 2^30 */
+    nlog = ((uint64_t)k << 30) + (((uint64_t)d * h) >> 30);
+    /* -s log2 x in Q30 (nlog < 2^35, s <= 2^23: the product fits). */
+    ne = (nlog * (uint32_t)s) >> 16;
+    k = (int)(ne >> 30);
+    if (k >= 31)
+        return 0;
+    d = (uint32_t)ne & ((1u << 30) - 1);
+    i = d >> EXP_FB;
+    f = d & ((1u << EXP_FB) - 1);
+    diff = (int64_t)fxl_exp_table[i] - fxl_exp_table[i + 1];
+    h = (uint32_t)((int64_t)fxl_exp_table[i] - ((diff * f) >> EXP_FB)); /* Q1.31 */
+    /* 2^-k * h in Q2.30, rounded */
+    return (int32_t)(((uint64_t)h + ((uint64_t)1 << k)) >> (k + 1));
+}

@@ -1,0 +1,38 @@
+/*
+ * fxl_program.h - the bits of a compiled program (shared by compile and
+ * shade; not part of the public API).
+ */
+#ifndef FXL_PROGRAM_H
+#define FXL_PROGRAM_H
+
+/* fxl_program.flags */
+#define FXL_PG_TWO_SIDE 0x01u
+#define FXL_PG_LOCAL_VIEWER 0x02u
+#define FXL_PG_SEPARATE 0x04u
+#define FXL_PG_NEED_POS 0x08u
+#define FXL_PG_CM 0x10u          /* some term or the emission uses the vertex colour */
+#define FXL_PG_CM_EMISSION_F 0x20u /* vertex colour is the front emission */
+#define FXL_PG_CM_EMISSION_B 0x40u /* ... the back emission */
+#define FXL_PG_CM_ALPHA_F 0x80u  /* vertex alpha is the front lit alpha */
+#define FXL_PG_CM_ALPHA_B 0x100u /* ... the back lit alpha */
+
+/* fxl_program_light.flags */
+#define FXL_PL_POSITIONAL 0x01u
+#define FXL_PL_ATT 0x02u       /* attenuation varies with distance */
+#define FXL_PL_SPOT 0x04u      /* cutoff != 180 */
+#define FXL_PL_SPOT_POW 0x08u  /* spot exponent != 0 */
+#define FXL_PL_HALF_CONST 0x10u /* directional light, infinite viewer */
+/* term t (0 ambient, 1 diffuse, 2 specular) of face f is nonzero */
+#define FXL_PL_TERM(f, t) (0x20u << ((f) * 3 + (t)))
+#define FXL_PL_ANY_SPEC (FXL_PL_TERM(0, 2) | FXL_PL_TERM(1, 2))
+#define FXL_PL_ANY_DIFF_SPEC                                                   \
+    (FXL_PL_TERM(0, 1) | FXL_PL_TERM(1, 1) | FXL_PL_ANY_SPEC)
+
+/* accumulators a term may go to (fxl_program.route) */
+#define FXL_ACC_PRIMARY 0
+#define FXL_ACC_SECONDARY 1
+#define FXL_ACC_PRIMARY_VC 2   /* to be multiplied by the vertex colour */
+#define FXL_ACC_SECONDARY_VC 3
+#define FXL_ACC_COUNT 4
+
+#endif
