@@ -3,8 +3,8 @@
  */
 #include "fxl_internal.h"
 
-/* pi/180 in Q2.40 (19190098323.6) */
-#define DEG_TO_RAD_Q40 19190098324ull
+/* pi/180 in Q2.40 (19190098069.4) */
+#define DEG_TO_RAD_Q40 19190098069ull
 
 int32_t fxl_cos_deg_q30(fxl_fixed deg)
 {

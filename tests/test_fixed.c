@@ -1,0 +1,197 @@
+/*
+ * test_fixed.c - unit tests of the fixed-point primitives against exact
+ * (double-precision) values: leading zeros, Q2.30 multiply and dot product,
+ * reciprocal and reciprocal square root, normalisation (with the length),
+ * powers over the whole exponent range, cos of a cutoff.
+ */
+#include <math.h>
+#include <stdlib.h>
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <cmocka.h>
+
+#include "../src/fxl_internal.h"
+
+#define Q30 1073741824.0
+#define Q31 2147483648.0
+
+static uint64_t rng = 88172645463325252ull;
+static uint64_t next(void)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return rng;
+}
+static double uniform(void) { return (double)(next() >> 11) / 9007199254740992.0; }
+
+static void test_clz(void **state)
+{
+    int i;
+    (void)state;
+    for (i = 0; i < 32; i++)
+        assert_int_equal(fxl_clz32(1u << i), 31 - i);
+    for (i = 0; i < 64; i++)
+        assert_int_equal(fxl_clz64((uint64_t)1 << i), 63 - i);
+    assert_int_equal(fxl_clz32(0xffffffffu), 0);
+    assert_int_equal(fxl_clz64(3), 62);
+}
+
+static void test_mul_dot(void **state)
+{
+    int32_t a[3] = {1 << 30, 0, 0}, b[3] = {-(1 << 29), 7, 9};
+    int32_t big[3] = {1 << 30, 1 << 30, 1 << 30}; /* |v|^2 = 3 */
+    (void)state;
+    assert_int_equal(fxl_mul_q30(1 << 30, 1 << 30), 1 << 30);
+    assert_int_equal(fxl_mul_q30(-(1 << 30), 1 << 29), -(1 << 29));
+    assert_int_equal(fxl_mul_q30(3, 1 << 29), 2); /* 1.5 rounds to 2 */
+    assert_int_equal(fxl_dot_q30(a, b), -(1 << 29));
+    /* saturates instead of wrapping */
+    assert_int_equal(fxl_dot_q30(big, big), INT32_MAX);
+}
+
+static void test_rsqrt(void **state)
+{
+    double worst = 0;
+    uint64_t t;
+    (void)state;
+    for (t = (uint64_t)1 << 30; t < ((uint64_t)1 << 32); t += 99991) {
+        double r = fxl_rsqrt_norm((uint32_t)t) / Q31;
+        double e = fabs(r * sqrt(t / Q30) - 1);
+        if (e > worst) worst = e;
+    }
+    printf("rsqrt max relative error %.3g\n", worst);
+    assert_true(worst < (FXL_RSQRT_STEPS == 1 ? 1e-7 : 5e-9));
+}
+
+static void test_recip(void **state)
+{
+    double worst = 0;
+    uint64_t m;
+    (void)state;
+    for (m = (uint64_t)1 << 31; m < ((uint64_t)1 << 32); m += 77773) {
+        double r = fxl_recip_norm((uint32_t)m) / Q31;
+        double e = fabs(r * (m / Q31) - 1);
+        if (e > worst) worst = e;
+    }
+    printf("recip max relative error %.3g\n", worst);
+    assert_true(worst < 5e-8);
+}
+
+static void test_normalize(void **state)
+{
+    double worst = 0, worst_len = 0;
+    int i, k;
+    int64_t zero[3] = {0, 0, 0}, tiny[3] = {0, 0, -1}, huge[3] = {(int64_t)1 << 61, -((int64_t)1 << 61), 5};
+    int32_t out[3];
+    fxl_ufloat len;
+    (void)state;
+    assert_int_equal(fxl_normalize3(zero, out, &len), 0);
+    assert_int_equal(out[0] | out[1] | out[2], 0);
+    assert_int_equal(fxl_normalize3(tiny, out, &len), 1);
+    /* one Newton step leaves ~5e-8: about 50 Q2.30 steps */
+    assert_true(abs(out[2] + (1 << 30)) <= (FXL_RSQRT_STEPS == 1 ? 64 : 2));
+    assert_int_equal(out[0] | out[1], 0);
+    assert_true(fabs(len.m * ldexp(1, len.e) - 1) < 1e-7);
+    assert_int_equal(fxl_normalize3(huge, out, &len), 1);
+    assert_true(fabs(out[0] / Q30 - sqrt(0.5)) < 1e-7);
+    assert_true(fabs(len.m * ldexp(1, len.e) / (sqrt(2) * ldexp(1, 61)) - 1) < 1e-7);
+    for (i = 0; i < 200000; i++) {
+        int64_t v[3];
+        double d[3], l = 0;
+        int scale = (int)(next() % 50);
+        for (k = 0; k < 3; k++) {
+            d[k] = floor((uniform() - 0.5) * ldexp(1, scale));
+            v[k] = (int64_t)d[k];
+            l += d[k] * d[k];
+        }
+        if (l == 0)
+            continue;
+        l = sqrt(l);
+        fxl_normalize3(v, out, &len);
+        for (k = 0; k < 3; k++) {
+            double e = fabs(out[k] / Q30 - d[k] / l);
+            if (e > worst) worst = e;
+        }
+        if (fabs(len.m * ldexp(1, len.e) / l - 1) > worst_len)
+            worst_len = fabs(len.m * ldexp(1, len.e) / l - 1);
+    }
+    printf("normalize max component error %.3g, length relative error %.3g\n", worst, worst_len);
+    assert_true(worst < 1e-7);
+    assert_true(worst_len < 1e-7);
+}
+
+/* x^s over all of [0,1] and s in [0,128]: error in 1/255 units. */
+static void test_pow(void **state)
+{
+    static const double fixed_s[] = {0.15, 0.5, 1, 2, 3.5, 5, 10, 32, 64, 100, 127.9, 128};
+    double worst = 0, worst_x = 0, worst_s = 0;
+    int si, i;
+    (void)state;
+    /* exact corner values */
+    assert_int_equal(fxl_pow_q30(0, 0), 1 << 30);        /* 0^0 = 1 */
+    assert_int_equal(fxl_pow_q30(12345, 0), 1 << 30);
+    assert_int_equal(fxl_pow_q30(0, FXL_INT(128)), 0);
+    assert_int_equal(fxl_pow_q30(0, FXL_C(0.5)), 0);
+    assert_int_equal(fxl_pow_q30(1 << 30, FXL_INT(128)), 1 << 30);
+    assert_int_equal(fxl_pow_q30(-5, FXL_INT(2)), 0);      /* clamped */
+    /* balanced tables are not exact at their nodes: ~4e-6 relative */
+    assert_true(abs(fxl_pow_q30(1 << 29, FXL_INT(1)) - (1 << 29)) < 4500);
+    assert_true(abs(fxl_pow_q30(1 << 29, FXL_INT(2)) - (1 << 28)) < 2500);
+    for (si = 0; si < 12 + 100; si++) {
+        double sd = si < 12 ? fixed_s[si] : uniform() * 128;
+        fxl_fixed s = (fxl_fixed)lround(sd * 65536);
+        sd = s / 65536.0;
+        for (i = 0; i <= 20000; i++) {
+            int32_t x = (int32_t)((int64_t)i * (1 << 30) / 20000);
+            int32_t xs[3];
+            int j;
+            xs[0] = x;
+            xs[1] = (1 << 30) - i;          /* dense near 1 */
+            xs[2] = i * 3 + 1;              /* dense near 0 */
+            for (j = 0; j < 3; j++) {
+                double e = fabs(fxl_pow_q30(xs[j], s) / Q30 - pow(xs[j] / Q30, sd)) * 255;
+                if (e > worst) {
+                    worst = e;
+                    worst_x = xs[j] / Q30;
+                    worst_s = sd;
+                }
+            }
+        }
+    }
+    printf("pow max error %.4f/255 (x = %.9f, s = %.4f)\n", worst, worst_x, worst_s);
+    assert_true(worst < 0.02);
+}
+
+static void test_cos(void **state)
+{
+    double worst = 0;
+    int32_t d;
+    (void)state;
+    assert_int_equal(fxl_cos_deg_q30(0), 1 << 30);
+    assert_int_equal(fxl_cos_deg_q30(FXL_INT(90)), 0);
+    assert_true(abs(fxl_cos_deg_q30(FXL_INT(60)) - (1 << 29)) <= 2);
+    for (d = 0; d <= FXL_INT(90); d += 331) {
+        double e = fabs(fxl_cos_deg_q30(d) / Q30 - cos(d / 65536.0 * M_PI / 180));
+        if (e > worst) worst = e;
+    }
+    printf("cos max error %.3g\n", worst);
+    assert_true(worst < 4e-9);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_clz),     cmocka_unit_test(test_mul_dot),
+        cmocka_unit_test(test_rsqrt),   cmocka_unit_test(test_recip),
+        cmocka_unit_test(test_normalize), cmocka_unit_test(test_pow),
+        cmocka_unit_test(test_cos),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,249 @@
+/*
+ * test_state.c - the GL-like state: defaults, validation (every error code,
+ * and that a rejected call changes nothing), compile and shade argument
+ * checks, and lit values at the documented corner cases.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "fixlight/fixlight.h"
+
+static fxl_state st, before;
+
+static int setup(void **state)
+{
+    (void)state;
+    fxl_state_init(&st);
+    return 0;
+}
+
+/* a call that must fail with `code` and leave the state untouched */
+#define REJECTS(call, code)                                                    \
+    do {                                                                       \
+        memcpy(&before, &st, sizeof st);                                       \
+        assert_int_equal((call), (code));                                      \
+        assert_memory_equal(&before, &st, sizeof st);                          \
+    } while (0)
+
+static void test_defaults(void **state)
+{
+    (void)state;
+    assert_int_equal(st.model_ambient.r, FXL_C(0.2));
+    assert_int_equal(st.material[0].diffuse.g, FXL_C(0.8));
+    assert_int_equal(st.material[1].ambient.b, FXL_C(0.2));
+    assert_int_equal(st.light[0].diffuse.r, FXL_ONE);
+    assert_int_equal(st.light[1].diffuse.r, 0);
+    assert_int_equal(st.light[1].diffuse.a, FXL_ONE);
+    assert_int_equal(st.light[3].spot_cutoff, FXL_INT(180));
+    assert_int_equal(st.light[3].spot_direction.z, -FXL_ONE);
+    assert_int_equal(st.light[3].position.z, FXL_ONE);
+    assert_int_equal(st.light[3].attenuation[0], FXL_ONE);
+    assert_int_equal(st.light[0].enabled, 0);
+    assert_int_equal(fxl_state_init(NULL), FXL_ERR_NULL);
+}
+
+static void test_validation(void **state)
+{
+    fxl_fixed v4[4] = {FXL_ONE, 0, 0, FXL_ONE};
+    (void)state;
+    REJECTS(fxl_light_enable(&st, FXL_MAX_LIGHTS, 1), FXL_ERR_INDEX);
+    REJECTS(fxl_lightv(&st, 8, FXL_DIFFUSE, v4), FXL_ERR_INDEX);
+    REJECTS(fxl_lightv(&st, 0, FXL_SHININESS, v4), FXL_ERR_ENUM);
+    REJECTS(fxl_lightv(NULL, 0, FXL_DIFFUSE, v4), FXL_ERR_NULL);
+    REJECTS(fxl_lightv(&st, 0, FXL_DIFFUSE, NULL), FXL_ERR_NULL);
+    REJECTS(fxl_lightf(&st, 0, FXL_SPOT_EXPONENT, FXL_INT(128) + 1), FXL_ERR_RANGE);
+    REJECTS(fxl_lightf(&st, 0, FXL_SPOT_EXPONENT, -1), FXL_ERR_RANGE);
+    REJECTS(fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, FXL_INT(90) + 1), FXL_ERR_RANGE);
+    REJECTS(fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, FXL_INT(179)), FXL_ERR_RANGE);
+    REJECTS(fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, -FXL_ONE), FXL_ERR_RANGE);
+    REJECTS(fxl_lightf(&st, 0, FXL_DIFFUSE, 0), FXL_ERR_ENUM);
+    REJECTS(fxl_lightf(&st, 0, FXL_LINEAR_ATTENUATION, -1), FXL_ERR_RANGE);
+    /* (1,0,0) -> (0,0,0) would leave all factors zero */
+    REJECTS(fxl_lightf(&st, 0, FXL_CONSTANT_ATTENUATION, 0), FXL_ERR_RANGE);
+    REJECTS(fxl_light_attenuation(&st, 0, 0, 0, 0), FXL_ERR_RANGE);
+    REJECTS(fxl_light_attenuation(&st, 0, FXL_ONE, -1, 0), FXL_ERR_RANGE);
+    REJECTS(fxl_materialf(&st, FXL_FRONT, FXL_SHININESS, FXL_INT(129)), FXL_ERR_RANGE);
+    REJECTS(fxl_materialf(&st, FXL_FRONT, FXL_SHININESS, -1), FXL_ERR_RANGE);
+    REJECTS(fxl_materialf(&st, (fxl_face)7, FXL_SHININESS, 0), FXL_ERR_ENUM);
+    REJECTS(fxl_materialv(&st, FXL_FRONT, FXL_POSITION, v4), FXL_ERR_ENUM);
+    REJECTS(fxl_light_modelv(&st, FXL_LIGHT_MODEL_TWO_SIDE, v4), FXL_ERR_ENUM);
+    REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, 2), FXL_ERR_RANGE);
+    REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_COLOR_CONTROL, 5), FXL_ERR_RANGE);
+    REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_AMBIENT, 0), FXL_ERR_ENUM);
+    REJECTS(fxl_color_material(&st, FXL_FRONT, FXL_SHININESS), FXL_ERR_ENUM);
+    REJECTS(fxl_color_material(&st, (fxl_face)0, FXL_DIFFUSE), FXL_ERR_ENUM);
+
+    /* accepted edge values */
+    assert_int_equal(fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, FXL_INT(90)), FXL_OK);
+    assert_int_equal(fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, 0), FXL_OK);
+    assert_int_equal(fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, FXL_INT(180)), FXL_OK);
+    assert_int_equal(fxl_lightf(&st, 0, FXL_SPOT_EXPONENT, FXL_INT(128)), FXL_OK);
+    assert_int_equal(fxl_materialf(&st, FXL_BACK, FXL_SHININESS, FXL_INT(128)), FXL_OK);
+    assert_int_equal(st.material[1].shininess, FXL_INT(128));
+    assert_int_equal(st.material[0].shininess, 0);
+    assert_int_equal(fxl_light_attenuation(&st, 0, 0, 0, FXL_ONE), FXL_OK);
+    assert_int_equal(fxl_materialv(&st, FXL_FRONT_AND_BACK, FXL_AMBIENT_AND_DIFFUSE, v4), FXL_OK);
+    assert_int_equal(st.material[1].ambient.r, FXL_ONE);
+    assert_int_equal(st.material[0].diffuse.g, 0);
+}
+
+static void test_shade_args(void **state)
+{
+    fxl_program p;
+    fxl_vec3 n = {0, 0, FXL_ONE}, v = {0, 0, 0};
+    fxl_color c;
+    (void)state;
+    assert_int_equal(fxl_compile(NULL, &p), FXL_ERR_NULL);
+    assert_int_equal(fxl_compile(&st, NULL), FXL_ERR_NULL);
+    assert_int_equal(fxl_compile(&st, &p), FXL_OK);
+    assert_int_equal(fxl_shade(NULL, &v, &n, NULL, &c, NULL), FXL_ERR_NULL);
+    assert_int_equal(fxl_shade(&p, &v, NULL, NULL, &c, NULL), FXL_ERR_NULL);
+    assert_int_equal(fxl_shade(&p, &v, &n, NULL, NULL, NULL), FXL_ERR_NULL);
+    /* no positional light, no local viewer: the position is not needed */
+    assert_int_equal(fxl_program_needs_position(&p), 0);
+    assert_int_equal(fxl_shade(&p, NULL, &n, NULL, &c, NULL), FXL_OK);
+    fxl_light_modeli(&st, FXL_LIGHT_MODEL_LOCAL_VIEWER, 1);
+    fxl_compile(&st, &p);
+    assert_int_equal(fxl_program_needs_position(&p), 1);
+    assert_int_equal(fxl_shade(&p, NULL, &n, NULL, &c, NULL), FXL_ERR_NULL);
+    assert_int_equal(fxl_shade_batch(&p, 1, NULL, &n, NULL, &c, NULL), FXL_ERR_NULL);
+}
+
+/* |got - want| in Q16.16 steps */
+#define NEAR(got, want, tol) assert_true(((got) > (want) ? (got) - (want) : (want) - (got)) <= (tol))
+
+static void light0_at(fxl_fixed x, fxl_fixed y, fxl_fixed z, fxl_fixed w)
+{
+    fxl_fixed p[4];
+    p[0] = x; p[1] = y; p[2] = z; p[3] = w;
+    fxl_light_enable(&st, 0, 1);
+    fxl_lightv(&st, 0, FXL_POSITION, p);
+}
+
+static fxl_color shade(const fxl_vec3 *v, const fxl_vec3 *n)
+{
+    fxl_program p;
+    fxl_color c;
+    assert_int_equal(fxl_compile(&st, &p), FXL_OK);
+    assert_int_equal(fxl_shade(&p, v, n, NULL, &c, NULL), FXL_OK);
+    return c;
+}
+
+/* Corner cases with exact expected values from the equation. */
+static void test_corners(void **state)
+{
+    fxl_vec3 v0 = {0, 0, 0}, up = {0, 0, FXL_ONE}, zero = {0, 0, 0};
+    fxl_vec3 far = {FXL_INT(-30000), FXL_INT(30000), FXL_INT(-32767)};
+    fxl_fixed white[4] = {FXL_ONE, FXL_ONE, FXL_ONE, FXL_ONE};
+    fxl_color c;
+    (void)state;
+
+    /* no light: e + a_cm a_cs = 0.04, alpha 0.8 */
+    c = shade(&v0, &up);
+    NEAR(c.r, FXL_C(0.04), 1);
+    assert_int_equal(c.a, FXL_ONE); /* d_cm alpha */
+
+    /* zero normal: no diffuse, no specular, even with shininess 0 */
+    light0_at(0, 0, FXL_ONE, 0);
+    fxl_materialv(&st, FXL_FRONT, FXL_SPECULAR, white);
+    c = shade(&v0, &zero);
+    NEAR(c.r, FXL_C(0.04), 1);
+
+    /* directional light along n: 0.04 + 0.8 + 1 * 1^0 = clamps to 1 */
+    c = shade(&v0, &up);
+    assert_int_equal(c.r, FXL_ONE);
+
+    /* vertex on top of a positional light with attenuation (0,0,1): the
+     * direction is zero (no diffuse, no specular), att is infinite: the
+     * light's ambient (0 by default) times infinity stays 0 */
+    {
+        fxl_fixed amb[4] = {FXL_C(0.1), 0, FXL_C(-0.1), FXL_ONE};
+        fxl_vec3 at = {FXL_INT(3), FXL_INT(4), FXL_INT(5)};
+        light0_at(FXL_INT(3), FXL_INT(4), FXL_INT(5), FXL_ONE);
+        fxl_light_attenuation(&st, 0, 0, 0, FXL_ONE);
+        c = shade(&at, &up);
+        NEAR(c.g, FXL_C(0.04), 1);
+        fxl_lightv(&st, 0, FXL_AMBIENT, amb);
+        c = shade(&at, &up);
+        assert_int_equal(c.r, FXL_ONE); /* +0.02 * inf */
+        NEAR(c.g, FXL_C(0.04), 1);      /* 0 * inf = 0 */
+        assert_int_equal(c.b, 0);       /* -0.02 * inf */
+    }
+
+    /* bright far light: colour 1000, quadratic attenuation, distance 30:
+     * diffuse 0.8 * 1000 / 900 = 0.8889 plus 0.04 */
+    {
+        fxl_fixed bright[4] = {FXL_INT(1000), FXL_INT(1000), FXL_INT(1000), FXL_ONE};
+        fxl_fixed none[4] = {0, 0, 0, FXL_ONE};
+        fxl_state_init(&st);
+        light0_at(0, 0, FXL_INT(30), FXL_ONE);
+        fxl_lightv(&st, 0, FXL_DIFFUSE, bright);
+        fxl_lightv(&st, 0, FXL_SPECULAR, none);
+        fxl_light_attenuation(&st, 0, 0, 0, FXL_ONE);
+        c = shade(&v0, &up);
+        NEAR(c.r, FXL_C(0.04 + 800.0 / 900.0), 2);
+        /* huge coordinates: light at (-30000, 30000, -32737), vertex at
+         * `far`, distance 30 along +z */
+        light0_at(FXL_INT(-30000), FXL_INT(30000), FXL_INT(-32737), FXL_ONE);
+        c = shade(&far, &up);
+        NEAR(c.r, FXL_C(0.04 + 800.0 / 900.0), 2);
+        /* vertex and light at opposite corners: distance ~110,000, beyond
+         * what Q16.16 holds; k1 = 0.001 rounds to 66/65536; colour 100 */
+        {
+            fxl_fixed c100[4] = {FXL_INT(100), FXL_INT(100), FXL_INT(100), FXL_ONE};
+            double dx = 62767, dy = 62767, dz = 65534;
+            double d = __builtin_sqrt(dx * dx + dy * dy + dz * dz);
+            double want = 0.04 + 0.8 * 100 / (66.0 / 65536 * d) * (dz / d);
+            light0_at(FXL_INT(32767), FXL_INT(-32767), FXL_INT(32767), FXL_ONE);
+            fxl_lightv(&st, 0, FXL_DIFFUSE, c100);
+            fxl_light_attenuation(&st, 0, 0, FXL_C(0.001), 0);
+            c = shade(&far, &up);
+            assert_true(want > 0.3 && want < 0.9);
+            NEAR(c.r, (fxl_fixed)(want * 65536 + 0.5), 2);
+        }
+    }
+
+    /* spot cone edge at 90 degrees: a vertex in the spot's plane has
+     * cos = 0 >= cos(90) = 0: lit with 0^0 = 1 for exponent 0 */
+    {
+        fxl_fixed dir[3] = {0, 0, -FXL_ONE};
+        fxl_vec3 side = {FXL_INT(5), 0, 0};
+        fxl_vec3 toward = {-FXL_ONE, 0, 0};
+        fxl_state_init(&st);
+        light0_at(0, 0, 0, FXL_ONE);
+        fxl_lightv(&st, 0, FXL_SPOT_DIRECTION, dir);
+        fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, FXL_INT(90));
+        c = shade(&side, &toward);
+        NEAR(c.r, FXL_C(0.84), 2);
+        fxl_lightf(&st, 0, FXL_SPOT_EXPONENT, FXL_INT(2));
+        c = shade(&side, &toward);
+        NEAR(c.r, FXL_C(0.04), 1);
+        /* exactly on a 60-degree cone (cos = 0.5) with exponent 2: inside,
+         * spot = 0.25; the vertex at (sqrt(3), 0, -1)... use 30/60/90 with
+         * integer sides: direction (-1,0,-1)/sqrt2 at 45 degrees */
+        fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, FXL_INT(45));
+        {
+            fxl_vec3 edge = {FXL_INT(4), 0, FXL_INT(-4)};
+            fxl_vec3 back_to_light = {-FXL_ONE, 0, FXL_ONE};
+            /* n.L = 1, spot = cos(45)^2 = 0.5: 0.04 + 0.5 * 0.8 */
+            c = shade(&edge, &back_to_light);
+            NEAR(c.r, FXL_C(0.44), 2);
+        }
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup(test_defaults, setup),
+        cmocka_unit_test_setup(test_validation, setup),
+        cmocka_unit_test_setup(test_shade_args, setup),
+        cmocka_unit_test_setup(test_corners, setup),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
