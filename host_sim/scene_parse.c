@@ -1,0 +1,807 @@
+/*
+ * scene_parse.c - scene files and samples files (docs/scene-format.md).
+ *
+ * A line is split into words; the first word selects a handler from the
+ * `statements` table. The lighting statements pick their parameter from a
+ * second table (struct param) that also gives the count of numbers it
+ * takes, so adding a statement or a parameter is adding a row.
+ *
+ * Range policy: a number with |x| >= 32768 is REJECTED with an error, not
+ * saturated: such a value cannot be represented in the library's Q16.16
+ * format, and silently clamping a scene value would make the lit result
+ * differ from what the file says without telling anyone. (Only derived
+ * quantities the library computes itself, e.g. x/w of a light position
+ * with a tiny w, are left to the library, which saturates them.)
+ */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "scene_parse.h"
+
+#define Q16_LIMIT 32768.0
+
+/* Nonzero when v becomes 0 in Q16.16 with scene_fixed()'s rounding (to
+ * nearest, ties away from zero). Kept here, not calling scene_fixed(), so
+ * the parser links without the library. */
+static int q16_is_zero(double v)
+{
+    return round(v * 65536.0) == 0.0;
+}
+
+/* ---- messages ---------------------------------------------------------- */
+
+static void vput(char *err, size_t errlen, const char *prefix,
+                 const char *fmt, va_list ap)
+{
+    size_t n;
+    int k;
+
+    if (err == NULL || errlen == 0)
+        return;
+    k = snprintf(err, errlen, "%s", prefix);
+    n = k < 0 ? 0 : (size_t)k;
+    if (n < errlen)
+        vsnprintf(err + n, errlen - n, fmt, ap);
+}
+
+static void put(char *err, size_t errlen, const char *fmt, ...)
+{
+    va_list ap;
+
+    va_start(ap, fmt);
+    vput(err, errlen, "", fmt, ap);
+    va_end(ap);
+}
+
+/* ---- lines and words --------------------------------------------------- */
+
+typedef struct {
+    FILE *f;
+    const char *name;
+    unsigned long line;
+    char *buf;
+    size_t cap;
+    char **word;
+    size_t nword, wcap;
+    char *err;
+    size_t errlen;
+} reader;
+
+static int fail(reader *r, const char *fmt, ...)
+{
+    char prefix[300];
+    va_list ap;
+
+    snprintf(prefix, sizeof prefix, "%s:%lu: ", r->name, r->line);
+    va_start(ap, fmt);
+    vput(r->err, r->errlen, prefix, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+static int is_blank(char ch)
+{
+    /* spaces and tabs separate words; a CR (CRLF files) counts as space */
+    return ch == ' ' || ch == '\t' || ch == '\r' || ch == '\n';
+}
+
+/* Reads the next line with at least one word. Returns 1 with r->word and
+ * r->nword set, 0 at end of file, -1 on an error (message set). */
+static int next_line(reader *r)
+{
+    for (;;) {
+        ssize_t len;
+        char *p, *hash;
+
+        errno = 0;
+        len = getline(&r->buf, &r->cap, r->f);
+        if (len < 0) {
+            if (ferror(r->f)) {
+                put(r->err, r->errlen, "%s: cannot read: %s", r->name,
+                    strerror(errno ? errno : EIO));
+                return -1;
+            }
+            return 0;
+        }
+        r->line++;
+        hash = memchr(r->buf, '#', (size_t)len);
+        if (hash != NULL)
+            *hash = '\0';
+        /* a NUL byte inside the line ends it, like a comment */
+        r->nword = 0;
+        p = r->buf;
+        for (;;) {
+            while (*p != '\0' && is_blank(*p))
+                p++;
+            if (*p == '\0')
+                break;
+            if (r->nword == r->wcap) {
+                size_t ncap = r->wcap ? 2 * r->wcap : 16;
+                char **nw = realloc(r->word, ncap * sizeof *nw);
+                if (nw == NULL) {
+                    fail(r, "out of memory");
+                    return -1;
+                }
+                r->word = nw;
+                r->wcap = ncap;
+            }
+            r->word[r->nword++] = p;
+            while (*p != '\0' && !is_blank(*p))
+                p++;
+            if (*p != '\0')
+                *p++ = '\0';
+        }
+        if (r->nword > 0)
+            return 1;
+    }
+}
+
+static void reader_free(reader *r)
+{
+    free(r->buf);
+    free(r->word);
+}
+
+/* ---- numbers ----------------------------------------------------------- */
+
+/* strtod's decimal syntax: [+-] (D+ [. D*] | . D+) [(e|E) [+-] D+] */
+static int decimal_syntax(const char *s)
+{
+    int digits = 0;
+
+    if (*s == '+' || *s == '-')
+        s++;
+    while (isdigit((unsigned char)*s)) {
+        s++;
+        digits++;
+    }
+    if (*s == '.') {
+        s++;
+        while (isdigit((unsigned char)*s)) {
+            s++;
+            digits++;
+        }
+    }
+    if (digits == 0)
+        return 0;
+    if (*s == 'e' || *s == 'E') {
+        s++;
+        if (*s == '+' || *s == '-')
+            s++;
+        if (!isdigit((unsigned char)*s))
+            return 0;
+        while (isdigit((unsigned char)*s))
+            s++;
+    }
+    return *s == '\0';
+}
+
+static int starts_nocase(const char *s, const char *prefix)
+{
+    for (; *prefix != '\0'; s++, prefix++)
+        if (tolower((unsigned char)*s) != *prefix)
+            return 0;
+    return 1;
+}
+
+int scene_parse_number(const char *word, double *out, char *msg,
+                       size_t msglen)
+{
+    const char *s = word;
+    double v;
+
+    if (!decimal_syntax(word)) {
+        if (*s == '+' || *s == '-')
+            s++;
+        if (starts_nocase(s, "inf") || starts_nocase(s, "nan"))
+            put(msg, msglen, "'%s' is not a finite number", word);
+        else if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X'))
+            put(msg, msglen,
+                "'%s' is not a decimal number (hex is not accepted)", word);
+        else
+            put(msg, msglen, "'%s' is not a number", word);
+        return -1;
+    }
+    errno = 0;
+    v = strtod(word, NULL);
+    /* ERANGE on underflow (1e-999) is fine: the value is 0 or tiny, and
+     * rounds to 0 in Q16.16 anyway. Overflow gives HUGE_VAL. */
+    if (!isfinite(v)) {
+        put(msg, msglen, "'%s' is not a finite number", word);
+        return -1;
+    }
+    if (fabs(v) >= Q16_LIMIT) {
+        put(msg, msglen,
+            "value %s is beyond the Q16.16 range (|x| < 32768)", word);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+/* ---- statement arguments ------------------------------------------------ */
+
+typedef struct {
+    reader *r;
+    scene *sc;
+} ctx;
+
+/* One parameter of a statement: `light N <word> ...`, `material <word>`. */
+typedef struct call call;
+typedef struct {
+    const char *word;
+    int nums; /* numbers it takes (0: nothing may follow) */
+    int (*set)(ctx *c, const call *a);
+} param;
+
+struct call {
+    const char *what; /* the statement as written up to the parameter */
+    int target;       /* light number, or face bits (1 front, 2 back) */
+    char **arg;       /* the words after the parameter, as written */
+    int n;
+    double v[4];      /* their values when the parameter takes numbers */
+};
+
+static void join_words(char *dst, size_t len, char **w, size_t n)
+{
+    size_t i, used = 0;
+
+    dst[0] = '\0';
+    for (i = 0; i < n && used < len; i++) {
+        int k = snprintf(dst + used, len - used, "%s%s", i ? " " : "",
+                         w[i]);
+        if (k < 0)
+            break;
+        used += (size_t)k;
+    }
+}
+
+static void list_params(char *dst, size_t len, const param *t, size_t nt)
+{
+    size_t i, used = 0;
+
+    dst[0] = '\0';
+    for (i = 0; i < nt && used < len; i++) {
+        int k = snprintf(dst + used, len - used, "%s%s", i ? ", " : "",
+                         t[i].word);
+        if (k < 0)
+            break;
+        used += (size_t)k;
+    }
+}
+
+/* w[0..nhead-1] is the statement up to the parameter, w[nhead] the
+ * parameter word, the rest its arguments. `kind` names the table in the
+ * "unknown ... parameter" message. */
+static int run_param(ctx *c, const char *kind, const param *t, size_t nt,
+                     int target, char **w, size_t nw, size_t nhead)
+{
+    char what[200], names[300];
+    const param *p = NULL;
+    call a;
+    size_t i;
+
+    list_params(names, sizeof names, t, nt);
+    if (nw <= nhead) {
+        join_words(what, sizeof what, w, nhead);
+        return fail(c->r, "'%s' needs a parameter (%s)", what, names);
+    }
+    for (i = 0; i < nt; i++)
+        if (strcmp(w[nhead], t[i].word) == 0)
+            p = &t[i];
+    if (p == NULL)
+        return fail(c->r, "unknown %s parameter '%s' (expected %s)", kind,
+                    w[nhead], names);
+    join_words(what, sizeof what, w, nhead + 1);
+    a.what = what;
+    a.target = target;
+    a.arg = w + nhead + 1;
+    a.n = (int)(nw - nhead - 1);
+    if (p->nums == 0 && a.n != 0)
+        return fail(c->r, "'%s' takes no argument, got '%s'", what,
+                    a.arg[0]);
+    if (p->nums > 0) {
+        if (a.n != p->nums)
+            return fail(c->r, "'%s' needs %d number%s, got %d", what,
+                        p->nums, p->nums == 1 ? "" : "s", a.n);
+        for (i = 0; i < (size_t)a.n; i++) {
+            char msg[SCENE_ERR_LEN];
+            if (scene_parse_number(a.arg[i], &a.v[i], msg, sizeof msg) < 0)
+                return fail(c->r, "%s: %s", what, msg);
+        }
+    }
+    return p->set(c, &a);
+}
+
+#define NELEM(t) (sizeof(t) / sizeof((t)[0]))
+
+static void copy(double *dst, const double *src, int n)
+{
+    int i;
+
+    for (i = 0; i < n; i++)
+        dst[i] = src[i];
+}
+
+static int flag01(ctx *c, const call *a, const char *name, int *out)
+{
+    if (a->v[0] != 0.0 && a->v[0] != 1.0)
+        return fail(c->r, "%s %s must be 0 or 1", name, a->arg[0]);
+    *out = a->v[0] != 0.0;
+    return 0;
+}
+
+/* ---- model ------------------------------------------------------------- */
+
+static int model_ambient(ctx *c, const call *a)
+{
+    copy(c->sc->model_ambient, a->v, 4);
+    return 0;
+}
+
+static int model_local_viewer(ctx *c, const call *a)
+{
+    return flag01(c, a, "local_viewer", &c->sc->local_viewer);
+}
+
+static int model_two_side(ctx *c, const call *a)
+{
+    return flag01(c, a, "two_side", &c->sc->two_side);
+}
+
+static int model_color_control(ctx *c, const call *a)
+{
+    if (a->n != 1)
+        return fail(c->r, "'%s' needs one word (single or separate), got %d",
+                    a->what, a->n);
+    if (strcmp(a->arg[0], "single") == 0)
+        c->sc->separate_specular = 0;
+    else if (strcmp(a->arg[0], "separate") == 0)
+        c->sc->separate_specular = 1;
+    else
+        return fail(c->r, "color_control '%s' must be single or separate",
+                    a->arg[0]);
+    return 0;
+}
+
+static const param model_params[] = {
+    {"ambient", 4, model_ambient},
+    {"local_viewer", 1, model_local_viewer},
+    {"two_side", 1, model_two_side},
+    {"color_control", -1, model_color_control},
+};
+
+static int st_model(ctx *c, char **w, size_t nw)
+{
+    return run_param(c, "model", model_params, NELEM(model_params), 0, w, nw,
+                     1);
+}
+
+/* ---- material ---------------------------------------------------------- */
+
+/* The optional side word after `material` / `color_material`: face bits
+ * (1 front, 2 back, 3 both) in *face, words used in *used (0 or 1). */
+static void side_word(const char *w, int *face, size_t *used)
+{
+    *used = 1;
+    if (w != NULL && strcmp(w, "front") == 0)
+        *face = 1;
+    else if (w != NULL && strcmp(w, "back") == 0)
+        *face = 2;
+    else if (w != NULL && strcmp(w, "both") == 0)
+        *face = 3;
+    else {
+        *face = 3;
+        *used = 0;
+    }
+}
+
+enum { M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION };
+
+static void set_material_color(ctx *c, const call *a, int which)
+{
+    int i;
+
+    for (i = 0; i < 2; i++) {
+        scene_material *m = &c->sc->material[i];
+        double *dst = which == M_AMBIENT    ? m->ambient
+                      : which == M_DIFFUSE  ? m->diffuse
+                      : which == M_SPECULAR ? m->specular
+                                            : m->emission;
+        if (a->target & (1 << i))
+            copy(dst, a->v, 4);
+    }
+}
+
+static int mat_ambient(ctx *c, const call *a)
+{
+    set_material_color(c, a, M_AMBIENT);
+    return 0;
+}
+
+static int mat_diffuse(ctx *c, const call *a)
+{
+    set_material_color(c, a, M_DIFFUSE);
+    return 0;
+}
+
+static int mat_specular(ctx *c, const call *a)
+{
+    set_material_color(c, a, M_SPECULAR);
+    return 0;
+}
+
+static int mat_emission(ctx *c, const call *a)
+{
+    set_material_color(c, a, M_EMISSION);
+    return 0;
+}
+
+static int mat_ambient_and_diffuse(ctx *c, const call *a)
+{
+    set_material_color(c, a, M_AMBIENT);
+    set_material_color(c, a, M_DIFFUSE);
+    return 0;
+}
+
+static int mat_shininess(ctx *c, const call *a)
+{
+    int i;
+
+    if (!(a->v[0] >= 0.0 && a->v[0] <= 128.0))
+        return fail(c->r, "shininess %s is outside 0..128", a->arg[0]);
+    for (i = 0; i < 2; i++)
+        if (a->target & (1 << i))
+            c->sc->material[i].shininess = a->v[0];
+    return 0;
+}
+
+static const param material_params[] = {
+    {"ambient", 4, mat_ambient},
+    {"diffuse", 4, mat_diffuse},
+    {"specular", 4, mat_specular},
+    {"emission", 4, mat_emission},
+    {"ambient_and_diffuse", 4, mat_ambient_and_diffuse},
+    {"shininess", 1, mat_shininess},
+};
+
+static int st_material(ctx *c, char **w, size_t nw)
+{
+    int face;
+    size_t used;
+
+    side_word(nw > 1 ? w[1] : NULL, &face, &used);
+    return run_param(c, "material", material_params, NELEM(material_params),
+                     face, w, nw, 1 + used);
+}
+
+/* ---- color_material (extension: glColorMaterial + glEnable) ------------ */
+
+static int cm_set(ctx *c, const call *a, int mode)
+{
+    c->sc->color_material = mode;
+    c->sc->color_material_face = a->target;
+    return 0;
+}
+
+static int cm_ambient(ctx *c, const call *a)
+{
+    return cm_set(c, a, SCENE_CM_AMBIENT);
+}
+
+static int cm_diffuse(ctx *c, const call *a)
+{
+    return cm_set(c, a, SCENE_CM_DIFFUSE);
+}
+
+static int cm_ambient_and_diffuse(ctx *c, const call *a)
+{
+    return cm_set(c, a, SCENE_CM_AMBIENT_AND_DIFFUSE);
+}
+
+static int cm_specular(ctx *c, const call *a)
+{
+    return cm_set(c, a, SCENE_CM_SPECULAR);
+}
+
+static int cm_emission(ctx *c, const call *a)
+{
+    return cm_set(c, a, SCENE_CM_EMISSION);
+}
+
+static int cm_none(ctx *c, const call *a)
+{
+    (void)a;
+    c->sc->color_material = SCENE_CM_NONE;
+    c->sc->color_material_face = 3;
+    return 0;
+}
+
+static const param color_material_params[] = {
+    {"ambient", 0, cm_ambient},
+    {"diffuse", 0, cm_diffuse},
+    {"ambient_and_diffuse", 0, cm_ambient_and_diffuse},
+    {"specular", 0, cm_specular},
+    {"emission", 0, cm_emission},
+    {"none", 0, cm_none}, /* glDisable(GL_COLOR_MATERIAL) */
+};
+
+static int st_color_material(ctx *c, char **w, size_t nw)
+{
+    int face;
+    size_t used;
+
+    side_word(nw > 1 ? w[1] : NULL, &face, &used);
+    return run_param(c, "color_material", color_material_params,
+                     NELEM(color_material_params), face, w, nw, 1 + used);
+}
+
+/* ---- light ------------------------------------------------------------- */
+
+static scene_light *light_of(ctx *c, const call *a)
+{
+    return &c->sc->light[a->target];
+}
+
+static int light_ambient(ctx *c, const call *a)
+{
+    copy(light_of(c, a)->ambient, a->v, 4);
+    return 0;
+}
+
+static int light_diffuse(ctx *c, const call *a)
+{
+    copy(light_of(c, a)->diffuse, a->v, 4);
+    return 0;
+}
+
+static int light_specular(ctx *c, const call *a)
+{
+    copy(light_of(c, a)->specular, a->v, 4);
+    return 0;
+}
+
+static int light_position(ctx *c, const call *a)
+{
+    copy(light_of(c, a)->position, a->v, 4);
+    return 0;
+}
+
+static int light_spot_direction(ctx *c, const call *a)
+{
+    copy(light_of(c, a)->spot_direction, a->v, 3);
+    return 0;
+}
+
+static int light_spot_exponent(ctx *c, const call *a)
+{
+    if (!(a->v[0] >= 0.0 && a->v[0] <= 128.0))
+        return fail(c->r, "spot_exponent %s is outside 0..128", a->arg[0]);
+    light_of(c, a)->spot_exponent = a->v[0];
+    return 0;
+}
+
+static int light_spot_cutoff(ctx *c, const call *a)
+{
+    if (!((a->v[0] >= 0.0 && a->v[0] <= 90.0) || a->v[0] == 180.0))
+        return fail(c->r, "spot_cutoff %s is outside 0..90 and not 180",
+                    a->arg[0]);
+    light_of(c, a)->spot_cutoff = a->v[0];
+    return 0;
+}
+
+static int light_attenuation(ctx *c, const call *a)
+{
+    static const char *const k[3] = {"k0", "k1", "k2"};
+    int i;
+
+    for (i = 0; i < 3; i++)
+        if (a->v[i] < 0.0)
+            return fail(c->r,
+                        "attenuation factor %s %s is negative (each factor "
+                        "must be >= 0)",
+                        k[i], a->arg[i]);
+    if (a->v[0] == 0.0 && a->v[1] == 0.0 && a->v[2] == 0.0)
+        return fail(c->r,
+                    "attenuation %s %s %s is all zero (at least one factor "
+                    "must be > 0)",
+                    a->arg[0], a->arg[1], a->arg[2]);
+    /* The library sees the values rounded to Q16.16, where anything below
+     * 2^-17 is 0; it must not get an all-zero attenuation. */
+    if (q16_is_zero(a->v[0]) && q16_is_zero(a->v[1]) && q16_is_zero(a->v[2]))
+        return fail(c->r,
+                    "attenuation %s %s %s is all zero in Q16.16 (factors "
+                    "below 2^-17 round to 0)",
+                    a->arg[0], a->arg[1], a->arg[2]);
+    copy(light_of(c, a)->attenuation, a->v, 3);
+    return 0;
+}
+
+static const param light_params[] = {
+    {"ambient", 4, light_ambient},
+    {"diffuse", 4, light_diffuse},
+    {"specular", 4, light_specular},
+    {"position", 4, light_position},
+    {"spot_direction", 3, light_spot_direction},
+    {"spot_exponent", 1, light_spot_exponent},
+    {"spot_cutoff", 1, light_spot_cutoff},
+    {"attenuation", 3, light_attenuation},
+};
+
+static int st_light(ctx *c, char **w, size_t nw)
+{
+    const char *s;
+    long n;
+
+    if (nw < 2)
+        return fail(c->r, "'light' needs a light number 0..%d",
+                    SCENE_MAX_LIGHTS - 1);
+    for (s = w[1]; isdigit((unsigned char)*s); s++)
+        ;
+    if (*s != '\0' || s == w[1] || strlen(w[1]) > 6)
+        return fail(c->r, "light number '%s' is not an integer 0..%d", w[1],
+                    SCENE_MAX_LIGHTS - 1);
+    n = strtol(w[1], NULL, 10);
+    if (n >= SCENE_MAX_LIGHTS)
+        return fail(c->r, "light number %s is outside 0..%d", w[1],
+                    SCENE_MAX_LIGHTS - 1);
+    if (run_param(c, "light", light_params, NELEM(light_params), (int)n, w,
+                  nw, 2) < 0)
+        return -1;
+    c->sc->light[n].enabled = 1;
+    return 0;
+}
+
+/* ---- the statement table ------------------------------------------------ */
+
+/* w[0] is the statement word; every handler checks all of its words. */
+static const struct {
+    const char *word;
+    int (*parse)(ctx *c, char **w, size_t nw);
+} statements[] = {
+    {"model", st_model},
+    {"material", st_material},
+    {"light", st_light},
+    {"color_material", st_color_material},
+};
+
+int scene_read(FILE *f, const char *name, scene *sc, char *err,
+               size_t errlen)
+{
+    reader r;
+    ctx c;
+    int got, rc = 0;
+
+    memset(&r, 0, sizeof r);
+    r.f = f;
+    r.name = name;
+    r.err = err;
+    r.errlen = errlen;
+    c.r = &r;
+    c.sc = sc;
+    scene_defaults(sc);
+    while ((got = next_line(&r)) > 0) {
+        size_t i;
+        int found = 0;
+        for (i = 0; i < NELEM(statements); i++) {
+            if (strcmp(r.word[0], statements[i].word) == 0) {
+                found = 1;
+                if (statements[i].parse(&c, r.word, r.nword) < 0)
+                    rc = -1;
+                break;
+            }
+        }
+        if (!found)
+            rc = fail(&r, "unknown statement '%s'", r.word[0]);
+        if (rc < 0)
+            break;
+    }
+    if (got < 0)
+        rc = -1;
+    reader_free(&r);
+    return rc;
+}
+
+int scene_load(const char *path, scene *sc, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "r");
+    int rc;
+
+    if (f == NULL) {
+        put(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    rc = scene_read(f, path, sc, err, errlen);
+    fclose(f);
+    return rc;
+}
+
+/* ---- samples ------------------------------------------------------------ */
+
+int samples_load(const char *path, const scene *sc, scene_sample **out,
+                 size_t *count, char *err, size_t errlen)
+{
+    int use_stdin = path == NULL || strcmp(path, "-") == 0;
+    int with_color = sc != NULL && sc->color_material != SCENE_CM_NONE;
+    scene_sample *s = NULL;
+    size_t n = 0, cap = 0;
+    reader r;
+    int got, rc = 0;
+
+    *out = NULL;
+    *count = 0;
+    memset(&r, 0, sizeof r);
+    r.name = use_stdin ? "<stdin>" : path;
+    r.err = err;
+    r.errlen = errlen;
+    r.f = use_stdin ? stdin : fopen(path, "r");
+    if (r.f == NULL) {
+        put(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    while ((got = next_line(&r)) > 0) {
+        double v[10];
+        size_t i;
+
+        if (r.nword != 6 && !(with_color && r.nword == 10)) {
+            if (with_color)
+                rc = fail(&r,
+                          "a sample needs 6 numbers (X Y Z NX NY NZ) or 10 "
+                          "(X Y Z NX NY NZ R G B A), got %lu",
+                          (unsigned long)r.nword);
+            else
+                rc = fail(&r,
+                          "a sample needs 6 numbers (X Y Z NX NY NZ), got %lu"
+                          "%s",
+                          (unsigned long)r.nword,
+                          r.nword == 10 ? " (a vertex colour needs "
+                                          "color_material in the scene)"
+                                        : "");
+            break;
+        }
+        for (i = 0; i < r.nword; i++) {
+            char msg[SCENE_ERR_LEN];
+            if (scene_parse_number(r.word[i], &v[i], msg, sizeof msg) < 0) {
+                rc = fail(&r, "%s", msg);
+                break;
+            }
+        }
+        if (rc < 0)
+            break;
+        if (n == cap) {
+            size_t ncap = cap ? 2 * cap : 64;
+            scene_sample *ns = realloc(s, ncap * sizeof *ns);
+            if (ns == NULL) {
+                rc = fail(&r, "out of memory");
+                break;
+            }
+            s = ns;
+            cap = ncap;
+        }
+        copy(s[n].pos, v, 3);
+        copy(s[n].normal, v + 3, 3);
+        if (r.nword == 10)
+            copy(s[n].color, v + 6, 4);
+        else
+            s[n].color[0] = s[n].color[1] = s[n].color[2] =
+                s[n].color[3] = 1.0;
+        n++;
+    }
+    if (got < 0)
+        rc = -1;
+    if (!use_stdin)
+        fclose(r.f);
+    reader_free(&r);
+    if (rc < 0) {
+        free(s);
+        return -1;
+    }
+    *out = s;
+    *count = n;
+    return 0;
+}
