@@ -32,6 +32,15 @@ static int64_t divide_q32(int64_t p, fxl_fixed k)
     return sat_q32(q * 65536 + (r * 65536) / k);
 }
 
+/* v * f / 2^30 for |v| < 2^47 (Q32.32) and 0 <= f <= 2^30 (Q2.30),
+ * truncated toward zero: split at bit 32 so no product exceeds 2^62. */
+static int64_t scale_q30(int64_t v, int32_t f)
+{
+    uint64_t a = v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
+    uint64_t r = (((a >> 32) * (uint32_t)f) << 2) + (((a & 0xffffffffu) * (uint32_t)f) >> 30);
+    return v < 0 ? -(int64_t)r : (int64_t)r;
+}
+
 static const fxl_fixed *color_ptr(const fxl_color *c)
 {
     return &c->r;
@@ -67,10 +76,11 @@ static void unit_q30(fxl_fixed x, fxl_fixed y, fxl_fixed z, int32_t out[3])
     fxl_normalize3(v, out, 0);
 }
 
-/* The light's colour products, folded with a constant attenuation; returns
- * nonzero if any is nonzero. */
+/* The light's colour products, divided by a constant attenuation k0 and
+ * scaled by a constant spot factor (Q2.30); returns nonzero if any is
+ * nonzero. */
 static int compile_colors(const fxl_state *st, const fxl_light *l, fxl_fixed k0,
-                          fxl_program_light *pl)
+                          int32_t spot, fxl_program_light *pl)
 {
     static const fxl_pname which[3] = {FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR};
     int64_t p[2][3][3];
@@ -94,6 +104,8 @@ static int compile_colors(const fxl_state *st, const fxl_light *l, fxl_fixed k0,
                 int64_t v = vc ? (int64_t)lig[t][c] * 65536 : product_q32(mat[t][c], lig[t][c]);
                 if (k0 != FXL_ONE)
                     v = divide_q32(v, k0);
+                if (spot != FXL_Q30_ONE)
+                    v = scale_q30(v, spot);
                 p[f][t][c] = v;
                 if ((uint64_t)(v < 0 ? -v : v) > maxmag)
                     maxmag = (uint64_t)(v < 0 ? -v : v);
@@ -123,6 +135,7 @@ static int compile_colors(const fxl_state *st, const fxl_light *l, fxl_fixed k0,
 static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_light *pl)
 {
     fxl_fixed k0 = FXL_ONE;
+    int32_t spot = FXL_Q30_ONE;
     unsigned i;
 
     pl->flags = 0;
@@ -158,8 +171,19 @@ static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_li
             pl->spot_cos = fxl_cos_deg_q30(l->spot_cutoff);
         }
     } else {
-        /* GL ignores attenuation and spot for directional lights */
+        /* A directional light has no attenuation, and its spot factor, if
+         * any, is the same for every vertex: it is folded in here. */
         unit_q30(l->position.x, l->position.y, l->position.z, pl->dir);
+        if (l->spot_cutoff != FXL_INT(180)) {
+            int32_t sdir[3], sd;
+            unit_q30(l->spot_direction.x, l->spot_direction.y, l->spot_direction.z, sdir);
+            sd = -fxl_dot_q30(pl->dir, sdir);
+            if (sd < 0)
+                sd = 0;
+            if (sd < fxl_cos_deg_q30(l->spot_cutoff) - FXL_SPOT_EDGE_TOL)
+                return 0;
+            spot = fxl_pow_q30(sd, l->spot_exponent);
+        }
         if (!st->local_viewer) {
             int64_t h[3];
             h[0] = pl->dir[0];
@@ -169,7 +193,7 @@ static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_li
             pl->flags |= FXL_PL_HALF_CONST;
         }
     }
-    return compile_colors(st, l, k0, pl);
+    return compile_colors(st, l, k0, spot, pl);
 }
 
 fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)

@@ -19,6 +19,12 @@
 
 #define FXL_Q30_ONE ((int32_t)1 << 30)
 
+/* Spot cone test tolerance (Q2.30): a vertex whose cosine is within 2^-20
+ * of the cutoff's counts as inside, so a vertex exactly on the cone's edge is
+ * lit as the exact equation says despite rounding in the unit vectors
+ * (each good to ~5e-8). */
+#define FXL_SPOT_EDGE_TOL 1024
+
 typedef char fxl_assert_arith_shift[((-1) >> 1) == -1 ? 1 : -1];
 
 /* A positive number m * 2^e (m != 0 unless the value is 0). */

@@ -17,11 +17,6 @@
  * [0, 1] makes the limit invisible. */
 #define CONTRIB_MAX ((int64_t)1 << 50)
 
-/* Spot cone test tolerance: the cosine of a vertex within 2^-22 of the
- * cutoff's counts as inside, so a vertex exactly on the cone's edge is lit as
- * the exact equation says despite rounding in the unit vectors. */
-#define SPOT_EDGE_TOL 1024
-
 typedef struct {
     int64_t acc[2][FXL_ACC_COUNT][3]; /* [face][accumulator][r,g,b] Q32.32 */
 } shade_acc;
@@ -66,16 +61,24 @@ static void attenuation(const fxl_fixed k[3], const fxl_ufloat *len, uint32_t *m
     ex[1] = len->e - 16;
     mant[2] = (uint64_t)(uint32_t)k[2] * (uint32_t)(((uint64_t)len->m * len->m) >> 32);
     ex[2] = 2 * len->e + 32 - 16;
-    for (i = 0; i < 3; i++)
-        if (mant[i] && ex[i] > emax)
+    /* Normalise every term to bit 61 first, so that aligning them to the
+     * largest exponent only drops bits of the smaller values. */
+    for (i = 0; i < 3; i++) {
+        if (!mant[i])
+            continue;
+        sh = fxl_clz64(mant[i]) - 2;
+        mant[i] <<= sh;
+        ex[i] -= sh;
+        if (ex[i] > emax)
             emax = ex[i];
+    }
     for (i = 0; i < 3; i++) {
         int d;
         if (!mant[i])
             continue;
         d = emax - ex[i];
         if (d < 64)
-            sum += mant[i] >> d; /* each mantissa < 2^62: the sum fits */
+            sum += mant[i] >> d; /* each term < 2^62: the sum fits */
     }
     if (sum == 0) {
         /* k0 = 0 at distance 0: infinite attenuation, saturates */
@@ -121,7 +124,7 @@ static void shade_light(const fxl_program *p, const fxl_program_light *pl,
             int32_t sd = -fxl_dot_q30(l, pl->spot_dir);
             if (sd < 0)
                 sd = 0;
-            if (sd < pl->spot_cos - SPOT_EDGE_TOL)
+            if (sd < pl->spot_cos - FXL_SPOT_EDGE_TOL)
                 return;
             if (fl & FXL_PL_SPOT_POW) {
                 int32_t sp = fxl_pow_q30(sd, pl->spot_exp);

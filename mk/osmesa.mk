@@ -1,0 +1,40 @@
+# OSMesa (Mesa's software GL) as a second oracle: tests/osmesa_oracle.[ch].
+#   build/osmesa_eval SCENE [SAMPLES]   `host_sim eval` lit by OSMesa
+#   build/test_osmesa                   OSMesa vs hand-computed values, and
+#                                       the documented Mesa departures
+#                                       (docs/osmesa-differences.md)
+#   build/test_osmesa_compare           fixlight vs OSMesa vs reference
+# Needs libosmesa6-dev (Debian). Without it test_osmesa is built as a stub
+# that FAILS saying so, never a silent pass.
+
+OSMESA_HAVE := $(shell printf '\043include <GL/osmesa.h>\n' | $(CC) -E -x c - >/dev/null 2>&1 && echo 1)
+OSMESA_LIBS := $(shell pkg-config --libs osmesa 2>/dev/null || echo -lOSMesa) -lm
+OSMESA_PARSE := host_sim/scene.c host_sim/scene_parse.c
+OSMESA_DEPS := tests/osmesa_oracle.c tests/osmesa_oracle.h host_sim/scene.h
+
+ifeq ($(OSMESA_HAVE),1)
+
+$(BUILD)/osmesa_eval: tests/osmesa_eval.c $(OSMESA_DEPS) $(OSMESA_PARSE) host_sim/scene_parse.h | $(BUILD)/lib
+	$(CC) $(HOST_CFLAGS) tests/osmesa_eval.c tests/osmesa_oracle.c $(OSMESA_PARSE) $(OSMESA_LIBS) -o $@
+
+$(BUILD)/test_osmesa: tests/test_osmesa.c $(OSMESA_DEPS) host_sim/scene.c | $(BUILD)/lib
+	$(CC) $(HOST_CFLAGS) tests/test_osmesa.c tests/osmesa_oracle.c host_sim/scene.c $(OSMESA_LIBS) -o $@
+
+OSMESA_CMP_SRC := tests/osmesa_compare.c tests/osmesa_oracle.c tests/ref_lighting.c \
+	tests/scene_gen.c host_sim/scene.c host_sim/scene_fxl.c
+$(BUILD)/test_osmesa_compare: $(OSMESA_CMP_SRC) $(OSMESA_DEPS) tests/scene_gen.h tests/ref_lighting.h $(LIB)
+	$(CC) $(HOST_CFLAGS) $(OSMESA_CMP_SRC) $(LIB) $(OSMESA_LIBS) -o $@
+
+all: $(BUILD)/osmesa_eval
+TESTS += $(BUILD)/test_osmesa
+ifneq ($(wildcard tests/osmesa_compare.c),)
+TESTS += $(BUILD)/test_osmesa_compare
+endif
+
+else
+
+$(BUILD)/test_osmesa: tests/test_osmesa.c | $(BUILD)/lib
+	$(CC) $(HOST_CFLAGS) -DOSM_MISSING tests/test_osmesa.c -o $@
+TESTS += $(BUILD)/test_osmesa
+
+endif
