@@ -423,7 +423,8 @@ int main(int argc, char **argv)
                        edges[b < 6 ? b : 5], cnt[b]);
             printf("\n");
         }
-        if (st.have_worst)
+        /* the worst sample, to debug from: always when over budget */
+        if (st.have_worst && (verbose || !rw->ok))
             print_worst(stdout, rw->name, &st);
         free(st.err);
     }
