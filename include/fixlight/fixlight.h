@@ -8,5 +8,6 @@
 #include "fxl_config.h"
 #include "fxl_fixed.h"
 #include "fxl_light.h"
+#include "fxl_display.h"
 
 #endif
