@@ -3,3 +3,4 @@ UNIT_TESTS := $(BUILD)/test_fixed $(BUILD)/test_state
 $(UNIT_TESTS): $(BUILD)/test_%: tests/test_%.c $(LIB) $(LIB_HDR)
 	$(CC) $(HOST_CFLAGS) -Isrc $< $(LIB) -lcmocka -lm -o $@
 TESTS += $(UNIT_TESTS)
+TESTS += tests/test_readme.sh
