@@ -16,10 +16,11 @@ int main(void)
     fxl_color c;
     scene_setup();
     light_mesh(1, &p, &n, &c);
-    /* n along the light: ambient 0.2*0.2 + diffuse 0.8 + specular 1 -> R clamps to 1;
-       G = 0.04 + 0.1 + 1 -> 1 as well; alpha = 1 */
+    /* n along the light: n.L = 1; h = L + (0,0,1) normalised gives
+       n.h = 0.95287, ^32 = 0.21404. R = 0.04 + 0.8 + 0.214 clamps to 1;
+       G = B = 0.04 + 0.1 + 0.21404 = 0.35404; alpha = 1 */
     printf("%d %d %d %d\n", c.r, c.g, c.b, c.a);
-    return !(c.r == FXL_ONE && c.a == FXL_ONE);
+    return !(c.r == FXL_ONE && c.a == FXL_ONE && c.g > 23200 && c.g < 23260 && c.b == c.g);
 }
 C
 ${CC:-cc} -std=c99 -pedantic -Wall -Wextra -Werror -Iinclude "$out/example.c" "$out/main.c" "${BUILD:-build}/libfixlight.a" -o "$out/example"
