@@ -17,8 +17,8 @@ int main(void)
     scene_setup();
     light_mesh(1, &p, &n, &c);
     /* n along the light: n.L = 1; h = L + (0,0,1) normalised gives
-       n.h = 0.95287, ^32 = 0.21404. R = 0.04 + 0.8 + 0.214 clamps to 1;
-       G = B = 0.04 + 0.1 + 0.21404 = 0.35404; alpha = 1 */
+       n.h = 0.95302, ^32 = 0.21442. R = 0.04 + 0.8 + 0.214 clamps to 1;
+       G = B = 0.04 + 0.1 + 0.21442 = 0.35442 (23228 in Q16.16); alpha = 1 */
     printf("%d %d %d %d\n", c.r, c.g, c.b, c.a);
     return !(c.r == FXL_ONE && c.a == FXL_ONE && c.g > 23200 && c.g < 23260 && c.b == c.g);
 }
