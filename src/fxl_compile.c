@@ -76,63 +76,36 @@ static void unit_q30(fxl_fixed x, fxl_fixed y, fxl_fixed z, int32_t out[3])
     fxl_normalize3(v, out, 0);
 }
 
-/* The light's colour products, divided by a constant attenuation k0 and
- * scaled by a constant spot factor (Q2.30); returns nonzero if any is
- * nonzero. */
-static int compile_colors(const fxl_state *st, const fxl_light *l, fxl_fixed k0,
-                          int32_t spot, fxl_program_light *pl)
+/* One colour product of light l for face f, term t (0 ambient, 1 diffuse,
+ * 2 specular), channel c, as Q32.32: material x light colour (or the light
+ * colour alone when the vertex colour stands in for the material's), divided
+ * by a constant attenuation k0 and scaled by a constant spot factor (Q2.30). */
+static int64_t light_product(const fxl_state *st, const fxl_light *l, unsigned f,
+                             unsigned t, unsigned c, fxl_fixed k0, int32_t spot)
 {
     static const fxl_pname which[3] = {FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR};
-    int64_t p[2][3][3];
-    unsigned f, t, c;
-    int any = 0;
-
-    for (f = 0; f < 2; f++) {
-        const fxl_material *m = &st->material[f];
-        const fxl_fixed *mat[3], *lig[3];
-        uint64_t maxmag = 0;
-        int s;
-        mat[0] = color_ptr(&m->ambient);
-        mat[1] = color_ptr(&m->diffuse);
-        mat[2] = color_ptr(&m->specular);
-        lig[0] = color_ptr(&l->ambient);
-        lig[1] = color_ptr(&l->diffuse);
-        lig[2] = color_ptr(&l->specular);
-        for (t = 0; t < 3; t++) {
-            int vc = from_vertex(st, f, which[t]);
-            for (c = 0; c < 3; c++) {
-                int64_t v = vc ? (int64_t)lig[t][c] * 65536 : product_q32(mat[t][c], lig[t][c]);
-                if (k0 != FXL_ONE)
-                    v = divide_q32(v, k0);
-                if (spot != FXL_Q30_ONE)
-                    v = scale_q30(v, spot);
-                p[f][t][c] = v;
-                if ((uint64_t)(v < 0 ? -v : v) > maxmag)
-                    maxmag = (uint64_t)(v < 0 ? -v : v);
-            }
-        }
-        /* mantissa = p * 2^(s-32) with |mantissa| < 2^29: s = 61 - bits */
-        s = (int)(61 - bitlen64(maxmag));
-        if (s > 32)
-            s = 32;
-        pl->cshift[f] = (int8_t)(s - 2);
-        for (t = 0; t < 3; t++) {
-            int nonzero = 0;
-            for (c = 0; c < 3; c++) {
-                int32_t mant = (int32_t)fxl_rshift_round64(p[f][t][c], 32 - s);
-                pl->col[f][t][c] = mant;
-                nonzero |= mant != 0;
-            }
-            if (nonzero) {
-                pl->flags |= FXL_PL_TERM(f, t);
-                any = 1;
-            }
-        }
-    }
-    return any;
+    const fxl_material *m = &st->material[f];
+    const fxl_color *mc = t == 0 ? &m->ambient : t == 1 ? &m->diffuse : &m->specular;
+    const fxl_color *lc = t == 0 ? &l->ambient : t == 1 ? &l->diffuse : &l->specular;
+    fxl_fixed lv = color_ptr(lc)[c];
+    int64_t v = from_vertex(st, f, which[t]) ? (int64_t)lv * 65536 : product_q32(color_ptr(mc)[c], lv);
+    if (k0 != FXL_ONE)
+        v = divide_q32(v, k0);
+    if (spot != FXL_Q30_ONE)
+        v = scale_q30(v, spot);
+    return v;
 }
 
-static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_light *pl)
+static uint64_t mag64(int64_t v)
+{
+    return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
+}
+
+/* The geometry of a light: its path flags, unit vectors, cosine. Returns 0
+ * if the light can never contribute (a directional spot pointing away);
+ * *k0 and *spot get the constant factors folded into its colours. */
+static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_light *pl,
+                         fxl_fixed *k0out, int32_t *spotout)
 {
     fxl_fixed k0 = FXL_ONE;
     int32_t spot = FXL_Q30_ONE;
@@ -193,12 +166,27 @@ static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_li
             pl->flags |= FXL_PL_HALF_CONST;
         }
     }
-    return compile_colors(st, l, k0, spot, pl);
+    *k0out = k0;
+    *spotout = spot;
+    return 1;
+}
+
+/* a Q32.32 value in accumulator scale: v * 2^(frac - 32) */
+static int64_t to_acc(int64_t v, int frac)
+{
+    return frac >= 32 ? v * ((int64_t)1 << (frac - 32)) : fxl_rshift_round64(v, 32 - frac);
 }
 
 fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
 {
-    unsigned i, f, c, n = 0;
+    fxl_fixed k0[FXL_MAX_LIGHTS];
+    int32_t spot[FXL_MAX_LIGHTS];
+    const fxl_light *src[FXL_MAX_LIGHTS];
+    int64_t base[2][3], cm_base[2][3];
+    uint64_t maxmag = 0;
+    unsigned i, f, t, c, n = 0, kept = 0;
+    int mant_bits;
+
     if (!st || !prog)
         return FXL_ERR_NULL;
 
@@ -209,7 +197,11 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
         prog->flags |= FXL_PG_LOCAL_VIEWER | FXL_PG_NEED_POS;
     if (st->separate_specular)
         prog->flags |= FXL_PG_SEPARATE;
+    if (st->color_material != FXL_NONE)
+        prog->flags |= FXL_PG_CM;
 
+    /* The scene colour e_cm + a_cm*a_cs (less what the vertex colour gives)
+     * and the routing of each term to an accumulator. */
     for (f = 0; f < 2; f++) {
         const fxl_material *m = &st->material[f];
         const fxl_fixed *e = color_ptr(&m->emission), *a = color_ptr(&m->ambient);
@@ -226,28 +218,71 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
             int64_t b = em_vc ? 0 : (int64_t)e[c] * 65536;
             if (!amb_vc)
                 b += product_q32(a[c], acs[c]);
-            prog->base[f][c] = b;
-            prog->cm_base[f][c] = amb_vc ? (int64_t)acs[c] * 65536 : 0;
+            base[f][c] = sat_q32(b);
+            cm_base[f][c] = amb_vc ? (int64_t)acs[c] * 65536 : 0;
+            if (mag64(base[f][c]) > maxmag) maxmag = mag64(base[f][c]);
+            if (mag64(cm_base[f][c]) > maxmag) maxmag = mag64(cm_base[f][c]);
         }
-        prog->route[f][0] = from_vertex(st, f, FXL_AMBIENT) ? FXL_ACC_PRIMARY_VC : FXL_ACC_PRIMARY;
+        prog->route[f][0] = amb_vc ? FXL_ACC_PRIMARY_VC : FXL_ACC_PRIMARY;
         prog->route[f][1] = from_vertex(st, f, FXL_DIFFUSE) ? FXL_ACC_PRIMARY_VC : FXL_ACC_PRIMARY;
         prog->route[f][2] = (uint8_t)((from_vertex(st, f, FXL_SPECULAR) ? FXL_ACC_PRIMARY_VC : FXL_ACC_PRIMARY) +
                                       (st->separate_specular ? FXL_ACC_SECONDARY : 0));
     }
-    if (st->color_material != FXL_NONE)
-        prog->flags |= FXL_PG_CM;
+    prog->ngroups = st->color_material != FXL_NONE ? 4 : st->separate_specular ? 2 : 1;
 
+    /* Pass 1: each enabled light's geometry, and the largest colour value
+     * of the scene, which sets the one mantissa scale all colours share. */
     for (i = 0; i < FXL_MAX_LIGHTS; i++) {
-        fxl_program_light *pl = &prog->light[n];
-        if (!st->light[i].enabled)
+        const fxl_light *l = &st->light[i];
+        if (!l->enabled || !compile_light(st, l, &prog->light[n], &k0[n], &spot[n]))
             continue;
-        if (!compile_light(st, &st->light[i], pl))
-            continue; /* every product is zero: the light adds nothing */
-        if (pl->flags & FXL_PL_POSITIONAL)
-            prog->flags |= FXL_PG_NEED_POS;
+        src[n] = l;
+        for (f = 0; f < 2; f++)
+            for (t = 0; t < 3; t++)
+                for (c = 0; c < 3; c++) {
+                    uint64_t v = mag64(light_product(st, l, f, t, c, k0[n], spot[n]));
+                    if (v > maxmag)
+                        maxmag = v;
+                }
         n++;
     }
-    prog->nlights = (uint8_t)n;
+    /* mantissa = Q32.32 value * 2^(mant_bits - 32), below 2^27 in magnitude,
+     * so that 3 terms of 8 lights and the base fit the 64-bit accumulators */
+    mant_bits = 59 - (int)bitlen64(maxmag);
+    if (mant_bits > 32)
+        mant_bits = 32;
+    prog->acc_frac = (int8_t)(mant_bits + (FXL_MUL64 ? 30 : 0));
+    for (f = 0; f < 2; f++)
+        for (c = 0; c < 3; c++) {
+            prog->base[f][c] = to_acc(base[f][c], prog->acc_frac);
+            prog->cm_base[f][c] = to_acc(cm_base[f][c], prog->acc_frac);
+        }
+
+    /* Pass 2: the mantissas; a light whose every one is zero is dropped. */
+    for (i = 0; i < n; i++) {
+        fxl_program_light *pl = &prog->light[kept];
+        if (kept != i)
+            *pl = prog->light[i];
+        for (f = 0; f < 2; f++)
+            for (t = 0; t < 3; t++) {
+                int nonzero = 0;
+                for (c = 0; c < 3; c++) {
+                    int64_t v = light_product(st, src[i], f, t, c, k0[i], spot[i]);
+                    int32_t mant = (int32_t)fxl_rshift_round64(v, 32 - mant_bits);
+                    pl->col[f][t][c] = mant;
+                    nonzero |= mant != 0;
+                }
+                if (nonzero)
+                    pl->flags |= FXL_PL_TERM(f, t);
+            }
+        if (!(pl->flags & (FXL_PL_TERM(0, 0) | FXL_PL_TERM(0, 1) | FXL_PL_TERM(0, 2) |
+                           FXL_PL_TERM(1, 0) | FXL_PL_TERM(1, 1) | FXL_PL_TERM(1, 2))))
+            continue;
+        if (pl->flags & FXL_PL_POSITIONAL)
+            prog->flags |= FXL_PG_NEED_POS;
+        kept++;
+    }
+    prog->nlights = (uint8_t)kept;
     return FXL_OK;
 }
 

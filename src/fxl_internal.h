@@ -68,6 +68,12 @@ uint32_t fxl_rsqrt_norm(uint32_t t);
 /* 2^31 / (m / 2^31) for m in [2^31, 2^32): 1/x as Q1.31 in (2^30, 2^31]. */
 uint32_t fxl_recip_norm(uint32_t m);
 
+/* (x, y, z) / |(x, y, z)| as Q2.30 into out, for components of at most 2^31
+ * in magnitude (Q16.16 normals, sums of two unit vectors); no prescaling
+ * needed since the 64-bit sum of squares cannot overflow. The zero vector
+ * gives the zero vector (returns 0). */
+int fxl_normalize_q16(int64_t x, int64_t y, int64_t z, int32_t out[3]);
+
 /* v / |v| as Q2.30 into out. |v| must be < 2^62 per component. Returns 0 and
  * writes the zero vector if v is zero; else 1. When len is not NULL it gets
  * |v| in v's own units as len->m * 2^len->e with len->m in [2^30, 2^31). */

@@ -77,6 +77,29 @@ static uint64_t mag64(int64_t v)
     return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
 }
 
+int fxl_normalize_q16(int64_t x, int64_t y, int64_t z, int32_t out[3])
+{
+    uint64_t s = (uint64_t)(x * x) + (uint64_t)(y * y) + (uint64_t)(z * z);
+    uint32_t t, r;
+    int e, sh;
+    if (s == 0) {
+        out[0] = out[1] = out[2] = 0;
+        return 0;
+    }
+    /* s = t * 2^e, t in [2^30, 2^32), e even (negative for tiny vectors) */
+    e = 32 - fxl_clz64(s);
+    if (e & 1)
+        e++;
+    t = e >= 0 ? (uint32_t)(s >> e) : (uint32_t)(s << -e);
+    r = fxl_rsqrt_norm(t);
+    /* 1/|v| = r * 2^-31 * 2^-(e+30)/2: v*r >> (e/2 + 16) is Q2.30; e >= -30 */
+    sh = e / 2 + 16;
+    out[0] = (int32_t)fxl_rshift_round64(x * r, sh);
+    out[1] = (int32_t)fxl_rshift_round64(y * r, sh);
+    out[2] = (int32_t)fxl_rshift_round64(z * r, sh);
+    return 1;
+}
+
 int fxl_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len)
 {
     uint64_t m = mag64(v[0]), s;

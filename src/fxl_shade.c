@@ -1,58 +1,51 @@
 /*
  * fxl_shade.c - lighting vertices with a compiled program.
  *
- * Per vertex: the normal is normalised to Q2.30 (64-bit sum of squares, one
- * table + Newton reciprocal square root), then each light of the program
- * runs only the steps its flags ask for. A light's scalar factors (att*spot,
- * times n.L, times (n.h)^s) are Q2.30 mantissas sharing one exponent; each
- * colour channel is then one 64-bit multiply-accumulate per term, shifted
- * once into a Q32.32 accumulator. Clamping happens once, at the end, as GL
- * does.
+ * Per vertex the normal is normalised to Q2.30 (64-bit sum of squares, a
+ * table + Newton reciprocal square root); then each light of the program
+ * runs only the steps its flags ask for and yields up to three scalar
+ * factors in Q2.30: k_a = att*spot, k_d = k_a*(n.L), k_s = k_a*(n.h)^s. Every
+ * colour product of the scene shares one mantissa scale (set at compile
+ * time), so each term of each channel is a single multiply-accumulate into a
+ * 64-bit accumulator (one SMLAL on Cortex-M4), and each channel needs one
+ * shift and one clamp at the end, as GL clamps once.
  */
 #include "fxl_internal.h"
 #include "fxl_program.h"
 
-/* Each light's contribution is limited to +-2^18 (Q32.32), so that eight of
- * them and the base can never overflow the accumulator; the final clamp to
- * [0, 1] makes the limit invisible. */
-#define CONTRIB_MAX ((int64_t)1 << 50)
+/* Accumulator of one light's term: k (Q2.30) times a colour mantissa. With
+ * FXL_MUL64 the accumulators keep the full 62-bit products (scale
+ * 2^(30 + mantissa bits)); without, each product is taken to 32 bits first
+ * (scale 2^mantissa bits) from 16-bit pieces. */
+#if FXL_MUL64
+#define MAC(k, m) ((int64_t)(k) * (m))
+#else
+#define MAC(k, m) ((int64_t)fxl_mul_q30(k, m))
+#endif
+
+/* A light whose attenuation exceeds 1 (k0 < 1 near the light) can give far
+ * more than the accumulators' scale holds: its terms go to separate Q32.32
+ * accumulators instead, each contribution limited to +-2^28 (Q32.32 2^60)
+ * so that eight of them cannot overflow; the final clamp to [0, 1] makes
+ * the limit invisible. */
+#define CONTRIB_MAX ((int64_t)1 << 60)
+
+typedef int64_t acc3[3];
 
 typedef struct {
-    int64_t acc[2][FXL_ACC_COUNT][3]; /* [face][accumulator][r,g,b] Q32.32 */
+    acc3 acc[2][FXL_ACC_COUNT]; /* [face][group], scale 2^acc_frac */
+    acc3 big[2][FXL_ACC_COUNT]; /* the same in Q32.32, for att > 1 */
+    int any_big;
 } shade_acc;
 
-/* acc += t * 2^-rs (rs may be negative: a large attenuation), saturated. */
-static void add_shifted(int64_t *acc, int64_t t, int rs)
-{
-    int64_t v;
-    if (rs >= 63)
-        return;
-    if (rs >= 0) {
-        v = fxl_rshift_round64(t, rs);
-    } else {
-        int ls = -rs;
-        int64_t lim = ls >= 50 ? 0 : CONTRIB_MAX >> ls;
-        if (t > lim)
-            v = CONTRIB_MAX;
-        else if (t < -lim)
-            v = -CONTRIB_MAX;
-        else
-            v = t * ((int64_t)1 << ls);
-    }
-    if (v > CONTRIB_MAX)
-        v = CONTRIB_MAX;
-    else if (v < -CONTRIB_MAX)
-        v = -CONTRIB_MAX;
-    *acc += v;
-}
-
-/* 1 / (k0 + k1 d + k2 d^2) as mantissa (Q2.30, in (2^29, 2^30]) and
- * exponent: att = *m * 2^(*e - 30). d = len->m * 2^len->e. */
+/* 1 / (k0 + k1 d + k2 d^2) as mantissa m (Q2.30, in (2^29, 2^30]) and
+ * exponent e: att = m * 2^(e - 30). d = len->m * 2^len->e. Each term is
+ * normalised before they are aligned, so a small k0 beside a large k2 d^2
+ * (or the reverse) keeps its precision. */
 static void attenuation(const fxl_fixed k[3], const fxl_ufloat *len, uint32_t *m, int *e)
 {
-    uint64_t mant[3];
+    uint64_t mant[3], sum = 0;
     int ex[3], i, emax = -1000, sh;
-    uint64_t sum = 0;
     uint32_t top;
 
     mant[0] = (uint32_t)k[0];
@@ -61,8 +54,6 @@ static void attenuation(const fxl_fixed k[3], const fxl_ufloat *len, uint32_t *m
     ex[1] = len->e - 16;
     mant[2] = (uint64_t)(uint32_t)k[2] * (uint32_t)(((uint64_t)len->m * len->m) >> 32);
     ex[2] = 2 * len->e + 32 - 16;
-    /* Normalise every term to bit 61 first, so that aligning them to the
-     * largest exponent only drops bits of the smaller values. */
     for (i = 0; i < 3; i++) {
         if (!mant[i])
             continue;
@@ -72,14 +63,9 @@ static void attenuation(const fxl_fixed k[3], const fxl_ufloat *len, uint32_t *m
         if (ex[i] > emax)
             emax = ex[i];
     }
-    for (i = 0; i < 3; i++) {
-        int d;
-        if (!mant[i])
-            continue;
-        d = emax - ex[i];
-        if (d < 64)
-            sum += mant[i] >> d; /* each term < 2^62: the sum fits */
-    }
+    for (i = 0; i < 3; i++)
+        if (mant[i] && emax - ex[i] < 64)
+            sum += mant[i] >> (emax - ex[i]); /* each term < 2^62: the sum fits */
     if (sum == 0) {
         /* k0 = 0 at distance 0: infinite attenuation, saturates */
         *m = 1u << 30;
@@ -89,23 +75,63 @@ static void attenuation(const fxl_fixed k[3], const fxl_ufloat *len, uint32_t *m
     /* sum * 2^emax = top * 2^(emax + sh), top in [2^31, 2^32) */
     sh = 32 - fxl_clz64(sum);
     top = sh >= 0 ? (uint32_t)(sum >> sh) : (uint32_t)(sum << -sh);
-    /* 1/(top 2^(emax+sh)) = recip/2^31 * 2^-31 * 2^-(emax+sh) */
     *m = fxl_recip_norm(top) >> 1;
     *e = -(emax + sh) - 31;
 }
 
+/* acc += the three terms k[t] * col[t] of one face, each to its accumulator */
+static void add_terms(acc3 *acc, const uint8_t *route, const int32_t k[3],
+                      const int32_t (*col)[3], unsigned fl, unsigned f)
+{
+    unsigned t;
+    for (t = 0; t < 3; t++) {
+        int64_t *a;
+        const int32_t *m = col[t];
+        if (!k[t] || !(fl & FXL_PL_TERM(f, t)))
+            continue;
+        a = acc[route[t]];
+        a[0] += MAC(k[t], m[0]);
+        a[1] += MAC(k[t], m[1]);
+        a[2] += MAC(k[t], m[2]);
+    }
+}
+
+/* The same for a light with attenuation above 1: its terms, times 2^e, go
+ * to the Q32.32 accumulators `big`. */
+static void add_terms_scaled(acc3 *big, const uint8_t *route, const int32_t k[3],
+                             const int32_t (*col)[3], unsigned fl, unsigned f, int e,
+                             int frac)
+{
+    acc3 tmp[FXL_ACC_COUNT] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    unsigned g, c;
+    int sh = e + 32 - frac; /* tmp * 2^sh is Q32.32 */
+    add_terms(tmp, route, k, col, fl, f);
+    for (g = 0; g < FXL_ACC_COUNT; g++)
+        for (c = 0; c < 3; c++) {
+            int64_t v = tmp[g][c], lim;
+            if (v == 0)
+                continue;
+            if (sh <= 0) {
+                v = sh <= -63 ? 0 : fxl_rshift_round64(v, -sh);
+                v = v > CONTRIB_MAX ? CONTRIB_MAX : v < -CONTRIB_MAX ? -CONTRIB_MAX : v;
+            } else {
+                lim = sh >= 60 ? 0 : CONTRIB_MAX >> sh;
+                v = v > lim ? CONTRIB_MAX : v < -lim ? -CONTRIB_MAX : v * ((int64_t)1 << sh);
+            }
+            big[g][c] += v;
+        }
+}
+
 /* One light's contribution to both faces. n: unit normal (Q2.30, or zero),
- * eye: unit vector to the eye (local viewer), v: vertex position. */
+ * eye: unit vector to the eye (local viewer) or NULL, v: vertex position. */
 static void shade_light(const fxl_program *p, const fxl_program_light *pl,
-                        const int32_t n[3], const int32_t eye[3],
-                        const fxl_vec3 *v, shade_acc *a)
+                        const int32_t n[3], const int32_t *eye, const fxl_vec3 *v,
+                        shade_acc *a)
 {
     unsigned fl = pl->flags, f, faces = (p->flags & FXL_PG_TWO_SIDE) ? 2 : 1;
-    int32_t l[3];
+    int32_t l[3], ka = FXL_Q30_ONE, ndl = 0;
     const int32_t *lp = pl->dir;
-    uint32_t am = FXL_Q30_ONE; /* att * spot, Q2.30 mantissa */
-    int ae = 0;                /* its exponent */
-    int32_t ndl = 0;
+    int ae = 0; /* att*spot = ka * 2^ae */
 
     if (fl & FXL_PL_POSITIONAL) {
         int64_t d[3];
@@ -113,11 +139,18 @@ static void shade_light(const fxl_program *p, const fxl_program_light *pl,
         d[0] = pl->pos[0] - (int64_t)v->x * 65536;
         d[1] = pl->pos[1] - (int64_t)v->y * 65536;
         d[2] = pl->pos[2] - (int64_t)v->z * 65536;
-        fxl_normalize3(d, l, &len);
+        fxl_normalize3(d, l, (fl & FXL_PL_ATT) ? &len : 0);
         lp = l;
         if (fl & FXL_PL_ATT) {
+            uint32_t am;
             len.e -= 32; /* d[] was Q32.32 */
             attenuation(pl->att, &len, &am, &ae);
+            if (ae <= 0) {
+                ka = ae <= -31 ? 0 : (int32_t)(am >> -ae);
+                ae = 0;
+            } else {
+                ka = (int32_t)am;
+            }
         }
         if (fl & FXL_PL_SPOT) {
             /* cone test on the clamped cosine, as GL writes it */
@@ -126,28 +159,22 @@ static void shade_light(const fxl_program *p, const fxl_program_light *pl,
                 sd = 0;
             if (sd < pl->spot_cos - FXL_SPOT_EDGE_TOL)
                 return;
-            if (fl & FXL_PL_SPOT_POW) {
-                int32_t sp = fxl_pow_q30(sd, pl->spot_exp);
-                am = (uint32_t)(((uint64_t)am * (uint32_t)sp) >> 30);
-            }
+            if (fl & FXL_PL_SPOT_POW)
+                ka = fxl_mul_q30(ka, fxl_pow_q30(sd, pl->spot_exp));
         }
+        if (ka == 0)
+            return;
     }
-    if (am == 0)
-        return;
     if (fl & FXL_PL_ANY_DIFF_SPEC)
         ndl = fxl_dot_q30(n, lp);
 
     for (f = 0; f < faces; f++) {
-        /* the back face is lit with -n */
-        int32_t nl = f ? -ndl : ndl;
+        int32_t nl = f ? -ndl : ndl; /* the back face is lit with -n */
         int32_t k[3];
-        int64_t t[FXL_ACC_COUNT][3];
-        unsigned used = 0, term, c, g;
-
-        k[0] = (int32_t)am;
+        k[0] = ka;
         k[1] = k[2] = 0;
         if (nl > 0) {
-            k[1] = fxl_mul_q30((int32_t)am, nl);
+            k[1] = fxl_mul_q30(ka, nl);
             if (fl & FXL_PL_TERM(f, 2)) {
                 int32_t nh;
                 if (fl & FXL_PL_HALF_CONST) {
@@ -161,29 +188,34 @@ static void shade_light(const fxl_program *p, const fxl_program_light *pl,
                     fxl_normalize3(h, hu, 0);
                     nh = fxl_dot_q30(n, hu);
                 }
-                if (f)
-                    nh = -nh;
-                k[2] = fxl_mul_q30((int32_t)am, fxl_pow_q30(nh, p->shininess[f]));
+                k[2] = fxl_mul_q30(ka, fxl_pow_q30(f ? -nh : nh, p->shininess[f]));
             }
         }
-        for (g = 0; g < FXL_ACC_COUNT; g++)
-            t[g][0] = t[g][1] = t[g][2] = 0;
-        for (term = 0; term < 3; term++) {
-            const int32_t *col = pl->col[f][term];
-            if (!k[term] || !(fl & FXL_PL_TERM(f, term)))
-                continue;
-            g = p->route[f][term];
-            used |= 1u << g;
-            for (c = 0; c < 3; c++)
-                t[g][c] += (int64_t)k[term] * col[c];
-        }
-        for (g = 0; g < FXL_ACC_COUNT; g++) {
-            if (!(used & (1u << g)))
-                continue;
-            for (c = 0; c < 3; c++)
-                add_shifted(&a->acc[f][g][c], t[g][c], pl->cshift[f] - ae);
+        if (ae == 0) {
+            add_terms(a->acc[f], p->route[f], k, pl->col[f], fl, f);
+        } else {
+            if (!a->any_big) {
+                unsigned g, c;
+                for (g = 0; g < FXL_ACC_COUNT; g++)
+                    for (c = 0; c < 3; c++)
+                        a->big[0][g][c] = a->big[1][g][c] = 0;
+                a->any_big = 1;
+            }
+            add_terms_scaled(a->big[f], p->route[f], k, pl->col[f], fl, f, ae, p->acc_frac);
         }
     }
+}
+
+/* An accumulator as Q32.32 (saturated to +-2^62). */
+static int64_t acc_q32(int64_t v, int frac)
+{
+    if (frac >= 32)
+        return fxl_rshift_round64(v, frac - 32);
+    if (v > ((int64_t)1 << 62) >> (32 - frac))
+        return (int64_t)1 << 62;
+    if (v < -(((int64_t)1 << 62) >> (32 - frac)))
+        return -((int64_t)1 << 62);
+    return v * ((int64_t)1 << (32 - frac));
 }
 
 /* Q32.32 to Q16.16, clamped to [0, 1]. */
@@ -203,34 +235,53 @@ static fxl_fixed sat_q16(int64_t v)
     return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (fxl_fixed)v;
 }
 
-static void finish(const fxl_program *p, shade_acc *a, unsigned f,
-                   const fxl_color *vc, fxl_color *out)
+static void finish(const fxl_program *p, shade_acc *a, unsigned f, const fxl_color *vc,
+                   fxl_color *out)
 {
+    acc3 *acc = a->acc[f];
     static const fxl_color white = {FXL_ONE, FXL_ONE, FXL_ONE, FXL_ONE};
     fxl_fixed *o = &out->r;
     const fxl_fixed *vcc;
-    unsigned c;
+    int frac = p->acc_frac;
+    unsigned c, fl = p->flags;
 
+    if (a->any_big) {
+        unsigned g;
+        /* fold the large contributions in: everything in Q32.32 */
+        for (g = 0; g < p->ngroups; g++)
+            for (c = 0; c < 3; c++) {
+                int64_t v = acc_q32(acc[g][c], frac) + a->big[f][g][c];
+                acc[g][c] = v;
+            }
+        frac = 32;
+    }
+    if (!(fl & (FXL_PG_CM | FXL_PG_SEPARATE))) {
+        o[0] = clamp_out(acc_q32(acc[FXL_ACC_PRIMARY][0], frac));
+        o[1] = clamp_out(acc_q32(acc[FXL_ACC_PRIMARY][1], frac));
+        o[2] = clamp_out(acc_q32(acc[FXL_ACC_PRIMARY][2], frac));
+        out->a = p->alpha[f];
+        return;
+    }
     if (!vc)
         vc = &white;
     vcc = &vc->r;
     for (c = 0; c < 3; c++) {
-        int64_t prim = a->acc[f][FXL_ACC_PRIMARY][c];
-        int64_t sec = a->acc[f][FXL_ACC_SECONDARY][c];
-        if (p->flags & FXL_PG_CM) {
-            prim += (int64_t)vcc[c] * sat_q16(a->acc[f][FXL_ACC_PRIMARY_VC][c]);
-            sec += (int64_t)vcc[c] * sat_q16(a->acc[f][FXL_ACC_SECONDARY_VC][c]);
-            if (p->flags & (f ? FXL_PG_CM_EMISSION_B : FXL_PG_CM_EMISSION_F))
+        int64_t prim = acc_q32(acc[FXL_ACC_PRIMARY][c], frac);
+        int64_t sec = fl & FXL_PG_SEPARATE ? acc_q32(acc[FXL_ACC_SECONDARY][c], frac) : 0;
+        if (fl & FXL_PG_CM) {
+            prim += (int64_t)vcc[c] * sat_q16(acc_q32(acc[FXL_ACC_PRIMARY_VC][c], frac));
+            sec += (int64_t)vcc[c] * sat_q16(acc_q32(acc[FXL_ACC_SECONDARY_VC][c], frac));
+            if (fl & (f ? FXL_PG_CM_EMISSION_B : FXL_PG_CM_EMISSION_F))
                 prim += (int64_t)vcc[c] * 65536;
         }
-        if (p->flags & FXL_PG_SEPARATE) {
+        if (fl & FXL_PG_SEPARATE) {
             fxl_fixed s = clamp_out(prim) + clamp_out(sec);
             o[c] = s > FXL_ONE ? FXL_ONE : s;
         } else {
             o[c] = clamp_out(prim);
         }
     }
-    if (p->flags & (f ? FXL_PG_CM_ALPHA_B : FXL_PG_CM_ALPHA_F))
+    if (fl & (f ? FXL_PG_CM_ALPHA_B : FXL_PG_CM_ALPHA_F))
         out->a = vc->a < 0 ? 0 : vc->a > FXL_ONE ? FXL_ONE : vc->a;
     else
         out->a = p->alpha[f];
@@ -242,28 +293,25 @@ static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_ve
     shade_acc a;
     int32_t n[3], eye[3];
     const int32_t *eyep = 0;
-    unsigned i, f, g, c, faces = (p->flags & FXL_PG_TWO_SIDE) ? 2 : 1;
-    int64_t nv[3];
+    unsigned i, f, g, faces = (p->flags & FXL_PG_TWO_SIDE) ? 2 : 1;
 
-    nv[0] = nrm->x;
-    nv[1] = nrm->y;
-    nv[2] = nrm->z;
-    fxl_normalize3(nv, n, 0);
+    fxl_normalize_q16(nrm->x, nrm->y, nrm->z, n);
     if (p->flags & FXL_PG_LOCAL_VIEWER) {
-        int64_t e[3];
-        e[0] = -(int64_t)pos->x;
-        e[1] = -(int64_t)pos->y;
-        e[2] = -(int64_t)pos->z;
-        fxl_normalize3(e, eye, 0);
+        fxl_normalize_q16(-(int64_t)pos->x, -(int64_t)pos->y, -(int64_t)pos->z, eye);
         eyep = eye;
     }
+    a.any_big = 0;
     for (f = 0; f < faces; f++) {
-        for (g = 0; g < FXL_ACC_COUNT; g++)
-            for (c = 0; c < 3; c++)
-                a.acc[f][g][c] = 0;
-        for (c = 0; c < 3; c++) {
-            a.acc[f][FXL_ACC_PRIMARY][c] = p->base[f][c];
-            a.acc[f][FXL_ACC_PRIMARY_VC][c] = p->cm_base[f][c];
+        acc3 *acc = a.acc[f];
+        acc[FXL_ACC_PRIMARY][0] = p->base[f][0];
+        acc[FXL_ACC_PRIMARY][1] = p->base[f][1];
+        acc[FXL_ACC_PRIMARY][2] = p->base[f][2];
+        for (g = 1; g < p->ngroups; g++)
+            acc[g][0] = acc[g][1] = acc[g][2] = 0;
+        if (p->ngroups > FXL_ACC_PRIMARY_VC) {
+            acc[FXL_ACC_PRIMARY_VC][0] = p->cm_base[f][0];
+            acc[FXL_ACC_PRIMARY_VC][1] = p->cm_base[f][1];
+            acc[FXL_ACC_PRIMARY_VC][2] = p->cm_base[f][2];
         }
     }
     for (i = 0; i < p->nlights; i++)

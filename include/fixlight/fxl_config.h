@@ -42,6 +42,22 @@
 #define FXL_ROUND 1
 #endif
 
+/* 1: products of two 32-bit values are taken in 64 bits (one instruction on
+ * Cortex-M3/M4/M7 and RV32IM, where 64-bit accumulation is free too).
+ * 0: they are composed of 16x16-bit multiplies, which is several times
+ * faster where a 64-bit product is a library call (Cortex-M0/M0+, armv6-m),
+ * at a cost of about 2^-29 in each product. Default: 0 on armv6-m, else 1.
+ * Results differ in the last bits between the two settings (each stays
+ * within the accuracy budget): compare targets with a host build of the
+ * same setting. */
+#ifndef FXL_MUL64
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+#define FXL_MUL64 0
+#else
+#define FXL_MUL64 1
+#endif
+#endif
+
 #if FXL_MAX_LIGHTS < 1 || FXL_MAX_LIGHTS > 8
 #error "FXL_MAX_LIGHTS must be in 1..8"
 #endif
@@ -53,6 +69,9 @@
 #endif
 #if FXL_RSQRT_STEPS < 1 || FXL_RSQRT_STEPS > 2
 #error "FXL_RSQRT_STEPS must be 1 or 2"
+#endif
+#if FXL_MUL64 != 0 && FXL_MUL64 != 1
+#error "FXL_MUL64 must be 0 or 1"
 #endif
 #if FXL_ROUND != 0 && FXL_ROUND != 1
 #error "FXL_ROUND must be 0 or 1"

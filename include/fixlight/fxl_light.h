@@ -149,7 +149,6 @@ fxl_status fxl_color_material(fxl_state *st, fxl_face face, fxl_pname mode);
  * sizeof(fxl_program); README ("Memory") gives it per target. */
 typedef struct {
     uint16_t flags;        /* path bits: which terms and steps this light needs */
-    int8_t cshift[2];      /* per face: right shift of a colour sum, Q32.32 */
     int32_t dir[3];        /* unit direction to a directional light, Q2.30 */
     int64_t pos[3];        /* position of a positional light, Q32.32 */
     int32_t half[3];       /* constant unit half vector, Q2.30 */
@@ -158,16 +157,19 @@ typedef struct {
     fxl_fixed spot_exp;    /* Q16.16 */
     fxl_fixed att[3];      /* k0 k1 k2, Q16.16 */
     int32_t col[2][3][3];  /* [face][ambient,diffuse,specular][r,g,b]:
-                              colour products as mantissas, |col| < 2^29 */
+                              colour products in the program's mantissa
+                              scale (2^-mant_bits), |col| < 2^27 */
 } fxl_program_light;
 
 typedef struct {
     uint16_t flags;          /* scene-wide path bits */
     uint8_t nlights;
+    uint8_t ngroups;         /* accumulator groups a vertex needs (1..4) */
+    int8_t acc_frac;         /* fraction bits of the colour accumulators */
     uint8_t route[2][3];     /* per face and term: which accumulator */
     fxl_fixed shininess[2];  /* Q16.16 per face */
     fxl_fixed alpha[2];      /* lit alpha per face, Q16.16 in [0, 1] */
-    int64_t base[2][3];      /* e_cm + a_cm*a_cs per face, Q32.32 */
+    int64_t base[2][3];      /* e_cm + a_cm*a_cs per face, accumulator scale */
     int64_t cm_base[2][3];   /* a_cs when the vertex colour is the ambient */
     fxl_program_light light[FXL_MAX_LIGHTS];
 } fxl_program;

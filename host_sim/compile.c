@@ -1,0 +1,338 @@
+/*
+ * compile.c - `host_sim compile SCENE [-o OUT.c] [--name NAME] [--state]`.
+ *
+ * Parses SCENE, builds its fxl_state through the public setters, runs
+ * fxl_compile() and prints the fxl_program field by field as a C99
+ * designated initialiser:
+ *
+ *     #include "fixlight/fixlight.h"
+ *     const fxl_program NAME_program = { .flags = ..., ... };
+ *
+ * The firmware then calls fxl_shade(&NAME_program, ...) with no set-up. The
+ * struct uses only fixed-width types, so its layout is the same on the host
+ * and on the 32-bit targets; the file carries a size check that stops the
+ * build if a target lays it out differently (or if the library changed
+ * fxl_program since the file was generated: regenerate it then).
+ * --state also writes `const fxl_state NAME_state` (the state it was compiled
+ * from; the MCU self-test compiles it on the target and checks both light
+ * identically). NAME defaults to the scene file's base name, made an
+ * identifier.
+ */
+#include <ctype.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "compile.h"
+#include "scene_fxl.h"
+#include "scene_parse.h"
+
+/* The emitter walks a table of each struct's fields (name, offset, element
+ * kind, array dimensions), so the output reads like the struct. When the
+ * library changes fxl_program, change the rows below: a row whose size does
+ * not match its field, or a field with no row (a gap in the struct), stops
+ * `host_sim compile` with a message instead of writing wrong data. */
+enum kind { K_HEX16, K_U8, K_I8, K_I32, K_Q16, K_Q30, K_I64, K_STRUCT };
+typedef struct field field;
+struct field {
+    const char *name;
+    size_t off, size;  /* offsetof, sizeof the whole field */
+    enum kind kind;
+    int dim[3];        /* array dimensions, 0 = none */
+    const field *sub;  /* K_STRUCT: the element's table */
+    size_t sub_size;   /* K_STRUCT: sizeof an element */
+};
+#define FLD(T, f, k, d0, d1, d2) {#f, offsetof(T, f), sizeof(((T *)0)->f), k, {d0, d1, d2}, NULL, 0}
+#define SUB(T, f, ST, tab, d0) {#f, offsetof(T, f), sizeof(((T *)0)->f), K_STRUCT, {d0, 0, 0}, tab, sizeof(ST)}
+#define END {NULL, 0, 0, K_U8, {0, 0, 0}, NULL, 0}
+
+static const field light_prog_fields[] = {
+    FLD(fxl_program_light, flags, K_HEX16, 0, 0, 0),
+    FLD(fxl_program_light, dir, K_Q30, 3, 0, 0),
+    FLD(fxl_program_light, pos, K_I64, 3, 0, 0),
+    FLD(fxl_program_light, half, K_Q30, 3, 0, 0),
+    FLD(fxl_program_light, spot_dir, K_Q30, 3, 0, 0),
+    FLD(fxl_program_light, spot_cos, K_Q30, 0, 0, 0),
+    FLD(fxl_program_light, spot_exp, K_Q16, 0, 0, 0),
+    FLD(fxl_program_light, att, K_Q16, 3, 0, 0),
+    FLD(fxl_program_light, col, K_I32, 2, 3, 3),
+    END};
+static const field prog_fields[] = {
+    FLD(fxl_program, flags, K_HEX16, 0, 0, 0),
+    FLD(fxl_program, nlights, K_U8, 0, 0, 0),
+    FLD(fxl_program, ngroups, K_U8, 0, 0, 0),
+    FLD(fxl_program, acc_frac, K_I8, 0, 0, 0),
+    FLD(fxl_program, route, K_U8, 2, 3, 0),
+    FLD(fxl_program, shininess, K_Q16, 2, 0, 0),
+    FLD(fxl_program, alpha, K_Q16, 2, 0, 0),
+    FLD(fxl_program, base, K_I64, 2, 3, 0),
+    FLD(fxl_program, cm_base, K_I64, 2, 3, 0),
+    SUB(fxl_program, light, fxl_program_light, light_prog_fields, FXL_MAX_LIGHTS),
+    END};
+static const field material_fields[] = {
+    FLD(fxl_material, ambient, K_Q16, 4, 0, 0),
+    FLD(fxl_material, diffuse, K_Q16, 4, 0, 0),
+    FLD(fxl_material, specular, K_Q16, 4, 0, 0),
+    FLD(fxl_material, emission, K_Q16, 4, 0, 0),
+    FLD(fxl_material, shininess, K_Q16, 0, 0, 0),
+    END};
+static const field light_fields[] = {
+    FLD(fxl_light, enabled, K_U8, 0, 0, 0),
+    FLD(fxl_light, ambient, K_Q16, 4, 0, 0),
+    FLD(fxl_light, diffuse, K_Q16, 4, 0, 0),
+    FLD(fxl_light, specular, K_Q16, 4, 0, 0),
+    FLD(fxl_light, position, K_Q16, 4, 0, 0),
+    FLD(fxl_light, spot_direction, K_Q16, 3, 0, 0),
+    FLD(fxl_light, spot_exponent, K_Q16, 0, 0, 0),
+    FLD(fxl_light, spot_cutoff, K_Q16, 0, 0, 0),
+    FLD(fxl_light, attenuation, K_Q16, 3, 0, 0),
+    END};
+static const field state_fields[] = {
+    FLD(fxl_state, model_ambient, K_Q16, 4, 0, 0),
+    FLD(fxl_state, local_viewer, K_U8, 0, 0, 0),
+    FLD(fxl_state, two_side, K_U8, 0, 0, 0),
+    FLD(fxl_state, separate_specular, K_U8, 0, 0, 0),
+    FLD(fxl_state, color_material, K_U8, 0, 0, 0),
+    FLD(fxl_state, color_material_face, K_U8, 0, 0, 0),
+    SUB(fxl_state, material, fxl_material, material_fields, 2),
+    SUB(fxl_state, light, fxl_light, light_fields, FXL_MAX_LIGHTS),
+    END};
+
+static size_t kind_size(enum kind k)
+{
+    switch (k) {
+    case K_U8: case K_I8: return 1;
+    case K_HEX16: return 2;
+    case K_I64: return 8;
+    default: return 4;
+    }
+}
+
+/* Checks a table against its struct: sizes match, no field left out. */
+static int check_table(const char *sname, const field *t, size_t ssize)
+{
+    size_t at = 0, i;
+    for (i = 0; t[i].name; i++) {
+        size_t n = 1, k;
+        for (k = 0; k < 3 && t[i].dim[k]; k++)
+            n *= (size_t)t[i].dim[k];
+        n *= t[i].kind == K_STRUCT ? t[i].sub_size : kind_size(t[i].kind);
+        if (n != t[i].size) {
+            fprintf(stderr, "host_sim compile: %s.%s has changed size in the library: update host_sim/compile.c\n", sname, t[i].name);
+            return -1;
+        }
+        /* padding before a field is shorter than its alignment */
+        if (t[i].off < at || t[i].off - at >= (t[i].kind == K_STRUCT ? 8 : kind_size(t[i].kind))) {
+            fprintf(stderr, "host_sim compile: %s has a field before %s that host_sim/compile.c does not know: update it\n", sname, t[i].name);
+            return -1;
+        }
+        if (t[i].kind == K_STRUCT && check_table(t[i].name, t[i].sub, t[i].sub_size) < 0)
+            return -1;
+        at = t[i].off + t[i].size;
+    }
+    if (ssize - at >= 8) {
+        fprintf(stderr, "host_sim compile: %s ends with a field host_sim/compile.c does not know: update it\n", sname);
+        return -1;
+    }
+    return 0;
+}
+
+static void ind(FILE *o, int d)
+{
+    while (d-- > 0)
+        fputs("    ", o);
+}
+
+static void put_scalar(FILE *o, enum kind k, const unsigned char *p)
+{
+    uint8_t u8; int8_t i8; uint16_t u16; int32_t i32; int64_t i64;
+    switch (k) {
+    case K_U8: memcpy(&u8, p, 1); fprintf(o, "%u", u8); break;
+    case K_I8: memcpy(&i8, p, 1); fprintf(o, "%d", i8); break;
+    case K_HEX16: memcpy(&u16, p, 2); fprintf(o, "0x%04x", u16); break;
+    case K_I32: memcpy(&i32, p, 4); fprintf(o, "%ld", (long)i32); break;
+    case K_Q16: memcpy(&i32, p, 4); fprintf(o, "%ld /* %.6f */", (long)i32, i32 / 65536.0); break;
+    case K_Q30: memcpy(&i32, p, 4); fprintf(o, "%ld /* %.9f */", (long)i32, i32 / 1073741824.0); break;
+    case K_I64: memcpy(&i64, p, 8); fprintf(o, "INT64_C(%lld)", (long long)i64); break;
+    default: break;
+    }
+}
+
+/* dims d[0..] of elements of kind k at p, as nested braces */
+static const unsigned char *put_array(FILE *o, enum kind k, const int *d, int nd, const unsigned char *p)
+{
+    int i;
+    if (nd == 0 || d[0] == 0) {
+        put_scalar(o, k, p);
+        return p + kind_size(k);
+    }
+    fputc('{', o);
+    for (i = 0; i < d[0]; i++) {
+        if (i)
+            fputs(", ", o);
+        p = put_array(o, k, d + 1, nd - 1, p);
+    }
+    fputc('}', o);
+    return p;
+}
+
+/* limit: how many elements of a struct array to write (the rest stay 0) */
+static void emit_fields(FILE *o, const field *t, const void *base, int depth, size_t limit)
+{
+    size_t i, j;
+    for (i = 0; t[i].name; i++) {
+        const unsigned char *p = (const unsigned char *)base + t[i].off;
+        ind(o, depth);
+        if (t[i].kind == K_STRUCT) {
+            size_t n = (size_t)t[i].dim[0] < limit ? (size_t)t[i].dim[0] : limit;
+            fprintf(o, ".%s = {\n", t[i].name);
+            for (j = 0; j < n; j++) {
+                ind(o, depth + 1);
+                fprintf(o, "[%lu] = {\n", (unsigned long)j);
+                emit_fields(o, t[i].sub, p + j * t[i].sub_size, depth + 2, (size_t)-1);
+                ind(o, depth + 1);
+                fputs("},\n", o);
+            }
+            ind(o, depth);
+            fputs("},\n", o);
+            continue;
+        }
+        fprintf(o, ".%s = ", t[i].name);
+        put_array(o, t[i].kind, t[i].dim, 3, p);
+        fputs(",\n", o);
+    }
+}
+
+int compile_check_layout(void)
+{
+    if (check_table("fxl_program", prog_fields, sizeof(fxl_program)) < 0 ||
+        check_table("fxl_state", state_fields, sizeof(fxl_state)) < 0)
+        return -1;
+    return 0;
+}
+
+void compile_emit_program(FILE *o, const char *name, const fxl_program *p)
+{
+    fprintf(o, "extern const fxl_program %s_program;\n", name);
+    fprintf(o, "const fxl_program %s_program = {\n", name);
+    emit_fields(o, prog_fields, p, 1, p->nlights); /* unused light slots: 0 */
+    fputs("};\n", o);
+}
+
+void compile_emit_state(FILE *o, const char *name, const fxl_state *s)
+{
+    fprintf(o, "extern const fxl_state %s_state;\n", name);
+    fprintf(o, "const fxl_state %s_state = {\n", name);
+    emit_fields(o, state_fields, s, 1, (size_t)-1);
+    fputs("};\n", o);
+}
+
+/* base name of path without extension, as a C identifier */
+static void default_name(const char *path, char *out, size_t len)
+{
+    const char *b = strrchr(path, '/');
+    size_t i = 0;
+
+    b = b ? b + 1 : path;
+    if (isdigit((unsigned char)*b) && i + 1 < len)
+        out[i++] = '_';
+    for (; *b && *b != '.' && i + 1 < len; b++)
+        out[i++] = isalnum((unsigned char)*b) ? *b : '_';
+    if (i == 0)
+        out[i++] = 's';
+    out[i] = 0;
+}
+
+static int valid_name(const char *s)
+{
+    if (!*s || isdigit((unsigned char)*s))
+        return 0;
+    for (; *s; s++)
+        if (!isalnum((unsigned char)*s) && *s != '_')
+            return 0;
+    return 1;
+}
+
+int compile_main(const char *prog, int argc, char **argv)
+{
+    const char *in = NULL, *out = NULL, *name = NULL;
+    char err[SCENE_ERR_LEN], nbuf[64];
+    int with_state = 0, i;
+    scene sc;
+    fxl_state st;
+    fxl_program pg;
+    fxl_status rc;
+    FILE *o;
+
+    for (i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "-o") == 0 && i + 1 < argc)
+            out = argv[++i];
+        else if (strcmp(argv[i], "--name") == 0 && i + 1 < argc)
+            name = argv[++i];
+        else if (strcmp(argv[i], "--state") == 0)
+            with_state = 1;
+        else if (argv[i][0] != '-' && !in)
+            in = argv[i];
+        else
+            in = NULL, i = argc + 1;
+    }
+    if (!in || i > argc) {
+        fprintf(stderr, "usage: %s compile SCENE_FILE [-o OUT.c] [--name NAME] [--state]\n", prog);
+        return 2;
+    }
+    if (!name) {
+        default_name(in, nbuf, sizeof nbuf);
+        name = nbuf;
+    }
+    if (!valid_name(name)) {
+        fprintf(stderr, "%s: --name %s is not a C identifier\n", prog, name);
+        return 2;
+    }
+    if (compile_check_layout() < 0)
+        return 1;
+    if (scene_load(in, &sc, err, sizeof err) < 0) {
+        fprintf(stderr, "%s\n", err);
+        return 2;
+    }
+    for (i = FXL_MAX_LIGHTS; i < SCENE_MAX_LIGHTS; i++)
+        if (sc.light[i].enabled) {
+            fprintf(stderr, "%s: light %d is used, but the library was built with FXL_MAX_LIGHTS=%d\n",
+                    in, i, FXL_MAX_LIGHTS);
+            return 2;
+        }
+    memset(&st, 0, sizeof st);
+    memset(&pg, 0, sizeof pg);
+    rc = scene_to_fxl(&sc, &st);
+    if (rc == FXL_OK)
+        rc = fxl_compile(&st, &pg);
+    if (rc != FXL_OK) {
+        fprintf(stderr, "%s: %s: the library refused the scene (status %d)\n", prog, in, (int)rc);
+        return 1;
+    }
+    o = out && strcmp(out, "-") != 0 ? fopen(out, "w") : stdout;
+    if (!o) {
+        perror(out);
+        return 1;
+    }
+    fprintf(o, "/* Generated by `host_sim compile %s`: do not edit, regenerate.\n"
+               " * The lighting of this scene compiled by fxl_compile() for\n"
+               " * fxl_shade(&%s_program, ...): const, so it lives in flash and needs no\n"
+               " * set-up at run time (%u light%s compiled). */\n",
+            in, name, (unsigned)pg.nlights, pg.nlights == 1 ? "" : "s");
+    fputs("#include <stdint.h>\n#include \"fixlight/fixlight.h\"\n\n", o);
+    fprintf(o, "/* The library's fxl_program had this size and FXL_MAX_LIGHTS when this\n"
+               " * was generated; a different size means a different layout: regenerate. */\n"
+               "typedef char %s_layout_check[(sizeof(fxl_program) == %lu && FXL_MAX_LIGHTS == %d) ? 1 : -1];\n\n",
+            name, (unsigned long)sizeof(fxl_program), FXL_MAX_LIGHTS);
+    compile_emit_program(o, name, &pg);
+    if (with_state) {
+        fputc('\n', o);
+        compile_emit_state(o, name, &st);
+    }
+    if (fflush(o) != 0 || ferror(o) || (o != stdout && fclose(o) != 0)) {
+        fprintf(stderr, "%s: error writing %s\n", prog, out ? out : "the output");
+        return 1;
+    }
+    return 0;
+}

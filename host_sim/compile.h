@@ -1,0 +1,27 @@
+/*
+ * compile.h - `host_sim compile SCENE [-o OUT.c] [--name NAME] [--state]`:
+ * a scene compiled with fxl_compile() and written out as `const` C data, for
+ * firmware that lights a fixed scene (the program sits in flash; nothing is
+ * set up at run time).
+ */
+#ifndef HOST_COMPILE_H
+#define HOST_COMPILE_H
+
+#include <stdio.h>
+
+#include "fixlight/fixlight.h"
+
+/* prog is the program name for messages; argv[0..argc-1] are the words
+ * after the mode. Returns 0, 2 for a usage or scene error, 1 for an output
+ * or library error. */
+int compile_main(const char *prog, int argc, char **argv);
+
+/* The pieces, for other generators (the MCU self-test's case tables):
+ * 0 when compile.c's field tables match the library's structs, else -1
+ * with a message; then `const fxl_program NAME_program = {...};` /
+ * `const fxl_state NAME_state = {...};` (with an extern declaration). */
+int compile_check_layout(void);
+void compile_emit_program(FILE *o, const char *name, const fxl_program *p);
+void compile_emit_state(FILE *o, const char *name, const fxl_state *s);
+
+#endif
