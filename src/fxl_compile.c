@@ -246,12 +246,22 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
                 }
         n++;
     }
-    /* mantissa = Q32.32 value * 2^(mant_bits - 32), below 2^27 in magnitude,
-     * so that 3 terms of 8 lights and the base fit the 64-bit accumulators */
-    mant_bits = 59 - (int)bitlen64(maxmag);
+    /* mantissa = Q32.32 value * 2^(mant_bits - 32), below 2^28 in magnitude,
+     * so that 3 terms of 8 lights and the base fit the 64-bit accumulators
+     * (k * mantissa < 2^58), and k * mantissa / 2^32 summed fits 32 bits */
+    mant_bits = 60 - (int)bitlen64(maxmag);
     if (mant_bits > 32)
         mant_bits = 32;
-    prog->acc_frac = (int8_t)(mant_bits + (FXL_MUL64 ? 30 : 0));
+    prog->mant_bits = (int8_t)mant_bits;
+    prog->acc_frac = (int8_t)(mant_bits + (FXL_MUL64 ? 30 : -2));
+    for (c = 0; c < 3; c++)
+        prog->base32[c] = (int32_t)fxl_rshift_round64(base[0][c], 34 - mant_bits);
+    if (prog->ngroups == 1 && prog->acc_frac >= 48)
+        prog->flags |= FXL_PG_SIMPLE_OUT;
+    /* 32-bit accumulators at 2^(mant_bits - 2) keep Q16.16 precision when
+     * every colour value is below 1024 */
+    if (prog->ngroups == 1 && !st->two_side && mant_bits >= 18)
+        prog->flags |= FXL_PG_SIMPLE;
     for (f = 0; f < 2; f++)
         for (c = 0; c < 3; c++) {
             prog->base[f][c] = to_acc(base[f][c], prog->acc_frac);

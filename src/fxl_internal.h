@@ -39,8 +39,26 @@ extern const uint32_t fxl_rsqrt_table[49];
 extern const uint32_t fxl_recip_table[33];
 
 /* Leading zero bits; x != 0. */
-int fxl_clz32(uint32_t x);
-int fxl_clz64(uint64_t x);
+static inline int fxl_clz32(uint32_t x)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    return __builtin_clz(x);
+#else
+    int n = 0;
+    if (x <= 0x0000ffffu) { n += 16; x <<= 16; }
+    if (x <= 0x00ffffffu) { n += 8; x <<= 8; }
+    if (x <= 0x0fffffffu) { n += 4; x <<= 4; }
+    if (x <= 0x3fffffffu) { n += 2; x <<= 2; }
+    if (x <= 0x7fffffffu) { n += 1; }
+    return n;
+#endif
+}
+
+static inline int fxl_clz64(uint64_t x)
+{
+    uint32_t hi = (uint32_t)(x >> 32);
+    return hi ? fxl_clz32(hi) : 32 + fxl_clz32((uint32_t)x);
+}
 
 /* Rounded arithmetic right shift by s (0..63) of a signed 64-bit value. */
 static inline int64_t fxl_rshift_round64(int64_t v, int s)
@@ -58,6 +76,31 @@ static inline int32_t fxl_mul_q30(int32_t a, int32_t b)
     return (int32_t)fxl_rshift_round64((int64_t)a * b, 30);
 }
 
+/* Hides what the compiler knows of a value's range. GCC, knowing a factor
+ * is non-negative, widens it as unsigned and then turns a signed 32x32->64
+ * product (one SMULL) into three multiplies; this keeps it one. No effect
+ * on the result. */
+#if defined(__GNUC__) || defined(__clang__)
+#define FXL_OPAQUE(x) __asm__("" : "+r"(x))
+#else
+#define FXL_OPAQUE(x) ((void)0)
+#endif
+
+/* (a * b) >> 32 for two signed 32-bit values: the high word of the product
+ * (one SMMUL on Cortex-M4/M7, MULH on RV32M). Without FXL_MUL64 it is
+ * composed of 16x16-bit products, dropping the low halves' product: at most
+ * 2 below the exact floor. */
+static inline int32_t fxl_mulhi(int32_t a, int32_t b)
+{
+#if FXL_MUL64
+    return (int32_t)(((int64_t)a * b) >> 32);
+#else
+    int32_t ah = a >> 16, bh = b >> 16;
+    int32_t al = (int32_t)((uint32_t)a & 0xffffu), bl = (int32_t)((uint32_t)b & 0xffffu);
+    return ah * bh + ((ah * bl) >> 16) + ((al * bh) >> 16);
+#endif
+}
+
 /* Dot product of two Q2.30 3-vectors, Q2.30 (|result| <= 2^31 - 1 for unit
  * vectors; saturated otherwise). */
 int32_t fxl_dot_q30(const int32_t a[3], const int32_t b[3]);
@@ -68,11 +111,11 @@ uint32_t fxl_rsqrt_norm(uint32_t t);
 /* 2^31 / (m / 2^31) for m in [2^31, 2^32): 1/x as Q1.31 in (2^30, 2^31]. */
 uint32_t fxl_recip_norm(uint32_t m);
 
-/* (x, y, z) / |(x, y, z)| as Q2.30 into out, for components of at most 2^31
- * in magnitude (Q16.16 normals, sums of two unit vectors); no prescaling
- * needed since the 64-bit sum of squares cannot overflow. The zero vector
- * gives the zero vector (returns 0). */
-int fxl_normalize_q16(int64_t x, int64_t y, int64_t z, int32_t out[3]);
+/* (x, y, z) / |(x, y, z)| as Q2.30 into out, for any 32-bit components
+ * (Q16.16 normals, half sums of two unit vectors): the 64-bit sum of squares
+ * cannot overflow unsigned. The zero vector gives the zero vector (returns 0).
+ * Error ~5e-8 per component with FXL_RSQRT_STEPS 1. */
+int fxl_normalize_q16(int32_t x, int32_t y, int32_t z, int32_t out[3]);
 
 /* v / |v| as Q2.30 into out. |v| must be < 2^62 per component. Returns 0 and
  * writes the zero vector if v is zero; else 1. When len is not NULL it gets

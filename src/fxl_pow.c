@@ -13,14 +13,13 @@
 #include "fxl_internal.h"
 
 #define LOG_FB (29 - FXL_POW_LOG_BITS) /* fraction bits below a log index */
-#define EXP_FB (30 - FXL_POW_EXP_BITS) /* fraction bits below an exp index */
 
 int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
 {
-    uint32_t m, d, h, i, f;
-    uint64_t nlog, ne;
+    uint32_t m, d, h, i, f, g;
+    int32_t nlog;
+    int64_t p;
     int k;
-    int64_t diff;
 
     if (s <= 0)
         return FXL_Q30_ONE; /* x^0 = 1, also 0^0 */
@@ -39,20 +38,23 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
     d = (1u << 30) - m; /* 1 - m in Q2.30, [0, 2^29) */
     i = d >> LOG_FB;
     f = d & ((1u << LOG_FB) - 1);
-    diff = (int64_t)fxl_log_table[i + 1] - fxl_log_table[i];
-    h = (uint32_t)((int64_t)fxl_log_table[i] + ((diff * f) >> LOG_FB));
-    /* -log2 x in Q30: k + d * H; at most 31 * 2^30 */
-    nlog = ((uint64_t)k << 30) + (((uint64_t)d * h) >> 30);
-    /* -s log2 x in Q30 (nlog < 2^35, s <= 2^23: the product fits). */
-    ne = (nlog * (uint32_t)s) >> 16;
-    k = (int)(ne >> 30);
+    /* (signed 32x32 products throughout: one SMULL each on Cortex-M) */
+    h = fxl_log_table[i] +
+        (uint32_t)(int32_t)(((int64_t)(int32_t)(fxl_log_table[i + 1] - fxl_log_table[i]) *
+                             (int32_t)f) >> LOG_FB);
+    /* -log2 x = k + d * H in Q5.26 (k <= 29: below 2^31) */
+    nlog = (int32_t)((uint32_t)k << 26) + (int32_t)(((uint64_t)d * h) >> 34);
+    /* -s log2 x in Q22.42 (s <= 2^23 in Q16.16: the product stays below 2^54) */
+    p = (int64_t)nlog * s;
+    k = (int)(p >> 42);
     if (k >= 31)
-        return 0;
-    d = (uint32_t)ne & ((1u << 30) - 1);
-    i = d >> EXP_FB;
-    f = d & ((1u << EXP_FB) - 1);
-    diff = (int64_t)fxl_exp_table[i] - fxl_exp_table[i + 1];
-    h = (uint32_t)((int64_t)fxl_exp_table[i] - ((diff * f) >> EXP_FB)); /* Q1.31 */
+        return 0; /* below 2^-31 */
+    g = (uint32_t)(p >> 10); /* the fraction, Q0.32 */
+    i = g >> (32 - FXL_POW_EXP_BITS);
+    f = (g >> (16 - FXL_POW_EXP_BITS)) & 0xffffu; /* 16 bits of position */
+    h = fxl_exp_table[i] -
+        (uint32_t)(((int64_t)(int32_t)(fxl_exp_table[i] - fxl_exp_table[i + 1]) * (int32_t)f) >>
+                   16); /* Q1.31 */
     /* 2^-k * h in Q2.30, rounded */
-    return (int32_t)(((uint64_t)h + ((uint64_t)1 << k)) >> (k + 1));
+    return (int32_t)((h + (1u << k)) >> (k + 1));
 }

@@ -15,6 +15,8 @@
 #define FXL_PG_CM_EMISSION_B 0x40u /* ... the back emission */
 #define FXL_PG_CM_ALPHA_F 0x80u  /* vertex alpha is the front lit alpha */
 #define FXL_PG_CM_ALPHA_B 0x100u /* ... the back lit alpha */
+#define FXL_PG_SIMPLE_OUT 0x200u /* one accumulator group, acc_frac >= 48 */
+#define FXL_PG_SIMPLE 0x400u     /* ... and one-sided: shade_simple() */
 
 /* fxl_program_light.flags */
 #define FXL_PL_POSITIONAL 0x01u

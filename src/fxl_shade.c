@@ -12,6 +12,7 @@
  */
 #include "fxl_internal.h"
 #include "fxl_program.h"
+#include "fxl_vec.h"
 
 /* Accumulator of one light's term: k (Q2.30) times a colour mantissa. With
  * FXL_MUL64 the accumulators keep the full 62-bit products (scale
@@ -20,7 +21,7 @@
 #if FXL_MUL64
 #define MAC(k, m) ((int64_t)(k) * (m))
 #else
-#define MAC(k, m) ((int64_t)fxl_mul_q30(k, m))
+#define MAC(k, m) ((int64_t)fxl_mulhi(k, m))
 #endif
 
 /* A light whose attenuation exceeds 1 (k0 < 1 near the light) can give far
@@ -79,20 +80,28 @@ static void attenuation(const fxl_fixed k[3], const fxl_ufloat *len, uint32_t *m
     *e = -(emax + sh) - 31;
 }
 
-/* acc += the three terms k[t] * col[t] of one face, each to its accumulator */
-static void add_terms(acc3 *acc, const uint8_t *route, const int32_t k[3],
-                      const int32_t (*col)[3], unsigned fl, unsigned f)
+/* acc += k[t] * col[t] of one face for each term t present, each to the
+ * accumulator its route names */
+static inline void add_terms(acc3 *acc, const uint8_t *route, const int32_t k[3],
+                             const int32_t (*col)[3], unsigned fl, unsigned f)
 {
-    unsigned t;
-    for (t = 0; t < 3; t++) {
-        int64_t *a;
-        const int32_t *m = col[t];
-        if (!k[t] || !(fl & FXL_PL_TERM(f, t)))
-            continue;
-        a = acc[route[t]];
-        a[0] += MAC(k[t], m[0]);
-        a[1] += MAC(k[t], m[1]);
-        a[2] += MAC(k[t], m[2]);
+    if (fl & FXL_PL_TERM(f, 0)) {
+        int64_t *a = acc[route[0]];
+        a[0] += MAC(k[0], col[0][0]);
+        a[1] += MAC(k[0], col[0][1]);
+        a[2] += MAC(k[0], col[0][2]);
+    }
+    if (k[1] && (fl & FXL_PL_TERM(f, 1))) {
+        int64_t *a = acc[route[1]];
+        a[0] += MAC(k[1], col[1][0]);
+        a[1] += MAC(k[1], col[1][1]);
+        a[2] += MAC(k[1], col[1][2]);
+    }
+    if (k[2] && (fl & FXL_PL_TERM(f, 2))) {
+        int64_t *a = acc[route[2]];
+        a[0] += MAC(k[2], col[2][0]);
+        a[1] += MAC(k[2], col[2][1]);
+        a[2] += MAC(k[2], col[2][2]);
     }
 }
 
@@ -122,6 +131,80 @@ static void add_terms_scaled(acc3 *big, const uint8_t *route, const int32_t k[3]
         }
 }
 
+/* A positional light at vertex v: the unit vector to the light (Q2.30) and
+ * att*spot = ka * 2^*ae (ka Q2.30). Returns 0 when the light adds nothing
+ * (outside the cone, or attenuated below 2^-31). Returns ka. */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline)) /* kept out of the lean directional loop */
+#endif
+static int32_t positional(const fxl_program_light *pl, const fxl_vec3 *v, int32_t l[3],
+                          int *ae)
+{
+    int32_t ka = FXL_Q30_ONE;
+    unsigned fl = pl->flags;
+    int64_t d[3];
+    fxl_ufloat len;
+    d[0] = pl->pos[0] - (int64_t)v->x * 65536;
+    d[1] = pl->pos[1] - (int64_t)v->y * 65536;
+    d[2] = pl->pos[2] - (int64_t)v->z * 65536;
+    fxl_normalize3(d, l, (fl & FXL_PL_ATT) ? &len : 0);
+    *ae = 0;
+    if (fl & FXL_PL_ATT) {
+        uint32_t am;
+        int e;
+        len.e -= 32; /* d[] was Q32.32 */
+        attenuation(pl->att, &len, &am, &e);
+        if (e <= 0) {
+            ka = e <= -31 ? 0 : (int32_t)(am >> -e);
+        } else {
+            ka = (int32_t)am;
+            *ae = e;
+        }
+    }
+    if (fl & FXL_PL_SPOT) {
+        /* cone test on the clamped cosine, as GL writes it */
+        int32_t sd = -fxl_dot_unit(l, pl->spot_dir);
+        if (sd < 0)
+            sd = 0;
+        if (sd < pl->spot_cos - FXL_SPOT_EDGE_TOL)
+            return 0;
+        if (fl & FXL_PL_SPOT_POW)
+            ka = fxl_mul_q30(ka, fxl_pow_q30(sd, pl->spot_exp));
+    }
+    return ka;
+}
+
+/* The unit vector from vertex v to the eye: -v/|v|. */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+static void eye_vector(const fxl_vec3 *v, int32_t e[3])
+{
+    fxl_normalize_inline(v->x, v->y, v->z, e);
+    e[0] = -e[0];
+    e[1] = -e[1];
+    e[2] = -e[2];
+}
+
+/* n . h for the half vector of unit light vector l and the unit eye vector
+ * (or +z for the infinite viewer when eye is NULL). h/2 = (l + eye)/2 has the
+ * same direction and fits 32 bits. */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *eye)
+{
+    int32_t hu[3];
+    if (eye)
+        fxl_normalize_inline((int32_t)(((int64_t)l[0] + eye[0]) >> 1),
+                             (int32_t)(((int64_t)l[1] + eye[1]) >> 1),
+                             (int32_t)(((int64_t)l[2] + eye[2]) >> 1), hu);
+    else
+        fxl_normalize_inline(l[0] >> 1, l[1] >> 1, (int32_t)(((int64_t)l[2] + FXL_Q30_ONE) >> 1),
+                             hu);
+    return fxl_dot_unit(n, hu);
+}
+
 /* One light's contribution to both faces. n: unit normal (Q2.30, or zero),
  * eye: unit vector to the eye (local viewer) or NULL, v: vertex position. */
 static void shade_light(const fxl_program *p, const fxl_program_light *pl,
@@ -134,39 +217,13 @@ static void shade_light(const fxl_program *p, const fxl_program_light *pl,
     int ae = 0; /* att*spot = ka * 2^ae */
 
     if (fl & FXL_PL_POSITIONAL) {
-        int64_t d[3];
-        fxl_ufloat len;
-        d[0] = pl->pos[0] - (int64_t)v->x * 65536;
-        d[1] = pl->pos[1] - (int64_t)v->y * 65536;
-        d[2] = pl->pos[2] - (int64_t)v->z * 65536;
-        fxl_normalize3(d, l, (fl & FXL_PL_ATT) ? &len : 0);
-        lp = l;
-        if (fl & FXL_PL_ATT) {
-            uint32_t am;
-            len.e -= 32; /* d[] was Q32.32 */
-            attenuation(pl->att, &len, &am, &ae);
-            if (ae <= 0) {
-                ka = ae <= -31 ? 0 : (int32_t)(am >> -ae);
-                ae = 0;
-            } else {
-                ka = (int32_t)am;
-            }
-        }
-        if (fl & FXL_PL_SPOT) {
-            /* cone test on the clamped cosine, as GL writes it */
-            int32_t sd = -fxl_dot_q30(l, pl->spot_dir);
-            if (sd < 0)
-                sd = 0;
-            if (sd < pl->spot_cos - FXL_SPOT_EDGE_TOL)
-                return;
-            if (fl & FXL_PL_SPOT_POW)
-                ka = fxl_mul_q30(ka, fxl_pow_q30(sd, pl->spot_exp));
-        }
-        if (ka == 0)
+        ka = positional(pl, v, l, &ae);
+        if (!ka)
             return;
+        lp = l;
     }
     if (fl & FXL_PL_ANY_DIFF_SPEC)
-        ndl = fxl_dot_q30(n, lp);
+        ndl = fxl_dot_unit(n, lp);
 
     for (f = 0; f < faces; f++) {
         int32_t nl = f ? -ndl : ndl; /* the back face is lit with -n */
@@ -178,15 +235,19 @@ static void shade_light(const fxl_program *p, const fxl_program_light *pl,
             if (fl & FXL_PL_TERM(f, 2)) {
                 int32_t nh;
                 if (fl & FXL_PL_HALF_CONST) {
-                    nh = fxl_dot_q30(n, pl->half);
+                    nh = fxl_dot_unit(n, pl->half);
                 } else {
-                    int64_t h[3];
+                    /* h/2 = (L + eye)/2: the same direction, and it fits
+                     * 32 bits */
                     int32_t hu[3];
-                    h[0] = (int64_t)lp[0] + (eye ? eye[0] : 0);
-                    h[1] = (int64_t)lp[1] + (eye ? eye[1] : 0);
-                    h[2] = (int64_t)lp[2] + (eye ? eye[2] : FXL_Q30_ONE);
-                    fxl_normalize3(h, hu, 0);
-                    nh = fxl_dot_q30(n, hu);
+                    if (eye)
+                        fxl_normalize_inline((int32_t)(((int64_t)lp[0] + eye[0]) >> 1),
+                                          (int32_t)(((int64_t)lp[1] + eye[1]) >> 1),
+                                          (int32_t)(((int64_t)lp[2] + eye[2]) >> 1), hu);
+                    else
+                        fxl_normalize_inline(lp[0] >> 1, lp[1] >> 1,
+                                          (int32_t)(((int64_t)lp[2] + FXL_Q30_ONE) >> 1), hu);
+                    nh = fxl_dot_unit(n, hu);
                 }
                 k[2] = fxl_mul_q30(ka, fxl_pow_q30(f ? -nh : nh, p->shininess[f]));
             }
@@ -233,6 +294,23 @@ static fxl_fixed sat_q16(int64_t v)
 {
     v = fxl_rshift_round64(v, 16);
     return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (fxl_fixed)v;
+}
+
+/* The common case (no colour material, single colour, colours below 512,
+ * no attenuation above 1 at this vertex): Q16.16 is the high word of
+ * acc >> (frac - 48), a 32-bit shift after one 64-bit rounding add. */
+static inline void finish_simple(const fxl_program *p, acc3 *acc, unsigned f,
+                                 fxl_color *out)
+{
+    int sh = p->acc_frac - 48;
+    int64_t rnd = (int64_t)1 << (p->acc_frac - 17);
+    int32_t r = (int32_t)((acc[FXL_ACC_PRIMARY][0] + rnd) >> 32) >> sh;
+    int32_t g = (int32_t)((acc[FXL_ACC_PRIMARY][1] + rnd) >> 32) >> sh;
+    int32_t b = (int32_t)((acc[FXL_ACC_PRIMARY][2] + rnd) >> 32) >> sh;
+    out->r = r < 0 ? 0 : r > FXL_ONE ? FXL_ONE : r;
+    out->g = g < 0 ? 0 : g > FXL_ONE ? FXL_ONE : g;
+    out->b = b < 0 ? 0 : b > FXL_ONE ? FXL_ONE : b;
+    out->a = p->alpha[f];
 }
 
 static void finish(const fxl_program *p, shade_acc *a, unsigned f, const fxl_color *vc,
@@ -287,6 +365,82 @@ static void finish(const fxl_program *p, shade_acc *a, unsigned f, const fxl_col
         out->a = p->alpha[f];
 }
 
+/* The common program (one face, one accumulator group, colour values below
+ * 1024): each light's terms go straight into three 32-bit accumulators at
+ * 2^(mant_bits - 2) (mant_bits >= 18: still finer than Q16.16), one high-
+ * word multiply each (k * col < 2^58, so 25 terms stay below 2^31). Returns 0, having
+ * written nothing, if a light's attenuation exceeds 1 at this vertex (the
+ * general path handles that). */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline)) /* its own registers: the three sums stay in them */
+#endif
+static int shade_simple(const fxl_program *p, const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                        fxl_color *out)
+{
+    int32_t ar = p->base32[0], ag = p->base32[1], ab = p->base32[2];
+    int32_t n[3], eyev[3];
+    const int32_t *eye = 0;
+    int sh = p->mant_bits - 18; /* 2^(mant_bits - 2) to Q16.16 */
+    unsigned i;
+
+    fxl_normalize_inline(nrm->x, nrm->y, nrm->z, n);
+    if (p->flags & FXL_PG_LOCAL_VIEWER) {
+        eye_vector(pos, eyev);
+        eye = eyev;
+    }
+    for (i = 0; i < p->nlights; i++) {
+        const fxl_program_light *pl = &p->light[i];
+        unsigned fl = pl->flags;
+        const int32_t *lp = pl->dir;
+        int32_t l[3], ka = FXL_Q30_ONE, k;
+        int ae;
+        if (fl & FXL_PL_POSITIONAL) {
+            ka = positional(pl, pos, l, &ae);
+            if (!ka)
+                continue;
+            if (ae)
+                return 0;
+            lp = l;
+        }
+        if (fl & FXL_PL_TERM(0, 0)) {
+            ar += fxl_mulhi(ka, pl->col[0][0][0]);
+            ag += fxl_mulhi(ka, pl->col[0][0][1]);
+            ab += fxl_mulhi(ka, pl->col[0][0][2]);
+        }
+        if (fl & (FXL_PL_TERM(0, 1) | FXL_PL_TERM(0, 2))) {
+            int32_t ndl = fxl_dot_unit(n, lp);
+            if (ndl <= 0)
+                continue;
+            if (fl & FXL_PL_TERM(0, 1)) {
+                k = ka == FXL_Q30_ONE ? ndl : fxl_mul_q30(ka, ndl);
+                ar += fxl_mulhi(k, pl->col[0][1][0]);
+                ag += fxl_mulhi(k, pl->col[0][1][1]);
+                ab += fxl_mulhi(k, pl->col[0][1][2]);
+            }
+            if (fl & FXL_PL_TERM(0, 2)) {
+                int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxl_dot_unit(n, pl->half)
+                                                      : half_dot(n, lp, eye);
+                k = fxl_pow_q30(nh, p->shininess[0]);
+                if (ka != FXL_Q30_ONE)
+                    k = fxl_mul_q30(ka, k);
+                ar += fxl_mulhi(k, pl->col[0][2][0]);
+                ag += fxl_mulhi(k, pl->col[0][2][1]);
+                ab += fxl_mulhi(k, pl->col[0][2][2]);
+            }
+        }
+    }
+    if (sh > 0) {
+        ar = (ar + ((int32_t)1 << (sh - 1))) >> sh;
+        ag = (ag + ((int32_t)1 << (sh - 1))) >> sh;
+        ab = (ab + ((int32_t)1 << (sh - 1))) >> sh;
+    }
+    out->r = ar < 0 ? 0 : ar > FXL_ONE ? FXL_ONE : ar;
+    out->g = ag < 0 ? 0 : ag > FXL_ONE ? FXL_ONE : ag;
+    out->b = ab < 0 ? 0 : ab > FXL_ONE ? FXL_ONE : ab;
+    out->a = p->alpha[0];
+    return 1;
+}
+
 static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_vec3 *nrm,
                          const fxl_color *vc, fxl_color *front, fxl_color *back)
 {
@@ -295,9 +449,9 @@ static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_ve
     const int32_t *eyep = 0;
     unsigned i, f, g, faces = (p->flags & FXL_PG_TWO_SIDE) ? 2 : 1;
 
-    fxl_normalize_q16(nrm->x, nrm->y, nrm->z, n);
+    fxl_normalize_inline(nrm->x, nrm->y, nrm->z, n);
     if (p->flags & FXL_PG_LOCAL_VIEWER) {
-        fxl_normalize_q16(-(int64_t)pos->x, -(int64_t)pos->y, -(int64_t)pos->z, eye);
+        eye_vector(pos, eye);
         eyep = eye;
     }
     a.any_big = 0;
@@ -316,13 +470,17 @@ static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_ve
     }
     for (i = 0; i < p->nlights; i++)
         shade_light(p, &p->light[i], n, eyep, pos, &a);
-    finish(p, &a, 0, vc, front);
-    if (back) {
-        if (faces == 2)
+    if (!a.any_big && (p->flags & FXL_PG_SIMPLE_OUT)) {
+        finish_simple(p, a.acc[0], 0, front);
+        if (back && faces == 2)
+            finish_simple(p, a.acc[1], 1, back);
+    } else {
+        finish(p, &a, 0, vc, front);
+        if (back && faces == 2)
             finish(p, &a, 1, vc, back);
-        else
-            *back = *front;
     }
+    if (back && faces == 1)
+        *back = *front;
 }
 
 fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
@@ -333,6 +491,11 @@ fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
         return FXL_ERR_NULL;
     if (!position && (prog->flags & FXL_PG_NEED_POS))
         return FXL_ERR_NULL;
+    if ((prog->flags & FXL_PG_SIMPLE) && shade_simple(prog, position, normal, front)) {
+        if (back)
+            *back = *front;
+        return FXL_OK;
+    }
     shade_vertex(prog, position, normal, vcolor, front, back);
     return FXL_OK;
 }
@@ -347,6 +510,13 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
         return FXL_ERR_NULL;
     if (!positions && (prog->flags & FXL_PG_NEED_POS))
         return FXL_ERR_NULL;
+    if ((prog->flags & FXL_PG_SIMPLE) && !back) {
+        for (i = 0; i < count; i++)
+            if (!shade_simple(prog, positions ? &positions[i] : 0, &normals[i], &front[i]))
+                shade_vertex(prog, positions ? &positions[i] : 0, &normals[i],
+                             vcolors ? &vcolors[i] : 0, &front[i], 0);
+        return FXL_OK;
+    }
     for (i = 0; i < count; i++)
         shade_vertex(prog, positions ? &positions[i] : 0, &normals[i],
                      vcolors ? &vcolors[i] : 0, &front[i], back ? &back[i] : 0);

@@ -158,18 +158,21 @@ typedef struct {
     fxl_fixed att[3];      /* k0 k1 k2, Q16.16 */
     int32_t col[2][3][3];  /* [face][ambient,diffuse,specular][r,g,b]:
                               colour products in the program's mantissa
-                              scale (2^-mant_bits), |col| < 2^27 */
+                              scale (2^-mant_bits), |col| < 2^28 */
 } fxl_program_light;
 
 typedef struct {
     uint16_t flags;          /* scene-wide path bits */
     uint8_t nlights;
     uint8_t ngroups;         /* accumulator groups a vertex needs (1..4) */
-    int8_t acc_frac;         /* fraction bits of the colour accumulators */
+    int8_t acc_frac;         /* fraction bits of the 64-bit accumulators */
+    int8_t mant_bits;        /* fraction bits of the colour mantissas */
     uint8_t route[2][3];     /* per face and term: which accumulator */
     fxl_fixed shininess[2];  /* Q16.16 per face */
     fxl_fixed alpha[2];      /* lit alpha per face, Q16.16 in [0, 1] */
     int64_t base[2][3];      /* e_cm + a_cm*a_cs per face, accumulator scale */
+    int32_t base32[3];       /* the front one at 2^(mant_bits - 2), for the
+                                32-bit accumulators of one-sided scenes */
     int64_t cm_base[2][3];   /* a_cs when the vertex colour is the ambient */
     fxl_program_light light[FXL_MAX_LIGHTS];
 } fxl_program;

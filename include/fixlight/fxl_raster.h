@@ -1,0 +1,190 @@
+/*
+ * fxl_raster.h - a band renderer for lit triangle meshes, integer only.
+ *
+ * The frame is produced band by band (1..height lines) into a colour band
+ * and a depth band the caller owns, and each finished band goes to a
+ * fxl_flush_fn (fxl_display.h). Nothing is allocated; there is no global
+ * state. Per frame:
+ *
+ *   1. vertex pass, once per object: every vertex is transformed
+ *      (modelview, projection), classified against the clip planes and
+ *      projected; with Gouraud shading it is also lit (fxl_shade_batch) and
+ *      its colours kept. Results go to the object's `work` array.
+ *   2. per band: clear colour and depth, then for each triangle that
+ *      touches the band: clip (near, far and a guard band, in clip space),
+ *      cull, set up its edges, and fill one span per line with a depth test
+ *      and the shading mode's colour.
+ *
+ * Conventions (OpenGL's): vectors are columns, out = M * v, matrices are
+ * m[row][col] (the transpose of glLoadMatrix's array). Eye space looks down
+ * -z; clip space keeps -w <= z <= w; a triangle is front-facing when its
+ * vertices are counter-clockwise on screen (glFrontFace(GL_CCW)). Depth test
+ * GL_LESS, depth range [0, 1] mapped to 0..65535.
+ *
+ * Rasterisation: vertices snap to 1/16 pixel; pixel centres are sampled and
+ * the top-left fill rule applies, so triangles that share an edge neither
+ * overlap nor leave a gap. Interpolation is perspective-correct at the
+ * start of each span and every FXL_RASTER_SEG pixels, and linear between
+ * (one pair of 64-bit divides per segment, none per pixel).
+ *
+ * RAM (all caller-provided), for a frame W x H with bands of B lines:
+ *   sizeof(fxl_raster)                         state (about 120 bytes)
+ *   W * B * (3 for RGB888 | 2 for RGB565)      colour band (FXL_RASTER_BAND_BYTES)
+ *   W * B * 2                                  depth band  (FXL_RASTER_DEPTH_BYTES)
+ *   vertex_count * sizeof(fxl_raster_vertex)   per object (40 bytes a vertex)
+ *   and about 1.5 KiB of stack in fxl_raster_draw (clip polygons, a shading
+ *   batch). 240 x 240 RGB565 with B = 16: 7680 + 7680 bytes of band.
+ */
+#ifndef FXL_RASTER_H
+#define FXL_RASTER_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "fxl_display.h"
+#include "fxl_fixed.h"
+#include "fxl_light.h"
+
+/* Largest frame side, in pixels (keeps every edge product within 64 bits
+ * with the guard band, see fxl_raster_clip.c). */
+#define FXL_RASTER_MAX_DIM 4096
+
+/* Pixels between two perspective-correct interpolation points. */
+#define FXL_RASTER_SEG 16
+
+/* ---- 4x4 matrices --------------------------------------------------------- */
+
+/* Q16.16 entries, m[row][col]. */
+typedef struct {
+    fxl_fixed m[4][4];
+} fxl_mat4;
+
+void fxl_mat4_identity(fxl_mat4 *out);
+
+/* out = a * b. Each product is rounded to Q16.16 before the four are
+ * summed in 64 bits (so an entry is within 2 steps of the exact product),
+ * and the sum saturates to the Q16.16 range. out may alias a or b. */
+void fxl_mat4_mul(fxl_mat4 *out, const fxl_mat4 *a, const fxl_mat4 *b);
+
+/* out = m * v, rounded and saturated the same way. out may alias v. */
+void fxl_mat4_apply(const fxl_mat4 *m, const fxl_vec4 *v, fxl_vec4 *out);
+
+/* out = m * (p, 1), the x y z of it (w dropped): an affine point. */
+void fxl_mat4_apply_point(const fxl_mat4 *m, const fxl_vec3 *p,
+                          fxl_vec3 *out);
+
+/* The matrix that carries normals with m (GL's inverse transpose of the
+ * upper 3x3), up to a positive scale: the cofactor matrix, sign-corrected
+ * for a mirroring m, scaled by a power of two so that each row's absolute
+ * sum is at most 1 (a normal never grows, so it never saturates). Only the
+ * direction of a transformed normal is meaningful; fxl_shade normalises.
+ * Rows 3 and column 3 of out are zero. A singular m gives the zero matrix
+ * (every normal becomes zero: no diffuse or specular light). */
+void fxl_mat4_normal_matrix(const fxl_mat4 *m, fxl_mat4 *out);
+
+/* ---- meshes ---------------------------------------------------------------- */
+
+typedef struct {
+    const fxl_vec3 *positions; /* object space, Q16.16 */
+    const fxl_vec3 *normals;   /* object space, any length (about 1 is best:
+                                  normals of length < 2^-8 lose precision) */
+    const fxl_color *colors;   /* per-vertex colour for colour material, or
+                                  NULL (1, 1, 1, 1) */
+    const uint16_t *indices;   /* 3 per triangle, counter-clockwise = front */
+    uint32_t vertex_count;     /* 1..65536 */
+    uint32_t triangle_count;
+} fxl_mesh;
+
+/* Per-vertex results of the vertex pass (the caller's RAM; read nothing
+ * from it). */
+typedef struct {
+    fxl_fixed clip[4];  /* clip-space x y z w */
+    int32_t sx, sy;     /* screen position, 1/16 pixel (when out == 0) */
+    uint16_t sz;        /* depth 0..65535 (when out == 0) */
+    uint8_t out;        /* clip planes the vertex is outside of (bits) */
+    uint8_t pad;
+    uint16_t col[2][3]; /* Gouraud: lit front / back colour, 0..65535 */
+} fxl_raster_vertex;
+
+/* One mesh placed in the scene. */
+typedef struct {
+    const fxl_mesh *mesh;
+    fxl_mat4 modelview;        /* object -> eye space */
+    fxl_raster_vertex *work;   /* mesh->vertex_count entries */
+} fxl_raster_object;
+
+/* ---- the renderer ------------------------------------------------------ */
+
+typedef enum {
+    FXL_SHADE_FLAT = 0,    /* lit once per triangle: at its centroid, with
+                              its geometric normal (turned to agree with
+                              its vertex normals); GL lights the provoking
+                              vertex instead */
+    FXL_SHADE_GOURAUD = 1, /* lit per vertex (once per frame), colours
+                              interpolated */
+    FXL_SHADE_PIXEL = 2    /* eye position, normal and vertex colour
+                              interpolated, fxl_shade per visible pixel */
+} fxl_shading;
+
+typedef struct {
+    int width, height;        /* 1..FXL_RASTER_MAX_DIM */
+    int band_height;          /* lines per band, 1..height */
+    fxl_pixel_format format;  /* FXL_PIXEL_RGB888 or FXL_PIXEL_RGB565 */
+    fxl_shading shading;
+    int dither;               /* 1: 4x4 ordered (Bayer) dither for RGB565,
+                                 in screen coordinates (bands do not change
+                                 the pattern); ignored for RGB888 */
+    int cull;                 /* 1: back faces are dropped; 0: they are
+                                 drawn with the back colour (fxl_shade's
+                                 `back`: the back material lit with -n when
+                                 the program is two-sided, else the front
+                                 colour) */
+    fxl_color background;     /* Q16.16, each channel clamped to [0, 1] */
+    fxl_mat4 projection;      /* eye -> clip space */
+} fxl_raster_config;
+
+/* Internal layout: read nothing from it. */
+typedef struct {
+    fxl_raster_config cfg;
+    void *pixels;      /* colour band, cfg.width * cfg.band_height pixels */
+    uint16_t *depth;   /* depth band, cfg.width * cfg.band_height */
+    uint32_t bg565;    /* background as RGB565 */
+    uint8_t bg888[3];  /* background as RGB888 */
+} fxl_raster;
+
+#define FXL_RASTER_BAND_BYTES(width, band_height, format)                  \
+    ((size_t)(width) * (size_t)(band_height) *                             \
+     ((format) == FXL_PIXEL_RGB565 ? 2u : 3u))
+#define FXL_RASTER_DEPTH_BYTES(width, band_height)                         \
+    ((size_t)(width) * (size_t)(band_height) * 2u)
+
+/* Checks the configuration and keeps it with the two band buffers: pixels
+ * (FXL_RASTER_BAND_BYTES, aligned for uint16_t) and depth
+ * (FXL_RASTER_DEPTH_BYTES). Errors: FXL_ERR_NULL, FXL_ERR_RANGE (size, band
+ * height), FXL_ERR_ENUM (format, shading). */
+fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
+                           void *pixels, uint16_t *depth);
+
+/* Renders one frame of `count` objects lit by `prog` and hands each band
+ * to flush(user, 0, y0, width - 1, y1, pixels), top band first.
+ * Returns 0 when the whole frame was flushed; a negative fxl_status before
+ * any flush for bad arguments (FXL_ERR_NULL; FXL_ERR_RANGE for a vertex
+ * count outside 1..65536 or an index >= vertex_count); or the nonzero value
+ * flush returned, which ends the frame (return a positive value from flush
+ * to tell an abort from an error). */
+int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
+                    const fxl_raster_object *objects, size_t count,
+                    fxl_flush_fn flush, void *user);
+
+/* ---- pixel output (also used by drivers and tests) ------------------------ */
+
+/* A Q16.16 channel in [0, 1] (clamped) to 8 bits, rounded to nearest. */
+uint8_t fxl_channel8(fxl_fixed c);
+
+/* A Q16.16 colour (channels clamped to [0, 1]) to RGB565, each channel
+ * rounded to nearest; with dither != 0 the 4x4 Bayer threshold of screen
+ * pixel (x, y) replaces the rounding, so a 4x4 tile's average equals the
+ * colour to within 1/32 of a 5-bit (1/64 of the 6-bit) step. */
+uint16_t fxl_rgb565(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither, int x,
+                    int y);
+
+#endif /* FXL_RASTER_H */

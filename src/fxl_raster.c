@@ -1,0 +1,351 @@
+/*
+ * fxl_raster.c - the frame: checking the set-up, the vertex pass, and the
+ * band loop that clips, shades and rasterises each triangle touching a band
+ * and hands the band to the flush callback.
+ */
+#include "fxl_raster_internal.h"
+
+/* Vertices lit per fxl_shade_batch call in the Gouraud vertex pass (stack:
+ * 72 bytes a vertex). */
+#define SHADE_BATCH 8
+
+fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
+                           void *pixels, uint16_t *depth)
+{
+    if (r == 0 || cfg == 0 || pixels == 0 || depth == 0)
+        return FXL_ERR_NULL;
+    if (cfg->width < 1 || cfg->width > FXL_RASTER_MAX_DIM ||
+        cfg->height < 1 || cfg->height > FXL_RASTER_MAX_DIM ||
+        cfg->band_height < 1 || cfg->band_height > cfg->height)
+        return FXL_ERR_RANGE;
+    if ((cfg->format != FXL_PIXEL_RGB888 && cfg->format != FXL_PIXEL_RGB565) ||
+        (cfg->shading != FXL_SHADE_FLAT && cfg->shading != FXL_SHADE_GOURAUD &&
+         cfg->shading != FXL_SHADE_PIXEL))
+        return FXL_ERR_ENUM;
+    r->cfg = *cfg;
+    r->pixels = pixels;
+    r->depth = depth;
+    r->bg565 = fxl_rgb565(cfg->background.r, cfg->background.g,
+                          cfg->background.b, 0, 0, 0);
+    r->bg888[0] = fxl_channel8(cfg->background.r);
+    r->bg888[1] = fxl_channel8(cfg->background.g);
+    r->bg888[2] = fxl_channel8(cfg->background.b);
+    return FXL_OK;
+}
+
+/* An object with its derived per-frame matrix. */
+typedef struct {
+    const fxl_raster_object *o;
+    fxl_mat4 normal;
+} obj_ctx;
+
+static uint16_t col16(fxl_fixed c)
+{
+    return (uint16_t)(c < 0 ? 0 : c > 65535 ? 65535 : c);
+}
+
+static void vertex_pass(const fxl_raster *r, const fxl_program *prog,
+                        const obj_ctx *oc)
+{
+    const fxl_mesh *m = oc->o->mesh;
+    fxl_raster_vertex *wk = oc->o->work;
+    uint32_t i, j;
+
+    for (i = 0; i < m->vertex_count; i++) {
+        fxl_vec3 eye;
+        fxl_vec4 e4, c4;
+        int32_t x, y, z;
+
+        fxl_mat4_apply_point(&oc->o->modelview, &m->positions[i], &eye);
+        e4.x = eye.x;
+        e4.y = eye.y;
+        e4.z = eye.z;
+        e4.w = FXL_ONE;
+        fxl_mat4_apply(&r->cfg.projection, &e4, &c4);
+        wk[i].clip[0] = c4.x;
+        wk[i].clip[1] = c4.y;
+        wk[i].clip[2] = c4.z;
+        wk[i].clip[3] = c4.w;
+        wk[i].out = (uint8_t)fxl_clip_outcode(wk[i].clip);
+        wk[i].pad = 0;
+        wk[i].sx = wk[i].sy = 0;
+        wk[i].sz = 0;
+        if (wk[i].out == 0) {
+            fxl_project(r, wk[i].clip, &x, &y, &z);
+            wk[i].sx = x;
+            wk[i].sy = y;
+            wk[i].sz = (uint16_t)z;
+        }
+    }
+    if (r->cfg.shading != FXL_SHADE_GOURAUD)
+        return;
+    /* Gouraud: every vertex lit once per frame, a batch at a time. */
+    for (i = 0; i < m->vertex_count; i += SHADE_BATCH) {
+        fxl_vec3 pos[SHADE_BATCH], nrm[SHADE_BATCH];
+        fxl_color front[SHADE_BATCH], back[SHADE_BATCH];
+        uint32_t n = m->vertex_count - i < SHADE_BATCH ? m->vertex_count - i
+                                                       : SHADE_BATCH;
+        for (j = 0; j < n; j++) {
+            fxl_mat4_apply_point(&oc->o->modelview, &m->positions[i + j],
+                                 &pos[j]);
+            fxl_mat4_apply_point(&oc->normal, &m->normals[i + j], &nrm[j]);
+        }
+        fxl_shade_batch(prog, n, pos, nrm, m->colors ? &m->colors[i] : 0,
+                        front, back);
+        for (j = 0; j < n; j++) {
+            fxl_raster_vertex *v = &wk[i + j];
+            v->col[0][0] = col16(front[j].r);
+            v->col[0][1] = col16(front[j].g);
+            v->col[0][2] = col16(front[j].b);
+            v->col[1][0] = col16(back[j].r);
+            v->col[1][1] = col16(back[j].g);
+            v->col[1][2] = col16(back[j].b);
+        }
+    }
+}
+
+static int64_t abs64(int64_t v)
+{
+    return v < 0 ? -v : v;
+}
+
+/* Shifts the three int64 values right until each is below 2^lim. */
+static void fit3(int64_t v[3], int lim)
+{
+    int64_t mx = abs64(v[0]);
+
+    if (abs64(v[1]) > mx)
+        mx = abs64(v[1]);
+    if (abs64(v[2]) > mx)
+        mx = abs64(v[2]);
+    while (mx >= ((int64_t)1 << lim)) {
+        mx >>= 1;
+        v[0] >>= 1;
+        v[1] >>= 1;
+        v[2] >>= 1;
+    }
+}
+
+/* Flat shading: the triangle lit once at its centroid with its geometric
+ * normal, turned to agree with the sum of its vertex normals (so a mesh
+ * wound the other way round is still lit on the side its normals say). */
+static void flat_colors(const fxl_tri_ctx *c, const obj_ctx *oc,
+                        const uint32_t idx[3], fxl_color out[2])
+{
+    const fxl_mesh *m = oc->o->mesh;
+    fxl_vec3 p[3], n[3], cen, fn;
+    fxl_color vc;
+    int64_t e1[3], e2[3], cr[3], ns[3], dot;
+    int k;
+
+    for (k = 0; k < 3; k++) {
+        fxl_mat4_apply_point(&oc->o->modelview, &m->positions[idx[k]], &p[k]);
+        fxl_mat4_apply_point(&oc->normal, &m->normals[idx[k]], &n[k]);
+    }
+    e1[0] = (int64_t)p[1].x - p[0].x;
+    e1[1] = (int64_t)p[1].y - p[0].y;
+    e1[2] = (int64_t)p[1].z - p[0].z;
+    e2[0] = (int64_t)p[2].x - p[0].x;
+    e2[1] = (int64_t)p[2].y - p[0].y;
+    e2[2] = (int64_t)p[2].z - p[0].z;
+    fit3(e1, 30);
+    fit3(e2, 30);
+    cr[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    cr[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    cr[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    ns[0] = (int64_t)n[0].x + n[1].x + n[2].x;
+    ns[1] = (int64_t)n[0].y + n[1].y + n[2].y;
+    ns[2] = (int64_t)n[0].z + n[1].z + n[2].z;
+    fit3(cr, 30);
+    if (cr[0] == 0 && cr[1] == 0 && cr[2] == 0) {
+        /* degenerate in eye space: the vertex normals' mean */
+        cr[0] = ns[0];
+        cr[1] = ns[1];
+        cr[2] = ns[2];
+        fit3(cr, 30);
+    }
+    fit3(ns, 30);
+    dot = cr[0] * ns[0] + cr[1] * ns[1] + cr[2] * ns[2];
+    if (dot < 0) {
+        cr[0] = -cr[0];
+        cr[1] = -cr[1];
+        cr[2] = -cr[2];
+    }
+    fn.x = (fxl_fixed)cr[0];
+    fn.y = (fxl_fixed)cr[1];
+    fn.z = (fxl_fixed)cr[2];
+    cen.x = (fxl_fixed)(((int64_t)p[0].x + p[1].x + p[2].x) / 3);
+    cen.y = (fxl_fixed)(((int64_t)p[0].y + p[1].y + p[2].y) / 3);
+    cen.z = (fxl_fixed)(((int64_t)p[0].z + p[1].z + p[2].z) / 3);
+    if (m->colors) {
+        const fxl_color *a = &m->colors[idx[0]], *b = &m->colors[idx[1]],
+                        *d = &m->colors[idx[2]];
+        vc.r = (fxl_fixed)(((int64_t)a->r + b->r + d->r) / 3);
+        vc.g = (fxl_fixed)(((int64_t)a->g + b->g + d->g) / 3);
+        vc.b = (fxl_fixed)(((int64_t)a->b + b->b + d->b) / 3);
+        vc.a = (fxl_fixed)(((int64_t)a->a + b->a + d->a) / 3);
+    }
+    fxl_shade(c->prog, &cen, &fn, m->colors ? &vc : 0, &out[0], &out[1]);
+}
+
+/* The clip vertex of mesh vertex i with the shading mode's varyings. */
+static void make_cvert(const fxl_raster *r, const obj_ctx *oc, uint32_t i,
+                       fxl_cvert *cv)
+{
+    const fxl_mesh *m = oc->o->mesh;
+    const fxl_raster_vertex *w = &oc->o->work[i];
+    int k;
+
+    for (k = 0; k < 4; k++)
+        cv->clip[k] = w->clip[k];
+    for (k = 0; k < FXL_RV_MAX; k++)
+        cv->v[k] = 0;
+    if (r->cfg.shading == FXL_SHADE_GOURAUD) {
+        for (k = 0; k < 3; k++) {
+            cv->v[k] = w->col[0][k];
+            cv->v[3 + k] = w->col[1][k];
+        }
+    } else if (r->cfg.shading == FXL_SHADE_PIXEL) {
+        fxl_vec3 p, n;
+        fxl_mat4_apply_point(&oc->o->modelview, &m->positions[i], &p);
+        fxl_mat4_apply_point(&oc->normal, &m->normals[i], &n);
+        cv->v[0] = p.x;
+        cv->v[1] = p.y;
+        cv->v[2] = p.z;
+        cv->v[3] = n.x;
+        cv->v[4] = n.y;
+        cv->v[5] = n.z;
+        if (m->colors) {
+            cv->v[6] = m->colors[i].r;
+            cv->v[7] = m->colors[i].g;
+            cv->v[8] = m->colors[i].b;
+        }
+    }
+}
+
+static void to_svert(const fxl_raster *r, const fxl_cvert *cv, int nv,
+                     fxl_svert *sv)
+{
+    int k;
+
+    fxl_project(r, cv->clip, &sv->x, &sv->y, &sv->z);
+    sv->w = cv->clip[3];
+    for (k = 0; k < nv; k++)
+        sv->v[k] = cv->v[k];
+}
+
+static void draw_triangle(fxl_tri_ctx *c, const obj_ctx *oc,
+                          const uint32_t idx[3])
+{
+    const fxl_raster *r = c->r;
+    const fxl_raster_vertex *w = oc->o->work;
+    unsigned o0 = w[idx[0]].out, o1 = w[idx[1]].out, o2 = w[idx[2]].out;
+    fxl_cvert poly[3 + FXL_CLIP_PLANES], tmp[3 + FXL_CLIP_PLANES];
+    fxl_svert s[3 + FXL_CLIP_PLANES];
+    int k, n;
+
+    if (o0 & o1 & o2)
+        return; /* all outside one plane */
+    if ((o0 | o1 | o2) == 0) {
+        /* not clipped: reject a triangle outside the band cheaply */
+        int32_t ymin = w[idx[0]].sy, ymax = ymin;
+        for (k = 1; k < 3; k++) {
+            if (w[idx[k]].sy < ymin)
+                ymin = w[idx[k]].sy;
+            if (w[idx[k]].sy > ymax)
+                ymax = w[idx[k]].sy;
+        }
+        if (ymax < 16 * c->y0 + 8 || ymin > 16 * c->y1 + 8)
+            return;
+    }
+    if (r->cfg.shading == FXL_SHADE_FLAT)
+        flat_colors(c, oc, idx, c->flat);
+    for (k = 0; k < 3; k++)
+        make_cvert(r, oc, idx[k], &poly[k]);
+    if ((o0 | o1 | o2) == 0) {
+        for (k = 0; k < 3; k++) {
+            const fxl_raster_vertex *v = &w[idx[k]];
+            int j;
+            s[k].x = v->sx;
+            s[k].y = v->sy;
+            s[k].z = v->sz;
+            s[k].w = v->clip[3];
+            for (j = 0; j < c->nv; j++)
+                s[k].v[j] = poly[k].v[j];
+        }
+        fxl_raster_triangle(c, &s[0], &s[1], &s[2]);
+        return;
+    }
+    n = fxl_clip_polygon(poly, 3, o0 | o1 | o2, c->nv, tmp);
+    for (k = 0; k < n; k++)
+        to_svert(r, &poly[k], c->nv, &s[k]);
+    /* a convex polygon as a fan; facing is the same for every piece */
+    for (k = 1; k + 1 < n; k++)
+        fxl_raster_triangle(c, &s[0], &s[k], &s[k + 1]);
+}
+
+int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
+                    const fxl_raster_object *objects, size_t count,
+                    fxl_flush_fn flush, void *user)
+{
+    fxl_tri_ctx c;
+    size_t o;
+    int y0;
+
+    if (r == 0 || prog == 0 || flush == 0 || (objects == 0 && count > 0))
+        return FXL_ERR_NULL;
+    for (o = 0; o < count; o++) {
+        const fxl_mesh *m = objects[o].mesh;
+        uint32_t i;
+        if (m == 0 || objects[o].work == 0 || m->positions == 0 ||
+            m->normals == 0 || (m->indices == 0 && m->triangle_count > 0))
+            return FXL_ERR_NULL;
+        if (m->vertex_count < 1 || m->vertex_count > 65536u)
+            return FXL_ERR_RANGE;
+        for (i = 0; i < 3 * m->triangle_count; i++)
+            if (m->indices[i] >= m->vertex_count)
+                return FXL_ERR_RANGE;
+    }
+
+    c.r = r;
+    c.prog = prog;
+    c.nv = r->cfg.shading == FXL_SHADE_GOURAUD ? 6
+           : r->cfg.shading == FXL_SHADE_PIXEL ? 9
+                                               : 0;
+    for (o = 0; o < count; o++) {
+        obj_ctx oc;
+        oc.o = &objects[o];
+        fxl_mat4_normal_matrix(&objects[o].modelview, &oc.normal);
+        vertex_pass(r, prog, &oc);
+    }
+
+    for (y0 = 0; y0 < r->cfg.height; y0 += r->cfg.band_height) {
+        int y1 = y0 + r->cfg.band_height - 1, rc;
+
+        if (y1 > r->cfg.height - 1)
+            y1 = r->cfg.height - 1;
+        c.y0 = y0;
+        c.y1 = y1;
+        fxl_clear_band(r, y0, y1);
+        for (o = 0; o < count; o++) {
+            const fxl_mesh *m = objects[o].mesh;
+            obj_ctx oc;
+            uint32_t t;
+
+            oc.o = &objects[o];
+            fxl_mat4_normal_matrix(&objects[o].modelview, &oc.normal);
+            c.has_vcolor = m->colors != 0;
+            for (t = 0; t < m->triangle_count; t++) {
+                uint32_t idx[3];
+                idx[0] = m->indices[3 * t];
+                idx[1] = m->indices[3 * t + 1];
+                idx[2] = m->indices[3 * t + 2];
+                draw_triangle(&c, &oc, idx);
+            }
+        }
+        rc = flush(user, 0, y0, r->cfg.width - 1, y1, r->pixels);
+        if (rc != 0)
+            return rc;
+    }
+    return 0;
+}

@@ -1,0 +1,118 @@
+/*
+ * fxl_raster_clip.c - clipping in clip space and the viewport transform.
+ *
+ * A triangle that crosses the near plane is cut there (Sutherland-Hodgman)
+ * into a polygon of up to 4 vertices, which the caller draws as a fan: it
+ * is never dropped, and no vertex with w <= 0 is ever divided by (which
+ * would wrap it to the other side of the screen). The far plane, w >= 2^-10
+ * and a guard band of FXL_GUARD times the viewport on each side are clipped
+ * the same way; the guard band only bounds the integer ranges of the edge
+ * functions, it is invisible (it lies outside the screen).
+ */
+#include "fxl_raster_internal.h"
+
+/* Signed distance of clip position c to plane `bit` (>= 0: inside). */
+static int64_t plane_dist(const fxl_fixed c[4], unsigned bit)
+{
+    int64_t x = c[0], y = c[1], z = c[2], w = c[3];
+
+    switch (bit) {
+    case FXL_CLIP_NEAR:
+        return z + w;
+    case FXL_CLIP_FAR:
+        return w - z;
+    case FXL_CLIP_W:
+        return w - FXL_W_MIN;
+    case FXL_CLIP_LEFT:
+        return x + FXL_GUARD * w;
+    case FXL_CLIP_RIGHT:
+        return FXL_GUARD * w - x;
+    case FXL_CLIP_BOTTOM:
+        return y + FXL_GUARD * w;
+    default: /* FXL_CLIP_TOP */
+        return FXL_GUARD * w - y;
+    }
+}
+
+unsigned fxl_clip_outcode(const fxl_fixed c[4])
+{
+    unsigned bit, out = 0;
+
+    for (bit = 1; bit < (1u << FXL_CLIP_PLANES); bit <<= 1)
+        if (plane_dist(c, bit) < 0)
+            out |= bit;
+    return out;
+}
+
+/* The point where the edge from `in` (d_in >= 0) to `out` (d_out < 0)
+ * crosses the plane: t = d_in / (d_in - d_out) in Q2.30, then every
+ * coordinate and varying moves by t of its difference (< 2^33, so the
+ * product stays below 2^63). */
+static void intersect(const fxl_cvert *in, const fxl_cvert *out, int64_t d_in,
+                      int64_t d_out, int nv, fxl_cvert *res)
+{
+    int64_t den = d_in - d_out, t;
+    int k;
+
+    while (den >= ((int64_t)1 << 32)) {
+        den >>= 1;
+        d_in >>= 1;
+    }
+    if (den <= 0)
+        den = 1;
+    t = (d_in * ((int64_t)1 << 30)) / den;
+    for (k = 0; k < 4; k++)
+        res->clip[k] = fxl_sat32(
+            in->clip[k] +
+            fxl_rshift_round64(((int64_t)out->clip[k] - in->clip[k]) * t, 30));
+    for (k = 0; k < nv; k++)
+        res->v[k] = fxl_sat32(
+            in->v[k] +
+            fxl_rshift_round64(((int64_t)out->v[k] - in->v[k]) * t, 30));
+}
+
+int fxl_clip_polygon(fxl_cvert *poly, int n, unsigned planes, int nv,
+                     fxl_cvert *tmp)
+{
+    unsigned bit;
+
+    for (bit = 1; bit < (1u << FXL_CLIP_PLANES) && n > 0; bit <<= 1) {
+        int i, m = 0;
+
+        if (!(planes & bit))
+            continue;
+        for (i = 0; i < n; i++) {
+            const fxl_cvert *cur = &poly[i], *nxt = &poly[(i + 1) % n];
+            int64_t dc = plane_dist(cur->clip, bit);
+            int64_t dn = plane_dist(nxt->clip, bit);
+
+            if (dc >= 0)
+                tmp[m++] = *cur;
+            if ((dc >= 0) != (dn >= 0)) {
+                if (dc >= 0)
+                    intersect(cur, nxt, dc, dn, nv, &tmp[m++]);
+                else
+                    intersect(nxt, cur, dn, dc, nv, &tmp[m++]);
+            }
+        }
+        for (i = 0; i < m; i++)
+            poly[i] = tmp[i];
+        n = m;
+    }
+    return n;
+}
+
+void fxl_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
+                 int32_t *y, int32_t *z)
+{
+    int64_t w = c[3] > 0 ? c[3] : 1;
+    int64_t hw = (int64_t)r->cfg.width * 8, hh = (int64_t)r->cfg.height * 8;
+    int64_t d;
+
+    /* x/w in [-G, G] after clipping: |result| < 2^19 */
+    *x = (int32_t)(hw + fxl_floor_div(2 * c[0] * hw + w, 2 * w));
+    *y = (int32_t)(hh - fxl_floor_div(2 * c[1] * hh + w, 2 * w));
+    /* window depth (z/w + 1) / 2 in 0..65535 */
+    d = fxl_floor_div(((int64_t)c[2] + w) * 65535 + w, 2 * w);
+    *z = (int32_t)(d < 0 ? 0 : d > 65535 ? 65535 : d);
+}

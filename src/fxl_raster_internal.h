@@ -1,0 +1,109 @@
+/*
+ * fxl_raster_internal.h - what the renderer's files share.
+ *
+ * Number formats:
+ *   clip/eye coordinates     Q16.16 (fxl_fixed)
+ *   screen x, y              integer 1/16 pixel ("Q.4"), pixel centre of
+ *                            pixel (px, py) at (16 px + 8, 16 py + 8)
+ *   depth                    0..65535 (window z of GL's [0, 1] range)
+ *   barycentric weights      Q2.30
+ *   perspective weights      Q2.30, w_min / w_i (1.0 for the nearest vertex)
+ */
+#ifndef FXL_RASTER_INTERNAL_H
+#define FXL_RASTER_INTERNAL_H
+
+#include "fxl_internal.h"
+#include "fixlight/fxl_raster.h"
+
+/* Varyings a clipped vertex carries: Gouraud 6 (front rgb, back rgb),
+ * per-pixel 9 (eye xyz, normal xyz, vertex colour rgb). */
+#define FXL_RV_MAX 9
+
+/* Clip planes (outcode bits). The guard band keeps projected coordinates
+ * within (FXL_GUARD + 1) * FXL_RASTER_MAX_DIM * 8 < 2^19 sixteenths of a
+ * pixel, so edge functions (products of two such differences) stay below
+ * 2^41. */
+#define FXL_CLIP_NEAR 0x01u   /* z >= -w */
+#define FXL_CLIP_FAR 0x02u    /* z <= w */
+#define FXL_CLIP_W 0x04u      /* w >= FXL_W_MIN (also for odd projections) */
+#define FXL_CLIP_LEFT 0x08u   /* x >= -G w */
+#define FXL_CLIP_RIGHT 0x10u  /* x <= G w */
+#define FXL_CLIP_BOTTOM 0x20u /* y >= -G w */
+#define FXL_CLIP_TOP 0x40u    /* y <= G w */
+#define FXL_CLIP_PLANES 7
+#define FXL_GUARD 8
+#define FXL_W_MIN 64 /* 2^-10 in Q16.16 */
+
+/* A vertex in clip space with its varyings (clipping works on these). */
+typedef struct {
+    fxl_fixed clip[4];
+    int32_t v[FXL_RV_MAX];
+} fxl_cvert;
+
+/* A projected vertex, ready for the rasteriser. */
+typedef struct {
+    int32_t x, y;   /* 1/16 pixel */
+    int32_t z;      /* 0..65535 */
+    fxl_fixed w;    /* clip w, > 0 */
+    int32_t v[FXL_RV_MAX];
+} fxl_svert;
+
+/* What a triangle's pixels get. */
+typedef struct {
+    const fxl_raster *r;
+    const fxl_program *prog;
+    int y0, y1;               /* rows of the band, inclusive */
+    int nv;                   /* varyings to interpolate */
+    fxl_color flat[2];        /* FXL_SHADE_FLAT: front, back colour */
+    int has_vcolor;           /* per-pixel: v[6..8] is a vertex colour */
+} fxl_tri_ctx;
+
+/* Outcode of a clip-space position. */
+unsigned fxl_clip_outcode(const fxl_fixed c[4]);
+
+/* Clips the convex polygon poly[0..n-1] against the planes in `planes`
+ * (in place; poly needs room for n + FXL_CLIP_PLANES vertices, tmp as
+ * many). New vertices are interpolated from the inside vertex towards the
+ * outside one, so two triangles sharing a clipped edge get the same point.
+ * Returns the vertex count left (0 when nothing is inside). */
+int fxl_clip_polygon(fxl_cvert *poly, int n, unsigned planes, int nv,
+                     fxl_cvert *tmp);
+
+/* Viewport transform of a clip position with w > 0: x, y in 1/16 pixel,
+ * z 0..65535. Used for both cached and clipped vertices, so a vertex
+ * projects to the same point whichever way it is reached. */
+void fxl_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
+                 int32_t *y, int32_t *z);
+
+/* Rasterises one projected triangle into the band (culling, fill rule,
+ * depth test, shading). */
+void fxl_raster_triangle(const fxl_tri_ctx *t, const fxl_svert *a,
+                         const fxl_svert *b, const fxl_svert *c);
+
+/* Stores a Q16.16 colour at element i of the band, which is screen pixel
+ * (x, y) (for the dither pattern). */
+void fxl_put_pixel(const fxl_raster *r, size_t i, int x, int y, fxl_fixed cr,
+                   fxl_fixed cg, fxl_fixed cb);
+
+/* Fills the band (rows y0..y1) with the background and the far depth. */
+void fxl_clear_band(const fxl_raster *r, int y0, int y1);
+
+/* floor(a / b) and ceil(a / b), b > 0. */
+static inline int64_t fxl_floor_div(int64_t a, int64_t b)
+{
+    int64_t q = a / b;
+    return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+static inline int64_t fxl_ceil_div(int64_t a, int64_t b)
+{
+    int64_t q = a / b;
+    return (a % b != 0 && a > 0) ? q + 1 : q;
+}
+
+static inline int32_t fxl_sat32(int64_t v)
+{
+    return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (int32_t)v;
+}
+
+#endif
