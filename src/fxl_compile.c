@@ -258,9 +258,10 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
         prog->base32[c] = (int32_t)fxl_rshift_round64(base[0][c], 34 - mant_bits);
     if (prog->ngroups == 1 && prog->acc_frac >= 48)
         prog->flags |= FXL_PG_SIMPLE_OUT;
-    /* 32-bit accumulators at 2^(mant_bits - 2) keep Q16.16 precision when
-     * every colour value is below 1024 */
-    if (prog->ngroups == 1 && !st->two_side && mant_bits >= 18)
+    /* 32-bit accumulators at 2^(mant_bits - 2) keep 4 bits below Q16.16
+     * (so truncated products cost under 0.001/255) when every colour value
+     * is below 64 */
+    if (prog->ngroups == 1 && !st->two_side && mant_bits >= 22)
         prog->flags |= FXL_PG_SIMPLE;
     for (f = 0; f < 2; f++)
         for (c = 0; c < 3; c++) {

@@ -33,7 +33,7 @@ typedef struct {
     int e;
 } fxl_ufloat;
 
-extern const uint32_t fxl_log_table[(1 << FXL_POW_LOG_BITS) + 1];
+extern const uint32_t fxl_log_table[(1 << FXL_POW_LOG_BITS) + 2];
 extern const uint32_t fxl_exp_table[(1 << FXL_POW_EXP_BITS) + 1];
 extern const uint32_t fxl_rsqrt_table[49];
 extern const uint32_t fxl_recip_table[33];

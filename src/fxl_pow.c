@@ -12,7 +12,8 @@
  */
 #include "fxl_internal.h"
 
-#define LOG_FB (29 - FXL_POW_LOG_BITS) /* fraction bits below a log index */
+#define LOG_FB (30 - FXL_POW_LOG_BITS) /* fraction bits below a log index */
+#define EXP_DS (15 - FXL_POW_EXP_BITS) /* shift of an exp table difference */
 
 int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
 {
@@ -28,22 +29,20 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
     if (x >= FXL_Q30_ONE)
         return FXL_Q30_ONE;
 
-    /* m = x * 2^k in [2^29, 2^30); m = 2^29 taken as 2^30 with k + 1. */
-    k = fxl_clz32((uint32_t)x) - 2;
+    /* x = m/2^31 * 2^-k with m in [2^30, 2^31), k in 0..29 */
+    k = fxl_clz32((uint32_t)x) - 1;
     m = (uint32_t)x << k;
-    if (m == (1u << 29)) {
-        m = 1u << 30;
-        k++;
-    }
-    d = (1u << 30) - m; /* 1 - m in Q2.30, [0, 2^29) */
+    k--;
+    d = (1u << 31) - m; /* 1 - m in Q1.31, (0, 2^30] */
     i = d >> LOG_FB;
     f = d & ((1u << LOG_FB) - 1);
-    /* (signed 32x32 products throughout: one SMULL each on Cortex-M) */
+    /* H by linear interpolation (signed 32x32 products throughout: one SMULL
+     * each on Cortex-M) */
     h = fxl_log_table[i] +
         (uint32_t)(int32_t)(((int64_t)(int32_t)(fxl_log_table[i + 1] - fxl_log_table[i]) *
                              (int32_t)f) >> LOG_FB);
     /* -log2 x = k + d * H in Q5.26 (k <= 29: below 2^31) */
-    nlog = (int32_t)((uint32_t)k << 26) + (int32_t)(((uint64_t)d * h) >> 34);
+    nlog = (int32_t)((uint32_t)k << 26) + (int32_t)(((uint64_t)d * h) >> 35);
     /* -s log2 x in Q22.42 (s <= 2^23 in Q16.16: the product stays below 2^54) */
     p = (int64_t)nlog * s;
     k = (int)(p >> 42);
@@ -52,9 +51,11 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
     g = (uint32_t)(p >> 10); /* the fraction, Q0.32 */
     i = g >> (32 - FXL_POW_EXP_BITS);
     f = (g >> (16 - FXL_POW_EXP_BITS)) & 0xffffu; /* 16 bits of position */
+    /* neighbouring entries differ by less than 2^(31 - EXP_BITS): shifted
+     * down to 16 bits, the difference times the 16-bit position fits a
+     * 32-bit product (and keeps 2^-16 of the step) */
     h = fxl_exp_table[i] -
-        (uint32_t)(((int64_t)(int32_t)(fxl_exp_table[i] - fxl_exp_table[i + 1]) * (int32_t)f) >>
-                   16); /* Q1.31 */
+        ((((fxl_exp_table[i] - fxl_exp_table[i + 1]) >> EXP_DS) * f) >> (16 - EXP_DS));
     /* 2^-k * h in Q2.30, rounded */
     return (int32_t)((h + (1u << k)) >> (k + 1));
 }

@@ -366,8 +366,8 @@ static void finish(const fxl_program *p, shade_acc *a, unsigned f, const fxl_col
 }
 
 /* The common program (one face, one accumulator group, colour values below
- * 1024): each light's terms go straight into three 32-bit accumulators at
- * 2^(mant_bits - 2) (mant_bits >= 18: still finer than Q16.16), one high-
+ * 64): each light's terms go straight into three 32-bit accumulators at
+ * 2^(mant_bits - 2) (mant_bits >= 22: 4 bits finer than Q16.16), one high-
  * word multiply each (k * col < 2^58, so 25 terms stay below 2^31). Returns 0, having
  * written nothing, if a light's attenuation exceeds 1 at this vertex (the
  * general path handles that). */

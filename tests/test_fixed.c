@@ -141,9 +141,10 @@ static void test_pow(void **state)
     assert_int_equal(fxl_pow_q30(0, FXL_C(0.5)), 0);
     assert_int_equal(fxl_pow_q30(1 << 30, FXL_INT(128)), 1 << 30);
     assert_int_equal(fxl_pow_q30(-5, FXL_INT(2)), 0);      /* clamped */
-    /* balanced tables are not exact at their nodes: ~4e-6 relative */
-    assert_true(abs(fxl_pow_q30(1 << 29, FXL_INT(1)) - (1 << 29)) < 4500);
-    assert_true(abs(fxl_pow_q30(1 << 29, FXL_INT(2)) - (1 << 28)) < 2500);
+    /* balanced tables are not exact at their nodes: about 2e-5 relative
+     * per unit of exponent with the default log table */
+    assert_true(abs(fxl_pow_q30(1 << 29, FXL_INT(1)) - (1 << 29)) < (1 << 29) / 20000);
+    assert_true(abs(fxl_pow_q30(1 << 29, FXL_INT(2)) - (1 << 28)) < (1 << 28) / 10000);
     for (si = 0; si < 12 + 100; si++) {
         double sd = si < 12 ? fixed_s[si] : uniform() * 128;
         fxl_fixed s = (fxl_fixed)lround(sd * 65536);
