@@ -1,15 +1,19 @@
 # fixlight - top-level build.
 #   make            build/libfixlight.a and build/host_sim
 #   make test       every test (unit, eval contract, accuracy budget, OSMesa)
-#   make check-nofloat   prove the library has no floating point (Cortex-M0+)
+#   make check-nofloat   prove the library has no floating point (every core)
 # Per-area rules live in mk/*.mk; each adds its test runners to TESTS.
+
+# Cross builds (make CROSS_COMPILE=arm-none-eabi- MCU=cortex-m4): mk/cross.mk
+# sets BUILD, CC, AR and MCU_CFLAGS first; without MCU it changes nothing.
+include mk/cross.mk
 
 CC      ?= cc
 BUILD   ?= build
 OPT     ?= -O2
 WARN    := -std=c99 -pedantic -Wall -Wextra -Werror -Wundef -Wshadow
 CFLAGS  ?=
-LIB_CFLAGS  = $(WARN) $(OPT) -Iinclude $(CFLAGS)
+LIB_CFLAGS  = $(WARN) $(OPT) -Iinclude $(MCU_CFLAGS) $(CFLAGS)
 HOST_CFLAGS = -std=c11 -Wall -Wextra -Werror $(OPT) -g -Iinclude -Ihost_sim -Itests -D_POSIX_C_SOURCE=200809L $(CFLAGS)
 HOST_LIBS   = -lm
 

@@ -13,6 +13,7 @@
  * and on the 32-bit targets; the file carries a size check that stops the
  * build if a target lays it out differently (or if the library changed
  * fxl_program since the file was generated: regenerate it then).
+ * --state-only writes just the state (which depends on no build option).
  * --state also writes `const fxl_state NAME_state` (the state it was compiled
  * from; the MCU self-test compiles it on the target and checks both light
  * identically). NAME defaults to the scene file's base name, made an
@@ -63,10 +64,12 @@ static const field prog_fields[] = {
     FLD(fxl_program, nlights, K_U8, 0, 0, 0),
     FLD(fxl_program, ngroups, K_U8, 0, 0, 0),
     FLD(fxl_program, acc_frac, K_I8, 0, 0, 0),
+    FLD(fxl_program, mant_bits, K_I8, 0, 0, 0),
     FLD(fxl_program, route, K_U8, 2, 3, 0),
     FLD(fxl_program, shininess, K_Q16, 2, 0, 0),
     FLD(fxl_program, alpha, K_Q16, 2, 0, 0),
     FLD(fxl_program, base, K_I64, 2, 3, 0),
+    FLD(fxl_program, base32, K_I32, 3, 0, 0),
     FLD(fxl_program, cm_base, K_I64, 2, 3, 0),
     SUB(fxl_program, light, fxl_program_light, light_prog_fields, FXL_MAX_LIGHTS),
     END};
@@ -95,6 +98,7 @@ static const field state_fields[] = {
     FLD(fxl_state, separate_specular, K_U8, 0, 0, 0),
     FLD(fxl_state, color_material, K_U8, 0, 0, 0),
     FLD(fxl_state, color_material_face, K_U8, 0, 0, 0),
+    FLD(fxl_state, normalize, K_U8, 0, 0, 0),
     SUB(fxl_state, material, fxl_material, material_fields, 2),
     SUB(fxl_state, light, fxl_light, light_fields, FXL_MAX_LIGHTS),
     END};
@@ -272,13 +276,15 @@ int compile_main(const char *prog, int argc, char **argv)
             name = argv[++i];
         else if (strcmp(argv[i], "--state") == 0)
             with_state = 1;
+        else if (strcmp(argv[i], "--state-only") == 0)
+            with_state = 2;
         else if (argv[i][0] != '-' && !in)
             in = argv[i];
         else
             in = NULL, i = argc + 1;
     }
     if (!in || i > argc) {
-        fprintf(stderr, "usage: %s compile SCENE_FILE [-o OUT.c] [--name NAME] [--state]\n", prog);
+        fprintf(stderr, "usage: %s compile SCENE_FILE [-o OUT.c] [--name NAME] [--state|--state-only]\n", prog);
         return 2;
     }
     if (!name) {
@@ -321,13 +327,25 @@ int compile_main(const char *prog, int argc, char **argv)
                " * set-up at run time (%u light%s compiled). */\n",
             in, name, (unsigned)pg.nlights, pg.nlights == 1 ? "" : "s");
     fputs("#include <stdint.h>\n#include \"fixlight/fixlight.h\"\n\n", o);
-    fprintf(o, "/* The library's fxl_program had this size and FXL_MAX_LIGHTS when this\n"
-               " * was generated; a different size means a different layout: regenerate. */\n"
-               "typedef char %s_layout_check[(sizeof(fxl_program) == %lu && FXL_MAX_LIGHTS == %d) ? 1 : -1];\n\n",
-            name, (unsigned long)sizeof(fxl_program), FXL_MAX_LIGHTS);
-    compile_emit_program(o, name, &pg);
+    if (with_state != 2) {
+        /* The program depends on the library's build options (FXL_MUL64 sets
+         * the accumulator scale, and is 0 by default on armv6-m) and layout:
+         * refuse to build against a library that differs from this one. */
+        fprintf(o, "/* Made for a library built with these options; a firmware whose build\n"
+                   " * differs (e.g. Cortex-M0/M0+, where FXL_MUL64 defaults to 0) needs a\n"
+                   " * host_sim built with the same options (CFLAGS=-DFXL_MUL64=0). */\n"
+                   "#if FXL_MAX_LIGHTS != %d || FXL_MUL64 != %d || FXL_ROUND != %d || FXL_RSQRT_STEPS != %d || \\\n"
+                   "    FXL_POW_LOG_BITS != %d || FXL_POW_EXP_BITS != %d\n"
+                   "#error \"%s: generated for other fixlight build options: regenerate with a matching host_sim\"\n"
+                   "#endif\n"
+                   "typedef char %s_layout_check[sizeof(fxl_program) == %lu ? 1 : -1];\n\n",
+                FXL_MAX_LIGHTS, FXL_MUL64, FXL_ROUND, FXL_RSQRT_STEPS, FXL_POW_LOG_BITS, FXL_POW_EXP_BITS,
+                name, name, (unsigned long)sizeof(fxl_program));
+        compile_emit_program(o, name, &pg);
+    }
     if (with_state) {
-        fputc('\n', o);
+        if (with_state != 2)
+            fputc('\n', o);
         compile_emit_state(o, name, &st);
     }
     if (fflush(o) != 0 || ferror(o) || (o != stdout && fclose(o) != 0)) {

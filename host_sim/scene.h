@@ -39,6 +39,53 @@ typedef struct {
     double attenuation[3];    /* k0 k1 k2 */
 } scene_light;
 
+/* ---- render statements (docs/render-scene.md); `eval` ignores them ---- */
+
+enum { /* scene_render.mesh */
+    SCENE_MESH_SPHERE = 0,
+    SCENE_MESH_HEMISPHERE = 1, /* open half sphere, y >= 0 */
+    SCENE_MESH_TORUS = 2,
+    SCENE_MESH_CUBE = 3,
+    SCENE_MESH_PLANE = 4,
+    SCENE_MESH_WAVE = 5,       /* open wavy sheet */
+    SCENE_MESH_OBJ = 6
+};
+
+enum { /* scene_render.colors: per-vertex colours (used by color_material) */
+    SCENE_COLORS_NONE = 0,     /* the OBJ file's vertex colours, if any */
+    SCENE_COLORS_NORMAL = 1,   /* 0.5 + 0.5 * object-space normal */
+    SCENE_COLORS_GRADIENT = 2  /* colour_a .. colour_b along an axis */
+};
+
+enum { SCENE_SHADE_FLAT = 0, SCENE_SHADE_GOURAUD = 1, SCENE_SHADE_PIXEL = 2 };
+enum { SCENE_PIXEL_RGB888 = 0, SCENE_PIXEL_RGB565 = 1 };
+
+#define SCENE_PATH_LEN 1024
+#define SCENE_MESH_PARAMS 4
+
+typedef struct {
+    int mesh;                          /* SCENE_MESH_*; default sphere */
+    double mesh_param[SCENE_MESH_PARAMS]; /* per kind, defaults filled in */
+    char obj_path[SCENE_PATH_LEN];     /* OBJ: as resolved against the
+                                          scene file's directory */
+    char mesh_where[SCENE_PATH_LEN + 32]; /* "FILE:LINE" of the mesh
+                                             statement, for OBJ messages */
+    int colors;                        /* SCENE_COLORS_* */
+    int color_axis;                    /* gradient: 0 x, 1 y, 2 z */
+    double color_a[4], color_b[4];
+    double model[16];                  /* object -> world, row-major
+                                          m[4 * row + col] */
+    double eye[3], target[3], up[3];   /* look-at camera */
+    double fovy, znear, zfar;          /* perspective: degrees, distances */
+    int width, height;                 /* image size */
+    double background[3];
+    int shading;                       /* SCENE_SHADE_* */
+    int pixel_format;                  /* SCENE_PIXEL_* */
+    int dither;
+    int band_height;                   /* lines; clamped to the height */
+    int cull;
+} scene_render;
+
 typedef struct {
     double model_ambient[4];
     int local_viewer;
@@ -48,6 +95,7 @@ typedef struct {
     int color_material_face; /* 1 front, 2 back, 3 both (fxl_face values) */
     scene_material material[2]; /* [0] front, [1] back */
     scene_light light[SCENE_MAX_LIGHTS];
+    scene_render render;
 } scene;
 
 /* One line of a samples file: X Y Z NX NY NZ [R G B A]. The colour is the
@@ -59,7 +107,11 @@ typedef struct {
     double color[4];
 } scene_sample;
 
-/* GL's defaults (scene-format.md's table). */
+/* GL's defaults (scene-format.md's table), and the render defaults
+ * (docs/render-scene.md). */
 void scene_defaults(scene *sc);
+
+/* The default parameters of mesh kind `kind` (SCENE_MESH_*). */
+void scene_mesh_defaults(int kind, double param[SCENE_MESH_PARAMS]);
 
 #endif

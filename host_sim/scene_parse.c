@@ -23,6 +23,10 @@
 
 #include "scene_parse.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 #define Q16_LIMIT 32768.0
 
 /* Nonzero when v becomes 0 in Q16.16 with scene_fixed()'s rounding (to
@@ -657,6 +661,441 @@ static int st_light(ctx *c, char **w, size_t nw)
     return 0;
 }
 
+/* ---- render statements (docs/render-scene.md) ---------------------------- */
+
+/* w[first .. first + count - 1] as numbers into out; the statement must
+ * have exactly first + count words. */
+static int nums_exact(ctx *c, char **w, size_t nw, size_t first, int count,
+                      double *out)
+{
+    char what[200];
+    int i;
+
+    join_words(what, sizeof what, w, first);
+    if (nw != first + (size_t)count)
+        return fail(c->r, "'%s' needs %d number%s, got %lu", what, count,
+                    count == 1 ? "" : "s", (unsigned long)(nw - first));
+    for (i = 0; i < count; i++) {
+        char msg[SCENE_ERR_LEN];
+        if (scene_parse_number(w[first + (size_t)i], &out[i], msg,
+                               sizeof msg) < 0)
+            return fail(c->r, "%s: %s", what, msg);
+    }
+    return 0;
+}
+
+/* An integer lo..hi named `name` in messages. */
+static int int_range(ctx *c, const char *name, const char *word, double v,
+                     int lo, int hi, int *out)
+{
+    if (v != floor(v) || v < lo || v > hi)
+        return fail(c->r, "%s %s is not an integer %d..%d", name, word, lo,
+                    hi);
+    *out = (int)v;
+    return 0;
+}
+
+/* `NAME 0|1` */
+static int st_flag(ctx *c, char **w, size_t nw, int *out)
+{
+    double v;
+
+    if (nums_exact(c, w, nw, 1, 1, &v) < 0)
+        return -1;
+    if (v != 0.0 && v != 1.0)
+        return fail(c->r, "%s %s must be 0 or 1", w[0], w[1]);
+    *out = v != 0.0;
+    return 0;
+}
+
+/* `NAME word` with the word from a list; *out gets its position. */
+static int st_choice(ctx *c, char **w, size_t nw, const char *const *names,
+                     int count, int *out)
+{
+    char list[200];
+    size_t used = 0;
+    int i;
+
+    list[0] = '\0';
+    for (i = 0; i < count && used < sizeof list; i++) {
+        int k = snprintf(list + used, sizeof list - used, "%s%s",
+                         i ? "|" : "", names[i]);
+        if (k < 0)
+            break;
+        used += (size_t)k;
+    }
+    if (nw != 2)
+        return fail(c->r, "'%s' needs one word (%s), got %lu", w[0], list,
+                    (unsigned long)(nw - 1));
+    for (i = 0; i < count; i++)
+        if (strcmp(w[1], names[i]) == 0) {
+            *out = i;
+            return 0;
+        }
+    return fail(c->r, "%s '%s' must be %s", w[0], w[1], list);
+}
+
+/* dst = dst * m (row-major 4x4): GL's order, so a later model_* statement
+ * is applied to the vertices first, as with glRotate/glTranslate. */
+static void mat_post(double *dst, const double *m)
+{
+    double t[16];
+    int i, j, k;
+
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++) {
+            double sum = 0.0;
+            for (k = 0; k < 4; k++)
+                sum += dst[4 * i + k] * m[4 * k + j];
+            t[4 * i + j] = sum;
+        }
+    copy(dst, t, 16);
+}
+
+static void mat_identity(double *m)
+{
+    int i;
+
+    for (i = 0; i < 16; i++)
+        m[i] = i % 5 == 0 ? 1.0 : 0.0;
+}
+
+static const struct {
+    const char *word;
+    int kind;
+    int max_params; /* optional numbers after the kind */
+    const char *usage;
+} mesh_kinds[] = {
+    {"sphere", SCENE_MESH_SPHERE, 3, "[RADIUS [SLICES STACKS]]"},
+    {"hemisphere", SCENE_MESH_HEMISPHERE, 3, "[RADIUS [SLICES STACKS]]"},
+    {"torus", SCENE_MESH_TORUS, 4, "[R r [MAJOR MINOR]]"},
+    {"cube", SCENE_MESH_CUBE, 1, "[EDGE]"},
+    {"plane", SCENE_MESH_PLANE, 2, "[SIZE [DIVISIONS]]"},
+    {"wave", SCENE_MESH_WAVE, 4, "[SIZE [DIVISIONS [AMPLITUDE [WAVES]]]]"},
+    {"obj", SCENE_MESH_OBJ, 0, "PATH"},
+};
+
+/* The OBJ path against the scene file's directory (unless absolute). */
+static int resolve_path(ctx *c, const char *path, char *out, size_t len)
+{
+    const char *slash = strrchr(c->r->name, '/');
+    int k;
+
+    if (path[0] == '/' || slash == NULL)
+        k = snprintf(out, len, "%s", path);
+    else
+        k = snprintf(out, len, "%.*s/%s", (int)(slash - c->r->name),
+                     c->r->name, path);
+    if (k < 0 || (size_t)k >= len)
+        return fail(c->r, "OBJ path '%s' is too long", path);
+    return 0;
+}
+
+static int st_mesh(ctx *c, char **w, size_t nw)
+{
+    scene_render *rd = &c->sc->render;
+    double p[SCENE_MESH_PARAMS];
+    size_t i, n;
+    int k = -1, seg;
+    char list[160] = "";
+
+    for (i = 0; i < NELEM(mesh_kinds); i++) {
+        size_t used = strlen(list);
+        snprintf(list + used, sizeof list - used, "%s%s", i ? "|" : "",
+                 mesh_kinds[i].word);
+        if (nw > 1 && strcmp(w[1], mesh_kinds[i].word) == 0)
+            k = (int)i;
+    }
+    if (nw < 2)
+        return fail(c->r, "'mesh' needs a kind (%s)", list);
+    if (k < 0)
+        return fail(c->r, "unknown mesh kind '%s' (expected %s)", w[1], list);
+    if (mesh_kinds[k].kind == SCENE_MESH_OBJ) {
+        if (nw != 3)
+            return fail(c->r, "'mesh obj' needs one path, got %lu words",
+                        (unsigned long)(nw - 2));
+        if (resolve_path(c, w[2], rd->obj_path, sizeof rd->obj_path) < 0)
+            return -1;
+    } else {
+        n = nw - 2;
+        if (n > (size_t)mesh_kinds[k].max_params)
+            return fail(c->r, "'mesh %s' takes at most %d numbers %s, got %lu",
+                        w[1], mesh_kinds[k].max_params, mesh_kinds[k].usage,
+                        (unsigned long)n);
+        scene_mesh_defaults(mesh_kinds[k].kind, p);
+        for (i = 0; i < n; i++) {
+            char msg[SCENE_ERR_LEN];
+            if (scene_parse_number(w[2 + i], &p[i], msg, sizeof msg) < 0)
+                return fail(c->r, "mesh %s: %s", w[1], msg);
+        }
+        switch (mesh_kinds[k].kind) {
+        case SCENE_MESH_SPHERE:
+        case SCENE_MESH_HEMISPHERE:
+            if (!(p[0] > 0.0))
+                return fail(c->r, "mesh %s: radius %s must be > 0", w[1], w[2]);
+            if (n == 2)
+                return fail(c->r, "mesh %s: SLICES needs STACKS too", w[1]);
+            if (int_range(c, "slices", n > 1 ? w[3] : "32", p[1], 3, 200, &seg) < 0 ||
+                int_range(c, "stacks", n > 2 ? w[4] : "16", p[2], 2, 200, &seg) < 0)
+                return -1;
+            break;
+        case SCENE_MESH_TORUS:
+            if (n == 1 || n == 3)
+                return fail(c->r, "mesh torus takes R r [MAJOR MINOR] (got %lu numbers)",
+                            (unsigned long)n);
+            if (!(p[0] > 0.0 && p[1] > 0.0))
+                return fail(c->r, "mesh torus: radii must be > 0");
+            if (int_range(c, "major segments", n > 2 ? w[4] : "48", p[2], 3, 200, &seg) < 0 ||
+                int_range(c, "minor segments", n > 3 ? w[5] : "24", p[3], 3, 200, &seg) < 0)
+                return -1;
+            break;
+        case SCENE_MESH_CUBE:
+            if (!(p[0] > 0.0))
+                return fail(c->r, "mesh cube: edge %s must be > 0", w[2]);
+            break;
+        default: /* plane, wave */
+            if (!(p[0] > 0.0))
+                return fail(c->r, "mesh %s: size %s must be > 0", w[1], w[2]);
+            if (int_range(c, "divisions", n > 1 ? w[3] : "16", p[1], 1, 250, &seg) < 0)
+                return -1;
+            if (p[3] < 0.0)
+                return fail(c->r, "mesh wave: waves %s must be >= 0", w[5]);
+            break;
+        }
+        copy(rd->mesh_param, p, SCENE_MESH_PARAMS);
+        rd->obj_path[0] = '\0';
+    }
+    rd->mesh = mesh_kinds[k].kind;
+    snprintf(rd->mesh_where, sizeof rd->mesh_where, "%s:%lu", c->r->name,
+             c->r->line);
+    return 0;
+}
+
+static int st_mesh_colors(ctx *c, char **w, size_t nw)
+{
+    scene_render *rd = &c->sc->render;
+    double v[8];
+    int i;
+
+    if (nw == 2 && strcmp(w[1], "none") == 0) {
+        rd->colors = SCENE_COLORS_NONE;
+        return 0;
+    }
+    if (nw == 2 && strcmp(w[1], "normal") == 0) {
+        rd->colors = SCENE_COLORS_NORMAL;
+        return 0;
+    }
+    if (nw >= 2 && strcmp(w[1], "gradient") == 0) {
+        if (nw < 3 || (strcmp(w[2], "x") != 0 && strcmp(w[2], "y") != 0 &&
+                       strcmp(w[2], "z") != 0))
+            return fail(c->r, "'mesh_colors gradient' needs an axis x|y|z, "
+                              "then R G B A R G B A");
+        if (nums_exact(c, w, nw, 3, 8, v) < 0)
+            return -1;
+        rd->colors = SCENE_COLORS_GRADIENT;
+        rd->color_axis = w[2][0] - 'x';
+        for (i = 0; i < 4; i++) {
+            rd->color_a[i] = v[i];
+            rd->color_b[i] = v[4 + i];
+        }
+        return 0;
+    }
+    return fail(c->r, "mesh_colors '%s' must be none, normal or gradient",
+                nw > 1 ? w[1] : "");
+}
+
+static int st_model_rotate(ctx *c, char **w, size_t nw)
+{
+    double v[4], m[16], len, x, y, z, cs, sn, t;
+
+    if (nums_exact(c, w, nw, 1, 4, v) < 0)
+        return -1;
+    len = sqrt(v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+    if (len == 0.0)
+        return fail(c->r, "model_rotate: the axis %s %s %s is zero", w[2],
+                    w[3], w[4]);
+    x = v[1] / len;
+    y = v[2] / len;
+    z = v[3] / len;
+    cs = cos(v[0] * M_PI / 180.0);
+    sn = sin(v[0] * M_PI / 180.0);
+    t = 1.0 - cs;
+    /* glRotate's matrix */
+    mat_identity(m);
+    m[0] = x * x * t + cs;
+    m[1] = x * y * t - z * sn;
+    m[2] = x * z * t + y * sn;
+    m[4] = y * x * t + z * sn;
+    m[5] = y * y * t + cs;
+    m[6] = y * z * t - x * sn;
+    m[8] = z * x * t - y * sn;
+    m[9] = z * y * t + x * sn;
+    m[10] = z * z * t + cs;
+    mat_post(c->sc->render.model, m);
+    return 0;
+}
+
+static int st_model_translate(ctx *c, char **w, size_t nw)
+{
+    double v[3], m[16];
+
+    if (nums_exact(c, w, nw, 1, 3, v) < 0)
+        return -1;
+    mat_identity(m);
+    m[3] = v[0];
+    m[7] = v[1];
+    m[11] = v[2];
+    mat_post(c->sc->render.model, m);
+    return 0;
+}
+
+static int st_model_scale(ctx *c, char **w, size_t nw)
+{
+    double v[3], m[16];
+
+    if (nw == 2) {
+        if (nums_exact(c, w, nw, 1, 1, v) < 0)
+            return -1;
+        v[1] = v[2] = v[0];
+    } else if (nw == 4) {
+        if (nums_exact(c, w, nw, 1, 3, v) < 0)
+            return -1;
+    } else {
+        return fail(c->r, "'model_scale' needs 1 number (S) or 3 (SX SY SZ), "
+                          "got %lu",
+                    (unsigned long)(nw - 1));
+    }
+    if (v[0] == 0.0 || v[1] == 0.0 || v[2] == 0.0)
+        return fail(c->r, "model_scale: a scale factor of 0 flattens the mesh");
+    mat_identity(m);
+    m[0] = v[0];
+    m[5] = v[1];
+    m[10] = v[2];
+    mat_post(c->sc->render.model, m);
+    return 0;
+}
+
+static int st_model_reset(ctx *c, char **w, size_t nw)
+{
+    if (nw != 1)
+        return fail(c->r, "'model_reset' takes no argument, got '%s'", w[1]);
+    mat_identity(c->sc->render.model);
+    return 0;
+}
+
+static int st_camera(ctx *c, char **w, size_t nw)
+{
+    static const char *const key[3] = {"eye", "target", "up"};
+    double v[9], d[3], cr[3];
+    int i, j;
+
+    if (nw != 13 || strcmp(w[1], key[0]) != 0 || strcmp(w[5], key[1]) != 0 ||
+        strcmp(w[9], key[2]) != 0)
+        return fail(c->r, "'camera' needs: eye X Y Z target X Y Z up X Y Z");
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++) {
+            char msg[SCENE_ERR_LEN];
+            if (scene_parse_number(w[2 + 4 * i + j], &v[3 * i + j], msg,
+                                   sizeof msg) < 0)
+                return fail(c->r, "camera %s: %s", key[i], msg);
+        }
+    for (i = 0; i < 3; i++)
+        d[i] = v[3 + i] - v[i];
+    cr[0] = d[1] * v[8] - d[2] * v[7];
+    cr[1] = d[2] * v[6] - d[0] * v[8];
+    cr[2] = d[0] * v[7] - d[1] * v[6];
+    if (d[0] == 0.0 && d[1] == 0.0 && d[2] == 0.0)
+        return fail(c->r, "camera: eye and target are the same point");
+    if (cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2] <=
+        1e-12 * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) *
+            (v[6] * v[6] + v[7] * v[7] + v[8] * v[8]))
+        return fail(c->r, "camera: up %s %s %s is zero or parallel to the "
+                          "view direction",
+                    w[10], w[11], w[12]);
+    copy(c->sc->render.eye, v, 3);
+    copy(c->sc->render.target, v + 3, 3);
+    copy(c->sc->render.up, v + 6, 3);
+    return 0;
+}
+
+static int st_perspective(ctx *c, char **w, size_t nw)
+{
+    double v[3];
+
+    if (nums_exact(c, w, nw, 1, 3, v) < 0)
+        return -1;
+    if (!(v[0] > 0.0 && v[0] < 180.0))
+        return fail(c->r, "perspective: FOVY %s is outside (0, 180) degrees",
+                    w[1]);
+    if (!(v[1] > 0.0 && v[2] > v[1]))
+        return fail(c->r, "perspective: need 0 < NEAR < FAR, got %s %s", w[2],
+                    w[3]);
+    c->sc->render.fovy = v[0];
+    c->sc->render.znear = v[1];
+    c->sc->render.zfar = v[2];
+    return 0;
+}
+
+static int st_image(ctx *c, char **w, size_t nw)
+{
+    double v[2];
+    int wd = 0, ht = 0;
+
+    if (nums_exact(c, w, nw, 1, 2, v) < 0 ||
+        int_range(c, "image width", w[1], v[0], 1, 4096, &wd) < 0 ||
+        int_range(c, "image height", w[2], v[1], 1, 4096, &ht) < 0)
+        return -1;
+    c->sc->render.width = wd;
+    c->sc->render.height = ht;
+    return 0;
+}
+
+static int st_background(ctx *c, char **w, size_t nw)
+{
+    double v[3];
+    int i;
+
+    if (nums_exact(c, w, nw, 1, 3, v) < 0)
+        return -1;
+    for (i = 0; i < 3; i++)
+        if (!(v[i] >= 0.0 && v[i] <= 1.0))
+            return fail(c->r, "background %s is outside 0..1", w[1 + i]);
+    copy(c->sc->render.background, v, 3);
+    return 0;
+}
+
+static int st_shading(ctx *c, char **w, size_t nw)
+{
+    static const char *const names[] = {"flat", "gouraud", "pixel"};
+    return st_choice(c, w, nw, names, 3, &c->sc->render.shading);
+}
+
+static int st_pixel_format(ctx *c, char **w, size_t nw)
+{
+    static const char *const names[] = {"rgb888", "rgb565"};
+    return st_choice(c, w, nw, names, 2, &c->sc->render.pixel_format);
+}
+
+static int st_dither(ctx *c, char **w, size_t nw)
+{
+    return st_flag(c, w, nw, &c->sc->render.dither);
+}
+
+static int st_cull(ctx *c, char **w, size_t nw)
+{
+    return st_flag(c, w, nw, &c->sc->render.cull);
+}
+
+static int st_band_height(ctx *c, char **w, size_t nw)
+{
+    double v;
+
+    if (nums_exact(c, w, nw, 1, 1, &v) < 0)
+        return -1;
+    return int_range(c, "band_height", w[1], v, 1, 4096,
+                     &c->sc->render.band_height);
+}
+
 /* ---- the statement table ------------------------------------------------ */
 
 /* w[0] is the statement word; every handler checks all of its words. */
@@ -668,6 +1107,22 @@ static const struct {
     {"material", st_material},
     {"light", st_light},
     {"color_material", st_color_material},
+    /* render statements: stored in sc->render, ignored by `eval` */
+    {"mesh", st_mesh},
+    {"mesh_colors", st_mesh_colors},
+    {"model_rotate", st_model_rotate},
+    {"model_translate", st_model_translate},
+    {"model_scale", st_model_scale},
+    {"model_reset", st_model_reset},
+    {"camera", st_camera},
+    {"perspective", st_perspective},
+    {"image", st_image},
+    {"background", st_background},
+    {"shading", st_shading},
+    {"pixel_format", st_pixel_format},
+    {"dither", st_dither},
+    {"band_height", st_band_height},
+    {"cull", st_cull},
 };
 
 int scene_read(FILE *f, const char *name, scene *sc, char *err,

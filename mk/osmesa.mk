@@ -3,9 +3,14 @@
 #   build/test_osmesa                   OSMesa vs hand-computed values, and
 #                                       the documented Mesa departures
 #                                       (docs/osmesa-differences.md)
-#   build/test_osmesa_compare           fixlight vs OSMesa vs reference
-# Needs libosmesa6-dev (Debian). Without it test_osmesa is built as a stub
-# that FAILS saying so, never a silent pass.
+#   build/test_osmesa_compare           fixlight vs OSMesa vs reference,
+#                                       budget in every category
+#   tests/test_osmesa_perturb.sh        the comparison fails on a wrong
+#                                       light colour (proof it can fail)
+#   tests/test_osmesa_dep.sh            OSMesa present and loadable
+# Needs libosmesa6-dev (Debian). Without it test_osmesa and
+# test_osmesa_compare are built as stubs that FAIL saying what to install,
+# and every OSMesa test fails: never a silent pass.
 
 OSMESA_HAVE := $(shell printf '\043include <GL/osmesa.h>\n' | $(CC) -E -x c - >/dev/null 2>&1 && echo 1)
 OSMESA_LIBS := $(shell pkg-config --libs osmesa 2>/dev/null || echo -lOSMesa) -lm
@@ -17,8 +22,8 @@ ifeq ($(OSMESA_HAVE),1)
 $(BUILD)/osmesa_eval: tests/osmesa_eval.c $(OSMESA_DEPS) $(OSMESA_PARSE) host_sim/scene_parse.h | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/osmesa_eval.c tests/osmesa_oracle.c $(OSMESA_PARSE) $(OSMESA_LIBS) -o $@
 
-$(BUILD)/test_osmesa: tests/test_osmesa.c $(OSMESA_DEPS) host_sim/scene.c | $(BUILD)/lib
-	$(CC) $(HOST_CFLAGS) tests/test_osmesa.c tests/osmesa_oracle.c host_sim/scene.c $(OSMESA_LIBS) -o $@
+$(BUILD)/test_osmesa: tests/test_osmesa.c $(OSMESA_DEPS) host_sim/scene.c tests/ref_lighting.c tests/ref_lighting.h | $(BUILD)/lib
+	$(CC) $(HOST_CFLAGS) tests/test_osmesa.c tests/osmesa_oracle.c tests/ref_lighting.c host_sim/scene.c $(OSMESA_LIBS) -o $@
 
 OSMESA_CMP_SRC := tests/osmesa_compare.c tests/osmesa_oracle.c tests/ref_lighting.c \
 	tests/scene_gen.c host_sim/scene.c host_sim/scene_fxl.c
@@ -26,15 +31,22 @@ $(BUILD)/test_osmesa_compare: $(OSMESA_CMP_SRC) $(OSMESA_DEPS) tests/scene_gen.h
 	$(CC) $(HOST_CFLAGS) $(OSMESA_CMP_SRC) $(LIB) $(OSMESA_LIBS) -o $@
 
 all: $(BUILD)/osmesa_eval
-TESTS += $(BUILD)/test_osmesa
-ifneq ($(wildcard tests/osmesa_compare.c),)
-TESTS += $(BUILD)/test_osmesa_compare
-endif
+
+# Work in progress (issue 3, item 3): `host_sim render`'s frame drawn by
+# OSMesa. Not yet part of `all` or `make test`.
+OSMESA_RENDER_SRC := tests/osmesa_render.c tests/osmesa_oracle.c host_sim/mesh.c \
+	host_sim/obj_load.c host_sim/render_setup.c host_sim/scene_fxl.c $(OSMESA_PARSE)
+$(BUILD)/osmesa_render: $(OSMESA_RENDER_SRC) $(OSMESA_DEPS) host_sim/mesh.h host_sim/render_setup.h $(LIB)
+	$(CC) $(HOST_CFLAGS) $(OSMESA_RENDER_SRC) $(LIB) $(OSMESA_LIBS) -o $@
 
 else
 
 $(BUILD)/test_osmesa: tests/test_osmesa.c | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) -DOSM_MISSING tests/test_osmesa.c -o $@
-TESTS += $(BUILD)/test_osmesa
+$(BUILD)/test_osmesa_compare: tests/osmesa_compare.c | $(BUILD)/lib
+	$(CC) $(HOST_CFLAGS) -DOSM_MISSING tests/osmesa_compare.c -o $@
 
 endif
+
+TESTS += tests/test_osmesa_dep.sh $(BUILD)/test_osmesa \
+	$(BUILD)/test_osmesa_compare tests/test_osmesa_perturb.sh

@@ -199,6 +199,8 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
         prog->flags |= FXL_PG_SEPARATE;
     if (st->color_material != FXL_NONE)
         prog->flags |= FXL_PG_CM;
+    if (!st->normalize)
+        prog->flags |= FXL_PG_UNIT_NORMALS;
 
     /* The scene colour e_cm + a_cm*a_cs (less what the vertex colour gives)
      * and the routing of each term to an accumulator. */

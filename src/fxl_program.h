@@ -17,6 +17,7 @@
 #define FXL_PG_CM_ALPHA_B 0x100u /* ... the back lit alpha */
 #define FXL_PG_SIMPLE_OUT 0x200u /* one accumulator group, acc_frac >= 48 */
 #define FXL_PG_SIMPLE 0x400u     /* ... and one-sided: shade_simple() */
+#define FXL_PG_UNIT_NORMALS 0x800u /* normals used as given (no GL_NORMALIZE) */
 
 /* fxl_program_light.flags */
 #define FXL_PL_POSITIONAL 0x01u

@@ -174,6 +174,27 @@ static int32_t positional(const fxl_program_light *pl, const fxl_vec3 *v, int32_
     return ka;
 }
 
+/* Q16.16 to Q2.30, limited to +-1 (a unit normal's components are): then
+ * a dot product with a unit vector stays below sqrt(3), inside 32 bits,
+ * whatever a caller passes. */
+static inline int32_t q16_to_q30(fxl_fixed v)
+{
+    return v >= FXL_ONE ? FXL_Q30_ONE : v <= -FXL_ONE ? -FXL_Q30_ONE : v * (1 << 14);
+}
+
+/* The vertex normal as a Q2.30 unit vector: normalised, or (normalisation
+ * off) taken as given. */
+static inline void normal_q30(const fxl_program *p, const fxl_vec3 *nrm, int32_t n[3])
+{
+    if (p->flags & FXL_PG_UNIT_NORMALS) {
+        n[0] = q16_to_q30(nrm->x);
+        n[1] = q16_to_q30(nrm->y);
+        n[2] = q16_to_q30(nrm->z);
+    } else {
+        fxl_normalize_inline(nrm->x, nrm->y, nrm->z, n);
+    }
+}
+
 /* The unit vector from vertex v to the eye: -v/|v|. */
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline))
@@ -383,7 +404,7 @@ static int shade_simple(const fxl_program *p, const fxl_vec3 *pos, const fxl_vec
     int sh = p->mant_bits - 18; /* 2^(mant_bits - 2) to Q16.16 */
     unsigned i;
 
-    fxl_normalize_inline(nrm->x, nrm->y, nrm->z, n);
+    normal_q30(p, nrm, n);
     if (p->flags & FXL_PG_LOCAL_VIEWER) {
         eye_vector(pos, eyev);
         eye = eyev;
@@ -449,7 +470,7 @@ static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_ve
     const int32_t *eyep = 0;
     unsigned i, f, g, faces = (p->flags & FXL_PG_TWO_SIDE) ? 2 : 1;
 
-    fxl_normalize_inline(nrm->x, nrm->y, nrm->z, n);
+    normal_q30(p, nrm, n);
     if (p->flags & FXL_PG_LOCAL_VIEWER) {
         eye_vector(pos, eye);
         eyep = eye;
@@ -483,6 +504,20 @@ static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_ve
         *back = *front;
 }
 
+/* One vertex, by the lean path when the program allows it (the same choice
+ * for fxl_shade and fxl_shade_batch, so both give the same bits). */
+static inline void light_vertex(const fxl_program *p, const fxl_vec3 *pos,
+                                const fxl_vec3 *nrm, const fxl_color *vc, fxl_color *front,
+                                fxl_color *back)
+{
+    if ((p->flags & FXL_PG_SIMPLE) && shade_simple(p, pos, nrm, front)) {
+        if (back)
+            *back = *front;
+        return;
+    }
+    shade_vertex(p, pos, nrm, vc, front, back);
+}
+
 fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
                      const fxl_vec3 *normal, const fxl_color *vcolor,
                      fxl_color *front, fxl_color *back)
@@ -491,12 +526,7 @@ fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
         return FXL_ERR_NULL;
     if (!position && (prog->flags & FXL_PG_NEED_POS))
         return FXL_ERR_NULL;
-    if ((prog->flags & FXL_PG_SIMPLE) && shade_simple(prog, position, normal, front)) {
-        if (back)
-            *back = *front;
-        return FXL_OK;
-    }
-    shade_vertex(prog, position, normal, vcolor, front, back);
+    light_vertex(prog, position, normal, vcolor, front, back);
     return FXL_OK;
 }
 
@@ -510,15 +540,8 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
         return FXL_ERR_NULL;
     if (!positions && (prog->flags & FXL_PG_NEED_POS))
         return FXL_ERR_NULL;
-    if ((prog->flags & FXL_PG_SIMPLE) && !back) {
-        for (i = 0; i < count; i++)
-            if (!shade_simple(prog, positions ? &positions[i] : 0, &normals[i], &front[i]))
-                shade_vertex(prog, positions ? &positions[i] : 0, &normals[i],
-                             vcolors ? &vcolors[i] : 0, &front[i], 0);
-        return FXL_OK;
-    }
     for (i = 0; i < count; i++)
-        shade_vertex(prog, positions ? &positions[i] : 0, &normals[i],
+        light_vertex(prog, positions ? &positions[i] : 0, &normals[i],
                      vcolors ? &vcolors[i] : 0, &front[i], back ? &back[i] : 0);
     return FXL_OK;
 }

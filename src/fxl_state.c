@@ -29,6 +29,7 @@ fxl_status fxl_state_init(fxl_state *st)
     st->separate_specular = 0;
     st->color_material = FXL_NONE;
     st->color_material_face = FXL_FRONT_AND_BACK;
+    st->normalize = 1;
     for (f = 0; f < 2; f++) {
         fxl_material *m = &st->material[f];
         set_color(&m->ambient, FXL_C(0.2), FXL_C(0.2), FXL_C(0.2), FXL_ONE);
@@ -248,6 +249,16 @@ fxl_status fxl_light_modeli(fxl_state *st, fxl_pname pname, int value)
     default:
         return FXL_ERR_ENUM;
     }
+}
+
+fxl_status fxl_normalize_enable(fxl_state *st, int on)
+{
+    if (!st)
+        return FXL_ERR_NULL;
+    if (on != 0 && on != 1)
+        return FXL_ERR_RANGE;
+    st->normalize = (uint8_t)on;
+    return FXL_OK;
 }
 
 fxl_status fxl_color_material(fxl_state *st, fxl_face face, fxl_pname mode)

@@ -102,6 +102,23 @@ static int shade_both(const scene *sc, const scene_sample *s, double fix[8],
     return 1;
 }
 
+/* A build with FXL_MAX_LIGHTS < 8 (make variants) has no slot for lights
+ * FXL_MAX_LIGHTS..7: they are disabled for the library and the reference
+ * alike, so both still light the same scene. No-op in a default build. */
+static const scene *fit_lights(const scene *sc, scene *tmp)
+{
+    int i, unfit = 0;
+
+    for (i = FXL_MAX_LIGHTS; i < SCENE_MAX_LIGHTS; i++)
+        unfit |= sc->light[i].enabled;
+    if (!unfit)
+        return sc;
+    *tmp = *sc;
+    for (i = FXL_MAX_LIGHTS; i < SCENE_MAX_LIGHTS; i++)
+        tmp->light[i].enabled = 0;
+    return tmp;
+}
+
 static void each_scene(const scene *sc, const scene_sample *s, size_t n,
                        void *ctx)
 {
@@ -110,6 +127,9 @@ static void each_scene(const scene *sc, const scene_sample *s, size_t n,
     fxl_program prog;
     size_t i;
     int nch = sc->two_side ? 8 : 4;
+    scene fitted;
+
+    sc = fit_lights(sc, &fitted);
 
     if (scene_to_fxl(sc, &fs) != FXL_OK || fxl_compile(&fs, &prog) != FXL_OK) {
         st->setup_errors++;

@@ -102,7 +102,7 @@ static void set_material(GLenum face, const scene_material *m)
 
 /* The whole lighting state of sc (every value, defaults included, so no
  * state of an earlier call survives). */
-static void set_state(const scene *sc)
+void osm_set_state(const scene *sc)
 {
     static const GLenum cm_mode[] = {
         0, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION,
@@ -229,7 +229,7 @@ int osm_shade(const scene *sc, const scene_sample *s, size_t n,
 
     if (!osm_ctx) return -1;
     while (glGetError() != GL_NO_ERROR) {}
-    set_state(sc);
+    osm_set_state(sc);
     for (base = 0; base < n; base += per) {
         size_t cnt = n - base < per ? n - base : per;
         for (pass = 0; pass < 2; pass++) {

@@ -51,6 +51,12 @@ int osm_float_buffer(void);
 int osm_shade(const scene *sc, const scene_sample *s, size_t n,
               double (*front)[4], double (*back)[4]);
 
+/* Sets the whole GL lighting state of sc in the current context
+ * (modelview left identity, lights in eye space as given, GL_LIGHTING and
+ * GL_NORMALIZE on, flat shading, no depth test, no culling). For other
+ * programs with their own context (tests/osmesa_render.c). */
+void osm_set_state(const scene *sc);
+
 /* Releases the context (optional). */
 void osm_shutdown(void);
 

@@ -22,6 +22,7 @@ int main(void)
 #include <string.h>
 
 #include "osmesa_oracle.h"
+#include "ref_lighting.h"
 
 static int failures, checks;
 static double tol = 2e-6;        /* float pipeline: ~1e-7 seen */
@@ -106,6 +107,363 @@ static void departs(const char *name, const double got[4], double mesa,
                "docs/osmesa-differences.md\n", name, got[0], got[1], got[2],
                mesa, exact);
     }
+}
+
+
+static void sample_at(scene_sample *s, const double V[3], const double n[3])
+{
+    int k;
+    memset(s, 0, sizeof *s);
+    for (k = 0; k < 3; k++) { s->pos[k] = V[k]; s->normal[k] = n[k]; }
+    for (k = 0; k < 4; k++) s->color[k] = 1.0;
+}
+
+static double diff8(const double a[8], const double b[8], int n)
+{
+    double m = 0;
+    int k;
+    for (k = 0; k < n; k++)
+        if (fabs(a[k] - b[k]) > m || a[k] != a[k]) m = fabs(a[k] - b[k]);
+    return m;
+}
+
+/* OSMesa lights sample s of scene sc; osm[8] = front, back. */
+static void shade_sample(const scene *sc, const scene_sample *s,
+                         double osm[8])
+{
+    double fr[1][4], bk[1][4];
+    int k;
+    if (osm_shade(sc, s, 1, fr, bk) != 0) {
+        printf("FAIL osm_shade returned an error\n");
+        failures++;
+    }
+    for (k = 0; k < 4; k++) { osm[k] = fr[0][k]; osm[4 + k] = bk[0][k]; }
+}
+
+/* OSMesa must agree with the double reference (tests/ref_lighting.c). */
+static void expect_ref(const char *name, const scene *sc, const double V[3],
+                       const double n[3])
+{
+    scene_sample s;
+    double osm[8], rf[8], e;
+    sample_at(&s, V, n);
+    shade_sample(sc, &s, osm);
+    ref_shade(sc, s.pos, s.normal, s.color, rf, rf + 4);
+    e = diff8(osm, rf, sc->two_side ? 8 : 4);
+    checks++;
+    if (e > max_err) { max_err = e; max_err_name = name; }
+    if (!(e <= tol)) {
+        failures++;
+        printf("FAIL %-40s osmesa %.7f %.7f %.7f, reference %.7f %.7f %.7f\n",
+               name, osm[0], osm[1], osm[2], rf[0], rf[1], rf[2]);
+    } else {
+        printf("ok   %-40s %.7f %.7f %.7f = reference (err %.1e)\n", name,
+               osm[0], osm[1], osm[2], e);
+    }
+}
+
+/* A documented departure on a whole scene: OSMesa must equal the reference
+ * on `model` (sc with the departure applied: what Mesa computes) and the
+ * exact reference on sc must differ by more than `min_gap` (/255). */
+static void departs_model(const char *name, const scene *sc,
+                          const scene *model, const double V[3],
+                          const double n[3], double min_gap)
+{
+    scene_sample s;
+    double osm[8], rf[8], md[8], e, gap;
+    int nch = sc->two_side ? 8 : 4;
+    sample_at(&s, V, n);
+    shade_sample(sc, &s, osm);
+    ref_shade(sc, s.pos, s.normal, s.color, rf, rf + 4);
+    ref_shade(model, s.pos, s.normal, s.color, md, md + 4);
+    e = diff8(osm, md, nch);
+    gap = diff8(rf, md, nch) * 255;
+    checks++;
+    if (e <= 1e-5 && gap > min_gap) {
+        printf("ok   %-40s departs as documented: osmesa %.6f %.6f %.6f "
+               "(Mesa model, err %.1e), exact %.6f %.6f %.6f (%.1f/255)\n",
+               name, osm[0], osm[1], osm[2], e, rf[0], rf[1], rf[2], gap);
+    } else {
+        failures++;
+        printf("FAIL %-40s documented departure changed: osmesa %.6f %.6f "
+               "%.6f, Mesa model %.6f %.6f %.6f, exact %.6f %.6f %.6f - "
+               "update docs/osmesa-differences.md\n", name, osm[0], osm[1],
+               osm[2], md[0], md[1], md[2], rf[0], rf[1], rf[2]);
+    }
+}
+
+static void set_light(scene_light *l, const double pos[4], const double a[3],
+                      const double d[3], const double sp[3],
+                      const double sd[3], double se, double sc,
+                      const double att[3])
+{
+    int k;
+    l->enabled = 1;
+    for (k = 0; k < 4; k++) l->position[k] = pos[k];
+    for (k = 0; k < 3; k++) {
+        l->ambient[k] = a[k]; l->diffuse[k] = d[k]; l->specular[k] = sp[k];
+        l->spot_direction[k] = sd[k]; l->attenuation[k] = att[k];
+    }
+    l->spot_exponent = se;
+    l->spot_cutoff = sc;
+}
+
+static void set_mat(scene_material *m, const double a[3], const double d[4],
+                    const double s[3], const double e[3], double sh)
+{
+    int k;
+    for (k = 0; k < 3; k++) {
+        m->ambient[k] = a[k]; m->diffuse[k] = d[k]; m->specular[k] = s[k];
+        m->emission[k] = e[k];
+    }
+    m->diffuse[3] = d[3];
+    m->shininess = sh;
+}
+
+/* unit vector at `t` (cosine) from unit u, in the plane of u and w */
+static void at_cos(const double u[3], const double w[3], double t,
+                   double out[3])
+{
+    double p[3], d = u[0] * w[0] + u[1] * w[1] + u[2] * w[2], l;
+    int k;
+    for (k = 0; k < 3; k++) p[k] = w[k] - d * u[k];
+    l = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (k = 0; k < 3; k++)
+        out[k] = t * u[k] + sqrt(1 - t * t) * p[k] / l;
+}
+
+/* The edges and the worst samples of test_osmesa_compare's grazing,
+ * low_shininess and spot_edge categories (docs/osmesa-differences.md,
+ * "What the large differences were"). */
+static void edge_and_worst_cases(void)
+{
+    static const double zero3[3] = { 0, 0, 0 }, one3[3] = { 1, 1, 1 };
+    static const double att1[3] = { 1, 0, 0 };
+    scene sc, m;
+    double V[3], n[3], L[3], ax[3], w[3] = { 0.3, -0.8, 0.1 };
+    int k;
+
+    /* f_i edge, general direction, strong specular: n.L = +-1e-6 is
+     * decided as the spec says (float inputs are ~1e-7 exact) */
+    base(&sc);
+    L[0] = 1 / sqrt(14.0); L[1] = 2 / sqrt(14.0); L[2] = -3 / sqrt(14.0);
+    for (k = 0; k < 3; k++) sc.light[0].position[k] = L[k];
+    rgb(sc.material[0].diffuse, 0, 0, 0);
+    rgb(sc.material[0].specular, 1, 1, 1);
+    sc.material[0].shininess = 1;
+    sc.local_viewer = 1;
+    V[0] = 0.5; V[1] = -0.25; V[2] = -3;
+    {
+        /* n in the plane of L and the half vector: n.h ~ 0.8 */
+        double h[3], e = sqrt(V[0] * V[0] + V[1] * V[1] + V[2] * V[2]);
+        for (k = 0; k < 3; k++) h[k] = L[k] - V[k] / e;
+        at_cos(L, h, 1e-6, n);
+        expect_ref("f edge n.L = +1e-6: highlight (agrees)", &sc, V, n);
+        at_cos(L, h, -1e-6, n);
+    }
+    expect_ref("f edge n.L = -1e-6: none (agrees)", &sc, V, n);
+
+    /* cone edge +-1e-6 in cosine, cutoff 30, general axis */
+    base(&sc);
+    sc.light[0].position[0] = 1; sc.light[0].position[1] = 2;
+    sc.light[0].position[2] = -1; sc.light[0].position[3] = 1;
+    ax[0] = 0.36; ax[1] = -0.48; ax[2] = -0.8;
+    for (k = 0; k < 3; k++) sc.light[0].spot_direction[k] = ax[k];
+    sc.light[0].spot_cutoff = 30;
+    sc.light[0].spot_exponent = 3;
+    {
+        double c = ref_cos_deg(30), d[3];
+        at_cos(ax, w, c + 1e-6, d);
+        for (k = 0; k < 3; k++) {
+            V[k] = sc.light[0].position[k] + 4 * d[k];
+            n[k] = -d[k];
+        }
+        expect_ref("cone edge cos + 1e-6: lit (agrees)", &sc, V, n);
+        at_cos(ax, w, c - 1e-6, d);
+        for (k = 0; k < 3; k++) {
+            V[k] = sc.light[0].position[k] + 4 * d[k];
+            n[k] = -d[k];
+        }
+        expect_ref("cone edge cos - 1e-6: unlit (agrees)", &sc, V, n);
+        /* cutoff 90, exponent 0: just inside agrees, just outside is D3 */
+        sc.light[0].spot_cutoff = 90;
+        sc.light[0].spot_exponent = 0;
+        at_cos(ax, w, 1e-6, d);
+        for (k = 0; k < 3; k++) {
+            V[k] = sc.light[0].position[k] + 4 * d[k];
+            n[k] = -d[k];
+        }
+        expect_ref("cutoff 90, e=0, cos = +1e-6: lit (agrees)", &sc, V, n);
+        at_cos(ax, w, -1e-6, d);
+        for (k = 0; k < 3; k++) {
+            V[k] = sc.light[0].position[k] + 4 * d[k];
+            n[k] = -d[k];
+        }
+        m = sc;
+        m.light[0].enabled = 0;
+        departs_model("D3 cutoff 90, e=0, cos = -1e-6: unlit", &sc, &m, V,
+                      n, 100);
+    }
+    /* D3 drops the whole light term, ambient included */
+    rgb(sc.light[0].ambient, 0.25, 0.5, 0.75);
+    rgb(sc.material[0].ambient, 1, 1, 1);
+    V[0] = 1; V[1] = 2; V[2] = 5; /* behind the spot plane */
+    n[0] = 0; n[1] = 0; n[2] = -1;
+    m = sc;
+    m.light[0].enabled = 0;
+    departs_model("D3 loses the light's ambient too", &sc, &m, V, n, 50);
+
+    /* D1's largest effect: n.VP = 1/e, (1/e)^(1/e) = 0.6922 */
+    base(&sc);
+    rgb(sc.material[0].diffuse, 0, 0, 0);
+    rgb(sc.material[0].specular, 1, 1, 1);
+    sc.light[0].position[2] = 0;
+    sc.light[0].position[3] = 1;
+    sc.light[0].attenuation[0] = 2;
+    V[0] = 0; V[1] = 0; V[2] = -1;
+    n[0] = sqrt(1 - exp(-2.0)); n[1] = 0; n[2] = exp(-1.0);
+    m = sc;
+    for (k = 0; k < 3; k++) m.light[0].specular[k] *= pow(exp(-1.0),
+                                                          exp(-1.0));
+    departs_model("D1 n.VP = 1/e: 0.5 * 0.6922", &sc, &m, V, n, 30);
+    /* attenuation on a DIRECTIONAL light is ignored by Mesa (as by the
+     * spec): no attenuated LIT path, no D1 */
+    base(&sc);
+    rgb(sc.material[0].diffuse, 0, 0, 0);
+    rgb(sc.material[0].specular, 0.5, 0.5, 0.5);
+    sc.light[0].attenuation[0] = 2;
+    sc.light[0].attenuation[2] = 1;
+    V[0] = 0; V[1] = 0; V[2] = -1;
+    n[0] = sqrt(0.75); n[1] = 0; n[2] = 0.5;
+    expect_ref("shininess 0, directional light, k0=2: ok", &sc, V, n);
+
+    /* grazing's worst sample (196.5/255): not its grazing light 0 but
+     * light 1, a positional (w = 0.5) cutoff-90 exponent-0 spot with the
+     * vertex 0.25 behind its plane: D3 */
+    {
+        static const double p0[4] = { -3.64099121, 3.02198792, 0.453659058,
+                                      -1 };
+        static const double p1[4] = { 0.0219573975, -0.374160767,
+                                      -3.0279541, 0.5 };
+        static const double a0[3] = { 0.166473, 0.0264435, 0.0433807 };
+        static const double d0[3] = { 0.7043, 0.686768, 0.130188 };
+        static const double s0[3] = { 0.690994, 0.644791, 0.910385 };
+        static const double a1[3] = { 0.209198, 0.161453, 0.00590515 };
+        static const double d1[3] = { 0.824188, 0.134796, 0.412262 };
+        static const double s1[3] = { 0.955902, 0.900513, 0.636002 };
+        static const double sd0[3] = { 0, 0, -1 };
+        static const double sd1[3] = { 0.943862915, -0.393753052,
+                                       2.43688965 };
+        static const double att_1[3] = { 0.423462, 0, 0 };
+        static const double ma[3] = { 0.256729, 0.0709991, 0.757034 };
+        static const double md[4] = { 0.470978, 0.280548, 0.798798,
+                                      0.254257 };
+        static const double ms[3] = { 0.855103, 0.737686, 0.789062 };
+        static const double me[3] = { 0.260834, 0.227264, 0.296738 };
+        static const double gV[3] = { 1.10475159, -1.19673157, -6.93678284 };
+        static const double gn[3] = { -2.38578796, 0.211807251, 0.991455078 };
+        scene_defaults(&sc);
+        rgb(sc.model_ambient, 0.0270081, 0.00308228, 0.0543823);
+        sc.local_viewer = 1;
+        set_mat(&sc.material[0], ma, md, ms, me, 2.73698425);
+        sc.material[1] = sc.material[0];
+        set_light(&sc.light[0], p0, a0, d0, s0, sd0, 0, 180, att1);
+        set_light(&sc.light[1], p1, a1, d1, s1, sd1, 0, 90, att_1);
+        m = sc;
+        m.light[1].enabled = 0;
+        departs_model("grazing worst: D3 (light 1)", &sc, &m, gV, gn, 190);
+    }
+    /* low_shininess's worst sample (51.7/255): shininess 0, light 0
+     * positional with k0 = 0.563, k2 = 0.036, n.VP = 0.590:
+     * D1, specular x 0.590^0.590 = 0.732 */
+    {
+        static const double p0[4] = { 0.551147461, 4.29161072, -3.49253845,
+                                      1 };
+        static const double p1[4] = { 1.98928833, -1.52941895, 9.45275879,
+                                      -1 };
+        static const double p2[4] = { 0.286743164, -1.42059326, 0.324676514,
+                                      0 };
+        static const double a0[3] = { 0.228989, 0.0837708, 0.215851 };
+        static const double d0[3] = { 0.405136, 0.681549, 0.515366 };
+        static const double s0[3] = { 0.648361, 0.765747, 0.614288 };
+        static const double a1[3] = { 0.224014, 0.0276947, 0.0121918 };
+        static const double d1[3] = { 0.114944, 0.544098, 0.0229797 };
+        static const double s1[3] = { 0.766388, 0.716019, 0.249695 };
+        static const double a2[3] = { 0.103134, 0.266525, 0.00538635 };
+        static const double d2[3] = { 0.903854, 0.179153, 0.0349121 };
+        static const double s2[3] = { 0.416809, 0.89856, 0.113327 };
+        static const double sd0[3] = { 0, 0, -1 };
+        static const double sd1[3] = { -0.0207519531, -1.23855591,
+                                       1.55262756 };
+        static const double att0[3] = { 0.563324, 0, 0.0359039 };
+        static const double att_1[3] = { 0.489044, 0, 0 };
+        static const double ma[3] = { 0.455963, 0.0169373, 0.287399 };
+        static const double md[4] = { 0.390472, 0.296936, 0.480774,
+                                      0.821884 };
+        static const double ms[3] = { 0.703247, 0.911606, 0.857513 };
+        static const double me[3] = { 0.024292, 0.0917816, 0.124298 };
+        static const double lV[3] = { 0.458023071, 1.53549194, -1.95469666 };
+        static const double ln[3] = { -0.256393433, 0.887893677,
+                                      0.369659424 };
+        double x = 0, Lv[3], len = 0, nl = 0;
+        scene_defaults(&sc);
+        rgb(sc.model_ambient, 0.0775452, 0.0436554, 0.0603027);
+        set_mat(&sc.material[0], ma, md, ms, me, 0);
+        sc.material[1] = sc.material[0];
+        set_light(&sc.light[0], p0, a0, d0, s0, sd0, 0, 180, att0);
+        set_light(&sc.light[1], p1, a1, d1, s1, sd1, 0, 12.700531, att_1);
+        set_light(&sc.light[2], p2, a2, d2, s2, sd0, 0, 180, att1);
+        for (k = 0; k < 3; k++) {
+            Lv[k] = p0[k] - lV[k];
+            len += Lv[k] * Lv[k];
+            nl += ln[k] * ln[k];
+        }
+        for (k = 0; k < 3; k++) x += Lv[k] * ln[k];
+        x /= sqrt(len * nl);
+        m = sc;
+        for (k = 0; k < 3; k++) m.light[0].specular[k] *= pow(x, x);
+        departs_model("low_shininess worst: D1 (light 0)", &sc, &m, lV, ln,
+                      50);
+    }
+    /* spot_edge's worst sample (203.1/255): cutoff 90, exponent 0, the
+     * vertex 2.5e-5 (in cosine) outside the cone: D3, not float rounding
+     * of the cone test */
+    {
+        static const double p0[4] = { -11.7048798, -1.18240356, -7.82003784,
+                                      1 };
+        static const double p1[4] = { -0.420288086, 0.485153198, 0.33416748,
+                                      0 };
+        static const double a0[3] = { 0.444611, 0.302063, 0.359238 };
+        static const double d0[3] = { 0.375397, 0.431396, 0.879562 };
+        static const double s0[3] = { 0.856461, 0.402283, 0.692429 };
+        static const double a1[3] = { 0.245255, 0.0331573, 0.160553 };
+        static const double d1[3] = { 0.901184, 0.41156, 0.261566 };
+        static const double s1[3] = { 0.115967, 0.433685, 0.762894 };
+        static const double sd0[3] = { 0.891448975, 0.168106079,
+                                       0.368133545 };
+        static const double sd1[3] = { 0, 0, -1 };
+        static const double att0[3] = { 0.306686, 0, 0 };
+        static const double ma[3] = { 0.542633, 0.128754, 0.957031 };
+        static const double md[4] = { 0.438675, 0.202225, 0.740463,
+                                      0.084991 };
+        static const double ms[3] = { 0.464081, 0.0071106, 0.493683 };
+        static const double me[3] = { 0.0566711, 0.1577, 0.0826111 };
+        static const double sV[3] = { -18.6971741, -0.752624512, 8.9145813 };
+        static const double sn[3] = { 0.110229492, -0.414505005,
+                                      -0.280929565 };
+        scene_defaults(&sc);
+        rgb(sc.model_ambient, 0.0256348, 0.0184937, 0.0254517);
+        sc.local_viewer = 1;
+        set_mat(&sc.material[0], ma, md, ms, me, 106.381897);
+        sc.material[1] = sc.material[0];
+        set_light(&sc.light[0], p0, a0, d0, s0, sd0, 0, 90, att0);
+        set_light(&sc.light[1], p1, a1, d1, s1, sd1, 0, 180, att1);
+        m = sc;
+        m.light[0].enabled = 0;
+        departs_model("spot_edge worst: D3 (light 0)", &sc, &m, sV, sn, 200);
+    }
+    (void)zero3;
+    (void)one3;
 }
 
 int main(void)
@@ -396,6 +754,16 @@ int main(void)
     sc.light[0].position[2] = 0;
     shade(&sc, 0, 0, -1, 1, 0, -1.5, NULL, f, b);
     departs("D4 front s=0 (back s=10), n.h<0: 0^0", f, 0, 0.5);
+    /* the same on the back face (front s = 10, back s = 0) */
+    base(&sc);
+    sc.two_side = 1;
+    sc.material[0].shininess = 10;
+    rgb(sc.material[1].diffuse, 0, 0, 0);
+    rgb(sc.material[1].specular, 0.5, 0.5, 0.5);
+    sc.light[0].position[0] = 1;
+    sc.light[0].position[2] = 0;
+    shade(&sc, 0, 0, -1, -1, 0, 1.5, NULL, f, b);
+    departs("D4 back s=0 (front s=10), n.h<0: 0^0", b, 0, 0.5);
 
     /* D5: local viewer, vertex at the eye: normalize(0) is NaN in Mesa;
      * the specular term is lost (the reference takes VE = 0, h = VP) */
@@ -416,6 +784,9 @@ int main(void)
     rgb(sc.light[0].ambient, 0.25, 0.25, 0.25);
     shade(&sc, 1, 0, 0, 0, 0, 1, NULL, f, NULL);
     departs("D6 vertex on light, k1=1", f, 1, 0.05);
+
+    /* ---- edges, and the worst samples of the random comparison -------- */
+    edge_and_worst_cases();
 
     printf("driver: %s\n", drv);
     printf("%d checks, %d failed; max error where OSMesa should agree: "

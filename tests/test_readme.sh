@@ -23,6 +23,6 @@ int main(void)
     return !(c.r == FXL_ONE && c.a == FXL_ONE && c.g > 23200 && c.g < 23260 && c.b == c.g);
 }
 C
-${CC:-cc} -std=c99 -pedantic -Wall -Wextra -Werror -Iinclude "$out/example.c" "$out/main.c" "${BUILD:-build}/libfixlight.a" -o "$out/example"
+${CC:-cc} -std=c99 -pedantic -Wall -Wextra -Werror -Iinclude ${CFLAGS:-} "$out/example.c" "$out/main.c" "${BUILD:-build}/libfixlight.a" -o "$out/example"
 "$out/example"
 echo "README example compiles and lights as expected"

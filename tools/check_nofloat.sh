@@ -11,6 +11,13 @@
 #      vldr; RISC-V f*.s/.d, flw/fsw).
 # Exit status 0 only if every target passes. Targets whose compiler is
 # missing fail (install gcc-arm-none-eabi / gcc-riscv64-unknown-elf).
+# Targets: every core of mk/cross.mk (Cortex-M0+ at -Os and -O2, M4, M4F and
+# M7 with -mgeneral-regs-only, RV32IMAC).
+#
+#   check_nofloat.sh --selftest   proves the check can fail: on every target
+#       an object with float code (tools/mcu/nofloat_selftest/float_code.c;
+#       hard-float targets without -mgeneral-regs-only, so it has VFP code)
+#       must be reported FAIL, and an integer-only one ok.
 set -u
 cd "$(dirname "$0")/.." || exit 2
 out=${BUILD:-build}/nofloat
@@ -19,14 +26,15 @@ ALLOWED='^(__gnu_thumb1_case_uqi|__gnu_thumb1_case_sqi|__gnu_thumb1_case_uhi|__g
 FLOATSYM='(__aeabi_[fd]|__aeabi_[iul]+2[fd]|__(add|sub|mul|div|neg|cmp|eq|ne|lt|le|gt|ge|unord)[sdt]f[23]|__float|__fix|__extend|__trunc|^(sqrt|pow|exp|exp2|log|log2|sin|cos|tan|atan2?|fabs|floor|ceil|fmod|round|ldexp|frexp)[fl]?$|__ieee754_)'
 FPUINSN='	(v[a-z0-9]+\.(f16|f32|f64)|vmov|vldr|vstr|vpush|vpop|vmrs|vmsr)|	(f[a-z]+\.(s|d|h)|flw|fld|fsw|fsd|fmv\.[a-z.]+|fcvt\.[a-z.]+)[ 	]'
 
+SRCS=${NOFLOAT_SRCS:-src/*.c}
 check() { # name prefix flags...
     name=$1; prefix=$2; shift 2
     dir=$out/$name
-    mkdir -p "$dir"
+    rm -rf "$dir"; mkdir -p "$dir"
     if ! command -v "${prefix}gcc" >/dev/null 2>&1; then
         echo "FAIL $name: ${prefix}gcc not found"; rc=1; return
     fi
-    for f in src/*.c; do
+    for f in $SRCS; do
         o=$dir/$(basename "$f" .c).o
         "${prefix}gcc" "$@" -std=c99 -pedantic -Wall -Wextra -Werror -Wundef -ffreestanding -Iinclude -c "$f" -o "$o" || { echo "FAIL $name: $f does not build"; rc=1; return; }
     done
@@ -42,8 +50,28 @@ check() { # name prefix flags...
     fi
 }
 
-check cortex-m0plus-Os arm-none-eabi- -mcpu=cortex-m0plus -mthumb -mfloat-abi=soft -Os
-check cortex-m4-O2 arm-none-eabi- -mcpu=cortex-m4 -mthumb -mfloat-abi=soft -O2
-check cortex-m4f-O2 arm-none-eabi- -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -mgeneral-regs-only -O2
-check rv32imac-O2 riscv64-unknown-elf- -march=rv32imac -mabi=ilp32 -O2
+GRO=-mgeneral-regs-only
+targets() {
+    check cortex-m0plus-Os arm-none-eabi- -mcpu=cortex-m0plus -mthumb -mfloat-abi=soft -Os
+    check cortex-m0plus-O2 arm-none-eabi- -mcpu=cortex-m0plus -mthumb -mfloat-abi=soft -O2
+    check cortex-m4-O2 arm-none-eabi- -mcpu=cortex-m4 -mthumb -mfloat-abi=soft -O2
+    check cortex-m4f-O2 arm-none-eabi- -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 $GRO -O2
+    check cortex-m7-O2 arm-none-eabi- -mcpu=cortex-m7 -mthumb -mfloat-abi=hard -mfpu=fpv5-d16 $GRO -O2
+    check rv32imac-O2 riscv64-unknown-elf- -march=rv32imac -mabi=ilp32 -O2
+}
+
+if [ "${1:-}" = --selftest ]; then
+    st=tools/mcu/nofloat_selftest
+    out=${BUILD:-build}/nofloat-selftest/float SRCS=$st/float_code.c GRO=
+    res=$(targets 2>&1); good=$(echo "$res" | grep -c '^ok ')
+    fails=$(echo "$res" | grep -c '^FAIL .*unexpected symbols')
+    echo "$res" | sed 's/^/  float code: /'
+    out=${BUILD:-build}/nofloat-selftest/int SRCS=$st/int_code.c GRO=-mgeneral-regs-only rc=0
+    targets > /dev/null 2>&1; irc=$rc
+    if [ "$good" = 0 ] && [ "$fails" = 6 ] && [ "$irc" = 0 ]; then
+        echo "ok   check_nofloat self-test: float code FAILS on all 6 targets, integer code passes"; exit 0
+    fi
+    echo "FAIL check_nofloat self-test: float code passed on $good targets (failed on $fails of 6), integer code rc=$irc"; exit 1
+fi
+targets
 exit $rc

@@ -95,6 +95,7 @@ typedef struct {
     uint8_t separate_specular;
     uint8_t color_material;    /* FXL_NONE or the material colour it replaces */
     uint8_t color_material_face; /* fxl_face the vertex colour applies to */
+    uint8_t normalize;         /* 1: normals are normalised (GL_NORMALIZE) */
     fxl_material material[2];  /* [0] front, [1] back */
     fxl_light light[FXL_MAX_LIGHTS];
 } fxl_state;
@@ -138,6 +139,13 @@ fxl_status fxl_light_modelv(fxl_state *st, fxl_pname pname,
  * take 0 or 1; FXL_LIGHT_MODEL_COLOR_CONTROL takes FXL_SINGLE_COLOR or
  * FXL_SEPARATE_SPECULAR_COLOR. Other values: FXL_ERR_RANGE. */
 fxl_status fxl_light_modeli(fxl_state *st, fxl_pname pname, int value);
+
+/* glEnable/glDisable(GL_NORMALIZE). On (fxl_state_init's default, unlike
+ * GL's) every normal is normalised, so any length works. Off: normals must
+ * already be unit length and are used as given, saving the normalisation
+ * (about a quarter of a one-light vertex); their Q16.16 rounding then costs
+ * up to ~0.25/255 at shininess 128. `on` other than 0 or 1: FXL_ERR_RANGE. */
+fxl_status fxl_normalize_enable(fxl_state *st, int on);
 
 /* glColorMaterial(face, mode) + glEnable(GL_COLOR_MATERIAL): the vertex
  * colour passed to fxl_shade() stands in for that material colour of that

@@ -32,7 +32,7 @@
  *   W * B * (3 for RGB888 | 2 for RGB565)      colour band (FXL_RASTER_BAND_BYTES)
  *   W * B * 2                                  depth band  (FXL_RASTER_DEPTH_BYTES)
  *   vertex_count * sizeof(fxl_raster_vertex)   per object (40 bytes a vertex)
- *   and about 1.5 KiB of stack in fxl_raster_draw (clip polygons, a shading
+ *   and about 2 KiB of stack in fxl_raster_draw (clip polygons, a shading
  *   batch). 240 x 240 RGB565 with B = 16: 7680 + 7680 bytes of band.
  */
 #ifndef FXL_RASTER_H

@@ -1,0 +1,380 @@
+/*
+ * obj_load.c - Wavefront OBJ files into a host_mesh (mesh.h).
+ *
+ * Each distinct (position, normal) pair a face uses becomes one render
+ * vertex (a hash table finds pairs already made). Faces with more than
+ * three corners are split into a fan. Without vn statements, each position
+ * gets the sum of its faces' area-weighted normals.
+ */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mesh.h"
+#include "scene_parse.h"
+
+typedef struct {
+    double *v;     /* positions, 3 each */
+    double *vc;    /* vertex colours, 3 each (1 1 1 when absent) */
+    double *vn;    /* normals, 3 each */
+    size_t nv, nvn, capv, capvn;
+    int any_color;
+    /* faces as corner lists: (position, normal) pairs, -1 = no normal */
+    long *corner;  /* 2 per corner */
+    size_t ncorner, capc;
+    size_t *face;  /* first corner of each face, then its count */
+    size_t nface, capf;
+    unsigned long *face_line;
+} obj;
+
+static int oerr(char *err, size_t errlen, const char *path, unsigned long line,
+                const char *fmt, ...)
+{
+    va_list ap;
+    int k = snprintf(err, errlen, "%s:%lu: ", path, line);
+
+    va_start(ap, fmt);
+    if (k >= 0 && (size_t)k < errlen)
+        vsnprintf(err + k, errlen - (size_t)k, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+static int push(void **p, size_t *cap, size_t need, size_t elem)
+{
+    size_t ncap;
+    void *np;
+
+    if (need <= *cap)
+        return 0;
+    ncap = *cap ? 2 * *cap : 256;
+    while (ncap < need)
+        ncap *= 2;
+    np = realloc(*p, ncap * elem);
+    if (np == NULL)
+        return -1;
+    *p = np;
+    *cap = ncap;
+    return 0;
+}
+
+/* "a", "a/b", "a//c", "a/b/c" with 1-based or negative (relative) indices */
+static int parse_ref(const char *w, size_t nv, size_t nvn, long *vi, long *ni,
+                     char *msg, size_t msglen)
+{
+    const char *part[3] = {w, NULL, NULL};
+    const char *s;
+    long val[3] = {0, 0, 0};
+    int np = 1, k;
+
+    for (s = w; *s; s++)
+        if (*s == '/') {
+            if (np == 3) {
+                snprintf(msg, msglen, "bad vertex reference '%s'", w);
+                return -1;
+            }
+            part[np++] = s + 1;
+        }
+    for (k = 0; k < np; k++) {
+        char *end;
+        const char *p = part[k];
+        if (*p == '/' || *p == '\0') {
+            if (k == 0) {
+                snprintf(msg, msglen, "bad vertex reference '%s'", w);
+                return -1;
+            }
+            continue; /* empty texture (or normal) part */
+        }
+        errno = 0;
+        val[k] = strtol(p, &end, 10);
+        if (end == p || (*end != '/' && *end != '\0') || errno != 0 ||
+            val[k] == 0) {
+            snprintf(msg, msglen, "bad vertex reference '%s'", w);
+            return -1;
+        }
+    }
+    /* position */
+    if (val[0] < 0)
+        val[0] += (long)nv + 1;
+    if (val[0] < 1 || (size_t)val[0] > nv) {
+        snprintf(msg, msglen,
+                 "vertex index in '%s' is out of range (%lu vertices so far)",
+                 w, (unsigned long)nv);
+        return -1;
+    }
+    *vi = val[0] - 1;
+    *ni = -1;
+    if (np == 3 && *part[2] != '\0') {
+        if (val[2] < 0)
+            val[2] += (long)nvn + 1;
+        if (val[2] < 1 || (size_t)val[2] > nvn) {
+            snprintf(msg, msglen,
+                     "normal index in '%s' is out of range (%lu normals so far)",
+                     w, (unsigned long)nvn);
+            return -1;
+        }
+        *ni = val[2] - 1;
+    }
+    return 0;
+}
+
+static int read_obj(FILE *f, const char *path, obj *o, char *err,
+                    size_t errlen)
+{
+    char *buf = NULL, *wd[64];
+    size_t cap = 0;
+    unsigned long line = 0;
+    int rc = 0;
+
+    while (getline(&buf, &cap, f) >= 0) {
+        char *p = buf, *hash = strchr(buf, '#');
+        size_t nw = 0, i;
+
+        line++;
+        if (hash)
+            *hash = '\0';
+        while (*p) {
+            while (*p && isspace((unsigned char)*p))
+                p++;
+            if (!*p)
+                break;
+            if (nw == 64) {
+                rc = oerr(err, errlen, path, line, "too many words on a line");
+                goto out;
+            }
+            wd[nw++] = p;
+            while (*p && !isspace((unsigned char)*p))
+                p++;
+            if (*p)
+                *p++ = '\0';
+        }
+        if (nw == 0)
+            continue;
+        if (strcmp(wd[0], "v") == 0 || strcmp(wd[0], "vn") == 0) {
+            int isv = wd[0][1] == '\0';
+            double x[6] = {0, 0, 0, 1, 1, 1};
+            size_t want = isv ? (nw == 7 ? 6 : 3) : 3;
+            /* "v x y z w" (a weight) is accepted and the weight ignored */
+            if (!(nw - 1 == want || (isv && nw == 5))) {
+                rc = oerr(err, errlen, path, line,
+                          "'%s' needs %s numbers, got %lu", wd[0],
+                          isv ? "3 (X Y Z) or 6 (X Y Z R G B)" : "3",
+                          (unsigned long)(nw - 1));
+                goto out;
+            }
+            for (i = 0; i < want; i++) {
+                char msg[SCENE_ERR_LEN];
+                if (scene_parse_number(wd[1 + i], &x[i], msg, sizeof msg) < 0) {
+                    rc = oerr(err, errlen, path, line, "%s", msg);
+                    goto out;
+                }
+            }
+            if (isv) {
+                if (push((void **)&o->v, &o->capv, 3 * (o->nv + 1), sizeof *o->v) < 0)
+                    goto oom;
+                /* the colour array is kept as long as the position one */
+                o->vc = realloc(o->vc, o->capv * sizeof *o->vc);
+                if (o->vc == NULL)
+                    goto oom;
+                memcpy(&o->v[3 * o->nv], x, 3 * sizeof *x);
+                memcpy(&o->vc[3 * o->nv], x + 3, 3 * sizeof *x);
+                if (want == 6)
+                    o->any_color = 1;
+                o->nv++;
+            } else {
+                if (push((void **)&o->vn, &o->capvn, 3 * (o->nvn + 1), sizeof *o->vn) < 0)
+                    goto oom;
+                memcpy(&o->vn[3 * o->nvn], x, 3 * sizeof *x);
+                o->nvn++;
+            }
+        } else if (strcmp(wd[0], "f") == 0) {
+            if (nw < 4) {
+                rc = oerr(err, errlen, path, line,
+                          "a face needs at least 3 vertices, got %lu",
+                          (unsigned long)(nw - 1));
+                goto out;
+            }
+            if (push((void **)&o->corner, &o->capc, 2 * (o->ncorner + nw), sizeof *o->corner) < 0)
+                goto oom;
+            if (push((void **)&o->face, &o->capf, 2 * (o->nface + 1), sizeof *o->face) < 0)
+                goto oom;
+            o->face_line = realloc(o->face_line, o->capf * sizeof *o->face_line);
+            if (o->face_line == NULL)
+                goto oom;
+            o->face[2 * o->nface] = o->ncorner;
+            o->face[2 * o->nface + 1] = nw - 1;
+            o->face_line[o->nface] = line;
+            for (i = 1; i < nw; i++) {
+                char msg[SCENE_ERR_LEN];
+                long vi, ni;
+                if (parse_ref(wd[i], o->nv, o->nvn, &vi, &ni, msg, sizeof msg) < 0) {
+                    rc = oerr(err, errlen, path, line, "%s", msg);
+                    goto out;
+                }
+                o->corner[2 * o->ncorner] = vi;
+                o->corner[2 * o->ncorner + 1] = ni;
+                o->ncorner++;
+            }
+            o->nface++;
+        } else if (strcmp(wd[0], "vt") == 0 || strcmp(wd[0], "vp") == 0 ||
+                   strcmp(wd[0], "o") == 0 || strcmp(wd[0], "g") == 0 ||
+                   strcmp(wd[0], "s") == 0 || strcmp(wd[0], "usemtl") == 0 ||
+                   strcmp(wd[0], "mtllib") == 0 || strcmp(wd[0], "l") == 0 ||
+                   strcmp(wd[0], "p") == 0) {
+            continue;
+        } else {
+            rc = oerr(err, errlen, path, line, "unknown OBJ statement '%s'",
+                      wd[0]);
+            goto out;
+        }
+    }
+    if (ferror(f))
+        rc = oerr(err, errlen, path, line, "read error: %s", strerror(errno));
+    if (rc == 0 && o->nface == 0)
+        rc = oerr(err, errlen, path, line, "no faces in the file");
+    goto out;
+oom:
+    rc = oerr(err, errlen, path, line, "out of memory");
+out:
+    free(buf);
+    return rc;
+}
+
+/* (position, normal) -> render vertex, open addressing */
+typedef struct {
+    long vi, ni;
+    uint32_t out;
+} slot;
+
+static uint32_t hash2(long a, long b)
+{
+    uint64_t h = (uint64_t)(a + 1) * 0x9E3779B97F4A7C15ull ^
+                 (uint64_t)(b + 2) * 0xC2B2AE3D27D4EB4Full;
+    return (uint32_t)(h >> 32);
+}
+
+int mesh_load_obj(const char *path, host_mesh *m, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "r");
+    obj o;
+    slot *tab = NULL;
+    double *smooth = NULL;
+    size_t tabn, i, k;
+    int rc;
+
+    memset(m, 0, sizeof *m);
+    if (f == NULL) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    memset(&o, 0, sizeof o);
+    rc = read_obj(f, path, &o, err, errlen);
+    fclose(f);
+    if (rc < 0)
+        goto done;
+    if (o.nvn == 0) {
+        /* smooth normals: area-weighted face normals summed per position */
+        smooth = calloc(3 * o.nv, sizeof *smooth);
+        if (smooth == NULL)
+            goto oom;
+        for (i = 0; i < o.nface; i++) {
+            size_t c0 = o.face[2 * i], n = o.face[2 * i + 1];
+            for (k = 1; k + 1 < n; k++) {
+                const double *a = &o.v[3 * o.corner[2 * c0]];
+                const double *b = &o.v[3 * o.corner[2 * (c0 + k)]];
+                const double *c = &o.v[3 * o.corner[2 * (c0 + k + 1)]];
+                double e1[3], e2[3], cr[3];
+                size_t j, q;
+                for (j = 0; j < 3; j++) {
+                    e1[j] = b[j] - a[j];
+                    e2[j] = c[j] - a[j];
+                }
+                cr[0] = e1[1] * e2[2] - e1[2] * e2[1];
+                cr[1] = e1[2] * e2[0] - e1[0] * e2[2];
+                cr[2] = e1[0] * e2[1] - e1[1] * e2[0];
+                for (q = 0; q < 3; q++) {
+                    long vi = o.corner[2 * (q == 0 ? c0 : c0 + k + q - 1)];
+                    for (j = 0; j < 3; j++)
+                        smooth[3 * vi + j] += cr[j];
+                }
+            }
+        }
+    }
+    tabn = 1;
+    while (tabn < 2 * o.ncorner + 16)
+        tabn *= 2;
+    tab = malloc(tabn * sizeof *tab);
+    if (tab == NULL)
+        goto oom;
+    for (i = 0; i < tabn; i++)
+        tab[i].vi = -2;
+    if (o.any_color) {
+        m->col = malloc(sizeof *m->col); /* grown with the vertices */
+        if (m->col == NULL)
+            goto oom;
+    }
+    for (i = 0; i < o.nface; i++) {
+        size_t c0 = o.face[2 * i], n = o.face[2 * i + 1];
+        uint32_t idx[3] = {0, 0, 0};
+        for (k = 0; k < n; k++) {
+            long vi = o.corner[2 * (c0 + k)], ni = o.corner[2 * (c0 + k) + 1];
+            size_t h = hash2(vi, ni) & (tabn - 1);
+            uint32_t out;
+            while (tab[h].vi != -2 && !(tab[h].vi == vi && tab[h].ni == ni))
+                h = (h + 1) & (tabn - 1);
+            if (tab[h].vi == -2) {
+                double col[4];
+                long got;
+                col[0] = o.vc[3 * vi];
+                col[1] = o.vc[3 * vi + 1];
+                col[2] = o.vc[3 * vi + 2];
+                col[3] = 1.0;
+                if (m->nv >= MESH_MAX_VERTICES) {
+                    rc = oerr(err, errlen, path, o.face_line[i],
+                              "more than %u distinct vertices (uint16 indices)",
+                              MESH_MAX_VERTICES);
+                    goto done;
+                }
+                got = mesh_add_vertex(m, &o.v[3 * vi],
+                                      ni >= 0 ? &o.vn[3 * ni] : &smooth[3 * vi],
+                                      o.any_color ? col : NULL);
+                if (got < 0)
+                    goto oom;
+                tab[h].vi = vi;
+                tab[h].ni = ni;
+                tab[h].out = (uint32_t)got;
+            }
+            out = tab[h].out;
+            if (k == 0)
+                idx[0] = out;
+            else if (k == 1)
+                idx[1] = out;
+            else {
+                idx[2] = out;
+                /* the file's winding is kept (OBJ: counter-clockwise) */
+                if (mesh_add_triangle_as_is(m, idx[0], idx[1], idx[2]) < 0)
+                    goto oom;
+                idx[1] = out;
+            }
+        }
+    }
+    rc = 0;
+    goto done;
+oom:
+    rc = oerr(err, errlen, path, 0, "out of memory");
+done:
+    free(tab);
+    free(smooth);
+    free(o.v);
+    free(o.vc);
+    free(o.vn);
+    free(o.corner);
+    free(o.face);
+    free(o.face_line);
+    if (rc < 0)
+        mesh_free(m);
+    return rc;
+}

@@ -1,0 +1,82 @@
+/*
+ * panel_st77xx.h - command streams of ST7789 and ILI9341 SPI TFT
+ * controllers over an abstract transport. Pure C99, no OS: the same code
+ * drives spidev + libgpiod on Linux (panel_linux.c), a byte recorder in the
+ * unit test (tests/test_panel.c), or a microcontroller's SPI peripheral.
+ *
+ * The transport carries the 4-line serial interface of both controllers
+ * ("4-line serial interface", ST7789VW datasheet section 8.4.2; ILI9341
+ * datasheet section 7.1.9, "4-line Serial Interface"): a command byte is
+ * sent with D/CX low, its parameter and pixel bytes with D/CX high, most
+ * significant bit first.
+ */
+#ifndef PANEL_ST77XX_H
+#define PANEL_ST77XX_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* Every function returns 0 on success, nonzero to abort the sequence
+ * (which the caller then returns). */
+typedef struct st77xx_io {
+    void *ctx;
+    int (*cmd)(void *ctx, uint8_t cmd);                      /* DC = 0 */
+    int (*data)(void *ctx, const uint8_t *buf, size_t len);  /* DC = 1 */
+    int (*reset)(void *ctx, int level);     /* RESX line; NULL = not wired */
+    int (*backlight)(void *ctx, int on);    /* NULL = not wired */
+    void (*delay_us)(void *ctx, unsigned long us);
+} st77xx_io;
+
+typedef enum { ST77XX_ST7789 = 0, ST77XX_ILI9341 = 1 } st77xx_kind;
+
+typedef struct st77xx_model {
+    const char *name;           /* "st7789", "ili9341" */
+    st77xx_kind kind;
+    int default_width, default_height;
+    uint8_t madctl;             /* MADCTL (0x36) parameter written at init */
+    /* Init table: entries {cmd, nparam, params..., [delay]}; see .c. */
+    const uint8_t *init;
+    size_t init_len;
+} st77xx_model;
+
+/* Command values (MIPI DCS names; same codes on both controllers). */
+enum {
+    ST77XX_SWRESET = 0x01, /* Software Reset */
+    ST77XX_SLPOUT  = 0x11, /* Sleep Out */
+    ST77XX_NORON   = 0x13, /* Normal Display Mode On */
+    ST77XX_INVON   = 0x21, /* Display Inversion On */
+    ST77XX_DISPON  = 0x29, /* Display On */
+    ST77XX_CASET   = 0x2A, /* Column Address Set */
+    ST77XX_RASET   = 0x2B, /* Row Address Set */
+    ST77XX_RAMWR   = 0x2C, /* Memory Write */
+    ST77XX_MADCTL  = 0x36, /* Memory Data Access Control */
+    ST77XX_COLMOD  = 0x3A  /* Interface Pixel Format */
+};
+
+/* Hardware reset timing (ST7789VW section 7.4.5 "Reset Timing", ILI9341
+ * section 15.4 "Reset Timing Characteristics"): RESX low for at least 10 us
+ * (tRW); the controller is ready for commands 120 ms after the rising edge
+ * when reset during Sleep Out (tRT), 5 ms otherwise. We wait the 120 ms. */
+#define ST77XX_RESET_LOW_US    20UL
+#define ST77XX_RESET_WAIT_US   120000UL
+
+/* NULL if the name is neither "st7789" nor "ili9341". */
+const st77xx_model *st77xx_find(const char *name);
+
+/* Hardware reset pulse (if io->reset): high, low >= 10 us, high, 120 ms. */
+int st77xx_hw_reset(const st77xx_io *io);
+
+/* Whole bring-up: hardware reset, the model's init table (SWRESET ..
+ * DISPON), then backlight on (if io->backlight). */
+int st77xx_init(const st77xx_io *io, const st77xx_model *m);
+
+/* CASET/RASET with big-endian 16-bit start and end (inclusive), then RAMWR.
+ * Coordinates are controller RAM coordinates (any panel offset added). */
+int st77xx_window(const st77xx_io *io, int x0, int y0, int x1, int y1);
+
+/* RAM data: n native-endian RGB565 pixels sent high byte first (the 16-bit
+ * "65K colours" format of COLMOD 0x55: R4..R0 G5..G3 | G2..G0 B4..B0).
+ * Converts through a small stack buffer, calling io->data per chunk. */
+int st77xx_pixels(const st77xx_io *io, const uint16_t *px, size_t n);
+
+#endif

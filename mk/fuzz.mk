@@ -1,0 +1,61 @@
+# Fuzzing (libFuzzer, clang) and the replay of its findings in `make test`.
+#   make fuzz [FUZZ_SECONDS=60]   build build/fuzz/fuzz_{parse,light} with
+#                                 -fsanitize=fuzzer,address,undefined and run
+#                                 each for FUZZ_SECONDS (fails on any finding)
+#   build/test_fuzz_parse, build/test_fuzz_light   (in TESTS) replay
+#                                 tests/fuzz/regressions/TARGET and
+#                                 tests/fuzz/corpus/TARGET without libFuzzer
+# Targets: tests/fuzz/fuzz_parse.c (scene + samples parser) and
+# tests/fuzz/fuzz_light.c (states through the public API, shading, the
+# accuracy budget). docs/fuzzing.md explains the checks and how a finding
+# becomes a regression input.
+# Needs clang's runtime (Debian: libclang-rt-14-dev, in tools/install-deps.sh).
+
+FUZZ_TARGETS := parse light
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD   ?= build/fuzz
+FUZZ_SAN     := -fsanitize=fuzzer,address,undefined -fsanitize=shift,signed-integer-overflow,bounds,float-cast-overflow -fno-sanitize-recover=all
+FUZZ_CFLAGS  := -std=c11 -g -O1 -Wall -Wextra -Werror -Iinclude -Ihost_sim -Itests -D_POSIX_C_SOURCE=200809L $(FUZZ_SAN)
+FUZZ_OPTS    ?= -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1
+
+FUZZ_COMMON := $(LIB_SRC) host_sim/scene.c host_sim/scene_fxl.c
+FUZZ_SRC_parse := tests/fuzz/fuzz_parse.c host_sim/scene_parse.c
+FUZZ_SRC_light := tests/fuzz/fuzz_light.c tests/fxl_scene.c tests/ref_lighting.c
+FUZZ_HDR := $(LIB_HDR) $(HOST_HDR) tests/fxl_scene.h tests/ref_lighting.h
+
+$(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_COMMON) $(FUZZ_HDR) $(FUZZ_SRC_parse) $(FUZZ_SRC_light)
+	@mkdir -p $(FUZZ_BUILD)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(FUZZ_SRC_$*) $(FUZZ_COMMON) -lm -o $@
+
+# The replay programs: the harness + tests/fuzz/replay.c, built like every
+# other test (so `make sanitize` replays the corpus under ASan/UBSan).
+$(BUILD)/test_fuzz_%: tests/fuzz/replay.c tests/fuzz/fuzz_%.c $(FUZZ_SRC_parse) $(FUZZ_SRC_light) $(FUZZ_HDR) $(LIB) | $(BUILD)/lib
+	$(CC) $(HOST_CFLAGS) -DREPLAY_DIRS='"tests/fuzz/regressions/$*:tests/fuzz/corpus/$*"' \
+	    tests/fuzz/replay.c $(FUZZ_SRC_$*) host_sim/scene.c host_sim/scene_fxl.c $(LIB) $(HOST_LIBS) -o $@
+
+TESTS += $(BUILD)/test_fuzz_parse $(BUILD)/test_fuzz_light
+
+.PHONY: fuzz fuzz-build
+fuzz-build: $(addprefix $(FUZZ_BUILD)/fuzz_,$(FUZZ_TARGETS))
+
+# Each target runs on a working copy of its seed corpus and regressions
+# (build/fuzz/corpus-TARGET; tests/ is never written); crashes land in
+# build/fuzz/findings-TARGET/. The executions of each run are printed.
+fuzz: fuzz-build
+	@set -e; for t in $(FUZZ_TARGETS); do \
+	    mkdir -p $(FUZZ_BUILD)/corpus-$$t $(FUZZ_BUILD)/findings-$$t; \
+	    cp tests/fuzz/corpus/$$t/* $(FUZZ_BUILD)/corpus-$$t/; \
+	    for f in tests/fuzz/regressions/$$t/*; do \
+	        case $$f in */README*|*'*') ;; *) cp "$$f" $(FUZZ_BUILD)/corpus-$$t/ ;; esac; \
+	    done; \
+	    echo "=== fuzz_$$t for $(FUZZ_SECONDS) s"; \
+	    if ! $(FUZZ_BUILD)/fuzz_$$t $(FUZZ_OPTS) -max_total_time=$(FUZZ_SECONDS) \
+	        -artifact_prefix=$(FUZZ_BUILD)/findings-$$t/ \
+	        $(FUZZ_BUILD)/corpus-$$t >$(FUZZ_BUILD)/fuzz_$$t.log 2>&1; then \
+	        tail -n 60 $(FUZZ_BUILD)/fuzz_$$t.log; \
+	        echo "fuzz_$$t: FINDING (input in $(FUZZ_BUILD)/findings-$$t/; copy it to tests/fuzz/regressions/$$t/ once fixed)"; \
+	        exit 1; \
+	    fi; \
+	    grep -E '^stat::number_of_executed_units|^Done ' $(FUZZ_BUILD)/fuzz_$$t.log || true; \
+	done

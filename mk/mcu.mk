@@ -1,0 +1,159 @@
+# Microcontroller harness (issue 5): the library on Cortex-M0+/M4/M4F/M7 and
+# RV32IMAC, run under QEMU. Everything it needs is in tools/mcu/ (startup
+# code, linker scripts, semihosting, the instruction-count plugin) and
+# tools/bench/; the cores and their flags are in mk/cross.mk.
+#   make test-mcu      self-test image per core: results bit-identical to the
+#                      host's, const programs (host_sim compile) = fxl_compile
+#                      (also run by `make test`: tests/test_mcu.sh)
+#   make size          flash / RAM of the library per core, -Os and -O2, and
+#                      sizeof(fxl_program)
+#   make bench         instructions per lit vertex, fixlight vs float, every
+#                      core + host callgrind; writes docs/bench.md
+#   make check-nofloat no float anywhere in the library, every core (+ a
+#                      self-test that the check catches float code)
+# Each core's library is build/<core>/libfixlight.a (-O2) and
+# build/<core>-Os/libfixlight.a, made by a sub-make of the cross build: the
+# harness always rebuilds and measures whatever src/ is.
+ifeq ($(MCU),)
+
+MCU_OUT := $(BUILD)/mcu
+MCU_GEN := $(MCU_OUT)/gen
+MCU_DIR := tools/mcu
+PLUGIN  := $(MCU_OUT)/insncount.so
+
+.PHONY: FORCE test-mcu mcu-images size bench
+FORCE:
+
+# ---- the library per core (sub-make; a no-op when up to date) -------------
+MCU_LIBS    := $(foreach c,$(MCU_LIST),$(BUILD)/$(c)/libfixlight.a)
+MCU_LIBS_OS := $(foreach c,$(MCU_LIST),$(BUILD)/$(c)-Os/libfixlight.a)
+$(MCU_LIBS): $(BUILD)/%/libfixlight.a: FORCE
+	@$(MAKE) --no-print-directory MCU=$* BUILD=$(BUILD)/$* OPT=-O2 CFLAGS= lib
+$(MCU_LIBS_OS): $(BUILD)/%-Os/libfixlight.a: FORCE
+	@$(MAKE) --no-print-directory MCU=$* BUILD=$(BUILD)/$*-Os OPT=-Os CFLAGS= lib
+
+# ---- images: flags, startup, link ----------------------------------------
+IMG_OPT    := -O2
+IMG_CFLAGS  = $(MCU_ARCH_$(1)) $(IMG_OPT) -std=c99 -Wall -Werror -ffunction-sections -fdata-sections \
+              -Iinclude -I$(MCU_DIR) -I$(MCU_DIR)/common -Itools/bench -I$(MCU_GEN)
+ARM_LD     := -nostartfiles -T $(MCU_DIR)/arm/m.ld -Wl,--gc-sections
+IMG_LDFLAGS_cortex-m0plus := $(ARM_LD) -Wl,--defsym=__ram_len=16K
+IMG_LDFLAGS_cortex-m4     := $(ARM_LD) -Wl,--defsym=__ram_len=64K
+IMG_LDFLAGS_cortex-m4f    := $(ARM_LD) -Wl,--defsym=__ram_len=64K
+IMG_LDFLAGS_cortex-m7     := $(ARM_LD) -Wl,--defsym=__ram_len=64K
+IMG_LDFLAGS_rv32imac      := -nostartfiles -T $(MCU_DIR)/riscv/rv.ld -Wl,--gc-sections
+IMG_START_ARM := $(MCU_DIR)/arm/startup.c
+IMG_START_RV  := $(MCU_DIR)/riscv/start.S $(MCU_DIR)/riscv/exit.c
+IMG_START  = $(if $(filter rv32imac,$(1)),$(IMG_START_RV),$(IMG_START_ARM))
+IMG_CC     = $(or $(MCU_PREFIX_$(1)),$(MCU_PREFIX_DEFAULT))gcc
+IMG_DEPS   := $(wildcard $(MCU_DIR)/*.h $(MCU_DIR)/common/*.[ch] $(MCU_DIR)/arm/* $(MCU_DIR)/riscv/* tools/bench/*.[ch]) $(LIB_HDR)
+
+# ---- host references ------------------------------------------------------
+# Results depend on the build option FXL_MUL64 (fxl_config.h: 0 by default on
+# armv6-m, 1 elsewhere), so each core is compared with a host build of its
+# setting: variant mul64 = the normal host build, mul32 = build/host-mul32
+# (also the host_sim that makes const programs for a Cortex-M0+ firmware).
+# The self-test prints its options first, so a wrong pairing fails loudly.
+MCU_VARIANT_cortex-m0plus := mul32
+MCU_VARIANTS := mul64 mul32
+HOSTREF_LIB_mul64 := $(LIB)
+HOSTREF_SIM_mul64 := $(BUILD)/host_sim
+HOSTREF_LIB_mul32 := $(BUILD)/host-mul32/libfixlight.a
+HOSTREF_SIM_mul32 := $(BUILD)/host-mul32/host_sim
+$(BUILD)/host-mul32/libfixlight.a $(BUILD)/host-mul32/host_sim: FORCE
+	@$(MAKE) --no-print-directory BUILD=$(BUILD)/host-mul32 CFLAGS="$(CFLAGS) -DFXL_MUL64=0" \
+	    $(BUILD)/host-mul32/libfixlight.a $(BUILD)/host-mul32/host_sim
+variant = $(or $(MCU_VARIANT_$(1)),mul64)
+
+# ---- generated C: scenes as const data (host_sim compile) ----------------
+MCU_SCENES   := $(wildcard tests/eval/*.scene scenes/*.scene)
+MCU_SC_NAMES := $(foreach s,$(MCU_SCENES),sc_$(basename $(notdir $(s))))
+MCU_SC_SRC    = $(patsubst %,$(MCU_GEN)/$(1)/%.c,$(MCU_SC_NAMES))
+BENCH_SCENES := $(wildcard tools/bench/scenes/*.scene)
+BENCH_SRC    := $(patsubst tools/bench/scenes/%.scene,$(MCU_GEN)/b_%.c,$(BENCH_SCENES))
+
+define sc_rule
+$(MCU_GEN)/$(2)/sc_$(basename $(notdir $(1))).c: $(1) $(HOSTREF_SIM_$(2))
+	@mkdir -p $$(@D)
+	$(HOSTREF_SIM_$(2)) compile $(1) --state --name sc_$(basename $(notdir $(1))) -o $$@
+endef
+$(foreach v,$(MCU_VARIANTS),$(foreach s,$(MCU_SCENES),$(eval $(call sc_rule,$(s),$(v)))))
+$(MCU_GEN)/b_%.c: tools/bench/scenes/%.scene $(BUILD)/host_sim
+	@mkdir -p $(MCU_GEN)
+	$(BUILD)/host_sim compile $< --state-only --name b_$* -o $@
+
+GEN_CASES_SRC := $(MCU_DIR)/gen_cases.c host_sim/compile.c host_sim/scene.c host_sim/scene_fxl.c \
+                 host_sim/scene_parse.c tests/scene_gen.c
+$(MCU_OUT)/gen_cases: $(GEN_CASES_SRC) $(HOST_HDR) tests/scene_gen.h $(LIB)
+	@mkdir -p $(MCU_OUT)
+	$(CC) $(HOST_CFLAGS) $(GEN_CASES_SRC) $(LIB) $(HOST_LIBS) -o $@
+$(MCU_GEN)/cases.c: $(MCU_OUT)/gen_cases $(MCU_SCENES)
+	@mkdir -p $(MCU_GEN)
+	$(MCU_OUT)/gen_cases $@ $(MCU_SC_NAMES)
+
+SELFTEST_SRC    = $(MCU_DIR)/selftest.c $(MCU_GEN)/cases.c $(call MCU_SC_SRC,$(1))
+BENCH_PROG_SRC := tools/bench/bench.c $(BENCH_SRC)
+
+# ---- host builds of the same programs -------------------------------------
+define host_rules
+$(MCU_OUT)/host-$(1)/selftest: $(call SELFTEST_SRC,$(1)) $(MCU_DIR)/common/io_host.c $(IMG_DEPS) $(HOSTREF_LIB_$(1))
+	@mkdir -p $$(@D)
+	$(CC) $(HOST_CFLAGS) $(if $(filter mul32,$(1)),-DFXL_MUL64=0) -I$(MCU_DIR) -I$(MCU_DIR)/common \
+	    $(call SELFTEST_SRC,$(1)) $(MCU_DIR)/common/io_host.c $(HOSTREF_LIB_$(1)) $(HOST_LIBS) -o $$@
+endef
+$(foreach v,$(MCU_VARIANTS),$(eval $(call host_rules,$(v))))
+# float baseline on the host: -ffreestanding as on the cores (calls glibc's sqrtf/powf)
+$(MCU_OUT)/host/bench: $(BENCH_PROG_SRC) tools/bench/float_light.c $(MCU_DIR)/common/io_host.c $(IMG_DEPS) $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(OPT) -std=c99 -ffreestanding -Iinclude -c tools/bench/float_light.c -o $(@D)/float_light.o
+	$(CC) $(HOST_CFLAGS) -I$(MCU_DIR) -I$(MCU_DIR)/common -Itools/bench $(BENCH_PROG_SRC) $(@D)/float_light.o \
+	      $(MCU_DIR)/common/io_host.c $(LIB) $(HOST_LIBS) -o $@
+
+# ---- core images ------------------------------------------------------------
+define core_rules
+$(MCU_OUT)/$(1)/selftest.elf: $(call SELFTEST_SRC,$(call variant,$(1))) $(IMG_DEPS) $(BUILD)/$(1)/libfixlight.a
+	@mkdir -p $$(@D)
+	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) $(call SELFTEST_SRC,$(call variant,$(1))) $(MCU_DIR)/common/semihost.c \
+	    $(call IMG_START,$(1)) $(IMG_LDFLAGS_$(1)) $(BUILD)/$(1)/libfixlight.a -lc -lgcc -Wl,-Map=$$@.map -o $$@
+	@echo $(call variant,$(1)) > $$(@D)/variant
+$(MCU_OUT)/$(1)/bench.elf: $(BENCH_PROG_SRC) tools/bench/float_light.c $(IMG_DEPS) $(BUILD)/$(1)/libfixlight.a
+	@mkdir -p $$(@D)
+	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) -ffreestanding -c tools/bench/float_light.c -o $$(@D)/float_light.o
+	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) $(BENCH_PROG_SRC) $$(@D)/float_light.o $(MCU_DIR)/common/semihost.c \
+	    $(call IMG_START,$(1)) $(IMG_LDFLAGS_$(1)) $(BUILD)/$(1)/libfixlight.a -lm -lc -lgcc -Wl,-Map=$$@.map -o $$@
+endef
+$(foreach c,$(MCU_LIST),$(eval $(call core_rules,$(c))))
+
+$(PLUGIN): $(MCU_DIR)/plugin/insncount.c
+	@mkdir -p $(@D)
+	$(CC) -O2 -shared -fPIC -o $@ $<
+
+MCU_SELFTEST_ELFS := $(foreach c,$(MCU_LIST),$(MCU_OUT)/$(c)/selftest.elf)
+MCU_BENCH_ELFS    := $(foreach c,$(MCU_LIST),$(MCU_OUT)/$(c)/bench.elf)
+
+mcu-images: $(foreach v,$(MCU_VARIANTS),$(MCU_OUT)/host-$(v)/selftest) $(MCU_SELFTEST_ELFS)
+
+test-mcu: mcu-images
+	sh tests/test_mcu.sh
+
+# `make test` runs the self-test too (tests/test_mcu.sh after the images)
+tests/test_mcu.sh: mcu-images
+TESTS += tests/test_mcu.sh
+
+# ---- size ------------------------------------------------------------------
+size: $(MCU_LIBS) $(MCU_LIBS_OS)
+	@sh $(MCU_DIR)/size.sh $(BUILD) $(MCU_LIST)
+
+# ---- bench -----------------------------------------------------------------
+bench: $(MCU_BENCH_ELFS) $(MCU_OUT)/host/bench $(PLUGIN)
+	sh tools/bench/bench.sh $(BUILD) $(MCU_LIST)
+
+endif
+
+# `make check-nofloat` also proves the check can fail (float code must FAIL)
+ifeq ($(MCU),)
+.PHONY: check-nofloat-selftest
+check-nofloat: check-nofloat-selftest
+check-nofloat-selftest:
+	sh tools/check_nofloat.sh --selftest
+endif

@@ -1,0 +1,343 @@
+/*
+ * test_panel.c - the ST7789 / ILI9341 command streams (host_sim/
+ * panel_st77xx.c) through a recording transport: every event becomes a
+ * token, "C2A" a command byte (DC low), "D00" a data byte (DC high), "R0" /
+ * "R1" the reset line, "B1" the backlight, "W120000" a wait in
+ * microseconds, so a whole sequence compares as one string.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "panel_st77xx.h"
+
+typedef struct {
+    char log[65536];
+    size_t len;
+    int calls, fail_at; /* fail the fail_at-th call (1-based), 0 = never */
+    size_t max_data;    /* largest single data call */
+    size_t data_calls;
+    int dc;             /* the DC level the transport would have set */
+} rec;
+
+static void add(rec *r, const char *fmt, unsigned long v)
+{
+    int n = snprintf(r->log + r->len, sizeof r->log - r->len, fmt, v);
+
+    assert_true(n > 0 && (size_t)n < sizeof r->log - r->len);
+    r->len += (size_t)n;
+}
+
+static int step(rec *r)
+{
+    return ++r->calls == r->fail_at ? -5 : 0;
+}
+
+static int rec_cmd(void *ctx, uint8_t c)
+{
+    rec *r = ctx;
+
+    r->dc = 0;
+    add(r, "C%02lX ", c);
+    return step(r);
+}
+
+static int rec_data(void *ctx, const uint8_t *b, size_t n)
+{
+    rec *r = ctx;
+    size_t i;
+
+    r->dc = 1;
+    r->data_calls++;
+    if (n > r->max_data)
+        r->max_data = n;
+    for (i = 0; i < n; i++)
+        add(r, "D%02lX ", b[i]);
+    return step(r);
+}
+
+static int rec_reset(void *ctx, int level)
+{
+    rec *r = ctx;
+
+    add(r, "R%lu ", (unsigned long)level);
+    return step(r);
+}
+
+static int rec_bl(void *ctx, int on)
+{
+    rec *r = ctx;
+
+    add(r, "B%lu ", (unsigned long)on);
+    return step(r);
+}
+
+static void rec_delay(void *ctx, unsigned long us)
+{
+    add(ctx, "W%lu ", us);
+}
+
+static st77xx_io io_for(rec *r, int with_lines)
+{
+    st77xx_io io;
+
+    memset(r, 0, sizeof *r);
+    r->dc = -1;
+    io.ctx = r;
+    io.cmd = rec_cmd;
+    io.data = rec_data;
+    io.reset = with_lines ? rec_reset : NULL;
+    io.backlight = with_lines ? rec_bl : NULL;
+    io.delay_us = rec_delay;
+    return io;
+}
+
+static void expect_log(rec *r, const char *want)
+{
+    if (r->len > 0 && r->log[r->len - 1] == ' ')
+        r->log[--r->len] = '\0';
+    if (strcmp(r->log, want) != 0) {
+        print_error("got:  %s\nwant: %s\n", r->log, want);
+        fail();
+    }
+}
+
+#define RESET_PULSE "R1 W1000 R0 W20 R1 W120000 "
+
+static void st7789_init_sequence(void **state)
+{
+    rec r;
+    st77xx_io io = io_for(&r, 1);
+    const st77xx_model *m = st77xx_find("st7789");
+
+    (void)state;
+    assert_non_null(m);
+    assert_int_equal(m->default_width, 240);
+    assert_int_equal(m->default_height, 240);
+    assert_int_equal(st77xx_init(&io, m), 0);
+    expect_log(&r, RESET_PULSE
+               "C01 W150000 "        /* SWRESET */
+               "C11 W120000 "        /* SLPOUT */
+               "C3A D55 W10000 "     /* COLMOD 16 bit */
+               "C36 D00 "            /* MADCTL */
+               "C21 W10000 "         /* INVON */
+               "C13 W10000 "         /* NORON */
+               "C29 W10000 "         /* DISPON */
+               "B1");
+}
+
+static void ili9341_init_sequence(void **state)
+{
+    rec r;
+    st77xx_io io = io_for(&r, 1);
+    const st77xx_model *m = st77xx_find("ili9341");
+
+    (void)state;
+    assert_non_null(m);
+    assert_int_equal(m->default_width, 240);
+    assert_int_equal(m->default_height, 320);
+    assert_int_equal(st77xx_init(&io, m), 0);
+    expect_log(&r, RESET_PULSE
+               "C01 W150000 "
+               "CCF D00 DC1 D30 "
+               "CED D64 D03 D12 D81 "
+               "CE8 D85 D00 D78 "
+               "CCB D39 D2C D00 D34 D02 "
+               "CF7 D20 "
+               "CEA D00 D00 "
+               "CC0 D23 "
+               "CC1 D10 "
+               "CC5 D3E D28 "
+               "CC7 D86 "
+               "C3A D55 "
+               "C36 D48 "
+               "CB1 D00 D1B "
+               "CF2 D00 "
+               "C26 D01 "
+               "CE0 D0F D31 D2B D0C D0E D08 D4E DF1 D37 D07 D10 D03 D0E D09 D00 "
+               "CE1 D00 D0E D14 D03 D11 D07 D31 DC1 D48 D08 D0F D0C D31 D36 D0F "
+               "CB7 D07 "
+               "CB6 D08 D82 D27 D00 "
+               "C11 W120000 "
+               "C13 "
+               "C29 W100000 "
+               "B1");
+}
+
+/* Reset pulse: high, then low for >= 10 us, then high, then >= 120 ms of
+ * waiting before the first command; the backlight comes on only after the
+ * last init command (DISPON), for both controllers. */
+static void reset_and_backlight_order(void **state)
+{
+    static const char *names[] = {"st7789", "ili9341"};
+    size_t k;
+
+    (void)state;
+    for (k = 0; k < 2; k++) {
+        rec r;
+        st77xx_io io = io_for(&r, 1);
+        char *c, *b, *last29;
+        unsigned long low_us = 0, wait_us = 0;
+
+        assert_int_equal(st77xx_init(&io, st77xx_find(names[k])), 0);
+        assert_int_equal(sscanf(r.log, "R1 W%*u R0 W%lu R1 W%lu C01", &low_us, &wait_us), 2);
+        assert_true(low_us >= 10);
+        assert_true(wait_us >= 120000);
+        c = strstr(r.log, " C");
+        assert_non_null(c);
+        assert_null(strchr(c, 'R')); /* no reset activity after the first command */
+        b = strstr(r.log, " B");
+        last29 = strstr(r.log, "C29");
+        assert_non_null(b);
+        assert_non_null(last29);
+        assert_true(b > last29);
+        assert_string_equal(b, " B1 ");
+        assert_null(strstr(last29 + 3, " C"));
+    }
+}
+
+static void init_without_lines(void **state)
+{
+    rec r;
+    st77xx_io io = io_for(&r, 0);
+
+    (void)state;
+    assert_int_equal(st77xx_init(&io, st77xx_find("st7789")), 0);
+    expect_log(&r, "C01 W150000 C11 W120000 C3A D55 W10000 C36 D00 C21 W10000 "
+                   "C13 W10000 C29 W10000");
+}
+
+static void address_window(void **state)
+{
+    rec r;
+    st77xx_io io = io_for(&r, 1);
+
+    (void)state;
+    /* big-endian 16-bit start and end, inclusive */
+    assert_int_equal(st77xx_window(&io, 10, 20, 249, 300), 0);
+    expect_log(&r, "C2A D00 D0A D00 DF9 C2B D00 D14 D01 D2C C2C");
+    io = io_for(&r, 1);
+    assert_int_equal(st77xx_window(&io, 0, 0, 3, 1), 0);
+    expect_log(&r, "C2A D00 D00 D00 D03 C2B D00 D00 D00 D01 C2C");
+    io = io_for(&r, 1);
+    assert_int_equal(st77xx_window(&io, 0x1234, 0x0102, 0xABCD, 0xFFFF), 0);
+    expect_log(&r, "C2A D12 D34 DAB DCD C2B D01 D02 DFF DFF C2C");
+    /* nonsense windows are refused without a byte sent */
+    io = io_for(&r, 1);
+    assert_int_not_equal(st77xx_window(&io, 5, 0, 4, 0), 0);
+    assert_int_not_equal(st77xx_window(&io, -1, 0, 4, 0), 0);
+    assert_int_not_equal(st77xx_window(&io, 0, 0, 0x10000, 0), 0);
+    assert_int_equal(r.len, 0);
+}
+
+static void pixel_byte_order(void **state)
+{
+    rec r;
+    st77xx_io io = io_for(&r, 1);
+    const uint16_t px[] = {0xF800, 0x07E0, 0x001F, 0x1234, 0xFFFF, 0x0000};
+
+    (void)state;
+    assert_int_equal(st77xx_pixels(&io, px, 6), 0);
+    expect_log(&r, "DF8 D00 D07 DE0 D00 D1F D12 D34 DFF DFF D00 D00");
+    assert_int_equal(r.dc, 1);
+}
+
+/* A whole flush, as panel_flush does it: window then pixels. A 4x2 frame of
+ * the panel-test "bars" pattern (the VM test's frame). */
+static void small_frame(void **state)
+{
+    rec r;
+    st77xx_io io = io_for(&r, 1);
+    const uint16_t px[8] = {0xFFFF, 0x07FF, 0xF81F, 0x001F, 0xFFFF, 0x07FF, 0xF81F, 0x001F};
+
+    (void)state;
+    assert_int_equal(st77xx_window(&io, 0, 0, 3, 1), 0);
+    assert_int_equal(st77xx_pixels(&io, px, 8), 0);
+    expect_log(&r, "C2A D00 D00 D00 D03 C2B D00 D00 D00 D01 C2C "
+                   "DFF DFF D07 DFF DF8 D1F D00 D1F DFF DFF D07 DFF DF8 D1F D00 D1F");
+}
+
+/* Large runs go out in chunks of at most 4096 bytes, in order. */
+static void pixel_chunks(void **state)
+{
+    static uint16_t px[5000];
+    rec *r = malloc(sizeof *r);
+    st77xx_io io;
+    size_t i;
+    char tok[8];
+
+    (void)state;
+    assert_non_null(r);
+    for (i = 0; i < 5000; i++)
+        px[i] = (uint16_t)(i * 13u);
+    io = io_for(r, 1);
+    assert_int_equal(st77xx_pixels(&io, px, 3000), 0); /* 6000 bytes = 24000 chars */
+    assert_int_equal(r->data_calls, 2);
+    assert_int_equal(r->max_data, 4096);
+    assert_int_equal(r->len, 6000u * 4u);
+    snprintf(tok, sizeof tok, "D%02X D%02X", px[2999] >> 8, px[2999] & 0xFF);
+    assert_memory_equal(r->log + r->len - 8, tok, 7);
+    snprintf(tok, sizeof tok, "D%02X D%02X", px[2048] >> 8, px[2048] & 0xFF);
+    assert_memory_equal(r->log + 2048 * 8, tok, 7); /* first byte of the second chunk */
+    free(r);
+}
+
+static void errors_stop_the_sequence(void **state)
+{
+    int at;
+
+    (void)state;
+    for (at = 1; at <= 12; at++) {
+        rec r;
+        st77xx_io io = io_for(&r, 1);
+
+        r.fail_at = at;
+        assert_int_equal(st77xx_init(&io, st77xx_find("ili9341")), -5);
+        assert_int_equal(r.calls, at); /* nothing after the failing call */
+    }
+    {
+        rec r;
+        st77xx_io io = io_for(&r, 1);
+
+        r.fail_at = 2; /* CASET's parameters */
+        assert_int_equal(st77xx_window(&io, 0, 0, 1, 1), -5);
+        assert_int_equal(r.calls, 2);
+    }
+}
+
+static void model_lookup(void **state)
+{
+    (void)state;
+    assert_non_null(st77xx_find("st7789"));
+    assert_non_null(st77xx_find("ili9341"));
+    assert_null(st77xx_find("ST7789"));
+    assert_null(st77xx_find("st7735"));
+    assert_null(st77xx_find(""));
+    assert_null(st77xx_find(NULL));
+    assert_int_equal(st77xx_find("st7789")->madctl, 0x00);
+    assert_int_equal(st77xx_find("ili9341")->madctl, 0x48);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(st7789_init_sequence),
+        cmocka_unit_test(ili9341_init_sequence),
+        cmocka_unit_test(reset_and_backlight_order),
+        cmocka_unit_test(init_without_lines),
+        cmocka_unit_test(address_window),
+        cmocka_unit_test(pixel_byte_order),
+        cmocka_unit_test(small_frame),
+        cmocka_unit_test(pixel_chunks),
+        cmocka_unit_test(errors_stop_the_sequence),
+        cmocka_unit_test(model_lookup),
+    };
+
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,748 @@
+/*
+ * test_raster.c - the band renderer (fxl_raster.h): bands equal a whole
+ * frame, near-plane clipping, the fill rule, culling and two-sided colours,
+ * robustness (degenerate triangles, huge coordinates, zero normals), pixel
+ * formats and dithering, and the colour each shading mode gives at known
+ * points compared with fxl_shade.
+ */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "fixlight/fixlight.h"
+#include "fixlight/fxl_raster.h"
+#include "mesh.h"
+#include "render_setup.h"
+#include "scene_fxl.h"
+
+#define W 64
+#define H 48
+
+/* A whole frame assembled from the bands, RGB888 (RGB565 widened). */
+typedef struct {
+    int w, h, bands, next_y, bad_rect;
+    fxl_pixel_format fmt;
+    uint8_t *rgb;
+} frame;
+
+static int collect(void *user, int x0, int y0, int x1, int y1,
+                   const void *px)
+{
+    frame *f = user;
+    int x, y;
+
+    if (x0 != 0 || x1 != f->w - 1 || y0 != f->next_y || y1 < y0 || y1 >= f->h)
+        f->bad_rect = 1;
+    f->next_y = y1 + 1;
+    f->bands++;
+    for (y = y0; y <= y1; y++)
+        for (x = 0; x <= x1 - x0; x++) {
+            uint8_t *d = &f->rgb[3 * ((size_t)y * f->w + x)];
+            size_t i = (size_t)(y - y0) * (x1 - x0 + 1) + x;
+            if (f->fmt == FXL_PIXEL_RGB888) {
+                memcpy(d, (const uint8_t *)px + 3 * i, 3);
+            } else {
+                uint16_t p = ((const uint16_t *)px)[i];
+                d[0] = (uint8_t)((p >> 11) << 3);
+                d[1] = (uint8_t)(((p >> 5) & 63) << 2);
+                d[2] = (uint8_t)((p & 31) << 3);
+            }
+        }
+    return 0;
+}
+
+/* RASTER_DUMP=DIR writes each frame rendered as DIR/NNN.ppm (debugging) */
+static void dump(const frame *f)
+{
+    static int n;
+    const char *dir = getenv("RASTER_DUMP");
+    char name[512];
+    FILE *o;
+
+    if (dir == NULL)
+        return;
+    snprintf(name, sizeof name, "%s/%03d.ppm", dir, n++);
+    o = fopen(name, "wb");
+    if (o == NULL)
+        return;
+    fprintf(o, "P6\n%d %d\n255\n", f->w, f->h);
+    fwrite(f->rgb, 3, (size_t)f->w * f->h, o);
+    fclose(o);
+}
+
+static fxl_program lit_program(int two_side, int local_viewer)
+{
+    fxl_state st;
+    fxl_program pg;
+    fxl_fixed pos[4] = {FXL_C(0.3), FXL_C(0.5), FXL_ONE, 0};
+    fxl_fixed spec[4] = {FXL_C(0.5), FXL_C(0.5), FXL_C(0.5), FXL_ONE};
+    fxl_fixed back[4] = {FXL_C(0.1), FXL_C(0.2), FXL_C(0.9), FXL_ONE};
+
+    assert_int_equal(fxl_state_init(&st), FXL_OK);
+    assert_int_equal(fxl_light_enable(&st, 0, 1), FXL_OK);
+    assert_int_equal(fxl_lightv(&st, 0, FXL_POSITION, pos), FXL_OK);
+    assert_int_equal(fxl_materialv(&st, FXL_FRONT, FXL_SPECULAR, spec), FXL_OK);
+    assert_int_equal(fxl_materialf(&st, FXL_FRONT, FXL_SHININESS, FXL_INT(20)), FXL_OK);
+    assert_int_equal(fxl_materialv(&st, FXL_BACK, FXL_DIFFUSE, back), FXL_OK);
+    assert_int_equal(fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, two_side), FXL_OK);
+    assert_int_equal(fxl_light_modeli(&st, FXL_LIGHT_MODEL_LOCAL_VIEWER, local_viewer), FXL_OK);
+    assert_int_equal(fxl_compile(&st, &pg), FXL_OK);
+    return pg;
+}
+
+static void perspective(fxl_mat4 *p, int w, int h, double fovy, double n,
+                        double fa)
+{
+    scene_render r;
+    double m[16];
+
+    memset(&r, 0, sizeof r);
+    r.width = w;
+    r.height = h;
+    r.fovy = fovy;
+    r.znear = n;
+    r.zfar = fa;
+    render_projection_matrix(&r, m);
+    render_mat_fxl(m, p);
+}
+
+static void base_config(fxl_raster_config *c, int w, int h, int bh)
+{
+    memset(c, 0, sizeof *c);
+    c->width = w;
+    c->height = h;
+    c->band_height = bh;
+    c->format = FXL_PIXEL_RGB888;
+    c->shading = FXL_SHADE_GOURAUD;
+    c->cull = 1;
+    c->background.r = c->background.g = c->background.b = 0;
+    fxl_mat4_identity(&c->projection);
+}
+
+/* Renders objects into f (allocated); returns fxl_raster_draw's value. */
+static int render(const fxl_raster_config *c, const fxl_program *pg,
+                  fxl_raster_object *objs, size_t n, frame *f)
+{
+    fxl_raster r;
+    void *band = malloc(FXL_RASTER_BAND_BYTES(c->width, c->band_height, c->format));
+    uint16_t *depth = malloc(FXL_RASTER_DEPTH_BYTES(c->width, c->band_height));
+    int rc;
+
+    assert_non_null(band);
+    assert_non_null(depth);
+    memset(f, 0, sizeof *f);
+    f->w = c->width;
+    f->h = c->height;
+    f->fmt = c->format;
+    f->rgb = calloc((size_t)c->width * c->height, 3);
+    assert_non_null(f->rgb);
+    assert_int_equal(fxl_raster_init(&r, c, band, depth), FXL_OK);
+    rc = fxl_raster_draw(&r, pg, objs, n, collect, f);
+    dump(f);
+    if (rc == 0) {
+        assert_int_equal(f->bad_rect, 0);
+        assert_int_equal(f->next_y, c->height);
+    }
+    free(band);
+    free(depth);
+    return rc;
+}
+
+static const uint8_t *px(const frame *f, int x, int y)
+{
+    return &f->rgb[3 * ((size_t)y * f->w + x)];
+}
+
+static int lit(const frame *f, int x, int y)
+{
+    const uint8_t *p = px(f, x, y);
+    return p[0] | p[1] | p[2];
+}
+
+/* ---- bands ----------------------------------------------------------- */
+
+static void test_bands_equal_whole_frame(void **state)
+{
+    static const fxl_shading modes[3] = {FXL_SHADE_FLAT, FXL_SHADE_GOURAUD, FXL_SHADE_PIXEL};
+    static const int bh[] = {1, 7, 16, H};
+    fxl_program pg = lit_program(1, 1);
+    host_mesh hm;
+    fxl_mesh fm;
+    fxl_raster_object o;
+    double mv[16];
+    scene_render sr;
+    int m, b;
+
+    (void)state;
+    memset(&hm, 0, sizeof hm);
+    assert_int_equal(mesh_torus(&hm, 1.0, 0.4, 24, 12), 0);
+    fm = mesh_fxl(&hm);
+    o.mesh = &fm;
+    o.work = malloc(hm.nv * sizeof *o.work);
+    memset(&sr, 0, sizeof sr);
+    sr.eye[1] = 1.5;
+    sr.eye[2] = 3.0;
+    sr.up[1] = 1.0;
+    memcpy(sr.model, (double[16]){1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, sizeof sr.model);
+    render_modelview_matrix(&sr, 0, 1, mv);
+    render_mat_fxl(mv, &o.modelview);
+    for (m = 0; m < 3; m++) {
+        frame whole, f;
+        fxl_raster_config c;
+        base_config(&c, W, H, H);
+        c.shading = modes[m];
+        c.format = m == 1 ? FXL_PIXEL_RGB565 : FXL_PIXEL_RGB888;
+        c.dither = m == 1;
+        perspective(&c.projection, W, H, 45, 0.5, 20);
+        assert_int_equal(render(&c, &pg, &o, 1, &whole), 0);
+        assert_int_equal(whole.bands, 1);
+        {
+            int x, y, n = 0;
+            for (y = 0; y < H; y++)
+                for (x = 0; x < W; x++)
+                    n += lit(&whole, x, y) != 0;
+            assert_true(n > W * H / 5); /* the torus is there */
+        }
+        for (b = 0; b < 3; b++) {
+            c.band_height = bh[b];
+            assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+            assert_int_equal(f.bands, (H + bh[b] - 1) / bh[b]);
+            assert_memory_equal(f.rgb, whole.rgb, (size_t)W * H * 3);
+            free(f.rgb);
+        }
+        free(whole.rgb);
+    }
+    free(o.work);
+    mesh_free(&hm);
+}
+
+/* ---- clipping -------------------------------------------------------- */
+
+static fxl_vec3 v3(double x, double y, double z)
+{
+    fxl_vec3 v;
+    v.x = scene_fixed(x);
+    v.y = scene_fixed(y);
+    v.z = scene_fixed(z);
+    return v;
+}
+
+static void test_near_plane_clip(void **state)
+{
+    /* A floor triangle at y = -1 from 3 units ahead to 2 units behind the
+     * eye: only its front part is visible, running off the bottom of the
+     * screen. Dropping it would leave the bottom empty; dividing by the
+     * behind vertex's negative w would wrap pixels to the top. */
+    fxl_vec3 pos[3], nrm[3];
+    uint16_t idx[3] = {0, 1, 2};
+    fxl_mesh m = {pos, nrm, NULL, idx, 3, 1};
+    fxl_raster_vertex work[3];
+    fxl_raster_object o;
+    fxl_raster_config c;
+    fxl_program pg = lit_program(0, 0);
+    frame f;
+    int x, y, top = 0, bottom = 0;
+
+    (void)state;
+    pos[0] = v3(-1.5, -1, -3);
+    pos[1] = v3(0, -1, 2);
+    pos[2] = v3(1.5, -1, -3);
+    nrm[0] = nrm[1] = nrm[2] = v3(0, 1, 0);
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    base_config(&c, W, H, 5);
+    c.cull = 0;
+    perspective(&c.projection, W, H, 60, 0.5, 20);
+    assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++) {
+            if (!lit(&f, x, y))
+                continue;
+            if (y < H / 2)
+                top++;
+            else
+                bottom++;
+        }
+    assert_int_equal(top, 0);                /* nothing wrapped */
+    assert_true(lit(&f, W / 2, H - 1));      /* runs off the bottom */
+    assert_true(lit(&f, W / 2, H - 8));      /* the far part (edge at y 38) */
+    assert_false(lit(&f, W / 2, 36));        /* not beyond the far edge */
+    assert_false(lit(&f, 2, H - 8));         /* nor the side edges */
+    assert_true(bottom > W * H / 10);
+    free(f.rgb);
+
+    /* every vertex behind the eye: nothing at all */
+    pos[0] = v3(-1, -1, 1);
+    pos[1] = v3(0, -1, 2);
+    pos[2] = v3(1, -1, 1);
+    assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++)
+            assert_false(lit(&f, x, y));
+    free(f.rgb);
+}
+
+/* ---- fill rule, culling, two sides ------------------------------------ */
+
+static void test_fill_rule(void **state)
+{
+    /* A fan of 8 triangles around an off-grid centre covering a square,
+     * plus the square's two halves: drawn one at a time, the coverage
+     * counts add up to the union exactly (no pixel twice, none missed). */
+    fxl_vec3 pos[10], nrm[10];
+    uint16_t idx[3];
+    fxl_mesh m = {pos, nrm, NULL, idx, 10, 1};
+    fxl_raster_vertex work[10];
+    fxl_raster_object o;
+    fxl_raster_config c;
+    fxl_program pg = lit_program(0, 0);
+    static const double ring[9][2] = {{-0.8, -0.7}, {0.1, -0.7}, {0.8, -0.7}, {0.8, 0.05},
+                                      {0.8, 0.7},   {-0.1, 0.7}, {-0.8, 0.7}, {-0.8, 0.0},
+                                      {-0.8, -0.7}};
+    int k, x, y, total = 0, uni = 0;
+    uint8_t cover[W * H];
+
+    (void)state;
+    memset(cover, 0, sizeof cover);
+    pos[0] = v3(0.0137, -0.0291, -1);
+    for (k = 0; k < 9; k++)
+        pos[1 + k] = v3(ring[k][0], ring[k][1], -1);
+    for (k = 0; k < 10; k++)
+        nrm[k] = v3(0, 0, 1);
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    base_config(&c, W, H, 16);
+    c.cull = 0;
+    for (k = 0; k < 8; k++) {
+        frame f;
+        idx[0] = 0;
+        idx[1] = (uint16_t)(1 + k);
+        idx[2] = (uint16_t)(2 + k);
+        assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+        for (y = 0; y < H; y++)
+            for (x = 0; x < W; x++)
+                if (lit(&f, x, y)) {
+                    total++;
+                    cover[y * W + x]++;
+                }
+        free(f.rgb);
+    }
+    for (k = 0; k < W * H; k++) {
+        assert_true(cover[k] <= 1);
+        uni += cover[k] != 0;
+    }
+    assert_int_equal(total, uni);
+    /* the square spans x in [-0.8, 0.8] -> pixel centres 7..56, y 8..40 */
+    for (y = 8; y < 40; y++)
+        for (x = 7; x < 57; x++)
+            assert_int_equal(cover[y * W + x], 1);
+}
+
+static void test_cull_and_back_colour(void **state)
+{
+    fxl_vec3 pos[3], nrm[3];
+    uint16_t idx[3] = {0, 2, 1}; /* clockwise on screen: a back face */
+    fxl_mesh m = {pos, nrm, NULL, idx, 3, 1};
+    fxl_raster_vertex work[3];
+    fxl_raster_object o;
+    fxl_raster_config c;
+    fxl_program pg = lit_program(1, 0);
+    fxl_color fr, bk;
+    fxl_vec3 n = v3(0, 0, 1), p = v3(0, 0, -1);
+    frame f;
+
+    (void)state;
+    pos[0] = v3(-0.9, -0.9, -1);
+    pos[1] = v3(0.9, -0.9, -1);
+    pos[2] = v3(0, 0.9, -1);
+    nrm[0] = nrm[1] = nrm[2] = n;
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    base_config(&c, W, H, 16);
+    assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+    assert_false(lit(&f, W / 2, H / 2)); /* culled */
+    free(f.rgb);
+    c.cull = 0;
+    c.shading = FXL_SHADE_FLAT;
+    assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+    assert_int_equal(fxl_shade(&pg, &p, &n, NULL, &fr, &bk), FXL_OK);
+    assert_int_equal(px(&f, W / 2, H / 2)[2], fxl_channel8(bk.b));
+    assert_int_equal(px(&f, W / 2, H / 2)[0], fxl_channel8(bk.r));
+    free(f.rgb);
+    /* the same triangle wound counter-clockwise: the front colour */
+    idx[1] = 1;
+    idx[2] = 2;
+    assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+    assert_int_equal(px(&f, W / 2, H / 2)[0], fxl_channel8(fr.r));
+    free(f.rgb);
+}
+
+/* ---- robustness ------------------------------------------------------- */
+
+static void test_degenerate_huge_zero_normals(void **state)
+{
+    /* degenerate triangles (a repeated index, collinear points), vertices
+     * at +-30000, zero normals, a triangle through the eye */
+    fxl_vec3 pos[8], nrm[8];
+    uint16_t idx[] = {0, 0, 1, 0, 1, 2, 3, 4, 5, 3, 5, 6, 0, 6, 7, 7, 7, 7, 1, 4, 6};
+    fxl_mesh m = {pos, nrm, NULL, idx, 8, sizeof idx / sizeof idx[0] / 3};
+    fxl_raster_vertex work[8];
+    fxl_raster_object o;
+    fxl_raster_config c;
+    fxl_program pg = lit_program(1, 1);
+    int mode, cull;
+
+    (void)state;
+    pos[0] = v3(-1, -1, -3);
+    pos[1] = v3(0, 0, -3);
+    pos[2] = v3(1, 1, -3); /* collinear with 0 and 1 */
+    pos[3] = v3(-30000, -30000, -30000);
+    pos[4] = v3(30000, -30000, -2);
+    pos[5] = v3(30000, 30000, 30000);
+    pos[6] = v3(-30000, 30000, -1);
+    pos[7] = v3(0, 0, 0); /* the eye itself */
+    nrm[0] = v3(0, 0, 0);
+    nrm[1] = v3(0, 0, 1);
+    nrm[2] = v3(0, 0, 0);
+    nrm[3] = v3(30000, 0, 0);
+    nrm[4] = v3(0, 0, 0);
+    nrm[5] = v3(0, -30000, 30000);
+    nrm[6] = v3(0, 0, 0);
+    nrm[7] = v3(0, 0, 0);
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    for (mode = 0; mode < 3; mode++)
+        for (cull = 0; cull < 2; cull++) {
+            frame f;
+            base_config(&c, W, H, 3);
+            c.shading = (fxl_shading)mode;
+            c.cull = cull;
+            perspective(&c.projection, W, H, 60, 0.01, 30000);
+            assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+            free(f.rgb);
+            /* and with a huge model scale (saturating matrices) */
+            o.modelview.m[0][0] = o.modelview.m[1][1] = o.modelview.m[2][2] = FXL_INT(30000);
+            assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+            free(f.rgb);
+            fxl_mat4_identity(&o.modelview);
+        }
+}
+
+static void test_bad_arguments(void **state)
+{
+    fxl_vec3 pos[3], nrm[3];
+    uint16_t idx[3] = {0, 1, 3};
+    fxl_mesh m = {pos, nrm, NULL, idx, 3, 1};
+    fxl_raster_vertex work[3];
+    fxl_raster_object o;
+    fxl_raster_config c;
+    fxl_raster r;
+    fxl_program pg = lit_program(0, 0);
+    uint8_t band[W * 3];
+    uint16_t depth[W];
+    frame f;
+
+    (void)state;
+    memset(pos, 0, sizeof pos);
+    memset(nrm, 0, sizeof nrm);
+    memset(&f, 0, sizeof f);
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    base_config(&c, W, H, 1);
+    assert_int_equal(fxl_raster_init(&r, &c, band, depth), FXL_OK);
+    assert_int_equal(fxl_raster_draw(&r, &pg, &o, 1, collect, &f), FXL_ERR_RANGE);
+    assert_int_equal(f.bands, 0);
+    c.band_height = H + 1;
+    assert_int_equal(fxl_raster_init(&r, &c, band, depth), FXL_ERR_RANGE);
+    c.band_height = 1;
+    c.width = FXL_RASTER_MAX_DIM + 1;
+    assert_int_equal(fxl_raster_init(&r, &c, band, depth), FXL_ERR_RANGE);
+    c.width = W;
+    c.shading = (fxl_shading)7;
+    assert_int_equal(fxl_raster_init(&r, &c, band, depth), FXL_ERR_ENUM);
+    assert_int_equal(fxl_raster_init(&r, &c, NULL, depth), FXL_ERR_NULL);
+}
+
+static int stop_at_second(void *user, int x0, int y0, int x1, int y1, const void *p)
+{
+    int *n = user;
+    (void)x0, (void)y0, (void)x1, (void)y1, (void)p;
+    return ++*n == 2 ? 42 : 0;
+}
+
+static void test_flush_abort(void **state)
+{
+    fxl_vec3 pos[1] = {{0, 0, 0}}, nrm[1] = {{0, 0, FXL_ONE}};
+    fxl_mesh m = {pos, nrm, NULL, NULL, 1, 0};
+    fxl_raster_vertex work[1];
+    fxl_raster_object o = {&m, {{{0}}}, work};
+    fxl_raster_config c;
+    fxl_raster r;
+    fxl_program pg = lit_program(0, 0);
+    uint8_t band[W * 3 * 4];
+    uint16_t depth[W * 4];
+    int n = 0;
+
+    (void)state;
+    base_config(&c, W, H, 4);
+    assert_int_equal(fxl_raster_init(&r, &c, band, depth), FXL_OK);
+    assert_int_equal(fxl_raster_draw(&r, &pg, &o, 1, stop_at_second, &n), 42);
+    assert_int_equal(n, 2);
+}
+
+/* ---- pixel formats ---------------------------------------------------- */
+
+static void test_rgb565_and_dither(void **state)
+{
+    int i, x, y;
+
+    (void)state;
+    /* rounding to nearest without dither */
+    for (i = 0; i <= 65536; i += 97) {
+        uint16_t p = fxl_rgb565(i, i, i, 0, 0, 0);
+        int r = (int)floor(i * 31.0 / 65536.0 + 0.5), g = (int)floor(i * 63.0 / 65536.0 + 0.5);
+        assert_int_equal(p >> 11, r);
+        assert_int_equal((p >> 5) & 63, g);
+        assert_int_equal(p & 31, r);
+    }
+    assert_int_equal(fxl_channel8(FXL_ONE), 255);
+    assert_int_equal(fxl_channel8(-5), 0);
+    assert_int_equal(fxl_channel8(FXL_HALF), 128);
+    for (x = 0; x < 4; x++)
+        for (y = 0; y < 4; y++) {
+            assert_int_equal(fxl_rgb565(0, 0, 0, 1, x, y), 0);
+            assert_int_equal(fxl_rgb565(FXL_ONE, FXL_ONE, FXL_ONE, 1, x, y), 0xffff);
+            assert_int_equal(fxl_rgb565(FXL_INT(2), FXL_INT(2), FXL_INT(2), 1, x, y), 0xffff);
+        }
+    /* a gradient: each 4x4 tile's mean equals the value within 1/32 of a
+     * 5-bit step, and each pixel is one of the two nearest levels */
+    for (i = 0; i <= 65536; i += 331) {
+        double sum = 0.0, want = i * 31.0 / 65536.0;
+        for (y = 0; y < 4; y++)
+            for (x = 0; x < 4; x++) {
+                int r = fxl_rgb565(i, 0, 0, 1, x + 8, y + 4) >> 11;
+                assert_true(r == (int)floor(want) || r == (int)ceil(want));
+                sum += r;
+            }
+        assert_true(fabs(sum / 16.0 - want) <= 1.0 / 32.0 + 1e-9);
+    }
+}
+
+/* ---- shading modes against fxl_shade ----------------------------------- */
+
+/* Barycentric weights of pixel centre (px, py) in the triangle vx, vy
+ * (NDC, identity projection: affine, no perspective factor). */
+static void bary(const double vx[3], const double vy[3], int px_, int py_,
+                 double l[3])
+{
+    double X = (px_ + 0.5) / W * 2 - 1, Y = 1 - (py_ + 0.5) / H * 2;
+    double d = (vy[1] - vy[2]) * (vx[0] - vx[2]) + (vx[2] - vx[1]) * (vy[0] - vy[2]);
+
+    l[0] = ((vy[1] - vy[2]) * (X - vx[2]) + (vx[2] - vx[1]) * (Y - vy[2])) / d;
+    l[1] = ((vy[2] - vy[0]) * (X - vx[2]) + (vx[0] - vx[2]) * (Y - vy[2])) / d;
+    l[2] = 1 - l[0] - l[1];
+}
+
+/* A triangle at z = -2 with an orthographic (identity) projection scaled so
+ * that the pixel (px, py) centre is at eye x = (px + 0.5) / W * 2 - 1. */
+static void test_shading_modes(void **state)
+{
+    fxl_vec3 pos[3], nrm[3];
+    fxl_color col[3];
+    uint16_t idx[3] = {0, 1, 2};
+    fxl_mesh m = {pos, nrm, col, idx, 3, 1};
+    fxl_raster_vertex work[3];
+    fxl_raster_object o;
+    fxl_raster_config c;
+    fxl_state st;
+    fxl_program pg;
+    fxl_fixed lp[4] = {FXL_C(0.5), FXL_C(0.5), FXL_INT(1), FXL_ONE};
+    fxl_fixed spec[4] = {FXL_ONE, FXL_ONE, FXL_ONE, FXL_ONE};
+    frame f;
+    int k;
+    /* pixel centres: vertices near pixel centres (4, 4), (59, 4), (31, 43) */
+    double vx[3] = {-1 + 9.0 / W, -1 + 119.0 / W, -1 + 63.0 / W};
+    double vy[3] = {1 - 9.0 / H, 1 - 9.0 / H, 1 - 87.0 / H};
+
+    (void)state;
+    assert_int_equal(fxl_state_init(&st), FXL_OK);
+    assert_int_equal(fxl_light_enable(&st, 0, 1), FXL_OK);
+    assert_int_equal(fxl_lightv(&st, 0, FXL_POSITION, lp), FXL_OK);
+    assert_int_equal(fxl_materialv(&st, FXL_FRONT, FXL_SPECULAR, spec), FXL_OK);
+    assert_int_equal(fxl_materialf(&st, FXL_FRONT, FXL_SHININESS, FXL_INT(10)), FXL_OK);
+    assert_int_equal(fxl_color_material(&st, FXL_FRONT_AND_BACK, FXL_AMBIENT_AND_DIFFUSE), FXL_OK);
+    assert_int_equal(fxl_light_modeli(&st, FXL_LIGHT_MODEL_LOCAL_VIEWER, 1), FXL_OK);
+    assert_int_equal(fxl_compile(&st, &pg), FXL_OK);
+    for (k = 0; k < 3; k++)
+        pos[k] = v3(vx[k], vy[k], -2);
+    /* y goes down on screen, so (0, 2, 1) is counter-clockwise: front */
+    idx[1] = 2;
+    idx[2] = 1;
+    nrm[0] = v3(-0.3, 0.2, 1);
+    nrm[1] = v3(0.4, 0.1, 1);
+    nrm[2] = v3(0, -0.5, 1);
+    col[0].r = FXL_ONE, col[0].g = FXL_C(0.2), col[0].b = FXL_C(0.2), col[0].a = FXL_ONE;
+    col[1].r = FXL_C(0.2), col[1].g = FXL_ONE, col[1].b = FXL_C(0.2), col[1].a = FXL_ONE;
+    col[2].r = FXL_C(0.2), col[2].g = FXL_C(0.2), col[2].b = FXL_ONE, col[2].a = FXL_ONE;
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    base_config(&c, W, H, 8);
+    /* ortho: z in [-1, -3] -> keep w = 1, z_clip = z + 2 */
+    c.projection.m[2][3] = FXL_INT(2);
+
+    /* Gouraud: the vertices lit by fxl_shade, interpolated: at a pixel next
+     * to a vertex nearly its colour, and inside the barycentric mix */
+    c.shading = FXL_SHADE_GOURAUD;
+    assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+    {
+        static const int pts[6][2] = {{5, 5}, {58, 5}, {31, 41}, {31, 17}, {20, 10}, {40, 12}};
+        fxl_color vc[3];
+        int q;
+        for (k = 0; k < 3; k++)
+            assert_int_equal(fxl_shade(&pg, &pos[k], &nrm[k], &col[k], &vc[k], NULL), FXL_OK);
+        for (q = 0; q < 6; q++) {
+            double l[3], e[3] = {0, 0, 0};
+            const uint8_t *p = px(&f, pts[q][0], pts[q][1]);
+            bary(vx, vy, pts[q][0], pts[q][1], l);
+            for (k = 0; k < 3; k++) {
+                e[0] += l[k] * vc[k].r / 65536.0;
+                e[1] += l[k] * vc[k].g / 65536.0;
+                e[2] += l[k] * vc[k].b / 65536.0;
+            }
+            for (k = 0; k < 3; k++)
+                assert_true(fabs(p[k] - e[k] * 255.0) <= 1.0);
+            if (q < 3) /* within a pixel of vertex q: close to its colour */
+                assert_true(abs(p[0] - fxl_channel8(vc[q].r)) <= 12);
+        }
+    }
+    free(f.rgb);
+
+    /* flat: the centroid lit with the face normal, exactly */
+    c.shading = FXL_SHADE_FLAT;
+    assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+    {
+        fxl_color fr, mean;
+        fxl_vec3 cen, fn = v3(0, 0, 1);
+        const uint8_t *p = px(&f, 31, 17);
+        cen.x = (pos[0].x + pos[1].x + pos[2].x) / 3;
+        cen.y = (pos[0].y + pos[1].y + pos[2].y) / 3;
+        cen.z = (pos[0].z + pos[1].z + pos[2].z) / 3;
+        mean.r = (col[0].r + col[1].r + col[2].r) / 3;
+        mean.g = (col[0].g + col[1].g + col[2].g) / 3;
+        mean.b = (col[0].b + col[1].b + col[2].b) / 3;
+        mean.a = FXL_ONE;
+        assert_int_equal(fxl_shade(&pg, &cen, &fn, &mean, &fr, NULL), FXL_OK);
+        assert_int_equal(p[0], fxl_channel8(fr.r));
+        assert_int_equal(p[1], fxl_channel8(fr.g));
+        assert_int_equal(p[2], fxl_channel8(fr.b));
+        /* every covered pixel has that colour */
+        assert_memory_equal(px(&f, 20, 10), p, 3);
+    }
+    free(f.rgb);
+
+    /* per pixel: at a pixel, fxl_shade of the interpolated position, normal
+     * and colour (barycentric weights of the pixel centre, computed here
+     * in double: the projection is affine, so no perspective factor) */
+    c.shading = FXL_SHADE_PIXEL;
+    assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+    {
+        static const int pts[3][2] = {{31, 17}, {20, 10}, {40, 12}};
+        int q;
+        for (q = 0; q < 3; q++) {
+            double l[3];
+            fxl_vec3 P, N;
+            fxl_color C, fr;
+            double a[9] = {0};
+            const uint8_t *p = px(&f, pts[q][0], pts[q][1]);
+            bary(vx, vy, pts[q][0], pts[q][1], l);
+            for (k = 0; k < 3; k++) {
+                a[0] += l[k] * pos[k].x;
+                a[1] += l[k] * pos[k].y;
+                a[2] += l[k] * pos[k].z;
+                a[3] += l[k] * nrm[k].x;
+                a[4] += l[k] * nrm[k].y;
+                a[5] += l[k] * nrm[k].z;
+                a[6] += l[k] * col[k].r;
+                a[7] += l[k] * col[k].g;
+                a[8] += l[k] * col[k].b;
+            }
+            P.x = (fxl_fixed)lround(a[0]), P.y = (fxl_fixed)lround(a[1]), P.z = (fxl_fixed)lround(a[2]);
+            N.x = (fxl_fixed)lround(a[3]), N.y = (fxl_fixed)lround(a[4]), N.z = (fxl_fixed)lround(a[5]);
+            C.r = (fxl_fixed)lround(a[6]), C.g = (fxl_fixed)lround(a[7]), C.b = (fxl_fixed)lround(a[8]);
+            C.a = FXL_ONE;
+            assert_int_equal(fxl_shade(&pg, &P, &N, &C, &fr, NULL), FXL_OK);
+            assert_true(abs(p[0] - fxl_channel8(fr.r)) <= 1);
+            assert_true(abs(p[1] - fxl_channel8(fr.g)) <= 1);
+            assert_true(abs(p[2] - fxl_channel8(fr.b)) <= 1);
+        }
+    }
+    free(f.rgb);
+}
+
+static void test_matrices(void **state)
+{
+    fxl_mat4 a, b, n;
+    fxl_vec4 v = {FXL_INT(1), FXL_INT(2), FXL_INT(3), FXL_ONE}, out;
+    fxl_vec3 nv = {0, FXL_ONE, 0}, nout;
+
+    (void)state;
+    fxl_mat4_identity(&a);
+    a.m[0][3] = FXL_INT(5);     /* translate x by 5 */
+    a.m[1][1] = FXL_INT(2);     /* scale y by 2 */
+    fxl_mat4_apply(&a, &v, &out);
+    assert_int_equal(out.x, FXL_INT(6));
+    assert_int_equal(out.y, FXL_INT(4));
+    assert_int_equal(out.w, FXL_ONE);
+    fxl_mat4_mul(&b, &a, &a);
+    assert_int_equal(b.m[0][3], FXL_INT(10));
+    assert_int_equal(b.m[1][1], FXL_INT(4));
+    /* saturation, not wrap-around */
+    a.m[0][0] = FXL_INT(30000);
+    fxl_mat4_mul(&b, &a, &a);
+    assert_int_equal(b.m[0][0], FXL_FIXED_MAX);
+    /* normals under a non-uniform scale: the inverse transpose */
+    fxl_mat4_identity(&a);
+    a.m[0][0] = FXL_INT(4);
+    fxl_mat4_normal_matrix(&a, &n);
+    nv.x = FXL_ONE;
+    nv.y = FXL_ONE;
+    nv.z = 0;
+    fxl_mat4_apply_point(&n, &nv, &nout);
+    /* (1, 1, 0) -> direction (1/4, 1, 0) */
+    assert_true(llabs((long long)nout.y - 4LL * nout.x) <= 4);
+    /* a mirror keeps normals pointing outwards */
+    fxl_mat4_identity(&a);
+    a.m[0][0] = -FXL_ONE;
+    fxl_mat4_normal_matrix(&a, &n);
+    assert_true(n.m[0][0] < 0 && n.m[1][1] > 0 && n.m[2][2] > 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_matrices),
+        cmocka_unit_test(test_bands_equal_whole_frame),
+        cmocka_unit_test(test_near_plane_clip),
+        cmocka_unit_test(test_fill_rule),
+        cmocka_unit_test(test_cull_and_back_colour),
+        cmocka_unit_test(test_degenerate_huge_zero_normals),
+        cmocka_unit_test(test_bad_arguments),
+        cmocka_unit_test(test_flush_abort),
+        cmocka_unit_test(test_rgb565_and_dither),
+        cmocka_unit_test(test_shading_modes),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

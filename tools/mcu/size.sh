@@ -1,0 +1,37 @@
+#!/bin/sh
+# size.sh BUILD CORE... : `make size`. For each core, the library's flash
+# (text + rodata) and RAM (data + bss) at -Os and -O2 (build/<core>-Os and
+# build/<core>, made by make), and sizeof(fxl_program) / sizeof(fxl_state)
+# on that core (a probe object's symbol sizes: nothing runs).
+B=$1; shift
+tmp=$B/mcu/size; mkdir -p "$tmp"
+cat > "$tmp/probe.c" <<'P'
+#include "fixlight/fixlight.h"
+char probe_program[sizeof(fxl_program)];
+char probe_state[sizeof(fxl_state)];
+P
+printf '%-14s %9s %8s %9s %8s %11s %11s %12s %10s\n' core "flash-Os" "RAM-Os" "flash-O2" "RAM-O2" "light-Os" "light-O2" "fxl_program" "fxl_state"
+rc=0
+for c in "$@"; do
+    case $c in rv32imac) p=riscv64-unknown-elf-; a="-march=rv32imac -mabi=ilp32 --specs=picolibc.specs" ;;
+        *) p=arm-none-eabi-; a="-mcpu=cortex-m0plus -mthumb" ;; esac  # one AAPCS layout for every M core
+    line=$c
+    for o in -Os ""; do
+        lib=$B/$c$o/libfixlight.a
+        [ -f "$lib" ] || { echo "FAIL $lib missing"; rc=1; continue 2; }
+        set -- $(${p}size -t "$lib" | tail -n 1)
+        line="$line $1 $(($2 + $3))"
+        # the lighting engine alone (every member but the renderer's fxl_raster*)
+        eval "light$(echo "$o" | tr - _)=$(${p}size "$lib" | awk 'NR > 1 && $6 !~ /fxl_raster/ {t += $1} END {print t + 0}')"
+    done
+    ${p}gcc $a -Iinclude -c "$tmp/probe.c" -o "$tmp/probe_$c.o" || { rc=1; continue; }
+    ps=$((0x$(${p}nm -S "$tmp/probe_$c.o" | awk '$4=="probe_program"{print $2}')))
+    ss=$((0x$(${p}nm -S "$tmp/probe_$c.o" | awk '$4=="probe_state"{print $2}')))
+    set -- $line
+    printf '%-14s %9s %8s %9s %8s %11s %11s %12s %10s\n' "$1" "$2" "$3" "$4" "$5" "$light_Os" "$light" "$ps B" "$ss B"
+done
+echo "flash = text + rodata of libfixlight.a (size -t); RAM = its data + bss;"
+echo "light-Os/-O2 = flash of the lighting engine alone (all but the fxl_raster* renderer objects)."
+echo "fxl_program: the RAM of a compiled 8-light scene (FXL_MAX_LIGHTS slots), 0 when it is"
+echo "const data from 'host_sim compile'; the power/rsqrt tables are const (in flash)."
+exit $rc
