@@ -157,3 +157,6 @@ check-nofloat: check-nofloat-selftest
 check-nofloat-selftest:
 	sh tools/check_nofloat.sh --selftest
 endif
+
+# The no-float proof runs with the tests too (a few seconds).
+TESTS += tests/test_nofloat.sh

@@ -163,8 +163,9 @@ static void draw_span(const fxl_tri_ctx *c, const tri *t, int back, int py,
             vary_at(&s, x + n - lo, end);
             for (k = 0; k < s.n; k++) {
                 int64_t d = (int64_t)end[k] - cur[k];
-                /* FXL_RASTER_SEG is a power of two: a shift for full
-                 * segments, a divide only for a span's last one */
+                /* full segments divide by the constant FXL_RASTER_SEG
+                 * (a shift for the compiler); only a span's last, shorter
+                 * segment divides by a variable */
                 step[k] = (int32_t)(n == FXL_RASTER_SEG ? d / FXL_RASTER_SEG
                                                         : d / n);
             }

@@ -4,8 +4,10 @@
 # For each target (Cortex-M0+ at -Os as the issue asks, Cortex-M4 and RV32IMAC
 # at -O2) every file of src/ is compiled with the cross compiler, then:
 #   1. every undefined symbol must be in a short list of integer helpers
-#      (64-bit multiply/shift/divide, leading zeros); anything else, such as
-#      __aeabi_f*, __aeabi_d*, __*sf3, __*df3, sqrt, pow, fails;
+#      (64-bit multiply/shift/divide, leading zeros) or memcpy/memset/memmove
+#      (GCC emits them for struct copies and clearing loops; every firmware
+#      C library has them); anything else, such as __aeabi_f*, __aeabi_d*,
+#      __*sf3, __*df3, sqrt, pow, fails;
 #   2. no defined or undefined symbol may name a float helper or libm entry;
 #   3. the disassembly must hold no FPU instruction (VFP v*.f32/.f64, vmov,
 #      vldr; RISC-V f*.s/.d, flw/fsw).
@@ -22,7 +24,7 @@ set -u
 cd "$(dirname "$0")/.." || exit 2
 out=${BUILD:-build}/nofloat
 rc=0
-ALLOWED='^(__gnu_thumb1_case_uqi|__gnu_thumb1_case_sqi|__gnu_thumb1_case_uhi|__gnu_thumb1_case_shi|__aeabi_lmul|__aeabi_llsl|__aeabi_llsr|__aeabi_lasr|__aeabi_uldivmod|__aeabi_ldivmod|__aeabi_uidiv|__aeabi_idiv|__aeabi_uidivmod|__aeabi_idivmod|__clzsi2|__clzdi2|__muldi3|__ashldi3|__ashrdi3|__lshrdi3|__divdi3|__udivdi3|__moddi3|__umoddi3|fxl_.*)$'
+ALLOWED='^(memcpy|memset|memmove|__gnu_thumb1_case_uqi|__gnu_thumb1_case_sqi|__gnu_thumb1_case_uhi|__gnu_thumb1_case_shi|__aeabi_lmul|__aeabi_llsl|__aeabi_llsr|__aeabi_lasr|__aeabi_uldivmod|__aeabi_ldivmod|__aeabi_uidiv|__aeabi_idiv|__aeabi_uidivmod|__aeabi_idivmod|__clzsi2|__clzdi2|__muldi3|__ashldi3|__ashrdi3|__lshrdi3|__divdi3|__udivdi3|__moddi3|__umoddi3|fxl_.*)$'
 FLOATSYM='(__aeabi_[fd]|__aeabi_[iul]+2[fd]|__(add|sub|mul|div|neg|cmp|eq|ne|lt|le|gt|ge|unord)[sdt]f[23]|__float|__fix|__extend|__trunc|^(sqrt|pow|exp|exp2|log|log2|sin|cos|tan|atan2?|fabs|floor|ceil|fmod|round|ldexp|frexp)[fl]?$|__ieee754_)'
 FPUINSN='	(v[a-z0-9]+\.(f16|f32|f64)|vmov|vldr|vstr|vpush|vpop|vmrs|vmsr)|	(f[a-z]+\.(s|d|h)|flw|fld|fsw|fsd|fmv\.[a-z.]+|fcvt\.[a-z.]+)[ 	]'
 
