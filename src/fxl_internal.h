@@ -70,12 +70,6 @@ static inline int64_t fxl_rshift_round64(int64_t v, int s)
     return v >> s;
 }
 
-/* a * b for two Q2.30 values, Q2.30 result (|a|,|b| <= 2^31). */
-static inline int32_t fxl_mul_q30(int32_t a, int32_t b)
-{
-    return (int32_t)fxl_rshift_round64((int64_t)a * b, 30);
-}
-
 /* Hides what the compiler knows of a value's range. GCC, knowing a factor
  * is non-negative, widens it as unsigned and then turns a signed 32x32->64
  * product (one SMULL) into three multiplies; this keeps it one. No effect
@@ -98,6 +92,27 @@ static inline int32_t fxl_mulhi(int32_t a, int32_t b)
     int32_t ah = a >> 16, bh = b >> 16;
     int32_t al = (int32_t)((uint32_t)a & 0xffffu), bl = (int32_t)((uint32_t)b & 0xffffu);
     return ah * bh + ((ah * bl) >> 16) + ((al * bh) >> 16);
+#endif
+}
+
+/* The same for unsigned values. */
+static inline uint32_t fxl_umulhi(uint32_t a, uint32_t b)
+{
+#if FXL_MUL64
+    return (uint32_t)(((uint64_t)a * b) >> 32);
+#else
+    uint32_t ah = a >> 16, bh = b >> 16, al = a & 0xffffu, bl = b & 0xffffu;
+    return ah * bh + ((ah * bl) >> 16) + ((al * bh) >> 16);
+#endif
+}
+
+/* a * b for two Q2.30 values, Q2.30 result (|a|,|b| <= 2^31). */
+static inline int32_t fxl_mul_q30(int32_t a, int32_t b)
+{
+#if FXL_MUL64
+    return (int32_t)fxl_rshift_round64((int64_t)a * b, 30);
+#else
+    return fxl_mulhi(a, b) * 4; /* |a b| <= 2^60: the high word fits 29 bits */
 #endif
 }
 

@@ -38,6 +38,7 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
     f = d & ((1u << LOG_FB) - 1);
     /* H by linear interpolation (signed 32x32 products throughout: one SMULL
      * each on Cortex-M) */
+#if FXL_MUL64
     h = fxl_log_table[i] +
         (uint32_t)(int32_t)(((int64_t)(int32_t)(fxl_log_table[i + 1] - fxl_log_table[i]) *
                              (int32_t)f) >> LOG_FB);
@@ -49,6 +50,30 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
     if (k >= 31)
         return 0; /* below 2^-31 */
     g = (uint32_t)(p >> 10); /* the fraction, Q0.32 */
+#else
+    /* The same from 32-bit high words: the table step is below 2^27 and f
+     * below 2^25, so step*16 and f*64 fit 31 bits. */
+    h = fxl_log_table[i] +
+        (uint32_t)(fxl_mulhi((int32_t)(fxl_log_table[i + 1] - fxl_log_table[i]) * 16,
+                             (int32_t)(f * 64)) >> (LOG_FB - 22));
+    nlog = (int32_t)((uint32_t)k << 26) + (int32_t)(fxl_umulhi(d, h) >> 3);
+    /* -s log2 x = nlog (Q5.26) * s*2^8 (Q8.24) >> 28, as Q10.22, from
+     * 16-bit pieces (both factors are non-negative and below 2^31); the
+     * fraction keeps 22 bits, 2^-16 of an exp-table step. */
+    {
+        uint32_t a = (uint32_t)nlog, b = (uint32_t)s << 8;
+        uint32_t ah = a >> 16, al = a & 0xffffu, bh = b >> 16, bl = b & 0xffffu;
+        uint32_t hi = ah * bh, mid = ah * bl + al * bh, lo = al * bl, q;
+        (void)p;
+        if (hi >= (31u << 18))
+            return 0; /* -s log2 x >= 31: below 2^-31 */
+        q = (hi << 4) + (mid >> 12) + (lo >> 28);
+        k = (int)(q >> 22);
+        if (k >= 31)
+            return 0;
+        g = q << 10; /* the fraction, Q0.32 */
+    }
+#endif
     i = g >> (32 - FXL_POW_EXP_BITS);
     f = (g >> (16 - FXL_POW_EXP_BITS)) & 0xffffu; /* 16 bits of position */
     /* neighbouring entries differ by less than 2^(31 - EXP_BITS): shifted

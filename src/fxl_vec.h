@@ -12,9 +12,16 @@
  * fractions: i = index, f = fraction in fb bits. */
 static inline uint32_t fxl_interp_q31(const uint32_t *tab, uint32_t i, uint32_t f, int fb)
 {
-    /* adjacent entries differ by less than 2^31; f < 2^fb <= 2^26 */
+    /* adjacent entries differ by less than 2^26 (the tables are smooth);
+     * f < 2^fb <= 2^26 */
     int32_t d = (int32_t)(tab[i + 1] - tab[i]);
+#if FXL_MUL64
     return tab[i] + (uint32_t)(int32_t)(((int64_t)d * (int32_t)f) >> fb);
+#else
+    /* d*32 and f*32 fit 31 bits (fb <= 26): the product's high word is
+     * d*f >> 22 */
+    return tab[i] + (uint32_t)(fxl_mulhi(d * 32, (int32_t)(f * 32)) >> (fb - 22));
+#endif
 }
 
 static inline uint32_t fxl_rsqrt_inline(uint32_t t)
@@ -26,10 +33,10 @@ static inline uint32_t fxl_rsqrt_inline(uint32_t t)
      * about 1.5 e^2 (table: 1.9e-4, one step: 5e-8, two: 1e-9 limited by the
      * Q1.31 rounding). */
     for (step = 0; step < FXL_RSQRT_STEPS; step++) {
-        uint32_t r2 = (uint32_t)(((uint64_t)r * r) >> 32);            /* Q2.30 */
-        uint32_t tr2 = (uint32_t)(((uint64_t)t * r2) >> 30);          /* Q2.30 ~ 1 */
-        uint32_t y = (3u << 30) - tr2;                                /* Q2.30 */
-        r = (uint32_t)(((uint64_t)r * y) >> 31);
+        uint32_t r2 = fxl_umulhi(r, r);                 /* Q2.30 */
+        uint32_t tr2 = fxl_umulhi(t, r2) << 2;          /* Q2.30 ~ 1 */
+        uint32_t y = (3u << 30) - tr2;                  /* Q2.30 */
+        r = fxl_umulhi(r, y) << 1;
     }
     return r;
 }
@@ -38,10 +45,16 @@ static inline uint32_t fxl_rsqrt_inline(uint32_t t)
  * own rounding, so the result needs no saturation. */
 static inline int32_t fxl_dot_unit(const int32_t a[3], const int32_t b[3])
 {
+#if FXL_MUL64
     int64_t s = (int64_t)a[0] * b[0] + (int64_t)a[1] * b[1] + (int64_t)a[2] * b[2];
     return (int32_t)(s >> 30);
+#else
+    /* three Q2.28 high words, below 2^28 sqrt(3) together */
+    return (fxl_mulhi(a[0], b[0]) + fxl_mulhi(a[1], b[1]) + fxl_mulhi(a[2], b[2])) * 4;
+#endif
 }
 
+#if FXL_MUL64
 static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3])
 {
     uint64_t s = (uint64_t)((int64_t)x * x) + (uint64_t)((int64_t)y * y) +
@@ -79,5 +92,51 @@ static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t 
     out[2] = (int32_t)(((int64_t)z * (int32_t)r) >> 30);
     return 1;
 }
+#else
+static inline uint32_t fxl_abs32(int32_t v)
+{
+    return v < 0 ? (uint32_t)0 - (uint32_t)v : (uint32_t)v;
+}
+
+/* Without 64-bit products: scale the vector so its largest component lies
+ * in [2^29, 2^30), take the squares' high words (relative error 2^-25),
+ * and the unit vector as high words of v * r (Q2.28, times 4). */
+static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3])
+{
+    uint32_t m = fxl_abs32(x) | fxl_abs32(y) | fxl_abs32(z), s, t, r, ax, ay, az;
+    int j, sh;
+    if (m == 0) {
+        out[0] = out[1] = out[2] = 0;
+        return 0;
+    }
+    j = fxl_clz32(m) - 2; /* -2 .. 29 */
+    if (j >= 0) {
+        x *= (int32_t)1 << j;
+        y *= (int32_t)1 << j;
+        z *= (int32_t)1 << j;
+    } else {
+        x >>= -j;
+        y >>= -j;
+        z >>= -j;
+    }
+    ax = fxl_abs32(x);
+    ay = fxl_abs32(y);
+    az = fxl_abs32(z);
+    /* the largest component is in [2^29, 2^30): s = |v|^2 / 2^32 is in
+     * [2^26, 3 * 2^28) */
+    s = fxl_umulhi(ax, ax) + fxl_umulhi(ay, ay) + fxl_umulhi(az, az);
+    sh = s < (1u << 28) ? 4 : 2; /* t = s * 2^sh in [2^30, 2^32) */
+    t = s << sh;
+    r = fxl_rsqrt_inline(t);
+    if (r > 0x7fffffffu)
+        r = 0x7fffffffu;
+    /* |v| = sqrt(t/2^30) 2^(31 - sh/2): unit = v * r 2^(sh/2 - 62), in Q2.30
+     * the high word of v * r times 2^(sh/2) */
+    out[0] = fxl_mulhi(x, (int32_t)r) * (1 << (sh / 2));
+    out[1] = fxl_mulhi(y, (int32_t)r) * (1 << (sh / 2));
+    out[2] = fxl_mulhi(z, (int32_t)r) * (1 << (sh / 2));
+    return 1;
+}
+#endif
 
 #endif
