@@ -131,6 +131,8 @@ static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_li
             if (q < -((int64_t)1 << 31)) q = -((int64_t)1 << 31);
             pl->pos[i] = sat_q32(q * 65536 + (r * 65536) / l->position.w);
         }
+        if (((pl->pos[0] | pl->pos[1] | pl->pos[2]) & 0xffff) == 0)
+            pl->flags |= FXL_PL_POS_Q16;
         if (l->attenuation[1] != 0 || l->attenuation[2] != 0)
             pl->flags |= FXL_PL_ATT;
         else

@@ -39,7 +39,7 @@ static uint64_t mag64(int64_t v)
 
 int fxl_normalize_q16(int32_t x, int32_t y, int32_t z, int32_t out[3])
 {
-    return fxl_normalize_inline(x, y, z, out);
+    return fxl_normalize_inline(x, y, z, out, 0);
 }
 
 int fxl_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len)
@@ -58,27 +58,8 @@ int fxl_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len)
     sh = fxl_clz64(m) - 34;
     for (i = 0; i < 3; i++)
         w[i] = (int32_t)(sh >= 0 ? v[i] * ((int64_t)1 << sh) : v[i] >> -sh);
-    fxl_normalize_inline(w[0], w[1], w[2], out);
-#if !FXL_MUL64
-    if (len) {
-        /* |w| = w.unit: the three high words sum to |w| / 4, in [2^26, 2^29) */
-        uint32_t d = (uint32_t)(fxl_mulhi(w[0], out[0]) + fxl_mulhi(w[1], out[1]) +
-                                fxl_mulhi(w[2], out[2]));
-        int k = 32 - fxl_clz32(d);
-        /* d = m 2^(k-31); |v| = |w| 2^-sh = 4 d 2^-sh */
-        len->m = d << (31 - k); /* [2^30, 2^31) */
-        len->e = k - 31 + 2 - sh;
-    }
-#else
-    if (len) {
-        /* |w| = w.unit (the unit vector's own rounding ~2^-30) */
-        int64_t d = (int64_t)w[0] * out[0] + (int64_t)w[1] * out[1] + (int64_t)w[2] * out[2];
-        uint64_t lm = (uint64_t)d; /* |w| * 2^30, in [2^58, 2^61) */
-        int k = 64 - fxl_clz64(lm);
-        /* lm = m 2^(k-31); |v| = |w| 2^-sh = lm 2^(-30-sh) */
-        len->m = (uint32_t)(lm >> (k - 31)); /* [2^30, 2^31) */
-        len->e = k - 61 - sh;
-    }
-#endif
+    fxl_normalize_inline(w[0], w[1], w[2], out, len);
+    if (len)
+        len->e -= sh; /* |v| = |w| 2^-sh */
     return 1;
 }

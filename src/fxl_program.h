@@ -25,6 +25,7 @@
 #define FXL_PL_SPOT 0x04u      /* cutoff != 180 */
 #define FXL_PL_SPOT_POW 0x08u  /* spot exponent != 0 */
 #define FXL_PL_HALF_CONST 0x10u /* directional light, infinite viewer */
+#define FXL_PL_POS_Q16 0x4000u  /* the light position is on the Q16.16 grid */
 /* term t (0 ambient, 1 diffuse, 2 specular) of face f is nonzero */
 #define FXL_PL_TERM(f, t) (0x20u << ((f) * 3 + (t)))
 #define FXL_PL_ANY_SPEC (FXL_PL_TERM(0, 2) | FXL_PL_TERM(1, 2))

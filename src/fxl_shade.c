@@ -142,17 +142,33 @@ static int32_t positional(const fxl_program_light *pl, const fxl_vec3 *v, int32_
 {
     int32_t ka = FXL_Q30_ONE;
     unsigned fl = pl->flags;
-    int64_t d[3];
     fxl_ufloat len;
-    d[0] = pl->pos[0] - (int64_t)v->x * 65536;
-    d[1] = pl->pos[1] - (int64_t)v->y * 65536;
-    d[2] = pl->pos[2] - (int64_t)v->z * 65536;
-    fxl_normalize3(d, l, (fl & FXL_PL_ATT) ? &len : 0);
+    int64_t dx, dy, dz;
+    if (fl & FXL_PL_POS_Q16) {
+        /* the light sits on the Q16.16 grid: P - V in Q16.16, which fits
+         * 32 bits unless the two are more than 32767 apart */
+        dx = (pl->pos[0] >> 16) - v->x;
+        dy = (pl->pos[1] >> 16) - v->y;
+        dz = (pl->pos[2] >> 16) - v->z;
+        if (dx == (int32_t)dx && dy == (int32_t)dy && dz == (int32_t)dz) {
+            fxl_normalize_inline((int32_t)dx, (int32_t)dy, (int32_t)dz, l, &len);
+            len.e -= 16;
+            goto lit;
+        }
+    }
+    {
+        int64_t d[3];
+        d[0] = pl->pos[0] - (int64_t)v->x * 65536;
+        d[1] = pl->pos[1] - (int64_t)v->y * 65536;
+        d[2] = pl->pos[2] - (int64_t)v->z * 65536;
+        fxl_normalize3(d, l, &len);
+        len.e -= 32; /* d[] was Q32.32 */
+    }
+lit:
     *ae = 0;
     if (fl & FXL_PL_ATT) {
         uint32_t am;
         int e;
-        len.e -= 32; /* d[] was Q32.32 */
         attenuation(pl->att, &len, &am, &e);
         if (e <= 0) {
             ka = e <= -31 ? 0 : (int32_t)(am >> -e);
@@ -191,7 +207,7 @@ static inline void normal_q30(const fxl_program *p, const fxl_vec3 *nrm, int32_t
         n[1] = q16_to_q30(nrm->y);
         n[2] = q16_to_q30(nrm->z);
     } else {
-        fxl_normalize_inline(nrm->x, nrm->y, nrm->z, n);
+        fxl_normalize_inline(nrm->x, nrm->y, nrm->z, n, 0);
     }
 }
 
@@ -201,7 +217,7 @@ __attribute__((noinline))
 #endif
 static void eye_vector(const fxl_vec3 *v, int32_t e[3])
 {
-    fxl_normalize_inline(v->x, v->y, v->z, e);
+    fxl_normalize_inline(v->x, v->y, v->z, e, 0);
     e[0] = -e[0];
     e[1] = -e[1];
     e[2] = -e[2];
@@ -219,10 +235,10 @@ static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *e
     if (eye)
         fxl_normalize_inline((int32_t)(((int64_t)l[0] + eye[0]) >> 1),
                              (int32_t)(((int64_t)l[1] + eye[1]) >> 1),
-                             (int32_t)(((int64_t)l[2] + eye[2]) >> 1), hu);
+                             (int32_t)(((int64_t)l[2] + eye[2]) >> 1), hu, 0);
     else
         fxl_normalize_inline(l[0] >> 1, l[1] >> 1, (int32_t)(((int64_t)l[2] + FXL_Q30_ONE) >> 1),
-                             hu);
+                             hu, 0);
     return fxl_dot_unit(n, hu);
 }
 
@@ -264,10 +280,10 @@ static void shade_light(const fxl_program *p, const fxl_program_light *pl,
                     if (eye)
                         fxl_normalize_inline((int32_t)(((int64_t)lp[0] + eye[0]) >> 1),
                                           (int32_t)(((int64_t)lp[1] + eye[1]) >> 1),
-                                          (int32_t)(((int64_t)lp[2] + eye[2]) >> 1), hu);
+                                          (int32_t)(((int64_t)lp[2] + eye[2]) >> 1), hu, 0);
                     else
                         fxl_normalize_inline(lp[0] >> 1, lp[1] >> 1,
-                                          (int32_t)(((int64_t)lp[2] + FXL_Q30_ONE) >> 1), hu);
+                                          (int32_t)(((int64_t)lp[2] + FXL_Q30_ONE) >> 1), hu, 0);
                     nh = fxl_dot_unit(n, hu);
                 }
                 k[2] = fxl_mul_q30(ka, fxl_pow_q30(f ? -nh : nh, p->shininess[f]));

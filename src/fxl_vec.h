@@ -54,8 +54,12 @@ static inline int32_t fxl_dot_unit(const int32_t a[3], const int32_t b[3])
 #endif
 }
 
+/* fxl_normalize_inline(x, y, z, out, len): the unit vector in Q2.30, and,
+ * when len is not NULL, |(x, y, z)| = len->m * 2^len->e (len->m in
+ * [2^30, 2^31)) in the components' own units. */
 #if FXL_MUL64
-static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3])
+static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3],
+                                       fxl_ufloat *len)
 {
     uint64_t s = (uint64_t)((int64_t)x * x) + (uint64_t)((int64_t)y * y) +
                  (uint64_t)((int64_t)z * z);
@@ -63,6 +67,7 @@ static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t 
     int e, j;
     if (s == 0) {
         out[0] = out[1] = out[2] = 0;
+        if (len) { len->m = 0; len->e = 0; }
         return 0;
     }
     /* s = t * 2^e, t in [2^30, 2^32), e even (negative for tiny vectors) */
@@ -73,6 +78,12 @@ static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t 
     r = fxl_rsqrt_inline(t);
     if (r > 0x7fffffffu)
         r = 0x7fffffffu; /* 1.0 exactly: keep it a signed 32-bit factor */
+    if (len) {
+        /* sqrt(s) = sqrt(t/2^30) 2^(15 + e/2) and sqrt(t/2^30) = t r 2^-61 */
+        uint32_t lm = (uint32_t)(((uint64_t)t * r) >> 31);
+        len->m = lm < (1u << 30) ? 1u << 30 : lm;
+        len->e = e / 2 - 15;
+    }
     FXL_OPAQUE(r);
     /* Scale the vector by 2^j = 2^(14 - e/2) so that |v| 2^j lies in
      * [2^29, 2^30): then unit = v 2^j * r / 2^30 is always the same shift,
@@ -101,12 +112,14 @@ static inline uint32_t fxl_abs32(int32_t v)
 /* Without 64-bit products: scale the vector so its largest component lies
  * in [2^29, 2^30), take the squares' high words (relative error 2^-25),
  * and the unit vector as high words of v * r (Q2.28, times 4). */
-static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3])
+static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3],
+                                       fxl_ufloat *len)
 {
     uint32_t m = fxl_abs32(x) | fxl_abs32(y) | fxl_abs32(z), s, t, r, ax, ay, az;
     int j, sh;
     if (m == 0) {
         out[0] = out[1] = out[2] = 0;
+        if (len) { len->m = 0; len->e = 0; }
         return 0;
     }
     j = fxl_clz32(m) - 2; /* -2 .. 29 */
@@ -130,6 +143,13 @@ static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t 
     r = fxl_rsqrt_inline(t);
     if (r > 0x7fffffffu)
         r = 0x7fffffffu;
+    if (len) {
+        /* |v| 2^j = sqrt(s) 2^16 = sqrt(t/2^30) 2^(31 - sh/2), and
+         * sqrt(t/2^30) = t r 2^-61 = (umulhi(t, r) * 2) 2^-30 */
+        uint32_t lm = fxl_umulhi(t, r) << 1;
+        len->m = lm < (1u << 30) ? 1u << 30 : lm;
+        len->e = 1 - sh / 2 - j;
+    }
     /* |v| = sqrt(t/2^30) 2^(31 - sh/2): unit = v * r 2^(sh/2 - 62), in Q2.30
      * the high word of v * r times 2^(sh/2) */
     out[0] = fxl_mulhi(x, (int32_t)r) * (1 << (sh / 2));
