@@ -181,9 +181,11 @@ static int64_t to_acc(int64_t v, int frac)
 
 fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
 {
-    fxl_fixed k0[FXL_MAX_LIGHTS];
-    int32_t spot[FXL_MAX_LIGHTS];
-    const fxl_light *src[FXL_MAX_LIGHTS];
+    /* initialised only to silence gcc's -Wmaybe-uninitialized (a false
+     * positive with FXL_MAX_LIGHTS=1 FXL_MUL64=0: make variants, all-min) */
+    fxl_fixed k0[FXL_MAX_LIGHTS] = {0};
+    int32_t spot[FXL_MAX_LIGHTS] = {0};
+    const fxl_light *src[FXL_MAX_LIGHTS] = {0};
     int64_t base[2][3], cm_base[2][3];
     uint64_t maxmag = 0;
     unsigned i, f, t, c, n = 0, kept = 0;

@@ -52,10 +52,12 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
     g = (uint32_t)(p >> 10); /* the fraction, Q0.32 */
 #else
     /* The same from 32-bit high words: the table step is below 2^27 and f
-     * below 2^25, so step*16 and f*64 fit 31 bits. */
+     * below 2^LOG_FB, so step*16 and f << (31 - LOG_FB) fit 31 bits for
+     * every table size (f * 64 wrapped for FXL_POW_LOG_BITS < 5, and the
+     * shift went negative above 8). */
     h = fxl_log_table[i] +
         (uint32_t)(fxl_mulhi((int32_t)(fxl_log_table[i + 1] - fxl_log_table[i]) * 16,
-                             (int32_t)(f * 64)) >> (LOG_FB - 22));
+                             (int32_t)(f << (31 - LOG_FB))) >> 3);
     nlog = (int32_t)((uint32_t)k << 26) + (int32_t)(fxl_umulhi(d, h) >> 3);
     /* -s log2 x = nlog (Q5.26) * s*2^8 (Q8.24) >> 28, as Q10.22, from
      * 16-bit pieces (both factors are non-negative and below 2^31); the

@@ -217,7 +217,7 @@ __attribute__((noinline))
 #endif
 static void eye_vector(const fxl_vec3 *v, int32_t e[3])
 {
-    fxl_normalize_inline(v->x, v->y, v->z, e, 0);
+    fxl_normalize_q16(v->x, v->y, v->z, e);
     e[0] = -e[0];
     e[1] = -e[1];
     e[2] = -e[2];
@@ -237,8 +237,7 @@ static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *e
                              (int32_t)(((int64_t)l[1] + eye[1]) >> 1),
                              (int32_t)(((int64_t)l[2] + eye[2]) >> 1), hu, 0);
     else
-        fxl_normalize_inline(l[0] >> 1, l[1] >> 1, (int32_t)(((int64_t)l[2] + FXL_Q30_ONE) >> 1),
-                             hu, 0);
+        fxl_normalize_q16(l[0] >> 1, l[1] >> 1, (int32_t)(((int64_t)l[2] + FXL_Q30_ONE) >> 1), hu);
     return fxl_dot_unit(n, hu);
 }
 
@@ -271,21 +270,8 @@ static void shade_light(const fxl_program *p, const fxl_program_light *pl,
             k[1] = fxl_mul_q30(ka, nl);
             if (fl & FXL_PL_TERM(f, 2)) {
                 int32_t nh;
-                if (fl & FXL_PL_HALF_CONST) {
-                    nh = fxl_dot_unit(n, pl->half);
-                } else {
-                    /* h/2 = (L + eye)/2: the same direction, and it fits
-                     * 32 bits */
-                    int32_t hu[3];
-                    if (eye)
-                        fxl_normalize_inline((int32_t)(((int64_t)lp[0] + eye[0]) >> 1),
-                                          (int32_t)(((int64_t)lp[1] + eye[1]) >> 1),
-                                          (int32_t)(((int64_t)lp[2] + eye[2]) >> 1), hu, 0);
-                    else
-                        fxl_normalize_inline(lp[0] >> 1, lp[1] >> 1,
-                                          (int32_t)(((int64_t)lp[2] + FXL_Q30_ONE) >> 1), hu, 0);
-                    nh = fxl_dot_unit(n, hu);
-                }
+                nh = (fl & FXL_PL_HALF_CONST) ? fxl_dot_unit(n, pl->half)
+                                              : half_dot(n, lp, eye);
                 k[2] = fxl_mul_q30(ka, fxl_pow_q30(f ? -nh : nh, p->shininess[f]));
             }
         }
