@@ -8,6 +8,14 @@
 #   tests/test_osmesa_perturb.sh        the comparison fails on a wrong
 #                                       light colour (proof it can fail)
 #   tests/test_osmesa_dep.sh            OSMesa present and loadable
+#   build/osmesa_render SCENE -o OUT.ppm  `host_sim render`'s frame by OSMesa
+#   build/osmesa_image SCENE A.ppm B.ppm  per-pixel comparison, edge mask
+#   tests/test_osmesa_image.sh          every example scene and tests/image/
+#                                       fixlight vs OSMesa within the image
+#                                       budget; each perturbation must fail
+#   make gallery                        docs/gallery/: fixlight, OSMesa and
+#                                       |difference| x 32 per scene (PNG +
+#                                       index.html; needs netpbm)
 # Needs libosmesa6-dev (Debian). Without it test_osmesa and
 # test_osmesa_compare are built as stubs that FAIL saying what to install,
 # and every OSMesa test fails: never a silent pass.
@@ -30,14 +38,19 @@ OSMESA_CMP_SRC := tests/osmesa_compare.c tests/osmesa_oracle.c tests/ref_lightin
 $(BUILD)/test_osmesa_compare: $(OSMESA_CMP_SRC) $(OSMESA_DEPS) tests/scene_gen.h tests/ref_lighting.h $(LIB)
 	$(CC) $(HOST_CFLAGS) $(OSMESA_CMP_SRC) $(LIB) $(OSMESA_LIBS) -o $@
 
-all: $(BUILD)/osmesa_eval
+all: $(BUILD)/osmesa_eval $(BUILD)/osmesa_render $(BUILD)/osmesa_image
 
-# Work in progress (issue 3, item 3): `host_sim render`'s frame drawn by
-# OSMesa. Not yet part of `all` or `make test`.
+# Whole-image comparison (issue 3, item 3): `host_sim render`'s frame drawn
+# by OSMesa (osmesa_render), compared outside an edge mask (osmesa_image).
 OSMESA_RENDER_SRC := tests/osmesa_render.c tests/osmesa_oracle.c host_sim/mesh.c \
 	host_sim/obj_load.c host_sim/render_setup.c host_sim/scene_fxl.c $(OSMESA_PARSE)
-$(BUILD)/osmesa_render: $(OSMESA_RENDER_SRC) $(OSMESA_DEPS) host_sim/mesh.h host_sim/render_setup.h $(LIB)
+$(BUILD)/osmesa_render: $(OSMESA_RENDER_SRC) $(OSMESA_DEPS) $(HOST_HDR) $(LIB)
 	$(CC) $(HOST_CFLAGS) $(OSMESA_RENDER_SRC) $(LIB) $(OSMESA_LIBS) -o $@
+
+OSMESA_IMAGE_SRC := tests/osmesa_image.c host_sim/mesh.c host_sim/obj_load.c \
+	host_sim/render_setup.c host_sim/scene_fxl.c $(OSMESA_PARSE)
+$(BUILD)/osmesa_image: $(OSMESA_IMAGE_SRC) $(HOST_HDR) $(LIB)
+	$(CC) $(HOST_CFLAGS) $(OSMESA_IMAGE_SRC) $(LIB) -lm -o $@
 
 else
 
@@ -45,8 +58,15 @@ $(BUILD)/test_osmesa: tests/test_osmesa.c | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) -DOSM_MISSING tests/test_osmesa.c -o $@
 $(BUILD)/test_osmesa_compare: tests/osmesa_compare.c | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) -DOSM_MISSING tests/osmesa_compare.c -o $@
+$(BUILD)/osmesa_render $(BUILD)/osmesa_image:
+	@echo "$@ needs OSMesa: apt-get install libosmesa6-dev"; exit 1
 
 endif
 
 TESTS += tests/test_osmesa_dep.sh $(BUILD)/test_osmesa \
-	$(BUILD)/test_osmesa_compare tests/test_osmesa_perturb.sh
+	$(BUILD)/test_osmesa_compare tests/test_osmesa_perturb.sh \
+	tests/test_osmesa_image.sh
+
+.PHONY: gallery
+gallery: $(BUILD)/host_sim $(BUILD)/osmesa_render $(BUILD)/osmesa_image
+	sh tests/osmesa_gallery.sh docs/gallery

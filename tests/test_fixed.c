@@ -50,7 +50,7 @@ static void test_mul_dot(void **state)
     (void)state;
     assert_int_equal(fxl_mul_q30(1 << 30, 1 << 30), 1 << 30);
     assert_int_equal(fxl_mul_q30(-(1 << 30), 1 << 29), -(1 << 29));
-#if FXL_MUL64
+#if FXL_MUL64 && FXL_ROUND
     assert_int_equal(fxl_mul_q30(3, 1 << 29), 2); /* 1.5 rounds to 2 */
 #else
     assert_true(fxl_mul_q30(3, 1 << 29) <= 2); /* composed: floor, within 2^-28 */

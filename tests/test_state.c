@@ -37,12 +37,16 @@ static void test_defaults(void **state)
     assert_int_equal(st.material[0].diffuse.g, FXL_C(0.8));
     assert_int_equal(st.material[1].ambient.b, FXL_C(0.2));
     assert_int_equal(st.light[0].diffuse.r, FXL_ONE);
+    /* the last slot (light 3 in the default build; any FXL_MAX_LIGHTS) */
+#define LAST (FXL_MAX_LIGHTS > 3 ? 3 : FXL_MAX_LIGHTS - 1)
+#if FXL_MAX_LIGHTS > 1
     assert_int_equal(st.light[1].diffuse.r, 0);
     assert_int_equal(st.light[1].diffuse.a, FXL_ONE);
-    assert_int_equal(st.light[3].spot_cutoff, FXL_INT(180));
-    assert_int_equal(st.light[3].spot_direction.z, -FXL_ONE);
-    assert_int_equal(st.light[3].position.z, FXL_ONE);
-    assert_int_equal(st.light[3].attenuation[0], FXL_ONE);
+#endif
+    assert_int_equal(st.light[LAST].spot_cutoff, FXL_INT(180));
+    assert_int_equal(st.light[LAST].spot_direction.z, -FXL_ONE);
+    assert_int_equal(st.light[LAST].position.z, FXL_ONE);
+    assert_int_equal(st.light[LAST].attenuation[0], FXL_ONE);
     assert_int_equal(st.light[0].enabled, 0);
     assert_int_equal(fxl_state_init(NULL), FXL_ERR_NULL);
 }

@@ -5,7 +5,7 @@ set -eu
 PKGS="make gcc clang libclang-rt-14-dev pkg-config libcmocka-dev libosmesa6-dev libgpiod-dev \
 gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi \
 gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf \
-qemu-system-arm qemu-system-misc gnuplot-nox netpbm valgrind \
+qemu-system-arm qemu-system-misc gnuplot-nox netpbm doxygen valgrind \
 qemu-system-x86 cpio busybox-static gpiod xz-utils"
 missing=""
 for p in $PKGS; do

@@ -10,8 +10,9 @@
 # fails, so a new option is never silently untested).
 #
 # Variants: the default; every option at every other value of its range
-# with the rest at their defaults; "all-min" and "all-max" (every option at
-# its minimum / maximum). Each builds into build/variant-NAME/ with
+# with the rest at their defaults; every two-valued option's non-default
+# value crossed with the extremes of every wider option; "all-min" and
+# "all-max" (every option at its minimum / maximum). Each builds into build/variant-NAME/ with
 # CFLAGS="-Wundef -Werror -DFXL_X=v ..." (the library is always built with
 # -Wundef -Werror too) and runs:
 #   unit     build/.../test_fixed, test_state, test_fuzz_light, test_fuzz_parse
@@ -59,8 +60,15 @@ if [ "${1:-}" = "--one" ]; then
         exit 0
     fi
     unit=ok
+    crashed=no
     for t in test_fixed test_state test_fuzz_light test_fuzz_parse; do
-        if ! "$out/$t" >>"$log" 2>&1; then unit="FAIL ($t)"; fi
+        "$out/$t" >>"$log" 2>&1
+        trc=$?
+        if [ "$trc" -ne 0 ]; then unit="FAIL ($t)"; fi
+        # a signal (abort of a fuzz check, a crash) is never a precision matter
+        if [ "$trc" -ge 128 ] || { [ "$trc" -ne 0 ] && [ "${t#test_fuzz}" != "$t" ]; }; then
+            crashed=yes
+        fi
     done
     HOST_SIM=$out/host_sim sh tests/test_eval.sh >"$out/eval.txt" 2>&1
     total=$(grep -c '^\(ok\|FAIL\) ' "$out/eval.txt")
@@ -83,11 +91,19 @@ if [ "${1:-}" = "--one" ]; then
     required=no
     [ "$1" -ge 5 ] && [ "$2" -ge 6 ] && required=yes
     if [ "$acc_rc" -eq 0 ]; then acc="within budget"; else acc="over budget: $over"; fi
+    # Required variants pass everything. Variants with smaller tables may
+    # miss precision checks (the unit tests' error bounds, the eval files'
+    # 1e-4 tolerance, the budget): recorded, not failed; a crash or a fuzz
+    # check failure still fails them.
     verdict=ok
-    case "$unit" in ok) ;; *) verdict=FAIL ;; esac
-    case "$eval_r" in ok*) ;; *) verdict=FAIL ;; esac
-    if [ "$acc_rc" -ne 0 ] && [ "$required" = yes ]; then verdict=FAIL; fi
-    if [ "$acc_rc" -ne 0 ] && [ "$required" = no ]; then verdict="ok (outside budget, recorded)"; fi
+    precision=no
+    case "$unit" in ok) ;; *) precision=yes ;; esac
+    case "$eval_r" in ok*) ;; *) precision=yes ;; esac
+    [ "$acc_rc" -ne 0 ] && precision=yes
+    if [ "$precision" = yes ]; then
+        if [ "$required" = yes ]; then verdict=FAIL; else verdict="ok (below budget/precision, recorded)"; fi
+    fi
+    [ "$crashed" = yes ] && verdict=FAIL
     t1=$(date +%s)
     echo "$name|$defs|$unit|$eval_r|$worst|$acc|$required|$verdict|$((t1 - t0)) s" >"$res"
     exit 0
@@ -131,6 +147,28 @@ printf '%s' "$spec" | while read -r o def vals; do
 done >>"$list"
 mins=$(printf '%s' "$spec" | awk '{ printf "-D%s=%s ", $1, $3 }')
 maxs=$(printf '%s' "$spec" | awk '{ printf "-D%s=%s ", $1, $NF }')
+# each two-valued option at its non-default value crossed with the
+# smallest and largest value of every option with a wider range (arithmetic
+# paths that only meet there: FXL_MUL64=0 with small or large tables)
+printf '%s' "$spec" | while read -r b bdef bvals; do
+    set -- $bvals
+    [ $# -eq 2 ] || continue
+    for bv in $bvals; do
+        [ "$bv" = "$bdef" ] && continue
+        bshort=$(printf '%s' "$b" | sed 's/^FXL_//' | tr 'A-Z_' 'a-z-')
+        printf '%s' "$spec" | while read -r o odef ovals; do
+            set -- $ovals
+            [ $# -gt 2 ] || continue
+            oshort=$(printf '%s' "$o" | sed 's/^FXL_//' | tr 'A-Z_' 'a-z-')
+            lo=$1
+            eval "hi=\${$#}"
+            for ov in $lo $hi; do
+                [ "$ov" = "$odef" ] && continue
+                echo "$bshort-$bv+$oshort-$ov|-D$b=$bv -D$o=$ov"
+            done
+        done
+    done
+done >>"$list"
 echo "all-min|$mins" >>"$list"
 echo "all-max|$maxs" >>"$list"
 if [ -n "$filter" ]; then

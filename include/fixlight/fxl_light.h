@@ -1,5 +1,7 @@
-/*
- * fxl_light.h - the OpenGL 2.1 fixed-function lighting equation in Q16.16.
+/**
+ * @file fxl_light.h
+ * @brief The OpenGL 2.1 fixed-function lighting equation in Q16.16: state,
+ * setters, compile, shade.
  *
  * Use in three steps:
  *   1. fxl_state: set it up with fxl_state_init() (OpenGL's defaults) and the
@@ -26,193 +28,346 @@
 #include "fxl_fixed.h"
 
 /* ---- return codes ----------------------------------------------------- */
+/** Result of every function that can fail: #FXL_OK (0) or a negative error.
+ * A setter that fails has changed nothing. Checks run in the order NULL,
+ * index, enum, range: the first failing one is returned. */
 typedef enum {
-    FXL_OK = 0,
-    FXL_ERR_NULL = -1,  /* a pointer argument is NULL */
-    FXL_ERR_INDEX = -2, /* light index >= FXL_MAX_LIGHTS */
-    FXL_ERR_ENUM = -3,  /* unknown face, parameter name or mode */
-    FXL_ERR_RANGE = -4  /* a value outside its GL range (see each setter) */
+    FXL_OK = 0,         /**< success */
+    FXL_ERR_NULL = -1,  /**< a pointer argument is NULL */
+    FXL_ERR_INDEX = -2, /**< light index >= FXL_MAX_LIGHTS */
+    FXL_ERR_ENUM = -3,  /**< unknown face, parameter name or mode */
+    FXL_ERR_RANGE = -4  /**< a value outside its GL range (see each setter) */
 } fxl_status;
 
 /* ---- values ------------------------------------------------------------ */
-typedef struct { fxl_fixed r, g, b, a; } fxl_color;
-typedef struct { fxl_fixed x, y, z; } fxl_vec3;
-typedef struct { fxl_fixed x, y, z, w; } fxl_vec4;
+/** An RGBA colour, Q16.16 per channel. As input (material, light, model
+ * ambient, vertex colour) any value is allowed, negative or above 1, as in
+ * GL; a lit colour has every channel in [0, 1]. */
+typedef struct { /** Red, green, blue and alpha, Q16.16. */ /**@{*/ fxl_fixed r, g, b, a; /**@}*/ } fxl_color;
+/** A 3-vector, Q16.16 per component: an eye-space position, normal or
+ * direction. */
+typedef struct { /** Components, Q16.16. */ /**@{*/ fxl_fixed x, y, z; /**@}*/ } fxl_vec3;
+/** A homogeneous 4-vector, Q16.16 per component (a light position: w = 0
+ * directional, w != 0 positional at (x/w, y/w, z/w)). */
+typedef struct { /** Components, Q16.16. */ /**@{*/ fxl_fixed x, y, z, w; /**@}*/ } fxl_vec4;
 
 /* ---- parameter names (the GL enum each stands for in comments) --------- */
+/** Which material a setter changes (glMaterial's face). A bit set: bit 0
+ * front, bit 1 back. */
 typedef enum {
-    FXL_FRONT = 1,         /* GL_FRONT */
-    FXL_BACK = 2,          /* GL_BACK */
-    FXL_FRONT_AND_BACK = 3 /* GL_FRONT_AND_BACK */
+    FXL_FRONT = 1,         /**< GL_FRONT: the material of front faces */
+    FXL_BACK = 2,          /**< GL_BACK: the material of back faces (used
+                                with two-sided lighting) */
+    FXL_FRONT_AND_BACK = 3 /**< GL_FRONT_AND_BACK: both */
 } fxl_face;
 
+/** Parameter names of the setters, each standing for the GL enum of the
+ * same name without `FXL_` (GL_AMBIENT, ...). The comment of each says which
+ * setters take it and its values. */
 typedef enum {
-    FXL_NONE = 0,                 /* fxl_color_material(): disable */
-    FXL_AMBIENT = 1,              /* light, material, colour material */
-    FXL_DIFFUSE = 2,              /* light, material, colour material */
-    FXL_SPECULAR = 3,             /* light, material, colour material */
-    FXL_EMISSION = 4,             /* material, colour material */
-    FXL_AMBIENT_AND_DIFFUSE = 5,  /* material, colour material */
-    FXL_SHININESS = 6,            /* material: 0..128 */
-    FXL_POSITION = 7,             /* light: x y z w, eye space */
-    FXL_SPOT_DIRECTION = 8,       /* light: x y z, eye space, any length */
-    FXL_SPOT_EXPONENT = 9,        /* light: 0..128 */
-    FXL_SPOT_CUTOFF = 10,         /* light: degrees, 0..90 or 180 */
-    FXL_CONSTANT_ATTENUATION = 11,
-    FXL_LINEAR_ATTENUATION = 12,
-    FXL_QUADRATIC_ATTENUATION = 13,
-    FXL_LIGHT_MODEL_AMBIENT = 14,       /* r g b a */
-    FXL_LIGHT_MODEL_LOCAL_VIEWER = 15,  /* 0 or 1 */
-    FXL_LIGHT_MODEL_TWO_SIDE = 16,      /* 0 or 1 */
-    FXL_LIGHT_MODEL_COLOR_CONTROL = 17  /* FXL_SINGLE_COLOR / FXL_SEPARATE_SPECULAR_COLOR */
+    FXL_NONE = 0,                 /**< fxl_color_material(): disable */
+    FXL_AMBIENT = 1,              /**< light a_cli, material a_cm, colour material (4 values) */
+    FXL_DIFFUSE = 2,              /**< light d_cli, material d_cm, colour material (4 values) */
+    FXL_SPECULAR = 3,             /**< light s_cli, material s_cm, colour material (4 values) */
+    FXL_EMISSION = 4,             /**< material e_cm, colour material (4 values) */
+    FXL_AMBIENT_AND_DIFFUSE = 5,  /**< material a_cm and d_cm at once, colour material */
+    FXL_SHININESS = 6,            /**< material s_rm: 0..128 */
+    FXL_POSITION = 7,             /**< light P_pli: x y z w, eye space */
+    FXL_SPOT_DIRECTION = 8,       /**< light s_dli: x y z, eye space, any length */
+    FXL_SPOT_EXPONENT = 9,        /**< light s_rli: 0..128 */
+    FXL_SPOT_CUTOFF = 10,         /**< light c_rli: degrees, 0..90 or 180 */
+    FXL_CONSTANT_ATTENUATION = 11, /**< light k_0i: >= 0 (default 1) */
+    FXL_LINEAR_ATTENUATION = 12,   /**< light k_1i: >= 0 (default 0) */
+    FXL_QUADRATIC_ATTENUATION = 13, /**< light k_2i: >= 0 (default 0) */
+    FXL_LIGHT_MODEL_AMBIENT = 14,       /**< a_cs: r g b a */
+    FXL_LIGHT_MODEL_LOCAL_VIEWER = 15,  /**< v_bs: 0 or 1 */
+    FXL_LIGHT_MODEL_TWO_SIDE = 16,      /**< 0 or 1 */
+    FXL_LIGHT_MODEL_COLOR_CONTROL = 17  /**< FXL_SINGLE_COLOR / FXL_SEPARATE_SPECULAR_COLOR */
 } fxl_pname;
 
+/** FXL_LIGHT_MODEL_COLOR_CONTROL value (GL_SINGLE_COLOR, the default): the
+ * specular terms are part of the one lit colour. */
 #define FXL_SINGLE_COLOR 0
+/** FXL_LIGHT_MODEL_COLOR_CONTROL value (GL_SEPARATE_SPECULAR_COLOR): the
+ * specular terms form a secondary colour, clamped on its own and added to
+ * the clamped primary. */
 #define FXL_SEPARATE_SPECULAR_COLOR 1
 
 /* ---- the lighting state ------------------------------------------------ */
 /* Fields may be read directly; write them only through the setters, which
  * keep them valid. Every fxl_fixed is Q16.16. */
+/** One face's material (glMaterial). Defaults: ambient 0.2 0.2 0.2 1,
+ * diffuse 0.8 0.8 0.8 1, specular 0 0 0 1, emission 0 0 0 1, shininess 0. */
 typedef struct {
+    /** Ambient a_cm, diffuse d_cm (its alpha is the lit alpha), specular
+     * s_cm and emission e_cm colours, Q16.16, any value. */
+    /**@{*/
     fxl_color ambient, diffuse, specular, emission; /* any value */
-    fxl_fixed shininess;                            /* 0..128 */
+    /**@}*/
+    fxl_fixed shininess;                            /**< s_rm, Q16.16, 0..128 */
 } fxl_material;
 
+/** One light (glLight). Defaults: disabled; ambient 0 0 0 1; diffuse and
+ * specular 1 1 1 1 for light 0, 0 0 0 1 for the others; position 0 0 1 0;
+ * spot direction 0 0 -1; exponent 0; cutoff 180; attenuation 1 0 0. */
 typedef struct {
-    uint8_t enabled;
+    uint8_t enabled;                      /**< 1: lit with (glEnable(GL_LIGHTi)), 0: ignored */
+    /** Ambient a_cli, diffuse d_cli and specular s_cli colours, Q16.16,
+     * any value. */
+    /**@{*/
     fxl_color ambient, diffuse, specular; /* any value */
-    fxl_vec4 position;                    /* w = 0: directional, from (x,y,z) */
-    fxl_vec3 spot_direction;
-    fxl_fixed spot_exponent;              /* 0..128 */
-    fxl_fixed spot_cutoff;                /* 0..90, or 180 = not a spot */
-    fxl_fixed attenuation[3];             /* k0 k1 k2 >= 0, not all 0 */
+    /**@}*/
+    fxl_vec4 position;                    /**< P_pli, eye space, Q16.16. w = 0: directional, from (x,y,z) */
+    fxl_vec3 spot_direction;              /**< s_dli, eye space, Q16.16, any length (normalised at compile) */
+    fxl_fixed spot_exponent;              /**< s_rli, Q16.16, 0..128 */
+    fxl_fixed spot_cutoff;                /**< c_rli, Q16.16 degrees, 0..90, or 180 = not a spot */
+    fxl_fixed attenuation[3];             /**< k0 k1 k2, Q16.16, >= 0, not all 0 */
 } fxl_light;
 
+/** The whole lighting state of a scene, set up with fxl_state_init() and the
+ * setters, then compiled with fxl_compile(). About 1 KiB; needed only while
+ * setting up. */
 typedef struct {
-    fxl_color model_ambient;   /* a_cs */
-    uint8_t local_viewer;      /* v_bs */
-    uint8_t two_side;
-    uint8_t separate_specular;
-    uint8_t color_material;    /* FXL_NONE or the material colour it replaces */
-    uint8_t color_material_face; /* fxl_face the vertex colour applies to */
-    uint8_t normalize;         /* 1: normals are normalised (GL_NORMALIZE) */
-    fxl_material material[2];  /* [0] front, [1] back */
-    fxl_light light[FXL_MAX_LIGHTS];
+    fxl_color model_ambient;   /**< a_cs (GL_LIGHT_MODEL_AMBIENT), Q16.16, default 0.2 0.2 0.2 1 */
+    uint8_t local_viewer;      /**< v_bs (GL_LIGHT_MODEL_LOCAL_VIEWER): 0 infinite viewer (default), 1 local */
+    uint8_t two_side;          /**< GL_LIGHT_MODEL_TWO_SIDE: 0 (default) or 1 */
+    uint8_t separate_specular; /**< GL_LIGHT_MODEL_COLOR_CONTROL: FXL_SINGLE_COLOR (default) or FXL_SEPARATE_SPECULAR_COLOR */
+    uint8_t color_material;    /**< FXL_NONE or the material colour it replaces */
+    uint8_t color_material_face; /**< fxl_face the vertex colour applies to */
+    uint8_t normalize;         /**< 1: normals are normalised (GL_NORMALIZE) */
+    fxl_material material[2];  /**< [0] front, [1] back */
+    fxl_light light[FXL_MAX_LIGHTS]; /**< the light slots, index 0..FXL_MAX_LIGHTS-1 */
 } fxl_state;
 
-/* Sets OpenGL's defaults: model ambient 0.2, infinite viewer, one-sided,
+/** Sets OpenGL's defaults: model ambient 0.2, infinite viewer, one-sided,
  * single colour, no colour material; materials ambient 0.2, diffuse 0.8,
  * specular 0, emission 0, shininess 0; all lights disabled, light 0 diffuse
  * and specular 1, others 0; position (0,0,1,0), spot direction (0,0,-1),
- * exponent 0, cutoff 180, attenuation (1,0,0). */
+ * exponent 0, cutoff 180, attenuation (1,0,0). Alphas are 1. Normalisation
+ * is on (unlike GL's default, see fxl_normalize_enable()).
+ * @param st the state to initialise (any previous content is overwritten)
+ * @return #FXL_OK, or #FXL_ERR_NULL if st is NULL */
 fxl_status fxl_state_init(fxl_state *st);
 
-/* Enable (on != 0) or disable light `light`. glEnable(GL_LIGHTi). */
+/** Enable (on != 0) or disable light `light`. glEnable(GL_LIGHTi) /
+ * glDisable(GL_LIGHTi). A disabled light keeps its parameters.
+ * @param st    the state
+ * @param light light index, 0..FXL_MAX_LIGHTS-1
+ * @param on    nonzero: enable; 0: disable
+ * @return #FXL_OK, #FXL_ERR_NULL, #FXL_ERR_INDEX */
 fxl_status fxl_light_enable(fxl_state *st, unsigned light, int on);
 
-/* glLightfv: FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR (4 values),
+/** glLightfv: FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR (4 values),
  * FXL_POSITION (4), FXL_SPOT_DIRECTION (3), and every scalar name (1).
  * Errors: FXL_ERR_INDEX, FXL_ERR_ENUM, FXL_ERR_RANGE for an exponent outside
  * 0..128, a cutoff outside 0..90 and not 180, a negative attenuation
- * factor, or one that would leave all three factors zero. */
+ * factor, or one that would leave all three factors zero.
+ *
+ * Colours, positions and directions are not range-checked (any Q16.16
+ * value). At fxl_compile() a positional light's x/w, y/w, z/w are taken in
+ * Q32.32 and saturate to +-32768 (only a tiny w can get there); a zero spot
+ * direction makes the cone test see a cosine of 0.
+ * @param st     the state
+ * @param light  light index, 0..FXL_MAX_LIGHTS-1
+ * @param pname  FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR, FXL_POSITION,
+ *               FXL_SPOT_DIRECTION, FXL_SPOT_EXPONENT, FXL_SPOT_CUTOFF,
+ *               FXL_CONSTANT_ATTENUATION, FXL_LINEAR_ATTENUATION or
+ *               FXL_QUADRATIC_ATTENUATION
+ * @param values 4, 3 or 1 Q16.16 values as pname needs (colours r g b a;
+ *               position x y z w, eye space; direction x y z; exponent
+ *               0..128; cutoff degrees 0..90 or 180; factor >= 0)
+ * @return #FXL_OK, #FXL_ERR_NULL (st or values), #FXL_ERR_INDEX,
+ *         #FXL_ERR_ENUM (a name that is not a light parameter),
+ *         #FXL_ERR_RANGE */
 fxl_status fxl_lightv(fxl_state *st, unsigned light, fxl_pname pname,
                       const fxl_fixed *values);
-/* glLightf for the scalar names (exponent, cutoff, attenuation factors). */
+/** glLightf for the scalar names (exponent, cutoff, attenuation factors).
+ * @param st    the state
+ * @param light light index, 0..FXL_MAX_LIGHTS-1
+ * @param pname FXL_SPOT_EXPONENT, FXL_SPOT_CUTOFF, FXL_CONSTANT_ATTENUATION,
+ *              FXL_LINEAR_ATTENUATION or FXL_QUADRATIC_ATTENUATION
+ * @param value Q16.16: exponent 0..128, cutoff in degrees 0..90 or 180,
+ *              attenuation factor >= 0 (the three not all 0)
+ * @return #FXL_OK, #FXL_ERR_NULL, #FXL_ERR_INDEX, #FXL_ERR_ENUM (any other
+ *         name, the colour and vector names included), #FXL_ERR_RANGE */
 fxl_status fxl_lightf(fxl_state *st, unsigned light, fxl_pname pname,
                       fxl_fixed value);
-/* All three attenuation factors at once (avoids the all-zero check failing
- * on an intermediate state when changing, say, (1,0,0) to (0,0,1)). */
+/** All three attenuation factors at once (avoids the all-zero check failing
+ * on an intermediate state when changing, say, (1,0,0) to (0,0,1)).
+ * att = 1 / (k0 + k1 d + k2 d^2) for a positional light at distance d;
+ * directional lights are never attenuated.
+ * @param st    the state
+ * @param light light index, 0..FXL_MAX_LIGHTS-1
+ * @param k0    constant factor, Q16.16, >= 0 (GL_CONSTANT_ATTENUATION)
+ * @param k1    linear factor, Q16.16, >= 0 (GL_LINEAR_ATTENUATION)
+ * @param k2    quadratic factor, Q16.16, >= 0 (GL_QUADRATIC_ATTENUATION)
+ * @return #FXL_OK, #FXL_ERR_NULL, #FXL_ERR_INDEX, #FXL_ERR_RANGE (a negative
+ *         factor, or all three 0) */
 fxl_status fxl_light_attenuation(fxl_state *st, unsigned light, fxl_fixed k0,
                                  fxl_fixed k1, fxl_fixed k2);
 
-/* glMaterialfv: FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR, FXL_EMISSION,
- * FXL_AMBIENT_AND_DIFFUSE (4 values) or FXL_SHININESS (1, 0..128). */
+/** glMaterialfv: FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR, FXL_EMISSION,
+ * FXL_AMBIENT_AND_DIFFUSE (4 values) or FXL_SHININESS (1, 0..128).
+ * Colours are not range-checked; the diffuse alpha is the lit alpha
+ * (clamped to [0, 1]).
+ * @param st     the state
+ * @param face   FXL_FRONT, FXL_BACK or FXL_FRONT_AND_BACK
+ * @param pname  FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR, FXL_EMISSION,
+ *               FXL_AMBIENT_AND_DIFFUSE or FXL_SHININESS
+ * @param values 4 Q16.16 values r g b a, or 1 (shininess 0..128)
+ * @return #FXL_OK, #FXL_ERR_NULL (st or values), #FXL_ERR_ENUM (face or
+ *         name), #FXL_ERR_RANGE (shininess) */
 fxl_status fxl_materialv(fxl_state *st, fxl_face face, fxl_pname pname,
                          const fxl_fixed *values);
+/** glMaterialf: the shininess s_rm.
+ * @param st    the state
+ * @param face  FXL_FRONT, FXL_BACK or FXL_FRONT_AND_BACK
+ * @param pname FXL_SHININESS (any other name: #FXL_ERR_ENUM)
+ * @param value shininess, Q16.16, 0..128, need not be an integer
+ * @return #FXL_OK, #FXL_ERR_NULL, #FXL_ERR_ENUM, #FXL_ERR_RANGE */
 fxl_status fxl_materialf(fxl_state *st, fxl_face face, fxl_pname pname,
                          fxl_fixed value);
 
-/* glLightModelfv(GL_LIGHT_MODEL_AMBIENT) with 4 values. */
+/** glLightModelfv(GL_LIGHT_MODEL_AMBIENT) with 4 values: the global ambient
+ * colour a_cs, which adds a_cm * a_cs to every vertex.
+ * @param st     the state
+ * @param pname  FXL_LIGHT_MODEL_AMBIENT (any other: #FXL_ERR_ENUM; use
+ *               fxl_light_modeli() for the integer ones)
+ * @param values r g b a, Q16.16, any value
+ * @return #FXL_OK, #FXL_ERR_NULL (st or values), #FXL_ERR_ENUM */
 fxl_status fxl_light_modelv(fxl_state *st, fxl_pname pname,
                             const fxl_fixed *values);
-/* glLightModeli: FXL_LIGHT_MODEL_LOCAL_VIEWER and FXL_LIGHT_MODEL_TWO_SIDE
+/** glLightModeli: FXL_LIGHT_MODEL_LOCAL_VIEWER and FXL_LIGHT_MODEL_TWO_SIDE
  * take 0 or 1; FXL_LIGHT_MODEL_COLOR_CONTROL takes FXL_SINGLE_COLOR or
- * FXL_SEPARATE_SPECULAR_COLOR. Other values: FXL_ERR_RANGE. */
+ * FXL_SEPARATE_SPECULAR_COLOR. Other values: FXL_ERR_RANGE.
+ * @param st    the state
+ * @param pname FXL_LIGHT_MODEL_LOCAL_VIEWER, FXL_LIGHT_MODEL_TWO_SIDE or
+ *              FXL_LIGHT_MODEL_COLOR_CONTROL
+ * @param value 0 or 1 (a plain int, not Q16.16)
+ * @return #FXL_OK, #FXL_ERR_NULL, #FXL_ERR_ENUM, #FXL_ERR_RANGE */
 fxl_status fxl_light_modeli(fxl_state *st, fxl_pname pname, int value);
 
-/* glEnable/glDisable(GL_NORMALIZE). On (fxl_state_init's default, unlike
+/** glEnable/glDisable(GL_NORMALIZE). On (fxl_state_init's default, unlike
  * GL's) every normal is normalised, so any length works. Off: normals must
  * already be unit length and are used as given, saving the normalisation
  * (about a quarter of a one-light vertex); their Q16.16 rounding then costs
- * up to ~0.25/255 at shininess 128. `on` other than 0 or 1: FXL_ERR_RANGE. */
+ * up to ~0.25/255 at shininess 128. `on` other than 0 or 1: FXL_ERR_RANGE.
+ * With normalisation off, each normal component is saturated to [-1, 1].
+ * @param st the state
+ * @param on 1: normalise (default), 0: normals are unit already
+ * @return #FXL_OK, #FXL_ERR_NULL, #FXL_ERR_RANGE */
 fxl_status fxl_normalize_enable(fxl_state *st, int on);
 
-/* glColorMaterial(face, mode) + glEnable(GL_COLOR_MATERIAL): the vertex
+/** glColorMaterial(face, mode) + glEnable(GL_COLOR_MATERIAL): the vertex
  * colour passed to fxl_shade() stands in for that material colour of that
- * face. mode FXL_NONE disables colour material (glDisable). */
+ * face. mode FXL_NONE disables colour material (glDisable).
+ * @param st   the state
+ * @param face FXL_FRONT, FXL_BACK or FXL_FRONT_AND_BACK
+ * @param mode FXL_NONE, FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR,
+ *             FXL_EMISSION or FXL_AMBIENT_AND_DIFFUSE (GL's default mode)
+ * @return #FXL_OK, #FXL_ERR_NULL, #FXL_ERR_ENUM (face or mode) */
 fxl_status fxl_color_material(fxl_state *st, fxl_face face, fxl_pname mode);
 
 /* ---- the compiled program ---------------------------------------------- */
-/* Internal layout, subject to change: read nothing from it. Its size is
- * sizeof(fxl_program); README ("Memory") gives it per target. */
+/** One light of a compiled program. Internal layout, subject to change:
+ * read nothing from it. Its size is part of sizeof(fxl_program); README
+ * ("Memory") gives it per target. */
 typedef struct {
-    uint16_t flags;        /* path bits: which terms and steps this light needs */
-    int32_t dir[3];        /* unit direction to a directional light, Q2.30 */
-    int64_t pos[3];        /* position of a positional light, Q32.32 */
-    int32_t half[3];       /* constant unit half vector, Q2.30 */
-    int32_t spot_dir[3];   /* unit spot direction, Q2.30 */
-    int32_t spot_cos;      /* cos(cutoff), Q2.30 */
-    fxl_fixed spot_exp;    /* Q16.16 */
-    fxl_fixed att[3];      /* k0 k1 k2, Q16.16 */
-    int32_t col[2][3][3];  /* [face][ambient,diffuse,specular][r,g,b]:
+    uint16_t flags;        /**< path bits: which terms and steps this light needs */
+    int32_t dir[3];        /**< unit direction to a directional light, Q2.30 */
+    int64_t pos[3];        /**< position of a positional light, Q32.32 */
+    int32_t half[3];       /**< constant unit half vector, Q2.30 */
+    int32_t spot_dir[3];   /**< unit spot direction, Q2.30 */
+    int32_t spot_cos;      /**< cos(cutoff), Q2.30 */
+    fxl_fixed spot_exp;    /**< Q16.16 */
+    fxl_fixed att[3];      /**< k0 k1 k2, Q16.16 */
+    int32_t col[2][3][3];  /**< [face][ambient,diffuse,specular][r,g,b]:
                               colour products in the program's mantissa
                               scale (2^-mant_bits), |col| < 2^28 */
 } fxl_program_light;
 
+/** A compiled lighting program: what fxl_shade() reads (1408 B with 8
+ * lights on Cortex-M0+). Made by fxl_compile(); may be copied, or emitted
+ * as a `const` table into flash. Internal layout, subject to change: read
+ * nothing from it. */
 typedef struct {
-    uint16_t flags;          /* scene-wide path bits */
-    uint8_t nlights;
-    uint8_t ngroups;         /* accumulator groups a vertex needs (1..4) */
-    int8_t acc_frac;         /* fraction bits of the 64-bit accumulators */
-    int8_t mant_bits;        /* fraction bits of the colour mantissas */
-    uint8_t route[2][3];     /* per face and term: which accumulator */
-    fxl_fixed shininess[2];  /* Q16.16 per face */
-    fxl_fixed alpha[2];      /* lit alpha per face, Q16.16 in [0, 1] */
-    int64_t base[2][3];      /* e_cm + a_cm*a_cs per face, accumulator scale */
-    int32_t base32[3];       /* the front one at 2^(mant_bits - 2), for the
+    uint16_t flags;          /**< scene-wide path bits */
+    uint8_t nlights;         /**< lights kept (those that can contribute), in light[0..nlights-1] */
+    uint8_t ngroups;         /**< accumulator groups a vertex needs (1..4) */
+    int8_t acc_frac;         /**< fraction bits of the 64-bit accumulators */
+    int8_t mant_bits;        /**< fraction bits of the colour mantissas */
+    uint8_t route[2][3];     /**< per face and term: which accumulator */
+    fxl_fixed shininess[2];  /**< Q16.16 per face */
+    fxl_fixed alpha[2];      /**< lit alpha per face, Q16.16 in [0, 1] */
+    int64_t base[2][3];      /**< e_cm + a_cm*a_cs per face, accumulator scale */
+    int32_t base32[3];       /**< the front one at 2^(mant_bits - 2), for the
                                 32-bit accumulators of one-sided scenes */
-    int64_t cm_base[2][3];   /* a_cs when the vertex colour is the ambient */
-    fxl_program_light light[FXL_MAX_LIGHTS];
+    int64_t cm_base[2][3];   /**< a_cs when the vertex colour is the ambient */
+    fxl_program_light light[FXL_MAX_LIGHTS]; /**< the kept lights */
 } fxl_program;
 
-/* Compiles a state. Errors: FXL_ERR_NULL. Never fails otherwise: every
- * valid state compiles. Colour products beyond +-32767 saturate. */
+/** Compiles a state. Errors: FXL_ERR_NULL. Never fails otherwise: every
+ * valid state compiles. Colour products beyond +-32767 saturate.
+ *
+ * Folded here, once: every material x light colour product (exact 64-bit
+ * products, then one mantissa scale shared by the whole program), e_cm +
+ * a_cm * a_cs, a constant attenuation 1/k0, unit light and spot directions
+ * (Q2.30), constant half vectors, cos(cutoff); a directional spot's factor
+ * is constant too. Lights that cannot contribute (disabled, all colour
+ * products zero, a directional spot pointing away) are dropped. Also
+ * saturated: a positional light's x/w (to +-32768). The state is not
+ * changed and is no longer needed afterwards.
+ * @param st   a state, as fxl_state_init() and the setters leave it
+ * @param prog the program to write (overwritten entirely)
+ * @return #FXL_OK, or #FXL_ERR_NULL (st or prog NULL) */
 fxl_status fxl_compile(const fxl_state *st, fxl_program *prog);
 
-/* Nonzero when fxl_shade() reads the vertex position (a positional light,
- * or a local viewer); otherwise `position` may be NULL. */
+/** Nonzero when fxl_shade() reads the vertex position (a positional light,
+ * or a local viewer); otherwise `position` may be NULL.
+ * @param prog a compiled program (NULL gives 0)
+ * @return 1 if positions are needed, else 0 */
 int fxl_program_needs_position(const fxl_program *prog);
 
-/* Lights one vertex.
- *   position  eye-space vertex position, Q16.16 (NULL allowed when
- *             fxl_program_needs_position() is 0)
- *   normal    eye-space normal, Q16.16, any length (normalised inside, as
- *             with GL_NORMALIZE); a zero normal gives no diffuse and no
- *             specular light
- *   vcolor    vertex colour for colour material (NULL: 1,1,1,1); ignored
- *             without colour material
- *   front     lit front colour, Q16.16, each channel in [0, 1]
- *   back      lit back colour (two-sided lighting); may be NULL. Without
- *             two-sided lighting it gets the front colour.
+/** Lights one vertex.
+ * @param prog      a program made by fxl_compile()
+ * @param position  eye-space vertex position, Q16.16 (NULL allowed when
+ *                  fxl_program_needs_position() is 0)
+ * @param normal    eye-space normal, Q16.16, any length (normalised inside,
+ *                  as with GL_NORMALIZE, unless fxl_normalize_enable(st, 0)
+ *                  was set: then unit length, components saturated to
+ *                  [-1, 1]); a zero normal gives no diffuse and no
+ *                  specular light
+ * @param vcolor    vertex colour for colour material, Q16.16, any value
+ *                  (NULL: 1,1,1,1); ignored without colour material
+ * @param front     out: lit front colour, Q16.16, each channel in [0, 1]
+ * @param back      out: lit back colour (two-sided lighting); may be NULL.
+ *                  Without two-sided lighting it gets the front colour.
+ *
  * With separate specular the colours are clamp(clamp(primary) +
- * clamp(secondary)), what an untextured fragment shows.
- * Errors: FXL_ERR_NULL (prog, normal or front NULL, or position NULL when
- * needed). */
+ * clamp(secondary)), what an untextured fragment shows. Nothing wraps: the
+ * per-light sums saturate far above 1 (a light with attenuation above 1
+ * near it, or infinite attenuation at d = 0 with k0 = 0) and every channel
+ * is then clamped to [0, 1], as GL clamps. Alpha is the diffuse material's
+ * (or vertex colour's, with colour material on the diffuse) alpha,
+ * clamped to [0, 1].
+ * @return #FXL_OK, or #FXL_ERR_NULL (prog, normal or front NULL, or
+ *         position NULL when needed); nothing is written on an error. */
 fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
                      const fxl_vec3 *normal, const fxl_color *vcolor,
                      fxl_color *front, fxl_color *back);
 
-/* Lights `count` vertices: arrays as in fxl_shade(), element i of each. */
+/** Lights `count` vertices: arrays as in fxl_shade(), element i of each.
+ * Gives the same bits as count calls of fxl_shade().
+ * @param prog      a program made by fxl_compile()
+ * @param count     number of vertices (0 is allowed: nothing is done)
+ * @param positions count eye-space positions, Q16.16 (NULL allowed when
+ *                  fxl_program_needs_position() is 0)
+ * @param normals   count eye-space normals, Q16.16
+ * @param vcolors   count vertex colours for colour material, or NULL
+ * @param front     out: count lit front colours, Q16.16 in [0, 1]
+ * @param back      out: count lit back colours, or NULL
+ * @return #FXL_OK, or #FXL_ERR_NULL (prog, normals or front NULL, or
+ *         positions NULL when needed) */
 fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
                            const fxl_vec3 *positions, const fxl_vec3 *normals,
                            const fxl_color *vcolors, fxl_color *front,

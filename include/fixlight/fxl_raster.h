@@ -1,5 +1,6 @@
-/*
- * fxl_raster.h - a band renderer for lit triangle meshes, integer only.
+/**
+ * @file fxl_raster.h
+ * @brief A band renderer for lit triangle meshes, integer only.
  *
  * The frame is produced band by band (1..height lines) into a colour band
  * and a depth band the caller owns, and each finished band goes to a
@@ -44,146 +45,203 @@
 #include "fxl_fixed.h"
 #include "fxl_light.h"
 
-/* Largest frame side, in pixels (keeps every edge product within 64 bits
+/** Largest frame side, in pixels (keeps every edge product within 64 bits
  * with the guard band, see fxl_raster_clip.c). */
 #define FXL_RASTER_MAX_DIM 4096
 
-/* Pixels between two perspective-correct interpolation points. */
+/** Pixels between two perspective-correct interpolation points. */
 #define FXL_RASTER_SEG 16
 
 /* ---- 4x4 matrices --------------------------------------------------------- */
 
-/* Q16.16 entries, m[row][col]. */
+/** A 4x4 matrix, Q16.16 entries, m[row][col] (column vectors: out = M v). */
 typedef struct {
-    fxl_fixed m[4][4];
+    fxl_fixed m[4][4]; /**< entries, Q16.16, row-major: m[row][col] */
 } fxl_mat4;
 
+/** The identity matrix.
+ * @param out the matrix to set */
 void fxl_mat4_identity(fxl_mat4 *out);
 
-/* out = a * b. Each product is rounded to Q16.16 before the four are
+/** out = a * b. Each product is rounded to Q16.16 before the four are
  * summed in 64 bits (so an entry is within 2 steps of the exact product),
- * and the sum saturates to the Q16.16 range. out may alias a or b. */
+ * and the sum saturates to the Q16.16 range. out may alias a or b.
+ * @param out the product
+ * @param a   left factor
+ * @param b   right factor (applied to vectors first) */
 void fxl_mat4_mul(fxl_mat4 *out, const fxl_mat4 *a, const fxl_mat4 *b);
 
-/* out = m * v, rounded and saturated the same way. out may alias v. */
+/** out = m * v, rounded and saturated the same way. out may alias v.
+ * @param m   the matrix
+ * @param v   a homogeneous vector, Q16.16
+ * @param out the result, Q16.16, each component saturated */
 void fxl_mat4_apply(const fxl_mat4 *m, const fxl_vec4 *v, fxl_vec4 *out);
 
-/* out = m * (p, 1), the x y z of it (w dropped): an affine point. */
+/** out = m * (p, 1), the x y z of it (w dropped): an affine point.
+ * Rounded and saturated as fxl_mat4_mul().
+ * @param m   the matrix (affine: its last row is ignored)
+ * @param p   a point, Q16.16
+ * @param out the transformed point, Q16.16 */
 void fxl_mat4_apply_point(const fxl_mat4 *m, const fxl_vec3 *p,
                           fxl_vec3 *out);
 
-/* The matrix that carries normals with m (GL's inverse transpose of the
+/** The matrix that carries normals with m (GL's inverse transpose of the
  * upper 3x3), up to a positive scale: the cofactor matrix, sign-corrected
  * for a mirroring m, scaled by a power of two so that each row's absolute
  * sum is at most 1 (a normal never grows, so it never saturates). Only the
  * direction of a transformed normal is meaningful; fxl_shade normalises.
  * Rows 3 and column 3 of out are zero. A singular m gives the zero matrix
- * (every normal becomes zero: no diffuse or specular light). */
+ * (every normal becomes zero: no diffuse or specular light).
+ * @param m   the modelview matrix
+ * @param out the normal matrix (apply with fxl_mat4_apply(), w = 0) */
 void fxl_mat4_normal_matrix(const fxl_mat4 *m, fxl_mat4 *out);
 
 /* ---- meshes ---------------------------------------------------------------- */
 
+/** An indexed triangle mesh in object space (may live in flash: `host_sim
+ * mesh` writes one as C data). */
 typedef struct {
-    const fxl_vec3 *positions; /* object space, Q16.16 */
-    const fxl_vec3 *normals;   /* object space, any length (about 1 is best:
+    const fxl_vec3 *positions; /**< object space, Q16.16 */
+    const fxl_vec3 *normals;   /**< object space, any length (about 1 is best:
                                   normals of length < 2^-8 lose precision) */
-    const fxl_color *colors;   /* per-vertex colour for colour material, or
+    const fxl_color *colors;   /**< per-vertex colour for colour material, or
                                   NULL (1, 1, 1, 1) */
-    const uint16_t *indices;   /* 3 per triangle, counter-clockwise = front */
-    uint32_t vertex_count;     /* 1..65536 */
-    uint32_t triangle_count;
+    const uint16_t *indices;   /**< 3 per triangle, counter-clockwise = front */
+    uint32_t vertex_count;     /**< 1..65536 */
+    uint32_t triangle_count;   /**< number of triangles (3 indices each) */
 } fxl_mesh;
 
-/* Per-vertex results of the vertex pass (the caller's RAM; read nothing
+/** Per-vertex results of the vertex pass (the caller's RAM; read nothing
  * from it). */
 typedef struct {
-    fxl_fixed clip[4];  /* clip-space x y z w */
+    fxl_fixed clip[4];  /**< clip-space x y z w */
+    /** Screen position, 1/16 pixel (when out == 0). */
+    /**@{*/
     int32_t sx, sy;     /* screen position, 1/16 pixel (when out == 0) */
-    uint16_t sz;        /* depth 0..65535 (when out == 0) */
-    uint8_t out;        /* clip planes the vertex is outside of (bits) */
-    uint8_t pad;
-    uint16_t col[2][3]; /* Gouraud: lit front / back colour, 0..65535 */
+    /**@}*/
+    uint16_t sz;        /**< depth 0..65535 (when out == 0) */
+    uint8_t out;        /**< clip planes the vertex is outside of (bits) */
+    uint8_t pad;        /**< padding */
+    uint16_t col[2][3]; /**< Gouraud: lit front / back colour, 0..65535 */
 } fxl_raster_vertex;
 
-/* One mesh placed in the scene. */
+/** One mesh placed in the scene. */
 typedef struct {
-    const fxl_mesh *mesh;
-    fxl_mat4 modelview;        /* object -> eye space */
-    fxl_raster_vertex *work;   /* mesh->vertex_count entries */
+    const fxl_mesh *mesh;      /**< the mesh (not copied) */
+    fxl_mat4 modelview;        /**< object -> eye space */
+    fxl_raster_vertex *work;   /**< mesh->vertex_count entries */
 } fxl_raster_object;
 
 /* ---- the renderer ------------------------------------------------------ */
 
+/** Where the lighting equation is evaluated. */
 typedef enum {
-    FXL_SHADE_FLAT = 0,    /* lit once per triangle: at its centroid, with
+    FXL_SHADE_FLAT = 0,    /**< lit once per triangle: at its centroid, with
                               its geometric normal (turned to agree with
                               its vertex normals); GL lights the provoking
                               vertex instead */
-    FXL_SHADE_GOURAUD = 1, /* lit per vertex (once per frame), colours
+    FXL_SHADE_GOURAUD = 1, /**< lit per vertex (once per frame), colours
                               interpolated */
-    FXL_SHADE_PIXEL = 2    /* eye position, normal and vertex colour
+    FXL_SHADE_PIXEL = 2    /**< eye position, normal and vertex colour
                               interpolated, fxl_shade per visible pixel */
 } fxl_shading;
 
+/** A frame's configuration, checked and kept by fxl_raster_init(). */
 typedef struct {
+    /** Frame width and height in pixels, 1..FXL_RASTER_MAX_DIM. */
+    /**@{*/
     int width, height;        /* 1..FXL_RASTER_MAX_DIM */
-    int band_height;          /* lines per band, 1..height */
-    fxl_pixel_format format;  /* FXL_PIXEL_RGB888 or FXL_PIXEL_RGB565 */
-    fxl_shading shading;
-    int dither;               /* 1: 4x4 ordered (Bayer) dither for RGB565,
+    /**@}*/
+    int band_height;          /**< lines per band, 1..height */
+    fxl_pixel_format format;  /**< FXL_PIXEL_RGB888 or FXL_PIXEL_RGB565 */
+    fxl_shading shading;      /**< FXL_SHADE_FLAT, FXL_SHADE_GOURAUD or FXL_SHADE_PIXEL */
+    int dither;               /**< 1: 4x4 ordered (Bayer) dither for RGB565,
                                  in screen coordinates (bands do not change
                                  the pattern); ignored for RGB888 */
-    int cull;                 /* 1: back faces are dropped; 0: they are
+    int cull;                 /**< 1: back faces are dropped; 0: they are
                                  drawn with the back colour (fxl_shade's
                                  `back`: the back material lit with -n when
                                  the program is two-sided, else the front
                                  colour) */
-    fxl_color background;     /* Q16.16, each channel clamped to [0, 1] */
-    fxl_mat4 projection;      /* eye -> clip space */
+    fxl_color background;     /**< Q16.16, each channel clamped to [0, 1] */
+    fxl_mat4 projection;      /**< eye -> clip space */
 } fxl_raster_config;
 
-/* Internal layout: read nothing from it. */
+/** A renderer: a configuration and its two band buffers (fxl_raster_init()).
+ * Internal layout: read nothing from it. */
 typedef struct {
-    fxl_raster_config cfg;
-    void *pixels;      /* colour band, cfg.width * cfg.band_height pixels */
-    uint16_t *depth;   /* depth band, cfg.width * cfg.band_height */
-    uint32_t bg565;    /* background as RGB565 */
-    uint8_t bg888[3];  /* background as RGB888 */
+    fxl_raster_config cfg; /**< the checked configuration */
+    void *pixels;      /**< colour band, cfg.width * cfg.band_height pixels */
+    uint16_t *depth;   /**< depth band, cfg.width * cfg.band_height */
+    uint32_t bg565;    /**< background as RGB565 */
+    uint8_t bg888[3];  /**< background as RGB888 */
 } fxl_raster;
+
+/** Bytes of the colour band buffer for a frame `width` wide, bands of
+ * `band_height` lines and pixel format `format`.
+ * @param width       frame width in pixels
+ * @param band_height lines per band
+ * @param format      a ::fxl_pixel_format (2 bytes a pixel for RGB565, else 3)
+ * @return the size as a size_t */
 
 #define FXL_RASTER_BAND_BYTES(width, band_height, format)                  \
     ((size_t)(width) * (size_t)(band_height) *                             \
      ((format) == FXL_PIXEL_RGB565 ? 2u : 3u))
+/** Bytes of the depth band buffer (16 bits a pixel).
+ * @param width       frame width in pixels
+ * @param band_height lines per band
+ * @return the size as a size_t */
 #define FXL_RASTER_DEPTH_BYTES(width, band_height)                         \
     ((size_t)(width) * (size_t)(band_height) * 2u)
 
-/* Checks the configuration and keeps it with the two band buffers: pixels
+/** Checks the configuration and keeps it with the two band buffers: pixels
  * (FXL_RASTER_BAND_BYTES, aligned for uint16_t) and depth
  * (FXL_RASTER_DEPTH_BYTES). Errors: FXL_ERR_NULL, FXL_ERR_RANGE (size, band
- * height), FXL_ERR_ENUM (format, shading). */
+ * height), FXL_ERR_ENUM (format, shading).
+ * @param r      the renderer to set up
+ * @param cfg    the configuration (copied)
+ * @param pixels the colour band buffer (kept, owned by the caller)
+ * @param depth  the depth band buffer (kept, owned by the caller)
+ * @return #FXL_OK, #FXL_ERR_NULL, #FXL_ERR_RANGE, #FXL_ERR_ENUM */
 fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
                            void *pixels, uint16_t *depth);
 
-/* Renders one frame of `count` objects lit by `prog` and hands each band
+/** Renders one frame of `count` objects lit by `prog` and hands each band
  * to flush(user, 0, y0, width - 1, y1, pixels), top band first.
  * Returns 0 when the whole frame was flushed; a negative fxl_status before
  * any flush for bad arguments (FXL_ERR_NULL; FXL_ERR_RANGE for a vertex
  * count outside 1..65536 or an index >= vertex_count); or the nonzero value
  * flush returned, which ends the frame (return a positive value from flush
- * to tell an abort from an error). */
+ * to tell an abort from an error).
+ * @param r       a renderer set up by fxl_raster_init()
+ * @param prog    the compiled lighting program (eye-space lights)
+ * @param objects count objects; each one's `work` array is written
+ * @param count   number of objects (0: a frame of background only)
+ * @param flush   receives each finished band
+ * @param user    passed to flush unchanged
+ * @return 0, a negative ::fxl_status, or flush's nonzero return value */
 int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
                     const fxl_raster_object *objects, size_t count,
                     fxl_flush_fn flush, void *user);
 
 /* ---- pixel output (also used by drivers and tests) ------------------------ */
 
-/* A Q16.16 channel in [0, 1] (clamped) to 8 bits, rounded to nearest. */
+/** A Q16.16 channel in [0, 1] (clamped) to 8 bits, rounded to nearest.
+ * @param c a channel, Q16.16 (saturated to [0, 1])
+ * @return 0..255 */
 uint8_t fxl_channel8(fxl_fixed c);
 
-/* A Q16.16 colour (channels clamped to [0, 1]) to RGB565, each channel
+/** A Q16.16 colour (channels clamped to [0, 1]) to RGB565, each channel
  * rounded to nearest; with dither != 0 the 4x4 Bayer threshold of screen
  * pixel (x, y) replaces the rounding, so a 4x4 tile's average equals the
- * colour to within 1/32 of a 5-bit (1/64 of the 6-bit) step. */
+ * colour to within 1/32 of a 5-bit (1/64 of the 6-bit) step.
+ * @param r      red, Q16.16 (saturated to [0, 1])
+ * @param g      green, Q16.16 (saturated to [0, 1])
+ * @param b      blue, Q16.16 (saturated to [0, 1])
+ * @param dither nonzero: ordered dither instead of rounding
+ * @param x      screen column (only its low 2 bits matter)
+ * @param y      screen line (only its low 2 bits matter)
+ * @return the RGB565 pixel: R in bits 15..11, G 10..5, B 4..0 */
 uint16_t fxl_rgb565(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither, int x,
                     int y);
 
