@@ -109,12 +109,22 @@ static inline void add_terms(acc3 *acc, const uint8_t *route, const int32_t k[3]
  * to the Q32.32 accumulators `big`. */
 static void add_terms_scaled(acc3 *big, const uint8_t *route, const int32_t k[3],
                              const int32_t (*col)[3], unsigned fl, unsigned f, int e,
-                             int frac)
+                             int mant_bits)
 {
     acc3 tmp[FXL_ACC_COUNT] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    unsigned g, c;
-    int sh = e + 32 - frac; /* tmp * 2^sh is Q32.32 */
-    add_terms(tmp, route, k, col, fl, f);
+    unsigned g, c, t;
+    int sh = e + 32 - (mant_bits + 30); /* tmp * 2^sh is Q32.32 */
+    /* Full 64-bit products here even without FXL_MUL64: the attenuation
+     * multiplies their rounding too, and this path is rare (att > 1). */
+    for (t = 0; t < 3; t++) {
+        int64_t *a;
+        if (!k[t] || !(fl & FXL_PL_TERM(f, t)))
+            continue;
+        a = tmp[route[t]];
+        a[0] += (int64_t)k[t] * col[t][0];
+        a[1] += (int64_t)k[t] * col[t][1];
+        a[2] += (int64_t)k[t] * col[t][2];
+    }
     for (g = 0; g < FXL_ACC_COUNT; g++)
         for (c = 0; c < 3; c++) {
             int64_t v = tmp[g][c], lim;
@@ -285,7 +295,7 @@ static void shade_light(const fxl_program *p, const fxl_program_light *pl,
                         a->big[0][g][c] = a->big[1][g][c] = 0;
                 a->any_big = 1;
             }
-            add_terms_scaled(a->big[f], p->route[f], k, pl->col[f], fl, f, ae, p->acc_frac);
+            add_terms_scaled(a->big[f], p->route[f], k, pl->col[f], fl, f, ae, p->mant_bits);
         }
     }
 }

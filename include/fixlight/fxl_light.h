@@ -29,8 +29,8 @@
 
 /* ---- return codes ----------------------------------------------------- */
 /** Result of every function that can fail: #FXL_OK (0) or a negative error.
- * A setter that fails has changed nothing. Checks run in the order NULL,
- * index, enum, range: the first failing one is returned. */
+ * A setter that fails has changed nothing. The lighting setters check in
+ * the order NULL, index, enum, range and return the first failure. */
 typedef enum {
     FXL_OK = 0,         /**< success */
     FXL_ERR_NULL = -1,  /**< a pointer argument is NULL */
