@@ -47,7 +47,6 @@ echo "  silhouettes, open boundaries, creases and near-plane cuts"
 # 1. every scene within the budget
 for s in scenes/*.scene tests/image/*.scene; do
     n=$(basename "$s" .scene)
-    [ "$n" = perspective_cube ] && continue
     sh_=$(shading_of "$s")
     compare "$n" "$s" "" "" --budget --diff "$OUT/$n.diff.ppm"
     case "$sh_" in
@@ -62,18 +61,9 @@ for s in scenes/*.scene tests/image/*.scene; do
 done
 
 # 2. known differences, asserted
-#    R1: fixlight's colours are perspective-correct every 16 pixels and
-#    linear in between; on big faces at a steep angle that is up to
-#    2.4/255 off (OSMesa is exact per pixel): over the budget, within 3/255
-compare perspective_cube tests/image/perspective_cube.scene "" "" --budget
-echo "$CMP_LINE"
-mx=$(echo "$CMP_LINE" | sed -n 's/.* max \([0-9]*\) p99.9.*/\1/p')
-if [ $CMP_RC -eq 1 ] && [ -n "$mx" ] && [ "$mx" -le 3 ]; then
-    echo "ok   known difference R1 (16-pixel linear steps): over budget, max $mx <= 3/255"
-else
-    echo "FAIL known difference R1 changed (exit $CMP_RC, max '$mx'): update docs/osmesa-differences.md"
-    fails=$((fails + 1))
-fi
+#    R1 (fixed): with FXL_RASTER_SEG 16 the linear steps between
+#    perspective-correct points cost up to 2.4/255 on perspective_cube; at
+#    the default 8 it is within the budget, checked with the other scenes.
 #    D8: Mesa lights colour material with the material's own colour when
 #    no glColor comes with the vertices (osmesa_render gives 1,1,1,1 per
 #    vertex; without it the scene is far off)

@@ -46,6 +46,15 @@
 #define FXL_ROUND 1
 #endif
 
+/** Pixels between two perspective-correct interpolation points of a span
+ * (colours, normals, positions; depth is exact per pixel), linear steps in
+ * between. The linear error falls with the square of this: 16 costs up to
+ * 2.4/255 on a large face seen at a steep angle, 8 a quarter of that, at one
+ * pair of 64-bit divides per segment. A power of two, 1..64. */
+#ifndef FXL_RASTER_SEG
+#define FXL_RASTER_SEG 8
+#endif
+
 /** 1: products of two 32-bit values are taken in 64 bits (one instruction on
  * Cortex-M3/M4/M7 and RV32IM, where 64-bit accumulation is free too).
  * 0: they are composed of 16x16-bit multiplies, which is several times
@@ -73,6 +82,9 @@
 #endif
 #if FXL_RSQRT_STEPS < 1 || FXL_RSQRT_STEPS > 2
 #error "FXL_RSQRT_STEPS must be 1 or 2"
+#endif
+#if FXL_RASTER_SEG < 1 || FXL_RASTER_SEG > 64 || (FXL_RASTER_SEG & (FXL_RASTER_SEG - 1))
+#error "FXL_RASTER_SEG must be a power of two in 1..64"
 #endif
 #if FXL_MUL64 != 0 && FXL_MUL64 != 1
 #error "FXL_MUL64 must be 0 or 1"

@@ -49,9 +49,6 @@
  * with the guard band, see fxl_raster_clip.c). */
 #define FXL_RASTER_MAX_DIM 4096
 
-/** Pixels between two perspective-correct interpolation points. */
-#define FXL_RASTER_SEG 16
-
 /* ---- 4x4 matrices --------------------------------------------------------- */
 
 /** A 4x4 matrix, Q16.16 entries, m[row][col] (column vectors: out = M v). */
