@@ -70,16 +70,7 @@ int eval_main(const char *prog, int argc, char **argv)
         fxl_vec3 p, nrm;
         fxl_color vc;
 
-        p.x = scene_fixed(s[i].pos[0]);
-        p.y = scene_fixed(s[i].pos[1]);
-        p.z = scene_fixed(s[i].pos[2]);
-        nrm.x = scene_fixed(s[i].normal[0]);
-        nrm.y = scene_fixed(s[i].normal[1]);
-        nrm.z = scene_fixed(s[i].normal[2]);
-        vc.r = scene_fixed(s[i].color[0]);
-        vc.g = scene_fixed(s[i].color[1]);
-        vc.b = scene_fixed(s[i].color[2]);
-        vc.a = scene_fixed(s[i].color[3]);
+        scene_sample_fxl(&s[i], &p, &nrm, &vc);
         rc = fxl_shade(&pg, &p, &nrm, &vc, &out[2 * i], &out[2 * i + 1]);
         if (rc != FXL_OK) {
             fprintf(stderr, "%s: fxl_shade failed (status %d)\n", prog,

@@ -109,3 +109,18 @@ fxl_status scene_to_fxl(const scene *sc, fxl_state *st)
         TRY(fxl_color_material(st, FXL_FRONT_AND_BACK, FXL_NONE));
     return FXL_OK;
 }
+
+void scene_sample_fxl(const scene_sample *s, fxl_vec3 *pos, fxl_vec3 *normal,
+                      fxl_color *vcolor)
+{
+    pos->x = scene_fixed(s->pos[0]);
+    pos->y = scene_fixed(s->pos[1]);
+    pos->z = scene_fixed(s->pos[2]);
+    normal->x = scene_fixed(s->normal[0]);
+    normal->y = scene_fixed(s->normal[1]);
+    normal->z = scene_fixed(s->normal[2]);
+    vcolor->r = scene_fixed(s->color[0]);
+    vcolor->g = scene_fixed(s->color[1]);
+    vcolor->b = scene_fixed(s->color[2]);
+    vcolor->a = scene_fixed(s->color[3]);
+}

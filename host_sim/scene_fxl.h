@@ -15,4 +15,8 @@ fxl_fixed scene_fixed(double x);
  * or the first setter's error (a parsed scene never gives one). */
 fxl_status scene_to_fxl(const scene *sc, fxl_state *st);
 
+/* A sample's position, normal and vertex colour as Q16.16 (scene_fixed). */
+void scene_sample_fxl(const scene_sample *s, fxl_vec3 *pos, fxl_vec3 *normal,
+                      fxl_color *vcolor);
+
 #endif

@@ -78,16 +78,7 @@ static int shade_both(const scene *sc, const scene_sample *s, double fix[8],
 
     if (scene_to_fxl(sc, &fs) != FXL_OK || fxl_compile(&fs, &prog) != FXL_OK)
         return 0;
-    p.x = scene_fixed(s->pos[0]);
-    p.y = scene_fixed(s->pos[1]);
-    p.z = scene_fixed(s->pos[2]);
-    nn.x = scene_fixed(s->normal[0]);
-    nn.y = scene_fixed(s->normal[1]);
-    nn.z = scene_fixed(s->normal[2]);
-    vc.r = scene_fixed(s->color[0]);
-    vc.g = scene_fixed(s->color[1]);
-    vc.b = scene_fixed(s->color[2]);
-    vc.a = scene_fixed(s->color[3]);
+    scene_sample_fxl(s, &p, &nn, &vc);
     if (fxl_shade(&prog, &p, &nn, &vc, &f, &b) != FXL_OK)
         return 0;
     ref_shade(sc, s->pos, s->normal, s->color, ref, ref + 4);
@@ -141,16 +132,7 @@ static void each_scene(const scene *sc, const scene_sample *s, size_t n,
         double ref[8], fix[8];
         int k;
 
-        p.x = scene_fixed(s[i].pos[0]);
-        p.y = scene_fixed(s[i].pos[1]);
-        p.z = scene_fixed(s[i].pos[2]);
-        nn.x = scene_fixed(s[i].normal[0]);
-        nn.y = scene_fixed(s[i].normal[1]);
-        nn.z = scene_fixed(s[i].normal[2]);
-        vc.r = scene_fixed(s[i].color[0]);
-        vc.g = scene_fixed(s[i].color[1]);
-        vc.b = scene_fixed(s[i].color[2]);
-        vc.a = scene_fixed(s[i].color[3]);
+        scene_sample_fxl(&s[i], &p, &nn, &vc);
         if (fxl_shade(&prog, &p, &nn, &vc, &f, &b) != FXL_OK) {
             st->shade_errors++;
             continue;

@@ -137,16 +137,7 @@ static void each_scene(const scene *sc0, const scene_sample *s, size_t n,
     for (i = 0; i < n; i++) {
         fxl_vec3 p, nn;
         fxl_color vc, f, b;
-        p.x = scene_fixed(s[i].pos[0]);
-        p.y = scene_fixed(s[i].pos[1]);
-        p.z = scene_fixed(s[i].pos[2]);
-        nn.x = scene_fixed(s[i].normal[0]);
-        nn.y = scene_fixed(s[i].normal[1]);
-        nn.z = scene_fixed(s[i].normal[2]);
-        vc.r = scene_fixed(s[i].color[0]);
-        vc.g = scene_fixed(s[i].color[1]);
-        vc.b = scene_fixed(s[i].color[2]);
-        vc.a = scene_fixed(s[i].color[3]);
+        scene_sample_fxl(&s[i], &p, &nn, &vc);
         both(x, 0, p.x); both(x, 0, p.y); both(x, 0, p.z);
         both(x, 0, nn.x); both(x, 0, nn.y); both(x, 0, nn.z);
         both(x, 0, vc.r); both(x, 0, vc.g); both(x, 0, vc.b); both(x, 0, vc.a);

@@ -313,16 +313,7 @@ static void each_scene(const scene *sc, const scene_sample *s, size_t n,
             }
             continue;
         }
-        p.x = scene_fixed(s[i].pos[0]);
-        p.y = scene_fixed(s[i].pos[1]);
-        p.z = scene_fixed(s[i].pos[2]);
-        nn.x = scene_fixed(s[i].normal[0]);
-        nn.y = scene_fixed(s[i].normal[1]);
-        nn.z = scene_fixed(s[i].normal[2]);
-        vc.r = scene_fixed(s[i].color[0]);
-        vc.g = scene_fixed(s[i].color[1]);
-        vc.b = scene_fixed(s[i].color[2]);
-        vc.a = scene_fixed(s[i].color[3]);
+        scene_sample_fxl(&s[i], &p, &nn, &vc);
         if (fxl_shade(&prog, &p, &nn, &vc, &f, &b) != FXL_OK) {
             st->setup_errors++;
             continue;

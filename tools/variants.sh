@@ -5,7 +5,8 @@
 # The options are read from the header at run time: every `#ifndef FXL_X`
 # block is an option; its range comes from the header's own checks
 # (`#if FXL_X < a || FXL_X > b` -> a..b, `#if FXL_X != 0 && FXL_X != 1` ->
-# 0, 1); its default is what the preprocessor gives on this host. An option
+# 0, 1; only the values the header then accepts, e.g. powers of two); its
+# default is what the preprocessor gives on this host. An option
 # without a recognisable range check is listed as "not varied" (and the run
 # fails, so a new option is never silently untested).
 #
@@ -122,6 +123,14 @@ for o in $opts; do
     else
         vals=$(sed -n "s/^#if $o != \([0-9]*\) && $o != \([0-9]*\).*/\1 \2/p" "$HDR")
     fi
+    # keep the values the header's own checks accept (e.g. powers of two)
+    okvals=""
+    for v in $vals; do
+        if printf '#include "fixlight/fxl_config.h"\n' | $CC -E -P -Iinclude "-D$o=$v" - >/dev/null 2>&1; then
+            okvals="$okvals $v"
+        fi
+    done
+    vals=$okvals
     if [ -z "$vals" ]; then
         unvaried="$unvaried $o"
         continue

@@ -232,16 +232,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                         (s[i].color[0] != 1.0 || s[i].color[1] != 1.0 ||
                          s[i].color[2] != 1.0 || s[i].color[3] != 1.0))
                         FAIL("a vertex colour without colour material");
-                    p.x = scene_fixed(s[i].pos[0]);
-                    p.y = scene_fixed(s[i].pos[1]);
-                    p.z = scene_fixed(s[i].pos[2]);
-                    nn.x = scene_fixed(s[i].normal[0]);
-                    nn.y = scene_fixed(s[i].normal[1]);
-                    nn.z = scene_fixed(s[i].normal[2]);
-                    vc.r = scene_fixed(s[i].color[0]);
-                    vc.g = scene_fixed(s[i].color[1]);
-                    vc.b = scene_fixed(s[i].color[2]);
-                    vc.a = scene_fixed(s[i].color[3]);
+                    scene_sample_fxl(&s[i], &p, &nn, &vc);
                     if (fxl_shade(&pg, &p, &nn, &vc, &fr, &bk) != FXL_OK)
                         FAIL("fxl_shade failed on a parsed sample");
                     for (k = 0; k < 8; k++) {

@@ -34,7 +34,7 @@ void io_puts(const char *s) { sh_puts(s); }
 void io_putu(uint32_t v) { sh_putu(v); }
 void io_puti(int32_t v) { sh_puti(v); }
 void io_puthex(uint32_t v) { sh_puthex(v); }
-int io_write_file(const char *path, const void *data, size_t n)
+long io_file_open(const char *path)
 {
     volatile uintptr_t blk[3];  /* element stores: an initialiser becomes a memcpy call */
     size_t len = 0;
@@ -42,10 +42,26 @@ int io_write_file(const char *path, const void *data, size_t n)
     while (path[len]) len++;
     blk[0] = (uintptr_t)path; blk[1] = 4 + 1; /* mode "wb" */ blk[2] = len;
     fd = semihost_call(SYS_OPEN, (uintptr_t)blk);
-    if (fd == (uintptr_t)-1) return -1;
-    blk[0] = fd; blk[1] = (uintptr_t)data; blk[2] = n;
-    if (semihost_call(SYS_WRITE, (uintptr_t)blk) != 0) return -1;  /* returns bytes NOT written */
-    blk[0] = fd;
+    return fd == (uintptr_t)-1 ? -1 : (long)fd;
+}
+int io_file_write(long fd, const void *data, size_t n)
+{
+    volatile uintptr_t blk[3];
+    blk[0] = (uintptr_t)fd; blk[1] = (uintptr_t)data; blk[2] = n;
+    return semihost_call(SYS_WRITE, (uintptr_t)blk) == 0 ? 0 : -1;  /* returns bytes NOT written */
+}
+int io_file_close(long fd)
+{
+    volatile uintptr_t blk[1];
+    blk[0] = (uintptr_t)fd;
     return semihost_call(SYS_CLOSE, (uintptr_t)blk) == 0 ? 0 : -1;
+}
+int io_write_file(const char *path, const void *data, size_t n)
+{
+    long fd = io_file_open(path);
+    int bad;
+    if (fd < 0) return -1;
+    bad = io_file_write(fd, data, n);
+    return io_file_close(fd) != 0 || bad ? -1 : 0;
 }
 __attribute__((noinline)) void bench_mark(void) { __asm__ volatile(""); }
