@@ -56,7 +56,8 @@ static const field light_prog_fields[] = {
     FLD(fxl_program_light, spot_dir, K_Q30, 3, 0, 0),
     FLD(fxl_program_light, spot_cos, K_Q30, 0, 0, 0),
     FLD(fxl_program_light, spot_exp, K_Q16, 0, 0, 0),
-    FLD(fxl_program_light, att, K_Q16, 3, 0, 0),
+    FLD(fxl_program_light, att_m, K_I32, 3, 0, 0),
+    FLD(fxl_program_light, att_e, K_I8, 3, 0, 0),
     FLD(fxl_program_light, col, K_I32, 2, 3, 3),
     END};
 static const field prog_fields[] = {

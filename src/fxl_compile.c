@@ -115,7 +115,16 @@ static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_li
     for (i = 0; i < 3; i++) {
         pl->dir[i] = pl->half[i] = pl->spot_dir[i] = 0;
         pl->pos[i] = 0;
-        pl->att[i] = l->attenuation[i];
+        /* k = m * 2^e with m in [2^29, 2^30): the per-vertex attenuation then
+         * needs no normalisation of its terms */
+        if (l->attenuation[i] == 0) {
+            pl->att_m[i] = 0;
+            pl->att_e[i] = 0;
+        } else {
+            int n = fxl_clz32((uint32_t)l->attenuation[i]) - 2;
+            pl->att_m[i] = n >= 0 ? l->attenuation[i] * ((int32_t)1 << n) : l->attenuation[i] >> -n;
+            pl->att_e[i] = (int8_t)(-16 - n);
+        }
     }
     pl->spot_cos = 0;
     pl->spot_exp = l->spot_exponent;

@@ -40,44 +40,40 @@ typedef struct {
 } shade_acc;
 
 /* 1 / (k0 + k1 d + k2 d^2) as mantissa m (Q2.30, in (2^29, 2^30]) and
- * exponent e: att = m * 2^(e - 30). d = len->m * 2^len->e. Each term is
- * normalised before they are aligned, so a small k0 beside a large k2 d^2
- * (or the reverse) keeps its precision. */
-static void attenuation(const fxl_fixed k[3], const fxl_ufloat *len, uint32_t *m, int *e)
+ * exponent e: att = m * 2^(e - 30), for d = len->m * 2^len->e (len->m in
+ * [2^30, 2^31)). The k are normalised at compile time, so each term is a
+ * 32-bit mantissa of 26 to 30 bits from one high-word product; they are
+ * aligned to the largest exponent (the sum stays below 2^32) and the sum's
+ * reciprocal comes from fxl_recip_norm. */
+static void attenuation(const fxl_program_light *pl, const fxl_ufloat *len, uint32_t *m, int *e)
 {
-    uint64_t mant[3], sum = 0;
-    int ex[3], i, emax = -1000, sh;
-    uint32_t top;
+    uint32_t t[3], lm2, sum = 0, top;
+    int ex[3], i, emax = -10000, sh;
 
-    mant[0] = (uint32_t)k[0];
-    ex[0] = -16;
-    mant[1] = (uint64_t)(uint32_t)k[1] * len->m;
-    ex[1] = len->e - 16;
-    mant[2] = (uint64_t)(uint32_t)k[2] * (uint32_t)(((uint64_t)len->m * len->m) >> 32);
-    ex[2] = 2 * len->e + 32 - 16;
-    for (i = 0; i < 3; i++) {
-        if (!mant[i])
-            continue;
-        sh = fxl_clz64(mant[i]) - 2;
-        mant[i] <<= sh;
-        ex[i] -= sh;
-        if (ex[i] > emax)
-            emax = ex[i];
-    }
+    t[0] = (uint32_t)pl->att_m[0];
+    ex[0] = pl->att_e[0];
+    t[1] = fxl_umulhi((uint32_t)pl->att_m[1], len->m);    /* [2^27, 2^29) */
+    ex[1] = pl->att_e[1] + len->e + 32;
+    lm2 = fxl_umulhi(len->m, len->m);                     /* d^2 = lm2 2^(2e+32) */
+    t[2] = fxl_umulhi((uint32_t)pl->att_m[2], lm2);       /* [2^25, 2^28) */
+    ex[2] = pl->att_e[2] + 2 * len->e + 64;
     for (i = 0; i < 3; i++)
-        if (mant[i] && emax - ex[i] < 64)
-            sum += mant[i] >> (emax - ex[i]); /* each term < 2^62: the sum fits */
+        if (t[i] && ex[i] > emax)
+            emax = ex[i];
+    for (i = 0; i < 3; i++)
+        if (t[i] && emax - ex[i] < 32)
+            sum += t[i] >> (emax - ex[i]);
     if (sum == 0) {
         /* k0 = 0 at distance 0: infinite attenuation, saturates */
         *m = 1u << 30;
         *e = 200;
         return;
     }
-    /* sum * 2^emax = top * 2^(emax + sh), top in [2^31, 2^32) */
-    sh = 32 - fxl_clz64(sum);
-    top = sh >= 0 ? (uint32_t)(sum >> sh) : (uint32_t)(sum << -sh);
+    /* sum 2^emax = top 2^(emax - sh), top in [2^31, 2^32) */
+    sh = fxl_clz32(sum);
+    top = sum << sh;
     *m = fxl_recip_norm(top) >> 1;
-    *e = -(emax + sh) - 31;
+    *e = sh - emax - 31;
 }
 
 /* acc += k[t] * col[t] of one face for each term t present, each to the
@@ -179,7 +175,7 @@ lit:
     if (fl & FXL_PL_ATT) {
         uint32_t am;
         int e;
-        attenuation(pl->att, &len, &am, &e);
+        attenuation(pl, &len, &am, &e);
         if (e <= 0) {
             ka = e <= -31 ? 0 : (int32_t)(am >> -e);
         } else {

@@ -280,7 +280,8 @@ typedef struct {
     int32_t spot_dir[3];   /**< unit spot direction, Q2.30 */
     int32_t spot_cos;      /**< cos(cutoff), Q2.30 */
     fxl_fixed spot_exp;    /**< Q16.16 */
-    fxl_fixed att[3];      /**< k0 k1 k2, Q16.16 */
+    int32_t att_m[3];      /**< attenuation k0 k1 k2 as mantissas in [2^29, 2^30), or 0 */
+    int8_t att_e[3];       /**< their exponents: k = att_m * 2^att_e */
     int32_t col[2][3][3];  /**< [face][ambient,diffuse,specular][r,g,b]:
                               colour products in the program's mantissa
                               scale (2^-mant_bits), |col| < 2^28 */
