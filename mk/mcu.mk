@@ -27,14 +27,17 @@ FORCE:
 # ---- the library per core (sub-make; a no-op when up to date) -------------
 MCU_LIBS    := $(foreach c,$(MCU_LIST),$(BUILD)/$(c)/libfixlight.a)
 MCU_LIBS_OS := $(foreach c,$(MCU_LIST),$(BUILD)/$(c)-Os/libfixlight.a)
+# MCU_OPTS: build options (-DFXL_...=N) for the cores' library and images
+# (make chart builds each method this way); the host's CFLAGS never reach them.
+MCU_OPTS ?=
 $(MCU_LIBS): $(BUILD)/%/libfixlight.a: FORCE
-	@$(MAKE) --no-print-directory MCU=$* BUILD=$(BUILD)/$* OPT=-O2 CFLAGS= lib
+	@$(MAKE) --no-print-directory MCU=$* BUILD=$(BUILD)/$* OPT=-O2 CFLAGS="$(MCU_OPTS)" lib
 $(MCU_LIBS_OS): $(BUILD)/%-Os/libfixlight.a: FORCE
-	@$(MAKE) --no-print-directory MCU=$* BUILD=$(BUILD)/$*-Os OPT=-Os CFLAGS= lib
+	@$(MAKE) --no-print-directory MCU=$* BUILD=$(BUILD)/$*-Os OPT=-Os CFLAGS="$(MCU_OPTS)" lib
 
 # ---- images: flags, startup, link ----------------------------------------
 IMG_OPT    := -O2
-IMG_CFLAGS  = $(MCU_ARCH_$(1)) $(IMG_OPT) -std=c99 -Wall -Werror -ffunction-sections -fdata-sections \
+IMG_CFLAGS  = $(MCU_ARCH_$(1)) $(IMG_OPT) $(MCU_OPTS) -std=c99 -Wall -Werror -ffunction-sections -fdata-sections \
               -Iinclude -I$(MCU_DIR) -I$(MCU_DIR)/common -Itools/bench -I$(MCU_GEN)
 ARM_LD     := -nostartfiles -T $(MCU_DIR)/arm/m.ld -Wl,--gc-sections
 IMG_LDFLAGS_cortex-m0plus := $(ARM_LD) -Wl,--defsym=__ram_len=16K
@@ -140,12 +143,90 @@ test-mcu: mcu-images
 tests/test_mcu.sh: mcu-images
 TESTS += tests/test_mcu.sh
 
+# ---- whole frames: the renderer on the cores (items 2 and 3) ---------------
+# Each frame scene becomes C data on the host (mesh: host_sim mesh; state:
+# host_sim compile --state-only; set-up and buffers: tools/mcu/gen_frame) and
+# is drawn by tools/mcu/frame.c on a core, which writes the PPM through
+# semihosting to build/mcu/<core>/frame-<scene>.ppm. Self-test frames
+# (tools/mcu/frames/, every core) must equal `host_sim render` of the same
+# scene (the host build of the core's FXL_MUL64 setting) byte for byte;
+# the bench frames (tools/bench/frame240*.scene: Gouraud and per pixel) are
+# counted by `make bench`.
+FRAME_TEST_SCENES := $(wildcard $(MCU_DIR)/frames/*.scene)
+FRAME_BENCH_SCENES := tools/bench/frame240.scene tools/bench/frame240_pixel.scene
+FRAME_TEST_NAMES  := $(basename $(notdir $(FRAME_TEST_SCENES)))
+FRAME_BENCH_NAMES := $(basename $(notdir $(FRAME_BENCH_SCENES)))
+FRAME_BENCH_CORES := cortex-m4 cortex-m4f cortex-m7 rv32imac
+FRAME_SRC_GEN = $(MCU_GEN)/frame-$(1)/mesh.c $(MCU_GEN)/frame-$(1)/state.c $(MCU_GEN)/frame-$(1)/setup.c
+FRAME_LD_cortex-m0plus := $(ARM_LD) -Wl,--defsym=__ram_len=16K
+FRAME_LD_cortex-m4     := $(ARM_LD) -Wl,--defsym=__ram_len=1M
+FRAME_LD_cortex-m4f    := $(ARM_LD) -Wl,--defsym=__ram_len=1M
+FRAME_LD_cortex-m7     := $(ARM_LD) -Wl,--defsym=__ram_len=1M
+FRAME_LD_rv32imac      := -nostartfiles -T $(MCU_DIR)/riscv/rv.ld -Wl,--gc-sections -Wl,--defsym=__ram_len=1M
+
+GEN_FRAME_SRC := $(MCU_DIR)/gen_frame.c host_sim/render_setup.c host_sim/mesh.c host_sim/obj_load.c \
+                 host_sim/scene.c host_sim/scene_fxl.c host_sim/scene_parse.c
+$(MCU_OUT)/gen_frame: $(GEN_FRAME_SRC) $(HOST_HDR) $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(HOST_CFLAGS) $(GEN_FRAME_SRC) $(LIB) $(HOST_LIBS) -o $@
+
+define frame_gen_rules
+$(MCU_GEN)/frame-$(1)/mesh.c: $(2) $(BUILD)/host_sim
+	@mkdir -p $$(@D)
+	$(BUILD)/host_sim mesh $(2) --name frame -o $$@
+$(MCU_GEN)/frame-$(1)/state.c: $(2) $(BUILD)/host_sim
+	@mkdir -p $$(@D)
+	$(BUILD)/host_sim compile $(2) --state-only --name frame -o $$@
+$(MCU_GEN)/frame-$(1)/setup.c: $(2) $(MCU_OUT)/gen_frame
+	@mkdir -p $$(@D)
+	$(MCU_OUT)/gen_frame $(2) $$@
+# the host build of the same firmware program (callgrind in make bench)
+$(MCU_OUT)/host/frame-$(1): $(MCU_DIR)/frame.c $(call FRAME_SRC_GEN,$(1)) $(MCU_DIR)/common/io_host.c $(IMG_DEPS) $(LIB)
+	@mkdir -p $$(@D)
+	$(CC) $(HOST_CFLAGS) -I$(MCU_DIR)/common -DFRAME_OUT='"$(MCU_OUT)/host/frame-$(1).ppm"' \
+	    $(MCU_DIR)/frame.c $(call FRAME_SRC_GEN,$(1)) $(MCU_DIR)/common/io_host.c $(LIB) $(HOST_LIBS) -o $$@
+endef
+$(foreach s,$(FRAME_TEST_SCENES) $(FRAME_BENCH_SCENES),$(eval $(call frame_gen_rules,$(basename $(notdir $(s))),$(s))))
+
+define frame_core_rules
+$(MCU_OUT)/$(1)/frame-$(2).elf: $(MCU_DIR)/frame.c $(call FRAME_SRC_GEN,$(2)) $(IMG_DEPS) $(BUILD)/$(1)/libfixlight.a
+	@mkdir -p $$(@D)
+	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) -DFRAME_OUT='"$(MCU_OUT)/$(1)/frame-$(2).ppm"' \
+	    $(MCU_DIR)/frame.c $(call FRAME_SRC_GEN,$(2)) $(MCU_DIR)/common/semihost.c \
+	    $(call IMG_START,$(1)) $(FRAME_LD_$(1)) $(BUILD)/$(1)/libfixlight.a -lc -lgcc -Wl,-Map=$$@.map -o $$@
+endef
+$(foreach c,$(MCU_LIST),$(foreach n,$(FRAME_TEST_NAMES),$(eval $(call frame_core_rules,$(c),$(n)))))
+$(foreach c,$(FRAME_BENCH_CORES),$(foreach n,$(FRAME_BENCH_NAMES),$(eval $(call frame_core_rules,$(c),$(n)))))
+
+# host_sim render of each self-test frame, per FXL_MUL64 setting
+define frame_ref_rules
+$(MCU_OUT)/host-$(1)/frame-$(2).ppm: $(3) $(HOSTREF_SIM_$(1))
+	@mkdir -p $$(@D)
+	$(HOSTREF_SIM_$(1)) render $(3) -o $$@
+endef
+$(foreach v,$(MCU_VARIANTS),$(foreach s,$(FRAME_TEST_SCENES),$(eval $(call frame_ref_rules,$(v),$(basename $(notdir $(s))),$(s)))))
+
+MCU_FRAME_ELFS := $(foreach c,$(MCU_LIST),$(foreach n,$(FRAME_TEST_NAMES),$(MCU_OUT)/$(c)/frame-$(n).elf))
+MCU_FRAME_REFS := $(foreach v,$(MCU_VARIANTS),$(foreach n,$(FRAME_TEST_NAMES),$(MCU_OUT)/host-$(v)/frame-$(n).ppm))
+BENCH_FRAME_ELFS := $(foreach n,$(FRAME_BENCH_NAMES),$(foreach c,$(FRAME_BENCH_CORES),$(MCU_OUT)/$(c)/frame-$(n).elf) \
+                    $(MCU_OUT)/host/frame-$(n))
+mcu-images: $(MCU_FRAME_ELFS) $(MCU_FRAME_REFS)
+
+# ---- chart and stability (items 5 and 6; separate targets, minutes) --------
+#   make chart      accuracy against speed for every method: docs/chart.{md,svg,png}
+#   make stability  each method driven to its breaking points: docs/stability.{md,svg,png}
+.PHONY: chart stability
+chart: $(BUILD)/host_sim
+	BUILD=$(BUILD) sh tools/chart/chart.sh
+stability:
+	BUILD=$(BUILD) sh tools/chart/stability.sh
+
 # ---- size ------------------------------------------------------------------
 size: $(MCU_LIBS) $(MCU_LIBS_OS)
 	@sh $(MCU_DIR)/size.sh $(BUILD) $(MCU_LIST)
 
 # ---- bench -----------------------------------------------------------------
-bench: $(MCU_BENCH_ELFS) $(MCU_OUT)/host/bench $(PLUGIN)
+bench: $(MCU_BENCH_ELFS) $(MCU_OUT)/host/bench $(BENCH_FRAME_ELFS) $(PLUGIN)
 	sh tools/bench/bench.sh $(BUILD) $(MCU_LIST)
 
 endif

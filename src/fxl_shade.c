@@ -157,7 +157,11 @@ static int32_t positional(const fxl_program_light *pl, const fxl_vec3 *v, int32_
         dy = (pl->pos[1] >> 16) - v->y;
         dz = (pl->pos[2] >> 16) - v->z;
         if (dx == (int32_t)dx && dy == (int32_t)dy && dz == (int32_t)dz) {
-            fxl_normalize_inline((int32_t)dx, (int32_t)dy, (int32_t)dz, l, &len);
+            int32_t x = (int32_t)dx, y = (int32_t)dy, z = (int32_t)dz;
+            FXL_OPAQUE(x); /* 32-bit from here on (one SMULL a square) */
+            FXL_OPAQUE(y);
+            FXL_OPAQUE(z);
+            fxl_normalize_inline(x, y, z, l, &len);
             len.e -= 16;
             goto lit;
         }
@@ -238,12 +242,12 @@ __attribute__((noinline))
 static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *eye)
 {
     int32_t hu[3];
+    /* halves of unit vectors: |l/2 + eye/2| <= 1, no overflow */
     if (eye)
-        fxl_normalize_inline((int32_t)(((int64_t)l[0] + eye[0]) >> 1),
-                             (int32_t)(((int64_t)l[1] + eye[1]) >> 1),
-                             (int32_t)(((int64_t)l[2] + eye[2]) >> 1), hu, 0);
+        fxl_normalize_inline((l[0] >> 1) + (eye[0] >> 1), (l[1] >> 1) + (eye[1] >> 1),
+                             (l[2] >> 1) + (eye[2] >> 1), hu, 0);
     else
-        fxl_normalize_q16(l[0] >> 1, l[1] >> 1, (int32_t)(((int64_t)l[2] + FXL_Q30_ONE) >> 1), hu);
+        fxl_normalize_inline(l[0] >> 1, l[1] >> 1, (l[2] >> 1) + (FXL_Q30_ONE >> 1), hu, 0);
     return fxl_dot_unit(n, hu);
 }
 

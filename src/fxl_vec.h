@@ -98,9 +98,17 @@ static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t 
         y >>= -j;
         z >>= -j;
     }
-    out[0] = (int32_t)(((int64_t)x * (int32_t)r) >> 30);
-    out[1] = (int32_t)(((int64_t)y * (int32_t)r) >> 30);
-    out[2] = (int32_t)(((int64_t)z * (int32_t)r) >> 30);
+    {
+        int32_t ux = (int32_t)(((int64_t)x * (int32_t)r) >> 30);
+        int32_t uy = (int32_t)(((int64_t)y * (int32_t)r) >> 30);
+        int32_t uz = (int32_t)(((int64_t)z * (int32_t)r) >> 30);
+        FXL_OPAQUE(ux); /* plain 32-bit values for the dot products after */
+        FXL_OPAQUE(uy);
+        FXL_OPAQUE(uz);
+        out[0] = ux;
+        out[1] = uy;
+        out[2] = uz;
+    }
     return 1;
 }
 #else

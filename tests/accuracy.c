@@ -12,7 +12,10 @@
  * Exit status 1 when any category is over budget, 2 on a usage error.
  *
  * Usage: test_accuracy [--category NAME]... [--verbose] [--markdown FILE]
- *                      [--scale X] [--seed N] [--list]
+ *                      [--scale X] [--seed N] [--list] [--no-normalize]
+ * --no-normalize lights with normalisation off (fxl_normalize_enable(st, 0):
+ * the method that trusts the normals to be unit; make chart measures it),
+ * every sample's normal made unit first (on the Q16.16 grid) for both.
  */
 #include <math.h>
 #include <stdio.h>
@@ -51,6 +54,26 @@ static const char *const CHANNEL_NAMES[8] = {
     "back R", "back G", "back B", "back A"
 };
 
+static int no_normalize; /* --no-normalize */
+
+/* The sample as lit: as generated, or with --no-normalize its normal made
+ * unit length (in double, then rounded to the Q16.16 grid; a zero normal
+ * stays zero), the only normals that method is meant for. */
+static const scene_sample *use_sample(const scene_sample *s, scene_sample *tmp)
+{
+    double l;
+    int k;
+
+    if (!no_normalize)
+        return s;
+    *tmp = *s;
+    l = sqrt(s->normal[0] * s->normal[0] + s->normal[1] * s->normal[1] +
+             s->normal[2] * s->normal[2]);
+    for (k = 0; k < 3; k++)
+        tmp->normal[k] = l > 0.0 ? gen_q16(s->normal[k] / l) : 0.0;
+    return tmp;
+}
+
 static void push_err(stats *st, double e)
 {
     if (st->nerr == st->cap) {
@@ -75,8 +98,12 @@ static int shade_both(const scene *sc, const scene_sample *s, double fix[8],
     fxl_program prog;
     fxl_vec3 p, nn;
     fxl_color vc, f, b;
+    scene_sample unit;
 
-    if (scene_to_fxl(sc, &fs) != FXL_OK || fxl_compile(&fs, &prog) != FXL_OK)
+    s = use_sample(s, &unit);
+    if (scene_to_fxl(sc, &fs) != FXL_OK ||
+        (no_normalize && fxl_normalize_enable(&fs, 0) != FXL_OK) ||
+        fxl_compile(&fs, &prog) != FXL_OK)
         return 0;
     scene_sample_fxl(s, &p, &nn, &vc);
     if (fxl_shade(&prog, &p, &nn, &vc, &f, &b) != FXL_OK)
@@ -122,7 +149,9 @@ static void each_scene(const scene *sc, const scene_sample *s, size_t n,
 
     sc = fit_lights(sc, &fitted);
 
-    if (scene_to_fxl(sc, &fs) != FXL_OK || fxl_compile(&fs, &prog) != FXL_OK) {
+    if (scene_to_fxl(sc, &fs) != FXL_OK ||
+        (no_normalize && fxl_normalize_enable(&fs, 0) != FXL_OK) ||
+        fxl_compile(&fs, &prog) != FXL_OK) {
         st->setup_errors++;
         return;
     }
@@ -131,13 +160,15 @@ static void each_scene(const scene *sc, const scene_sample *s, size_t n,
         fxl_color vc, f, b;
         double ref[8], fix[8];
         int k;
+        scene_sample unit;
+        const scene_sample *si = use_sample(&s[i], &unit);
 
-        scene_sample_fxl(&s[i], &p, &nn, &vc);
+        scene_sample_fxl(si, &p, &nn, &vc);
         if (fxl_shade(&prog, &p, &nn, &vc, &f, &b) != FXL_OK) {
             st->shade_errors++;
             continue;
         }
-        ref_shade(sc, s[i].pos, s[i].normal, s[i].color, ref, ref + 4);
+        ref_shade(sc, si->pos, si->normal, si->color, ref, ref + 4);
         fix[0] = f.r / 65536.0;
         fix[1] = f.g / 65536.0;
         fix[2] = f.b / 65536.0;
@@ -161,7 +192,7 @@ static void each_scene(const scene *sc, const scene_sample *s, size_t n,
                 st->max = e;
                 st->worst_channel = k;
                 st->worst_scene = *sc;
-                st->worst_sample = s[i];
+                st->worst_sample = *si;
                 memcpy(st->worst_fix, fix, sizeof fix);
                 memcpy(st->worst_ref, ref, sizeof ref);
                 if (!sc->two_side) {
@@ -312,7 +343,7 @@ static void usage(void)
 {
     fprintf(stderr,
             "usage: test_accuracy [--category NAME]... [--verbose] "
-            "[--markdown FILE] [--scale X] [--seed N] [--list]\n");
+            "[--markdown FILE] [--scale X] [--seed N] [--list] [--no-normalize]\n");
     exit(2);
 }
 
@@ -340,6 +371,8 @@ int main(int argc, char **argv)
             }
             want[c] = 1;
             any_selected = 1;
+        } else if (strcmp(argv[i], "--no-normalize") == 0) {
+            no_normalize = 1;
         } else if (strcmp(argv[i], "--verbose") == 0) {
             verbose = 1;
         } else if (strcmp(argv[i], "--markdown") == 0 && i + 1 < argc) {

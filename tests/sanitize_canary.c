@@ -31,7 +31,8 @@ int main(int argc, char **argv)
         int32_t neg = -k;
         r = neg << 4;
     } else if (strcmp(mode, "index") == 0) {
-        r = (int32_t)fxl_log_table[(1 << FXL_POW_LOG_BITS) + k];
+        /* one past the end, whatever size the table has */
+        r = (int32_t)fxl_log_table[sizeof fxl_log_table / sizeof fxl_log_table[0] - 1 + (size_t)k];
     } else if (strcmp(mode, "none") != 0) {
         fprintf(stderr, "usage: sanitize_canary overflow|shift|index|none\n");
         return 2;

@@ -7,6 +7,7 @@
 # accuracy category, lit with fxl_shade and fxl_shade_batch, front and back,
 # const programs from `host_sim compile` beside fxl_compile on the core);
 # the cores' lines must equal the host's. A missing QEMU is a FAIL.
+# Then whole frames: see below.
 B=${BUILD:-build}/mcu
 CORES=${MCU_CORES:-"cortex-m0plus cortex-m4 cortex-m4f cortex-m7 rv32imac"}
 fails=0
@@ -38,5 +39,26 @@ for c in $CORES; do
         fails=$((fails + 1)); continue
     fi
     echo "ok   $c: $n cases bit-identical to the host ($v), const programs = fxl_compile"
+done
+# Whole frames (item 2): tools/mcu/frame.c on each core draws the scenes of
+# tools/mcu/frames/ (mesh from host_sim mesh, no libm on the target) and
+# writes the PPM through semihosting; it must equal `host_sim render` of the
+# same scene (the host build of the core's FXL_MUL64 setting) byte for byte.
+for c in $CORES; do
+    v=$(cat "$B/$c/variant" 2>/dev/null || echo mul64)
+    for f in tools/mcu/frames/*.scene; do
+        n=$(basename "$f" .scene); elf=$B/$c/frame-$n.elf; ppm=$B/$c/frame-$n.ppm; ref=$B/host-$v/frame-$n.ppm
+        if [ ! -f "$elf" ] || [ ! -f "$ref" ]; then echo "FAIL $c frame $n: $elf or $ref not built"; fails=$((fails + 1)); continue; fi
+        rm -f "$ppm"
+        if ! sh tools/mcu/run.sh "$c" "$elf" > "$B/$c/frame-$n.out" 2> "$B/$c/frame-$n.err" || ! grep -q '^FRAME DONE' "$B/$c/frame-$n.out"; then
+            echo "FAIL $c frame $n: $(tail -n 3 "$B/$c/frame-$n.err" "$B/$c/frame-$n.out" | tr '\n' ' ')"
+            fails=$((fails + 1)); continue
+        fi
+        if ! cmp -s "$ppm" "$ref"; then
+            echo "FAIL $c frame $n: $ppm differs from host_sim render's $ref ($(cmp "$ppm" "$ref" 2>&1 | head -n 1))"
+            fails=$((fails + 1)); continue
+        fi
+        echo "ok   $c frame $n: $(grep '^FRAME ' "$B/$c/frame-$n.out" | head -n 1 | cut -d' ' -f2-) = host_sim render ($v), byte for byte"
+    done
 done
 [ $fails -eq 0 ]

@@ -23,6 +23,12 @@ extern const fxl_state b_dir_diffuse_state, b_dir_specular_state, b_pos_att_loca
 
 #define Q(x) ((fxl_fixed)((x) * 65536.0 + ((x) < 0 ? -0.5 : 0.5)))
 
+/* -DBENCH_NORMALIZE=0 (make chart): every scene with normalisation off
+ * (fxl_normalize_enable(st, 0); the bench normals are unit length). */
+#ifndef BENCH_NORMALIZE
+#define BENCH_NORMALIZE 1
+#endif
+
 static void none(fxl_state *st) { (void)st; }
 
 /* diffuse-only scene with a shiny material but a black light specular */
@@ -119,6 +125,8 @@ int main(void)
         int32_t dmax = 0;
         st = *ladder[k].st;
         ladder[k].variant(&st);
+        if (!BENCH_NORMALIZE)
+            fxl_normalize_enable(&st, 0);
         if (fxl_compile(&st, &pg) != FXL_OK)
             bad++;
         flt_setup(&fs, &st);

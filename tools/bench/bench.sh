@@ -71,7 +71,60 @@ fx_pair=$(awk '$1 == "R" {n++; if ($2 == "mixed8" && $3 == "fxl") {print n; exit
         echo '```'
     done
 } > "$O/profile.md"
-cat "$O/table.md"; echo; cat "$O/profile.md"
+# ---- the 240x240 frame (tools/bench/frame240.scene, tools/mcu/frame.c) ----
+# Instructions between the marks around fxl_raster_draw (flush does nothing)
+# minus the empty region; the lighting share is the plugin's per-function
+# count (prof=on) of the functions the link map places in the library's
+# lighting objects (fxl_shade, fxl_math, fxl_pow, ...: fxl_shade_batch and
+# everything it calls that is not shared) against the rest (renderer,
+# libgcc helpers such as 64-bit divides, memcpy).
+light_syms() { # map -> names of functions in the lighting objects
+    awk '/^ \.text\./ { n = substr($1, 7); if (NF >= 4) { o = $4 } else { getline; o = $3 }
+                         if (o ~ /libfixlight\.a\(fxl_(shade|math|pow|tables|trig|compile|state)\.o\)/) print n }' "$1" | sort -u
+}
+: > "$O/frame.tab"
+for FR in frame240 frame240_pixel; do
+FCORES=""
+for c in $CORES; do [ -f "$B/mcu/$c/frame-$FR.elf" ] && FCORES="$FCORES $c"; done
+# host: the same program under callgrind; lighting = inclusive cost of fxl_shade_batch (fxl_shade per pixel)
+if command -v valgrind >/dev/null 2>&1 && [ -x "$B/mcu/host/frame-$FR" ]; then
+    rm -f "$O"/cgf.$FR.out* "$O/frame.host"
+    if valgrind --tool=callgrind --dump-before=bench_mark --callgrind-out-file="$O/cgf.$FR.out" \
+        "$B/mcu/host/frame-$FR" > "$O/host.$FR.out" 2> "$O/host.$FR.err"; then
+        t2=$(awk '/^(summary|totals):/ {print $2; exit}' "$O/cgf.$FR.out.2"); t4=$(awk '/^(summary|totals):/ {print $2; exit}' "$O/cgf.$FR.out.4")
+        hl=$(callgrind_annotate --inclusive=yes "$O/cgf.$FR.out.4" 2>/dev/null | awk '/[: ]fxl_shade(_batch)? / { gsub(",", "", $1); print $1; exit }')
+        echo "$FR host $((t4 - t2)) ${hl:-0}" > "$O/frame.host"
+    else
+        echo "FAIL host frame callgrind: $(tail -n 2 "$O/host.$FR.err")"; fail=1
+    fi
+fi
+for c in $FCORES; do
+    elf=$B/mcu/$c/frame-$FR.elf
+    if ! sh tools/mcu/run.sh "$c" "$elf" "$O/$c.$FR.log" prof=on hwin=2:2 > "$O/$c.$FR.out" 2> "$O/$c.$FR.err" \
+        || ! grep -q "FRAME DONE" "$O/$c.$FR.out"; then
+        echo "FAIL $c frame: $(tail -n 2 "$O/$c.$FR.err" "$O/$c.$FR.out" | tr '\n' ' ')"; fail=1; continue
+    fi
+    light_syms "$elf.map" > "$O/$c.$FR.light"
+    tot=$(awk '$1 == "MARK" { m[$2] = $3 } END { print m[4] - m[3] - (m[2] - m[1]) }' "$O/$c.$FR.log")
+    lit=$(awk 'FNR == NR { L[$1] = 1; next } $1 == "SYM" && ($3 in L) { s += $2 } END { print s + 0 }' "$O/$c.$FR.light" "$O/$c.$FR.log")
+    echo "$FR $c $tot $lit" >> "$O/frame.tab"
+    if [ "$c" = cortex-m4 ] && [ "$FR" = frame240 ]; then
+        grep '^SYM' "$O/$c.$FR.log" | sort -k2 -nr | head -n 16 | \
+            awk 'FNR == NR { L[$1] = 1; next } { printf "%10d  %s%s\n", $2, $3, ($3 in L) ? "  (lighting)" : "" }' "$O/$c.$FR.light" - > "$O/frame.prof"
+    fi
+    if ! cmp -s "$B/mcu/$c/frame-$FR.ppm" "$B/mcu/host/frame-$FR.ppm" 2>/dev/null && [ -f "$B/mcu/host/frame-$FR.ppm" ]; then
+        echo "FAIL $c frame: its PPM differs from the host build's"; fail=1
+    fi
+done
+cat "$O/frame.host" >> "$O/frame.tab" 2>/dev/null
+done
+fhead=$(grep -h '^FRAME [0-9]' "$O"/*.frame240.out 2>/dev/null | head -n 1 | sed 's/ hash.*//')
+{
+    echo "| frame | core | instructions per frame | lighting (fxl_shade_batch / fxl_shade and callees) | lighting share | rest (transform, clip, raster, helpers) | per pixel | frames/s at 168 MHz, 1 instr/cycle |"
+    echo "|---|---|---:|---:|---:|---:|---:|---:|"
+    awk '{ printf "| %s | %s | %d | %d | %.1f%% | %d | %.1f | %.1f |\n", ($1 == "frame240" ? "Gouraud" : "per pixel"), $2, $3, $4, 100 * $4 / $3, $3 - $4, $3 / 57600, 168e6 / $3 }' "$O/frame.tab"
+} > "$O/frame.md"
+cat "$O/table.md"; echo; cat "$O/profile.md"; echo; echo "240x240 frame: ${fhead#FRAME }"; cat "$O/frame.md"; cat "$O/frame.prof" 2>/dev/null
 {
     echo "# fixlight bench: instructions per lit vertex"
     echo
@@ -93,6 +146,27 @@ cat "$O/table.md"; echo; cat "$O/profile.md"
     cat "$O/table.md"
     echo
     cat "$O/profile.md"
+    echo
+    echo "## A whole 240x240 frame"
+    echo
+    echo "tools/bench/frame240.scene: a lit torus, Gouraud, 2 lights (directional key with specular,"
+    echo "positional fill with attenuation, local viewer), RGB565 with dithering, bands of 16 lines"
+    echo "(${fhead#FRAME }). tools/mcu/frame.c draws it with \`fxl_raster_draw\` (mesh from"
+    echo "\`host_sim mesh\`, state from \`host_sim compile --state-only\`, set-up from tools/mcu/gen_frame);"
+    echo "counted: the whole draw call with a flush callback that does nothing (a firmware's display"
+    echo "transfer is not included). Lighting = the plugin's per-function counts (prof=on) of the"
+    echo "functions in the library's lighting objects; host: callgrind's inclusive cost of"
+    echo "fxl_shade_batch. Target: <= 5.6 M instructions per frame on Cortex-M4. Not run on"
+    echo "cortex-m0plus: QEMU's only ARMv6-M machine (microbit) has 16 KiB of RAM and the frame"
+    echo "needs 64 KiB (bands 15 KiB + vertex work 49 KiB); the 64x64 self-test frames of"
+    echo "\`make test-mcu\` do run there. Each core's PPM equals the host build's byte for byte."
+    echo
+    cat "$O/frame.md"
+    echo
+    echo "cortex-m4, where the frame's instructions go (per function, whole frame):"
+    echo '```'
+    cat "$O/frame.prof" 2>/dev/null
+    echo '```'
 } > docs/bench.md
 echo "wrote docs/bench.md"
 exit $fail

@@ -30,12 +30,12 @@ extern const fxl_mat4 frame_modelview;
 extern const char frame_format[];
 extern uint16_t frame_band[], frame_depth[];
 extern fxl_raster_vertex frame_work[];
+extern unsigned char frame_row[]; /* 3 * width bytes */
 
 static fxl_state st;
 static fxl_program pg;
 static fxl_raster ras;
 static fxl_raster_object obj;
-static unsigned char row[3 * 4096];
 
 typedef struct {
     long fd;
@@ -84,11 +84,11 @@ static int ppm_flush(void *user, int x0, int y0, int x1, int y1, const void *pix
             const uint16_t *p = (const uint16_t *)pixels + (size_t)(y - y0) * (size_t)w;
             for (x = 0; x < w; x++) {
                 unsigned r5 = p[x] >> 11, g6 = (p[x] >> 5) & 63, b5 = p[x] & 31;
-                row[3 * x] = (unsigned char)(r5 << 3 | r5 >> 2);
-                row[3 * x + 1] = (unsigned char)(g6 << 2 | g6 >> 4);
-                row[3 * x + 2] = (unsigned char)(b5 << 3 | b5 >> 2);
+                frame_row[3 * x] = (unsigned char)(r5 << 3 | r5 >> 2);
+                frame_row[3 * x + 1] = (unsigned char)(g6 << 2 | g6 >> 4);
+                frame_row[3 * x + 2] = (unsigned char)(b5 << 3 | b5 >> 2);
             }
-            put(s, row, (size_t)w * 3);
+            put(s, frame_row, (size_t)w * 3);
         }
     }
     return s->bad;

@@ -83,6 +83,7 @@ int main(int argc, char **argv)
     fprintf(o, "uint16_t frame_band[%lu];\n", (band + 1) / 2);
     fprintf(o, "uint16_t frame_depth[%lu];\n", depth / 2);
     fprintf(o, "fxl_raster_vertex frame_work[%lu];\n", (unsigned long)hm.nv);
+    fprintf(o, "unsigned char frame_row[%lu];\n", 3ul * (unsigned long)cfg.width);
     mesh_free(&hm);
     if (fclose(o) != 0) {
         perror(argv[2]);
