@@ -2,8 +2,8 @@
 # scenes per category (tests/accuracy.c), and the reference's own unit test.
 
 ACC_SRC := tests/accuracy.c tests/ref_lighting.c tests/scene_gen.c \
-           host_sim/scene_fxl.c host_sim/scene.c
-ACC_HDR := tests/ref_lighting.h tests/scene_gen.h host_sim/scene.h \
+           tests/fxl_scene.c host_sim/scene_fxl.c host_sim/scene.c
+ACC_HDR := tests/ref_lighting.h tests/scene_gen.h tests/fxl_scene.h host_sim/scene.h \
            host_sim/scene_fxl.h $(LIB_HDR)
 
 $(BUILD)/test_accuracy: $(ACC_SRC) $(ACC_HDR) $(LIB) | $(BUILD)/lib

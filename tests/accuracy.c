@@ -28,6 +28,7 @@
 #include "scene.h"
 #include "scene_fxl.h"
 #include "scene_gen.h"
+#include "fxl_scene.h"
 
 #define BUDGET_MAX 1.0
 #define BUDGET_P999 0.5
@@ -211,63 +212,6 @@ static int cmp_float(const void *a, const void *b)
 }
 
 /* ---- printing a scene in scene-file syntax ----------------------------- */
-static void p4(FILE *o, const char *what, const double v[4])
-{
-    fprintf(o, "%s %.17g %.17g %.17g %.17g\n", what, v[0], v[1], v[2], v[3]);
-}
-
-static void print_scene(FILE *o, const scene *sc)
-{
-    static const char *const cm[] = { "none", "ambient", "diffuse", "specular",
-                                      "emission", "ambient_and_diffuse" };
-    static const char *const face[] = { "?", "front", "back", "both" };
-    char buf[64];
-    int i;
-
-    p4(o, "model ambient", sc->model_ambient);
-    fprintf(o, "model local_viewer %d\n", sc->local_viewer);
-    fprintf(o, "model two_side %d\n", sc->two_side);
-    fprintf(o, "model color_control %s\n",
-            sc->separate_specular ? "separate" : "single");
-    if (sc->color_material != SCENE_CM_NONE)
-        fprintf(o, "color_material %s %s\n",
-                face[sc->color_material_face & 3],
-                cm[sc->color_material >= 0 && sc->color_material <= 5
-                       ? sc->color_material : 0]);
-    for (i = 0; i < 2; i++) {
-        const scene_material *m = &sc->material[i];
-        const char *f = i == 0 ? "front" : "back";
-        snprintf(buf, sizeof buf, "material %s ambient", f);
-        p4(o, buf, m->ambient);
-        snprintf(buf, sizeof buf, "material %s diffuse", f);
-        p4(o, buf, m->diffuse);
-        snprintf(buf, sizeof buf, "material %s specular", f);
-        p4(o, buf, m->specular);
-        snprintf(buf, sizeof buf, "material %s emission", f);
-        p4(o, buf, m->emission);
-        fprintf(o, "material %s shininess %.17g\n", f, m->shininess);
-    }
-    for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
-        const scene_light *l = &sc->light[i];
-        if (!l->enabled)
-            continue;
-        snprintf(buf, sizeof buf, "light %d ambient", i);
-        p4(o, buf, l->ambient);
-        snprintf(buf, sizeof buf, "light %d diffuse", i);
-        p4(o, buf, l->diffuse);
-        snprintf(buf, sizeof buf, "light %d specular", i);
-        p4(o, buf, l->specular);
-        snprintf(buf, sizeof buf, "light %d position", i);
-        p4(o, buf, l->position);
-        fprintf(o, "light %d spot_direction %.17g %.17g %.17g\n", i,
-                l->spot_direction[0], l->spot_direction[1],
-                l->spot_direction[2]);
-        fprintf(o, "light %d spot_exponent %.17g\n", i, l->spot_exponent);
-        fprintf(o, "light %d spot_cutoff %.17g\n", i, l->spot_cutoff);
-        fprintf(o, "light %d attenuation %.17g %.17g %.17g\n", i,
-                l->attenuation[0], l->attenuation[1], l->attenuation[2]);
-    }
-}
 
 static void print_worst(FILE *o, const char *name, const stats *st)
 {
@@ -278,7 +222,7 @@ static void print_worst(FILE *o, const char *name, const stats *st)
         return;
     fprintf(o, "--- worst sample of %s: %.4f/255 on %s\n", name, st->max,
             CHANNEL_NAMES[st->worst_channel]);
-    print_scene(o, &st->worst_scene);
+    scene_print(o, &st->worst_scene);
     /* the samples-file line (a vertex colour only with colour material) */
     fprintf(o, "# sample: X Y Z NX NY NZ%s\n",
             st->worst_scene.color_material != SCENE_CM_NONE ? " R G B A" : "");
