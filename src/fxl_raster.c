@@ -234,35 +234,23 @@ static void to_svert(const fxl_raster *r, const fxl_cvert *cv, int nv,
         sv->v[k] = cv->v[k];
 }
 
+/* A triangle that survived the band loop's trivial rejection: clipped if
+ * needed, coloured, rasterised. */
 static void draw_triangle(fxl_tri_ctx *c, const obj_ctx *oc,
-                          const uint32_t idx[3])
+                          const uint32_t idx[3], unsigned o0, unsigned o1,
+                          unsigned o2)
 {
     const fxl_raster *r = c->r;
     const fxl_raster_vertex *w = oc->o->work;
-    unsigned o0 = w[idx[0]].out, o1 = w[idx[1]].out, o2 = w[idx[2]].out;
     fxl_cvert poly[3 + FXL_CLIP_PLANES], tmp[3 + FXL_CLIP_PLANES];
     fxl_svert s[3 + FXL_CLIP_PLANES];
     int k, n;
 
-    if (o0 & o1 & o2)
-        return; /* all outside one plane */
-    if ((o0 | o1 | o2) == 0) {
-        /* not clipped: reject a triangle outside the band cheaply */
-        int32_t ymin = w[idx[0]].sy, ymax = ymin;
-        for (k = 1; k < 3; k++) {
-            if (w[idx[k]].sy < ymin)
-                ymin = w[idx[k]].sy;
-            if (w[idx[k]].sy > ymax)
-                ymax = w[idx[k]].sy;
-        }
-        if (ymax < 16 * c->y0 + 8 || ymin > 16 * c->y1 + 8)
-            return;
-    }
     if (r->cfg.shading == FXL_SHADE_FLAT)
         flat_colors(c, oc, idx, c->flat);
-    for (k = 0; k < 3; k++)
-        make_cvert(r, oc, idx[k], &poly[k]);
     if ((o0 | o1 | o2) == 0) {
+        /* not clipped: the cached screen positions; the varyings straight
+         * from the work array (Gouraud) or make_cvert (per pixel) */
         for (k = 0; k < 3; k++) {
             const fxl_raster_vertex *v = &w[idx[k]];
             int j;
@@ -270,12 +258,22 @@ static void draw_triangle(fxl_tri_ctx *c, const obj_ctx *oc,
             s[k].y = v->sy;
             s[k].z = v->sz;
             s[k].w = v->clip[3];
-            for (j = 0; j < c->nv; j++)
-                s[k].v[j] = poly[k].v[j];
+            if (r->cfg.shading == FXL_SHADE_GOURAUD) {
+                for (j = 0; j < 3; j++) {
+                    s[k].v[j] = v->col[0][j];
+                    s[k].v[3 + j] = v->col[1][j];
+                }
+            } else if (r->cfg.shading == FXL_SHADE_PIXEL) {
+                make_cvert(r, oc, idx[k], &poly[k]);
+                for (j = 0; j < c->nv; j++)
+                    s[k].v[j] = poly[k].v[j];
+            }
         }
         fxl_raster_triangle(c, &s[0], &s[1], &s[2]);
         return;
     }
+    for (k = 0; k < 3; k++)
+        make_cvert(r, oc, idx[k], &poly[k]);
     n = fxl_clip_polygon(poly, 3, o0 | o1 | o2, c->nv, tmp);
     for (k = 0; k < n; k++)
         to_svert(r, &poly[k], c->nv, &s[k]);
@@ -335,12 +333,31 @@ int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
             oc.o = &objects[o];
             fxl_mat4_normal_matrix(&objects[o].modelview, &oc.normal);
             c.has_vcolor = m->colors != 0;
-            for (t = 0; t < m->triangle_count; t++) {
+            const uint16_t *ix = m->indices;
+            const fxl_raster_vertex *w = objects[o].work;
+            /* rows of the band's first and last pixel centres, 1/16 pixel */
+            int32_t top = 16 * (int32_t)y0 + 8, bot = 16 * (int32_t)y1 + 8;
+
+            for (t = 0; t < m->triangle_count; t++, ix += 3) {
+                const fxl_raster_vertex *va = &w[ix[0]], *vb = &w[ix[1]],
+                                        *vc = &w[ix[2]];
+                unsigned o0 = va->out, o1 = vb->out, o2 = vc->out;
                 uint32_t idx[3];
-                idx[0] = m->indices[3 * t];
-                idx[1] = m->indices[3 * t + 1];
-                idx[2] = m->indices[3 * t + 2];
-                draw_triangle(&c, &oc, idx);
+
+                if (o0 & o1 & o2)
+                    continue; /* all outside one plane */
+                if ((o0 | o1 | o2) == 0) {
+                    /* not clipped: reject a triangle outside the band
+                     * cheaply */
+                    int32_t ya = va->sy, yb = vb->sy, yc = vc->sy;
+                    if ((ya < top && yb < top && yc < top) ||
+                        (ya > bot && yb > bot && yc > bot))
+                        continue;
+                }
+                idx[0] = ix[0];
+                idx[1] = ix[1];
+                idx[2] = ix[2];
+                draw_triangle(&c, &oc, idx, o0, o1, o2);
             }
         }
         rc = flush(user, 0, y0, r->cfg.width - 1, y1, r->pixels);

@@ -110,8 +110,8 @@ void fxl_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
     int64_t d;
 
     /* x/w in [-G, G] after clipping: |result| < 2^19 */
-    *x = (int32_t)(hw + fxl_floor_div(2 * c[0] * hw + w, 2 * w));
-    *y = (int32_t)(hh - fxl_floor_div(2 * c[1] * hh + w, 2 * w));
+    *x = (int32_t)(hw + fxl_floor_div(2 * (int64_t)c[0] * hw + w, 2 * w));
+    *y = (int32_t)(hh - fxl_floor_div(2 * (int64_t)c[1] * hh + w, 2 * w));
     /* window depth (z/w + 1) / 2 in 0..65535 */
     d = fxl_floor_div(((int64_t)c[2] + w) * 65535 + w, 2 * w);
     *z = (int32_t)(d < 0 ? 0 : d > 65535 ? 65535 : d);

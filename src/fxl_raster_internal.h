@@ -85,6 +85,10 @@ void fxl_raster_triangle(const fxl_tri_ctx *t, const fxl_svert *a,
 void fxl_put_pixel(const fxl_raster *r, size_t i, int x, int y, fxl_fixed cr,
                    fxl_fixed cg, fxl_fixed cb);
 
+/* 4x4 Bayer matrix of the RGB565 dither (fxl_raster_pixel.c): the threshold
+ * of pixel (x, y) is (fxl_bayer4[y & 3][x & 3] + 0.5) / 16. */
+extern const uint8_t fxl_bayer4[4][4];
+
 /* Fills the band (rows y0..y1) with the background and the far depth. */
 void fxl_clear_band(const fxl_raster *r, int y0, int y1);
 
