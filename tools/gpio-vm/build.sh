@@ -71,7 +71,9 @@ sed -i -e '1a #include <linux/module.h>' \
 grep -q 'generic_handle_irq(irqnum)' "$K"/irq_sim.c || fail "irq_sim.c patch failed (source changed?)"
 echo 'MODULE_LICENSE("GPL");' >> "$K"/irq_sim.c
 echo 'obj-m := irq_sim.o gpio-sim.o spi-gpio.o spi_gpio_sim_board.o' > "$K"/Kbuild
-make -s -C "$HDR" M="$K" modules
+# kbuild must not inherit the project's make variables (CC=clang, CFLAGS
+# with sanitizers from `make sanitize`): the kernel's own compiler builds it
+MAKEFLAGS= MFLAGS= make -s -C "$HDR" M="$K" modules
 for m in irq_sim gpio-sim spi-gpio spi_gpio_sim_board; do
 	strip --strip-debug -o "$OUT/modules/$m.ko" "$K/$m.ko"
 done
