@@ -6,9 +6,15 @@
  * runs only the steps its flags ask for and yields up to three scalar
  * factors in Q2.30: k_a = att*spot, k_d = k_a*(n.L), k_s = k_a*(n.h)^s. Every
  * colour product of the scene shares one mantissa scale (set at compile
- * time), so each term of each channel is a single multiply-accumulate into a
- * 64-bit accumulator (one SMLAL on Cortex-M4), and each channel needs one
- * shift and one clamp at the end, as GL clamps once.
+ * time), so each term of each channel is a single multiply-accumulate, and
+ * each channel needs one shift and one clamp at the end, as GL clamps once.
+ *
+ * Two paths: shade_simple() for one-sided scenes without colour material or
+ * separate specular and with colour values below 64 (three 32-bit sums of
+ * high-word products: one SMULL each on Cortex-M4), and shade_vertex() for
+ * everything else (64-bit accumulators per face and accumulator group, and
+ * Q32.32 ones for lights whose attenuation exceeds 1). fxl_shade and
+ * fxl_shade_batch make the same choice per vertex, so they agree bit for bit.
  */
 #include "fxl_internal.h"
 #include "fxl_program.h"
@@ -329,8 +335,8 @@ static fxl_fixed sat_q16(int64_t v)
     return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (fxl_fixed)v;
 }
 
-/* The common case (no colour material, single colour, colours below 512,
- * no attenuation above 1 at this vertex): Q16.16 is the high word of
+/* The general path's common case (one accumulator group, colours below
+ * 1024, no attenuation above 1 at this vertex): Q16.16 is the high word of
  * acc >> (frac - 48), a 32-bit shift after one 64-bit rounding add. */
 static inline void finish_simple(const fxl_program *p, acc3 *acc, unsigned f,
                                  fxl_color *out)
