@@ -9,6 +9,7 @@
  */
 #include <errno.h>
 #include <stdio.h>
+#include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -298,6 +299,13 @@ int render_main(const char *prog, int argc, char **argv)
             frame_name(o.out, frame, o.frames, name, sizeof name);
             snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", name);
             fd = mkstemp(tmp);
+            if (fd >= 0) {
+                /* mkstemp makes the file 0600; give the output the usual
+                 * 0666 less the umask, as fopen would */
+                mode_t um = umask(0);
+                umask(um);
+                (void)fchmod(fd, 0666 & ~um);
+            }
             if (fd < 0 || (s.ppm = fdopen(fd, "wb")) == NULL) {
                 fprintf(stderr, "%s render: cannot create '%s': %s\n", prog,
                         tmp, strerror(errno));

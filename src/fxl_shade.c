@@ -328,11 +328,18 @@ static fxl_fixed clamp_out(int64_t v)
     return (fxl_fixed)fxl_rshift_round64(v, 16);
 }
 
-/* Q32.32 to Q16.16 saturated to the Q16.16 range (colour-material sums). */
-static fxl_fixed sat_q16(int64_t v)
+/* v (Q32.32, a colour-material light sum) times a vertex colour channel c
+ * (Q16.16), as Q32.32: v is first limited to +-2^47 (+-32768), then split at
+ * bit 16 so that neither partial product exceeds 2^62 and no precision is
+ * lost to the vertex colour's magnitude. */
+static int64_t mul_vc(int64_t v, fxl_fixed c)
 {
-    v = fxl_rshift_round64(v, 16);
-    return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (fxl_fixed)v;
+    const int64_t lim = (int64_t)1 << 47;
+    int64_t hi, lo;
+    v = v > lim ? lim : v < -lim ? -lim : v;
+    hi = v >> 16;                              /* |hi| <= 2^31 */
+    lo = v - hi * 65536;                       /* 0 <= lo < 2^16 */
+    return hi * c + ((lo * c) >> 16);
 }
 
 /* The general path's common case (one accumulator group, colours below
@@ -386,8 +393,8 @@ static void finish(const fxl_program *p, shade_acc *a, unsigned f, const fxl_col
         int64_t prim = acc_q32(acc[FXL_ACC_PRIMARY][c], frac);
         int64_t sec = fl & FXL_PG_SEPARATE ? acc_q32(acc[FXL_ACC_SECONDARY][c], frac) : 0;
         if (fl & FXL_PG_CM) {
-            prim += (int64_t)vcc[c] * sat_q16(acc_q32(acc[FXL_ACC_PRIMARY_VC][c], frac));
-            sec += (int64_t)vcc[c] * sat_q16(acc_q32(acc[FXL_ACC_SECONDARY_VC][c], frac));
+            prim += mul_vc(acc_q32(acc[FXL_ACC_PRIMARY_VC][c], frac), vcc[c]);
+            sec += mul_vc(acc_q32(acc[FXL_ACC_SECONDARY_VC][c], frac), vcc[c]);
             if (fl & (f ? FXL_PG_CM_EMISSION_B : FXL_PG_CM_EMISSION_F))
                 prim += (int64_t)vcc[c] * 65536;
         }

@@ -548,12 +548,6 @@ static double amax3(const double v[4])
     return m;
 }
 
-static double amax4(const double v[4])
-{
-    double m = amax3(v);
-    return fabs(v[3]) > m ? fabs(v[3]) : m;
-}
-
 /* 1 when the double reference is a fair yardstick for this vertex, i.e.
  * every condition below holds (else 0 and *why says which failed):
  *   - no positional light's x/w, y/w, z/w reaches the Q16.16 range (the
@@ -862,14 +856,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 fix[k] = (&fa[i].r)[k] / 65536.0;
                 fix[k + 4] = (&ba[i].r)[k] / 65536.0;
             }
-            /* Colour material: the library rounds the light sums of the
-             * terms the vertex colour multiplies to Q16.16 first
-             * (src/fxl_shade.c, finish()), an error of up to |vcolor| *
-             * 2^-16 on top (negligible for colours in [0, 1], 8.9/255 for
-             * a vertex colour of 19669: fuzz finding light/cm-vcolor-19669). */
+            /* (Colour material once rounded the light sums to Q16.16 before
+             * the vertex colour multiplied them: 8.9/255 for a vertex colour
+             * of 19669, fuzz finding light/cm-vcolor-19669. Fixed in
+             * src/fxl_shade.c mul_vc(); the plain budget applies.) */
             tol = FZ_BUDGET;
-            if (sc.color_material != SCENE_CM_NONE)
-                tol += 255.0 * amax4(c) / 65536.0;
             for (k = 0; k < nch; k++) {
                 double e = fabs(fix[k] - ref[k]) * 255.0;
                 if (!(e <= tol)) {
@@ -880,7 +871,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                          k < 4 ? "front" : "back", "RGBA"[k & 3], fix[k],
                          ref[k], e, tol);
                 }
-                e -= tol - FZ_BUDGET; /* the error beyond the model's */
                 if (e * 1e6 > (double)stat_max_err_x1e6)
                     stat_max_err_x1e6 = (unsigned long)(e * 1e6);
             }
@@ -918,6 +908,6 @@ void fuzz_target_summary(FILE *o);
 void fuzz_target_summary(FILE *o)
 {
     fprintf(o, "fuzz_light: %lu vertices, %lu in the budget domain, max "
-               "error %.4f/255 (beyond the colour-material rounding term)\n", stat_vertices, stat_budget,
+               "error %.4f/255\n", stat_vertices, stat_budget,
             (double)stat_max_err_x1e6 / 1e6);
 }
