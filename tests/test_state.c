@@ -212,6 +212,30 @@ static void test_corners(void **state)
         }
     }
 
+    /* zero-length half vector: a directional light along -z with the
+     * infinite viewer (+z) gives h = L + (0,0,1) = 0. A normal along -z
+     * faces the light (n.L = 1: diffuse 0.8); the documented convention is
+     * that h stays the zero vector, so (n.h)^s = 0^s: no highlight for
+     * s > 0, the full specular product for s = 0 (0^0 = 1). */
+    {
+        fxl_fixed white4[4] = {FXL_ONE, FXL_ONE, FXL_ONE, FXL_ONE};
+        fxl_vec3 down = {0, 0, -FXL_ONE};
+        fxl_state_init(&st);
+        light0_at(0, 0, -FXL_ONE, 0);
+        fxl_materialv(&st, FXL_FRONT, FXL_SPECULAR, white4);
+        fxl_materialf(&st, FXL_FRONT, FXL_SHININESS, FXL_INT(10));
+        c = shade(&v0, &down);
+        NEAR(c.r, FXL_C(0.84), 2);
+        fxl_materialf(&st, FXL_FRONT, FXL_SHININESS, 0);
+        c = shade(&v0, &down);
+        assert_int_equal(c.r, FXL_ONE); /* 0.84 + 1 * 0^0, clamped */
+        /* the same through the general path (two-sided, back colour) */
+        fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, 1);
+        fxl_materialf(&st, FXL_FRONT, FXL_SHININESS, FXL_INT(10));
+        c = shade(&v0, &down);
+        NEAR(c.r, FXL_C(0.84), 2);
+    }
+
     /* spot cone edge at 90 degrees: a vertex in the spot's plane has
      * cos = 0 >= cos(90) = 0: lit with 0^0 = 1 for exponent 0 */
     {
