@@ -9,6 +9,14 @@
  * 72 bytes a vertex). */
 #define SHADE_BATCH 8
 
+/* The band loop's fixed-size cache (512 bytes of stack): the triangles of
+ * all objects, in order, are cut into at most TRI_CHUNKS runs of equal
+ * length, and each run keeps the screen rows of the triangles that a band
+ * can draw (not all outside one plane, not culled), as 16-bit bounds in
+ * whole 16ths of the 1/16-pixel coordinates (|y| < 2^19: below 2^15); a
+ * band skips the runs it misses. */
+#define TRI_CHUNKS 128
+
 fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
                            void *pixels, uint16_t *depth)
 {
@@ -49,47 +57,48 @@ static void vertex_pass(const fxl_raster *r, const fxl_program *prog,
 {
     const fxl_mesh *m = oc->o->mesh;
     fxl_raster_vertex *wk = oc->o->work;
+    int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
     uint32_t i, j;
 
-    for (i = 0; i < m->vertex_count; i++) {
-        fxl_vec3 eye;
-        fxl_vec4 e4, c4;
-        int32_t x, y, z;
-
-        fxl_mat4_apply_point(&oc->o->modelview, &m->positions[i], &eye);
-        e4.x = eye.x;
-        e4.y = eye.y;
-        e4.z = eye.z;
-        e4.w = FXL_ONE;
-        fxl_mat4_apply(&r->cfg.projection, &e4, &c4);
-        wk[i].clip[0] = c4.x;
-        wk[i].clip[1] = c4.y;
-        wk[i].clip[2] = c4.z;
-        wk[i].clip[3] = c4.w;
-        wk[i].out = (uint8_t)fxl_clip_outcode(wk[i].clip);
-        wk[i].pad = 0;
-        wk[i].sx = wk[i].sy = 0;
-        wk[i].sz = 0;
-        if (wk[i].out == 0) {
-            fxl_project(r, wk[i].clip, &x, &y, &z);
-            wk[i].sx = x;
-            wk[i].sy = y;
-            wk[i].sz = (uint16_t)z;
-        }
-    }
-    if (r->cfg.shading != FXL_SHADE_GOURAUD)
-        return;
-    /* Gouraud: every vertex lit once per frame, a batch at a time. */
+    /* a batch at a time: every vertex transformed, classified and
+     * projected, and with Gouraud lit (fxl_shade_batch) from the same eye
+     * positions */
     for (i = 0; i < m->vertex_count; i += SHADE_BATCH) {
         fxl_vec3 pos[SHADE_BATCH], nrm[SHADE_BATCH];
         fxl_color front[SHADE_BATCH], back[SHADE_BATCH];
         uint32_t n = m->vertex_count - i < SHADE_BATCH ? m->vertex_count - i
                                                        : SHADE_BATCH;
         for (j = 0; j < n; j++) {
+            fxl_raster_vertex *v = &wk[i + j];
+            fxl_vec4 e4, c4;
+            int32_t x, y, z;
+
             fxl_mat4_apply_point(&oc->o->modelview, &m->positions[i + j],
                                  &pos[j]);
-            fxl_mat4_apply_point(&oc->normal, &m->normals[i + j], &nrm[j]);
+            e4.x = pos[j].x;
+            e4.y = pos[j].y;
+            e4.z = pos[j].z;
+            e4.w = FXL_ONE;
+            fxl_mat4_apply(&r->cfg.projection, &e4, &c4);
+            v->clip[0] = c4.x;
+            v->clip[1] = c4.y;
+            v->clip[2] = c4.z;
+            v->clip[3] = c4.w;
+            v->out = (uint8_t)fxl_clip_outcode(v->clip);
+            v->pad = 0;
+            v->sx = v->sy = 0;
+            v->sz = 0;
+            if (v->out == 0) {
+                fxl_project(r, v->clip, &x, &y, &z);
+                v->sx = x;
+                v->sy = y;
+                v->sz = (uint16_t)z;
+            }
+            if (gouraud)
+                fxl_mat4_apply_point(&oc->normal, &m->normals[i + j], &nrm[j]);
         }
+        if (!gouraud)
+            continue;
         fxl_shade_batch(prog, n, pos, nrm, m->colors ? &m->colors[i] : 0,
                         front, back);
         for (j = 0; j < n; j++) {
@@ -234,6 +243,17 @@ static void to_svert(const fxl_raster *r, const fxl_cvert *cv, int nv,
         sv->v[k] = cv->v[k];
 }
 
+/* Whether the projected (unclipped) triangle a b c faces the viewer with a
+ * nonzero area: the test fxl_raster_triangle culls with. */
+static int front(const fxl_raster_vertex *a, const fxl_raster_vertex *b,
+                 const fxl_raster_vertex *c)
+{
+    int64_t area = ((int64_t)b->sx - a->sx) * ((int64_t)c->sy - a->sy) -
+                   ((int64_t)b->sy - a->sy) * ((int64_t)c->sx - a->sx);
+
+    return area < 0;
+}
+
 /* A triangle that survived the band loop's trivial rejection: clipped if
  * needed, coloured, rasterised. */
 static void draw_triangle(fxl_tri_ctx *c, const obj_ctx *oc,
@@ -287,8 +307,9 @@ int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
                     fxl_flush_fn flush, void *user)
 {
     fxl_tri_ctx c;
-    size_t o;
-    int y0;
+    size_t o, total, run, g;
+    int y0, k;
+    int16_t rlo[TRI_CHUNKS], rhi[TRI_CHUNKS];
 
     if (r == 0 || prog == 0 || flush == 0 || (objects == 0 && count > 0))
         return FXL_ERR_NULL;
@@ -317,41 +338,108 @@ int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
         vertex_pass(r, prog, &oc);
     }
 
+    /* the runs' row ranges (empty: lo > hi; a clipped triangle: every row) */
+    total = 0;
+    for (o = 0; o < count; o++)
+        total += objects[o].mesh->triangle_count;
+    run = total / TRI_CHUNKS + 1;
+    for (k = 0; k < TRI_CHUNKS; k++) {
+        rlo[k] = INT16_MAX;
+        rhi[k] = INT16_MIN;
+    }
+    g = 0;
+    for (o = 0; o < count; o++) {
+        const fxl_mesh *m = objects[o].mesh;
+        const uint16_t *ix = m->indices;
+        const fxl_raster_vertex *w = objects[o].work;
+        uint32_t t;
+
+        for (t = 0; t < m->triangle_count; t++, ix += 3, g++) {
+            const fxl_raster_vertex *va = &w[ix[0]], *vb = &w[ix[1]],
+                                    *vc = &w[ix[2]];
+            unsigned o0 = va->out, o1 = vb->out, o2 = vc->out;
+            size_t q = g / run;
+            int32_t ya = va->sy, yb = vb->sy, yc = vc->sy, mn, mx;
+
+            if (o0 & o1 & o2)
+                continue;
+            if ((o0 | o1 | o2) != 0) {
+                rlo[q] = INT16_MIN;
+                rhi[q] = INT16_MAX;
+                continue;
+            }
+            if (r->cfg.cull && !front(va, vb, vc))
+                continue;
+            mn = ya < yb ? ya : yb;
+            mn = mn < yc ? mn : yc;
+            mx = ya > yb ? ya : yb;
+            mx = mx > yc ? mx : yc;
+            /* 16 lo <= mn, 16 hi >= mx */
+            if ((mn >> 4) < rlo[q])
+                rlo[q] = (int16_t)(mn >> 4);
+            if ((mx >> 4) + 1 > rhi[q])
+                rhi[q] = (int16_t)((mx >> 4) + 1);
+        }
+    }
+
     for (y0 = 0; y0 < r->cfg.height; y0 += r->cfg.band_height) {
         int y1 = y0 + r->cfg.band_height - 1, rc;
+        /* rows of the band's first and last pixel centres, 1/16 pixel */
+        int32_t top = 16 * (int32_t)y0 + 8, bot;
 
         if (y1 > r->cfg.height - 1)
             y1 = r->cfg.height - 1;
+        bot = 16 * (int32_t)y1 + 8;
         c.y0 = y0;
         c.y1 = y1;
         fxl_clear_band(r, y0, y1);
+        g = 0;
         for (o = 0; o < count; o++) {
             const fxl_mesh *m = objects[o].mesh;
             obj_ctx oc;
             uint32_t t;
+            const uint16_t *ix = m->indices;
+            const fxl_raster_vertex *w = objects[o].work;
 
             oc.o = &objects[o];
             fxl_mat4_normal_matrix(&objects[o].modelview, &oc.normal);
             c.has_vcolor = m->colors != 0;
-            const uint16_t *ix = m->indices;
-            const fxl_raster_vertex *w = objects[o].work;
-            /* rows of the band's first and last pixel centres, 1/16 pixel */
-            int32_t top = 16 * (int32_t)y0 + 8, bot = 16 * (int32_t)y1 + 8;
-
-            for (t = 0; t < m->triangle_count; t++, ix += 3) {
-                const fxl_raster_vertex *va = &w[ix[0]], *vb = &w[ix[1]],
-                                        *vc = &w[ix[2]];
-                unsigned o0 = va->out, o1 = vb->out, o2 = vc->out;
+            for (t = 0; t < m->triangle_count; t++, ix += 3, g++) {
+                const fxl_raster_vertex *va, *vb, *vc;
+                unsigned o0, o1, o2;
                 uint32_t idx[3];
 
+                if (g % run == 0) {
+                    size_t q = g / run;
+                    if (16 * (int32_t)rlo[q] > bot ||
+                        16 * (int32_t)rhi[q] < top) {
+                        /* the run misses the band: to its end (or the
+                         * object's) */
+                        size_t skip = run - 1;
+                        if (skip > (size_t)(m->triangle_count - 1 - t))
+                            skip = m->triangle_count - 1 - t;
+                        t += (uint32_t)skip;
+                        ix += 3 * skip;
+                        g += skip;
+                        continue;
+                    }
+                }
+                va = &w[ix[0]];
+                vb = &w[ix[1]];
+                vc = &w[ix[2]];
+                o0 = va->out;
+                o1 = vb->out;
+                o2 = vc->out;
                 if (o0 & o1 & o2)
                     continue; /* all outside one plane */
                 if ((o0 | o1 | o2) == 0) {
-                    /* not clipped: reject a triangle outside the band
-                     * cheaply */
+                    /* not clipped: reject a triangle outside the band or
+                     * culled cheaply */
                     int32_t ya = va->sy, yb = vb->sy, yc = vc->sy;
                     if ((ya < top && yb < top && yc < top) ||
                         (ya > bot && yb > bot && yc > bot))
+                        continue;
+                    if (r->cfg.cull && !front(va, vb, vc))
                         continue;
                 }
                 idx[0] = ix[0];

@@ -102,6 +102,23 @@ int fxl_clip_polygon(fxl_cvert *poly, int n, unsigned planes, int nv,
     return n;
 }
 
+/* floor(a / b), b > 0, exactly: with 32-bit divides when b and the
+ * quotient fit 32 bits, else fxl_floor_div. */
+static int64_t floor_div_q(int64_t a, int64_t b)
+{
+    uint64_t u = a < 0 ? (uint64_t)0 - (uint64_t)a : (uint64_t)a;
+    uint32_t q, b32 = (uint32_t)b;
+
+    if (b > (int64_t)0xffffffff || (u >> 32) >= (uint64_t)b)
+        return fxl_floor_div(a, b);
+    q = (u >> 32) == 0 ? (uint32_t)u / b32
+                       : fxl_divlu((uint32_t)(u >> 32), (uint32_t)u, b32);
+    if (a >= 0)
+        return q;
+    /* floor(-u / b) = -ceil(u / b) */
+    return -(int64_t)q - (u - (uint64_t)q * b32 != 0 ? 1 : 0);
+}
+
 void fxl_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
                  int32_t *y, int32_t *z)
 {
@@ -110,9 +127,9 @@ void fxl_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
     int64_t d;
 
     /* x/w in [-G, G] after clipping: |result| < 2^19 */
-    *x = (int32_t)(hw + fxl_floor_div(2 * (int64_t)c[0] * hw + w, 2 * w));
-    *y = (int32_t)(hh - fxl_floor_div(2 * (int64_t)c[1] * hh + w, 2 * w));
+    *x = (int32_t)(hw + floor_div_q(2 * (int64_t)c[0] * hw + w, 2 * w));
+    *y = (int32_t)(hh - floor_div_q(2 * (int64_t)c[1] * hh + w, 2 * w));
     /* window depth (z/w + 1) / 2 in 0..65535 */
-    d = fxl_floor_div(((int64_t)c[2] + w) * 65535 + w, 2 * w);
+    d = floor_div_q(((int64_t)c[2] + w) * 65535 + w, 2 * w);
     *z = (int32_t)(d < 0 ? 0 : d > 65535 ? 65535 : d);
 }

@@ -92,6 +92,10 @@ extern const uint8_t fxl_bayer4[4][4];
 /* Fills the band (rows y0..y1) with the background and the far depth. */
 void fxl_clear_band(const fxl_raster *r, int y0, int y1);
 
+/* (u1 2^32 + u0) / v for u1 < v, exactly, with 32-bit divides
+ * (fxl_raster_span.c). */
+uint32_t fxl_divlu(uint32_t u1, uint32_t u0, uint32_t v);
+
 /* floor(a / b) and ceil(a / b), b > 0. */
 static inline int64_t fxl_floor_div(int64_t a, int64_t b)
 {

@@ -23,7 +23,12 @@
  * 64-bit divides of these (quotients of at most 32 bits) are done exactly
  * with two 32-bit hardware divides (div64); when the three w are equal the
  * perspective weights are the screen weights and no divide is needed.
- * Gouraud RGB565 (the common firmware case) has its own pixel loop.
+ * In a small bounding box (g32) the span start's weights come from the
+ * edge values times a per-triangle reciprocal of the area (floor or one
+ * less of the exact quotient), and Gouraud there (vary_g) weighs the
+ * vertices by edge value times w_j w_k (proportional to 1 / w_i) with Q15
+ * weights from two 32-bit divides. Gouraud RGB565 (the common firmware
+ * case) has its own span loop (span_g565).
  */
 #include "fxl_raster_internal.h"
 
@@ -86,6 +91,8 @@ static int nlz32(uint32_t v)
 #endif
 }
 
+#define divlu fxl_divlu
+
 static int bitlen64(uint64_t v)
 {
     uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
@@ -96,7 +103,7 @@ static int bitlen64(uint64_t v)
 /* (u1 2^32 + u0) / v for u1 < v (the quotient fits 32 bits): two 32-bit
  * divides by the normalised divisor's high half with correction (Knuth's
  * algorithm D, base 2^16; Hacker's Delight divlu). Exact. */
-static uint32_t divlu(uint32_t u1, uint32_t u0, uint32_t v)
+uint32_t fxl_divlu(uint32_t u1, uint32_t u0, uint32_t v)
 {
     const uint32_t b = 65536u;
     uint32_t vn1, vn0, un32, un21, un10, un1, un0, q1, q0, rhat;
@@ -183,6 +190,13 @@ typedef struct {
                              edge functions inside it fit 32 bits */
     int64_t dzq;          /* per-pixel step of the depth, Q30 */
     int off, n;           /* varyings interpolated: v[off .. off + n - 1] */
+    /* g32: edge values e (0 <= e <= area < 2^30) are scaled by 2^es so
+     * that the area is in [2^29, 2^30); e 2^30 / area is then
+     * (e 2^es) inva >> 31 or one less, inva = floor((2^61 - 1) / (area 2^es)) */
+    uint32_t inva;
+    int es;
+    int g16;              /* Gouraud with small varyings (vary_g) */
+    int32_t gc0[3], gd1[3], gd2[3]; /* g16: colour of v[0], v[k] - v[0] */
 } tri;
 
 /* p / d clamped to [0, 2^30] (Q2.30), p >= 0, d >= 1: exact (a quotient
@@ -250,6 +264,52 @@ static void vary_at(const tri *t, const int64_t bs[2], int i, int32_t *out)
     }
 }
 
+/* Gouraud colours (0..65535) at the pixel whose edge values
+ * (the weights of v[1], v[2] times the area) are e1, e2: perspective-correct
+ * like vary_at, l_k = e_k rw_k / sum(e_j rw_j), but in Q15 from two 32-bit
+ * divides by the denominator cut to 16 bits (an error of a few 1/65536 of
+ * the colour range) and 32-bit products. */
+static inline void vary_g(const tri *t, int32_t e1, int32_t e2,
+                          int32_t *out)
+{
+    uint32_t s0 = (uint32_t)((int32_t)t->area - e1 - e2) << t->es;
+    uint32_t s1 = (uint32_t)e1 << t->es, s2 = (uint32_t)e2 << t->es;
+    /* s_k < 2^30, rw_k <= 2^30, sum(s_k) >= 2^29 */
+    uint64_t p1 = (uint64_t)s1 * (uint32_t)t->rw[1];
+    uint64_t p2 = (uint64_t)s2 * (uint32_t)t->rw[2];
+    uint64_t sum = (uint64_t)s0 * (uint32_t)t->rw[0] + p1 + p2;
+    uint32_t d = (uint32_t)(sum >> 30), t1 = (uint32_t)(p1 >> 30),
+             t2 = (uint32_t)(p2 >> 30);
+    int32_t m1, m2;
+
+    if (d >= 65536u) {
+        int sh = 16 - nlz32(d); /* d >> sh in [2^15, 2^16), t_k <= d */
+        d >>= sh;
+        t1 >>= sh;
+        t2 >>= sh;
+    } else {
+        /* w ratio beyond 2^14: keep 16 bits of the 64-bit values */
+        int sh = bitlen64(sum) - 16;
+        if (sh < 0)
+            sh = 0;
+        d = (uint32_t)(sum >> sh);
+        t1 = (uint32_t)(p1 >> sh);
+        t2 = (uint32_t)(p2 >> sh);
+        if (d < 1)
+            d = 1;
+    }
+    /* t_k <= d < 2^16: t_k 2^15 + d / 2 < 2^32 */
+    m1 = (int32_t)(((t1 << 15) + (d >> 1)) / d);
+    m2 = (int32_t)(((t2 << 15) + (d >> 1)) / d);
+    /* m_k <= 2^15, |v_k - v_0| < 2^16: the products fit 32 bits */
+    out[0] = t->gc0[0] + ((m1 * t->gd1[0] + 16384) >> 15) +
+             ((m2 * t->gd2[0] + 16384) >> 15);
+    out[1] = t->gc0[1] + ((m1 * t->gd1[1] + 16384) >> 15) +
+             ((m2 * t->gd2[1] + 16384) >> 15);
+    out[2] = t->gc0[2] + ((m1 * t->gd1[2] + 16384) >> 15) +
+             ((m2 * t->gd2[2] + 16384) >> 15);
+}
+
 static void shade_pixel(const fxl_tri_ctx *c, int back, const int32_t *val,
                         fxl_color *col)
 {
@@ -289,6 +349,108 @@ static uint32_t q565(int32_t c, uint32_t maxv, uint32_t thr)
     return (u * maxv + thr) >> 16;
 }
 
+/* The RGB565 thresholds (fxl_rgb565): rounding, then the 4x4 Bayer
+ * matrix's (fxl_bayer4) rows, (m + 0.5) / 16 in Q16. */
+#define T_(m) ((uint32_t)(m) * 4096u + 2048u)
+static const uint32_t thr565[5][4] = {
+    {32768u, 32768u, 32768u, 32768u},
+    {T_(0), T_(8), T_(2), T_(10)},
+    {T_(12), T_(4), T_(14), T_(6)},
+    {T_(3), T_(11), T_(1), T_(9)},
+    {T_(15), T_(7), T_(13), T_(5)},
+};
+#undef T_
+
+/* A perspective point's colour clamped to [0, 1] (what q565 clamps to):
+ * the linear steps between two clamped points stay inside. */
+static void clamp3(int32_t *c)
+{
+    int k;
+
+    for (k = 0; k < 3; k++)
+        c[k] = c[k] < 0 ? 0 : c[k] > FXL_ONE ? FXL_ONE : c[k];
+}
+
+/* draw_span for Gouraud RGB565 with g16 (the common firmware case). Depth
+ * is the same Q30 accumulator, kept as Q32 so that its high word is the
+ * depth. */
+static void span_g565(const fxl_tri_ctx *c, const tri *t, int py, int lo,
+                      int hi)
+{
+    const fxl_raster *r = c->r;
+    size_t row = (size_t)(py - c->y0) * (size_t)r->cfg.width;
+    uint16_t *pix = (uint16_t *)r->pixels + row, *dep = r->depth + row;
+    const edge *ea = &t->e[1], *eb = &t->e[2];
+    int32_t X = 16 * lo + 8, Y = 16 * py + 8;
+    /* edge values at the start (inside: 0 <= e <= area < 2^30) and their
+     * per-pixel steps */
+    int32_t e1 = (int32_t)ea->dx * (Y - (int32_t)ea->ay) -
+                 (int32_t)ea->dy * (X - (int32_t)ea->ax);
+    int32_t e2 = (int32_t)eb->dx * (Y - (int32_t)eb->ay) -
+                 (int32_t)eb->dy * (X - (int32_t)eb->ax);
+    int32_t s1 = -16 * (int32_t)ea->dy, s2 = -16 * (int32_t)eb->dy;
+    int32_t q1 = (int32_t)(((uint64_t)((uint32_t)e1 << t->es) * t->inva) >> 31);
+    int32_t q2 = (int32_t)(((uint64_t)((uint32_t)e2 << t->es) * t->inva) >> 31);
+    int32_t za = t->v[0]->z;
+    /* 0 <= zq < 2^46 (a convex combination: q1 + q2 <= 2^30) */
+    uint64_t zq = ((uint64_t)((int64_t)za * Q30 + (int64_t)q1 * (t->v[1]->z - za) +
+                              (int64_t)q2 * (t->v[2]->z - za)))
+                  << 2;
+    uint64_t dzq = (uint64_t)t->dzq << 2;
+    int32_t cur[3], end[3];
+    const uint32_t *thr = thr565[r->cfg.dither ? 1 + (py & 3) : 0];
+    int x = lo;
+
+    vary_g(t, e1, e2, cur);
+    clamp3(cur);
+    for (;;) {
+        int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG, stop;
+        int32_t d0 = 0, d1 = 0, d2 = 0;
+        int32_t cr = cur[0], cg = cur[1], cb = cur[2];
+
+        if (n > 0) {
+            e1 += n * s1;
+            e2 += n * s2;
+            vary_g(t, e1, e2, end);
+            clamp3(end);
+            if (n == FXL_RASTER_SEG) {
+                d0 = (end[0] - cr) / FXL_RASTER_SEG;
+                d1 = (end[1] - cg) / FXL_RASTER_SEG;
+                d2 = (end[2] - cb) / FXL_RASTER_SEG;
+            } else {
+                d0 = (end[0] - cr) / n;
+                d1 = (end[1] - cg) / n;
+                d2 = (end[2] - cb) / n;
+            }
+        }
+        stop = x + (n > 0 ? n : 1);
+        for (; x < stop; x++) {
+            /* the high word: floor(zq / 2^32) (two's complement), clamped
+             * as in draw_span */
+            uint32_t zh = (uint32_t)(zq >> 32);
+            uint32_t z = zh <= 65535u ? zh : zh >= 0x80000000u ? 0u : 65535u;
+
+            if (z < dep[x]) {
+                /* cr, cg, cb in [0, 2^16] */
+                uint32_t th = thr[x & 3];
+                dep[x] = (uint16_t)z;
+                pix[x] = (uint16_t)(((((uint32_t)cr * 31u + th) >> 16) << 11) |
+                                    ((((uint32_t)cg * 63u + th) >> 16) << 5) |
+                                    (((uint32_t)cb * 31u + th) >> 16));
+            }
+            zq += dzq;
+            cr += d0;
+            cg += d1;
+            cb += d2;
+        }
+        if (n == 0)
+            break;
+        cur[0] = end[0];
+        cur[1] = end[1];
+        cur[2] = end[2];
+    }
+}
+
 static void draw_span(const fxl_tri_ctx *c, const tri *t, int back, int py,
                       int lo, int hi)
 {
@@ -303,6 +465,7 @@ static void draw_span(const fxl_tri_ctx *c, const tri *t, int back, int py,
                   r->cfg.format == FXL_PIXEL_RGB565;
     const uint8_t *bay = fxl_bayer4[py & 3];
     int dither = r->cfg.dither;
+    int32_t ge1 = 0, ge2 = 0, gs1 = 0, gs2 = 0; /* g16: edge values, steps */
 
     /* weights of v[1] (edge v2->v0) and v[2] (edge v0->v1) at the start */
     if (t->g32) {
@@ -314,10 +477,15 @@ static void draw_span(const fxl_tri_ctx *c, const tri *t, int back, int py,
                                  (int32_t)ea->dy * (X32 - (int32_t)ea->ax));
         uint32_t u2 = (uint32_t)((int32_t)eb->dx * (Y32 - (int32_t)eb->ay) -
                                  (int32_t)eb->dy * (X32 - (int32_t)eb->ax));
-        uint32_t A = (uint32_t)t->area;
-        int32_t q1 = (int32_t)divlu(u1 >> 2, u1 << 30, A);
-        int32_t q2 = (int32_t)divlu(u2 >> 2, u2 << 30, A);
+        /* floor(u 2^30 / A) or one less (the reciprocal's truncation
+         * costs below (u 2^es) 2 / 2^31 < 1) */
+        int32_t q1 = (int32_t)(((uint64_t)(u1 << t->es) * t->inva) >> 31);
+        int32_t q2 = (int32_t)(((uint64_t)(u2 << t->es) * t->inva) >> 31);
 
+        ge1 = (int32_t)u1;
+        ge2 = (int32_t)u2;
+        gs1 = -16 * (int32_t)ea->dy;
+        gs2 = -16 * (int32_t)eb->dy;
         bs[0] = q1;
         bs[1] = q2;
         zq = za * Q30 + (int64_t)q1 * (int32_t)dz1 + (int64_t)q2 * (int32_t)dz2;
@@ -330,14 +498,22 @@ static void draw_span(const fxl_tri_ctx *c, const tri *t, int back, int py,
     }
     dzq = t->dzq;
 
-    if (nv > 0)
-        vary_at(t, bs, 0, cur);
+    if (nv > 0) {
+        if (t->g16)
+            vary_g(t, ge1, ge2, cur);
+        else
+            vary_at(t, bs, 0, cur);
+    }
     x = lo;
     for (;;) {
         int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG, j, cnt;
 
         if (n > 0 && nv > 0) {
-            vary_at(t, bs, x + n - lo, end);
+            if (t->g16)
+                vary_g(t, ge1 + (x + n - lo) * gs1, ge2 + (x + n - lo) * gs2,
+                       end);
+            else
+                vary_at(t, bs, x + n - lo, end);
             for (k = 0; k < nv; k++)
                 step[k] = seg_step((int64_t)end[k] - cur[k], n);
         }
@@ -397,6 +573,7 @@ void fxl_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
     tri t;
     int back, py, py0, py1, k;
     int64_t ymin, ymax, wmin;
+    int nonneg = 1;
 
     t.area = ((int64_t)b->x - a->x) * ((int64_t)cc->y - a->y) -
              ((int64_t)b->y - a->y) * ((int64_t)cc->x - a->x);
@@ -424,8 +601,9 @@ void fxl_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
         if (t.v[k]->y > ymax)
             ymax = t.v[k]->y;
     }
-    py0 = (int)fxl_ceil_div(ymin - 8, 16);
-    py1 = (int)fxl_floor_div(ymax - 8, 16);
+    /* ceil((ymin - 8) / 16), floor((ymax - 8) / 16) (arithmetic shifts) */
+    py0 = (int)((ymin - 8 + 15) >> 4);
+    py1 = (int)((ymax - 8) >> 4);
     if (py0 < c->y0)
         py0 = c->y0;
     if (py1 > c->y1)
@@ -452,11 +630,32 @@ void fxl_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
     if (t.rs < 0)
         t.rs = 0;
     t.area_s = t.area >> t.rs;
+    t.inva = 0;
+    t.es = 0;
+    if (t.g32) {
+        /* area < 2^30 (the box is below 2^15 each way) */
+        t.es = nlz32((uint32_t)t.area) - 2;
+        t.inva = divlu(0x1fffffffu, 0xffffffffu, (uint32_t)t.area << t.es);
+    }
     /* per-pixel steps of the weights: -16 dy / A, |16 dy| < 2^24. A step
      * beyond 2^32 (a needle) means no two pixels of a line are inside, so
      * it is never applied; it is capped to keep products in range. */
     for (k = 0; k < 2; k++) {
-        int64_t d = div64(-16 * e[k + 1].dy * Q30, t.area);
+        int64_t d;
+        if (t.area <= (int64_t)0xffffffff) {
+            /* |16 dy| 2^30 / A by one divlu, or capped when the quotient
+             * is 2^32 or more (the same values as div64 and the cap) */
+            int64_t n = -16 * e[k + 1].dy;
+            uint64_t u = (uint64_t)(n < 0 ? -n : n) << 30;
+            uint32_t A = (uint32_t)t.area;
+            d = (u >> 32) >= A ? ((int64_t)1 << 32)
+                               : (int64_t)divlu((uint32_t)(u >> 32),
+                                                (uint32_t)u, A);
+            if (n < 0)
+                d = -d;
+        } else {
+            d = div64(-16 * e[k + 1].dy * Q30, t.area);
+        }
         t.db[k] = d > ((int64_t)1 << 32)    ? ((int64_t)1 << 32)
                   : d < -((int64_t)1 << 32) ? -((int64_t)1 << 32)
                                             : d;
@@ -465,13 +664,10 @@ void fxl_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
     for (k = 1; k < 3; k++)
         if (t.v[k]->w < wmin)
             wmin = t.v[k]->w;
-    for (k = 0; k < 3; k++)
-        t.rw[k] = div64(wmin * Q30, t.v[k]->w > 0 ? t.v[k]->w : 1);
     {
         int64_t za = t.v[0]->z;
         t.dzq = t.db[0] * (t.v[1]->z - za) + t.db[1] * (t.v[2]->z - za);
     }
-    t.affine = t.rw[0] == Q30 && t.rw[1] == Q30 && t.rw[2] == Q30;
     t.off = 0;
     t.n = c->nv;
     t.small = 0;
@@ -485,13 +681,52 @@ void fxl_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
                 int32_t q = t.v[k]->v[t.off + j];
                 if (q <= -65536 || q >= 65536)
                     t.small = 0;
+                if (q < 0)
+                    nonneg = 0;
             }
         }
     }
 
+    /* vary_g: colours in 0..65535 (differences below 2^16) */
+    t.g16 = t.small && t.g32 && nonneg &&
+            r->cfg.shading == FXL_SHADE_GOURAUD;
+    if (t.g16) {
+        /* vary_g only needs rw_k proportional to 1 / w_k: the products of
+         * the other two w (below 2^62), cut to at most 2^30 together, no
+         * divide */
+        uint64_t w0 = (uint64_t)(t.v[0]->w > 0 ? t.v[0]->w : 1),
+                 w1 = (uint64_t)(t.v[1]->w > 0 ? t.v[1]->w : 1),
+                 w2 = (uint64_t)(t.v[2]->w > 0 ? t.v[2]->w : 1);
+        uint64_t p0 = w1 * w2, p1 = w0 * w2, p2 = w0 * w1,
+                 mx = p0 > p1 ? p0 : p1;
+        int sh;
+
+        mx = mx > p2 ? mx : p2;
+        sh = bitlen64(mx) - 30;
+        if (sh < 0)
+            sh = 0;
+        t.rw[0] = (int64_t)(p0 >> sh);
+        t.rw[1] = (int64_t)(p1 >> sh);
+        t.rw[2] = (int64_t)(p2 >> sh);
+    } else {
+        for (k = 0; k < 3; k++)
+            t.rw[k] = t.v[k]->w == wmin && wmin > 0
+                          ? Q30
+                          : div64(wmin * Q30, t.v[k]->w > 0 ? t.v[k]->w : 1);
+    }
+    t.affine = t.rw[0] == Q30 && t.rw[1] == Q30 && t.rw[2] == Q30;
     if (t.g32) {
         /* |dx (Y - ay)| < 2^30 for rows inside the bounding box */
+        if (t.g16) {
+            for (k = 0; k < 3; k++) {
+                int32_t a0 = t.v[0]->v[t.off + k];
+                t.gc0[k] = a0;
+                t.gd1[k] = t.v[1]->v[t.off + k] - a0;
+                t.gd2[k] = t.v[2]->v[t.off + k] - a0;
+            }
+        }
         int32_t dx[3], dy[3], ax[3], R[3];
+        int g565 = t.g16 && r->cfg.format == FXL_PIXEL_RGB565;
 
         for (k = 0; k < 3; k++) {
             dx[k] = (int32_t)e[k].dx;
@@ -529,8 +764,12 @@ void fxl_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
                     hi = lo - 1; /* above or below a horizontal edge */
                 }
             }
-            if (lo <= hi)
-                draw_span(c, &t, back, py, (int)lo, (int)hi);
+            if (lo <= hi) {
+                if (g565)
+                    span_g565(c, &t, py, (int)lo, (int)hi);
+                else
+                    draw_span(c, &t, back, py, (int)lo, (int)hi);
+            }
         }
         return;
     }

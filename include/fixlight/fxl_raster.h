@@ -26,14 +26,14 @@
  * the top-left fill rule applies, so triangles that share an edge neither
  * overlap nor leave a gap. Interpolation is perspective-correct at the
  * start of each span and every FXL_RASTER_SEG pixels, and linear between
- * (one pair of 64-bit divides per segment, none per pixel).
+ * (one pair of divides per segment, none per pixel).
  *
  * RAM (all caller-provided), for a frame W x H with bands of B lines:
  *   sizeof(fxl_raster)                         state (about 120 bytes)
  *   W * B * (3 for RGB888 | 2 for RGB565)      colour band (FXL_RASTER_BAND_BYTES)
  *   W * B * 2                                  depth band  (FXL_RASTER_DEPTH_BYTES)
  *   vertex_count * sizeof(fxl_raster_vertex)   per object (40 bytes a vertex)
- *   and about 2 KiB of stack in fxl_raster_draw (clip polygons, a shading
+ *   and about 2.5 KiB of stack in fxl_raster_draw (clip polygons, a shading
  *   batch). 240 x 240 RGB565 with B = 16: 7680 + 7680 bytes of band.
  */
 #ifndef FXL_RASTER_H
