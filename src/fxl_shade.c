@@ -328,18 +328,24 @@ static fxl_fixed clamp_out(int64_t v)
     return (fxl_fixed)fxl_rshift_round64(v, 16);
 }
 
-/* v (Q32.32, a colour-material light sum) times a vertex colour channel c
- * (Q16.16), as Q32.32: v is first limited to +-2^47 (+-32768), then split at
- * bit 16 so that neither partial product exceeds 2^62 and no precision is
- * lost to the vertex colour's magnitude. */
+/* v (Q32.32, a colour-material light sum, |v| <= 2^62) times a vertex
+ * colour channel c (Q16.16), as Q32.32 limited to +-2^60 (+-2^28: the sum
+ * it joins cannot overflow, and the final clamp hides the limit). A large v
+ * (a near light's attenuation reaches thousands) is shifted down to 31 bits
+ * first, keeping 31 significant bits; a small one keeps them all. */
 static int64_t mul_vc(int64_t v, fxl_fixed c)
 {
-    const int64_t lim = (int64_t)1 << 47;
-    int64_t hi, lo;
-    v = v > lim ? lim : v < -lim ? -lim : v;
-    hi = v >> 16;                              /* |hi| <= 2^31 */
-    lo = v - hi * 65536;                       /* 0 <= lo < 2^16 */
-    return hi * c + ((lo * c) >> 16);
+    const int64_t lim = (int64_t)1 << 60;
+    uint64_t a = v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
+    int s = a >> 31 ? 33 - fxl_clz64(a) : 0; /* |v >> s| < 2^31 */
+    int64_t p = (v >> s) * c;                /* |p| < 2^62 */
+    if (s <= 16)
+        return fxl_rshift_round64(p, 16 - s);
+    if (p > (lim >> (s - 16)))
+        return lim;
+    if (p < -(lim >> (s - 16)))
+        return -lim;
+    return p * ((int64_t)1 << (s - 16));
 }
 
 /* The general path's common case (one accumulator group, colours below
