@@ -555,9 +555,11 @@ static double amax3(const double v[4])
  *   - conditioning: per face, |e_cm| + |a_cm a_cs| + sum over lights of
  *     att (|a_cm a_cl| + |d_cm d_cl| + |s_cm s_cl|) <= FZ_MAGNITUDE (the
  *     largest |channel| of each colour; the vertex colour where colour
- *     material replaces a material colour). Beyond it the library's
- *     documented saturation of colour products at +-32767 or the
- *     cancellation of large terms makes the comparison meaningless;
+ *     material replaces a material colour). Beyond it the cancellation
+ *     of large terms makes the comparison meaningless;
+ *   - every colour product the compile step folds (material x light
+ *     colour, divided by a constant k0) below 32767: beyond it the library
+ *     saturates it, as documented (README, number formats);
  *     att must be finite (k0 = 0 at distance 0 is infinite);
  *   - the discontinuities of the equation, as tests/scene_gen.c keeps its
  *     samples away from them: for every enabled light, with a nonzero
@@ -628,6 +630,27 @@ static int in_budget_domain(const scene *sc, const double pos[3],
             }
             mag[f] += att * (ma * amax3(l->ambient) + md * amax3(l->diffuse) +
                              ms * amax3(l->specular));
+            {
+                /* the library folds each material x light product (the
+                 * light colour alone where the vertex colour stands in for
+                 * the material's), divided by a constant k0, at compile
+                 * time and saturates it at +-32767 (documented) */
+                int cma = cm && (sc->color_material == SCENE_CM_AMBIENT ||
+                                 sc->color_material == SCENE_CM_AMBIENT_AND_DIFFUSE);
+                int cmd = cm && (sc->color_material == SCENE_CM_DIFFUSE ||
+                                 sc->color_material == SCENE_CM_AMBIENT_AND_DIFFUSE);
+                int cms = cm && sc->color_material == SCENE_CM_SPECULAR;
+                double k0 = l->position[3] != 0.0 && l->attenuation[1] == 0.0 &&
+                                    l->attenuation[2] == 0.0
+                                ? l->attenuation[0] : 1.0;
+                double pa = (cma ? 1.0 : amax3(m->ambient)) * amax3(l->ambient) / k0;
+                double pd = (cmd ? 1.0 : amax3(m->diffuse)) * amax3(l->diffuse) / k0;
+                double ps = (cms ? 1.0 : amax3(m->specular)) * amax3(l->specular) / k0;
+                if (!(pa < 32767.0 && pd < 32767.0 && ps < 32767.0)) {
+                    *why = "a colour product beyond +-32767 (saturates, documented)";
+                    return 0;
+                }
+            }
         }
         if (!(mag[f] <= FZ_MAGNITUDE)) {
             *why = "sum of |terms| beyond FZ_MAGNITUDE";
