@@ -150,7 +150,7 @@ static void add_terms_scaled(acc3 *big, const uint8_t *route, const int32_t k[3]
 __attribute__((noinline)) /* kept out of the lean directional loop */
 #endif
 static int32_t positional(const fxl_program_light *pl, const fxl_vec3 *v, int32_t l[3],
-                          int *ae)
+                          int *ae, int exact)
 {
     int32_t ka = FXL_Q30_ONE;
     unsigned fl = pl->flags;
@@ -186,7 +186,7 @@ lit:
         uint32_t am;
         int e;
         attenuation(pl, &len, &am, &e);
-        if (e <= 0) {
+        if (e <= 0 && !exact) {
             ka = e <= -31 ? 0 : (int32_t)(am >> -e);
         } else {
             ka = (int32_t)am;
@@ -269,7 +269,9 @@ static void shade_light(const fxl_program *p, const fxl_program_light *pl,
     int ae = 0; /* att*spot = ka * 2^ae */
 
     if (fl & FXL_PL_POSITIONAL) {
-        ka = positional(pl, v, l, &ae);
+        /* with colour material a vertex colour of any size multiplies the
+         * light's terms: keep att's mantissa whole (exponent in ae) */
+        ka = positional(pl, v, l, &ae, (p->flags & FXL_PG_CM) != 0);
         if (!ka)
             return;
         lp = l;
@@ -447,7 +449,7 @@ static int shade_simple(const fxl_program *p, const fxl_vec3 *pos, const fxl_vec
         int32_t l[3], ka = FXL_Q30_ONE, k;
         int ae;
         if (fl & FXL_PL_POSITIONAL) {
-            ka = positional(pl, pos, l, &ae);
+            ka = positional(pl, pos, l, &ae, 0);
             if (!ka)
                 continue;
             if (ae)
