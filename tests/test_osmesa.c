@@ -658,31 +658,37 @@ int main(void)
     shade(&sc, 0, 0, -1, 0, 0, 1, vc, f, b);
     expect("colour material back only: front", f, 1, 1, 1, 1);
     /* D7: colour material on the BACK face only (any mode but emission):
-     * Mesa 22.3 corrupts the back scene colour's G and B (they saturate);
-     * R and alpha are right. Exact back: (0.25, 0.5, 0.75, 0.6). */
+     * Mesa 22.3 corrupts the back colour's G and B; R and alpha are right.
+     * What G and B become differs between machines (both saturated to 1 on
+     * one llvmpipe build, both 0 on another, Mesa 22.3.6 both), so the
+     * check is that R and alpha are exact and G, B are not: a Mesa that
+     * fixes the bug fails it. Exact back: (0.25, 0.5, 0.75, 0.6). */
     shade(&sc, 0, 0, -1, 0, 0, -1, vc, f, b);
     checks++;
-    if (fabs(b[0] - 0.25) <= tol && fabs(b[1] - 1) <= tol &&
-        fabs(b[2] - 1) <= tol && fabs(b[3] - 0.6) <= tol) {
+    if (fabs(b[0] - 0.25) <= tol && fabs(b[3] - 0.6) <= tol &&
+        fabs(b[1] - 0.5) > 0.01 && fabs(b[2] - 0.75) > 0.01) {
         printf("ok   %-40s departs as documented: osmesa %.7f %.7f %.7f, "
                "exact 0.25 0.5 0.75\n", "D7 colour material back only",
                b[0], b[1], b[2]);
     } else {
         failures++;
         printf("FAIL %-40s documented departure changed: osmesa %.7f %.7f "
-               "%.7f %.7f (documented 0.25 1 1 0.6, exact 0.25 0.5 0.75 "
-               "0.6) - update docs/osmesa-differences.md\n",
+               "%.7f %.7f (documented R 0.25, A 0.6, G and B wrong; exact "
+               "0.25 0.5 0.75 0.6) - update docs/osmesa-differences.md\n",
                "D7 colour material back only", b[0], b[1], b[2], b[3]);
     }
+    /* unlit back (vertex facing away from the light): exact 0 0 0; Mesa's
+     * G and B are whatever the corrupted scene colour gives (1 1 on one
+     * machine, 0 0 on another), so only R is asserted */
     shade(&sc, 0, 0, -1, 0, 0, 1, vc, f, b);
     checks++;
-    if (fabs(b[0]) <= tol && fabs(b[1] - 1) <= tol && fabs(b[2] - 1) <= tol) {
-        printf("ok   %-40s departs as documented: osmesa %.7f %.7f %.7f, "
+    if (fabs(b[0]) <= tol) {
+        printf("ok   %-40s R as documented: osmesa %.7f %.7f %.7f, "
                "exact 0 0 0\n", "D7 ... back unlit", b[0], b[1], b[2]);
     } else {
         failures++;
         printf("FAIL %-40s documented departure changed: osmesa %.7f %.7f "
-               "%.7f (documented 0 1 1, exact 0 0 0)\n", "D7 ... back unlit",
+               "%.7f (documented R 0, exact 0 0 0)\n", "D7 ... back unlit",
                b[0], b[1], b[2]);
     }
     sc.color_material = SCENE_CM_EMISSION;
