@@ -161,11 +161,13 @@ static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_li
         if (l->spot_cutoff != FXL_INT(180)) {
             int32_t sdir[3], sd;
             unit_q30(l->spot_direction.x, l->spot_direction.y, l->spot_direction.z, sdir);
+            /* the cone test on the plain cosine, as fxl_shade's positional
+             * one (docs/lighting.md, section 5) */
             sd = -fxl_dot_q30(pl->dir, sdir);
-            if (sd < 0)
-                sd = 0;
             if (sd < fxl_cos_deg_q30(l->spot_cutoff) - FXL_SPOT_EDGE_TOL)
                 return 0;
+            if (sd < 0)
+                sd = 0;
             spot = fxl_pow_q30(sd, l->spot_exponent);
         }
         if (!st->local_viewer) {

@@ -194,12 +194,15 @@ lit:
         }
     }
     if (fl & FXL_PL_SPOT) {
-        /* cone test on the clamped cosine, as GL writes it */
+        /* cone test on the plain cosine (GL writes the clamped one, which at
+         * cutoff 90 would light the half-space behind the spot: see
+         * docs/lighting.md, section 5); clamped only for the power, where a
+         * vertex on the spot's plane within the tolerance gets 0^e */
         int32_t sd = -fxl_dot_unit(l, pl->spot_dir);
-        if (sd < 0)
-            sd = 0;
         if (sd < pl->spot_cos - FXL_SPOT_EDGE_TOL)
             return 0;
+        if (sd < 0)
+            sd = 0;
         if (fl & FXL_PL_SPOT_POW)
             ka = fxl_mul_q30(ka, fxl_pow_q30(sd, pl->spot_exp));
     }

@@ -9,11 +9,11 @@
  *   (round(255 a) == round(255 b)).
  *
  * Samples that hit a documented Mesa departure (docs/osmesa-differences.md,
- * D1 D3 D4 D7) are detected by a precise predicate (mesa_departures()) and
+ * D1 D4 D7) are detected by a precise predicate (mesa_departures()) and
  * left out of all three statistics; they are counted per departure. Each
  * excluded sample must still be EXPLAINED: the reference evaluated on a
- * "Mesa model" of the scene (the departure applied: the light dropped for
- * D3, its specular colour scaled by (n.VP)^(n.VP) for D1, zeroed for D4)
+ * "Mesa model" of the scene (the departure applied: its specular colour
+ * scaled by (n.VP)^(n.VP) for D1, zeroed for D4)
  * must match OSMesa within 1/255, else the departure has changed and the
  * run fails.
  *
@@ -64,10 +64,9 @@ static const char *pair_name[NPAIR] = {
 };
 
 /* Documented departures a generated sample can hit (bit numbers). */
-enum { X_D1, X_D3, X_D4, X_D7, NX };
+enum { X_D1, X_D4, X_D7, NX };
 static const char *x_name[NX] = {
     "D1 shininess 0 + attenuated/spot light: specular (n.VP)^(n.VP)",
-    "D3 cutoff 90, exponent 0, vertex on/behind the spot plane: unlit",
     "D4 0^0 = 0: shininess-0 face, n.h <= 0 (two-sided)",
     "D7 colour material on the back face only (whole scene)"
 };
@@ -139,10 +138,10 @@ static int spec_product(const scene *sc, int face, const scene_light *l,
  *       (cutoff != 180) or attenuated (k != 1 0 0) and positional (w != 0)
  *   D1: shininess_is_zero, attenuated path, face's n.VP > 0: specular
  *       factor (n.VP)^(n.VP) (LIT of the replicated dots) instead of 1
- *   D3: cutoff 90 (cos_cutoff = max(cosf(90 deg), 0) = 0), exponent 0,
- *       -VP.s_hat <= 0: Mesa's strict test on the unclamped dot fails;
- *       the spec's clamped 0 >= 0 passes and 0^0 = 1: the whole light
- *       (ambient too) is lost
+ *   (D3, a cutoff-90 spot lighting the half-space behind it, is gone: the
+ *       reference's cone test takes the plain dot product, as Mesa's does;
+ *       a vertex exactly on the plane is D2, which scene_gen's 1e-6 margin
+ *       never generates)
  *   D4: not shininess_is_zero, the face's shininess 0, n.VP > 0,
  *       n.h <= 0: llvmpipe pow(0, 0) = 0, specular lost
  * A bit is set only when the departure changes the sample's displayed
@@ -182,12 +181,6 @@ static unsigned mesa_departures(const scene *sc, const scene_sample *s,
             for (k = 0; k < 3; k++) sd[k] = l->spot_direction[k];
             norm3(sd);
             c = -dot3(L, sd);
-            if (l->spot_cutoff == 90.0 && l->spot_exponent == 0.0 &&
-                c <= 0.0) {
-                m->light[i].enabled = 0;                       /* D3 */
-                mask |= 1u << X_D3;
-                continue;
-            }
             if (c < ref_cos_deg(l->spot_cutoff) ||
                 (c <= 0.0 && l->spot_exponent > 0.0))
                 continue; /* the spot gives 0 in both: no departure */
@@ -497,8 +490,7 @@ int main(int argc, char **argv)
     }
     printf("\nexcluded in all:");
     for (i = 0; i < NX; i++)
-        printf(" %s %zu%s", i == X_D1 ? "D1" : i == X_D3 ? "D3" :
-               i == X_D4 ? "D4" : "D7", total_excl[i], i + 1 < NX ? "," : "");
+        printf(" %s %zu%s", i == X_D1 ? "D1" : i == X_D4 ? "D4" : "D7", total_excl[i], i + 1 < NX ? "," : "");
     printf("\n%d categories judged, %d over budget: %s\n", judged, fails,
            fails ? "FAIL" : "PASS");
     osm_shutdown();

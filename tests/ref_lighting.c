@@ -149,9 +149,11 @@ void ref_light_face(const scene *sc, int face, const double pos[3],
             double s[3], c;
             double negL[3] = { -L[0], -L[1], -L[2] };
             normalize3(l->spot_direction, s);
+            /* the cone test on the plain dot product, not the clamped one
+             * GL writes (docs/lighting.md, section 5): at cutoff 90 the
+             * half-space behind the spot's plane stays dark. Inside the cone
+             * c >= cos(cutoff) >= 0, so c needs no clamp for the power. */
             c = dot3(negL, s);
-            if (c < 0.0)
-                c = 0.0;
             spot = c >= ref_cos_deg(l->spot_cutoff)
                        ? powz(c, l->spot_exponent) : 0.0;
         }

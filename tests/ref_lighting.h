@@ -12,8 +12,11 @@
  *     positional light; h = 0; vertex at the eye with a local viewer; a zero
  *     spot direction; a directional light with x = y = z = 0).
  *   - x^0 = 1 for every x >= 0, including 0^0 (shininess and spot exponent).
- *   - Spot cone test on the clamped dot product:
- *       c = max(-L . s_hat, 0); spot = c^e if c >= cos(cutoff), else 0;
+ *   - Spot cone test on the plain (not clamped) dot product, fixlight's one
+ *     departure from the letter of GL (docs/lighting.md, section 5):
+ *       c = -L . s_hat; spot = c^e if c >= cos(cutoff), else 0;
+ *     at cutoff 90 a vertex on the spot's plane is inside (c = 0, 0^0 = 1),
+ *     one behind it outside.
  *     cutoff 180 -> spot = 1. cos(cutoff) is computed so that cos(90) is
  *     exactly 0 and cos(0) exactly 1. The spot applies to directional lights
  *     too (L is then the light's normalised direction), as the equation

@@ -285,7 +285,8 @@ static void edge_and_worst_cases(void)
             n[k] = -d[k];
         }
         expect_ref("cone edge cos - 1e-6: unlit (agrees)", &sc, V, n);
-        /* cutoff 90, exponent 0: just inside agrees, just outside is D3 */
+        /* cutoff 90, exponent 0: just inside and just outside agree (the
+         * cone test on the plain dot product, as Mesa: once D3) */
         sc.light[0].spot_cutoff = 90;
         sc.light[0].spot_exponent = 0;
         at_cos(ax, w, 1e-6, d);
@@ -299,19 +300,15 @@ static void edge_and_worst_cases(void)
             V[k] = sc.light[0].position[k] + 4 * d[k];
             n[k] = -d[k];
         }
-        m = sc;
-        m.light[0].enabled = 0;
-        departs_model("D3 cutoff 90, e=0, cos = -1e-6: unlit", &sc, &m, V,
-                      n, 100);
+        expect_ref("cutoff 90, e=0, cos = -1e-6: unlit (agrees)", &sc, V, n);
     }
-    /* D3 drops the whole light term, ambient included */
+    /* behind the cutoff-90 plane the whole light term is 0, ambient
+     * included, in both */
     rgb(sc.light[0].ambient, 0.25, 0.5, 0.75);
     rgb(sc.material[0].ambient, 1, 1, 1);
     V[0] = 1; V[1] = 2; V[2] = 5; /* behind the spot plane */
     n[0] = 0; n[1] = 0; n[2] = -1;
-    m = sc;
-    m.light[0].enabled = 0;
-    departs_model("D3 loses the light's ambient too", &sc, &m, V, n, 50);
+    expect_ref("cutoff 90 behind: no light ambient (agrees)", &sc, V, n);
 
     /* D1's largest effect: n.VP = 1/e, (1/e)^(1/e) = 0.6922 */
     base(&sc);
@@ -337,9 +334,10 @@ static void edge_and_worst_cases(void)
     n[0] = sqrt(0.75); n[1] = 0; n[2] = 0.5;
     expect_ref("shininess 0, directional light, k0=2: ok", &sc, V, n);
 
-    /* grazing's worst sample (196.5/255): not its grazing light 0 but
-     * light 1, a positional (w = 0.5) cutoff-90 exponent-0 spot with the
-     * vertex 0.25 behind its plane: D3 */
+    /* grazing's worst sample (196.5/255 before the cone test took the plain
+     * dot product): not its grazing light 0 but light 1, a positional
+     * (w = 0.5) cutoff-90 exponent-0 spot with the vertex 0.25 behind its
+     * plane. It was D3; now the reference leaves it dark too. */
     {
         static const double p0[4] = { -3.64099121, 3.02198792, 0.453659058,
                                       -1 };
@@ -369,9 +367,7 @@ static void edge_and_worst_cases(void)
         sc.material[1] = sc.material[0];
         set_light(&sc.light[0], p0, a0, d0, s0, sd0, 0, 180, att1);
         set_light(&sc.light[1], p1, a1, d1, s1, sd1, 0, 90, att_1);
-        m = sc;
-        m.light[1].enabled = 0;
-        departs_model("grazing worst: D3 (light 1)", &sc, &m, gV, gn, 190);
+        expect_ref("grazing worst (was D3): agrees", &sc, gV, gn);
     }
     /* low_shininess's worst sample (51.7/255): shininess 0, light 0
      * positional with k0 = 0.563, k2 = 0.036, n.VP = 0.590:
@@ -425,9 +421,9 @@ static void edge_and_worst_cases(void)
         departs_model("low_shininess worst: D1 (light 0)", &sc, &m, lV, ln,
                       50);
     }
-    /* spot_edge's worst sample (203.1/255): cutoff 90, exponent 0, the
-     * vertex 2.5e-5 (in cosine) outside the cone: D3, not float rounding
-     * of the cone test */
+    /* spot_edge's worst sample (203.1/255 before the cone test took the
+     * plain dot product): cutoff 90, exponent 0, the vertex 2.5e-5 (in
+     * cosine) outside the cone. It was D3; now it agrees. */
     {
         static const double p0[4] = { -11.7048798, -1.18240356, -7.82003784,
                                       1 };
@@ -458,9 +454,7 @@ static void edge_and_worst_cases(void)
         sc.material[1] = sc.material[0];
         set_light(&sc.light[0], p0, a0, d0, s0, sd0, 0, 90, att0);
         set_light(&sc.light[1], p1, a1, d1, s1, sd1, 0, 180, att1);
-        m = sc;
-        m.light[0].enabled = 0;
-        departs_model("spot_edge worst: D3 (light 0)", &sc, &m, sV, sn, 200);
+        expect_ref("spot_edge worst (was D3): agrees", &sc, sV, sn);
     }
     (void)zero3;
     (void)one3;
@@ -738,13 +732,26 @@ int main(void)
     shade(&sc, 0, 0, -1, 0, 0, 1, NULL, f, NULL);
     departs("D2 cutoff 0, vertex on the axis", f, 0, 0.8);
 
-    /* D3: cutoff 90, exponent 0: the spec lights the whole half-space
-     * behind the spot (clamped dot 0 >= cos 90 = 0, 0^0 = 1), Mesa not */
+    /* cutoff 90, exponent 0: a vertex in the spot's plane is on the cone's
+     * boundary (cos 0 = cos 90): D2 again. One behind it is dark in Mesa and
+     * in fixlight's reference (the cone test on the plain dot product;
+     * GL's clamped one would light it: 0.8, once D3). */
     sc.light[0].spot_cutoff = 90;
     shade(&sc, 1, 0, 0, -1, 0, 0, NULL, f, NULL);
-    departs("D3 cutoff 90, e=0, vertex in the plane", f, 0, 0.8);
+    departs("D2 cutoff 90, e=0, vertex in the plane", f, 0, 0.8);
     shade(&sc, 0, 0, 1, 0, 0, -1, NULL, f, NULL);
-    departs("D3 cutoff 90, e=0, vertex behind", f, 0, 0.8);
+    expect("cutoff 90, e=0, vertex behind: 0 (agrees)", f, 0, 0, 0, 1);
+    /* issue 16's example: light (10,0,-5), spot +x, vertex 10 behind */
+    sc.light[0].position[0] = 10;
+    sc.light[0].position[2] = -5;
+    sc.light[0].spot_direction[0] = 1;
+    sc.light[0].spot_direction[2] = 0;
+    shade(&sc, 0, 0, -5, 1, 0, 0, NULL, f, NULL);
+    expect("cutoff 90, light (10,0,-5), V (0,0,-5): 0", f, 0, 0, 0, 1);
+    sc.light[0].spot_direction[0] = 0;
+    sc.light[0].spot_direction[2] = -1;
+    sc.light[0].position[0] = 0;
+    sc.light[0].position[2] = 0;
     sc.light[0].spot_exponent = 2;
     shade(&sc, 0, 0, 1, 0, 0, -1, NULL, f, NULL);
     expect("cutoff 90, e=2, vertex behind: 0 (agrees)", f, 0, 0, 0, 1);

@@ -261,8 +261,11 @@ static void test_spot(void **state)
     NEAR4(c, 1, 1, 1, 1);
 }
 
-/* Cutoff exactly 90, vertex behind the spot's plane: clamped cos 0 >= 0
- * passes, spot = 0^e: 1 for e = 0, else 0. Colour = spot * (0.5 + 0.3). */
+/* Cutoff exactly 90: the cone test is on the plain dot product (fixlight's
+ * departure from GL's clamped one, docs/lighting.md section 5). A vertex
+ * behind the spot's plane (cos -1) is outside: dark whatever the exponent.
+ * One on the plane (cos 0 >= cos 90 = 0) is inside: spot = 0^e, 1 for
+ * e = 0, else 0. Colour = spot * (a_cm a_cli 0.5 + n.L d_cm 0.3). */
 static void test_spot_cutoff_90(void **state)
 {
     scene sc;
@@ -276,13 +279,50 @@ static void test_spot_cutoff_90(void **state)
     set3(sc.light[0].spot_direction, 0, 0, -1);
     sc.light[0].spot_cutoff = 90;
     sc.light[0].spot_exponent = 0;
-    set3(v, 0, 0, 2);
+    set3(v, 0, 0, 2); /* behind, facing the light */
     set3(n, 0, 0, -1);
+    ref_shade(&sc, v, n, NULL, c, NULL);
+    NEAR4(c, 0, 0, 0, 1);
+    set3(v, 2, 0, 0); /* on the plane, facing the light */
+    set3(n, -1, 0, 0);
     ref_shade(&sc, v, n, NULL, c, NULL);
     NEAR4(c, 0.8, 0.8, 0.8, 1);
     sc.light[0].spot_exponent = 3;
     ref_shade(&sc, v, n, NULL, c, NULL);
     NEAR4(c, 0, 0, 0, 1);
+    set3(v, 0, 0, 2);
+    set3(n, 0, 0, -1);
+    ref_shade(&sc, v, n, NULL, c, NULL);
+    NEAR4(c, 0, 0, 0, 1);
+}
+
+/* Issue 16's example: light at (10, 0, -5), spot direction +x, exponent 0;
+ * the vertex (0, 0, -5) is 10 behind the spot's plane, its normal toward
+ * the light. Cutoff 90 and 89.99 both leave it dark (GL's clamped test
+ * would light it at 90: 0.8); in front, on the axis, it gets d_cm 0.8. */
+static void test_spot_cutoff_90_behind(void **state)
+{
+    static const double cutoffs[2] = { 90, 89.99 };
+    scene sc;
+    double n[3], v[3], c[4];
+    int i;
+    (void)state;
+    dark_scene(&sc);
+    set4(sc.material[0].diffuse, 0.8, 0.8, 0.8, 1);
+    set4(sc.light[0].position, 10, 0, -5, 1);
+    set3(sc.light[0].spot_direction, 1, 0, 0);
+    sc.light[0].spot_exponent = 0;
+    for (i = 0; i < 2; i++) {
+        sc.light[0].spot_cutoff = cutoffs[i];
+        set3(v, 0, 0, -5);
+        set3(n, 1, 0, 0);
+        ref_shade(&sc, v, n, NULL, c, NULL);
+        NEAR4(c, 0, 0, 0, 1);
+        set3(v, 20, 0, -5);
+        set3(n, -1, 0, 0);
+        ref_shade(&sc, v, n, NULL, c, NULL);
+        NEAR4(c, 0.8, 0.8, 0.8, 1);
+    }
 }
 
 /* A directional spot: light from +z travels along -z; spot axis (1,0,-1)
@@ -504,6 +544,7 @@ int main(void)
         cmocka_unit_test(test_on_the_light),
         cmocka_unit_test(test_spot),
         cmocka_unit_test(test_spot_cutoff_90),
+        cmocka_unit_test(test_spot_cutoff_90_behind),
         cmocka_unit_test(test_directional_spot),
         cmocka_unit_test(test_separate_specular),
         cmocka_unit_test(test_two_sided),

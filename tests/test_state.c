@@ -251,6 +251,39 @@ static void test_corners(void **state)
         fxl_lightf(&st, 0, FXL_SPOT_EXPONENT, FXL_INT(2));
         c = shade(&side, &toward);
         NEAR(c.r, FXL_C(0.04), 1);
+    }
+    /* ... but the half-space behind the plane stays dark (the cone test on
+     * the plain dot product, docs/lighting.md section 5; GL's clamped one
+     * gave 0.84 at cutoff 90). Issue 16's example: light (10, 0, -5), spot
+     * +x, exponent 0, the vertex (0, 0, -5) 10 behind, facing the light;
+     * cutoff 90 and 89.99 alike. A directional spot is the same test, at
+     * compile time: light from +x (travelling -x), spot +x. */
+    {
+        static const fxl_fixed cutoffs[2] = {FXL_INT(90), FXL_C(89.99)};
+        fxl_fixed dir[3] = {FXL_ONE, 0, 0};
+        fxl_vec3 behind = {0, 0, FXL_INT(-5)}, ahead = {FXL_INT(20), 0, FXL_INT(-5)};
+        fxl_vec3 px = {FXL_ONE, 0, 0}, nx = {-FXL_ONE, 0, 0};
+        unsigned i;
+        for (i = 0; i < 2; i++) {
+            fxl_state_init(&st);
+            light0_at(FXL_INT(10), 0, FXL_INT(-5), FXL_ONE);
+            fxl_lightv(&st, 0, FXL_SPOT_DIRECTION, dir);
+            fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, cutoffs[i]);
+            c = shade(&behind, &px);
+            NEAR(c.r, FXL_C(0.04), 1);
+            c = shade(&ahead, &nx);
+            NEAR(c.r, FXL_C(0.84), 2);
+            light0_at(FXL_ONE, 0, 0, 0);
+            c = shade(&v0, &px);
+            NEAR(c.r, FXL_C(0.04), 1);
+        }
+    }
+    {
+        fxl_fixed dir[3] = {0, 0, -FXL_ONE};
+        fxl_state_init(&st);
+        light0_at(0, 0, 0, FXL_ONE);
+        fxl_lightv(&st, 0, FXL_SPOT_DIRECTION, dir);
+        fxl_lightf(&st, 0, FXL_SPOT_EXPONENT, FXL_INT(2));
         /* exactly on a 60-degree cone (cos = 0.5) with exponent 2: inside,
          * spot = 0.25; the vertex at (sqrt(3), 0, -1)... use 30/60/90 with
          * integer sides: direction (-1,0,-1)/sqrt2 at 45 degrees */
