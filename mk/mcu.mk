@@ -21,7 +21,7 @@ MCU_GEN := $(MCU_OUT)/gen
 MCU_DIR := tools/mcu
 PLUGIN  := $(MCU_OUT)/insncount.so
 
-.PHONY: FORCE test-mcu mcu-images size bench
+.PHONY: FORCE test-mcu mcu-images size bench bench-measure
 FORCE:
 
 # ---- the library per core (sub-make; a no-op when up to date) -------------
@@ -75,10 +75,13 @@ MCU_SC_SRC    = $(patsubst %,$(MCU_GEN)/$(1)/%.c,$(MCU_SC_NAMES))
 BENCH_SCENES := $(wildcard tools/bench/scenes/*.scene)
 BENCH_SRC    := $(patsubst tools/bench/scenes/%.scene,$(MCU_GEN)/b_%.c,$(BENCH_SCENES))
 
+# one host_sim makes both settings' programs (compile --mul64 N, issue 16)
+SC_MUL64_mul64 := 1
+SC_MUL64_mul32 := 0
 define sc_rule
-$(MCU_GEN)/$(2)/sc_$(basename $(notdir $(1))).c: $(1) $(HOSTREF_SIM_$(2))
+$(MCU_GEN)/$(2)/sc_$(basename $(notdir $(1))).c: $(1) $(BUILD)/host_sim
 	@mkdir -p $$(@D)
-	$(HOSTREF_SIM_$(2)) compile $(1) --state --name sc_$(basename $(notdir $(1))) -o $$@
+	$(BUILD)/host_sim compile $(1) --state --mul64 $(SC_MUL64_$(2)) --name sc_$(basename $(notdir $(1))) -o $$@
 endef
 $(foreach v,$(MCU_VARIANTS),$(foreach s,$(MCU_SCENES),$(eval $(call sc_rule,$(s),$(v)))))
 $(MCU_GEN)/b_%.c: tools/bench/scenes/%.scene $(BUILD)/host_sim
@@ -228,6 +231,10 @@ size: $(MCU_LIBS) $(MCU_LIBS_OS)
 # ---- bench -----------------------------------------------------------------
 bench: $(MCU_BENCH_ELFS) $(MCU_OUT)/host/bench $(BENCH_FRAME_ELFS) $(PLUGIN)
 	sh tools/bench/bench.sh $(BUILD) $(MCU_LIST)
+# the same measurement without rewriting docs/bench.md (mk/figures.mk)
+bench-measure: $(MCU_BENCH_ELFS) $(MCU_OUT)/host/bench $(BENCH_FRAME_ELFS) $(PLUGIN)
+	@BENCH_DOC=0 sh tools/bench/bench.sh $(BUILD) $(MCU_LIST) > $(MCU_OUT)/bench-measure.log 2>&1 || \
+	    { cat $(MCU_OUT)/bench-measure.log; exit 1; }
 
 endif
 

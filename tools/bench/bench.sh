@@ -4,7 +4,8 @@
 # build/mcu/host/bench under callgrind (--dump-before=bench_mark), pairs the
 # program's "R <scene> <impl> <n>" lines with the marks, subtracts the empty
 # region (the marks' own cost) and divides by the vertex count. Prints one
-# table and writes docs/bench.md (with the date and the command), plus a
+# table and writes BUILD/mcu/bench/bench.md and docs/bench.md (with the date
+# and the command; BENCH_DOC=0: not docs/bench.md), plus a
 # per-function profile of the 8-light scene on M0+ and M4 (plugin prof=on).
 set -u
 B=$1; shift; CORES="$*"
@@ -167,6 +168,7 @@ cat "$O/table.md"; echo; cat "$O/profile.md"; echo; echo "240x240 frame: ${fhead
     echo '```'
     cat "$O/frame.prof" 2>/dev/null
     echo '```'
-} > docs/bench.md
-echo "wrote docs/bench.md"
+} > "$O/bench.md"
+# BENCH_DOC=0 (tools/figures/figures.sh): measure only, docs/bench.md untouched
+if [ "${BENCH_DOC:-1}" = 1 ]; then cp "$O/bench.md" docs/bench.md; echo "wrote docs/bench.md"; fi
 exit $fail

@@ -7,9 +7,16 @@ B=$1; shift
 tmp=$B/mcu/size; mkdir -p "$tmp"
 cat > "$tmp/probe.c" <<'P'
 #include "fixlight/fixlight.h"
+#include "fixlight/fxl_raster.h"
 char probe_program[sizeof(fxl_program)];
 char probe_state[sizeof(fxl_state)];
+char probe_raster[sizeof(fxl_raster)];
+char probe_rvertex[sizeof(fxl_raster_vertex)];
 P
+# symsize OBJ NAME: the size of a probe symbol, in bytes
+symsize() { echo $((0x$(${p:-arm-none-eabi-}nm -S "$1" | awk -v n="$2" '$4 == n {print $2}'))); }
+# machine-readable figures for tools/figures (SIZE key value), Cortex-M0+ -Os
+tab=$tmp/size.tab; : > "$tab.new"
 printf '%-14s %9s %8s %9s %8s %11s %11s %12s %10s\n' core "flash-Os" "RAM-Os" "flash-O2" "RAM-O2" "light-Os" "light-O2" "fxl_program" "fxl_state"
 rc=0
 for c in "$@"; do
@@ -25,11 +32,29 @@ for c in "$@"; do
         eval "light$(echo "$o" | tr - _)=$(${p}size "$lib" | awk 'NR > 1 && $6 !~ /fxl_raster/ {t += $1} END {print t + 0}')"
     done
     ${p}gcc $a -Iinclude -c "$tmp/probe.c" -o "$tmp/probe_$c.o" || { rc=1; continue; }
-    ps=$((0x$(${p}nm -S "$tmp/probe_$c.o" | awk '$4=="probe_program"{print $2}')))
-    ss=$((0x$(${p}nm -S "$tmp/probe_$c.o" | awk '$4=="probe_state"{print $2}')))
+    ps=$(symsize "$tmp/probe_$c.o" probe_program)
+    ss=$(symsize "$tmp/probe_$c.o" probe_state)
     set -- $line
+    echo "SIZE $c.flash_os $2" >> "$tab.new"
+    echo "SIZE $c.light_os $light_Os" >> "$tab.new"
+    echo "SIZE $c.raster_os $(($2 - light_Os))" >> "$tab.new"
+    echo "SIZE $c.flash_o2 $4" >> "$tab.new"
+    echo "SIZE $c.ram_os $3" >> "$tab.new"
+    echo "SIZE $c.raster_state $(symsize "$tmp/probe_$c.o" probe_raster)" >> "$tab.new"
+    echo "SIZE $c.raster_vertex $(symsize "$tmp/probe_$c.o" probe_rvertex)" >> "$tab.new"
+    # the const tables, and the engine a firmware lighting a fixed scene from
+    # `host_sim compile` data links (no fxl_compile, fxl_state, fxl_trig)
+    echo "SIZE $c.tables_os $(${p}size "$B/$c-Os/libfixlight.a" | awk '$6 ~ /fxl_tables/ {t += $1} END {print t + 0}')" >> "$tab.new"
+    echo "SIZE $c.shade_only_os $(${p}size "$B/$c-Os/libfixlight.a" | awk 'NR > 1 && $6 !~ /fxl_(raster|compile|state|trig)/ {t += $1} END {print t + 0}')" >> "$tab.new"
+    # program and state per light-slot count (FXL_MAX_LIGHTS)
+    for n in 1 2 4 8; do
+        ${p}gcc $a -Iinclude -DFXL_MAX_LIGHTS=$n -c "$tmp/probe.c" -o "$tmp/probe_${c}_$n.o" || { rc=1; continue; }
+        echo "SIZE $c.program$n $(symsize "$tmp/probe_${c}_$n.o" probe_program)" >> "$tab.new"
+        echo "SIZE $c.state$n $(symsize "$tmp/probe_${c}_$n.o" probe_state)" >> "$tab.new"
+    done
     printf '%-14s %9s %8s %9s %8s %11s %11s %12s %10s\n' "$1" "$2" "$3" "$4" "$5" "$light_Os" "$light" "$ps B" "$ss B"
 done
+mv "$tab.new" "$tab"
 echo "flash = text + rodata of libfixlight.a (size -t); RAM = its data + bss;"
 echo "light-Os/-O2 = flash of the lighting engine alone (all but the fxl_raster* renderer objects)."
 echo "fxl_program: the RAM of a compiled 8-light scene (FXL_MAX_LIGHTS slots), 0 when it is"

@@ -1,0 +1,25 @@
+# Figures quoted in README.md and docs/ (instruction counts, sizes, stack
+# depths) against their measurements (tools/figures/, figures.list says
+# which figure sits where). All of them are deterministic: QEMU's exact
+# instruction counts, the cross toolchain's sizes, GCC's call graph.
+#   make stack          worst-case stack depth of each public function per core
+#   make figures        measure, then rewrite the quoted figures and docs/bench.md
+#   make check-figures  measure, then fail on any quoted figure that differs
+#                       (tests/test_figures.sh, in `make test`)
+ifeq ($(MCU),)
+.PHONY: stack figures check-figures figures-measure
+stack:
+	@sh tools/mcu/stack.sh $(BUILD) > $(BUILD)/stack.log 2>&1 || { cat $(BUILD)/stack.log; exit 1; }
+	@cat $(BUILD)/stack.log
+
+figures-measure: size stack bench-measure
+
+figures: figures-measure
+	sh tools/figures/figures.sh $(BUILD) write
+
+check-figures: figures-measure
+	sh tools/figures/figures.sh $(BUILD) check
+tests/test_figures.sh: figures-measure
+
+TESTS += tests/test_figures.sh
+endif

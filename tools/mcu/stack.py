@@ -1,0 +1,102 @@
+#!/usr/bin/env python3
+"""stack.py [--only NAMES_FILE] DIR... : worst-case stack depth of each public library function.
+
+Reads the call-graph files GCC writes with -fcallgraph-info=su (one .ci file
+per object, in each DIR), which give every function's own frame ("N bytes
+(static)") and its direct calls, and prints for every external function the
+deepest chain of frames below it, with the chain.
+
+What the figure covers: the library's own frames. Not included, and said so
+in the output: indirect calls (the flush callback: add its own stack), and
+the compiler's runtime helpers that GCC calls without a call-graph edge
+(64-bit division, libgcc's __aeabi_* routines); a frame GCC reports as
+"dynamic" (not bounded) makes the result a lower bound, and is flagged.
+Recursion would make the depth unbounded: it is reported as an error.
+"""
+import glob
+import os
+import re
+import sys
+
+NODE = re.compile(r'node: \{ title: "([^"]+)" label: "([^"]*)"')
+EDGE = re.compile(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"')
+FRAME = re.compile(r'\\n(\d+) bytes \(([a-z,]+)\)')
+
+
+def load(dirs):
+    frame, kind, calls = {}, {}, {}
+    for d in dirs:
+        files = sorted(glob.glob(os.path.join(d, '*.ci')))
+        if not files:
+            sys.exit('stack.py: no .ci files in %s (build with -fcallgraph-info=su)' % d)
+        for f in files:
+            for line in open(f):
+                m = NODE.match(line)
+                if m:
+                    fm = FRAME.search(m.group(2))
+                    if fm:
+                        frame[m.group(1)] = int(fm.group(1))
+                        kind[m.group(1)] = fm.group(2)
+                    continue
+                m = EDGE.match(line)
+                if m:
+                    calls.setdefault(m.group(1), set()).add(m.group(2))
+    return frame, kind, calls
+
+
+def worst(fn, frame, kind, calls, memo, stack):
+    """(depth, chain, flags) of the deepest path from fn."""
+    if fn in memo:
+        return memo[fn]
+    if fn in stack:
+        sys.exit('stack.py: recursion through %s: depth unbounded' % fn)
+    stack.add(fn)
+    best = (0, [], set())
+    for callee in sorted(calls.get(fn, ())):
+        if callee == '__indirect_call':
+            sub = (0, ['(callback)'], {'callback'})
+        elif callee in frame:
+            sub = worst(callee, frame, kind, calls, memo, stack)
+        else:
+            continue  # a builtin (memcpy, memset) or a function outside the library
+        if sub[0] > best[0] or (sub[0] == best[0] and not best[1]):
+            best = sub
+        best = (best[0], best[1], best[2] | sub[2])
+    stack.discard(fn)
+    flags = set(best[2])
+    if kind.get(fn, 'static') != 'static' and kind.get(fn) != 'dynamic,bounded':
+        flags.add('dynamic')
+    res = (frame.get(fn, 0) + best[0], [fn] + best[1], flags)
+    memo[fn] = res
+    return res
+
+
+def short(name):
+    return name.rsplit(':', 1)[-1]
+
+
+def main():
+    args = sys.argv[1:]
+    only = None
+    if len(args) >= 2 and args[0] == '--only':
+        only = set(open(args[1]).read().split())
+        args = args[2:]
+    dirs = args
+    if not dirs:
+        sys.exit('usage: stack.py [--only NAMES_FILE] DIR...')
+    frame, kind, calls = load(dirs)
+    memo = {}
+    # static functions carry FILE: in their title
+    public = sorted(f for f in frame if ':' not in f and (only is None or f in only))
+    for fn in public:
+        depth, chain, flags = worst(fn, frame, kind, calls, memo, set())
+        note = ''
+        if 'callback' in flags:
+            note += ' +callback'
+        if 'dynamic' in flags:
+            note += ' (lower bound: dynamic frame)'
+        print('%-28s %6d B%s  %s' % (fn, depth, note, ' > '.join(short(c) for c in chain)))
+
+
+if __name__ == '__main__':
+    main()
