@@ -1,19 +1,31 @@
 # Fuzzing (libFuzzer, clang) and the replay of its findings in `make test`.
-#   make fuzz [FUZZ_SECONDS=60]   build build/fuzz/fuzz_{parse,light} with
+#   make fuzz [FUZZ_SECONDS=60]   build build/fuzz/fuzz_TARGET with
 #                                 -fsanitize=fuzzer,address,undefined and run
 #                                 each for FUZZ_SECONDS (fails on any finding)
-#   build/test_fuzz_parse, build/test_fuzz_light   (in TESTS) replay
+#   build/test_fuzz_TARGET        (in TESTS) replay
 #                                 tests/fuzz/regressions/TARGET and
 #                                 tests/fuzz/corpus/TARGET without libFuzzer
 # Targets: tests/fuzz/fuzz_parse.c (scene + samples parser) and
 # tests/fuzz/fuzz_light.c (states through the public API, shading, the
-# accuracy budget). docs/fuzzing.md explains the checks and how a finding
+# accuracy budget), tests/fuzz/fuzz_obj.c (the OBJ loader).
+# docs/fuzzing.md explains the checks and how a finding
 # becomes a regression input.
 # Needs clang's runtime (Debian: libclang-rt-14-dev, in tools/install-deps.sh).
 
-FUZZ_TARGETS := parse light
+FUZZ_TARGETS := parse light obj
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
+# FUZZ_RUNS=N: a fixed number of inputs per target from a fixed seed
+# (FUZZ_SEED, default 1) instead of FUZZ_SECONDS from a random one: the same
+# commit gets the same verdict every time (what .ci/run does). Long
+# campaigns use FUZZ_SECONDS (a new seed each run).
+FUZZ_RUNS    ?=
+FUZZ_SEED    ?= 1
+# Same verdict needs the same inputs: no corpus reloads during the run, and
+# address-space randomisation off (setarch -R), since the sanitizers'
+# addresses otherwise reach the coverage and the mutations differ.
+FUZZ_LIMIT    = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) -seed=$(FUZZ_SEED) -reload=0,-max_total_time=$(FUZZ_SECONDS))
+FUZZ_RUNNER   = $(if $(FUZZ_RUNS),setarch $(shell uname -m) -R)
 FUZZ_BUILD   ?= build/fuzz
 FUZZ_SAN     := -fsanitize=fuzzer,address,undefined -fsanitize=shift,signed-integer-overflow,bounds,float-cast-overflow -fno-sanitize-recover=all
 FUZZ_CFLAGS  := -std=c11 -g -O1 -Wall -Wextra -Werror -Iinclude -Ihost_sim -Itests -D_POSIX_C_SOURCE=200809L $(FUZZ_SAN)
@@ -22,19 +34,24 @@ FUZZ_OPTS    ?= -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=
 FUZZ_COMMON := $(LIB_SRC) host_sim/scene.c host_sim/scene_fxl.c
 FUZZ_SRC_parse := tests/fuzz/fuzz_parse.c host_sim/scene_parse.c
 FUZZ_SRC_light := tests/fuzz/fuzz_light.c tests/fxl_scene.c tests/ref_lighting.c
+FUZZ_SRC_obj := tests/fuzz/fuzz_obj.c host_sim/obj_load.c host_sim/mesh.c host_sim/scene_parse.c
 FUZZ_HDR := $(LIB_HDR) $(HOST_HDR) tests/fxl_scene.h tests/ref_lighting.h
 
-$(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_COMMON) $(FUZZ_HDR) $(FUZZ_SRC_parse) $(FUZZ_SRC_light)
+# Each target is built from its own FUZZ_SRC_TARGET (its harness first) and
+# FUZZ_COMMON; $$(FUZZ_SRC_$$*) is expanded a second time, once the stem is
+# known, so a target depends on its own sources only.
+.SECONDEXPANSION:
+$(FUZZ_BUILD)/fuzz_%: $$(FUZZ_SRC_$$*) $(FUZZ_COMMON) $(FUZZ_HDR)
 	@mkdir -p $(FUZZ_BUILD)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) $(FUZZ_SRC_$*) $(FUZZ_COMMON) -lm -o $@
 
 # The replay programs: the harness + tests/fuzz/replay.c, built like every
 # other test (so `make sanitize` replays the corpus under ASan/UBSan).
-$(BUILD)/test_fuzz_%: tests/fuzz/replay.c tests/fuzz/fuzz_%.c $(FUZZ_SRC_parse) $(FUZZ_SRC_light) $(FUZZ_HDR) $(LIB) | $(BUILD)/lib
+$(BUILD)/test_fuzz_%: tests/fuzz/replay.c $$(FUZZ_SRC_$$*) $(FUZZ_HDR) $(LIB) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) -DREPLAY_DIRS='"tests/fuzz/regressions/$*:tests/fuzz/corpus/$*"' \
 	    tests/fuzz/replay.c $(FUZZ_SRC_$*) host_sim/scene.c host_sim/scene_fxl.c $(LIB) $(HOST_LIBS) -o $@
 
-TESTS += $(BUILD)/test_fuzz_parse $(BUILD)/test_fuzz_light
+TESTS += $(BUILD)/test_fuzz_parse $(BUILD)/test_fuzz_light $(BUILD)/test_fuzz_obj
 
 .PHONY: fuzz fuzz-build
 fuzz-build: $(addprefix $(FUZZ_BUILD)/fuzz_,$(FUZZ_TARGETS))
@@ -49,8 +66,8 @@ fuzz: fuzz-build
 	    for f in tests/fuzz/regressions/$$t/*; do \
 	        case $$f in */README*|*'*') ;; *) cp "$$f" $(FUZZ_BUILD)/corpus-$$t/ ;; esac; \
 	    done; \
-	    echo "=== fuzz_$$t for $(FUZZ_SECONDS) s"; \
-	    if ! $(FUZZ_BUILD)/fuzz_$$t $(FUZZ_OPTS) -max_total_time=$(FUZZ_SECONDS) \
+	    echo "=== fuzz_$$t: $(FUZZ_LIMIT)"; \
+	    if ! $(FUZZ_RUNNER) $(FUZZ_BUILD)/fuzz_$$t $(FUZZ_OPTS) $(FUZZ_LIMIT) \
 	        -artifact_prefix=$(FUZZ_BUILD)/findings-$$t/ \
 	        $(FUZZ_BUILD)/corpus-$$t >$(FUZZ_BUILD)/fuzz_$$t.log 2>&1; then \
 	        tail -n 60 $(FUZZ_BUILD)/fuzz_$$t.log; \
