@@ -34,7 +34,7 @@
  * library changes fxl_program, change the rows below: a row whose size does
  * not match its field, or a field with no row (a gap in the struct), stops
  * `host_sim compile` with a message instead of writing wrong data. */
-enum kind { K_HEX16, K_U8, K_I8, K_I32, K_Q16, K_Q30, K_I64, K_STRUCT };
+enum kind { K_HEX16, K_HEX32, K_U8, K_I8, K_I32, K_Q16, K_Q30, K_I64, K_STRUCT };
 typedef struct field field;
 struct field {
     const char *name;
@@ -61,6 +61,7 @@ static const field light_prog_fields[] = {
     FLD(fxl_program_light, col, K_I32, 2, 3, 3),
     END};
 static const field prog_fields[] = {
+    FLD(fxl_program, magic, K_HEX32, 0, 0, 0),
     FLD(fxl_program, flags, K_HEX16, 0, 0, 0),
     FLD(fxl_program, nlights, K_U8, 0, 0, 0),
     FLD(fxl_program, ngroups, K_U8, 0, 0, 0),
@@ -151,11 +152,12 @@ static void ind(FILE *o, int d)
 
 static void put_scalar(FILE *o, enum kind k, const unsigned char *p)
 {
-    uint8_t u8; int8_t i8; uint16_t u16; int32_t i32; int64_t i64;
+    uint8_t u8; int8_t i8; uint16_t u16; uint32_t u32; int32_t i32; int64_t i64;
     switch (k) {
     case K_U8: memcpy(&u8, p, 1); fprintf(o, "%u", u8); break;
     case K_I8: memcpy(&i8, p, 1); fprintf(o, "%d", i8); break;
     case K_HEX16: memcpy(&u16, p, 2); fprintf(o, "0x%04x", u16); break;
+    case K_HEX32: memcpy(&u32, p, 4); fprintf(o, "0x%08lxu", (unsigned long)u32); break;
     case K_I32: memcpy(&i32, p, 4); fprintf(o, "%ld", (long)i32); break;
     case K_Q16: memcpy(&i32, p, 4); fprintf(o, "%ld /* %.6f */", (long)i32, i32 / 65536.0); break;
     case K_Q30: memcpy(&i32, p, 4); fprintf(o, "%ld /* %.9f */", (long)i32, i32 / 1073741824.0); break;

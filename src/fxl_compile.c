@@ -12,6 +12,9 @@
 
 #define Q32_SAT (((int64_t)1 << 47) - 1) /* 32767.99999 in Q32.32 */
 
+/* FXL_PG_CONFIG holds sizeof(fxl_program) in 12 bits */
+typedef char fxl_assert_program_size[sizeof(fxl_program) < 4096 ? 1 : -1];
+
 static int64_t sat_q32(int64_t v)
 {
     return v > Q32_SAT ? Q32_SAT : v < -Q32_SAT ? -Q32_SAT : v;
@@ -311,10 +314,12 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
         kept++;
     }
     prog->nlights = (uint8_t)kept;
+    /* last: the mark of this build (fxl_program.h) */
+    prog->magic = FXL_PROGRAM_MAGIC;
     return FXL_OK;
 }
 
 int fxl_program_needs_position(const fxl_program *prog)
 {
-    return prog && (prog->flags & FXL_PG_NEED_POS) != 0;
+    return prog && fxl_program_ok(prog) && (prog->flags & FXL_PG_NEED_POS) != 0;
 }

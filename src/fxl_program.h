@@ -5,6 +5,29 @@
 #ifndef FXL_PROGRAM_H
 #define FXL_PROGRAM_H
 
+#include <stdint.h>
+#include "fixlight/fxl_light.h"
+
+/* fxl_program.magic, the validity mark fxl_compile writes and fxl_shade,
+ * fxl_shade_batch and fxl_raster_draw check once per call: a constant mixed
+ * with every build option that changes a program's layout or the meaning
+ * of its bits (light slots, FXL_MUL64's accumulator scale, and the options
+ * host_sim compile's output also pins: rounding, Newton steps, power table
+ * sizes) and with sizeof(fxl_program). The options are packed into disjoint
+ * bit fields (FXL_PG_CONFIG is one-to-one on the valid builds) and the
+ * multiply by an odd constant is one-to-one modulo 2^32, so two builds that
+ * differ in any of them never share a mark. Bump FXL_PG_LAYOUT_VERSION
+ * when a field's meaning changes without a size change. The mark is neither
+ * 0 nor 0xffffffff (tests/test_state.c): zeroed or erased-flash memory is
+ * never taken for a program. */
+#define FXL_PG_LAYOUT_VERSION 1u
+#define FXL_PG_CONFIG                                                          \
+    ((uint32_t)(FXL_MAX_LIGHTS - 1) | (uint32_t)FXL_MUL64 << 3 |                \
+     (uint32_t)FXL_ROUND << 4 | (uint32_t)(FXL_RSQRT_STEPS - 1) << 5 |         \
+     (uint32_t)(FXL_POW_LOG_BITS - 3) << 6 | (uint32_t)(FXL_POW_EXP_BITS - 3) << 9 | \
+     (uint32_t)sizeof(fxl_program) << 12 | FXL_PG_LAYOUT_VERSION << 24)
+#define FXL_PROGRAM_MAGIC ((uint32_t)0x46584c50u ^ (FXL_PG_CONFIG * 0x9e3779b1u))
+
 /* fxl_program.flags */
 #define FXL_PG_TWO_SIDE 0x01u
 #define FXL_PG_LOCAL_VIEWER 0x02u
@@ -38,5 +61,16 @@
 #define FXL_ACC_PRIMARY_VC 2   /* to be multiplied by the vertex colour */
 #define FXL_ACC_SECONDARY_VC 3
 #define FXL_ACC_COUNT 4
+
+/* The once-per-call check of a program (fxl_shade, fxl_shade_batch,
+ * fxl_raster_draw; prog not NULL): this build's mark, and the counts that
+ * index arrays, so that even a marked program edited by hand cannot make
+ * the shading loops read past light[] or write past the accumulator
+ * groups. Inline: a few instructions per fxl_shade call. */
+static inline int fxl_program_ok(const fxl_program *prog)
+{
+    return prog->magic == FXL_PROGRAM_MAGIC && prog->nlights <= FXL_MAX_LIGHTS &&
+           prog->ngroups >= 1 && prog->ngroups <= FXL_ACC_COUNT;
+}
 
 #endif

@@ -4,6 +4,7 @@
  * and hands the band to the flush callback.
  */
 #include "fxl_raster_internal.h"
+#include "fxl_program.h"
 
 /* Vertices lit per fxl_shade_batch call in the Gouraud vertex pass (stack:
  * 72 bytes a vertex). */
@@ -325,6 +326,9 @@ int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
             if (m->indices[i] >= m->vertex_count)
                 return FXL_ERR_RANGE;
     }
+    /* fxl_shade* would refuse it and leave the colours unwritten */
+    if (!fxl_program_ok(prog))
+        return FXL_ERR_PROGRAM;
 
     c.r = r;
     c.prog = prog;

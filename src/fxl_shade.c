@@ -560,6 +560,8 @@ fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
 {
     if (!prog || !normal || !front)
         return FXL_ERR_NULL;
+    if (!fxl_program_ok(prog))
+        return FXL_ERR_PROGRAM;
     if (!position && (prog->flags & FXL_PG_NEED_POS))
         return FXL_ERR_NULL;
     light_vertex(prog, position, normal, vcolor, front, back);
@@ -574,6 +576,8 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
     size_t i;
     if (!prog || !normals || !front)
         return FXL_ERR_NULL;
+    if (!fxl_program_ok(prog)) /* once per call, not per vertex */
+        return FXL_ERR_PROGRAM;
     if (!positions && (prog->flags & FXL_PG_NEED_POS))
         return FXL_ERR_NULL;
     for (i = 0; i < count; i++)

@@ -12,6 +12,8 @@
 #include <cmocka.h>
 
 #include "fixlight/fixlight.h"
+#include "fixlight/fxl_raster.h"
+#include "fxl_program.h" /* FXL_PROGRAM_MAGIC (tests are built with -Isrc) */
 
 static fxl_state st, before;
 
@@ -120,6 +122,138 @@ static void test_shade_args(void **state)
 
 /* |got - want| in Q16.16 steps */
 #define NEAR(got, want, tol) assert_true(((got) > (want) ? (got) - (want) : (want) - (got)) <= (tol))
+
+/* Programs not made by fxl_compile (issue 16): zeroed, erased-flash 0xff,
+ * random garbage, and a compiled one whose counts were changed, are all
+ * refused with FXL_ERR_PROGRAM by fxl_shade, fxl_shade_batch (once per
+ * call: count 0 too) and fxl_raster_draw, with nothing written; a compiled
+ * program still lights. Before the mark a zeroed program gave FXL_OK and
+ * black, and garbage read past light[]. */
+static uint32_t xorshift(uint32_t *s)
+{
+    *s ^= *s << 13;
+    *s ^= *s >> 17;
+    *s ^= *s << 5;
+    return *s;
+}
+
+static int flush_count;
+static int count_flush(void *user, int x0, int y0, int x1, int y1, const void *px)
+{
+    (void)user; (void)x0; (void)y0; (void)x1; (void)y1; (void)px;
+    flush_count++;
+    return 0;
+}
+
+/* every entry point refuses p and writes nothing */
+static void refused(const fxl_program *p)
+{
+    fxl_vec3 n[3] = {{0, 0, FXL_ONE}, {FXL_ONE, 0, 0}, {0, FXL_ONE, 0}};
+    fxl_vec3 v[3] = {{0, 0, FXL_INT(-2)}, {FXL_ONE, 0, FXL_INT(-2)}, {0, FXL_ONE, FXL_INT(-2)}};
+    fxl_color f[3], b[3], f0[3], b0[3];
+    memset(f, 0x5a, sizeof f);
+    memset(b, 0xa5, sizeof b);
+    memcpy(f0, f, sizeof f);
+    memcpy(b0, b, sizeof b);
+    assert_int_equal(fxl_shade(p, &v[0], &n[0], NULL, &f[0], &b[0]), FXL_ERR_PROGRAM);
+    assert_int_equal(fxl_shade(p, NULL, &n[0], NULL, &f[0], NULL), FXL_ERR_PROGRAM);
+    assert_int_equal(fxl_shade_batch(p, 3, v, n, NULL, f, b), FXL_ERR_PROGRAM);
+    assert_int_equal(fxl_shade_batch(p, 0, v, n, NULL, f, b), FXL_ERR_PROGRAM);
+    assert_memory_equal(f, f0, sizeof f);
+    assert_memory_equal(b, b0, sizeof b);
+    /* a NULL pointer is still FXL_ERR_NULL first */
+    assert_int_equal(fxl_shade(p, &v[0], NULL, NULL, &f[0], NULL), FXL_ERR_NULL);
+    assert_int_equal(fxl_program_needs_position(p), 0);
+    {
+        static const uint16_t idx[3] = {0, 1, 2};
+        static uint8_t pixels[8 * 8 * 3];
+        static uint16_t depth[8 * 8];
+        fxl_raster_config cfg;
+        fxl_raster r;
+        fxl_mesh m;
+        fxl_raster_object o;
+        fxl_raster_vertex work[3];
+        unsigned shading;
+        memset(&cfg, 0, sizeof cfg);
+        cfg.width = cfg.height = cfg.band_height = 8;
+        cfg.format = FXL_PIXEL_RGB888;
+        fxl_mat4_identity(&cfg.projection);
+        memset(&m, 0, sizeof m);
+        m.positions = v;
+        m.normals = n;
+        m.indices = idx;
+        m.vertex_count = 3;
+        m.triangle_count = 1;
+        o.mesh = &m;
+        fxl_mat4_identity(&o.modelview);
+        o.work = work;
+        for (shading = 0; shading < 3; shading++) {
+            cfg.shading = (fxl_shading)shading;
+            assert_int_equal(fxl_raster_init(&r, &cfg, pixels, depth), FXL_OK);
+            flush_count = 0;
+            assert_int_equal(fxl_raster_draw(&r, p, &o, 1, count_flush, NULL), FXL_ERR_PROGRAM);
+            assert_int_equal(flush_count, 0);
+        }
+    }
+}
+
+static void test_program_mark(void **state)
+{
+    static fxl_program p, good;
+    fxl_vec3 n = {0, 0, FXL_ONE}, v = {0, 0, 0};
+    fxl_color c;
+    uint32_t seed = 0x2545f491u;
+    unsigned i, j;
+    (void)state;
+
+    /* zeroed or erased memory is never marked */
+    assert_true(FXL_PROGRAM_MAGIC != 0 && FXL_PROGRAM_MAGIC != 0xffffffffu);
+    memset(&p, 0, sizeof p);
+    refused(&p);
+    memset(&p, 0xff, sizeof p);
+    refused(&p);
+    for (i = 0; i < 200; i++) {
+        unsigned char *b = (unsigned char *)&p;
+        for (j = 0; j < sizeof p; j++)
+            b[j] = (unsigned char)xorshift(&seed);
+        refused(&p);
+    }
+
+    /* a compiled program lights: 0.04 + 0.8 */
+    fxl_light_enable(&st, 0, 1);
+    assert_int_equal(fxl_compile(&st, &good), FXL_OK);
+    assert_int_equal(good.magic, FXL_PROGRAM_MAGIC);
+    assert_int_equal(fxl_shade(&good, &v, &n, NULL, &c, NULL), FXL_OK);
+    NEAR(c.r, FXL_C(0.84), 2);
+    assert_int_equal(fxl_shade_batch(&good, 1, &v, &n, NULL, &c, NULL), FXL_OK);
+    NEAR(c.r, FXL_C(0.84), 2);
+    /* a copy is as good as the original (programs may be memcpy'd or
+     * emitted as const data) */
+    memcpy(&p, &good, sizeof p);
+    assert_int_equal(fxl_shade(&p, &v, &n, NULL, &c, NULL), FXL_OK);
+
+    /* the mark of another build (any other word: a library built with
+     * other options writes another one), one bit off */
+    p.magic ^= 1u << 17;
+    refused(&p);
+    /* marked, but counts that would index past the arrays */
+    for (i = FXL_MAX_LIGHTS + 1; i < 256; i += 50) {
+        memcpy(&p, &good, sizeof p);
+        p.nlights = (uint8_t)i;
+        refused(&p);
+    }
+    memcpy(&p, &good, sizeof p);
+    p.nlights = FXL_MAX_LIGHTS; /* in range: accepted (the slots are zeroed) */
+    for (j = 0; j < FXL_MAX_LIGHTS; j++)
+        memset(&p.light[j], 0, sizeof p.light[j]);
+    assert_int_equal(fxl_shade(&p, &v, &n, NULL, &c, NULL), FXL_OK);
+    memcpy(&p, &good, sizeof p);
+    p.ngroups = 0;
+    refused(&p);
+    p.ngroups = 5;
+    refused(&p);
+}
+
 
 static void light0_at(fxl_fixed x, fxl_fixed y, fxl_fixed z, fxl_fixed w)
 {
@@ -305,6 +439,7 @@ int main(void)
         cmocka_unit_test_setup(test_validation, setup),
         cmocka_unit_test_setup(test_shade_args, setup),
         cmocka_unit_test_setup(test_corners, setup),
+        cmocka_unit_test_setup(test_program_mark, setup),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

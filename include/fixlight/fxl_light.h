@@ -36,7 +36,11 @@ typedef enum {
     FXL_ERR_NULL = -1,  /**< a pointer argument is NULL */
     FXL_ERR_INDEX = -2, /**< light index >= FXL_MAX_LIGHTS */
     FXL_ERR_ENUM = -3,  /**< unknown face, parameter name or mode */
-    FXL_ERR_RANGE = -4  /**< a value outside its GL range (see each setter) */
+    FXL_ERR_RANGE = -4, /**< a value outside its GL range (see each setter) */
+    FXL_ERR_PROGRAM = -5 /**< a fxl_program not made by this build's
+                              fxl_compile(): zeroed or garbage memory, or
+                              compiled by a library built with other
+                              options (FXL_MAX_LIGHTS, FXL_MUL64, ...) */
 } fxl_status;
 
 /* ---- values ------------------------------------------------------------ */
@@ -287,11 +291,17 @@ typedef struct {
                               scale (2^-mant_bits), |col| < 2^28 */
 } fxl_program_light;
 
-/** A compiled lighting program: what fxl_shade() reads (1408 B with 8
- * lights on Cortex-M0+). Made by fxl_compile(); may be copied, or emitted
- * as a `const` table into flash. Internal layout, subject to change: read
- * nothing from it. */
+/** A compiled lighting program: what fxl_shade() reads (144 B plus 160 B
+ * a light slot: 1424 B with 8 slots, on the host and on Cortex-M alike).
+ * Made by fxl_compile(); may be copied, or emitted as a `const` table into
+ * flash. Internal layout, subject to change: read nothing from it.
+ * Its first word is a validity mark that fxl_shade(), fxl_shade_batch()
+ * and fxl_raster_draw() check (#FXL_ERR_PROGRAM): it depends on this
+ * build's options, so a program compiled by a differently configured
+ * library, or memory that was never compiled into, is refused. It is a
+ * mark, not a checksum: a program edited after fxl_compile() keeps it. */
 typedef struct {
+    uint32_t magic;          /**< validity mark: a constant mixed with the build options and layout */
     uint16_t flags;          /**< scene-wide path bits */
     uint8_t nlights;         /**< lights kept (those that can contribute), in light[0..nlights-1] */
     uint8_t ngroups;         /**< accumulator groups a vertex needs (1..4) */
@@ -325,12 +335,14 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog);
 
 /** Nonzero when fxl_shade() reads the vertex position (a positional light,
  * or a local viewer); otherwise `position` may be NULL.
- * @param prog a compiled program (NULL gives 0)
+ * @param prog a compiled program (NULL, or one fxl_shade() refuses with
+ *             #FXL_ERR_PROGRAM, gives 0)
  * @return 1 if positions are needed, else 0 */
 int fxl_program_needs_position(const fxl_program *prog);
 
 /** Lights one vertex.
- * @param prog      a program made by fxl_compile()
+ * @param prog      a program made by fxl_compile() of this build (checked:
+ *                  its mark and its light count, #FXL_ERR_PROGRAM)
  * @param position  eye-space vertex position, Q16.16 (NULL allowed when
  *                  fxl_program_needs_position() is 0)
  * @param normal    eye-space normal, Q16.16, any length (normalised inside,
@@ -351,15 +363,18 @@ int fxl_program_needs_position(const fxl_program *prog);
  * is then clamped to [0, 1], as GL clamps. Alpha is the diffuse material's
  * (or vertex colour's, with colour material on the diffuse) alpha,
  * clamped to [0, 1].
- * @return #FXL_OK, or #FXL_ERR_NULL (prog, normal or front NULL, or
- *         position NULL when needed); nothing is written on an error. */
+ * @return #FXL_OK; #FXL_ERR_NULL (prog, normal or front NULL);
+ *         #FXL_ERR_PROGRAM (prog not made by this build's fxl_compile());
+ *         #FXL_ERR_NULL (position NULL when needed), checked in that
+ *         order; nothing is written on an error. */
 fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
                      const fxl_vec3 *normal, const fxl_color *vcolor,
                      fxl_color *front, fxl_color *back);
 
 /** Lights `count` vertices: arrays as in fxl_shade(), element i of each.
- * Gives the same bits as count calls of fxl_shade().
- * @param prog      a program made by fxl_compile()
+ * Gives the same bits as count calls of fxl_shade(). The program is
+ * checked once per call, not per vertex.
+ * @param prog      a program made by fxl_compile() of this build
  * @param count     number of vertices (0 is allowed: nothing is done)
  * @param positions count eye-space positions, Q16.16 (NULL allowed when
  *                  fxl_program_needs_position() is 0)
@@ -367,8 +382,10 @@ fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
  * @param vcolors   count vertex colours for colour material, or NULL
  * @param front     out: count lit front colours, Q16.16 in [0, 1]
  * @param back      out: count lit back colours, or NULL
- * @return #FXL_OK, or #FXL_ERR_NULL (prog, normals or front NULL, or
- *         positions NULL when needed) */
+ * @return #FXL_OK, or the first error as in fxl_shade(): #FXL_ERR_NULL
+ *         (prog, normals or front NULL), #FXL_ERR_PROGRAM, #FXL_ERR_NULL
+ *         (positions NULL when needed); nothing is written on an error,
+ *         also with count 0 */
 fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
                            const fxl_vec3 *positions, const fxl_vec3 *normals,
                            const fxl_color *vcolors, fxl_color *front,

@@ -25,7 +25,10 @@
  *   6. accuracy: where the inputs are in the budget domain
  *      (in_budget_domain() below, documented in docs/fuzzing.md), every
  *      channel is within 1/255 of the double reference (tests/ref_lighting.c)
- *      of the same state, converted by tests/fxl_scene.c.
+ *      of the same state, converted by tests/fxl_scene.c;
+ *   7. a program not made by fxl_compile() (zeroed, 0xff-filled, light
+ *      count past FXL_MAX_LIGHTS, another build's mark) is refused with
+ *      FXL_ERR_PROGRAM by fxl_shade and fxl_shade_batch, nothing written.
  *
  * Build: make fuzz (clang, -fsanitize=fuzzer,address,undefined), or linked
  * with tests/fuzz/replay.c to replay a corpus without libFuzzer (make test).
@@ -327,6 +330,7 @@ static const char *status_name(fxl_status s)
     case FXL_ERR_INDEX: return "FXL_ERR_INDEX";
     case FXL_ERR_ENUM: return "FXL_ERR_ENUM";
     case FXL_ERR_RANGE: return "FXL_ERR_RANGE";
+    case FXL_ERR_PROGRAM: return "FXL_ERR_PROGRAM";
     default: return "(unknown status)";
     }
 }
@@ -923,6 +927,37 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (needs ? rc != FXL_ERR_NULL : rc != FXL_OK)
         FAIL("fxl_shade_batch positions NULL: %s (needs position %d)",
              status_name(rc), needs);
+
+    /* check 7: a program not made by fxl_compile (memory filled with 0x00
+     * or 0xff, a light count past FXL_MAX_LIGHTS, another build's mark) is
+     * refused with FXL_ERR_PROGRAM and nothing is written; reads no input,
+     * so the corpus keeps its meaning */
+    for (i = 0; i < 4; i++) {
+        static fxl_program bad;
+        fxl_color f1, b1;
+        if (i < 2) {
+            fill(&bad, sizeof bad, i ? 0xff : 0x00);
+        } else {
+            memcpy(&bad, &prog_a, sizeof bad);
+            if (i == 2)
+                bad.nlights = (uint8_t)(FXL_MAX_LIGHTS + 1 + prog_a.nlights);
+            else
+                bad.magic ^= 1u << (prog_a.nlights & 31);
+        }
+        fill(fbat, sizeof fbat, 0x33);
+        fill(bbat, sizeof bbat, 0x44);
+        memcpy(&f1, fbat, sizeof f1);
+        memcpy(&b1, bbat, sizeof b1);
+        if ((rc = fxl_shade(&bad, &pos[0], &nrm[0], &vc[0], &fbat[0], &bbat[0])) != FXL_ERR_PROGRAM ||
+            (rc = fxl_shade_batch(&bad, (size_t)nv, pos, nrm, vc, fbat, bbat)) != FXL_ERR_PROGRAM)
+            FAIL("a program not made by fxl_compile (case %d) gave %s, not FXL_ERR_PROGRAM",
+                 i, status_name(rc));
+        if (memcmp(&fbat[0], &f1, sizeof f1) != 0 || memcmp(&bbat[0], &b1, sizeof b1) != 0 ||
+            memcmp(&fbat[nv - 1], &f1, sizeof f1) != 0)
+            FAIL("a refused program (case %d) wrote an output", i);
+        if (fxl_program_needs_position(&bad) != 0)
+            FAIL("fxl_program_needs_position of a refused program (case %d) != 0", i);
+    }
     return 0;
 }
 
