@@ -1,5 +1,6 @@
 /*
- * compile.h - `host_sim compile SCENE [-o OUT.c] [--name NAME] [--state]`:
+ * compile.h - `host_sim compile SCENE [-o OUT.c|-] [--name NAME] [--state]
+ * [--mul64 0|1 | --mcu CORE]`:
  * a scene compiled with fxl_compile() and written out as `const` C data, for
  * firmware that lights a fixed scene (the program sits in flash; nothing is
  * set up at run time).
@@ -15,6 +16,11 @@
  * after the mode. Returns 0, 2 for a usage or scene error, 1 for an output
  * or library error. */
 int compile_main(const char *prog, int argc, char **argv);
+
+/* fxl_compile() of the library built with FXL_MUL64 = mul64 (0 or 1) and
+ * the host build's other options (compile_target.c, mk/compile_targets.mk):
+ * the program a target of that setting would compute. */
+fxl_status compile_for_mul64(int mul64, const fxl_state *st, fxl_program *pg);
 
 /* The pieces, for other generators (the MCU self-test's case tables):
  * 0 when compile.c's field tables match the library's structs, else -1

@@ -16,10 +16,10 @@ static const struct {
     int (*run)(const char *prog, int argc, char **argv);
 } modes[] = {
     {"eval", "SCENE_FILE [SAMPLES_FILE|-]", eval_main},
-    {"render", "SCENE_FILE [-o OUT.ppm] [--frames N] [--band-height N] [--stats] [--panel st7789|ili9341 --spi DEV --gpiochip CHIP --dc N [--reset N] [--backlight N]]", render_main},
-    {"mesh", "SCENE_FILE [-o OUT.c] [--name NAME]", mesh_main},
+    {"render", "SCENE_FILE [-o OUT.ppm|-] [--frames N] [--band-height N] [--stats] [--panel st7789|ili9341 --spi DEV --gpiochip CHIP --dc N [--reset N] [--backlight N]]", render_main},
+    {"mesh", "SCENE_FILE [-o OUT.c|-] [--name NAME]", mesh_main},
     {"panel-test", "--panel st7789|ili9341 [--spi DEV --gpiochip CHIP --dc N --reset N --backlight N] [--pattern bars|gradient] [--width W --height H]", panel_test_main},
-    {"compile", "SCENE_FILE [-o OUT.c] [--name NAME] [--state|--state-only]", compile_main},
+    {"compile", "SCENE_FILE [-o OUT.c|-] [--name NAME] [--state|--state-only] [--mul64 0|1 | --mcu CORE]", compile_main},
 };
 
 static int usage(const char *prog, FILE *to)

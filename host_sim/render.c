@@ -1,20 +1,20 @@
 /*
  * render.c - `host_sim render`: a scene through the library's band
- * renderer to binary PPM files and/or an SPI panel.
+ * renderer to binary PPM files and/or an SPI panel; `host_sim mesh`.
  *
  * Each band goes straight from the flush callback to its destinations: the
- * PPM rows are appended to a temporary file next to the output (renamed
- * into place when the frame is complete, so an output file is either whole
- * or absent), and the panel gets the band as it is (RGB565).
+ * PPM rows to the output (output.h: a temporary file beside a regular file,
+ * renamed into place when the frame is complete, so an output file is
+ * either whole or absent; a device, a FIFO or standard output written
+ * through), and the panel gets the band as it is (RGB565).
  */
 #include <errno.h>
 #include <stdio.h>
-#include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "mesh.h"
+#include "output.h"
 #include "panel.h"
 #include "render.h"
 #include "render_setup.h"
@@ -67,13 +67,13 @@ static int sink_flush(void *user, int x0, int y0, int x1, int y1,
 
 typedef struct {
     const char *scene, *out, *panel, *spi, *chip;
-    int frames, band_height, dc, reset, backlight, stats;
+    int frames, frames_given, band_height, dc, reset, backlight, stats;
 } options;
 
 static int usage(const char *prog)
 {
     fprintf(stderr,
-            "usage: %s render SCENE [-o OUT.ppm] [--frames N] "
+            "usage: %s render SCENE [-o OUT.ppm|-] [--frames N] "
             "[--band-height N] [--stats]\n"
             "           [--panel st7789|ili9341 --spi DEV --gpiochip CHIP "
             "--dc N [--reset N] [--backlight N]]\n",
@@ -98,6 +98,12 @@ static int int_arg(const char *prog, const char *opt, const char *v, int lo,
     return 0;
 }
 
+/* the options that take a value (every other word starting with '-' is
+ * unknown: said so before asking for a value) */
+static const char *const value_opts[] = {
+    "-o", "--frames", "--band-height", "--panel", "--spi", "--gpiochip",
+    "--dc", "--reset", "--backlight"};
+
 static int parse_options(const char *prog, int argc, char **argv, options *o)
 {
     int i;
@@ -108,6 +114,7 @@ static int parse_options(const char *prog, int argc, char **argv, options *o)
     o->dc = o->reset = o->backlight = -1;
     for (i = 0; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        size_t k;
         if (strcmp(a, "--stats") == 0) {
             o->stats = 1;
             continue;
@@ -117,6 +124,13 @@ static int parse_options(const char *prog, int argc, char **argv, options *o)
                 return usage(prog);
             o->scene = a;
             continue;
+        }
+        for (k = 0; k < sizeof value_opts / sizeof value_opts[0]; k++)
+            if (strcmp(a, value_opts[k]) == 0)
+                break;
+        if (k == sizeof value_opts / sizeof value_opts[0]) {
+            fprintf(stderr, "%s render: unknown option '%s'\n", prog, a);
+            return usage(prog);
         }
         if (v == NULL) {
             fprintf(stderr, "%s render: %s needs a value\n", prog, a);
@@ -128,6 +142,7 @@ static int parse_options(const char *prog, int argc, char **argv, options *o)
         else if (strcmp(a, "--frames") == 0) {
             if (int_arg(prog, a, v, 1, 100000, &o->frames) < 0)
                 return 2;
+            o->frames_given = 1;
         } else if (strcmp(a, "--band-height") == 0) {
             if (int_arg(prog, a, v, 1, 4096, &o->band_height) < 0)
                 return 2;
@@ -150,9 +165,6 @@ static int parse_options(const char *prog, int argc, char **argv, options *o)
         } else if (strcmp(a, "--backlight") == 0) {
             if (int_arg(prog, a, v, -1, 65535, &o->backlight) < 0)
                 return 2;
-        } else {
-            fprintf(stderr, "%s render: unknown option '%s'\n", prog, a);
-            return usage(prog);
         }
     }
     if (o->scene == NULL)
@@ -172,18 +184,25 @@ static int parse_options(const char *prog, int argc, char **argv, options *o)
     return 0;
 }
 
-/* OUT.ppm -> OUT_0007.ppm for frame 7 of a sequence */
-static void frame_name(const char *out, int frame, int frames, char *buf,
-                       size_t len)
+/* OUT.ppm -> OUT_0007.ppm for frame 7 of `--frames N` (numbered whenever
+ * --frames is given, also for N = 1, so a script gets the same names for
+ * every N). The digits are sized from the count, at least 4, so the names
+ * sort in frame order: 12000 frames are OUT_00000 ... OUT_11999. Returns 0,
+ * or -1 when the name does not fit. */
+static int frame_name(const char *out, int frame, int frames, char *buf,
+                      size_t len)
 {
     const char *dot = strrchr(out, '.'), *slash = strrchr(out, '/');
+    int digits = 4, last = frames - 1, k;
 
-    if (frames <= 1)
-        snprintf(buf, len, "%s", out);
-    else if (dot != NULL && (slash == NULL || dot > slash))
-        snprintf(buf, len, "%.*s_%04d%s", (int)(dot - out), out, frame, dot);
+    for (; last >= 10000; last /= 10)
+        digits++;
+    if (dot != NULL && (slash == NULL || dot > slash))
+        k = snprintf(buf, len, "%.*s_%0*d%s", (int)(dot - out), out, digits,
+                     frame, dot);
     else
-        snprintf(buf, len, "%s_%04d", out, frame);
+        k = snprintf(buf, len, "%s_%0*d", out, digits, frame);
+    return k < 0 || (size_t)k >= len ? -1 : 0;
 }
 
 int render_main(const char *prog, int argc, char **argv)
@@ -201,9 +220,13 @@ int render_main(const char *prog, int argc, char **argv)
     void *band = NULL;
     uint16_t *depth = NULL;
     sink s;
-    int rc, frame, status = 0;
+    out_file of;
+    char who[256];
+    int rc, frame, stream, status = 0;
     size_t i;
 
+    memset(&of, 0, sizeof of);
+    snprintf(who, sizeof who, "%s render", prog);
     rc = parse_options(prog, argc, argv, &o);
     if (rc != 0)
         return rc;
@@ -288,65 +311,61 @@ int render_main(const char *prog, int argc, char **argv)
     s.format = cfg.format;
     s.width = cfg.width;
 
+    /* A stream (standard output, a device, a FIFO) gets every frame, one
+     * PPM after the other (a netpbm multi-image stream); a regular file
+     * name gets one file a frame when --frames is given. */
+    stream = o.out != NULL && out_is_stream(o.out);
+    if (stream && out_open(&of, who, o.out) < 0) {
+        status = 1;
+        goto done;
+    }
     for (frame = 0; frame < o.frames; frame++) {
-        char name[SCENE_PATH_LEN + 16], tmp[SCENE_PATH_LEN + 32];
+        char name[OUT_PATH_LEN + 16];
         double mv[16];
-        int fd = -1;
 
         render_modelview_matrix(&sc.render, frame, o.frames, mv);
         render_mat_fxl(mv, &obj.modelview);
-        if (o.out != NULL) {
-            frame_name(o.out, frame, o.frames, name, sizeof name);
-            snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", name);
-            fd = mkstemp(tmp);
-            if (fd >= 0) {
-                /* mkstemp makes the file 0600; give the output the usual
-                 * 0666 less the umask, as fopen would */
-                mode_t um = umask(0);
-                umask(um);
-                (void)fchmod(fd, 0666 & ~um);
-            }
-            if (fd < 0 || (s.ppm = fdopen(fd, "wb")) == NULL) {
-                fprintf(stderr, "%s render: cannot create '%s': %s\n", prog,
-                        tmp, strerror(errno));
-                if (fd >= 0) {
-                    close(fd);
-                    unlink(tmp);
-                }
+        if (o.out != NULL && !stream) {
+            if (!o.frames_given)
+                snprintf(name, sizeof name, "%s", o.out);
+            else if (frame_name(o.out, frame, o.frames, name, sizeof name) < 0) {
+                fprintf(stderr, "%s: cannot create frame names from '%s': too long\n", who, o.out);
                 status = 1;
                 goto done;
             }
-            fprintf(s.ppm, "P6\n%d %d\n255\n", cfg.width, cfg.height);
+            if (out_open(&of, who, name) < 0) {
+                status = 1;
+                goto done;
+            }
         }
+        s.ppm = of.f;
+        if (s.ppm != NULL)
+            fprintf(s.ppm, "P6\n%d %d\n255\n", cfg.width, cfg.height);
         s.failed = 0;
         rc = fxl_raster_draw(&r, &pg, &obj, 1, sink_flush, &s);
-        if (s.ppm != NULL) {
-            int bad = rc != 0 || fflush(s.ppm) != 0 || ferror(s.ppm) ||
-                      fsync(fileno(s.ppm)) != 0;
-            bad |= fclose(s.ppm) != 0;
-            s.ppm = NULL;
-            if (bad || rename(tmp, name) != 0) {
-                if (s.failed == 2)
-                    fprintf(stderr, "%s render: panel: %s\n", prog, panel_error(s.pn));
-                else if (rc < 0)
-                    fprintf(stderr, "%s render: renderer error %d\n", prog, rc);
-                else
-                    fprintf(stderr, "%s render: cannot write '%s': %s\n", prog,
-                            name, strerror(errno ? errno : EIO));
-                unlink(tmp);
-                status = 1;
-                goto done;
-            }
-        } else if (rc != 0) {
+        if (rc != 0 && s.failed != 1) {
+            /* the renderer or the panel failed: the file is not committed */
             if (s.failed == 2)
-                fprintf(stderr, "%s render: panel: %s\n", prog, panel_error(s.pn));
+                fprintf(stderr, "%s: panel: %s\n", who, panel_error(s.pn));
             else
-                fprintf(stderr, "%s render: renderer error %d\n", prog, rc);
+                fprintf(stderr, "%s: renderer error %d\n", who, rc);
+            status = 1;
+            goto done;
+        }
+        /* a failed write (s.failed == 1) is reported by out_commit, which
+         * removes the temporary file */
+        if (of.f != NULL && (!stream || frame == o.frames - 1) && out_commit(&of) < 0) {
+            status = 1;
+            goto done;
+        }
+        if (stream && rc != 0) { /* a write to the stream failed: stop */
+            out_commit(&of);
             status = 1;
             goto done;
         }
     }
 done:
+    out_abort(&of); /* after a commit: nothing left to do */
     free(band);
     free(depth);
     free(obj.work);
@@ -358,28 +377,39 @@ done:
 
 int mesh_main(const char *prog, int argc, char **argv)
 {
-    char err[SCENE_ERR_LEN + SCENE_PATH_LEN], name[64];
-    const char *scene_path = NULL, *out = NULL, *nm = NULL;
+    char err[SCENE_ERR_LEN + SCENE_PATH_LEN], name[64], who[256];
+    const char *scene_path = NULL, *out = "-", *nm = NULL;
     scene sc;
     host_mesh hm;
-    FILE *f = stdout;
+    out_file of;
     int i, rc;
     size_t k, j = 0;
 
+    snprintf(who, sizeof who, "%s mesh", prog);
     for (i = 0; i < argc; i++) {
-        if (strcmp(argv[i], "-o") == 0 && i + 1 < argc)
-            out = argv[++i];
-        else if (strcmp(argv[i], "--name") == 0 && i + 1 < argc)
-            nm = argv[++i];
-        else if (argv[i][0] != '-' && scene_path == NULL)
-            scene_path = argv[i];
-        else {
-            fprintf(stderr, "usage: %s mesh SCENE [-o OUT.c] [--name NAME]\n", prog);
+        const char *a = argv[i];
+        if (strcmp(a, "-o") == 0 || strcmp(a, "--name") == 0) {
+            if (i + 1 >= argc) {
+                fprintf(stderr, "%s: %s needs a value\n", who, a);
+                return 2;
+            }
+            if (a[1] == 'o')
+                out = argv[++i];
+            else
+                nm = argv[++i];
+        } else if (a[0] == '-') {
+            fprintf(stderr, "%s: unknown option '%s'\n", who, a);
+            fprintf(stderr, "usage: %s mesh SCENE [-o OUT.c|-] [--name NAME]\n", prog);
+            return 2;
+        } else if (scene_path == NULL) {
+            scene_path = a;
+        } else {
+            fprintf(stderr, "usage: %s mesh SCENE [-o OUT.c|-] [--name NAME]\n", prog);
             return 2;
         }
     }
     if (scene_path == NULL) {
-        fprintf(stderr, "usage: %s mesh SCENE [-o OUT.c] [--name NAME]\n", prog);
+        fprintf(stderr, "usage: %s mesh SCENE [-o OUT.c|-] [--name NAME]\n", prog);
         return 2;
     }
     if (scene_load(scene_path, &sc, err, sizeof err) < 0 ||
@@ -399,16 +429,14 @@ int mesh_main(const char *prog, int argc, char **argv)
         name[j++] = ok ? ch : '_';
     }
     name[j] = '\0';
-    if (out != NULL && (f = fopen(out, "w")) == NULL) {
-        fprintf(stderr, "%s mesh: cannot create '%s': %s\n", prog, out, strerror(errno));
+    /* without -o the mesh goes to standard output, as with -o - */
+    if (out_open(&of, who, out) < 0) {
         mesh_free(&hm);
         return 1;
     }
-    rc = mesh_write_c(&hm, name[0] ? name : "mesh", f);
-    if ((out != NULL && fclose(f) != 0) || rc < 0) {
-        fprintf(stderr, "%s mesh: error writing the output\n", prog);
-        rc = -1;
-    }
+    rc = mesh_write_c(&hm, name[0] ? name : "mesh", of.f);
+    /* out_commit reports a failed write (the error flag stays set) */
+    rc = out_commit(&of) < 0 ? -1 : rc;
     mesh_free(&hm);
     return rc < 0 ? 1 : 0;
 }

@@ -1,6 +1,7 @@
 /*
  * render.h - `host_sim render SCENE [-o OUT.ppm] [--frames N] ...` and
- * `host_sim mesh SCENE [-o OUT.c] [--name NAME]` (docs/render-scene.md).
+ * `host_sim mesh SCENE [-o OUT.c|-] [--name NAME]` (docs/render-scene.md);
+ * the output files: output.h.
  */
 #ifndef HOST_RENDER_H
 #define HOST_RENDER_H

@@ -1,0 +1,38 @@
+# `host_sim compile --mul64 0|1` / `--mcu CORE` (issue 16, item 11).
+# A const program depends on the library's FXL_MUL64 setting: it sets the
+# accumulator scale (acc_frac, base) and the last bits of every unit vector
+# fxl_compile makes. So host_sim links two more copies of the library, one
+# built with FXL_MUL64=0 (the Cortex-M0/M0+ default), one with FXL_MUL64=1,
+# each with the host's other options (CFLAGS) and every external symbol
+# renamed by a forced-include header (fxl_compile -> mul64_0_fxl_compile),
+# and compiles the scene with the copy of the chosen target
+# (host_sim/compile_target.c). The names come from nm of the host library,
+# so a new library function needs no change here.
+ifeq ($(MCU),)
+
+CT_VARIANTS := 0 1
+CT_LIBS := $(foreach m,$(CT_VARIANTS),$(BUILD)/mul64-$(m)/libfixlight.a)
+
+define ct_rules
+$(BUILD)/mul64-$(1)/rename.h: $(LIB)
+	@mkdir -p $$(@D)
+	nm -g --defined-only $(LIB) | awk 'NF == 3 && $$$$3 ~ /^fxl_[A-Za-z0-9_]*$$$$/ { print "#define " $$$$3 " mul64_$(1)_" $$$$3 }' | sort -u >$$@.tmp
+	mv $$@.tmp $$@
+$(BUILD)/mul64-$(1)/%.o: src/%.c $(BUILD)/mul64-$(1)/rename.h $(LIB_HDR)
+	$(CC) $(LIB_CFLAGS) -UFXL_MUL64 -DFXL_MUL64=$(1) -include $(BUILD)/mul64-$(1)/rename.h -c $$< -o $$@
+$(BUILD)/mul64-$(1)/libfixlight.a: $(patsubst src/%.c,$(BUILD)/mul64-$(1)/%.o,$(LIB_SRC))
+	rm -f $$@
+	$(AR) rcs $$@ $$^
+endef
+$(foreach m,$(CT_VARIANTS),$(eval $(call ct_rules,$(m))))
+
+$(BUILD)/host_sim: $(CT_LIBS)
+$(BUILD)/host_sim: HOST_LIBS += $(CT_LIBS)
+
+endif
+
+# the test compares with build/host-mul32/host_sim (mk/mcu.mk builds it)
+ifeq ($(MCU),)
+tests/test_compile.sh: $(BUILD)/host_sim $(BUILD)/host-mul32/host_sim
+TESTS += tests/test_compile.sh
+endif
