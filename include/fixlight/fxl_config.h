@@ -11,8 +11,9 @@
 
 /** Number of light slots in a state and in a compiled program (1..8;
  * default 8, GL's minimum). Light indices passed to the setters run from 0
- * to FXL_MAX_LIGHTS - 1. Each slot of a compiled program costs about 90
- * bytes of RAM. Outside 1..8: a `#error`. */
+ * to FXL_MAX_LIGHTS - 1. A compiled program takes 304 bytes with one slot
+ * and 160 more per slot (1,424 with 8), a state 260 and 100
+ * more per slot (32-bit cores; `make size`). Outside 1..8: a `#error`. */
 #ifndef FXL_MAX_LIGHTS
 #define FXL_MAX_LIGHTS 8
 #endif

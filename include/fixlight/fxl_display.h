@@ -15,6 +15,10 @@
 
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** Pixel format of a frame and of its band buffer. */
 typedef enum {
     FXL_PIXEL_RGB888 = 0, /**< 3 bytes a pixel: R, G, B (8 bits each) */
@@ -34,5 +38,9 @@ typedef enum {
  * that value). */
 typedef int (*fxl_flush_fn)(void *user, int x0, int y0, int x1, int y1,
                             const void *pixels);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -27,6 +27,10 @@
 #include "fxl_config.h"
 #include "fxl_fixed.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- return codes ----------------------------------------------------- */
 /** Result of every function that can fail: #FXL_OK (0) or a negative error.
  * A setter that fails has changed nothing. The lighting setters check in
@@ -390,5 +394,9 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
                            const fxl_vec3 *positions, const fxl_vec3 *normals,
                            const fxl_color *vcolors, fxl_color *front,
                            fxl_color *back);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* FXL_LIGHT_H */

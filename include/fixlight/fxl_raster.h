@@ -29,12 +29,14 @@
  * (one pair of divides per segment, none per pixel).
  *
  * RAM (all caller-provided), for a frame W x H with bands of B lines:
- *   sizeof(fxl_raster)                         state (about 120 bytes)
+ *   sizeof(fxl_raster)                         state (120 bytes on Cortex-M)
  *   W * B * (3 for RGB888 | 2 for RGB565)      colour band (FXL_RASTER_BAND_BYTES)
  *   W * B * 2                                  depth band  (FXL_RASTER_DEPTH_BYTES)
  *   vertex_count * sizeof(fxl_raster_vertex)   per object (40 bytes a vertex)
- *   and about 2.5 KiB of stack in fxl_raster_draw (clip polygons, a shading
- *   batch). 240 x 240 RGB565 with B = 16: 7680 + 7680 bytes of band.
+ *   and 4,880 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
+ *   (clip polygons, a shading batch, per-pixel lighting; `make stack`), plus
+ *   the flush callback's. 240 x 240 RGB565 with B = 16: 7680 + 7680 bytes
+ *   of band.
  */
 #ifndef FXL_RASTER_H
 #define FXL_RASTER_H
@@ -44,6 +46,10 @@
 #include "fxl_display.h"
 #include "fxl_fixed.h"
 #include "fxl_light.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /** Largest frame side, in pixels (keeps every edge product within 64 bits
  * with the guard band, see fxl_raster_clip.c). */
@@ -241,5 +247,9 @@ uint8_t fxl_channel8(fxl_fixed c);
  * @return the RGB565 pixel: R in bits 15..11, G 10..5, B 4..0 */
 uint16_t fxl_rgb565(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither, int x,
                     int y);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* FXL_RASTER_H */
