@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "mesh.h"
 #include "scene_fxl.h"
@@ -323,18 +324,27 @@ int mesh_from_scene(const scene *sc, host_mesh *m, char *err, size_t errlen)
         rc = mesh_plane(m, p[0], (int)p[1], p[2], p[3]);
         break;
     default: {
+        /* opened once here, so a file that cannot be opened or read as a
+         * whole is reported at the scene's mesh line; problems inside it
+         * at the OBJ file's own line */
         FILE *f = fopen(r->obj_path, "r");
+        struct stat sb;
         if (f == NULL) {
             snprintf(err, errlen, "%s: cannot open OBJ file '%s': %s",
                      r->mesh_where, r->obj_path, strerror(errno));
             return -1;
         }
-        fclose(f);
-        if (mesh_load_obj(r->obj_path, m, err, errlen) < 0) {
-            mesh_free(m);
+        /* fopen() opens a directory; only the first read fails (EISDIR) */
+        if (fstat(fileno(f), &sb) == 0 && S_ISDIR(sb.st_mode)) {
+            snprintf(err, errlen, "%s: cannot read OBJ file '%s': %s",
+                     r->mesh_where, r->obj_path, strerror(EISDIR));
+            fclose(f);
             return -1;
         }
-        rc = 0;
+        rc = mesh_read_obj(f, r->obj_path, m, err, errlen);
+        fclose(f);
+        if (rc < 0)
+            return -1; /* m is freed */
         break;
     }
     }

@@ -33,9 +33,10 @@ typedef struct {
 
 /* The mesh a scene asks for (`mesh`, `mesh_colors`). Generated kinds
  * cannot fail except out of memory; an OBJ file's problems are reported as
- * "OBJFILE:LINE: message", and a file that cannot be opened as
- * "SCENE:LINE: cannot open OBJ file 'PATH': reason" (the mesh statement's
- * place). Returns 0, or -1 with the message in err. */
+ * "OBJFILE:LINE: message", and a file that cannot be opened or read as
+ * "SCENE:LINE: cannot open OBJ file 'PATH': reason" or "SCENE:LINE: cannot
+ * read OBJ file 'PATH': Is a directory" (the mesh statement's place).
+ * Returns 0, or -1 with the message in err. */
 int mesh_from_scene(const scene *sc, host_mesh *m, char *err, size_t errlen);
 
 /* Generators (params as in scene_mesh_defaults()). Return 0 or -1 (out of
@@ -48,10 +49,18 @@ int mesh_plane(host_mesh *m, double size, int divs, double amplitude,
                double waves);
 
 /* Reads a Wavefront OBJ file: v X Y Z [R G B], vn, f with v, v/t, v//n or
- * v/t/n references (negative = relative), polygons as fans; vt, o, g, s,
- * usemtl, mtllib, l, p are ignored. Without vn, smooth normals are made
- * from the faces. Returns 0 or -1 with "PATH:LINE: message". */
+ * v/t/n references (negative = relative), polygons of any size as fans; vt,
+ * vp, o, g, s, usemtl, mtllib, l, p are ignored. A corner without a normal
+ * index gets its position's smooth normal, made from the faces around it
+ * (its face's normal where those cancel); normals are unit length, or zero
+ * for a zero `vn` or a corner of a face without area. Returns 0 or -1 with
+ * "PATH:LINE: message" (a file that cannot be opened or is a directory:
+ * "PATH: cannot open: reason" / "PATH: cannot read: Is a directory"). */
 int mesh_load_obj(const char *path, host_mesh *m, char *err, size_t errlen);
+
+/* The same from an open stream, its messages naming `path`. */
+int mesh_read_obj(FILE *f, const char *path, host_mesh *m, char *err,
+                  size_t errlen);
 
 /* Appends a vertex (doubles in object space; the normal is normalised;
  * col may be NULL). Returns its index or -1. */

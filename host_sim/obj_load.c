@@ -3,8 +3,15 @@
  *
  * Each distinct (position, normal) pair a face uses becomes one render
  * vertex (a hash table finds pairs already made). Faces with more than
- * three corners are split into a fan. Without vn statements, each position
- * gets the sum of its faces' area-weighted normals.
+ * three corners (any number) are split into a fan. A corner without a
+ * normal index (every corner of a file without vn statements, and `f 1 2 3`
+ * or `f 1//1 2 3` in a file with them) gets its position's smooth normal:
+ * the sum of the area-weighted normals of every face that uses the
+ * position (a face's normal is the sum over its fan, so it does not depend
+ * on the corner the fan starts at). Where those cancel (the two sides of a sheet sharing its
+ * positions) the corner gets its own face's normal instead; a corner of a
+ * face without area and without a usable smooth normal gets a zero normal
+ * (the library then lights it with the ambient and emission terms only).
  */
 #include <ctype.h>
 #include <errno.h>
@@ -12,6 +19,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "mesh.h"
 #include "scene_parse.h"
@@ -121,19 +129,43 @@ static int parse_ref(const char *w, size_t nv, size_t nvn, long *vi, long *ni,
     return 0;
 }
 
+/* Grows a realloc'd array that is kept as long as another one (the colours
+ * beside the positions, the face lines beside the faces); *p is unchanged
+ * on failure, so it is still freed. */
+static int resize(void **p, size_t n, size_t elem)
+{
+    void *np = realloc(*p, (n ? n : 1) * elem);
+
+    if (np == NULL)
+        return -1;
+    *p = np;
+    return 0;
+}
+
 static int read_obj(FILE *f, const char *path, obj *o, char *err,
                     size_t errlen)
 {
-    char *buf = NULL, *wd[64];
-    size_t cap = 0;
+    char *buf = NULL, **wd = NULL;
+    size_t cap = 0, wcap = 0;
     unsigned long line = 0;
+    ssize_t len;
     int rc = 0;
 
-    while (getline(&buf, &cap, f) >= 0) {
-        char *p = buf, *hash = strchr(buf, '#');
+    errno = 0;
+    while ((len = getline(&buf, &cap, f)) >= 0) {
+        char *p = buf, *hash;
         size_t nw = 0, i;
 
         line++;
+        /* a NUL byte would hide the rest of the line: refused, not skipped */
+        if (memchr(buf, '\0', (size_t)len) != NULL) {
+            rc = oerr(err, errlen, path, line, "NUL byte in the line");
+            goto out;
+        }
+        /* a UTF-8 byte-order mark (Windows editors) starts the first line */
+        if (line == 1 && len >= 3 && memcmp(buf, "\xef\xbb\xbf", 3) == 0)
+            p += 3;
+        hash = strchr(p, '#');
         if (hash)
             *hash = '\0';
         while (*p) {
@@ -141,10 +173,9 @@ static int read_obj(FILE *f, const char *path, obj *o, char *err,
                 p++;
             if (!*p)
                 break;
-            if (nw == 64) {
-                rc = oerr(err, errlen, path, line, "too many words on a line");
-                goto out;
-            }
+            /* no limit on the words: a polygon may have any number of corners */
+            if (push((void **)&wd, &wcap, nw + 1, sizeof *wd) < 0)
+                goto oom;
             wd[nw++] = p;
             while (*p && !isspace((unsigned char)*p))
                 p++;
@@ -176,8 +207,7 @@ static int read_obj(FILE *f, const char *path, obj *o, char *err,
                 if (push((void **)&o->v, &o->capv, 3 * (o->nv + 1), sizeof *o->v) < 0)
                     goto oom;
                 /* the colour array is kept as long as the position one */
-                o->vc = realloc(o->vc, o->capv * sizeof *o->vc);
-                if (o->vc == NULL)
+                if (resize((void **)&o->vc, o->capv, sizeof *o->vc) < 0)
                     goto oom;
                 memcpy(&o->v[3 * o->nv], x, 3 * sizeof *x);
                 memcpy(&o->vc[3 * o->nv], x + 3, 3 * sizeof *x);
@@ -201,8 +231,7 @@ static int read_obj(FILE *f, const char *path, obj *o, char *err,
                 goto oom;
             if (push((void **)&o->face, &o->capf, 2 * (o->nface + 1), sizeof *o->face) < 0)
                 goto oom;
-            o->face_line = realloc(o->face_line, o->capf * sizeof *o->face_line);
-            if (o->face_line == NULL)
+            if (resize((void **)&o->face_line, o->capf, sizeof *o->face_line) < 0)
                 goto oom;
             o->face[2 * o->nface] = o->ncorner;
             o->face[2 * o->nface + 1] = nw - 1;
@@ -232,14 +261,18 @@ static int read_obj(FILE *f, const char *path, obj *o, char *err,
         }
     }
     if (ferror(f))
-        rc = oerr(err, errlen, path, line, "read error: %s", strerror(errno));
-    if (rc == 0 && o->nface == 0)
-        rc = oerr(err, errlen, path, line, "no faces in the file");
+        /* the line that could not be read */
+        rc = oerr(err, errlen, path, line + 1, "read error: %s",
+                  strerror(errno ? errno : EIO));
+    else if (o->nface == 0)
+        /* an empty file is reported at its (empty) first line */
+        rc = oerr(err, errlen, path, line ? line : 1, "no faces in the file");
     goto out;
 oom:
     rc = oerr(err, errlen, path, line, "out of memory");
 out:
     free(buf);
+    free(wd);
     return rc;
 }
 
@@ -256,53 +289,107 @@ static uint32_t hash2(long a, long b)
     return (uint32_t)(h >> 32);
 }
 
-int mesh_load_obj(const char *path, host_mesh *m, char *err, size_t errlen)
+/* |v| without overflow or underflow of the squares (v may be tiny). */
+static double vlen(const double v[3])
 {
-    FILE *f = fopen(path, "r");
+    double m = fabs(v[0]), x, y, z;
+
+    if (fabs(v[1]) > m)
+        m = fabs(v[1]);
+    if (fabs(v[2]) > m)
+        m = fabs(v[2]);
+    if (m == 0.0)
+        return 0.0;
+    x = v[0] / m;
+    y = v[1] / m;
+    z = v[2] / m;
+    return m * sqrt(x * x + y * y + z * z);
+}
+
+/* The normal handed to mesh_add_vertex() (which divides by the length):
+ * n itself when its squared length is an ordinary number, so files that
+ * loaded before load to the same bits, else n scaled to unit length first
+ * (a tiny `vn 1e-200 0 0` is still the direction +x). */
+static const double *usable_normal(const double n[3], double out[3])
+{
+    double sq = n[0] * n[0] + n[1] * n[1] + n[2] * n[2], len;
+
+    if (sq > 1e-200 && sq < 1e200)
+        return n;
+    len = vlen(n);
+    if (len == 0.0) {
+        out[0] = out[1] = out[2] = 0.0;
+    } else {
+        out[0] = n[0] / len;
+        out[1] = n[1] / len;
+        out[2] = n[2] / len;
+    }
+    return out;
+}
+
+/* Smooth normals for the corners without a normal index. A face's own
+ * normal is the sum of its fan triangles' cross products (twice its area
+ * times its unit normal when it is flat, whichever corner the fan starts
+ * at); a position's smooth normal is the sum of the normals of the faces
+ * that use it, and *weight the sum of their lengths, to tell a sum that
+ * cancelled (the two sides of a sheet) from a real one. */
+static int smooth_normals(const obj *o, double **smooth, double **weight,
+                          double **facen)
+{
+    size_t i, k, j;
+
+    *smooth = calloc(3 * o->nv + 1, sizeof **smooth);
+    *weight = calloc(o->nv + 1, sizeof **weight);
+    *facen = calloc(3 * o->nface + 1, sizeof **facen);
+    if (*smooth == NULL || *weight == NULL || *facen == NULL)
+        return -1;
+    for (i = 0; i < o->nface; i++) {
+        size_t c0 = o->face[2 * i], n = o->face[2 * i + 1];
+        double *fn = &(*facen)[3 * i], w;
+        const double *a = &o->v[3 * o->corner[2 * c0]];
+        for (k = 1; k + 1 < n; k++) {
+            const double *b = &o->v[3 * o->corner[2 * (c0 + k)]];
+            const double *c = &o->v[3 * o->corner[2 * (c0 + k + 1)]];
+            double e1[3], e2[3];
+            for (j = 0; j < 3; j++) {
+                e1[j] = b[j] - a[j];
+                e2[j] = c[j] - a[j];
+            }
+            fn[0] += e1[1] * e2[2] - e1[2] * e2[1];
+            fn[1] += e1[2] * e2[0] - e1[0] * e2[2];
+            fn[2] += e1[0] * e2[1] - e1[1] * e2[0];
+        }
+        w = vlen(fn);
+        for (k = 0; k < n; k++) {
+            long vi = o->corner[2 * (c0 + k)];
+            for (j = 0; j < 3; j++)
+                (*smooth)[3 * vi + j] += fn[j];
+            (*weight)[vi] += w;
+        }
+    }
+    return 0;
+}
+
+int mesh_read_obj(FILE *f, const char *path, host_mesh *m, char *err,
+                  size_t errlen)
+{
     obj o;
     slot *tab = NULL;
-    double *smooth = NULL;
+    double *smooth = NULL, *weight = NULL, *facen = NULL;
     size_t tabn, i, k;
+    unsigned long line = 1;
     int rc;
 
     memset(m, 0, sizeof *m);
-    if (f == NULL) {
-        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
-        return -1;
-    }
     memset(&o, 0, sizeof o);
     rc = read_obj(f, path, &o, err, errlen);
-    fclose(f);
     if (rc < 0)
         goto done;
-    if (o.nvn == 0) {
-        /* smooth normals: area-weighted face normals summed per position */
-        smooth = calloc(3 * o.nv, sizeof *smooth);
-        if (smooth == NULL)
-            goto oom;
-        for (i = 0; i < o.nface; i++) {
-            size_t c0 = o.face[2 * i], n = o.face[2 * i + 1];
-            for (k = 1; k + 1 < n; k++) {
-                const double *a = &o.v[3 * o.corner[2 * c0]];
-                const double *b = &o.v[3 * o.corner[2 * (c0 + k)]];
-                const double *c = &o.v[3 * o.corner[2 * (c0 + k + 1)]];
-                double e1[3], e2[3], cr[3];
-                size_t j, q;
-                for (j = 0; j < 3; j++) {
-                    e1[j] = b[j] - a[j];
-                    e2[j] = c[j] - a[j];
-                }
-                cr[0] = e1[1] * e2[2] - e1[2] * e2[1];
-                cr[1] = e1[2] * e2[0] - e1[0] * e2[2];
-                cr[2] = e1[0] * e2[1] - e1[1] * e2[0];
-                for (q = 0; q < 3; q++) {
-                    long vi = o.corner[2 * (q == 0 ? c0 : c0 + k + q - 1)];
-                    for (j = 0; j < 3; j++)
-                        smooth[3 * vi + j] += cr[j];
-                }
-            }
-        }
-    }
+    for (i = 0; i < o.ncorner; i++)
+        if (o.corner[2 * i + 1] < 0)
+            break;
+    if (i < o.ncorner && smooth_normals(&o, &smooth, &weight, &facen) < 0)
+        goto oom;
     tabn = 1;
     while (tabn < 2 * o.ncorner + 16)
         tabn *= 2;
@@ -319,27 +406,39 @@ int mesh_load_obj(const char *path, host_mesh *m, char *err, size_t errlen)
     for (i = 0; i < o.nface; i++) {
         size_t c0 = o.face[2 * i], n = o.face[2 * i + 1];
         uint32_t idx[3] = {0, 0, 0};
+        line = o.face_line[i];
         for (k = 0; k < n; k++) {
             long vi = o.corner[2 * (c0 + k)], ni = o.corner[2 * (c0 + k) + 1];
-            size_t h = hash2(vi, ni) & (tabn - 1);
+            const double *nrm = NULL;
+            size_t h;
             uint32_t out;
+            if (ni >= 0) {
+                nrm = &o.vn[3 * ni];
+            } else if (vlen(&smooth[3 * vi]) > 1e-9 * weight[vi]) {
+                nrm = &smooth[3 * vi]; /* key (vi, -1): shared by all faces */
+            } else {
+                /* the faces around the position cancel (or have no area):
+                 * this face's own normal, a render vertex of this face only */
+                nrm = &facen[3 * i];
+                ni = -2 - (long)i;
+            }
+            h = hash2(vi, ni) & (tabn - 1);
             while (tab[h].vi != -2 && !(tab[h].vi == vi && tab[h].ni == ni))
                 h = (h + 1) & (tabn - 1);
             if (tab[h].vi == -2) {
-                double col[4];
+                double col[4], unit[3];
                 long got;
                 col[0] = o.vc[3 * vi];
                 col[1] = o.vc[3 * vi + 1];
                 col[2] = o.vc[3 * vi + 2];
                 col[3] = 1.0;
                 if (m->nv >= MESH_MAX_VERTICES) {
-                    rc = oerr(err, errlen, path, o.face_line[i],
+                    rc = oerr(err, errlen, path, line,
                               "more than %u distinct vertices (uint16 indices)",
                               MESH_MAX_VERTICES);
                     goto done;
                 }
-                got = mesh_add_vertex(m, &o.v[3 * vi],
-                                      ni >= 0 ? &o.vn[3 * ni] : &smooth[3 * vi],
+                got = mesh_add_vertex(m, &o.v[3 * vi], usable_normal(nrm, unit),
                                       o.any_color ? col : NULL);
                 if (got < 0)
                     goto oom;
@@ -364,10 +463,12 @@ int mesh_load_obj(const char *path, host_mesh *m, char *err, size_t errlen)
     rc = 0;
     goto done;
 oom:
-    rc = oerr(err, errlen, path, 0, "out of memory");
+    rc = oerr(err, errlen, path, line, "out of memory");
 done:
     free(tab);
     free(smooth);
+    free(weight);
+    free(facen);
     free(o.v);
     free(o.vc);
     free(o.vn);
@@ -376,5 +477,27 @@ done:
     free(o.face_line);
     if (rc < 0)
         mesh_free(m);
+    return rc;
+}
+
+int mesh_load_obj(const char *path, host_mesh *m, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "r");
+    struct stat sb;
+    int rc;
+
+    memset(m, 0, sizeof *m);
+    if (f == NULL) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    /* fopen() opens a directory for reading; reading it fails (EISDIR) */
+    if (fstat(fileno(f), &sb) == 0 && S_ISDIR(sb.st_mode)) {
+        snprintf(err, errlen, "%s: cannot read: %s", path, strerror(EISDIR));
+        fclose(f);
+        return -1;
+    }
+    rc = mesh_read_obj(f, path, m, err, errlen);
+    fclose(f);
     return rc;
 }

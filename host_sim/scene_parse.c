@@ -70,6 +70,8 @@ typedef struct {
     unsigned long line;
     char *buf;
     size_t cap;
+    char *raw;        /* the line before it was split (mesh obj "PATH") */
+    size_t rawcap;
     char **word;
     size_t nword, wcap;
     char *err;
@@ -117,6 +119,17 @@ static int next_line(reader *r)
         if (hash != NULL)
             *hash = '\0';
         /* a NUL byte inside the line ends it, like a comment */
+        if (strlen(r->buf) + 1 > r->rawcap) {
+            size_t ncap = strlen(r->buf) + 1;
+            char *nr = realloc(r->raw, ncap);
+            if (nr == NULL) {
+                fail(r, "out of memory");
+                return -1;
+            }
+            r->raw = nr;
+            r->rawcap = ncap;
+        }
+        memcpy(r->raw, r->buf, strlen(r->buf) + 1);
         r->nword = 0;
         p = r->buf;
         for (;;) {
@@ -149,6 +162,7 @@ static void reader_free(reader *r)
 {
     free(r->buf);
     free(r->word);
+    free(r->raw);
 }
 
 /* ---- numbers ----------------------------------------------------------- */
@@ -811,11 +825,31 @@ static int st_mesh(ctx *c, char **w, size_t nw)
     if (k < 0)
         return fail(c->r, "unknown mesh kind '%s' (expected %s)", w[1], list);
     if (mesh_kinds[k].kind == SCENE_MESH_OBJ) {
-        if (nw != 3)
-            return fail(c->r, "'mesh obj' needs one path, got %lu words",
+        if (nw > 2 && w[2][0] == '"') {
+            /* mesh obj "PATH": everything up to the next '"', spaces and
+             * tabs included, read from the line as written */
+            const char *q = c->r->raw + (w[2] - c->r->buf) + 1;
+            const char *end = strchr(q, '"');
+            char path[sizeof rd->obj_path];
+            if (end == NULL)
+                return fail(c->r, "'mesh obj': the quoted path has no closing '\"'");
+            if (end == q)
+                return fail(c->r, "'mesh obj': the quoted path is empty");
+            if (strspn(end + 1, " \t\r\n") != strlen(end + 1))
+                return fail(c->r, "'mesh obj': unexpected text after the quoted path");
+            if ((size_t)(end - q) >= sizeof path)
+                return fail(c->r, "OBJ path '%.*s' is too long", (int)(end - q), q);
+            memcpy(path, q, (size_t)(end - q));
+            path[end - q] = '\0';
+            if (resolve_path(c, path, rd->obj_path, sizeof rd->obj_path) < 0)
+                return -1;
+        } else if (nw != 3) {
+            return fail(c->r, "'mesh obj' needs one path, got %lu words "
+                              "(a path with spaces goes in double quotes)",
                         (unsigned long)(nw - 2));
-        if (resolve_path(c, w[2], rd->obj_path, sizeof rd->obj_path) < 0)
+        } else if (resolve_path(c, w[2], rd->obj_path, sizeof rd->obj_path) < 0) {
             return -1;
+        }
     } else {
         n = nw - 2;
         if (n > (size_t)mesh_kinds[k].max_params)
