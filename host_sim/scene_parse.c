@@ -115,10 +115,19 @@ static int next_line(reader *r)
             return 0;
         }
         r->line++;
+        /* a UTF-8 byte-order mark (some editors write one) is not part of
+         * the first statement */
+        if (r->line == 1 && len >= 3 && memcmp(r->buf, "\xEF\xBB\xBF", 3) == 0) {
+            len -= 3;
+            memmove(r->buf, r->buf + 3, (size_t)len + 1);
+        }
+        /* text has no NUL byte; read as a string, the rest of the line
+         * would be lost without a word (a binary or UTF-16 file) */
+        if (memchr(r->buf, '\0', (size_t)len) != NULL)
+            return fail(r, "NUL byte in the line");
         hash = memchr(r->buf, '#', (size_t)len);
         if (hash != NULL)
             *hash = '\0';
-        /* a NUL byte inside the line ends it, like a comment */
         if (strlen(r->buf) + 1 > r->rawcap) {
             size_t ncap = strlen(r->buf) + 1;
             char *nr = realloc(r->raw, ncap);
@@ -698,6 +707,41 @@ static int nums_exact(ctx *c, char **w, size_t nw, size_t first, int count,
     return 0;
 }
 
+/* A number for an integer argument: as scene_parse_number(), but a finite
+ * number beyond the Q16.16 range is returned as it is, so that int_range()
+ * names the allowed integers ("image width 100000 is not an integer
+ * 1..4096"); the Q16.16 limit is not the point for a count. */
+static int int_number(const char *word, double *out, char *msg, size_t len)
+{
+    double v;
+
+    if (scene_parse_number(word, out, msg, len) == 0)
+        return 0;
+    if (!decimal_syntax(word) || !isfinite(v = strtod(word, NULL)))
+        return -1;
+    *out = v;
+    return 0;
+}
+
+/* nums_exact() for integer arguments (int_number) */
+static int ints_exact(ctx *c, char **w, size_t nw, size_t first, int count,
+                      double *out)
+{
+    char what[200];
+    int i;
+
+    join_words(what, sizeof what, w, first);
+    if (nw != first + (size_t)count)
+        return fail(c->r, "'%s' needs %d number%s, got %lu", what, count,
+                    count == 1 ? "" : "s", (unsigned long)(nw - first));
+    for (i = 0; i < count; i++) {
+        char msg[SCENE_ERR_LEN];
+        if (int_number(w[first + (size_t)i], &out[i], msg, sizeof msg) < 0)
+            return fail(c->r, "%s: %s", what, msg);
+    }
+    return 0;
+}
+
 /* An integer lo..hi named `name` in messages. */
 static int int_range(ctx *c, const char *name, const char *word, double v,
                      int lo, int hi, int *out)
@@ -714,7 +758,7 @@ static int st_flag(ctx *c, char **w, size_t nw, int *out)
 {
     double v;
 
-    if (nums_exact(c, w, nw, 1, 1, &v) < 0)
+    if (ints_exact(c, w, nw, 1, 1, &v) < 0)
         return -1;
     if (v != 0.0 && v != 1.0)
         return fail(c->r, "%s %s must be 0 or 1", w[0], w[1]);
@@ -859,7 +903,12 @@ static int st_mesh(ctx *c, char **w, size_t nw)
         scene_mesh_defaults(mesh_kinds[k].kind, p);
         for (i = 0; i < n; i++) {
             char msg[SCENE_ERR_LEN];
-            if (scene_parse_number(w[2 + i], &p[i], msg, sizeof msg) < 0)
+            int kd = mesh_kinds[k].kind;
+            /* the segment counts are integers (int_range below) */
+            int count = ((kd == SCENE_MESH_SPHERE || kd == SCENE_MESH_HEMISPHERE) && i >= 1) ||
+                        (kd == SCENE_MESH_TORUS && i >= 2) ||
+                        ((kd == SCENE_MESH_PLANE || kd == SCENE_MESH_WAVE) && i == 1);
+            if ((count ? int_number : scene_parse_number)(w[2 + i], &p[i], msg, sizeof msg) < 0)
                 return fail(c->r, "mesh %s: %s", w[1], msg);
         }
         switch (mesh_kinds[k].kind) {
@@ -1075,7 +1124,7 @@ static int st_image(ctx *c, char **w, size_t nw)
     double v[2];
     int wd = 0, ht = 0;
 
-    if (nums_exact(c, w, nw, 1, 2, v) < 0 ||
+    if (ints_exact(c, w, nw, 1, 2, v) < 0 ||
         int_range(c, "image width", w[1], v[0], 1, 4096, &wd) < 0 ||
         int_range(c, "image height", w[2], v[1], 1, 4096, &ht) < 0)
         return -1;
@@ -1124,7 +1173,7 @@ static int st_band_height(ctx *c, char **w, size_t nw)
 {
     double v;
 
-    if (nums_exact(c, w, nw, 1, 1, &v) < 0)
+    if (ints_exact(c, w, nw, 1, 1, &v) < 0)
         return -1;
     return int_range(c, "band_height", w[1], v, 1, 4096,
                      &c->sc->render.band_height);

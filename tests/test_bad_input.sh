@@ -66,6 +66,28 @@ printf 'light 0 diffuse 1 1 1\n' >"$T/count.scene"
 row "missing number" 2 "^$T/count.scene:1: 'light 0 diffuse' needs 4 numbers, got 3\$" - \
     "$HS" eval "$T/count.scene" "$T/one.samples"
 mkdir -p "$T/out"
+# an integer statement beyond Q16.16 gets its own range, not the Q16.16 limit
+sed 's|^image .*|image 100000 32|' "$T/render.scene" >"$T/img.scene"
+row "image 100000 32" 2 "^$T/img.scene:5: image width 100000 is not an integer 1..4096\$" "$T/out/img.ppm" \
+    "$HS" render "$T/img.scene" -o "$T/out/img.ppm"
+# a NUL byte: not text (it used to end the line silently)
+printf 'light 0 diffuse 1 1\0001 1\n' >"$T/nul.scene"
+row "NUL byte in a scene" 2 "^$T/nul.scene:1: NUL byte in the line\$" - \
+    "$HS" eval "$T/nul.scene" "$T/one.samples"
+printf '0 0 0 0 0 1\n0 0 0\000 0 0 1\n' >"$T/nul.samples"
+row "NUL byte in samples" 2 "^$T/nul.samples:2: NUL byte in the line\$" - \
+    "$HS" eval "$T/good.scene" "$T/nul.samples"
+# a UTF-8 byte-order mark before the first statement / sample is skipped
+printf '\357\273\277' | cat - "$T/good.scene" >"$T/bom.scene"
+printf '\357\273\277' | cat - "$T/one.samples" >"$T/bom.samples"
+"$HS" eval "$T/good.scene" "$T/one.samples" >"$T/nobom.out" 2>&1
+"$HS" eval "$T/bom.scene" "$T/bom.samples" >"$T/bom.out" 2>&1
+rc=$?
+if [ $rc -eq 0 ] && [ -s "$T/nobom.out" ] && cmp -s "$T/bom.out" "$T/nobom.out"; then
+    ok "a UTF-8 byte-order mark at the start of a scene and a samples file is skipped"
+else
+    bad "byte-order mark: exit $rc, $(cat "$T/bom.out")"
+fi
 
 # ---- out-of-range GL values ----------------------------------------------------
 printf 'material shininess 129\n' >"$T/shin.scene"
@@ -154,16 +176,54 @@ row "render -o into a missing directory" 1 "cannot create '$T/nodir/x.ppm[^']*':
 : >"$T/plain"
 row "render -o under a regular file" 1 "cannot create '$T/plain/x.ppm[^']*': Not a directory" - \
     "$HS" render "$T/render.scene" -o "$T/plain/x.ppm"
-row "compile -o into a missing directory" 1 "$T/nodir/x.c: No such file or directory" "$T/nodir/x.c" \
+row "compile -o into a missing directory" 1 "compile: cannot create '$T/nodir/x.c': No such file or directory" "$T/nodir/x.c" \
     "$HS" compile "$T/good.scene" -o "$T/nodir/x.c"
-row "mesh -o into a missing directory" 1 "cannot create '$T/nodir/x.c': No such file or directory" "$T/nodir/x.c" \
+row "mesh -o into a missing directory" 1 "mesh: cannot create '$T/nodir/x.c': No such file or directory" "$T/nodir/x.c" \
     "$HS" mesh "$T/render.scene" -o "$T/nodir/x.c"
 row "eval, stdout full" 1 "error writing the output" - \
     sh -c '"$1" eval "$2" "$3" >/dev/full' sh "$HS" "$T/good.scene" "$T/one.samples"
-row "compile -o /dev/full" 1 "error writing" - \
+row "compile -o /dev/full" 1 "compile: cannot write '/dev/full': No space left on device\$" - \
     "$HS" compile "$T/good.scene" -o /dev/full
-row "mesh -o /dev/full" 1 "error writing the output" - \
+row "mesh -o /dev/full" 1 "mesh: cannot write '/dev/full': No space left on device\$" - \
     "$HS" mesh "$T/render.scene" -o /dev/full
+row "render -o an existing directory" 1 "render: '$T/out/' is a directory\$" - \
+    "$HS" render "$T/render.scene" -o "$T/out/"
+# render -o /dev/full: a device is written through, so the write fails.
+# Tried only once a symbolic link is seen to be followed, not replaced: an
+# older host_sim run as root would rename a plain file over /dev/full.
+ln -s probe_target.ppm "$T/out/probe.ppm"
+"$HS" render "$T/render.scene" -o "$T/out/probe.ppm" >/dev/null 2>&1
+if [ -L "$T/out/probe.ppm" ]; then
+    row "render -o /dev/full" 1 "render: cannot write '/dev/full': No space left on device\$" - \
+        "$HS" render "$T/render.scene" -o /dev/full
+else
+    bad "render -o SYMLINK replaced the link (so render -o /dev/full was not tried)"
+fi
+rm -f "$T/out/probe.ppm" "$T/out/probe_target.ppm"
+# A disk that fills part way: a file size limit (RLIMIT_FSIZE, 2 blocks of
+# 512 bytes) makes the write that crosses it fail with EFBIG (SIGXFSZ
+# ignored). The output must be absent, no temporary file left, and an
+# earlier complete file of the same name unchanged.
+limited() { sh -c 'trap "" XFSZ; ulimit -f 2; exec "$@"' sh "$@"; }
+printf 'light 0 position 0 0 1 0\nmesh sphere 1 16 12\nimage 64 64\n' >"$T/big.scene"
+row "render, file size limit mid-write" 1 "render: cannot write '$T/out/lim.ppm': File too large\$" "$T/out/lim.ppm" \
+    limited "$HS" render "$T/big.scene" -o "$T/out/lim.ppm"
+row "mesh, file size limit mid-write" 1 "mesh: cannot write '$T/out/lim.c': File too large\$" "$T/out/lim.c" \
+    limited "$HS" mesh "$T/big.scene" -o "$T/out/lim.c"
+row "compile, file size limit mid-write" 1 "compile: cannot write '$T/out/limc.c': File too large\$" "$T/out/limc.c" \
+    limited "$HS" compile "$T/big.scene" --state -o "$T/out/limc.c"
+for mode in mesh compile; do
+    "$HS" $mode "$T/render.scene" -o "$T/out/keep_$mode.c" 2>/dev/null
+    cp "$T/out/keep_$mode.c" "$T/keep_$mode.orig" 2>/dev/null
+    limited "$HS" $mode "$T/big.scene" -o "$T/out/keep_$mode.c" 2>"$T/stderr"
+    rc=$?
+    if [ $rc -eq 1 ] && [ -s "$T/keep_$mode.orig" ] && cmp -s "$T/out/keep_$mode.c" "$T/keep_$mode.orig" &&
+        ! ls "$T/out" | grep -q '\.tmp'; then
+        ok "$mode: a write failing part way leaves the earlier output complete and unchanged"
+    else
+        bad "$mode: a write failing part way: exit $rc, earlier output now $(wc -c <"$T/out/keep_$mode.c" 2>&1) bytes, $(cat "$T/stderr")"
+    fi
+done
 # a failed render keeps an earlier complete file as it was
 "$HS" render "$T/render.scene" -o "$T/out/keep.ppm" >/dev/null 2>&1
 cp "$T/out/keep.ppm" "$T/keep.orig" 2>/dev/null
@@ -186,6 +246,18 @@ fi
 # ---- usage errors ------------------------------------------------------------------
 row "unknown mode" 2 "unknown mode 'frobnicate'" - "$HS" frobnicate
 row "eval without a scene" 2 "usage" - "$HS" eval
+row "render: unknown option last" 2 "render: unknown option '--foo'" "$T/out/u.ppm" \
+    "$HS" render "$T/render.scene" -o "$T/out/u.ppm" --foo
+row "mesh: unknown option" 2 "mesh: unknown option '--foo'" "$T/out/u.c" \
+    "$HS" mesh "$T/render.scene" -o "$T/out/u.c" --foo
+row "compile: unknown option" 2 "compile: unknown option '--foo'" "$T/out/u.c" \
+    "$HS" compile "$T/render.scene" -o "$T/out/u.c" --foo
+row "render: -o without its value" 2 "render: -o needs a value\$" - \
+    "$HS" render "$T/render.scene" -o
+row "compile --mul64 2" 2 "compile: --mul64 must be 0 or 1, got '2'" "$T/out/m.c" \
+    "$HS" compile "$T/render.scene" --mul64 2 -o "$T/out/m.c"
+row "compile --mcu unknown" 2 "compile: unknown --mcu 'cortex-a53'" "$T/out/m.c" \
+    "$HS" compile "$T/render.scene" --mcu cortex-a53 -o "$T/out/m.c"
 row "render --frames 0" 2 "--frames needs an integer 1..100000, got '0'" "$T/out/f0.ppm" \
     "$HS" render "$T/render.scene" -o "$T/out/f0.ppm" --frames 0
 
