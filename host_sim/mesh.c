@@ -408,6 +408,9 @@ int mesh_write_c(const host_mesh *m, const char *name, FILE *out)
         fprintf(out, "    %u, %u, %u,\n", m->idx[3 * i], m->idx[3 * i + 1],
                 m->idx[3 * i + 2]);
     fprintf(out, "};\n");
+    /* declared first, so that the file builds with clang's
+     * -Wmissing-variable-declarations (firmware code declares it too) */
+    fprintf(out, "extern const fxl_mesh %s_mesh;\n", name);
     fprintf(out,
             "const fxl_mesh %s_mesh = {%s_positions, %s_normals, %s%s, "
             "%s_indices, %lu, %lu};\n",

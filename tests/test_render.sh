@@ -3,7 +3,9 @@
 # the repository root. HOST_SIM=path overrides the program under test.
 #   - every scenes/*.scene renders, byte-identical on a second run and at
 #     band heights 1, 7, 16 and the full height (sha256 of the PPM)
-#   - --frames N writes OUT_0000.ppm ... and the frames differ
+#   - --frames N writes OUT_0000.ppm ... (also N = 1; 5 digits above 10000
+#     frames) and the frames differ; -o - (every mode), a FIFO, /dev/stdout,
+#     a symbolic link, the mode of a replaced file
 #   - render statement and OBJ errors: FILE:LINE message, exit 2, no file
 #   - `eval` ignores render statements; the output is written atomically
 LC_ALL=C
@@ -62,6 +64,105 @@ if "$HS" render scenes/vertex_colors.scene -o "$T/seq.ppm" --frames 3 2>"$T/err"
     fi
 else
     bad "--frames 3: $(cat "$T/err")"
+fi
+
+# --frames 1 numbers its file like any N; without --frames the name is as
+# given (docs/render-scene.md)
+if "$HS" render scenes/vertex_colors.scene -o "$T/one.ppm" --frames 1 2>"$T/err" &&
+    [ -s "$T/one_0000.ppm" ] && [ ! -e "$T/one.ppm" ] &&
+    cmp -s "$T/one_0000.ppm" "$T/vertex_colors.ppm"; then
+    ok "--frames 1: one_0000.ppm, the scene as rendered without --frames"
+else
+    bad "--frames 1: $(ls "$T" | grep '^one') $(cat "$T/err")"
+fi
+# 10001 frames: 5 digits in every name, so that they sort in frame order
+# (tmpfs when there is one: each frame is synced before its rename)
+F=$(mktemp -d /dev/shm/test_render.XXXXXX 2>/dev/null) || F=$(mktemp -d "$T/frames.XXXXXX")
+printf 'light 0 position 0 0 1 0\nmesh cube\nimage 1 1\n' >"$T/tiny.scene"
+if "$HS" render "$T/tiny.scene" -o "$F/f.ppm" --frames 10001 2>"$T/err"; then
+    first=$(ls "$F" | sort | head -n 1) last=$(ls "$F" | sort | tail -n 1)
+    n=$(ls "$F" | grep -c '^f_[0-9][0-9][0-9][0-9][0-9]\.ppm$')
+    if [ "$n" -eq 10001 ] && [ "$first" = f_00000.ppm ] && [ "$last" = f_10000.ppm ]; then
+        ok "--frames 10001: f_00000.ppm ... f_10000.ppm, sorted in frame order"
+    else
+        bad "--frames 10001: $n names of 5 digits, first $first, last $last"
+    fi
+else
+    bad "--frames 10001: $(cat "$T/err")"
+fi
+rm -rf "$F"
+
+# ---- output paths: standard output, FIFOs, symbolic links, modes -------------
+# (output.h: a regular file is replaced atomically, a link is followed to its
+# target, anything else is written through)
+HSA=$(cd "$(dirname "$HS")" && pwd)/$(basename "$HS")
+"$HS" render scenes/matte_sphere.scene -o "$T/ref.ppm" 2>/dev/null
+(cd "$T" && "$HSA" render "$OLDPWD/scenes/matte_sphere.scene" -o - >"$T/stdout.ppm" 2>"$T/err")
+if cmp -s "$T/stdout.ppm" "$T/ref.ppm" && [ ! -e "$T/-" ]; then
+    ok "render -o -: the PPM on standard output"
+else
+    bad "render -o -: $(wc -c <"$T/stdout.ppm") bytes on stdout, file '-' $( [ -e "$T/-" ] && echo made) $(cat "$T/err")"
+fi
+(cd "$T" && "$HSA" render "$OLDPWD/scenes/vertex_colors.scene" -o - --frames 3 >"$T/stream.ppm" 2>"$T/err")
+cat "$T/seq_0000.ppm" "$T/seq_0001.ppm" "$T/seq_0002.ppm" >"$T/seq_all.ppm" 2>/dev/null
+if cmp -s "$T/stream.ppm" "$T/seq_all.ppm" && ! ls "$T" | grep -q '^-'; then
+    ok "render -o - --frames 3: the three PPMs one after the other"
+else
+    bad "render -o - --frames 3: $(wc -c <"$T/stream.ppm") bytes, $(cat "$T/err")"
+fi
+for mode in mesh compile; do
+    "$HS" $mode "$(pwd)/scenes/shiny_torus.scene" -o "$T/$mode.file.c" 2>/dev/null
+    (cd "$T" && "$HSA" $mode "$OLDPWD/scenes/shiny_torus.scene" -o - >"$T/$mode.stdout.c" 2>"$T/err")
+    if [ -s "$T/$mode.file.c" ] && cmp -s "$T/$mode.stdout.c" "$T/$mode.file.c" && [ ! -e "$T/-" ]; then
+        ok "$mode -o -: the C file on standard output"
+    else
+        bad "$mode -o -: stdout differs from -o FILE $(cat "$T/err")"
+    fi
+    rm -f "$T/-"
+done
+# a FIFO stays a FIFO and gets the frame (the reader gives up after 20 s)
+mkfifo "$T/fifo"
+timeout 20 cat "$T/fifo" >"$T/from_fifo.ppm" &
+reader=$!
+"$HS" render scenes/matte_sphere.scene -o "$T/fifo" 2>"$T/err"
+rc=$?
+[ -p "$T/fifo" ] || kill "$reader" 2>/dev/null
+wait "$reader"
+if [ $rc -eq 0 ] && [ -p "$T/fifo" ] && cmp -s "$T/from_fifo.ppm" "$T/ref.ppm"; then
+    ok "render -o FIFO: written through, the FIFO stays a FIFO"
+    fifo_ok=1
+else
+    bad "render -o FIFO: exit $rc, $( [ -p "$T/fifo" ] || echo 'replaced by a file,') $(cat "$T/err")"
+    fifo_ok=0
+fi
+# /dev/stdout through a pipe (only once the FIFO case shows that devices are
+# written through: an older host_sim run as root would rename over /dev/stdout)
+if [ $fifo_ok -eq 1 ]; then
+    "$HS" render scenes/matte_sphere.scene -o /dev/stdout 2>"$T/err" | cat >"$T/devstdout.ppm"
+    if cmp -s "$T/devstdout.ppm" "$T/ref.ppm" && [ -L /dev/stdout -o -c /dev/stdout ]; then
+        ok "render -o /dev/stdout into a pipe: the PPM through the pipe"
+    else
+        bad "render -o /dev/stdout: $(wc -c <"$T/devstdout.ppm") bytes, $(cat "$T/err")"
+    fi
+fi
+# a symbolic link stays a link; its target (new, then replaced) gets the frame
+ln -s target.ppm "$T/link.ppm"
+"$HS" render scenes/matte_sphere.scene -o "$T/link.ppm" 2>"$T/err"
+rc1=$?
+"$HS" render scenes/matte_sphere.scene -o "$T/link.ppm" 2>>"$T/err"
+rc2=$?
+if [ $rc1 -eq 0 ] && [ $rc2 -eq 0 ] && [ -L "$T/link.ppm" ] && cmp -s "$T/target.ppm" "$T/ref.ppm"; then
+    ok "render -o SYMLINK (dangling, then to a file): the link stays, its target is the frame"
+else
+    bad "render -o SYMLINK: exit $rc1/$rc2, $( [ -L "$T/link.ppm" ] || echo 'link replaced,') $(cat "$T/err")"
+fi
+# a replaced file keeps its permission bits
+cp "$T/ref.ppm" "$T/mode.ppm" && chmod 600 "$T/mode.ppm"
+"$HS" render scenes/matte_sphere.scene -o "$T/mode.ppm" 2>/dev/null
+if [ "$(ls -l "$T/mode.ppm" | cut -c1-10)" = "-rw-------" ]; then
+    ok "a replaced output keeps its mode (0600)"
+else
+    bad "a replaced output's mode: $(ls -l "$T/mode.ppm" | cut -c1-10), want -rw-------"
 fi
 
 # ---- errors ---------------------------------------------------------------
@@ -219,6 +320,16 @@ if "$HS" mesh scenes/wave_rgb565.scene -o "$T/wave.c" 2>"$T/err" &&
     ok "host_sim mesh writes C data that compiles"
 else
     bad "host_sim mesh: $(cat "$T/err")"
+fi
+# clang's -Wmissing-variable-declarations: NAME_mesh is declared before it
+# is defined (firmware projects build with it)
+if command -v clang >/dev/null 2>&1; then
+    if clang -std=c99 -pedantic -Wall -Wextra -Wmissing-variable-declarations -Werror \
+        -Iinclude -c "$T/wave.c" -o "$T/wave_clang.o" 2>"$T/err"; then
+        ok "host_sim mesh output compiles with clang -Wmissing-variable-declarations -Werror"
+    else
+        bad "host_sim mesh output with clang -Wmissing-variable-declarations: $(head -n 3 "$T/err")"
+    fi
 fi
 
 echo "$checks checks, $fails failed"
