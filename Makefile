@@ -1,6 +1,8 @@
 # fixlight - top-level build.
 #   make            build/libfixlight.a and build/host_sim
-#   make test       every test (unit, eval contract, accuracy budget, OSMesa)
+#   make check      the inner loop: unit tests, eval contract, accuracy budget (< 30 s)
+#   make test       every test (unit, eval contract, accuracy budget, OSMesa,
+#                   cores under QEMU, the panel VM, consumers, figures)
 #   make check-nofloat   prove the library has no floating point (every core)
 # Per-area rules live in mk/*.mk; each adds its test runners to TESTS.
 
@@ -49,6 +51,16 @@ include $(wildcard mk/*.mk)
 
 test: all $(TESTS)
 	@sh tests/run_all.sh $(TESTS)
+
+# The inner loop (under 30 s on 2 cores): the library's unit tests, the eval
+# contract, the accuracy budget, the bad-input table and the fuzz replays;
+# no cross builds, QEMU, OSMesa or VM.
+CHECK_TESTS = $(filter $(BUILD)/test_fixed $(BUILD)/test_state $(BUILD)/test_raster \
+                $(BUILD)/test_ref $(BUILD)/test_accuracy $(BUILD)/test_bad_input \
+                tests/test_bad_input.sh tests/test_eval.sh $(BUILD)/test_fuzz_%,$(TESTS))
+.PHONY: check
+check: all $(CHECK_TESTS)
+	@sh tests/run_all.sh $(CHECK_TESTS)
 
 # No float/double helper, libm symbol or FPU instruction in the library
 # built for Cortex-M0+ at -Os.
