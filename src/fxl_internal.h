@@ -144,4 +144,17 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s);
 /* cos(deg) for deg in Q16.16 degrees, 0..90, as Q2.30. */
 int32_t fxl_cos_deg_q30(fxl_fixed deg);
 
+/* fxl_shade_batch for a program with separate specular (the renderer's
+ * Gouraud vertex pass, src/fxl_shade.c): each vertex's primary colour
+ * (front, back) and secondary colour (front_sec, back_sec, alpha 0) apart,
+ * each clamped to [0, 1], as GL interpolates them before adding them per
+ * fragment; min(1, primary + secondary) is fxl_shade's colour. back and
+ * back_sec are both given or both NULL. FXL_ERR_ENUM for a program without
+ * separate specular; otherwise fxl_shade_batch's statuses. */
+fxl_status fxl_shade_batch_separate(const fxl_program *prog, size_t count,
+                                    const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                    const fxl_color *vcolors, fxl_color *front,
+                                    fxl_color *front_sec, fxl_color *back,
+                                    fxl_color *back_sec);
+
 #endif

@@ -53,9 +53,85 @@ static uint16_t col16(fxl_fixed c)
     return (uint16_t)(c < 0 ? 0 : c > 65535 ? 65535 : c);
 }
 
-static void vertex_pass(const fxl_raster *r, const fxl_program *prog,
+/* Two 16-bit values in one int32 without an implementation-defined
+ * conversion: (hi - 32768) 2^16 + lo is in [-2^31, 2^31 - 1], and its two's
+ * complement bits are hi ^ 0x8000 : lo. */
+static fxl_fixed pack16(uint16_t lo, uint16_t hi)
+{
+    return ((int32_t)hi - 32768) * 65536 + (int32_t)lo;
+}
+
+static void unpack16(fxl_fixed v, uint16_t *lo, uint16_t *hi)
+{
+    *lo = (uint16_t)((uint32_t)v & 0xffffu);
+    *hi = (uint16_t)(((uint32_t)v >> 16) ^ 0x8000u);
+}
+
+/* Eye position and clip position of mesh vertex i: the vertex pass's, and
+ * recomputed (the same bits) where the work array does not keep it. */
+static void eye_clip(const fxl_raster *r, const obj_ctx *oc, uint32_t i,
+                     fxl_vec3 *eye, fxl_fixed clip[4])
+{
+    fxl_vec4 e4, c4;
+
+    fxl_mat4_apply_point(&oc->o->modelview, &oc->o->mesh->positions[i], eye);
+    e4.x = eye->x;
+    e4.y = eye->y;
+    e4.z = eye->z;
+    e4.w = FXL_ONE;
+    fxl_mat4_apply(&r->cfg.projection, &e4, &c4);
+    clip[0] = c4.x;
+    clip[1] = c4.y;
+    clip[2] = c4.z;
+    clip[3] = c4.w;
+}
+
+/* Gouraud with separate specular: each vertex's primary and secondary
+ * colours, kept apart (GL interpolates them apart and adds them per
+ * fragment). col[0] and col[1] get the front primary and secondary colour;
+ * with separate4 the back ones go to clip[0..2] (after the outcode and the
+ * projection are done with them), batches of 4 so that the four colour
+ * sets fit the vertex pass's two arrays. */
+static void shade_separate(const fxl_tri_ctx *c, const fxl_program *prog,
+                           fxl_raster_vertex *wk, uint32_t n,
+                           const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                           const fxl_color *vc, fxl_color *front,
+                           fxl_color *back)
+{
+    uint32_t j0, j, h = c->separate4 ? SHADE_BATCH / 2 : SHADE_BATCH;
+
+    for (j0 = 0; j0 < n; j0 += h) {
+        uint32_t k = n - j0 < h ? n - j0 : h;
+        if (c->separate4)
+            fxl_shade_batch_separate(prog, k, pos + j0, nrm + j0,
+                                     vc ? vc + j0 : 0, front, front + h, back,
+                                     back + h);
+        else
+            fxl_shade_batch_separate(prog, k, pos + j0, nrm + j0,
+                                     vc ? vc + j0 : 0, front, back, 0, 0);
+        for (j = 0; j < k; j++) {
+            fxl_raster_vertex *v = &wk[j0 + j];
+            const fxl_color *fs = c->separate4 ? &front[h + j] : &back[j];
+            v->col[0][0] = col16(front[j].r);
+            v->col[0][1] = col16(front[j].g);
+            v->col[0][2] = col16(front[j].b);
+            v->col[1][0] = col16(fs->r);
+            v->col[1][1] = col16(fs->g);
+            v->col[1][2] = col16(fs->b);
+            if (c->separate4) {
+                const fxl_color *bp = &back[j], *bs = &back[h + j];
+                v->clip[0] = pack16(col16(bp->r), col16(bp->g));
+                v->clip[1] = pack16(col16(bp->b), col16(bs->r));
+                v->clip[2] = pack16(col16(bs->g), col16(bs->b));
+            }
+        }
+    }
+}
+
+static void vertex_pass(const fxl_tri_ctx *c, const fxl_program *prog,
                         const obj_ctx *oc)
 {
+    const fxl_raster *r = c->r;
     const fxl_mesh *m = oc->o->mesh;
     fxl_raster_vertex *wk = oc->o->work;
     int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
@@ -71,20 +147,9 @@ static void vertex_pass(const fxl_raster *r, const fxl_program *prog,
                                                        : SHADE_BATCH;
         for (j = 0; j < n; j++) {
             fxl_raster_vertex *v = &wk[i + j];
-            fxl_vec4 e4, c4;
             int32_t x, y, z;
 
-            fxl_mat4_apply_point(&oc->o->modelview, &m->positions[i + j],
-                                 &pos[j]);
-            e4.x = pos[j].x;
-            e4.y = pos[j].y;
-            e4.z = pos[j].z;
-            e4.w = FXL_ONE;
-            fxl_mat4_apply(&r->cfg.projection, &e4, &c4);
-            v->clip[0] = c4.x;
-            v->clip[1] = c4.y;
-            v->clip[2] = c4.z;
-            v->clip[3] = c4.w;
+            eye_clip(r, oc, i + j, &pos[j], v->clip);
             v->out = (uint8_t)fxl_clip_outcode(v->clip);
             v->pad = 0;
             v->sx = v->sy = 0;
@@ -100,6 +165,11 @@ static void vertex_pass(const fxl_raster *r, const fxl_program *prog,
         }
         if (!gouraud)
             continue;
+        if (c->separate) {
+            shade_separate(c, prog, &wk[i], n, pos, nrm,
+                           m->colors ? &m->colors[i] : 0, front, back);
+            continue;
+        }
         fxl_shade_batch(prog, n, pos, nrm, m->colors ? &m->colors[i] : 0,
                         front, back);
         for (j = 0; j < n; j++) {
@@ -198,18 +268,47 @@ static void flat_colors(const fxl_tri_ctx *c, const obj_ctx *oc,
     fxl_shade(c->prog, &cen, &fn, m->colors ? &vc : 0, &out[0], &out[1]);
 }
 
-/* The clip vertex of mesh vertex i with the shading mode's varyings. */
-static void make_cvert(const fxl_raster *r, const obj_ctx *oc, uint32_t i,
-                       fxl_cvert *cv)
+/* The Gouraud colours of work vertex w for face `back` with separate4:
+ * primary rgb, secondary rgb. */
+static void separate4_colors(const fxl_raster_vertex *w, int back,
+                             int32_t v[6])
 {
+    int k;
+
+    if (!back) {
+        for (k = 0; k < 3; k++) {
+            v[k] = w->col[0][k];
+            v[3 + k] = w->col[1][k];
+        }
+    } else {
+        uint16_t u[6];
+        for (k = 0; k < 3; k++)
+            unpack16(w->clip[k], &u[2 * k], &u[2 * k + 1]);
+        for (k = 0; k < 6; k++)
+            v[k] = u[k];
+    }
+}
+
+/* The clip vertex of mesh vertex i with the shading mode's varyings (with
+ * separate4: face `back`'s colours). */
+static void make_cvert(const fxl_tri_ctx *c, const obj_ctx *oc, uint32_t i,
+                       int back, fxl_cvert *cv)
+{
+    const fxl_raster *r = c->r;
     const fxl_mesh *m = oc->o->mesh;
     const fxl_raster_vertex *w = &oc->o->work[i];
     int k;
 
-    for (k = 0; k < 4; k++)
-        cv->clip[k] = w->clip[k];
     for (k = 0; k < FXL_RV_MAX; k++)
         cv->v[k] = 0;
+    if (c->separate4) {
+        fxl_vec3 e;
+        eye_clip(r, oc, i, &e, cv->clip);
+        separate4_colors(w, back, cv->v);
+        return;
+    }
+    for (k = 0; k < 4; k++)
+        cv->clip[k] = w->clip[k];
     if (r->cfg.shading == FXL_SHADE_GOURAUD) {
         for (k = 0; k < 3; k++) {
             cv->v[k] = w->col[0][k];
@@ -255,6 +354,20 @@ static int front(const fxl_raster_vertex *a, const fxl_raster_vertex *b,
     return area < 0;
 }
 
+/* Whether the projected convex polygon s[0..n-1] faces away (its doubled
+ * area, a sum of products below 2^39 each, is positive: y grows downwards,
+ * see fxl_raster_triangle). */
+static int polygon_back(const fxl_svert *s, int n)
+{
+    int64_t area = 0;
+    int k;
+
+    for (k = 1; k + 1 < n; k++)
+        area += ((int64_t)s[k].x - s[0].x) * ((int64_t)s[k + 1].y - s[0].y) -
+                ((int64_t)s[k].y - s[0].y) * ((int64_t)s[k + 1].x - s[0].x);
+    return area > 0;
+}
+
 /* A triangle that survived the band loop's trivial rejection: clipped if
  * needed, coloured, rasterised. */
 static void draw_triangle(fxl_tri_ctx *c, const obj_ctx *oc,
@@ -279,13 +392,16 @@ static void draw_triangle(fxl_tri_ctx *c, const obj_ctx *oc,
             s[k].y = v->sy;
             s[k].z = v->sz;
             s[k].w = v->clip[3];
-            if (r->cfg.shading == FXL_SHADE_GOURAUD) {
+            if (c->separate4) {
+                separate4_colors(v, !front(&w[idx[0]], &w[idx[1]], &w[idx[2]]),
+                                 s[k].v);
+            } else if (r->cfg.shading == FXL_SHADE_GOURAUD) {
                 for (j = 0; j < 3; j++) {
                     s[k].v[j] = v->col[0][j];
                     s[k].v[3 + j] = v->col[1][j];
                 }
             } else if (r->cfg.shading == FXL_SHADE_PIXEL) {
-                make_cvert(r, oc, idx[k], &poly[k]);
+                make_cvert(c, oc, idx[k], 0, &poly[k]);
                 for (j = 0; j < c->nv; j++)
                     s[k].v[j] = poly[k].v[j];
             }
@@ -294,10 +410,19 @@ static void draw_triangle(fxl_tri_ctx *c, const obj_ctx *oc,
         return;
     }
     for (k = 0; k < 3; k++)
-        make_cvert(r, oc, idx[k], &poly[k]);
+        make_cvert(c, oc, idx[k], 0, &poly[k]);
     n = fxl_clip_polygon(poly, 3, o0 | o1 | o2, c->nv, tmp);
     for (k = 0; k < n; k++)
         to_svert(r, &poly[k], c->nv, &s[k]);
+    if (c->separate4 && n >= 3 && polygon_back(s, n)) {
+        /* back-facing: the same clip with the back colours (the same
+         * geometry, so the same points) */
+        for (k = 0; k < 3; k++)
+            make_cvert(c, oc, idx[k], 1, &poly[k]);
+        n = fxl_clip_polygon(poly, 3, o0 | o1 | o2, c->nv, tmp);
+        for (k = 0; k < n; k++)
+            to_svert(r, &poly[k], c->nv, &s[k]);
+    }
     /* a convex polygon as a fan; facing is the same for every piece */
     for (k = 1; k + 1 < n; k++)
         fxl_raster_triangle(c, &s[0], &s[k], &s[k + 1]);
@@ -335,11 +460,15 @@ int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
     c.nv = r->cfg.shading == FXL_SHADE_GOURAUD ? 6
            : r->cfg.shading == FXL_SHADE_PIXEL ? 9
                                                : 0;
+    c.separate = r->cfg.shading == FXL_SHADE_GOURAUD &&
+                 (prog->flags & FXL_PG_SEPARATE) != 0;
+    c.separate4 = c.separate && (prog->flags & FXL_PG_TWO_SIDE) != 0 &&
+                  !r->cfg.cull;
     for (o = 0; o < count; o++) {
         obj_ctx oc;
         oc.o = &objects[o];
         fxl_mat4_normal_matrix(&objects[o].modelview, &oc.normal);
-        vertex_pass(r, prog, &oc);
+        vertex_pass(&c, prog, &oc);
     }
 
     /* the runs' row ranges (empty: lo > hi; a clipped triangle: every row) */

@@ -56,6 +56,14 @@ typedef struct {
     int nv;                   /* varyings to interpolate */
     fxl_color flat[2];        /* FXL_SHADE_FLAT: front, back colour */
     int has_vcolor;           /* per-pixel: v[6..8] is a vertex colour */
+    /* Gouraud with separate specular (FXL_PG_SEPARATE): the varyings are
+     * the triangle's face's primary (v[0..2]) and secondary (v[3..5])
+     * colours, added per pixel */
+    int separate;
+    /* ... and both faces drawn with different colours (two-sided program,
+     * cull 0): the work array keeps the back colours in clip[0..2] (see
+     * fxl_raster.c, pack16) and the clip position is recomputed */
+    int separate4;
 } fxl_tri_ctx;
 
 /* Outcode of a clip-space position. */

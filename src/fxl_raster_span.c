@@ -167,7 +167,8 @@ static int64_t ceil_div_e(int64_t a, int64_t b)
     return -floor_div_e(-a, b);
 }
 
-/* d / n for n in 1..FXL_RASTER_SEG (a shift for a full segment). */
+/* d / n for n in 2..FXL_RASTER_SEG (a shift for a full segment); |d| <
+ * 2^32, so the quotient fits int32. */
 static int32_t seg_step(int64_t d, int n)
 {
     if (d >= -(int64_t)0x7fffffff && d <= (int64_t)0x7fffffff) {
@@ -318,9 +319,23 @@ static void shade_pixel(const fxl_tri_ctx *c, int back, const int32_t *val,
     if (r->cfg.shading == FXL_SHADE_FLAT) {
         *col = c->flat[back];
     } else if (r->cfg.shading == FXL_SHADE_GOURAUD) {
-        col->r = val[0];
-        col->g = val[1];
-        col->b = val[2];
+        if (c->separate) {
+            /* GL's colour sum: the interpolated primary and secondary
+             * colours, each in [0, 1], added and clamped per pixel */
+            int k;
+            fxl_fixed *o = &col->r;
+            for (k = 0; k < 3; k++) {
+                fxl_fixed p = val[k] < 0 ? 0 : val[k] > FXL_ONE ? FXL_ONE : val[k];
+                fxl_fixed q = val[3 + k] < 0 ? 0
+                              : val[3 + k] > FXL_ONE ? FXL_ONE
+                                                     : val[3 + k];
+                o[k] = p + q > FXL_ONE ? FXL_ONE : p + q;
+            }
+        } else {
+            col->r = val[0];
+            col->g = val[1];
+            col->b = val[2];
+        }
     } else {
         fxl_vec3 p, n;
         fxl_color vc, f, b;
@@ -462,7 +477,7 @@ static void draw_span(const fxl_tri_ctx *c, const tri *t, int back, int py,
     int32_t cur[FXL_RV_MAX], end[FXL_RV_MAX], step[FXL_RV_MAX];
     int x, k, nv = t->n;
     int fast565 = r->cfg.shading == FXL_SHADE_GOURAUD &&
-                  r->cfg.format == FXL_PIXEL_RGB565;
+                  r->cfg.format == FXL_PIXEL_RGB565 && !c->separate;
     const uint8_t *bay = fxl_bayer4[py & 3];
     int dither = r->cfg.dither;
     int32_t ge1 = 0, ge2 = 0, gs1 = 0, gs2 = 0; /* g16: edge values, steps */
@@ -514,9 +529,18 @@ static void draw_span(const fxl_tri_ctx *c, const tri *t, int back, int py,
                        end);
             else
                 vary_at(t, bs, x + n - lo, end);
-            for (k = 0; k < nv; k++)
-                step[k] = seg_step((int64_t)end[k] - cur[k], n);
         }
+        /* Invariant of the per-pixel step: cur and end are int32 (vary_at
+         * saturates every perspective point), and a step is only taken
+         * between two points, n >= 2 pixels apart: |step| = |end - cur| / n
+         * <= (2^32 - 1) / 2 < 2^31, and cur + j step for j = 0..n lies
+         * between cur and end, so `cur += step` never leaves int32. With
+         * n <= 1 no step is needed (one pixel at cur, then cur = end, or
+         * the span's last pixel): step 0. Stepping past the last point
+         * with the previous segment's step overflowed on saturated eye
+         * coordinates (issue 16, item 3). */
+        for (k = 0; k < nv; k++)
+            step[k] = n >= 2 ? seg_step((int64_t)end[k] - cur[k], n) : 0;
         cnt = n > 0 ? n : 1;
         if (fast565) {
             uint16_t *pix = (uint16_t *)r->pixels;
@@ -672,12 +696,14 @@ void fxl_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
     t.n = c->nv;
     t.small = 0;
     if (r->cfg.shading == FXL_SHADE_GOURAUD) {
-        t.off = back ? 3 : 0;
-        t.n = 3;
+        /* the face's colour, or with separate specular the face's primary
+         * and secondary colours (fxl_raster.c chose the face) */
+        t.off = c->separate ? 0 : back ? 3 : 0;
+        t.n = c->separate ? 6 : 3;
         t.small = 1;
         for (k = 0; k < 3; k++) {
             int j;
-            for (j = 0; j < 3; j++) {
+            for (j = 0; j < t.n; j++) {
                 int32_t q = t.v[k]->v[t.off + j];
                 if (q <= -65536 || q >= 65536)
                     t.small = 0;
@@ -689,7 +715,7 @@ void fxl_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
 
     /* vary_g: colours in 0..65535 (differences below 2^16) */
     t.g16 = t.small && t.g32 && nonneg &&
-            r->cfg.shading == FXL_SHADE_GOURAUD;
+            r->cfg.shading == FXL_SHADE_GOURAUD && !c->separate;
     if (t.g16) {
         /* vary_g only needs rw_k proportional to 1 / w_k: the products of
          * the other two w (below 2^62), cut to at most 2^30 together, no

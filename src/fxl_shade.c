@@ -261,8 +261,13 @@ static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *e
 }
 
 /* One light's contribution to both faces. n: unit normal (Q2.30, or zero),
- * eye: unit vector to the eye (local viewer) or NULL, v: vertex position. */
-static void shade_light(const fxl_program *p, const fxl_program_light *pl,
+ * eye: unit vector to the eye (local viewer) or NULL, v: vertex position.
+ * Inlined into shade_vertex's loop as before (accumulate() has two callers
+ * since fxl_shade_batch_separate). */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((always_inline))
+#endif
+static inline void shade_light(const fxl_program *p, const fxl_program_light *pl,
                         const int32_t n[3], const int32_t *eye, const fxl_vec3 *v,
                         shade_acc *a)
 {
@@ -410,8 +415,12 @@ static void finish(const fxl_program *p, shade_acc *a, unsigned f, const fxl_col
                 prim += (int64_t)vcc[c] * 65536;
         }
         if (fl & FXL_PG_SEPARATE) {
-            fxl_fixed s = clamp_out(prim) + clamp_out(sec);
+            fxl_fixed pc = clamp_out(prim), sc = clamp_out(sec);
+            fxl_fixed s = pc + sc;
             o[c] = s > FXL_ONE ? FXL_ONE : s;
+            /* both kept (Q16.16 in [0, 1]) for fxl_shade_batch_separate */
+            acc[FXL_ACC_PRIMARY][c] = pc;
+            acc[FXL_ACC_SECONDARY][c] = sc;
         } else {
             o[c] = clamp_out(prim);
         }
@@ -498,10 +507,14 @@ static int shade_simple(const fxl_program *p, const fxl_vec3 *pos, const fxl_vec
     return 1;
 }
 
-static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_vec3 *nrm,
-                         const fxl_color *vc, fxl_color *front, fxl_color *back)
+/* The light sums of one vertex, both faces (shade_vertex's first half;
+ * inlined into each caller, so shade_vertex's code is as before). */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((always_inline))
+#endif
+static inline void accumulate(const fxl_program *p, const fxl_vec3 *pos,
+                              const fxl_vec3 *nrm, shade_acc *a)
 {
-    shade_acc a;
     int32_t n[3], eye[3];
     const int32_t *eyep = 0;
     unsigned i, f, g, faces = (p->flags & FXL_PG_TWO_SIDE) ? 2 : 1;
@@ -511,9 +524,9 @@ static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_ve
         eye_vector(pos, eye);
         eyep = eye;
     }
-    a.any_big = 0;
+    a->any_big = 0;
     for (f = 0; f < faces; f++) {
-        acc3 *acc = a.acc[f];
+        acc3 *acc = a->acc[f];
         acc[FXL_ACC_PRIMARY][0] = p->base[f][0];
         acc[FXL_ACC_PRIMARY][1] = p->base[f][1];
         acc[FXL_ACC_PRIMARY][2] = p->base[f][2];
@@ -526,7 +539,16 @@ static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_ve
         }
     }
     for (i = 0; i < p->nlights; i++)
-        shade_light(p, &p->light[i], n, eyep, pos, &a);
+        shade_light(p, &p->light[i], n, eyep, pos, a);
+}
+
+static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                         const fxl_color *vc, fxl_color *front, fxl_color *back)
+{
+    shade_acc a;
+    unsigned faces = (p->flags & FXL_PG_TWO_SIDE) ? 2 : 1;
+
+    accumulate(p, pos, nrm, &a);
     if (!a.any_big && (p->flags & FXL_PG_SIMPLE_OUT)) {
         finish_simple(p, a.acc[0], 0, front);
         if (back && faces == 2)
@@ -583,5 +605,50 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
     for (i = 0; i < count; i++)
         light_vertex(prog, positions ? &positions[i] : 0, &normals[i],
                      vcolors ? &vcolors[i] : 0, &front[i], back ? &back[i] : 0);
+    return FXL_OK;
+}
+
+fxl_status fxl_shade_batch_separate(const fxl_program *prog, size_t count,
+                                    const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                    const fxl_color *vcolors, fxl_color *front,
+                                    fxl_color *front_sec, fxl_color *back,
+                                    fxl_color *back_sec)
+{
+    size_t i;
+    unsigned f, c, faces;
+    if (!prog || !normals || !front || !front_sec || !back != !back_sec)
+        return FXL_ERR_NULL;
+    if (!fxl_program_ok(prog))
+        return FXL_ERR_PROGRAM;
+    if (!positions && (prog->flags & FXL_PG_NEED_POS))
+        return FXL_ERR_NULL;
+    if (!(prog->flags & FXL_PG_SEPARATE))
+        return FXL_ERR_ENUM;
+    /* separate specular: never the simple paths (two accumulator groups),
+     * always finish(), which leaves each face's clamped primary and
+     * secondary colours in its accumulators */
+    faces = (prog->flags & FXL_PG_TWO_SIDE) ? 2 : 1;
+    for (i = 0; i < count; i++) {
+        shade_acc a;
+        fxl_color *pr[2], *se[2];
+        pr[0] = &front[i];
+        se[0] = &front_sec[i];
+        pr[1] = back ? &back[i] : 0;
+        se[1] = back ? &back_sec[i] : 0;
+        accumulate(prog, positions ? &positions[i] : 0, &normals[i], &a);
+        for (f = 0; f < faces && pr[f]; f++) {
+            fxl_fixed *po = &pr[f]->r, *so = &se[f]->r;
+            finish(prog, &a, f, vcolors ? &vcolors[i] : 0, pr[f]);
+            for (c = 0; c < 3; c++) {
+                po[c] = (fxl_fixed)a.acc[f][FXL_ACC_PRIMARY][c];
+                so[c] = (fxl_fixed)a.acc[f][FXL_ACC_SECONDARY][c];
+            }
+            se[f]->a = 0;
+        }
+        if (back && faces == 1) {
+            *pr[1] = *pr[0];
+            *se[1] = *se[0];
+        }
+    }
     return FXL_OK;
 }

@@ -692,6 +692,134 @@ static void test_shading_modes(void **state)
     free(f.rgb);
 }
 
+/* Issue 16, item 3: a cube of edge 30000 scaled by 2.5 around the eye
+ * (eye coordinates saturate at +-32768), per-pixel shading, cull 0: the
+ * per-pixel step of the eye position overflowed int32 (UBSan: `make
+ * sanitize`), in every band height. */
+static void test_saturated_eye_coordinates(void **state)
+{
+    host_mesh hm;
+    fxl_mesh m;
+    fxl_raster_object o;
+    fxl_raster_config c;
+    fxl_program pg = lit_program(1, 1);
+    int mode, bh, fmt;
+
+    (void)state;
+    memset(&hm, 0, sizeof hm);
+    assert_int_equal(mesh_cube(&hm, 30000), 0);
+    memset(&m, 0, sizeof m);
+    m.positions = hm.pos;
+    m.normals = hm.nrm;
+    m.indices = hm.idx;
+    m.vertex_count = hm.nv;
+    m.triangle_count = hm.nt;
+    o.mesh = &m;
+    o.work = malloc(m.vertex_count * sizeof *o.work);
+    assert_non_null(o.work);
+    fxl_mat4_identity(&o.modelview);
+    o.modelview.m[0][0] = o.modelview.m[1][1] = o.modelview.m[2][2] = FXL_C(2.5);
+    o.modelview.m[2][3] = FXL_INT(-5);
+    for (mode = 0; mode < 3; mode++)
+        for (fmt = 0; fmt < 2; fmt++)
+            for (bh = 1; bh <= H; bh += H - 1) {
+                frame f;
+                base_config(&c, W, H, bh);
+                c.shading = (fxl_shading)mode;
+                c.format = fmt ? FXL_PIXEL_RGB565 : FXL_PIXEL_RGB888;
+                c.cull = 0;
+                perspective(&c.projection, W, H, 40, 0.5, 100);
+                assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+                free(f.rgb);
+            }
+    free(o.work);
+    mesh_free(&hm);
+}
+
+/* Issue 16, item 6: Gouraud with separate specular interpolates each
+ * vertex's primary and secondary colour apart and adds them per pixel (GL
+ * 2.1, 3.9), instead of interpolating the per-vertex sum min(1, P + S).
+ * Emission 0.6 (the primary colour everywhere), a full specular at vertex
+ * 0 only (normal along the half vector; the others' normals 60 degrees
+ * off, 0.5^20 of it): at barycentric b0 the pixel is min(1, 0.6 + b0), where
+ * the per-vertex sums would give 0.6 + 0.4 b0. The vertex colours P_k and
+ * S_k come from fxl_shade of two programs with one term each. */
+static void test_separate_specular(void **state)
+{
+    fxl_vec3 pos[3], nrm[3];
+    uint16_t idx[3] = {0, 2, 1};
+    fxl_mesh m = {pos, nrm, NULL, idx, 3, 1};
+    fxl_raster_vertex work[3];
+    fxl_raster_object o;
+    fxl_raster_config c;
+    fxl_program pg, prim, sec;
+    fxl_fixed zero[4] = {0, 0, 0, FXL_ONE}, emi[4] = {FXL_C(0.6), FXL_C(0.6), FXL_C(0.6), FXL_ONE};
+    fxl_fixed one[4] = {FXL_ONE, FXL_ONE, FXL_ONE, FXL_ONE};
+    double vx[3] = {-1 + 9.0 / W, -1 + 119.0 / W, -1 + 63.0 / W};
+    double vy[3] = {1 - 9.0 / H, 1 - 9.0 / H, 1 - 87.0 / H};
+    static const int pts[5][2] = {{31, 17}, {20, 10}, {40, 12}, {31, 30}, {12, 7}};
+    int k, q, pass, fmt;
+    fxl_color pc[3], sc[3];
+
+    (void)state;
+    for (pass = 0; pass < 3; pass++) {
+        fxl_state st;
+        assert_int_equal(fxl_state_init(&st), FXL_OK);
+        assert_int_equal(fxl_light_enable(&st, 0, 1), FXL_OK);
+        assert_int_equal(fxl_materialv(&st, FXL_FRONT_AND_BACK, FXL_AMBIENT, zero), FXL_OK);
+        assert_int_equal(fxl_materialv(&st, FXL_FRONT_AND_BACK, FXL_DIFFUSE, zero), FXL_OK);
+        assert_int_equal(fxl_materialf(&st, FXL_FRONT_AND_BACK, FXL_SHININESS, FXL_INT(20)), FXL_OK);
+        if (pass != 2)
+            assert_int_equal(fxl_materialv(&st, FXL_FRONT_AND_BACK, FXL_EMISSION, emi), FXL_OK);
+        if (pass != 1)
+            assert_int_equal(fxl_materialv(&st, FXL_FRONT_AND_BACK, FXL_SPECULAR, one), FXL_OK);
+        if (pass == 0)
+            assert_int_equal(fxl_light_modeli(&st, FXL_LIGHT_MODEL_COLOR_CONTROL,
+                                              FXL_SEPARATE_SPECULAR_COLOR), FXL_OK);
+        assert_int_equal(fxl_compile(&st, pass == 0 ? &pg : pass == 1 ? &prim : &sec), FXL_OK);
+    }
+    for (k = 0; k < 3; k++)
+        pos[k] = v3(vx[k], vy[k], -2);
+    nrm[0] = v3(0, 0, 1);
+    nrm[1] = v3(0.866, 0, 0.5);
+    nrm[2] = v3(0, -0.866, 0.5);
+    for (k = 0; k < 3; k++) {
+        assert_int_equal(fxl_shade(&prim, &pos[k], &nrm[k], NULL, &pc[k], NULL), FXL_OK);
+        assert_int_equal(fxl_shade(&sec, &pos[k], &nrm[k], NULL, &sc[k], NULL), FXL_OK);
+    }
+    assert_true(sc[0].g > FXL_C(0.99) && sc[1].g < FXL_C(0.01) && sc[2].g < FXL_C(0.01));
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    for (fmt = 0; fmt < 2; fmt++) {
+        frame f;
+        base_config(&c, W, H, 8);
+        c.projection.m[2][3] = FXL_INT(2);
+        c.format = fmt ? FXL_PIXEL_RGB565 : FXL_PIXEL_RGB888;
+        assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+        double worst_old = 0;
+        for (q = 0; q < 5; q++) {
+            double l[3], e = 0, old = 0, ps = 0, ss = 0;
+            const uint8_t *p = px(&f, pts[q][0], pts[q][1]);
+            bary(vx, vy, pts[q][0], pts[q][1], l);
+            for (k = 0; k < 3; k++) {
+                double a = pc[k].g / 65536.0, b = sc[k].g / 65536.0;
+                ps += l[k] * a;
+                ss += l[k] * b;
+                old += l[k] * (a + b > 1 ? 1 : a + b);
+            }
+            e = ps + ss > 1 ? 1 : ps + ss;
+            /* RGB565 green: 6 bits, widened by the test's collect() */
+            assert_true(fabs(p[1] - e * 255.0) <= (fmt ? 5.0 : 1.0));
+            if (fabs(old - e) > worst_old)
+                worst_old = fabs(old - e);
+        }
+        /* and the sums' interpolation is far off at these points */
+        assert_true(worst_old * 255.0 >= 40.0);
+        free(f.rgb);
+    }
+}
+
 static void test_matrices(void **state)
 {
     fxl_mat4 a, b, n;
@@ -743,6 +871,8 @@ int main(void)
         cmocka_unit_test(test_flush_abort),
         cmocka_unit_test(test_rgb565_and_dither),
         cmocka_unit_test(test_shading_modes),
+        cmocka_unit_test(test_saturated_eye_coordinates),
+        cmocka_unit_test(test_separate_specular),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -125,7 +125,10 @@ typedef struct {
     uint16_t sz;        /**< depth 0..65535 (when out == 0) */
     uint8_t out;        /**< clip planes the vertex is outside of (bits) */
     uint8_t pad;        /**< padding */
-    uint16_t col[2][3]; /**< Gouraud: lit front / back colour, 0..65535 */
+    /** Gouraud: lit front / back colour, 0..65535; with separate specular
+     * the front primary / secondary colour (and, for a two-sided program
+     * drawn with cull 0, the back pair packed in clip[0..2]) */
+    uint16_t col[2][3];
 } fxl_raster_vertex;
 
 /** One mesh placed in the scene. */
