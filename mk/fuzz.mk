@@ -7,12 +7,13 @@
 #                                 tests/fuzz/corpus/TARGET without libFuzzer
 # Targets: tests/fuzz/fuzz_parse.c (scene + samples parser) and
 # tests/fuzz/fuzz_light.c (states through the public API, shading, the
-# accuracy budget), tests/fuzz/fuzz_obj.c (the OBJ loader).
+# accuracy budget), tests/fuzz/fuzz_obj.c (the OBJ loader),
+# tests/fuzz/fuzz_raster.c (the renderer through its public API).
 # docs/fuzzing.md explains the checks and how a finding
 # becomes a regression input.
 # Needs clang's runtime (Debian: libclang-rt-14-dev, in tools/install-deps.sh).
 
-FUZZ_TARGETS := parse light obj
+FUZZ_TARGETS := parse light obj raster
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
 # FUZZ_RUNS=N: a fixed number of inputs per target from a fixed seed
@@ -35,6 +36,7 @@ FUZZ_COMMON := $(LIB_SRC) host_sim/scene.c host_sim/scene_fxl.c
 FUZZ_SRC_parse := tests/fuzz/fuzz_parse.c host_sim/scene_parse.c
 FUZZ_SRC_light := tests/fuzz/fuzz_light.c tests/fxl_scene.c tests/ref_lighting.c
 FUZZ_SRC_obj := tests/fuzz/fuzz_obj.c host_sim/obj_load.c host_sim/mesh.c host_sim/scene_parse.c
+FUZZ_SRC_raster := tests/fuzz/fuzz_raster.c
 FUZZ_HDR := $(LIB_HDR) $(HOST_HDR) tests/fxl_scene.h tests/ref_lighting.h
 
 # Each target is built from its own FUZZ_SRC_TARGET (its harness first) and
@@ -51,7 +53,7 @@ $(BUILD)/test_fuzz_%: tests/fuzz/replay.c $$(FUZZ_SRC_$$*) $(FUZZ_HDR) $(LIB) | 
 	$(CC) $(HOST_CFLAGS) -DREPLAY_DIRS='"tests/fuzz/regressions/$*:tests/fuzz/corpus/$*"' \
 	    tests/fuzz/replay.c $(FUZZ_SRC_$*) host_sim/scene.c host_sim/scene_fxl.c $(LIB) $(HOST_LIBS) -o $@
 
-TESTS += $(BUILD)/test_fuzz_parse $(BUILD)/test_fuzz_light $(BUILD)/test_fuzz_obj
+TESTS += $(BUILD)/test_fuzz_parse $(BUILD)/test_fuzz_light $(BUILD)/test_fuzz_obj $(BUILD)/test_fuzz_raster
 
 .PHONY: fuzz fuzz-build
 fuzz-build: $(addprefix $(FUZZ_BUILD)/fuzz_,$(FUZZ_TARGETS))

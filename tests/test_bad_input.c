@@ -11,6 +11,7 @@
  */
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fixlight/fixlight.h"
@@ -293,6 +294,128 @@ static void raster(void)
     CHECK(flushes == 0, "a refused fxl_raster_draw flushed %d bands", flushes);
 }
 
+/* The renderer at its edges (issue 16, item 3; run sanitized by `make
+ * sanitize`, where any overflow is a failure): each row a projection and a
+ * model matrix, drawn at every shading mode, both formats, cull 0 and 1,
+ * viewports from 1 x 1 to 4096 wide or high, band heights 1 and the whole
+ * frame. Every row must return 0 with every band flushed once. */
+static int bands_seen, band_error, next_line;
+static int band_check(void *user, int x0, int y0, int x1, int y1,
+                      const void *pixels)
+{
+    const int *wh = user; /* width, height, band height */
+    int want_y1 = y0 + wh[2] - 1 < wh[1] - 1 ? y0 + wh[2] - 1 : wh[1] - 1;
+    (void)pixels;
+    if (x0 != 0 || x1 != wh[0] - 1 || y0 != next_line || y1 != want_y1)
+        band_error = 1;
+    next_line = y1 + 1;
+    bands_seen++;
+    return 0;
+}
+
+static void raster_edges(void)
+{
+    enum { NV = 7 };
+    static const struct { const char *what; fxl_fixed model_scale, proj_w, proj_xy, tz; } rows[] = {
+        { "identity", FXL_ONE, FXL_ONE, FXL_ONE, 0 },
+        { "huge model scale", FXL_FIXED_MAX, FXL_ONE, FXL_ONE, 0 },
+        { "model scale 2.5 around the eye", FXL_INT(2) + FXL_HALF, FXL_ONE, FXL_ONE, FXL_INT(-5) },
+        { "tiny model scale", 1, FXL_ONE, FXL_ONE, FXL_INT(-3) },
+        { "huge projection", FXL_ONE, FXL_FIXED_MAX, FXL_FIXED_MAX, FXL_INT(-2) },
+        { "tiny w", FXL_ONE, 1, FXL_ONE, FXL_INT(-1) },
+        { "negative w", FXL_ONE, FXL_FIXED_MIN, FXL_ONE, FXL_INT(-1) },
+        { "huge xy, tiny w", FXL_INT(30000), 1, FXL_FIXED_MAX, 0 },
+    };
+    static const int sizes[][2] = { { 1, 1 }, { 4096, 2 }, { 2, 4096 }, { 37, 23 } };
+    /* a huge triangle through the eye, a degenerate one, a needle, a
+     * saturating one */
+    static const fxl_vec3 pos[NV] = {
+        { FXL_FIXED_MIN, FXL_FIXED_MIN, FXL_FIXED_MAX }, { FXL_FIXED_MAX, 0, FXL_FIXED_MIN },
+        { 0, FXL_FIXED_MAX, -FXL_ONE }, { FXL_ONE, FXL_ONE, -FXL_ONE },
+        { 1, 0, -FXL_ONE }, { -FXL_ONE, FXL_ONE, -FXL_ONE }, { FXL_INT(30000), -FXL_INT(30000), -FXL_INT(2) } };
+    static const fxl_vec3 nrm[NV] = {
+        { 0, 0, FXL_ONE }, { FXL_FIXED_MAX, FXL_FIXED_MAX, FXL_FIXED_MAX }, { 0, 0, 0 },
+        { FXL_FIXED_MIN, 0, 1 }, { 0, FXL_ONE, 0 }, { 1, 1, 1 }, { 0, 0, -FXL_ONE } };
+    static const fxl_color col[NV] = {
+        { FXL_FIXED_MAX, 0, FXL_FIXED_MIN, FXL_ONE }, { 0, 0, 0, 0 }, { FXL_ONE, FXL_ONE, FXL_ONE, FXL_ONE },
+        { FXL_FIXED_MIN, FXL_FIXED_MIN, FXL_FIXED_MIN, 0 }, { 1, 2, 3, 4 }, { FXL_HALF, FXL_HALF, 0, 0 },
+        { FXL_FIXED_MAX, FXL_FIXED_MAX, FXL_FIXED_MAX, FXL_FIXED_MAX } };
+    static const uint16_t idx[] = { 0, 1, 2, 2, 1, 0, 3, 3, 4, 3, 4, 5, 0, 3, 6, 6, 5, 1, 4, 5, 6 };
+    static fxl_raster_vertex work[NV];
+    fxl_mesh mesh = { pos, nrm, col, idx, NV, sizeof idx / sizeof idx[0] / 3 };
+    fxl_raster_object obj;
+    fxl_program pg;
+    size_t row, sz;
+    int sep;
+
+    for (sep = 0; sep < 2; sep++) {
+        fxl_fixed spec[4] = { FXL_ONE, FXL_ONE, FXL_ONE, FXL_ONE };
+        fxl_fixed lpos[4] = { FXL_ONE, FXL_ONE, FXL_ONE, FXL_ONE };
+        fxl_state_init(&st);
+        fxl_light_enable(&st, 0, 1);
+        fxl_lightv(&st, 0, FXL_POSITION, lpos);
+        fxl_materialv(&st, FXL_FRONT_AND_BACK, FXL_SPECULAR, spec);
+        fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, 1);
+        fxl_light_modeli(&st, FXL_LIGHT_MODEL_LOCAL_VIEWER, 1);
+        fxl_light_modeli(&st, FXL_LIGHT_MODEL_COLOR_CONTROL, sep);
+        fxl_color_material(&st, FXL_FRONT, FXL_AMBIENT_AND_DIFFUSE);
+        CHECK(fxl_compile(&st, &pg) == FXL_OK, "compile");
+        for (row = 0; row < sizeof rows / sizeof rows[0]; row++)
+            for (sz = 0; sz < sizeof sizes / sizeof sizes[0]; sz++) {
+                int w = sizes[sz][0], h = sizes[sz][1], mode, bh, cull, fmt;
+                size_t px = (size_t)w * (size_t)h;
+                uint8_t *pixels = malloc(3 * px);
+                uint16_t *depth = malloc(2 * px);
+                if (pixels == NULL || depth == NULL) {
+                    CHECK(0, "out of memory");
+                    free(pixels);
+                    free(depth);
+                    return;
+                }
+                for (mode = 0; mode < 3; mode++)
+                    for (fmt = 0; fmt < 2; fmt++)
+                        for (cull = 0; cull < 2; cull++)
+                            for (bh = 1; bh <= h; bh = bh == h ? h + 1 : h) {
+                                fxl_raster r;
+                                fxl_raster_config cfg;
+                                int wh[3], rc;
+                                memset(&cfg, 0, sizeof cfg);
+                                cfg.width = w;
+                                cfg.height = h;
+                                cfg.band_height = bh;
+                                cfg.format = fmt ? FXL_PIXEL_RGB565 : FXL_PIXEL_RGB888;
+                                cfg.shading = (fxl_shading)mode;
+                                cfg.cull = cull;
+                                cfg.dither = 1;
+                                fxl_mat4_identity(&cfg.projection);
+                                cfg.projection.m[0][0] = rows[row].proj_xy;
+                                cfg.projection.m[1][1] = rows[row].proj_xy;
+                                cfg.projection.m[3][2] = -rows[row].proj_w;
+                                cfg.projection.m[3][3] = 0;
+                                fxl_mat4_identity(&obj.modelview);
+                                obj.modelview.m[0][0] = obj.modelview.m[1][1] =
+                                    obj.modelview.m[2][2] = rows[row].model_scale;
+                                obj.modelview.m[2][3] = rows[row].tz;
+                                obj.mesh = &mesh;
+                                obj.work = work;
+                                CHECK(fxl_raster_init(&r, &cfg, pixels, depth) == FXL_OK, "init");
+                                wh[0] = w;
+                                wh[1] = h;
+                                wh[2] = bh;
+                                bands_seen = band_error = next_line = 0;
+                                rc = fxl_raster_draw(&r, &pg, &obj, 1, band_check, wh);
+                                CHECK(rc == 0 && !band_error && next_line == h &&
+                                          bands_seen == (h + bh - 1) / bh,
+                                      "raster edge '%s' %dx%d band %d mode %d fmt %d cull %d sep %d: "
+                                      "rc %d, %d bands%s", rows[row].what, w, h, bh, mode, fmt, cull,
+                                      sep, rc, bands_seen, band_error ? ", a wrong band" : "");
+                            }
+                free(pixels);
+                free(depth);
+            }
+    }
+}
+
 int main(void)
 {
     fxl_state_init(&st);
@@ -300,6 +423,7 @@ int main(void)
     q16_edge();
     compile_and_shade();
     raster();
+    raster_edges();
     printf("test_bad_input: %d checks, %d failed\n", checks, fails);
     return fails != 0;
 }
