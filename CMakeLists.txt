@@ -10,7 +10,7 @@
 # file registers the component and stops (the dual-use pattern); pico-sdk
 # projects use add_subdirectory() and link `fixlight`. Of these, the host
 # build, a Cortex-M cross build, add_subdirectory, FetchContent and
-# find_package are tested (tests/test_consumers.sh); ESP-IDF and pico-sdk
+# find_package are tested (tests/system/test_consumers.sh); ESP-IDF and pico-sdk
 # are not (neither SDK is packaged for Debian).
 cmake_minimum_required(VERSION 3.13)
 

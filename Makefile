@@ -16,16 +16,24 @@ OPT     ?= -O2
 WARN    := -std=c99 -pedantic -Wall -Wextra -Werror -Wundef -Wshadow
 CFLAGS  ?=
 LIB_CFLAGS  = $(WARN) $(OPT) -Iinclude $(MCU_CFLAGS) $(CFLAGS)
-HOST_CFLAGS = -std=c11 -Wall -Wextra -Werror $(OPT) -g -Iinclude -Ihost_sim -Itests -D_POSIX_C_SOURCE=200809L $(CFLAGS)
+HOST_CFLAGS = -std=c11 -Wall -Wextra -Werror $(OPT) -g -Iinclude -Ihost_sim -Idrivers -Itests -D_POSIX_C_SOURCE=200809L $(CFLAGS)
 HOST_LIBS   = -lm
 
-LIB_SRC := $(wildcard src/*.c)
+# The library: src/common (fixed-point arithmetic, tables, trig), src/light
+# (state, compile, shade), src/raster (the band renderer).
+LIB_SRC := $(wildcard src/*/*.c)
 LIB_OBJ := $(patsubst src/%.c,$(BUILD)/lib/%.o,$(LIB_SRC))
 LIB     := $(BUILD)/libfixlight.a
-LIB_HDR := $(wildcard include/fixlight/*.h) $(wildcard src/*.h)
+LIB_HDR := $(wildcard include/fixlight/*.h) $(wildcard src/*/*.h)
 
-HOST_SRC := $(wildcard host_sim/*.c)
-HOST_HDR := $(wildcard host_sim/*.h)
+# host_sim: every source but the command-line entry point goes into one host
+# library (build/libhostsim.a) that host_sim, the tests and the tools link;
+# drivers/ (display drivers firmware can use) are in it too.
+HOST_SRC := $(wildcard host_sim/*/*.c) $(wildcard drivers/*/*.c)
+HOST_HDR := $(wildcard host_sim/*/*.h) $(wildcard drivers/*/*.h)
+HOST_MAIN := host_sim/cmd/main.c
+HOST_LIB_OBJ := $(patsubst %.c,$(BUILD)/host/%.o,$(filter-out $(HOST_MAIN),$(HOST_SRC)))
+HOST_LIB := $(BUILD)/libhostsim.a
 
 TESTS :=
 
@@ -35,6 +43,7 @@ all: $(LIB) $(BUILD)/host_sim
 lib: $(LIB)
 
 $(BUILD)/lib/%.o: src/%.c $(LIB_HDR) | $(BUILD)/lib
+	@mkdir -p $(@D)
 	$(CC) $(LIB_CFLAGS) -c $< -o $@
 
 $(LIB): $(LIB_OBJ)
@@ -44,8 +53,16 @@ $(LIB): $(LIB_OBJ)
 $(BUILD)/lib:
 	mkdir -p $@
 
-$(BUILD)/host_sim: $(HOST_SRC) $(HOST_HDR) $(LIB)
-	$(CC) $(HOST_CFLAGS) $(HOST_SRC) $(LIB) $(HOST_LIBS) -o $@
+$(BUILD)/host/%.o: %.c $(HOST_HDR) $(LIB_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(HOST_CFLAGS) -c $< -o $@
+
+$(HOST_LIB): $(HOST_LIB_OBJ)
+	rm -f $@
+	$(AR) rcs $@ $^
+
+$(BUILD)/host_sim: $(HOST_MAIN) $(HOST_LIB) $(LIB)
+	$(CC) $(HOST_CFLAGS) $(HOST_MAIN) $(HOST_LIB) $(LIB) $(HOST_LIBS) -o $@
 
 include $(wildcard mk/*.mk)
 
@@ -57,7 +74,7 @@ test: all $(TESTS)
 # no cross builds, QEMU, OSMesa or VM.
 CHECK_TESTS = $(filter $(BUILD)/test_fixed $(BUILD)/test_state $(BUILD)/test_raster \
                 $(BUILD)/test_ref $(BUILD)/test_accuracy $(BUILD)/test_bad_input \
-                tests/test_bad_input.sh tests/test_eval.sh $(BUILD)/test_fuzz_%,$(TESTS))
+                tests/cli/test_bad_input.sh tests/cli/test_eval.sh $(BUILD)/test_fuzz_%,$(TESTS))
 .PHONY: check
 check: all $(CHECK_TESTS)
 	@sh tests/run_all.sh $(CHECK_TESTS)

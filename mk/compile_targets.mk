@@ -6,7 +6,7 @@
 # each with the host's other options (CFLAGS) and every external symbol
 # renamed by a forced-include header (fxl_compile -> mul64_0_fxl_compile),
 # and compiles the scene with the copy of the chosen target
-# (host_sim/compile_target.c). The names come from nm of the host library,
+# (host_sim/emit/compile_target.c). The names come from nm of the host library,
 # so a new library function needs no change here.
 ifeq ($(MCU),)
 
@@ -19,6 +19,7 @@ $(BUILD)/mul64-$(1)/rename.h: $(LIB)
 	nm -g --defined-only $(LIB) | awk 'NF == 3 && $$$$3 ~ /^fxl_[A-Za-z0-9_]*$$$$/ { print "#define " $$$$3 " mul64_$(1)_" $$$$3 }' | sort -u >$$@.tmp
 	mv $$@.tmp $$@
 $(BUILD)/mul64-$(1)/%.o: src/%.c $(BUILD)/mul64-$(1)/rename.h $(LIB_HDR)
+	@mkdir -p $$(@D)
 	$(CC) $(LIB_CFLAGS) -UFXL_MUL64 -DFXL_MUL64=$(1) -include $(BUILD)/mul64-$(1)/rename.h -c $$< -o $$@
 $(BUILD)/mul64-$(1)/libfixlight.a: $(patsubst src/%.c,$(BUILD)/mul64-$(1)/%.o,$(LIB_SRC))
 	rm -f $$@
@@ -33,6 +34,6 @@ endif
 
 # the test compares with build/host-mul32/host_sim (mk/mcu.mk builds it)
 ifeq ($(MCU),)
-tests/test_compile.sh: $(BUILD)/host_sim $(BUILD)/host-mul32/host_sim
-TESTS += tests/test_compile.sh
+tests/cli/test_compile.sh: $(BUILD)/host_sim $(BUILD)/host-mul32/host_sim
+TESTS += tests/cli/test_compile.sh
 endif

@@ -1,7 +1,7 @@
 # The ways a firmware project takes fixlight in, each built out of tree and
 # run: CMake (add_subdirectory, FetchContent, find_package, a Cortex-M cross
 # build), make install + pkg-config, fixlight.mk, a C++ translation unit
-# (tests/test_consumers.sh, about 30 s).
+# (tests/system/test_consumers.sh, about 30 s).
 ifeq ($(MCU),)
-TESTS += tests/test_consumers.sh
+TESTS += tests/system/test_consumers.sh
 endif

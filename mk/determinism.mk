@@ -1,5 +1,5 @@
 # Determinism: the same inputs give the same bits with gcc and clang at -O0,
-# -O2 and -Os. build/corpus_hash (tests/corpus_hash.c) hashes the Q16.16
+# -O2 and -Os. build/corpus_hash (tests/oracle/corpus_hash.c) hashes the Q16.16
 # bits of every output channel over the accuracy corpus, per category; it is
 # built and run in each configuration (build/det-CC-OPT[-mul32]/) and every
 # hash file must be identical, for the default build and for FXL_MUL64=0
@@ -8,9 +8,9 @@
 # with the same program on emulated cores.
 #   make determinism
 
-CORPUS_HASH_SRC := tests/corpus_hash.c tests/scene_gen.c host_sim/scene.c host_sim/scene_fxl.c
-$(BUILD)/corpus_hash: $(CORPUS_HASH_SRC) tests/scene_gen.h $(LIB_HDR) $(LIB) | $(BUILD)/lib
-	$(CC) $(HOST_CFLAGS) $(CORPUS_HASH_SRC) $(LIB) $(HOST_LIBS) -o $@
+CORPUS_HASH_SRC := tests/oracle/corpus_hash.c tests/oracle/scene_gen.c
+$(BUILD)/corpus_hash: $(CORPUS_HASH_SRC) tests/oracle/scene_gen.h $(LIB_HDR) $(HOST_LIB) $(LIB) | $(BUILD)/lib
+	$(CC) $(HOST_CFLAGS) $(CORPUS_HASH_SRC) $(HOST_LIB) $(LIB) $(HOST_LIBS) -o $@
 
 DET_CONFIGS := gcc:-O0 gcc:-O2 gcc:-Os clang:-O0 clang:-O2 clang:-Os
 DET_MUL32   := 0

@@ -5,7 +5,7 @@
 #   make stack          worst-case stack depth of each public function per core
 #   make figures        measure, then rewrite the quoted figures and docs/bench.md
 #   make check-figures  measure, then fail on any quoted figure that differs
-#                       (tests/test_figures.sh, in `make test`)
+#                       (tests/system/test_figures.sh, in `make test`)
 ifeq ($(MCU),)
 .PHONY: stack figures check-figures figures-measure
 stack:
@@ -19,7 +19,7 @@ figures: figures-measure
 
 check-figures: figures-measure
 	sh tools/figures/figures.sh $(BUILD) check
-tests/test_figures.sh: figures-measure
+tests/system/test_figures.sh: figures-measure
 
-TESTS += tests/test_figures.sh
+TESTS += tests/system/test_figures.sh
 endif

@@ -29,15 +29,15 @@ FUZZ_LIMIT    = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) -seed=$(FUZZ_SEED) -reload=
 FUZZ_RUNNER   = $(if $(FUZZ_RUNS),setarch $(shell uname -m) -R)
 FUZZ_BUILD   ?= build/fuzz
 FUZZ_SAN     := -fsanitize=fuzzer,address,undefined -fsanitize=shift,signed-integer-overflow,bounds,float-cast-overflow -fno-sanitize-recover=all
-FUZZ_CFLAGS  := -std=c11 -g -O1 -Wall -Wextra -Werror -Iinclude -Ihost_sim -Itests -D_POSIX_C_SOURCE=200809L $(FUZZ_SAN)
+FUZZ_CFLAGS  := -std=c11 -g -O1 -Wall -Wextra -Werror -Iinclude -Ihost_sim -Idrivers -Itests -D_POSIX_C_SOURCE=200809L $(FUZZ_SAN)
 FUZZ_OPTS    ?= -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1
 
-FUZZ_COMMON := $(LIB_SRC) host_sim/scene.c host_sim/scene_fxl.c
-FUZZ_SRC_parse := tests/fuzz/fuzz_parse.c host_sim/scene_parse.c
-FUZZ_SRC_light := tests/fuzz/fuzz_light.c tests/fxl_scene.c tests/ref_lighting.c
-FUZZ_SRC_obj := tests/fuzz/fuzz_obj.c host_sim/obj_load.c host_sim/mesh.c host_sim/scene_parse.c
+FUZZ_COMMON := $(LIB_SRC) host_sim/scene/scene.c host_sim/scene/scene_fxl.c
+FUZZ_SRC_parse := tests/fuzz/fuzz_parse.c host_sim/scene/scene_parse.c
+FUZZ_SRC_light := tests/fuzz/fuzz_light.c tests/oracle/fxl_scene.c tests/oracle/ref_lighting.c
+FUZZ_SRC_obj := tests/fuzz/fuzz_obj.c host_sim/mesh/obj_load.c host_sim/mesh/mesh.c host_sim/scene/scene_parse.c
 FUZZ_SRC_raster := tests/fuzz/fuzz_raster.c
-FUZZ_HDR := $(LIB_HDR) $(HOST_HDR) tests/fxl_scene.h tests/ref_lighting.h
+FUZZ_HDR := $(LIB_HDR) $(HOST_HDR) tests/oracle/fxl_scene.h tests/oracle/ref_lighting.h
 
 # Each target is built from its own FUZZ_SRC_TARGET (its harness first) and
 # FUZZ_COMMON; $$(FUZZ_SRC_$$*) is expanded a second time, once the stem is
@@ -49,9 +49,11 @@ $(FUZZ_BUILD)/fuzz_%: $$(FUZZ_SRC_$$*) $(FUZZ_COMMON) $(FUZZ_HDR)
 
 # The replay programs: the harness + tests/fuzz/replay.c, built like every
 # other test (so `make sanitize` replays the corpus under ASan/UBSan).
-$(BUILD)/test_fuzz_%: tests/fuzz/replay.c $$(FUZZ_SRC_$$*) $(FUZZ_HDR) $(LIB) | $(BUILD)/lib
+# They link the host library (build/libhostsim.a) for host_sim's parts; the
+# libFuzzer builds above compile them, instrumented, from source.
+$(BUILD)/test_fuzz_%: tests/fuzz/replay.c $$(FUZZ_SRC_$$*) $(FUZZ_HDR) $(HOST_LIB) $(LIB) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) -DREPLAY_DIRS='"tests/fuzz/regressions/$*:tests/fuzz/corpus/$*"' \
-	    tests/fuzz/replay.c $(FUZZ_SRC_$*) host_sim/scene.c host_sim/scene_fxl.c $(LIB) $(HOST_LIBS) -o $@
+	    tests/fuzz/replay.c $(filter-out host_sim/%,$(FUZZ_SRC_$*)) $(HOST_LIB) $(LIB) $(HOST_LIBS) -o $@
 
 TESTS += $(BUILD)/test_fuzz_parse $(BUILD)/test_fuzz_light $(BUILD)/test_fuzz_obj $(BUILD)/test_fuzz_raster
 

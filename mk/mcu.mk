@@ -4,7 +4,7 @@
 # tools/bench/; the cores and their flags are in mk/cross.mk.
 #   make test-mcu      self-test image per core: results bit-identical to the
 #                      host's, const programs (host_sim compile) = fxl_compile
-#                      (also run by `make test`: tests/test_mcu.sh)
+#                      (also run by `make test`: tests/system/test_mcu.sh)
 #   make size          flash / RAM of the library per core, -Os and -O2, and
 #                      sizeof(fxl_program)
 #   make bench         instructions per lit vertex, fixlight vs float, every
@@ -69,7 +69,7 @@ $(BUILD)/host-mul32/libfixlight.a $(BUILD)/host-mul32/host_sim: FORCE
 variant = $(or $(MCU_VARIANT_$(1)),mul64)
 
 # ---- generated C: scenes as const data (host_sim compile) ----------------
-MCU_SCENES   := $(wildcard tests/eval/*.scene scenes/*.scene)
+MCU_SCENES   := $(wildcard tests/data/eval/*.scene scenes/*.scene)
 MCU_SC_NAMES := $(foreach s,$(MCU_SCENES),sc_$(basename $(notdir $(s))))
 MCU_SC_SRC    = $(patsubst %,$(MCU_GEN)/$(1)/%.c,$(MCU_SC_NAMES))
 BENCH_SCENES := $(wildcard tools/bench/scenes/*.scene)
@@ -88,11 +88,10 @@ $(MCU_GEN)/b_%.c: tools/bench/scenes/%.scene $(BUILD)/host_sim
 	@mkdir -p $(MCU_GEN)
 	$(BUILD)/host_sim compile $< --state-only --name b_$* -o $@
 
-GEN_CASES_SRC := $(MCU_DIR)/gen_cases.c host_sim/compile.c host_sim/scene.c host_sim/scene_fxl.c \
-                 host_sim/scene_parse.c tests/scene_gen.c
-$(MCU_OUT)/gen_cases: $(GEN_CASES_SRC) $(HOST_HDR) tests/scene_gen.h $(LIB)
+GEN_CASES_SRC := $(MCU_DIR)/gen_cases.c tests/oracle/scene_gen.c
+$(MCU_OUT)/gen_cases: $(GEN_CASES_SRC) $(HOST_HDR) tests/oracle/scene_gen.h $(HOST_LIB) $(LIB)
 	@mkdir -p $(MCU_OUT)
-	$(CC) $(HOST_CFLAGS) $(GEN_CASES_SRC) $(LIB) $(HOST_LIBS) -o $@
+	$(CC) $(HOST_CFLAGS) $(GEN_CASES_SRC) $(HOST_LIB) $(LIB) $(HOST_LIBS) -o $@
 $(MCU_GEN)/cases.c: $(MCU_OUT)/gen_cases $(MCU_SCENES)
 	@mkdir -p $(MCU_GEN)
 	$(MCU_OUT)/gen_cases $@ $(MCU_SC_NAMES)
@@ -140,11 +139,11 @@ MCU_BENCH_ELFS    := $(foreach c,$(MCU_LIST),$(MCU_OUT)/$(c)/bench.elf)
 mcu-images: $(foreach v,$(MCU_VARIANTS),$(MCU_OUT)/host-$(v)/selftest) $(MCU_SELFTEST_ELFS)
 
 test-mcu: mcu-images
-	sh tests/test_mcu.sh
+	sh tests/system/test_mcu.sh
 
-# `make test` runs the self-test too (tests/test_mcu.sh after the images)
-tests/test_mcu.sh: mcu-images
-TESTS += tests/test_mcu.sh
+# `make test` runs the self-test too (tests/system/test_mcu.sh after the images)
+tests/system/test_mcu.sh: mcu-images
+TESTS += tests/system/test_mcu.sh
 
 # ---- whole frames: the renderer on the cores (items 2 and 3) ---------------
 # Each frame scene becomes C data on the host (mesh: host_sim mesh; state:
@@ -167,11 +166,9 @@ FRAME_LD_cortex-m4f    := $(ARM_LD) -Wl,--defsym=__ram_len=1M
 FRAME_LD_cortex-m7     := $(ARM_LD) -Wl,--defsym=__ram_len=1M
 FRAME_LD_rv32imac      := -nostartfiles -T $(MCU_DIR)/riscv/rv.ld -Wl,--gc-sections -Wl,--defsym=__ram_len=1M
 
-GEN_FRAME_SRC := $(MCU_DIR)/gen_frame.c host_sim/render_setup.c host_sim/mesh.c host_sim/obj_load.c \
-                 host_sim/scene.c host_sim/scene_fxl.c host_sim/scene_parse.c
-$(MCU_OUT)/gen_frame: $(GEN_FRAME_SRC) $(HOST_HDR) $(LIB)
+$(MCU_OUT)/gen_frame: $(MCU_DIR)/gen_frame.c $(HOST_HDR) $(HOST_LIB) $(LIB)
 	@mkdir -p $(@D)
-	$(CC) $(HOST_CFLAGS) $(GEN_FRAME_SRC) $(LIB) $(HOST_LIBS) -o $@
+	$(CC) $(HOST_CFLAGS) $(MCU_DIR)/gen_frame.c $(HOST_LIB) $(LIB) $(HOST_LIBS) -o $@
 
 define frame_gen_rules
 $(MCU_GEN)/frame-$(1)/mesh.c: $(2) $(BUILD)/host_sim
@@ -247,4 +244,4 @@ check-nofloat-selftest:
 endif
 
 # The no-float proof runs with the tests too (a few seconds).
-TESTS += tests/test_nofloat.sh
+TESTS += tests/system/test_nofloat.sh

@@ -9,7 +9,7 @@
 # UB, and not reported), signed-integer-overflow, bounds (array index out
 # of bounds where the size is known; ASan covers the rest, including the
 # constant tables), float-cast-overflow (not in gcc's `undefined`).
-# tests/sanitize_canary.c proves each of these traps in each build.
+# tests/unit/sanitize_canary.c proves each of these traps in each build.
 #
 # Nothing is excluded: the OSMesa tests run sanitized too (Mesa's own
 # libraries are not instrumented; tests/lsan.supp suppresses the leak
@@ -27,8 +27,8 @@ SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1
 export HOST_SIM := $(BUILD)/host_sim
 export FXL_BUILD := $(BUILD)
 
-$(BUILD)/sanitize_canary: tests/sanitize_canary.c $(LIB_HDR) | $(BUILD)/lib
-	$(CC) $(HOST_CFLAGS) -Isrc tests/sanitize_canary.c $(LIB) -o $@
+$(BUILD)/sanitize_canary: tests/unit/sanitize_canary.c $(LIB_HDR) | $(BUILD)/lib
+	$(CC) $(HOST_CFLAGS) -Isrc tests/unit/sanitize_canary.c $(LIB) -o $@
 
 $(BUILD)/sanitize_canary: $(LIB)
 

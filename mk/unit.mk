@@ -1,6 +1,6 @@
 # Unit tests of the library (cmocka).
 UNIT_TESTS := $(BUILD)/test_fixed $(BUILD)/test_state
-$(UNIT_TESTS): $(BUILD)/test_%: tests/test_%.c $(LIB) $(LIB_HDR)
+$(UNIT_TESTS): $(BUILD)/test_%: tests/unit/test_%.c $(LIB) $(LIB_HDR)
 	$(CC) $(HOST_CFLAGS) -Isrc $< $(LIB) -lcmocka -lm -o $@
 TESTS += $(UNIT_TESTS)
-TESTS += tests/test_readme.sh
+TESTS += tests/cli/test_readme.sh

@@ -28,7 +28,7 @@ ALLOWED='^(memcpy|memset|memmove|__gnu_thumb1_case_uqi|__gnu_thumb1_case_sqi|__g
 FLOATSYM='(__aeabi_[fd]|__aeabi_[iul]+2[fd]|__(add|sub|mul|div|neg|cmp|eq|ne|lt|le|gt|ge|unord)[sdt]f[23]|__float|__fix|__extend|__trunc|^(sqrt|pow|exp|exp2|log|log2|sin|cos|tan|atan2?|fabs|floor|ceil|fmod|round|ldexp|frexp)[fl]?$|__ieee754_)'
 FPUINSN='	(v[a-z0-9]+\.(f16|f32|f64)|vmov|vldr|vstr|vpush|vpop|vmrs|vmsr)|	(f[a-z]+\.(s|d|h)|flw|fld|fsw|fsd|fmv\.[a-z.]+|fcvt\.[a-z.]+)[ 	]'
 
-SRCS=${NOFLOAT_SRCS:-src/*.c}
+SRCS=${NOFLOAT_SRCS:-src/*/*.c}
 check() { # name prefix flags...
     name=$1; prefix=$2; shift 2
     dir=$out/$name

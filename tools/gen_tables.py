@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Generates src/fxl_tables.c: the constant tables of fixlight.
+"""Generates src/common/fxl_tables.c: the constant tables of fixlight.
 
 Each table is sampled for linear interpolation, with every entry shifted by
 half the local interpolation error (h^2/16 * f'') so that the error of the
 interpolated value swings evenly around zero instead of lying all on one
 side: this halves the maximum error for the same table size.
 
-Run from the repository root: python3 tools/gen_tables.py > src/fxl_tables.c
+Run from the repository root: python3 tools/gen_tables.py > src/common/fxl_tables.c
 """
 import math
 

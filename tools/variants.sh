@@ -17,7 +17,7 @@
 # CFLAGS="-Wundef -Werror -DFXL_X=v ..." (the library is always built with
 # -Wundef -Werror too) and runs:
 #   unit     build/.../test_fixed, test_state, test_fuzz_light, test_fuzz_parse
-#   eval     tests/test_eval.sh; with FXL_MAX_LIGHTS < 8 a check may fail
+#   eval     tests/cli/test_eval.sh; with FXL_MAX_LIGHTS < 8 a check may fail
 #            only with host_sim's "light N is used, but the library was built
 #            with FXL_MAX_LIGHTS=..." message (counted as "skipped")
 #   accuracy build/.../test_accuracy (lights beyond FXL_MAX_LIGHTS disabled
@@ -71,7 +71,7 @@ if [ "${1:-}" = "--one" ]; then
             crashed=yes
         fi
     done
-    HOST_SIM=$out/host_sim sh tests/test_eval.sh >"$out/eval.txt" 2>&1
+    HOST_SIM=$out/host_sim sh tests/cli/test_eval.sh >"$out/eval.txt" 2>&1
     total=$(grep -c '^\(ok\|FAIL\) ' "$out/eval.txt")
     nfail=$(grep -c '^FAIL ' "$out/eval.txt")
     nskip=$(grep '^FAIL ' "$out/eval.txt" | grep -c "but the library was built with FXL_MAX_LIGHTS=$light_n")

@@ -2,7 +2,7 @@
  * panel_st77xx.h - command streams of ST7789 and ILI9341 SPI TFT
  * controllers over an abstract transport. Pure C99, no OS: the same code
  * drives spidev + libgpiod on Linux (panel_linux.c), a byte recorder in the
- * unit test (tests/test_panel.c), or a microcontroller's SPI peripheral.
+ * unit test (tests/unit/test_panel.c), or a microcontroller's SPI peripheral.
  *
  * The transport carries the 4-line serial interface of both controllers
  * ("4-line serial interface", ST7789VW datasheet section 8.4.2; ILI9341

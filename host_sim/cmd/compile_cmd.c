@@ -15,10 +15,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "compile.h"
-#include "output.h"
-#include "scene_fxl.h"
-#include "scene_parse.h"
+#include "emit/compile.h"
+#include "io/output.h"
+#include "scene/scene_fxl.h"
+#include "scene/scene_parse.h"
 
 /* The cores and their FXL_MUL64 default (fxl_config.h): armv6-m and
  * armv8-m.base have no 32x32->64 multiply instruction. */

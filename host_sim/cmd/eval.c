@@ -7,9 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "eval.h"
-#include "scene_fxl.h"
-#include "scene_parse.h"
+#include "cmd/eval.h"
+#include "scene/scene_fxl.h"
+#include "scene/scene_parse.h"
 
 static void print_color(const fxl_color *c, int first)
 {

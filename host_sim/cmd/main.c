@@ -5,10 +5,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "compile.h"
-#include "eval.h"
-#include "panel_test.h"
-#include "render.h"
+#include "emit/compile.h"
+#include "cmd/eval.h"
+#include "cmd/panel_test.h"
+#include "cmd/render.h"
 
 static const struct {
     const char *name;

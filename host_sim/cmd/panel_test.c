@@ -16,8 +16,8 @@
  * magenta, red, blue, black. gradient: red rises with x, green with y, blue
  * falls with x.
  */
-#include "panel_test.h"
-#include "panel.h"
+#include "cmd/panel_test.h"
+#include "panel/panel.h"
 
 #include <stdint.h>
 #include <stdio.h>

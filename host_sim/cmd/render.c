@@ -13,13 +13,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mesh.h"
-#include "output.h"
-#include "panel.h"
-#include "render.h"
-#include "render_setup.h"
-#include "scene_fxl.h"
-#include "scene_parse.h"
+#include "mesh/mesh.h"
+#include "io/output.h"
+#include "panel/panel.h"
+#include "cmd/render.h"
+#include "scene/render_setup.h"
+#include "scene/scene_fxl.h"
+#include "scene/scene_parse.h"
 
 typedef struct {
     FILE *ppm;               /* temporary file of the frame, or NULL */

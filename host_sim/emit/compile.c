@@ -24,7 +24,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "compile.h"
+#include "emit/compile.h"
 
 /* The emitter walks a table of each struct's fields (name, offset, element
  * kind, array dimensions), so the output reads like the struct. When the
@@ -122,12 +122,12 @@ static int check_table(const char *sname, const field *t, size_t ssize)
             n *= (size_t)t[i].dim[k];
         n *= t[i].kind == K_STRUCT ? t[i].sub_size : kind_size(t[i].kind);
         if (n != t[i].size) {
-            fprintf(stderr, "host_sim compile: %s.%s has changed size in the library: update host_sim/compile.c\n", sname, t[i].name);
+            fprintf(stderr, "host_sim compile: %s.%s has changed size in the library: update host_sim/emit/compile.c\n", sname, t[i].name);
             return -1;
         }
         /* padding before a field is shorter than its alignment */
         if (t[i].off < at || t[i].off - at >= (t[i].kind == K_STRUCT ? 8 : kind_size(t[i].kind))) {
-            fprintf(stderr, "host_sim compile: %s has a field before %s that host_sim/compile.c does not know: update it\n", sname, t[i].name);
+            fprintf(stderr, "host_sim compile: %s has a field before %s that host_sim/emit/compile.c does not know: update it\n", sname, t[i].name);
             return -1;
         }
         if (t[i].kind == K_STRUCT && check_table(t[i].name, t[i].sub, t[i].sub_size) < 0)
@@ -135,7 +135,7 @@ static int check_table(const char *sname, const field *t, size_t ssize)
         at = t[i].off + t[i].size;
     }
     if (ssize - at >= 8) {
-        fprintf(stderr, "host_sim compile: %s ends with a field host_sim/compile.c does not know: update it\n", sname);
+        fprintf(stderr, "host_sim compile: %s ends with a field host_sim/emit/compile.c does not know: update it\n", sname);
         return -1;
     }
     return 0;

@@ -5,7 +5,7 @@
  * library, built by mk/compile_targets.mk with every symbol renamed
  * (fxl_compile -> mul64_0_fxl_compile, mul64_1_fxl_compile).
  */
-#include "compile.h"
+#include "emit/compile.h"
 
 fxl_status mul64_0_fxl_compile(const fxl_state *st, fxl_program *prog);
 fxl_status mul64_1_fxl_compile(const fxl_state *st, fxl_program *prog);

@@ -9,7 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "output.h"
+#include "io/output.h"
 
 /* Names of an open file descriptor rather than of a file: what they point
  * to is the descriptor's file, and renaming a new file over it would not

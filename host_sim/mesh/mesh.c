@@ -8,8 +8,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "mesh.h"
-#include "scene_fxl.h"
+#include "mesh/mesh.h"
+#include "scene/scene_fxl.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

@@ -18,7 +18,7 @@
 
 #include "fixlight/fixlight.h"
 #include "fixlight/fxl_raster.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 #define MESH_MAX_VERTICES 65536u
 

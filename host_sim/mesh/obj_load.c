@@ -21,8 +21,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "mesh.h"
-#include "scene_parse.h"
+#include "mesh/mesh.h"
+#include "scene/scene_parse.h"
 
 typedef struct {
     double *v;     /* positions, 3 each */

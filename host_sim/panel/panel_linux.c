@@ -7,8 +7,8 @@
  * Built without libgpiod (PANEL_NO_GPIOD, set by mk/panel.mk when gpiod.h is
  * missing) panel_open always fails saying so.
  */
-#include "panel.h"
-#include "panel_st77xx.h"
+#include "panel/panel.h"
+#include "st77xx/panel_st77xx.h"
 
 #include <errno.h>
 #include <stdarg.h>

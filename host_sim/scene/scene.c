@@ -4,7 +4,7 @@
  */
 #include <string.h>
 
-#include "scene.h"
+#include "scene/scene.h"
 
 static void set4(double *d, double a, double b, double c, double e)
 {

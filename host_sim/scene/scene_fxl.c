@@ -4,7 +4,7 @@
  */
 #include <math.h>
 
-#include "scene_fxl.h"
+#include "scene/scene_fxl.h"
 
 fxl_fixed scene_fixed(double x)
 {

@@ -5,7 +5,7 @@
 #define HOST_SCENE_FXL_H
 
 #include "fixlight/fixlight.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 /* A double to Q16.16, rounded to nearest (ties away from zero). The caller
  * has checked |x| < 32768 (the parser does); beyond it the result saturates. */

@@ -21,7 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "scene_parse.h"
+#include "scene/scene_parse.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

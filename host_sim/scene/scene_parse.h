@@ -26,7 +26,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "scene.h"
+#include "scene/scene.h"
 
 /* A buffer this long holds any message (longer words are cut). */
 #define SCENE_ERR_LEN 512

@@ -145,7 +145,7 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s);
 int32_t fxl_cos_deg_q30(fxl_fixed deg);
 
 /* fxl_shade_batch for a program with separate specular (the renderer's
- * Gouraud vertex pass, src/fxl_shade.c): each vertex's primary colour
+ * Gouraud vertex pass, src/light/fxl_shade.c): each vertex's primary colour
  * (front, back) and secondary colour (front_sec, back_sec, alpha 0) apart,
  * each clamped to [0, 1], as GL interpolates them before adding them per
  * fragment; min(1, primary + secondary) is fxl_shade's colour. back and

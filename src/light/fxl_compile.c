@@ -7,7 +7,7 @@
  * vectors, cos(cutoff). Lights that cannot contribute are dropped; each kept
  * light gets flags that select only the steps it needs.
  */
-#include "fxl_internal.h"
+#include "../common/fxl_internal.h"
 #include "fxl_program.h"
 
 #define Q32_SAT (((int64_t)1 << 47) - 1) /* 32767.99999 in Q32.32 */

@@ -18,7 +18,7 @@
  * multiply by an odd constant is one-to-one modulo 2^32, so two builds that
  * differ in any of them never share a mark. Bump FXL_PG_LAYOUT_VERSION
  * when a field's meaning changes without a size change. The mark is neither
- * 0 nor 0xffffffff (tests/test_state.c): zeroed or erased-flash memory is
+ * 0 nor 0xffffffff (tests/unit/test_state.c): zeroed or erased-flash memory is
  * never taken for a program. */
 #define FXL_PG_LAYOUT_VERSION 1u
 #define FXL_PG_CONFIG                                                          \

@@ -16,9 +16,9 @@
  * Q32.32 ones for lights whose attenuation exceeds 1). fxl_shade and
  * fxl_shade_batch make the same choice per vertex, so they agree bit for bit.
  */
-#include "fxl_internal.h"
+#include "../common/fxl_internal.h"
 #include "fxl_program.h"
-#include "fxl_vec.h"
+#include "../common/fxl_vec.h"
 
 /* Accumulator of one light's term: k (Q2.30) times a colour mantissa. With
  * FXL_MUL64 the accumulators keep the full 62-bit products (scale

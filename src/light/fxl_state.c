@@ -3,7 +3,7 @@
  * Every setter checks all its arguments before writing anything, so an
  * error leaves the state exactly as it was.
  */
-#include "fxl_internal.h"
+#include "../common/fxl_internal.h"
 
 static void set_color(fxl_color *c, fxl_fixed r, fxl_fixed g, fxl_fixed b, fxl_fixed a)
 {

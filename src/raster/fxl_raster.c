@@ -4,7 +4,7 @@
  * and hands the band to the flush callback.
  */
 #include "fxl_raster_internal.h"
-#include "fxl_program.h"
+#include "../light/fxl_program.h"
 
 /* Vertices lit per fxl_shade_batch call in the Gouraud vertex pass (stack:
  * 72 bytes a vertex). */

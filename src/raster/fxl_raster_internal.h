@@ -12,7 +12,7 @@
 #ifndef FXL_RASTER_INTERNAL_H
 #define FXL_RASTER_INTERNAL_H
 
-#include "fxl_internal.h"
+#include "../common/fxl_internal.h"
 #include "fixlight/fxl_raster.h"
 
 /* Varyings a clipped vertex carries: Gouraud 6 (front rgb, back rgb),

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/test_bad_input.sh - the command-line rows of docs/bad-input.md: for
+# tests/cli/test_bad_input.sh - the command-line rows of docs/bad-input.md: for
 # each kind of bad input, host_sim's exact message (or its fixed part), its
 # exit status, and that nothing was half-written: `eval` prints nothing on
 # stdout on an error; `render`, `compile` and `mesh` leave no output file

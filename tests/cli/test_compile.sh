@@ -1,8 +1,8 @@
 #!/bin/sh
-# tests/test_compile.sh - `host_sim compile --mul64 0|1` and `--mcu CORE`
+# tests/cli/test_compile.sh - `host_sim compile --mul64 0|1` and `--mcu CORE`
 # (issue 16, item 11): one host_sim makes the const program of either
 # FXL_MUL64 setting, exactly as a host_sim built with that setting does.
-#   - every scenes/*.scene and tests/eval/*.scene: `compile --state --mul64 0`
+#   - every scenes/*.scene and tests/data/eval/*.scene: `compile --state --mul64 0`
 #     equals build/host-mul32/host_sim's plain output (a library built with
 #     -DFXL_MUL64=0), and that host_sim's `--mul64 1` equals the default
 #     host_sim's plain output (all but the first line, which names the
@@ -10,7 +10,7 @@
 #   - `--mcu cortex-m0plus` output builds for Cortex-M0+ with
 #     arm-none-eabi-gcc -Werror (the plain output stops there with #error),
 #     `--mcu cortex-m4` for Cortex-M4
-# The shading of these programs on the cores is tests/test_mcu.sh (the
+# The shading of these programs on the cores is tests/system/test_mcu.sh (the
 # self-test's const programs come from `compile --mul64 N`: mk/mcu.mk).
 LC_ALL=C
 export LC_ALL
@@ -33,7 +33,7 @@ body() { tail -n +2 "$1"; }
 # same FILE_A FILE_B: the same but for the first line, and not empty
 same() { [ -s "$1" ] && [ -s "$2" ] && [ "$(body "$1")" = "$(body "$2")" ]; }
 n=0 diff0="" diff1=""
-for s in scenes/*.scene tests/eval/*.scene; do
+for s in scenes/*.scene tests/data/eval/*.scene; do
     n=$((n + 1))
     rm -f "$T/a0.c" "$T/b0.c" "$T/a1.c" "$T/b1.c"
     "$HS" compile "$s" --state --mul64 0 -o "$T/a0.c" 2>"$T/err0"

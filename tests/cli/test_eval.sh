@@ -1,18 +1,18 @@
 #!/bin/sh
-# tests/test_eval.sh - the scene-file and `eval` contract of build/host_sim
+# tests/cli/test_eval.sh - the scene-file and `eval` contract of build/host_sim
 # (docs/scene-format.md). Run from the repository root:
-#     sh tests/test_eval.sh
+#     sh tests/cli/test_eval.sh
 # HOST_SIM=path overrides the program under test. One line per check; the
 # exit status is non-zero when any check fails.
 #
-# Lit values: tests/eval/NAME.scene + NAME.samples are lit and compared with
+# Lit values: tests/data/eval/NAME.scene + NAME.samples are lit and compared with
 # NAME.expect, whose numbers were worked out by hand from the equation in
 # docs/lighting.md (each file shows its derivation), within TOL.
 
 LC_ALL=C
 export LC_ALL
 HS=${HOST_SIM:-build/host_sim}
-FIX=tests/eval
+FIX=tests/data/eval
 TOL=0.0001
 
 if [ ! -x "$HS" ]; then

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/test_obj.sh - OBJ files through `host_sim mesh` and `host_sim render`
+# tests/cli/test_obj.sh - OBJ files through `host_sim mesh` and `host_sim render`
 # (docs/render-scene.md, `mesh obj`). Run from the repository root.
 # HOST_SIM=path overrides the program under test. Expected normals are
 # worked out by hand from the files written here (Q16.16: 1.0 = 65536,
@@ -14,7 +14,7 @@
 LC_ALL=C
 export LC_ALL
 HS=${HOST_SIM:-build/host_sim}
-FIX=tests/render
+FIX=tests/data/render
 [ -x "$HS" ] || { echo "FAIL $HS is not built"; exit 1; }
 T=$(mktemp -d "${TMPDIR:-/tmp}/test_obj.XXXXXX") || exit 1
 trap 'rm -rf "$T"' EXIT INT TERM
@@ -79,7 +79,7 @@ awk 'BEGIN { n = 100; for (i = 0; i < n; i++)
 mesh_ok poly100 "100 98" "0 0 65536"
 
 # ---- smooth normals of quads: every cube corner on its diagonal -------------
-# tests/render/cube_colors.obj: 8 corners, quads; the smooth normal of a
+# tests/data/render/cube_colors.obj: 8 corners, quads; the smooth normal of a
 # corner is (+-1, +-1, +-1)/sqrt(3) whichever corner a face's fan starts at
 cp "$FIX/cube_colors.obj" "$T/cube.obj"
 mesh_ok cube "8 12" "-37837 -37837 -37837

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/test_render.sh - `host_sim render` (docs/render-scene.md). Run from
+# tests/cli/test_render.sh - `host_sim render` (docs/render-scene.md). Run from
 # the repository root. HOST_SIM=path overrides the program under test.
 #   - every scenes/*.scene renders, byte-identical on a second run and at
 #     band heights 1, 7, 16 and the full height (sha256 of the PPM)
@@ -11,7 +11,7 @@
 LC_ALL=C
 export LC_ALL
 HS=${HOST_SIM:-build/host_sim}
-FIX=tests/render
+FIX=tests/data/render
 [ -x "$HS" ] || { echo "FAIL $HS is not built"; exit 1; }
 T=$(mktemp -d "${TMPDIR:-/tmp}/test_render.XXXXXX") || exit 1
 trap 'rm -rf "$T"' EXIT INT TERM

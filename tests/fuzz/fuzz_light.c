@@ -24,8 +24,8 @@
  *      position NULL is refused exactly when fxl_program_needs_position();
  *   6. accuracy: where the inputs are in the budget domain
  *      (in_budget_domain() below, documented in docs/fuzzing.md), every
- *      channel is within 1/255 of the double reference (tests/ref_lighting.c)
- *      of the same state, converted by tests/fxl_scene.c;
+ *      channel is within 1/255 of the double reference (tests/oracle/ref_lighting.c)
+ *      of the same state, converted by tests/oracle/fxl_scene.c;
  *   7. a program not made by fxl_compile() (zeroed, 0xff-filled, light
  *      count past FXL_MAX_LIGHTS, another build's mark) is refused with
  *      FXL_ERR_PROGRAM by fxl_shade and fxl_shade_batch, nothing written.
@@ -40,16 +40,16 @@
 #include <string.h>
 
 #include "fixlight/fixlight.h"
-#include "fxl_scene.h"
-#include "ref_lighting.h"
-#include "scene.h"
+#include "oracle/fxl_scene.h"
+#include "oracle/ref_lighting.h"
+#include "scene/scene.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 /* Budget of check 6: max |fix - ref| per channel, in units of 1/255. */
 #define FZ_BUDGET 1.0
 /* Budget domain: see in_budget_domain(). */
-#define FZ_EDGE_MARGIN 1e-6  /* as tests/scene_gen.c's EDGE_MARGIN */
+#define FZ_EDGE_MARGIN 1e-6  /* as tests/oracle/scene_gen.c's EDGE_MARGIN */
 #define FZ_MAGNITUDE 64.0    /* max sum of |terms| per channel */
 #define FZ_MAX_VERTS 16
 
@@ -565,7 +565,7 @@ static double amax3(const double v[4])
  *     colour, divided by a constant k0) below 32767: beyond it the library
  *     saturates it, as documented (README, number formats);
  *     att must be finite (k0 = 0 at distance 0 is infinite);
- *   - the discontinuities of the equation, as tests/scene_gen.c keeps its
+ *   - the discontinuities of the equation, as tests/oracle/scene_gen.c keeps its
  *     samples away from them: for every enabled light, with a nonzero
  *     normal, |n.L| >= 1e-6 (f_i), and for a spot |cos to the axis -
  *     cos(cutoff)| >= 1e-6 (the cone edge);
@@ -886,7 +886,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             /* (Colour material once rounded the light sums to Q16.16 before
              * the vertex colour multiplied them: 8.9/255 for a vertex colour
              * of 19669, fuzz finding light/cm-vcolor-19669. Fixed in
-             * src/fxl_shade.c mul_vc(); the plain budget applies.) */
+             * src/light/fxl_shade.c mul_vc(); the plain budget applies.) */
             tol = FZ_BUDGET;
             for (k = 0; k < nch; k++) {
                 double e = fabs(fix[k] - ref[k]) * 255.0;

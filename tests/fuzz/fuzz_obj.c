@@ -1,6 +1,6 @@
 /*
  * fuzz_obj.c - libFuzzer target 3: the Wavefront OBJ loader
- * (host_sim/obj_load.c, mesh_read_obj()) on arbitrary bytes.
+ * (host_sim/mesh/obj_load.c, mesh_read_obj()) on arbitrary bytes.
  *
  * Input: an OBJ file, read through fmemopen() under the name "<fuzz-obj>".
  * The error buffer is sometimes tiny (1..40 bytes) or NULL, to exercise
@@ -28,8 +28,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mesh.h"
-#include "scene_parse.h"
+#include "mesh/mesh.h"
+#include "scene/scene_parse.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -1,6 +1,6 @@
 /*
  * fuzz_parse.c - libFuzzer target 1: the scene parser and the samples
- * parser (host_sim/scene_parse.c) on arbitrary text.
+ * parser (host_sim/scene/scene_parse.c) on arbitrary text.
  *
  * Input: a scene file, optionally followed by a line "%%samples" and a
  * samples file. The scene part goes to scene_read() (through fmemopen),
@@ -27,9 +27,9 @@
 #include <unistd.h>
 
 #include "fixlight/fixlight.h"
-#include "scene.h"
-#include "scene_fxl.h"
-#include "scene_parse.h"
+#include "scene/scene.h"
+#include "scene/scene_fxl.h"
+#include "scene/scene_parse.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

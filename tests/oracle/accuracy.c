@@ -1,6 +1,6 @@
 /*
  * accuracy.c - the accuracy budget: the library against the double
- * reference (tests/ref_lighting.c) over every category of tests/scene_gen.c.
+ * reference (tests/oracle/ref_lighting.c) over every category of tests/oracle/scene_gen.c.
  *
  * For each category every sample is lit by both (scene_to_fxl ->
  * fxl_compile -> fxl_shade; ref_shade) and every channel (R G B A, front,
@@ -24,11 +24,11 @@
 #include <time.h>
 
 #include "fixlight/fixlight.h"
-#include "ref_lighting.h"
-#include "scene.h"
-#include "scene_fxl.h"
-#include "scene_gen.h"
-#include "fxl_scene.h"
+#include "oracle/ref_lighting.h"
+#include "scene/scene.h"
+#include "scene/scene_fxl.h"
+#include "oracle/scene_gen.h"
+#include "oracle/fxl_scene.h"
 
 #define BUDGET_MAX 1.0
 #define BUDGET_P999 0.5

@@ -1,6 +1,6 @@
 /*
  * corpus_hash.c - a hash of the library's outputs over the accuracy corpus
- * (every tests/scene_gen.c category at its default seed and full scale):
+ * (every tests/oracle/scene_gen.c category at its default seed and full scale):
  * the determinism check (make determinism) compares it between compilers
  * and optimisation levels; the firmware harness can compare it with the
  * same corpus lit on emulated cores.
@@ -31,9 +31,9 @@
 #include <string.h>
 
 #include "fixlight/fixlight.h"
-#include "scene.h"
-#include "scene_fxl.h"
-#include "scene_gen.h"
+#include "scene/scene.h"
+#include "scene/scene_fxl.h"
+#include "oracle/scene_gen.h"
 
 /* ---- FNV-1a 64 over little-endian int32s (integer only) ----------------- */
 typedef struct {

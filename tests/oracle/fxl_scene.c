@@ -3,7 +3,7 @@
  */
 #include <string.h>
 
-#include "fxl_scene.h"
+#include "oracle/fxl_scene.h"
 
 static double d(fxl_fixed v)
 {

@@ -1,8 +1,8 @@
 /*
- * fxl_scene.h - the reverse of host_sim/scene_fxl.h: a library fxl_state
+ * fxl_scene.h - the reverse of host_sim/scene/scene_fxl.h: a library fxl_state
  * (Q16.16) as a host `scene` (doubles), so a state built through the public
  * API (e.g. by the fuzzer) can be lit by the double reference
- * (tests/ref_lighting.h). Host code only.
+ * (tests/oracle/ref_lighting.h). Host code only.
  *
  * Every Q16.16 value v becomes v / 65536.0 exactly (doubles hold every
  * Q16.16 value), so scene_to_fxl(fxl_state_to_scene(st)) gives back st
@@ -15,7 +15,7 @@
 #include <stdio.h>
 
 #include "fixlight/fixlight.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 /* Lights FXL_MAX_LIGHTS..SCENE_MAX_LIGHTS-1 (a build with fewer slots) get
  * scene_defaults()' values and are disabled. */

@@ -1,7 +1,7 @@
 /*
  * osmesa_compare.c - three-way comparison over every category of
- * tests/scene_gen.c: fixlight (scene_to_fxl -> fxl_compile -> fxl_shade),
- * OSMesa (tests/osmesa_oracle.c) and the double reference (ref_shade).
+ * tests/oracle/scene_gen.c: fixlight (scene_to_fxl -> fxl_compile -> fxl_shade),
+ * OSMesa (tests/oracle/osmesa_oracle.c) and the double reference (ref_shade).
  *
  * Per category and pair, over every channel (R G B A front; back too with
  * two-sided lighting), in units of 1/255:
@@ -27,7 +27,7 @@
  *   --perturb-red X    adds X/255 to fixlight's red output (front and back)
  *   --perturb-light X  adds X to light 0's diffuse and specular red in the
  *                      scene given to fixlight only (a wrong light colour)
- *   Both exist to prove the comparison can fail (tests/test_osmesa_perturb.sh).
+ *   Both exist to prove the comparison can fail (tests/oracle/test_osmesa_perturb.sh).
  *
  * Never passes silently: built without OSMesa (-DOSM_MISSING) it FAILS and
  * says what to install.
@@ -48,10 +48,10 @@ int main(void)
 #include <string.h>
 
 #include "fixlight/fixlight.h"
-#include "osmesa_oracle.h"
-#include "ref_lighting.h"
-#include "scene_fxl.h"
-#include "scene_gen.h"
+#include "oracle/osmesa_oracle.h"
+#include "oracle/ref_lighting.h"
+#include "scene/scene_fxl.h"
+#include "oracle/scene_gen.h"
 
 #define BUDGET_OSM_REF 1.0   /* OSMesa must be this close to the reference */
 #define BUDGET_MAX 1.5

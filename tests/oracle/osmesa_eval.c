@@ -7,8 +7,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "osmesa_oracle.h"
-#include "scene_parse.h"
+#include "oracle/osmesa_oracle.h"
+#include "scene/scene_parse.h"
 
 int main(int argc, char **argv)
 {

@@ -1,10 +1,10 @@
 #!/bin/sh
-# tests/osmesa_gallery.sh DIR - `make gallery`: every example scene
+# tests/oracle/osmesa_gallery.sh DIR - `make gallery`: every example scene
 # (scenes/*.scene) drawn by fixlight (`host_sim render`) and by OSMesa
 # (build/osmesa_render), and |fixlight - OSMesa| x 32 (edge mask in dark
 # grey), as PNG files in DIR with DIR/index.html, a caption per scene with
 # the per-pixel figures of build/osmesa_image. As in the image test
-# (tests/test_osmesa_image.sh), scenes with flat or per-pixel shading or
+# (tests/oracle/test_osmesa_image.sh), scenes with flat or per-pixel shading or
 # RGB565 are compared as Gouraud RGB888 copies; for them the gallery also
 # shows fixlight's frame as the scene is written (not compared).
 # Needs netpbm (pnmtopng; sh tools/install-deps.sh). The output depends
@@ -16,7 +16,7 @@ DIR=${1:-docs/gallery}
 OUT=$B/gallery_work
 AMP=32
 
-. tests/osmesa_image_lib.sh
+. tests/oracle/osmesa_image_lib.sh
 
 command -v pnmtopng >/dev/null 2>&1 || {
     echo "gallery: pnmtopng missing (netpbm): sh tools/install-deps.sh" >&2
@@ -61,7 +61,7 @@ shading or RGB565 are compared as Gouraud RGB888 copies; their own frame is
 shown as well. How the mask and the budget work, and the known differences:
 <a href="../osmesa-differences.md">docs/osmesa-differences.md</a>.
 Regenerate with <code>make gallery</code>; the same comparison with a budget
-runs in <code>make test</code> (<code>tests/test_osmesa_image.sh</code>).</p>
+runs in <code>make test</code> (<code>tests/oracle/test_osmesa_image.sh</code>).</p>
 HEAD
 
 for s in scenes/*.scene; do

@@ -5,7 +5,7 @@
  * coverage discontinuities masked. Host code, needs no OSMesa itself.
  *
  * The edge mask (docs/osmesa-differences.md, "Whole-image comparison"):
- * the scene's mesh (host_sim/mesh.c) is projected with the double camera,
+ * the scene's mesh (host_sim/mesh/mesh.c) is projected with the double camera,
  * model and projection matrices both renderers get (render_setup.c). A
  * triangle edge is a DISCONTINUITY unless exactly two triangles share it
  * (so the same position, normal and colour on both sides)
@@ -47,9 +47,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mesh.h"
-#include "render_setup.h"
-#include "scene_parse.h"
+#include "mesh/mesh.h"
+#include "scene/render_setup.h"
+#include "scene/scene_parse.h"
 
 /* The budget, in 1/255 (see docs/osmesa-differences.md for the figures it
  * was set from and the perturbations it must catch). */

@@ -1,5 +1,5 @@
-# tests/osmesa_image_lib.sh - shared by tests/test_osmesa_image.sh and
-# tests/osmesa_gallery.sh (sourced, not run): one scene drawn by
+# tests/oracle/osmesa_image_lib.sh - shared by tests/oracle/test_osmesa_image.sh and
+# tests/oracle/osmesa_gallery.sh (sourced, not run): one scene drawn by
 # `host_sim render` and by `osmesa_render`, compared by `osmesa_image`.
 #
 # Every scene is compared as a Gouraud RGB888 copy: OSMesa's fixed

@@ -1,7 +1,7 @@
 /*
  * osmesa_oracle.c - see osmesa_oracle.h.
  */
-#include "osmesa_oracle.h"
+#include "oracle/osmesa_oracle.h"
 
 #include <stdio.h>
 #include <stdlib.h>

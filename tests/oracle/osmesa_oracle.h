@@ -27,7 +27,7 @@
 
 #include <stddef.h>
 
-#include "scene.h"
+#include "scene/scene.h"
 
 /* Viewport of one frame: this many samples are lit per glReadPixels. */
 #define OSM_W 256
@@ -54,7 +54,7 @@ int osm_shade(const scene *sc, const scene_sample *s, size_t n,
 /* Sets the whole GL lighting state of sc in the current context
  * (modelview left identity, lights in eye space as given, GL_LIGHTING and
  * GL_NORMALIZE on, flat shading, no depth test, no culling). For other
- * programs with their own context (tests/osmesa_render.c). */
+ * programs with their own context (tests/oracle/osmesa_render.c). */
 void osm_set_state(const scene *sc);
 
 /* Releases the context (optional). */

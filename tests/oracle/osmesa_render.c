@@ -1,14 +1,14 @@
 /*
  * osmesa_render.c - `osmesa_render SCENE -o OUT.ppm`: the frame that
  * `host_sim render SCENE -o OUT.ppm` draws, drawn by OSMesa's
- * fixed-function pipeline instead: the same mesh (host_sim/mesh.c, the
+ * fixed-function pipeline instead: the same mesh (host_sim/mesh/mesh.c, the
  * very Q16.16 arrays fixlight gets), camera and model matrices
- * (host_sim/render_setup.c), lights and materials (osm_set_state, lights in
+ * (host_sim/scene/render_setup.c), lights and materials (osm_set_state, lights in
  * eye space), image size and background, per-vertex (Gouraud) shading,
  * a depth test, back-face culling as the scene says, RGB888 out (P6).
  *
- * Used by the whole-image comparison (tests/test_osmesa_image.sh,
- * tests/osmesa_image.c) and `make gallery`. Flat and per-pixel shading
+ * Used by the whole-image comparison (tests/oracle/test_osmesa_image.sh,
+ * tests/oracle/osmesa_image.c) and `make gallery`. Flat and per-pixel shading
  * scenes are drawn Gouraud too (OSMesa's fixed function has no per-pixel
  * lighting; the comparison gives both renderers a Gouraud copy of such a
  * scene); RGB565 scenes are drawn in RGB888.
@@ -32,10 +32,10 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
-#include "mesh.h"
-#include "osmesa_oracle.h"
-#include "render_setup.h"
-#include "scene_parse.h"
+#include "mesh/mesh.h"
+#include "oracle/osmesa_oracle.h"
+#include "scene/render_setup.h"
+#include "scene/scene_parse.h"
 
 /* row-major m[4 * row + col] -> glLoadMatrixd's column-major array */
 static void load_matrix(const double m[16])

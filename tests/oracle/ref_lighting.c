@@ -6,7 +6,7 @@
 #include <stddef.h>
 #include <string.h>
 
-#include "ref_lighting.h"
+#include "oracle/ref_lighting.h"
 
 static const double PI = 3.14159265358979323846;
 

@@ -3,7 +3,7 @@
  *
  * A plain, direct transcription of docs/lighting.md (OpenGL 2.1 section
  * 2.14.1), written from the specification alone, used as the yardstick of
- * the accuracy budget (tests/accuracy.c). Host code only: double and libm.
+ * the accuracy budget (tests/oracle/accuracy.c). Host code only: double and libm.
  *
  * Conventions for degenerate inputs (the library follows the same ones):
  *   - The normal is normalised before use. A zero normal makes every n.(...)
@@ -38,7 +38,7 @@
 #ifndef TESTS_REF_LIGHTING_H
 #define TESTS_REF_LIGHTING_H
 
-#include "scene.h"
+#include "scene/scene.h"
 
 /* Unclamped colours of one face (0 front: n and material[0]; 1 back: -n
  * and material[1]); `normal` is the vertex normal as given (face 1 negates

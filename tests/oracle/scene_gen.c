@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "scene_gen.h"
+#include "oracle/scene_gen.h"
 
 static const double PI = 3.14159265358979323846;
 

@@ -1,7 +1,7 @@
 /*
  * scene_gen.h - deterministic random scenes and samples, by accuracy category.
  *
- * Used by the accuracy budget (tests/accuracy.c) and the OSMesa comparison.
+ * Used by the accuracy budget (tests/oracle/accuracy.c) and the OSMesa comparison.
  * Host code only (double, libm).
  *
  * Every generated number (scene fields, sample positions, normals, vertex
@@ -32,7 +32,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "scene.h"
+#include "scene/scene.h"
 
 /* Called once per generated scene with its samples (n >= 1). The pointers
  * are valid only during the call. */

@@ -1,5 +1,5 @@
 /*
- * test_osmesa.c - checks the OSMesa oracle (tests/osmesa_oracle.c) against
+ * test_osmesa.c - checks the OSMesa oracle (tests/oracle/osmesa_oracle.c) against
  * hand-computed values of docs/lighting.md, and asserts each documented
  * place where Mesa departs from the exact equation
  * (docs/osmesa-differences.md), so a Mesa upgrade that changes one of them
@@ -21,8 +21,8 @@ int main(void)
 #include <math.h>
 #include <string.h>
 
-#include "osmesa_oracle.h"
-#include "ref_lighting.h"
+#include "oracle/osmesa_oracle.h"
+#include "oracle/ref_lighting.h"
 
 static int failures, checks;
 static double tol = 2e-6;        /* float pipeline: ~1e-7 seen */
@@ -140,7 +140,7 @@ static void shade_sample(const scene *sc, const scene_sample *s,
     for (k = 0; k < 4; k++) { osm[k] = fr[0][k]; osm[4 + k] = bk[0][k]; }
 }
 
-/* OSMesa must agree with the double reference (tests/ref_lighting.c). */
+/* OSMesa must agree with the double reference (tests/oracle/ref_lighting.c). */
 static void expect_ref(const char *name, const scene *sc, const double V[3],
                        const double n[3])
 {

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/test_osmesa_dep.sh - OSMesa is a real dependency of `make test`: this
+# tests/oracle/test_osmesa_dep.sh - OSMesa is a real dependency of `make test`: this
 # check FAILS, saying how to install it, when the OSMesa test programs were
 # built without it (mk/osmesa.mk builds failing stubs then) or when
 # libOSMesa cannot be loaded at run time (a loader error alone would not

@@ -1,20 +1,20 @@
 #!/bin/sh
-# tests/test_osmesa_image.sh - the whole-image comparison (issue 3, item 3):
+# tests/oracle/test_osmesa_image.sh - the whole-image comparison (issue 3, item 3):
 # every example scene (scenes/*.scene) and the coverage scenes
-# tests/image/*.scene drawn by `host_sim render` and by OSMesa
+# tests/data/image/*.scene drawn by `host_sim render` and by OSMesa
 # (build/osmesa_render: the same Q16.16 mesh, matrices and eye-space
 # lights, per-vertex Gouraud, depth test, culling as the scene says,
 # RGB888), compared pixel by pixel outside the edge mask by
 # build/osmesa_image (the mask and the budget: docs/osmesa-differences.md,
 # "Whole-image comparison"). Scenes with flat or per-pixel shading or
-# RGB565 are compared as Gouraud RGB888 copies (tests/osmesa_image_lib.sh).
+# RGB565 are compared as Gouraud RGB888 copies (tests/oracle/osmesa_image_lib.sh).
 #
 # Then the proof that it can fail: each perturbation below must make the
 # comparison FAIL (exit 1, over budget); a run that cannot run (exit 2) is
 # a failure of this test too, so it never passes without OSMesa.
 # Outputs: build/osmesa_image_out/NAME.{scene,fixlight.ppm,osmesa.ppm}, and
 # NAME.diff.ppm (|difference| x 32, mask dark grey) for a failed scene.
-# Run from the repository root: sh tests/test_osmesa_image.sh
+# Run from the repository root: sh tests/oracle/test_osmesa_image.sh
 
 LC_ALL=C
 export LC_ALL
@@ -22,7 +22,7 @@ B=${BUILD:-build}
 OUT=$B/osmesa_image_out
 fails=0
 
-. tests/osmesa_image_lib.sh
+. tests/oracle/osmesa_image_lib.sh
 
 for p in "$HS" "$OR" "$OI"; do
     if [ ! -x "$p" ]; then
@@ -45,7 +45,7 @@ echo "  >= 90 % of pixels equal, |bias| <= 0.05 per channel; mask: 1 px around"
 echo "  silhouettes, open boundaries, creases and near-plane cuts"
 
 # 1. every scene within the budget
-for s in scenes/*.scene tests/image/*.scene; do
+for s in scenes/*.scene tests/data/image/*.scene; do
     n=$(basename "$s" .scene)
     sh_=$(shading_of "$s")
     compare "$n" "$s" "" "" --budget --diff "$OUT/$n.diff.ppm"
@@ -67,7 +67,7 @@ done
 #    D8: Mesa lights colour material with the material's own colour when
 #    no glColor comes with the vertices (osmesa_render gives 1,1,1,1 per
 #    vertex; without it the scene is far off)
-compare d8_no_current_color tests/image/color_material_white.scene "" \
+compare d8_no_current_color tests/data/image/color_material_white.scene "" \
     "--no-current-color" --budget
 echo "$CMP_LINE"
 if [ $CMP_RC -eq 1 ]; then

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/test_osmesa_perturb.sh - proves that build/test_osmesa_compare can
+# tests/oracle/test_osmesa_perturb.sh - proves that build/test_osmesa_compare can
 # FAIL: the same comparison on a small subset (--scale 0.05) must pass
 # unperturbed and fail (exit 1, "over budget") when fixlight is given
 #   --perturb-light 0.02  a wrong light colour: light 0's diffuse and
@@ -7,7 +7,7 @@
 #   --perturb-red 2       fixlight's red output + 2/255
 # A run that fails for another reason (exit 2: OSMesa missing, usage) is a
 # failure of this test too, so it never passes without OSMesa.
-# Run from the repository root: sh tests/test_osmesa_perturb.sh
+# Run from the repository root: sh tests/oracle/test_osmesa_perturb.sh
 # OSMESA_COMPARE=path overrides the program.
 
 LC_ALL=C

@@ -1,5 +1,5 @@
 /*
- * test_ref.c - sanity check of the double reference (tests/ref_lighting.c)
+ * test_ref.c - sanity check of the double reference (tests/oracle/ref_lighting.c)
  * against cases worked out by hand from docs/lighting.md.
  *
  * Every expected number below is computed on paper from the equation, not
@@ -13,8 +13,8 @@
 
 #include <cmocka.h>
 
-#include "ref_lighting.h"
-#include "scene.h"
+#include "oracle/ref_lighting.h"
+#include "scene/scene.h"
 
 #define EPS 1e-12
 

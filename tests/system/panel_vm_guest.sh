@@ -1,6 +1,6 @@
 #!/bin/sh
-# tests/panel_vm_guest.sh - runs INSIDE the gpio-vm guest (tools/gpio-vm/
-# run.sh --spi, started by tests/test_panel_vm.sh) next to a copy of
+# tests/system/panel_vm_guest.sh - runs INSIDE the gpio-vm guest (tools/gpio-vm/
+# run.sh --spi, started by tests/system/test_panel_vm.sh) next to a copy of
 # host_sim: `host_sim panel-test` on real kernel GPIO lines (gpio-sim:
 # DC = line 0, reset = 1, backlight = 2) and a real /dev/spidev0.0
 # (spi-gpio on lines 4..7), checked through the gpio:gpio_value trace

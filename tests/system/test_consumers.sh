@@ -1,6 +1,6 @@
 #!/bin/sh
 # The ways a firmware project takes fixlight in, each built out of tree and
-# run (tests/consumers/): CMake add_subdirectory, FetchContent (from this
+# run (tests/system/consumers/): CMake add_subdirectory, FetchContent (from this
 # repository's git, the commit checked out now), find_package after
 # `cmake --install` (a C and a C++ program), `make install` + pkg-config
 # (C and C++), fixlight.mk in a firmware-style Makefile, and a Cortex-M0+ /
@@ -17,7 +17,7 @@ ok()   { echo "ok   $1"; pass=$((pass + 1)); }
 bad()  { echo "FAIL $1 (log: $2)"; tail -n 15 "$2"; fail=$((fail + 1)); }
 # run NAME LOG CMD...: a step that must succeed
 step() { n=$1; l=$2; shift 2; "$@" >> "$l" 2>&1 || { bad "$n: $*" "$l"; return 1; }; }
-C=tests/consumers
+C=tests/system/consumers
 
 # 1. add_subdirectory
 l=$O/subdir.log

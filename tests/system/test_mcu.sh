@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/test_mcu.sh - the library on every microcontroller core gives
+# tests/system/test_mcu.sh - the library on every microcontroller core gives
 # bit-identical results to the host build (issue 5, item 2).
 # Needs the images of `make mcu-images` (make test / make test-mcu build
 # them): build/mcu/host/selftest and build/mcu/<core>/selftest.elf.

@@ -1,12 +1,12 @@
 #!/bin/sh
-# tests/test_panel_vm.sh - the panel backend on real kernel lines: boots
+# tests/system/test_panel_vm.sh - the panel backend on real kernel lines: boots
 # Debian's 6.1 kernel under QEMU with gpio-sim and spi-gpio + spidev on its
 # lines (tools/gpio-vm/, built by `make gpio-vm`) and runs
-# tests/panel_vm_guest.sh there against a snapshot of build/host_sim.
+# tests/system/panel_vm_guest.sh there against a snapshot of build/host_sim.
 # About 15-20 s (TCG). Fails, never skips, when the VM cannot run, saying
 # why.
 set -u
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 BUILD=${BUILD:-build}
 VM=${GPIO_VM:-$BUILD/gpio-vm}
 fail() { echo "test_panel_vm: FAIL: $*"; exit 1; }
@@ -23,7 +23,7 @@ grep -q panel-test "$T/host_sim" || fail "$BUILD/host_sim has no panel-test mode
 
 t0=$(date +%s%N)
 GPIO_VM=$(cd "$VM" && pwd) bash tools/gpio-vm/run.sh --spi --timeout 300 --add "$T/host_sim" \
-	--add tests/panel_vm_guest.sh -c 'sh ./panel_vm_guest.sh' > "$T/log" 2>&1
+	--add tests/system/panel_vm_guest.sh -c 'sh ./panel_vm_guest.sh' > "$T/log" 2>&1
 rc=$?
 t1=$(date +%s%N)
 grep -E '^(ok|FAIL|  |panel|st7789|ili9341|sysfs|traced|run:)' "$T/log"

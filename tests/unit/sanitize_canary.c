@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fxl_internal.h"
+#include "common/fxl_internal.h"
 
 int main(int argc, char **argv)
 {

@@ -16,7 +16,7 @@
 #include <stdio.h>
 #include <cmocka.h>
 
-#include "../src/fxl_internal.h"
+#include "../../src/common/fxl_internal.h"
 
 #define Q30 1073741824.0
 #define Q31 2147483648.0

@@ -15,7 +15,7 @@
 
 #include <cmocka.h>
 
-#include "panel_st77xx.h"
+#include "st77xx/panel_st77xx.h"
 
 typedef struct {
     char log[65536];

@@ -18,9 +18,9 @@
 
 #include "fixlight/fixlight.h"
 #include "fixlight/fxl_raster.h"
-#include "mesh.h"
-#include "render_setup.h"
-#include "scene_fxl.h"
+#include "mesh/mesh.h"
+#include "scene/render_setup.h"
+#include "scene/scene_fxl.h"
 
 #define W 64
 #define H 48

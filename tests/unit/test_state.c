@@ -13,7 +13,7 @@
 
 #include "fixlight/fixlight.h"
 #include "fixlight/fxl_raster.h"
-#include "fxl_program.h" /* FXL_PROGRAM_MAGIC (tests are built with -Isrc) */
+#include "light/fxl_program.h" /* FXL_PROGRAM_MAGIC (tests are built with -Isrc) */
 
 static fxl_state st, before;
 

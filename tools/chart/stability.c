@@ -1,7 +1,7 @@
 /*
  * stability.c - `make stability` (issue 5, item 6): drives the library
  * toward each breaking point, one axis at a time, and prints the worst error
- * against the double reference (tests/ref_lighting.c) at each point:
+ * against the double reference (tests/oracle/ref_lighting.c) at each point:
  *     <axis> <value> <max error in 1/255> <samples>
  * Built once per method (tools/chart/stability.sh links it with a library
  * built with that method's options; `--no-normalize` lights with
@@ -29,10 +29,10 @@
 #include <string.h>
 
 #include "fixlight/fixlight.h"
-#include "ref_lighting.h"
-#include "scene.h"
-#include "scene_fxl.h"
-#include "scene_gen.h"
+#include "oracle/ref_lighting.h"
+#include "scene/scene.h"
+#include "scene/scene_fxl.h"
+#include "oracle/scene_gen.h"
 
 #define NS 300 /* samples per point */
 

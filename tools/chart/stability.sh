@@ -19,7 +19,7 @@ log10exp10|-DFXL_POW_LOG_BITS=10 -DFXL_POW_EXP_BITS=10|
 rsqrt2|-DFXL_RSQRT_STEPS=2|
 round0|-DFXL_ROUND=0|
 nonorm||--no-normalize'
-STAB_SRC="tools/chart/stability.c tests/ref_lighting.c tests/scene_gen.c host_sim/scene_fxl.c host_sim/scene.c"
+STAB_SRC="tools/chart/stability.c tests/oracle/ref_lighting.c tests/oracle/scene_gen.c host_sim/scene/scene_fxl.c host_sim/scene/scene.c"
 names=""
 fail=0
 for line in $(echo "$METHODS" | tr ' ' '~'); do
@@ -54,7 +54,7 @@ desc() {
     echo "bit-identical results for the same options, \`make test-mcu\`); each axis drives one quantity"
     echo "toward its limit with everything else ordinary. A cell is the worst error of 300 random samples"
     echo "at that point (front R G B, displayed colour), against the double reference"
-    echo "(tests/ref_lighting.c) fed exactly the same Q16.16 inputs, in 1/255 units. **Bold**: over 1/255."
+    echo "(tests/oracle/ref_lighting.c) fed exactly the same Q16.16 inputs, in 1/255 units. **Bold**: over 1/255."
     echo
     echo "Methods: default (FXL_POW_LOG_BITS 5, FXL_POW_EXP_BITS 6, FXL_RSQRT_STEPS 1, FXL_ROUND 1, FXL_MUL64 1);"
     echo "mul32 = FXL_MUL64=0 (the Cortex-M0+ default); log3/log4 and exp3/exp4 = smaller power tables;"

@@ -14,9 +14,9 @@
  */
 #include <stdio.h>
 
-#include "mesh.h"
-#include "render_setup.h"
-#include "scene_parse.h"
+#include "mesh/mesh.h"
+#include "scene/render_setup.h"
+#include "scene/scene_parse.h"
 
 static void put_mat(FILE *o, const fxl_mat4 *m)
 {

@@ -1,7 +1,7 @@
 /*
  * selftest.c - lights every case of selftest_cases[] and prints one hash a
  * case; built for the host (with the host library) and for each core (with
- * build/<core>/libfixlight.a). tests/test_mcu.sh requires the target's lines
+ * build/<core>/libfixlight.a). tests/system/test_mcu.sh requires the target's lines
  * to equal the host's: the library gives bit-identical results everywhere.
  *
  * Per case: fxl_compile() of the state on this machine, then every sample is

@@ -5,7 +5,7 @@
 # RV32IMAC (-O2) into BUILD/stack/<core><opt>/, and tools/mcu/stack.py adds
 # up the frames along the deepest call chain below each function.
 # Prints one table per build, then "STACK <core><opt> <function> <bytes>"
-# lines that tools/figures.sh reads.
+# lines that tools/figures/figures.sh reads.
 set -eu
 B=$1
 O=$B/stack; mkdir -p "$O"

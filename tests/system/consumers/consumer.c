@@ -1,6 +1,6 @@
 /*
  * consumer.c - what a firmware does first with fixlight, built by each way
- * of taking the library in (tests/test_consumers.sh): light one vertex with
+ * of taking the library in (tests/system/test_consumers.sh): light one vertex with
  * OpenGL's default state and draw one small frame. Exit 0 when both give the
  * exact expected result.
  */

@@ -1,7 +1,7 @@
 // consumer_cxx.cpp - a C++ translation unit that includes every public
 // fixlight header and calls into the library: it links only if the headers
 // give their declarations C linkage (extern "C") and compiles only if they
-// are valid C++ (tests/test_consumers.sh builds it with -Wall -Wextra
+// are valid C++ (tests/system/test_consumers.sh builds it with -Wall -Wextra
 // -Werror -pedantic).
 #include "fixlight/fixlight.h"
 #include "fixlight/fxl_config.h"

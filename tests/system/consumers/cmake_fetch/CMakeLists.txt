@@ -1,5 +1,5 @@
 # Consumer: fixlight through FetchContent from a git repository (the
-# commit FIXLIGHT_TAG of FIXLIGHT_GIT; tests/test_consumers.sh).
+# commit FIXLIGHT_TAG of FIXLIGHT_GIT; tests/system/test_consumers.sh).
 cmake_minimum_required(VERSION 3.14)
 project(fixlight_consumer_fetch C)
 include(FetchContent)

@@ -1,5 +1,5 @@
 # Consumer: an installed fixlight through find_package() (CMAKE_PREFIX_PATH
-# names the install prefix; tests/test_consumers.sh), in C and in C++.
+# names the install prefix; tests/system/test_consumers.sh), in C and in C++.
 cmake_minimum_required(VERSION 3.13)
 project(fixlight_consumer_find C CXX)
 find_package(fixlight 0.2 REQUIRED)

@@ -1,4 +1,4 @@
-# Consumer: fixlight through add_subdirectory() (tests/test_consumers.sh).
+# Consumer: fixlight through add_subdirectory() (tests/system/test_consumers.sh).
 cmake_minimum_required(VERSION 3.13)
 project(fixlight_consumer_subdir C)
 add_subdirectory(${FIXLIGHT_SOURCE} fixlight)

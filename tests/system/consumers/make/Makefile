@@ -1,5 +1,5 @@
 # Consumer: a firmware-style Makefile that takes fixlight in through
-# fixlight.mk, with a build option (tests/test_consumers.sh).
+# fixlight.mk, with a build option (tests/system/test_consumers.sh).
 FIXLIGHT_DIR ?= ../../..
 OUT ?= out
 FXL_MAX_LIGHTS := 2

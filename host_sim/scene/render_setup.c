@@ -5,8 +5,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "render_setup.h"
-#include "scene_fxl.h"
+#include "scene/render_setup.h"
+#include "scene/scene_fxl.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

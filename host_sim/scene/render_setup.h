@@ -10,7 +10,7 @@
 
 #include "fixlight/fixlight.h"
 #include "fixlight/fxl_raster.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 /* gluLookAt(eye, target, up) */
 void render_view_matrix(const scene_render *r, double out[16]);
