@@ -21,5 +21,9 @@ check-figures: figures-measure
 	sh tools/figures/figures.sh $(BUILD) check
 tests/system/test_figures.sh: figures-measure
 
+# not in sanitized runs (make sanitize): the figures come from cross builds
+# and QEMU, which a host sanitizer does not reach
+ifeq ($(findstring -fsanitize,$(CFLAGS)),)
 TESTS += tests/system/test_figures.sh
+endif
 endif

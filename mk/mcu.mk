@@ -228,9 +228,9 @@ size: $(MCU_LIBS) $(MCU_LIBS_OS)
 # ---- bench -----------------------------------------------------------------
 bench: $(MCU_BENCH_ELFS) $(MCU_OUT)/host/bench $(BENCH_FRAME_ELFS) $(PLUGIN)
 	sh tools/bench/bench.sh $(BUILD) $(MCU_LIST)
-# the same measurement without rewriting docs/bench.md (mk/figures.mk)
+# the cores' measurement without rewriting docs/bench.md (mk/figures.mk)
 bench-measure: $(MCU_BENCH_ELFS) $(MCU_OUT)/host/bench $(BENCH_FRAME_ELFS) $(PLUGIN)
-	@BENCH_DOC=0 sh tools/bench/bench.sh $(BUILD) $(MCU_LIST) > $(MCU_OUT)/bench-measure.log 2>&1 || \
+	@BENCH_DOC=0 BENCH_HOST=0 sh tools/bench/bench.sh $(BUILD) $(MCU_LIST) > $(MCU_OUT)/bench-measure.log 2>&1 || \
 	    { cat $(MCU_OUT)/bench-measure.log; exit 1; }
 
 endif

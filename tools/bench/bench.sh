@@ -5,11 +5,12 @@
 # program's "R <scene> <impl> <n>" lines with the marks, subtracts the empty
 # region (the marks' own cost) and divides by the vertex count. Prints one
 # table and writes BUILD/mcu/bench/bench.md and docs/bench.md (with the date
-# and the command; BENCH_DOC=0: not docs/bench.md), plus a
+# and the command; BENCH_DOC=0: not docs/bench.md; BENCH_HOST=0: no host
+# callgrind figures), plus a
 # per-function profile of the 8-light scene on M0+ and M4 (plugin prof=on).
 set -u
 B=$1; shift; CORES="$*"
-O=$B/mcu/bench; mkdir -p "$O"; rm -f "$O"/*.tab
+O=$B/mcu/bench; mkdir -p "$O"; rm -f "$O"/*.tab "$O/frame.host"
 fail=0
 percore() { # name outfile logfile  -> writes "scene impl per_vertex" lines
     awk -v out="$2" '
@@ -27,7 +28,9 @@ for c in $CORES; do
     percore "$O/$c.out" "$O/$c.tab" "$O/$c.log"
 done
 # host: callgrind, one dump per mark; dump 2k+2 holds region k (pair 2k+1, 2k+2)
-if command -v valgrind >/dev/null 2>&1; then
+if [ "${BENCH_HOST:-1}" = 0 ]; then
+    : # BENCH_HOST=0: the cores only (tools/figures needs no host figure)
+elif command -v valgrind >/dev/null 2>&1; then
     rm -f "$O"/cg.out*
     if valgrind --tool=callgrind --dump-before=bench_mark --callgrind-out-file="$O/cg.out" \
         "$B/mcu/host/bench" > "$O/host.out" 2> "$O/host.err"; then
@@ -88,7 +91,7 @@ for FR in frame240 frame240_pixel; do
 FCORES=""
 for c in $CORES; do [ -f "$B/mcu/$c/frame-$FR.elf" ] && FCORES="$FCORES $c"; done
 # host: the same program under callgrind; lighting = inclusive cost of fxl_shade_batch (fxl_shade per pixel)
-if command -v valgrind >/dev/null 2>&1 && [ -x "$B/mcu/host/frame-$FR" ]; then
+if [ "${BENCH_HOST:-1}" != 0 ] && command -v valgrind >/dev/null 2>&1 && [ -x "$B/mcu/host/frame-$FR" ]; then
     rm -f "$O"/cgf.$FR.out* "$O/frame.host"
     if valgrind --tool=callgrind --dump-before=bench_mark --callgrind-out-file="$O/cgf.$FR.out" \
         "$B/mcu/host/frame-$FR" > "$O/host.$FR.out" 2> "$O/host.$FR.err"; then
