@@ -74,7 +74,8 @@ test: all $(TESTS)
 # no cross builds, QEMU, OSMesa or VM.
 CHECK_TESTS = $(filter $(BUILD)/test_fixed $(BUILD)/test_state $(BUILD)/test_raster \
                 $(BUILD)/test_ref $(BUILD)/test_accuracy $(BUILD)/test_bad_input \
-                tests/cli/test_bad_input.sh tests/cli/test_eval.sh $(BUILD)/test_fuzz_%,$(TESTS))
+                tests/cli/test_bad_input.sh tests/cli/test_eval.sh tests/system/test_symbols.sh \
+                $(BUILD)/test_fuzz_%,$(TESTS))
 .PHONY: check
 check: all $(CHECK_TESTS)
 	@sh tests/run_all.sh $(CHECK_TESTS)

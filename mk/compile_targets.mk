@@ -16,7 +16,7 @@ CT_LIBS := $(foreach m,$(CT_VARIANTS),$(BUILD)/mul64-$(m)/libfixlight.a)
 define ct_rules
 $(BUILD)/mul64-$(1)/rename.h: $(LIB)
 	@mkdir -p $$(@D)
-	nm -g --defined-only $(LIB) | awk 'NF == 3 && $$$$3 ~ /^fxl_[A-Za-z0-9_]*$$$$/ { print "#define " $$$$3 " mul64_$(1)_" $$$$3 }' | sort -u >$$@.tmp
+	nm -g --defined-only $(LIB) | awk 'NF == 3 && $$$$3 ~ /^fxli?_[A-Za-z0-9_]*$$$$/ { print "#define " $$$$3 " mul64_$(1)_" $$$$3 }' | sort -u >$$@.tmp
 	mv $$@.tmp $$@
 $(BUILD)/mul64-$(1)/%.o: src/%.c $(BUILD)/mul64-$(1)/rename.h $(LIB_HDR)
 	@mkdir -p $$(@D)

@@ -5,3 +5,9 @@
 ifeq ($(MCU),)
 TESTS += tests/system/test_consumers.sh
 endif
+
+# The library's symbols: public fxl_ API or internal fxli_, nothing else.
+ifeq ($(MCU),)
+tests/system/test_symbols.sh: $(LIB)
+TESTS += tests/system/test_symbols.sh
+endif

@@ -24,7 +24,7 @@ set -u
 cd "$(dirname "$0")/.." || exit 2
 out=${BUILD:-build}/nofloat
 rc=0
-ALLOWED='^(memcpy|memset|memmove|__gnu_thumb1_case_uqi|__gnu_thumb1_case_sqi|__gnu_thumb1_case_uhi|__gnu_thumb1_case_shi|__aeabi_lmul|__aeabi_llsl|__aeabi_llsr|__aeabi_lasr|__aeabi_uldivmod|__aeabi_ldivmod|__aeabi_uidiv|__aeabi_idiv|__aeabi_uidivmod|__aeabi_idivmod|__clzsi2|__clzdi2|__muldi3|__ashldi3|__ashrdi3|__lshrdi3|__divdi3|__udivdi3|__moddi3|__umoddi3|fxl_.*)$'
+ALLOWED='^(memcpy|memset|memmove|__gnu_thumb1_case_uqi|__gnu_thumb1_case_sqi|__gnu_thumb1_case_uhi|__gnu_thumb1_case_shi|__aeabi_lmul|__aeabi_llsl|__aeabi_llsr|__aeabi_lasr|__aeabi_uldivmod|__aeabi_ldivmod|__aeabi_uidiv|__aeabi_idiv|__aeabi_uidivmod|__aeabi_idivmod|__clzsi2|__clzdi2|__muldi3|__ashldi3|__ashrdi3|__lshrdi3|__divdi3|__udivdi3|__moddi3|__umoddi3|fxli?_.*)$'
 FLOATSYM='(__aeabi_[fd]|__aeabi_[iul]+2[fd]|__(add|sub|mul|div|neg|cmp|eq|ne|lt|le|gt|ge|unord)[sdt]f[23]|__float|__fix|__extend|__trunc|^(sqrt|pow|exp|exp2|log|log2|sin|cos|tan|atan2?|fabs|floor|ceil|fmod|round|ldexp|frexp)[fl]?$|__ieee754_)'
 FPUINSN='	(v[a-z0-9]+\.(f16|f32|f64)|vmov|vldr|vstr|vpush|vpop|vmrs|vmsr)|	(f[a-z]+\.(s|d|h)|flw|fld|fsw|fsd|fmv\.[a-z.]+|fcvt\.[a-z.]+)[ 	]'
 
@@ -43,7 +43,7 @@ check() { # name prefix flags...
     und=$("${prefix}nm" -u "$dir"/*.o | awk 'NF>=2 {print $NF}' | sort -u | grep -vE "$ALLOWED" | tr '\n' ' ')
     fsym=$("${prefix}nm" "$dir"/*.o | awk 'NF>=2 {print $NF}' | sort -u | grep -E "$FLOATSYM" | tr '\n' ' ')
     fpu=$("${prefix}objdump" -d "$dir"/*.o | grep -cE "$FPUINSN")
-    helpers=$("${prefix}nm" -u "$dir"/*.o | awk 'NF>=2 {print $NF}' | sort -u | grep -v '^fxl_' | tr '\n' ' ')
+    helpers=$("${prefix}nm" -u "$dir"/*.o | awk 'NF>=2 {print $NF}' | sort -u | grep -vE '^fxli?_' | tr '\n' ' ')
     if [ -n "$und" ] || [ -n "$fsym" ] || [ "$fpu" != 0 ]; then
         echo "FAIL $name: unexpected symbols [$und] float symbols [$fsym] FPU instructions $fpu"
         rc=1

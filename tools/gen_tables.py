@@ -45,15 +45,15 @@ for bits in range(3, 11):
     print("#if FXL_POW_LOG_BITS == %d" % bits)
     n = 1 << bits
     # one entry past d = 0.5: read (with zero weight) when d is exactly 0.5
-    emit("fxl_log_table", balanced(H, 0.0, 0.5 + 0.5 / n, n + 1, 2 ** 30),
+    emit("fxli_log_table", balanced(H, 0.0, 0.5 + 0.5 / n, n + 1, 2 ** 30),
          "H(d) = -log2(1-d)/d for d in [0, 0.5] and one step beyond, Q2.30")
     print("#endif")
 for bits in range(3, 11):
     print("#if FXL_POW_EXP_BITS == %d" % bits)
-    emit("fxl_exp_table", balanced(lambda g: 2.0 ** -g, 0.0, 1.0, 1 << bits, 2 ** 31),
+    emit("fxli_exp_table", balanced(lambda g: 2.0 ** -g, 0.0, 1.0, 1 << bits, 2 ** 31),
          "2^-g for g in [0, 1], Q1.31")
     print("#endif")
-emit("fxl_rsqrt_table", balanced(lambda t: 1 / math.sqrt(t), 1.0, 4.0, 48, 2 ** 31),
+emit("fxli_rsqrt_table", balanced(lambda t: 1 / math.sqrt(t), 1.0, 4.0, 48, 2 ** 31),
      "1/sqrt(t) for t in [1, 4] in steps of 1/16, Q1.31")
-emit("fxl_recip_table", balanced(lambda m: 1 / m, 1.0, 2.0, 32, 2 ** 31),
+emit("fxli_recip_table", balanced(lambda m: 1 / m, 1.0, 2.0, 32, 2 ** 31),
      "1/m for m in [1, 2] in steps of 1/32, Q1.31")

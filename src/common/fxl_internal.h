@@ -33,13 +33,13 @@ typedef struct {
     int e;
 } fxl_ufloat;
 
-extern const uint32_t fxl_log_table[(1 << FXL_POW_LOG_BITS) + 2];
-extern const uint32_t fxl_exp_table[(1 << FXL_POW_EXP_BITS) + 1];
-extern const uint32_t fxl_rsqrt_table[49];
-extern const uint32_t fxl_recip_table[33];
+extern const uint32_t fxli_log_table[(1 << FXL_POW_LOG_BITS) + 2];
+extern const uint32_t fxli_exp_table[(1 << FXL_POW_EXP_BITS) + 1];
+extern const uint32_t fxli_rsqrt_table[49];
+extern const uint32_t fxli_recip_table[33];
 
 /* Leading zero bits; x != 0. */
-static inline int fxl_clz32(uint32_t x)
+static inline int fxli_clz32(uint32_t x)
 {
 #if defined(__GNUC__) || defined(__clang__)
     return __builtin_clz(x);
@@ -54,14 +54,14 @@ static inline int fxl_clz32(uint32_t x)
 #endif
 }
 
-static inline int fxl_clz64(uint64_t x)
+static inline int fxli_clz64(uint64_t x)
 {
     uint32_t hi = (uint32_t)(x >> 32);
-    return hi ? fxl_clz32(hi) : 32 + fxl_clz32((uint32_t)x);
+    return hi ? fxli_clz32(hi) : 32 + fxli_clz32((uint32_t)x);
 }
 
 /* Rounded arithmetic right shift by s (0..63) of a signed 64-bit value. */
-static inline int64_t fxl_rshift_round64(int64_t v, int s)
+static inline int64_t fxli_rshift_round64(int64_t v, int s)
 {
 #if FXL_ROUND
     if (s > 0)
@@ -84,7 +84,7 @@ static inline int64_t fxl_rshift_round64(int64_t v, int s)
  * (one SMMUL on Cortex-M4/M7, MULH on RV32M). Without FXL_MUL64 it is
  * composed of 16x16-bit products, dropping the low halves' product: at most
  * 2 below the exact floor. */
-static inline int32_t fxl_mulhi(int32_t a, int32_t b)
+static inline int32_t fxli_mulhi(int32_t a, int32_t b)
 {
 #if FXL_MUL64
     return (int32_t)(((int64_t)a * b) >> 32);
@@ -96,7 +96,7 @@ static inline int32_t fxl_mulhi(int32_t a, int32_t b)
 }
 
 /* The same for unsigned values. */
-static inline uint32_t fxl_umulhi(uint32_t a, uint32_t b)
+static inline uint32_t fxli_umulhi(uint32_t a, uint32_t b)
 {
 #if FXL_MUL64
     return (uint32_t)(((uint64_t)a * b) >> 32);
@@ -107,42 +107,42 @@ static inline uint32_t fxl_umulhi(uint32_t a, uint32_t b)
 }
 
 /* a * b for two Q2.30 values, Q2.30 result (|a|,|b| <= 2^31). */
-static inline int32_t fxl_mul_q30(int32_t a, int32_t b)
+static inline int32_t fxli_mul_q30(int32_t a, int32_t b)
 {
 #if FXL_MUL64
-    return (int32_t)fxl_rshift_round64((int64_t)a * b, 30);
+    return (int32_t)fxli_rshift_round64((int64_t)a * b, 30);
 #else
-    return fxl_mulhi(a, b) * 4; /* |a b| <= 2^60: the high word fits 29 bits */
+    return fxli_mulhi(a, b) * 4; /* |a b| <= 2^60: the high word fits 29 bits */
 #endif
 }
 
 /* Dot product of two Q2.30 3-vectors, Q2.30 (|result| <= 2^31 - 1 for unit
  * vectors; saturated otherwise). */
-int32_t fxl_dot_q30(const int32_t a[3], const int32_t b[3]);
+int32_t fxli_dot_q30(const int32_t a[3], const int32_t b[3]);
 
 /* 1/sqrt(t / 2^30) for t in [2^30, 2^32), as Q1.31 (in (2^30, 2^31]). */
-uint32_t fxl_rsqrt_norm(uint32_t t);
+uint32_t fxli_rsqrt_norm(uint32_t t);
 
 /* 2^31 / (m / 2^31) for m in [2^31, 2^32): 1/x as Q1.31 in (2^30, 2^31]. */
-uint32_t fxl_recip_norm(uint32_t m);
+uint32_t fxli_recip_norm(uint32_t m);
 
 /* (x, y, z) / |(x, y, z)| as Q2.30 into out, for any 32-bit components
  * (Q16.16 normals, half sums of two unit vectors): the 64-bit sum of squares
  * cannot overflow unsigned. The zero vector gives the zero vector (returns 0).
  * Error ~5e-8 per component with FXL_RSQRT_STEPS 1. */
-int fxl_normalize_q16(int32_t x, int32_t y, int32_t z, int32_t out[3]);
+int fxli_normalize_q16(int32_t x, int32_t y, int32_t z, int32_t out[3]);
 
 /* v / |v| as Q2.30 into out. |v| must be < 2^62 per component. Returns 0 and
  * writes the zero vector if v is zero; else 1. When len is not NULL it gets
  * |v| in v's own units as len->m * 2^len->e with len->m in [2^30, 2^31). */
-int fxl_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len);
+int fxli_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len);
 
 /* x^s for x in Q2.30 (clamped to [0, 1]) and s in Q16.16 (0..128), Q2.30.
  * 0^0 = 1. Exponent-independent log2/exp2 tables: no set-up, no RAM. */
-int32_t fxl_pow_q30(int32_t x, fxl_fixed s);
+int32_t fxli_pow_q30(int32_t x, fxl_fixed s);
 
 /* cos(deg) for deg in Q16.16 degrees, 0..90, as Q2.30. */
-int32_t fxl_cos_deg_q30(fxl_fixed deg);
+int32_t fxli_cos_deg_q30(fxl_fixed deg);
 
 /* fxl_shade_batch for a program with separate specular (the renderer's
  * Gouraud vertex pass, src/light/fxl_shade.c): each vertex's primary colour
@@ -151,7 +151,7 @@ int32_t fxl_cos_deg_q30(fxl_fixed deg);
  * fragment; min(1, primary + secondary) is fxl_shade's colour. back and
  * back_sec are both given or both NULL. FXL_ERR_ENUM for a program without
  * separate specular; otherwise fxl_shade_batch's statuses. */
-fxl_status fxl_shade_batch_separate(const fxl_program *prog, size_t count,
+fxl_status fxli_shade_batch_separate(const fxl_program *prog, size_t count,
                                     const fxl_vec3 *positions, const fxl_vec3 *normals,
                                     const fxl_color *vcolors, fxl_color *front,
                                     fxl_color *front_sec, fxl_color *back,

@@ -5,15 +5,15 @@
 #include "fxl_internal.h"
 #include "fxl_vec.h"
 
-uint32_t fxl_rsqrt_norm(uint32_t t)
+uint32_t fxli_rsqrt_norm(uint32_t t)
 {
-    return fxl_rsqrt_inline(t);
+    return fxli_rsqrt_inline(t);
 }
 
-uint32_t fxl_recip_norm(uint32_t m)
+uint32_t fxli_recip_norm(uint32_t m)
 {
     /* m / 2^31 in [1, 2): steps of 1/32 = 2^26 in m. */
-    uint32_t y = fxl_interp_q31(fxl_recip_table, (m >> 26) - 32, m & 0x3ffffffu, 26);
+    uint32_t y = fxli_interp_q31(fxli_recip_table, (m >> 26) - 32, m & 0x3ffffffu, 26);
     /* One Newton step y' = y (2 - m y): error 1.2e-4 -> 1.5e-8. */
     uint64_t my = ((uint64_t)m * y) >> 31;          /* Q1.31 ~ 1 */
     uint64_t two_minus = ((uint64_t)2 << 31) - my;  /* Q1.31 ~ 1 */
@@ -21,10 +21,10 @@ uint32_t fxl_recip_norm(uint32_t m)
     return r > 0x80000000u ? 0x80000000u : (uint32_t)r;
 }
 
-int32_t fxl_dot_q30(const int32_t a[3], const int32_t b[3])
+int32_t fxli_dot_q30(const int32_t a[3], const int32_t b[3])
 {
     int64_t s = (int64_t)a[0] * b[0] + (int64_t)a[1] * b[1] + (int64_t)a[2] * b[2];
-    s = fxl_rshift_round64(s, 30);
+    s = fxli_rshift_round64(s, 30);
     if (s > INT32_MAX)
         return INT32_MAX;
     if (s < INT32_MIN)
@@ -37,12 +37,12 @@ static uint64_t mag64(int64_t v)
     return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
 }
 
-int fxl_normalize_q16(int32_t x, int32_t y, int32_t z, int32_t out[3])
+int fxli_normalize_q16(int32_t x, int32_t y, int32_t z, int32_t out[3])
 {
-    return fxl_normalize_inline(x, y, z, out, 0);
+    return fxli_normalize_inline(x, y, z, out, 0);
 }
 
-int fxl_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len)
+int fxli_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len)
 {
     uint64_t m = mag64(v[0]) | mag64(v[1]) | mag64(v[2]);
     int32_t w[3];
@@ -55,10 +55,10 @@ int fxl_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len)
     }
     /* Scale so that the largest component lies in [2^28, 2^30): 32-bit
      * components with at least 28 significant bits. */
-    sh = fxl_clz64(m) - 34;
+    sh = fxli_clz64(m) - 34;
     for (i = 0; i < 3; i++)
         w[i] = (int32_t)(sh >= 0 ? v[i] * ((int64_t)1 << sh) : v[i] >> -sh);
-    fxl_normalize_inline(w[0], w[1], w[2], out, len);
+    fxli_normalize_inline(w[0], w[1], w[2], out, len);
     if (len)
         len->e -= sh; /* |v| = |w| 2^-sh */
     return 1;

@@ -15,7 +15,7 @@
 #define LOG_FB (30 - FXL_POW_LOG_BITS) /* fraction bits below a log index */
 #define EXP_DS (15 - FXL_POW_EXP_BITS) /* shift of an exp table difference */
 
-int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
+int32_t fxli_pow_q30(int32_t x, fxl_fixed s)
 {
     uint32_t m, d, h, i, f, g;
     int32_t nlog;
@@ -30,7 +30,7 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
         return FXL_Q30_ONE;
 
     /* x = m/2^31 * 2^-k with m in [2^30, 2^31), k in 0..29 */
-    k = fxl_clz32((uint32_t)x) - 1;
+    k = fxli_clz32((uint32_t)x) - 1;
     m = (uint32_t)x << k;
     k--;
     d = (1u << 31) - m; /* 1 - m in Q1.31, (0, 2^30] */
@@ -39,8 +39,8 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
     /* H by linear interpolation (signed 32x32 products throughout: one SMULL
      * each on Cortex-M) */
 #if FXL_MUL64
-    h = fxl_log_table[i] +
-        (uint32_t)(int32_t)(((int64_t)(int32_t)(fxl_log_table[i + 1] - fxl_log_table[i]) *
+    h = fxli_log_table[i] +
+        (uint32_t)(int32_t)(((int64_t)(int32_t)(fxli_log_table[i + 1] - fxli_log_table[i]) *
                              (int32_t)f) >> LOG_FB);
     /* -log2 x = k + d * H in Q5.26 (k <= 29: below 2^31) */
     nlog = (int32_t)((uint32_t)k << 26) + (int32_t)(((uint64_t)d * h) >> 35);
@@ -55,10 +55,10 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
      * below 2^LOG_FB, so step*16 and f << (31 - LOG_FB) fit 31 bits for
      * every table size (f * 64 wrapped for FXL_POW_LOG_BITS < 5, and the
      * shift went negative above 8). */
-    h = fxl_log_table[i] +
-        (uint32_t)(fxl_mulhi((int32_t)(fxl_log_table[i + 1] - fxl_log_table[i]) * 16,
+    h = fxli_log_table[i] +
+        (uint32_t)(fxli_mulhi((int32_t)(fxli_log_table[i + 1] - fxli_log_table[i]) * 16,
                              (int32_t)(f << (31 - LOG_FB))) >> 3);
-    nlog = (int32_t)((uint32_t)k << 26) + (int32_t)(fxl_umulhi(d, h) >> 3);
+    nlog = (int32_t)((uint32_t)k << 26) + (int32_t)(fxli_umulhi(d, h) >> 3);
     /* -s log2 x = nlog (Q5.26) * s*2^8 (Q8.24) >> 28, as Q10.22, from
      * 16-bit pieces (both factors are non-negative and below 2^31); the
      * fraction keeps 22 bits, 2^-16 of an exp-table step. */
@@ -81,8 +81,8 @@ int32_t fxl_pow_q30(int32_t x, fxl_fixed s)
     /* neighbouring entries differ by less than 2^(31 - EXP_BITS): shifted
      * down to 16 bits, the difference times the 16-bit position fits a
      * 32-bit product (and keeps 2^-16 of the step) */
-    h = fxl_exp_table[i] -
-        ((((fxl_exp_table[i] - fxl_exp_table[i + 1]) >> EXP_DS) * f) >> (16 - EXP_DS));
+    h = fxli_exp_table[i] -
+        ((((fxli_exp_table[i] - fxli_exp_table[i + 1]) >> EXP_DS) * f) >> (16 - EXP_DS));
     /* 2^-k * h in Q2.30, rounded */
     return (int32_t)((h + (1u << k)) >> (k + 1));
 }

@@ -5,14 +5,14 @@
 
 #if FXL_POW_LOG_BITS == 3
 /* H(d) = -log2(1-d)/d for d in [0, 0.5] and one step beyond, Q2.30 */
-const uint32_t fxl_log_table[10] = {
+const uint32_t fxli_log_table[10] = {
     1548825378u, 1599315874u, 1654468403u, 1715067421u, 1782092909u, 1856797331u,
     1940813626u, 2036321542u, 2146314245u, 2275106265u,
 };
 #endif
 #if FXL_POW_LOG_BITS == 4
 /* H(d) = -log2(1-d)/d for d in [0, 0.5] and one step beyond, Q2.30 */
-const uint32_t fxl_log_table[18] = {
+const uint32_t fxli_log_table[18] = {
     1549018414u, 1573735093u, 1599534518u, 1626499996u, 1654723577u, 1684308022u,
     1715368485u, 1748034538u, 1782452615u, 1818788998u, 1857233477u, 1898003889u,
     1941351783u, 1987569586u, 2036999734u, 2090046493u, 2147191419u, 2209019970u,
@@ -20,7 +20,7 @@ const uint32_t fxl_log_table[18] = {
 #endif
 #if FXL_POW_LOG_BITS == 5
 /* H(d) = -log2(1-d)/d for d in [0, 0.5] and one step beyond, Q2.30 */
-const uint32_t fxl_log_table[34] = {
+const uint32_t fxli_log_table[34] = {
     1549066177u, 1561295442u, 1573785867u, 1586547086u, 1599589170u, 1612922732u,
     1626558962u, 1640509677u, 1654787359u, 1669405209u, 1684377201u, 1699718141u,
     1715443736u, 1731570663u, 1748116651u, 1765100568u, 1782542520u, 1800463957u,
@@ -31,7 +31,7 @@ const uint32_t fxl_log_table[34] = {
 #endif
 #if FXL_POW_LOG_BITS == 6
 /* H(d) = -log2(1-d)/d for d in [0, 0.5] and one step beyond, Q2.30 */
-const uint32_t fxl_log_table[66] = {
+const uint32_t fxli_log_table[66] = {
     1549078056u, 1555160799u, 1561307687u, 1567519881u, 1573798560u, 1580144937u,
     1586560252u, 1593045781u, 1599602833u, 1606232752u, 1612936919u, 1619716750u,
     1626573703u, 1633509275u, 1640525003u, 1647622471u, 1654803304u, 1662069176u,
@@ -47,7 +47,7 @@ const uint32_t fxl_log_table[66] = {
 #endif
 #if FXL_POW_LOG_BITS == 7
 /* H(d) = -log2(1-d)/d for d in [0, 0.5] and one step beyond, Q2.30 */
-const uint32_t fxl_log_table[130] = {
+const uint32_t fxli_log_table[130] = {
     1549081019u, 1552114464u, 1555163806u, 1558229186u, 1561310748u, 1564408636u,
     1567522997u, 1570653980u, 1573801734u, 1576966412u, 1580148168u, 1583347159u,
     1586563543u, 1589797480u, 1593049133u, 1596318667u, 1599606249u, 1602912047u,
@@ -74,7 +74,7 @@ const uint32_t fxl_log_table[130] = {
 #endif
 #if FXL_POW_LOG_BITS == 8
 /* H(d) = -log2(1-d)/d for d in [0, 0.5] and one step beyond, Q2.30 */
-const uint32_t fxl_log_table[258] = {
+const uint32_t fxli_log_table[258] = {
     1549081758u, 1550596505u, 1552115209u, 1553637887u, 1555164558u, 1556695237u,
     1558229945u, 1559768697u, 1561311513u, 1562858411u, 1564409408u, 1565964524u,
     1567523776u, 1569087184u, 1570654766u, 1572226540u, 1573802527u, 1575382744u,
@@ -122,7 +122,7 @@ const uint32_t fxl_log_table[258] = {
 #endif
 #if FXL_POW_LOG_BITS == 9
 /* H(d) = -log2(1-d)/d for d in [0, 0.5] and one step beyond, Q2.30 */
-const uint32_t fxl_log_table[514] = {
+const uint32_t fxli_log_table[514] = {
     1549081943u, 1549838823u, 1550596691u, 1551355548u, 1552115396u, 1552876237u,
     1553638075u, 1554400910u, 1555164746u, 1555929584u, 1556695426u, 1557462276u,
     1558230134u, 1558999004u, 1559768888u, 1560539787u, 1561311705u, 1562084643u,
@@ -213,7 +213,7 @@ const uint32_t fxl_log_table[514] = {
 #endif
 #if FXL_POW_LOG_BITS == 10
 /* H(d) = -log2(1-d)/d for d in [0, 0.5] and one step beyond, Q2.30 */
-const uint32_t fxl_log_table[1026] = {
+const uint32_t fxli_log_table[1026] = {
     1549081989u, 1549460306u, 1549838870u, 1550217680u, 1550596737u, 1550976042u,
     1551355594u, 1551735394u, 1552115442u, 1552495739u, 1552876284u, 1553257078u,
     1553638121u, 1554019414u, 1554400957u, 1554782750u, 1555164793u, 1555547086u,
@@ -389,14 +389,14 @@ const uint32_t fxl_log_table[1026] = {
 #endif
 #if FXL_POW_EXP_BITS == 3
 /* 2^-g for g in [0, 1], Q1.31 */
-const uint32_t fxl_exp_table[9] = {
+const uint32_t fxli_exp_table[9] = {
     2146486909u, 1968327194u, 1804963995u, 1655159282u, 1517787753u, 1391817507u,
     1276302281u, 1170374352u, 1073232542u,
 };
 #endif
 #if FXL_POW_EXP_BITS == 4
 /* 2^-g for g in [0, 1], Q1.31 */
-const uint32_t fxl_exp_table[17] = {
+const uint32_t fxli_exp_table[17] = {
     2147233112u, 2056196168u, 1969020196u, 1885540200u, 1805599481u, 1729047987u,
     1655742025u, 1585543995u, 1518322131u, 1453950254u, 1392307533u, 1333278261u,
     1276751637u, 1222621556u, 1170786413u, 1121148911u, 1073615192u,
@@ -404,7 +404,7 @@ const uint32_t fxl_exp_table[17] = {
 #endif
 #if FXL_POW_EXP_BITS == 5
 /* 2^-g for g in [0, 1], Q1.31 */
-const uint32_t fxl_exp_table[33] = {
+const uint32_t fxli_exp_table[33] = {
     2147420844u, 2101405877u, 2056377082u, 2012313162u, 1969193440u, 1926997686u,
     1885706099u, 1845299306u, 1805758347u, 1767064669u, 1729200117u, 1692146924u,
     1655887705u, 1620405446u, 1585683499u, 1551705571u, 1518455721u, 1485918346u,
@@ -415,7 +415,7 @@ const uint32_t fxl_exp_table[33] = {
 #endif
 #if FXL_POW_EXP_BITS == 6
 /* 2^-g for g in [0, 1], Q1.31 */
-const uint32_t fxl_exp_table[65] = {
+const uint32_t fxli_exp_table[65] = {
     2147467926u, 2124335409u, 2101452096u, 2078815281u, 2056422311u, 2034270557u,
     2012357421u, 1990680333u, 1969236751u, 1948024159u, 1927040068u, 1906282018u,
     1885747573u, 1865434325u, 1845339891u, 1825461914u, 1805798063u, 1786346030u,
@@ -431,7 +431,7 @@ const uint32_t fxl_exp_table[65] = {
 #endif
 #if FXL_POW_EXP_BITS == 7
 /* 2^-g for g in [0, 1], Q1.31 */
-const uint32_t fxl_exp_table[129] = {
+const uint32_t fxli_exp_table[129] = {
     2147479715u, 2135882084u, 2124347089u, 2112874390u, 2101463650u, 2090114535u,
     2078826711u, 2067599849u, 2056433618u, 2045327690u, 2034281742u, 2023295448u,
     2012368486u, 2001500536u, 1990691279u, 1979940398u, 1969247579u, 1958612506u,
@@ -458,7 +458,7 @@ const uint32_t fxl_exp_table[129] = {
 #endif
 #if FXL_POW_EXP_BITS == 8
 /* 2^-g for g in [0, 1], Q1.31 */
-const uint32_t fxl_exp_table[257] = {
+const uint32_t fxli_exp_table[257] = {
     2147482664u, 2141675991u, 2135885020u, 2130109706u, 2124350009u, 2118605886u,
     2112877294u, 2107164193u, 2101466539u, 2095784291u, 2090117408u, 2084465848u,
     2078829569u, 2073208530u, 2067602691u, 2062012009u, 2056436444u, 2050875956u,
@@ -506,7 +506,7 @@ const uint32_t fxl_exp_table[257] = {
 #endif
 #if FXL_POW_EXP_BITS == 9
 /* 2^-g for g in [0, 1], Q1.31 */
-const uint32_t fxl_exp_table[513] = {
+const uint32_t fxli_exp_table[513] = {
     2147483402u, 2144578099u, 2141676727u, 2138779280u, 2135885754u, 2132996141u,
     2130110438u, 2127228639u, 2124350739u, 2121476732u, 2118606614u, 2115740378u,
     2112878020u, 2110019535u, 2107164917u, 2104314161u, 2101467261u, 2098624213u,
@@ -597,7 +597,7 @@ const uint32_t fxl_exp_table[513] = {
 #endif
 #if FXL_POW_EXP_BITS == 10
 /* 2^-g for g in [0, 1], Q1.31 */
-const uint32_t fxl_exp_table[1025] = {
+const uint32_t fxli_exp_table[1025] = {
     2147483587u, 2146030443u, 2144578284u, 2143127106u, 2141676911u, 2140227697u,
     2138779464u, 2137332211u, 2135885937u, 2134440642u, 2132996325u, 2131552985u,
     2130110621u, 2128669234u, 2127228822u, 2125789385u, 2124350922u, 2122913432u,
@@ -772,7 +772,7 @@ const uint32_t fxl_exp_table[1025] = {
 };
 #endif
 /* 1/sqrt(t) for t in [1, 4] in steps of 1/16, Q1.31 */
-const uint32_t fxl_rsqrt_table[49] = {
+const uint32_t fxli_rsqrt_table[49] = {
     2147097991u, 2083027186u, 2024374038u, 1970410230u, 1920542651u, 1874278140u,
     1831202824u, 1790966452u, 1753270352u, 1717858060u, 1684507951u, 1653027379u,
     1623247986u, 1595021897u, 1568218628u, 1542722540u, 1518430735u, 1495251311u,
@@ -784,7 +784,7 @@ const uint32_t fxl_rsqrt_table[49] = {
     1073729476u,
 };
 /* 1/m for m in [1, 2] in steps of 1/32, Q1.31 */
-const uint32_t fxl_recip_table[33] = {
+const uint32_t fxli_recip_table[33] = {
     2147224548u, 2082169345u, 2020942517u, 1963213262u, 1908690233u, 1857113563u,
     1808250731u, 1761893050u, 1717852695u, 1675960159u, 1636062071u, 1598019322u,
     1561705446u, 1527005215u, 1493813415u, 1462033788u, 1431578091u, 1402365286u,

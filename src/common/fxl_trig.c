@@ -6,7 +6,7 @@
 /* pi/180 in Q2.40 (19190098069.4) */
 #define DEG_TO_RAD_Q40 19190098069ull
 
-int32_t fxl_cos_deg_q30(fxl_fixed deg)
+int32_t fxli_cos_deg_q30(fxl_fixed deg)
 {
     uint64_t x, x2, term;
     int64_t sum;
@@ -30,6 +30,6 @@ int32_t fxl_cos_deg_q30(fxl_fixed deg)
         term = p / (uint64_t)((2 * n + 1) * (2 * n + 2));
         sum += (n & 1) ? (int64_t)term : -(int64_t)term;
     }
-    sum = fxl_rshift_round64(sum, 10);
+    sum = fxli_rshift_round64(sum, 10);
     return sum < 0 ? 0 : (int32_t)sum;
 }

@@ -10,7 +10,7 @@
 
 /* Linear interpolation in a Q1.31 table of 2^k intervals over [0, 2^fb)
  * fractions: i = index, f = fraction in fb bits. */
-static inline uint32_t fxl_interp_q31(const uint32_t *tab, uint32_t i, uint32_t f, int fb)
+static inline uint32_t fxli_interp_q31(const uint32_t *tab, uint32_t i, uint32_t f, int fb)
 {
     /* adjacent entries differ by less than 2^26 (the tables are smooth);
      * f < 2^fb <= 2^26 */
@@ -20,45 +20,45 @@ static inline uint32_t fxl_interp_q31(const uint32_t *tab, uint32_t i, uint32_t 
 #else
     /* d*32 and f*32 fit 31 bits (fb <= 26): the product's high word is
      * d*f >> 22 */
-    return tab[i] + (uint32_t)(fxl_mulhi(d * 32, (int32_t)(f * 32)) >> (fb - 22));
+    return tab[i] + (uint32_t)(fxli_mulhi(d * 32, (int32_t)(f * 32)) >> (fb - 22));
 #endif
 }
 
-static inline uint32_t fxl_rsqrt_inline(uint32_t t)
+static inline uint32_t fxli_rsqrt_inline(uint32_t t)
 {
     /* t / 2^30 in [1, 4): the table has steps of 1/16, i.e. 2^26 in t. */
-    uint32_t r = fxl_interp_q31(fxl_rsqrt_table, (t >> 26) - 16, t & 0x3ffffffu, 26);
+    uint32_t r = fxli_interp_q31(fxli_rsqrt_table, (t >> 26) - 16, t & 0x3ffffffu, 26);
     int step;
     /* Newton for 1/sqrt: r' = r * (3 - t r^2) / 2; relative error e becomes
      * about 1.5 e^2 (table: 1.9e-4, one step: 5e-8, two: 1e-9 limited by the
      * Q1.31 rounding). */
     for (step = 0; step < FXL_RSQRT_STEPS; step++) {
-        uint32_t r2 = fxl_umulhi(r, r);                 /* Q2.30 */
-        uint32_t tr2 = fxl_umulhi(t, r2) << 2;          /* Q2.30 ~ 1 */
+        uint32_t r2 = fxli_umulhi(r, r);                 /* Q2.30 */
+        uint32_t tr2 = fxli_umulhi(t, r2) << 2;          /* Q2.30 ~ 1 */
         uint32_t y = (3u << 30) - tr2;                  /* Q2.30 */
-        r = fxl_umulhi(r, y) << 1;
+        r = fxli_umulhi(r, y) << 1;
     }
     return r;
 }
 
 /* Dot product of two unit vectors (Q2.30): |a.b| <= 1 up to the vectors'
  * own rounding, so the result needs no saturation. */
-static inline int32_t fxl_dot_unit(const int32_t a[3], const int32_t b[3])
+static inline int32_t fxli_dot_unit(const int32_t a[3], const int32_t b[3])
 {
 #if FXL_MUL64
     int64_t s = (int64_t)a[0] * b[0] + (int64_t)a[1] * b[1] + (int64_t)a[2] * b[2];
     return (int32_t)(s >> 30);
 #else
     /* three Q2.28 high words, below 2^28 sqrt(3) together */
-    return (fxl_mulhi(a[0], b[0]) + fxl_mulhi(a[1], b[1]) + fxl_mulhi(a[2], b[2])) * 4;
+    return (fxli_mulhi(a[0], b[0]) + fxli_mulhi(a[1], b[1]) + fxli_mulhi(a[2], b[2])) * 4;
 #endif
 }
 
-/* fxl_normalize_inline(x, y, z, out, len): the unit vector in Q2.30, and,
+/* fxli_normalize_inline(x, y, z, out, len): the unit vector in Q2.30, and,
  * when len is not NULL, |(x, y, z)| = len->m * 2^len->e (len->m in
  * [2^30, 2^31)) in the components' own units. */
 #if FXL_MUL64
-static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3],
+static inline int fxli_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3],
                                        fxl_ufloat *len)
 {
     uint64_t s = (uint64_t)((int64_t)x * x) + (uint64_t)((int64_t)y * y) +
@@ -71,11 +71,11 @@ static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t 
         return 0;
     }
     /* s = t * 2^e, t in [2^30, 2^32), e even (negative for tiny vectors) */
-    e = 32 - fxl_clz64(s);
+    e = 32 - fxli_clz64(s);
     if (e & 1)
         e++;
     t = e >= 0 ? (uint32_t)(s >> e) : (uint32_t)s << -e;
-    r = fxl_rsqrt_inline(t);
+    r = fxli_rsqrt_inline(t);
     if (r > 0x7fffffffu)
         r = 0x7fffffffu; /* 1.0 exactly: keep it a signed 32-bit factor */
     if (len) {
@@ -112,7 +112,7 @@ static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t 
     return 1;
 }
 #else
-static inline uint32_t fxl_abs32(int32_t v)
+static inline uint32_t fxli_abs32(int32_t v)
 {
     return v < 0 ? (uint32_t)0 - (uint32_t)v : (uint32_t)v;
 }
@@ -120,17 +120,17 @@ static inline uint32_t fxl_abs32(int32_t v)
 /* Without 64-bit products: scale the vector so its largest component lies
  * in [2^29, 2^30), take the squares' high words (relative error 2^-25),
  * and the unit vector as high words of v * r (Q2.28, times 4). */
-static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3],
+static inline int fxli_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3],
                                        fxl_ufloat *len)
 {
-    uint32_t m = fxl_abs32(x) | fxl_abs32(y) | fxl_abs32(z), s, t, r, ax, ay, az;
+    uint32_t m = fxli_abs32(x) | fxli_abs32(y) | fxli_abs32(z), s, t, r, ax, ay, az;
     int j, sh;
     if (m == 0) {
         out[0] = out[1] = out[2] = 0;
         if (len) { len->m = 0; len->e = 0; }
         return 0;
     }
-    j = fxl_clz32(m) - 2; /* -2 .. 29 */
+    j = fxli_clz32(m) - 2; /* -2 .. 29 */
     if (j >= 0) {
         x *= (int32_t)1 << j;
         y *= (int32_t)1 << j;
@@ -140,29 +140,29 @@ static inline int fxl_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t 
         y >>= -j;
         z >>= -j;
     }
-    ax = fxl_abs32(x);
-    ay = fxl_abs32(y);
-    az = fxl_abs32(z);
+    ax = fxli_abs32(x);
+    ay = fxli_abs32(y);
+    az = fxli_abs32(z);
     /* the largest component is in [2^29, 2^30): s = |v|^2 / 2^32 is in
      * [2^26, 3 * 2^28) */
-    s = fxl_umulhi(ax, ax) + fxl_umulhi(ay, ay) + fxl_umulhi(az, az);
+    s = fxli_umulhi(ax, ax) + fxli_umulhi(ay, ay) + fxli_umulhi(az, az);
     sh = s < (1u << 28) ? 4 : 2; /* t = s * 2^sh in [2^30, 2^32) */
     t = s << sh;
-    r = fxl_rsqrt_inline(t);
+    r = fxli_rsqrt_inline(t);
     if (r > 0x7fffffffu)
         r = 0x7fffffffu;
     if (len) {
         /* |v| 2^j = sqrt(s) 2^16 = sqrt(t/2^30) 2^(31 - sh/2), and
          * sqrt(t/2^30) = t r 2^-61 = (umulhi(t, r) * 2) 2^-30 */
-        uint32_t lm = fxl_umulhi(t, r) << 1;
+        uint32_t lm = fxli_umulhi(t, r) << 1;
         len->m = lm < (1u << 30) ? 1u << 30 : lm;
         len->e = 1 - sh / 2 - j;
     }
     /* |v| = sqrt(t/2^30) 2^(31 - sh/2): unit = v * r 2^(sh/2 - 62), in Q2.30
      * the high word of v * r times 2^(sh/2) */
-    out[0] = fxl_mulhi(x, (int32_t)r) * (1 << (sh / 2));
-    out[1] = fxl_mulhi(y, (int32_t)r) * (1 << (sh / 2));
-    out[2] = fxl_mulhi(z, (int32_t)r) * (1 << (sh / 2));
+    out[0] = fxli_mulhi(x, (int32_t)r) * (1 << (sh / 2));
+    out[1] = fxli_mulhi(y, (int32_t)r) * (1 << (sh / 2));
+    out[2] = fxli_mulhi(z, (int32_t)r) * (1 << (sh / 2));
     return 1;
 }
 #endif

@@ -51,7 +51,7 @@ static const fxl_fixed *color_ptr(const fxl_color *c)
 
 static int64_t bitlen64(uint64_t v)
 {
-    return v ? 64 - fxl_clz64(v) : 0;
+    return v ? 64 - fxli_clz64(v) : 0;
 }
 
 static fxl_fixed clamp01(fxl_fixed v)
@@ -76,7 +76,7 @@ static void unit_q30(fxl_fixed x, fxl_fixed y, fxl_fixed z, int32_t out[3])
     v[0] = x;
     v[1] = y;
     v[2] = z;
-    fxl_normalize3(v, out, 0);
+    fxli_normalize3(v, out, 0);
 }
 
 /* One colour product of light l for face f, term t (0 ambient, 1 diffuse,
@@ -124,7 +124,7 @@ static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_li
             pl->att_m[i] = 0;
             pl->att_e[i] = 0;
         } else {
-            int n = fxl_clz32((uint32_t)l->attenuation[i]) - 2;
+            int n = fxli_clz32((uint32_t)l->attenuation[i]) - 2;
             pl->att_m[i] = n >= 0 ? l->attenuation[i] * ((int32_t)1 << n) : l->attenuation[i] >> -n;
             pl->att_e[i] = (int8_t)(-16 - n);
         }
@@ -155,7 +155,7 @@ static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_li
                 pl->flags |= FXL_PL_SPOT_POW;
             unit_q30(l->spot_direction.x, l->spot_direction.y, l->spot_direction.z,
                      pl->spot_dir);
-            pl->spot_cos = fxl_cos_deg_q30(l->spot_cutoff);
+            pl->spot_cos = fxli_cos_deg_q30(l->spot_cutoff);
         }
     } else {
         /* A directional light has no attenuation, and its spot factor, if
@@ -166,19 +166,19 @@ static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_li
             unit_q30(l->spot_direction.x, l->spot_direction.y, l->spot_direction.z, sdir);
             /* the cone test on the plain cosine, as fxl_shade's positional
              * one (docs/lighting.md, section 5) */
-            sd = -fxl_dot_q30(pl->dir, sdir);
-            if (sd < fxl_cos_deg_q30(l->spot_cutoff) - FXL_SPOT_EDGE_TOL)
+            sd = -fxli_dot_q30(pl->dir, sdir);
+            if (sd < fxli_cos_deg_q30(l->spot_cutoff) - FXL_SPOT_EDGE_TOL)
                 return 0;
             if (sd < 0)
                 sd = 0;
-            spot = fxl_pow_q30(sd, l->spot_exponent);
+            spot = fxli_pow_q30(sd, l->spot_exponent);
         }
         if (!st->local_viewer) {
             int64_t h[3];
             h[0] = pl->dir[0];
             h[1] = pl->dir[1];
             h[2] = (int64_t)pl->dir[2] + FXL_Q30_ONE;
-            fxl_normalize3(h, pl->half, 0);
+            fxli_normalize3(h, pl->half, 0);
             pl->flags |= FXL_PL_HALF_CONST;
         }
     }
@@ -190,7 +190,7 @@ static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_li
 /* a Q32.32 value in accumulator scale: v * 2^(frac - 32) */
 static int64_t to_acc(int64_t v, int frac)
 {
-    return frac >= 32 ? v * ((int64_t)1 << (frac - 32)) : fxl_rshift_round64(v, 32 - frac);
+    return frac >= 32 ? v * ((int64_t)1 << (frac - 32)) : fxli_rshift_round64(v, 32 - frac);
 }
 
 fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
@@ -275,7 +275,7 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
     prog->mant_bits = (int8_t)mant_bits;
     prog->acc_frac = (int8_t)(mant_bits + (FXL_MUL64 ? 30 : -2));
     for (c = 0; c < 3; c++)
-        prog->base32[c] = (int32_t)fxl_rshift_round64(base[0][c], 34 - mant_bits);
+        prog->base32[c] = (int32_t)fxli_rshift_round64(base[0][c], 34 - mant_bits);
     if (prog->ngroups == 1 && prog->acc_frac >= 48)
         prog->flags |= FXL_PG_SIMPLE_OUT;
     /* 32-bit accumulators at 2^(mant_bits - 2) keep 4 bits below Q16.16
@@ -299,7 +299,7 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
                 int nonzero = 0;
                 for (c = 0; c < 3; c++) {
                     int64_t v = light_product(st, src[i], f, t, c, k0[i], spot[i]);
-                    int32_t mant = (int32_t)fxl_rshift_round64(v, 32 - mant_bits);
+                    int32_t mant = (int32_t)fxli_rshift_round64(v, 32 - mant_bits);
                     pl->col[f][t][c] = mant;
                     nonzero |= mant != 0;
                 }
@@ -321,5 +321,5 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
 
 int fxl_program_needs_position(const fxl_program *prog)
 {
-    return prog && fxl_program_ok(prog) && (prog->flags & FXL_PG_NEED_POS) != 0;
+    return prog && fxli_program_ok(prog) && (prog->flags & FXL_PG_NEED_POS) != 0;
 }

@@ -67,7 +67,7 @@
  * index arrays, so that even a marked program edited by hand cannot make
  * the shading loops read past light[] or write past the accumulator
  * groups. Inline: a few instructions per fxl_shade call. */
-static inline int fxl_program_ok(const fxl_program *prog)
+static inline int fxli_program_ok(const fxl_program *prog)
 {
     return prog->magic == FXL_PROGRAM_MAGIC && prog->nlights <= FXL_MAX_LIGHTS &&
            prog->ngroups >= 1 && prog->ngroups <= FXL_ACC_COUNT;

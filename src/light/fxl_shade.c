@@ -27,7 +27,7 @@
 #if FXL_MUL64
 #define MAC(k, m) ((int64_t)(k) * (m))
 #else
-#define MAC(k, m) ((int64_t)fxl_mulhi(k, m))
+#define MAC(k, m) ((int64_t)fxli_mulhi(k, m))
 #endif
 
 /* A light whose attenuation exceeds 1 (k0 < 1 near the light) can give far
@@ -50,7 +50,7 @@ typedef struct {
  * [2^30, 2^31)). The k are normalised at compile time, so each term is a
  * 32-bit mantissa of 26 to 30 bits from one high-word product; they are
  * aligned to the largest exponent (the sum stays below 2^32) and the sum's
- * reciprocal comes from fxl_recip_norm. */
+ * reciprocal comes from fxli_recip_norm. */
 static void attenuation(const fxl_program_light *pl, const fxl_ufloat *len, uint32_t *m, int *e)
 {
     uint32_t t[3], lm2, sum = 0, top;
@@ -58,10 +58,10 @@ static void attenuation(const fxl_program_light *pl, const fxl_ufloat *len, uint
 
     t[0] = (uint32_t)pl->att_m[0];
     ex[0] = pl->att_e[0];
-    t[1] = fxl_umulhi((uint32_t)pl->att_m[1], len->m);    /* [2^27, 2^29) */
+    t[1] = fxli_umulhi((uint32_t)pl->att_m[1], len->m);    /* [2^27, 2^29) */
     ex[1] = pl->att_e[1] + len->e + 32;
-    lm2 = fxl_umulhi(len->m, len->m);                     /* d^2 = lm2 2^(2e+32) */
-    t[2] = fxl_umulhi((uint32_t)pl->att_m[2], lm2);       /* [2^25, 2^28) */
+    lm2 = fxli_umulhi(len->m, len->m);                     /* d^2 = lm2 2^(2e+32) */
+    t[2] = fxli_umulhi((uint32_t)pl->att_m[2], lm2);       /* [2^25, 2^28) */
     ex[2] = pl->att_e[2] + 2 * len->e + 64;
     for (i = 0; i < 3; i++)
         if (t[i] && ex[i] > emax)
@@ -76,9 +76,9 @@ static void attenuation(const fxl_program_light *pl, const fxl_ufloat *len, uint
         return;
     }
     /* sum 2^emax = top 2^(emax - sh), top in [2^31, 2^32) */
-    sh = fxl_clz32(sum);
+    sh = fxli_clz32(sum);
     top = sum << sh;
-    *m = fxl_recip_norm(top) >> 1;
+    *m = fxli_recip_norm(top) >> 1;
     *e = sh - emax - 31;
 }
 
@@ -133,7 +133,7 @@ static void add_terms_scaled(acc3 *big, const uint8_t *route, const int32_t k[3]
             if (v == 0)
                 continue;
             if (sh <= 0) {
-                v = sh <= -63 ? 0 : fxl_rshift_round64(v, -sh);
+                v = sh <= -63 ? 0 : fxli_rshift_round64(v, -sh);
                 v = v > CONTRIB_MAX ? CONTRIB_MAX : v < -CONTRIB_MAX ? -CONTRIB_MAX : v;
             } else {
                 lim = sh >= 60 ? 0 : CONTRIB_MAX >> sh;
@@ -167,7 +167,7 @@ static int32_t positional(const fxl_program_light *pl, const fxl_vec3 *v, int32_
             FXL_OPAQUE(x); /* 32-bit from here on (one SMULL a square) */
             FXL_OPAQUE(y);
             FXL_OPAQUE(z);
-            fxl_normalize_inline(x, y, z, l, &len);
+            fxli_normalize_inline(x, y, z, l, &len);
             len.e -= 16;
             goto lit;
         }
@@ -177,7 +177,7 @@ static int32_t positional(const fxl_program_light *pl, const fxl_vec3 *v, int32_
         d[0] = pl->pos[0] - (int64_t)v->x * 65536;
         d[1] = pl->pos[1] - (int64_t)v->y * 65536;
         d[2] = pl->pos[2] - (int64_t)v->z * 65536;
-        fxl_normalize3(d, l, &len);
+        fxli_normalize3(d, l, &len);
         len.e -= 32; /* d[] was Q32.32 */
     }
 lit:
@@ -198,13 +198,13 @@ lit:
          * cutoff 90 would light the half-space behind the spot: see
          * docs/lighting.md, section 5); clamped only for the power, where a
          * vertex on the spot's plane within the tolerance gets 0^e */
-        int32_t sd = -fxl_dot_unit(l, pl->spot_dir);
+        int32_t sd = -fxli_dot_unit(l, pl->spot_dir);
         if (sd < pl->spot_cos - FXL_SPOT_EDGE_TOL)
             return 0;
         if (sd < 0)
             sd = 0;
         if (fl & FXL_PL_SPOT_POW)
-            ka = fxl_mul_q30(ka, fxl_pow_q30(sd, pl->spot_exp));
+            ka = fxli_mul_q30(ka, fxli_pow_q30(sd, pl->spot_exp));
     }
     return ka;
 }
@@ -226,7 +226,7 @@ static inline void normal_q30(const fxl_program *p, const fxl_vec3 *nrm, int32_t
         n[1] = q16_to_q30(nrm->y);
         n[2] = q16_to_q30(nrm->z);
     } else {
-        fxl_normalize_inline(nrm->x, nrm->y, nrm->z, n, 0);
+        fxli_normalize_inline(nrm->x, nrm->y, nrm->z, n, 0);
     }
 }
 
@@ -236,7 +236,7 @@ __attribute__((noinline))
 #endif
 static void eye_vector(const fxl_vec3 *v, int32_t e[3])
 {
-    fxl_normalize_q16(v->x, v->y, v->z, e);
+    fxli_normalize_q16(v->x, v->y, v->z, e);
     e[0] = -e[0];
     e[1] = -e[1];
     e[2] = -e[2];
@@ -253,17 +253,17 @@ static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *e
     int32_t hu[3];
     /* halves of unit vectors: |l/2 + eye/2| <= 1, no overflow */
     if (eye)
-        fxl_normalize_inline((l[0] >> 1) + (eye[0] >> 1), (l[1] >> 1) + (eye[1] >> 1),
+        fxli_normalize_inline((l[0] >> 1) + (eye[0] >> 1), (l[1] >> 1) + (eye[1] >> 1),
                              (l[2] >> 1) + (eye[2] >> 1), hu, 0);
     else
-        fxl_normalize_inline(l[0] >> 1, l[1] >> 1, (l[2] >> 1) + (FXL_Q30_ONE >> 1), hu, 0);
-    return fxl_dot_unit(n, hu);
+        fxli_normalize_inline(l[0] >> 1, l[1] >> 1, (l[2] >> 1) + (FXL_Q30_ONE >> 1), hu, 0);
+    return fxli_dot_unit(n, hu);
 }
 
 /* One light's contribution to both faces. n: unit normal (Q2.30, or zero),
  * eye: unit vector to the eye (local viewer) or NULL, v: vertex position.
  * Inlined into shade_vertex's loop as before (accumulate() has two callers
- * since fxl_shade_batch_separate). */
+ * since fxli_shade_batch_separate). */
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((always_inline))
 #endif
@@ -285,7 +285,7 @@ static inline void shade_light(const fxl_program *p, const fxl_program_light *pl
         lp = l;
     }
     if (fl & FXL_PL_ANY_DIFF_SPEC)
-        ndl = fxl_dot_unit(n, lp);
+        ndl = fxli_dot_unit(n, lp);
 
     for (f = 0; f < faces; f++) {
         int32_t nl = f ? -ndl : ndl; /* the back face is lit with -n */
@@ -293,12 +293,12 @@ static inline void shade_light(const fxl_program *p, const fxl_program_light *pl
         k[0] = ka;
         k[1] = k[2] = 0;
         if (nl > 0) {
-            k[1] = fxl_mul_q30(ka, nl);
+            k[1] = fxli_mul_q30(ka, nl);
             if (fl & FXL_PL_TERM(f, 2)) {
                 int32_t nh;
-                nh = (fl & FXL_PL_HALF_CONST) ? fxl_dot_unit(n, pl->half)
+                nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
                                               : half_dot(n, lp, eye);
-                k[2] = fxl_mul_q30(ka, fxl_pow_q30(f ? -nh : nh, p->shininess[f]));
+                k[2] = fxli_mul_q30(ka, fxli_pow_q30(f ? -nh : nh, p->shininess[f]));
             }
         }
         if (ae == 0) {
@@ -320,7 +320,7 @@ static inline void shade_light(const fxl_program *p, const fxl_program_light *pl
 static int64_t acc_q32(int64_t v, int frac)
 {
     if (frac >= 32)
-        return fxl_rshift_round64(v, frac - 32);
+        return fxli_rshift_round64(v, frac - 32);
     if (v > ((int64_t)1 << 62) >> (32 - frac))
         return (int64_t)1 << 62;
     if (v < -(((int64_t)1 << 62) >> (32 - frac)))
@@ -335,7 +335,7 @@ static fxl_fixed clamp_out(int64_t v)
         return 0;
     if (v >= ((int64_t)1 << 32))
         return FXL_ONE;
-    return (fxl_fixed)fxl_rshift_round64(v, 16);
+    return (fxl_fixed)fxli_rshift_round64(v, 16);
 }
 
 /* v (Q32.32, a colour-material light sum, |v| <= 2^62) times a vertex
@@ -347,10 +347,10 @@ static int64_t mul_vc(int64_t v, fxl_fixed c)
 {
     const int64_t lim = (int64_t)1 << 60;
     uint64_t a = v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
-    int s = a >> 31 ? 33 - fxl_clz64(a) : 0; /* |v >> s| < 2^31 */
+    int s = a >> 31 ? 33 - fxli_clz64(a) : 0; /* |v >> s| < 2^31 */
     int64_t p = (v >> s) * c;                /* |p| < 2^62 */
     if (s <= 16)
-        return fxl_rshift_round64(p, 16 - s);
+        return fxli_rshift_round64(p, 16 - s);
     if (p > (lim >> (s - 16)))
         return lim;
     if (p < -(lim >> (s - 16)))
@@ -418,7 +418,7 @@ static void finish(const fxl_program *p, shade_acc *a, unsigned f, const fxl_col
             fxl_fixed pc = clamp_out(prim), sc = clamp_out(sec);
             fxl_fixed s = pc + sc;
             o[c] = s > FXL_ONE ? FXL_ONE : s;
-            /* both kept (Q16.16 in [0, 1]) for fxl_shade_batch_separate */
+            /* both kept (Q16.16 in [0, 1]) for fxli_shade_batch_separate */
             acc[FXL_ACC_PRIMARY][c] = pc;
             acc[FXL_ACC_SECONDARY][c] = sc;
         } else {
@@ -469,29 +469,29 @@ static int shade_simple(const fxl_program *p, const fxl_vec3 *pos, const fxl_vec
             lp = l;
         }
         if (fl & FXL_PL_TERM(0, 0)) {
-            ar += fxl_mulhi(ka, pl->col[0][0][0]);
-            ag += fxl_mulhi(ka, pl->col[0][0][1]);
-            ab += fxl_mulhi(ka, pl->col[0][0][2]);
+            ar += fxli_mulhi(ka, pl->col[0][0][0]);
+            ag += fxli_mulhi(ka, pl->col[0][0][1]);
+            ab += fxli_mulhi(ka, pl->col[0][0][2]);
         }
         if (fl & (FXL_PL_TERM(0, 1) | FXL_PL_TERM(0, 2))) {
-            int32_t ndl = fxl_dot_unit(n, lp);
+            int32_t ndl = fxli_dot_unit(n, lp);
             if (ndl <= 0)
                 continue;
             if (fl & FXL_PL_TERM(0, 1)) {
-                k = ka == FXL_Q30_ONE ? ndl : fxl_mul_q30(ka, ndl);
-                ar += fxl_mulhi(k, pl->col[0][1][0]);
-                ag += fxl_mulhi(k, pl->col[0][1][1]);
-                ab += fxl_mulhi(k, pl->col[0][1][2]);
+                k = ka == FXL_Q30_ONE ? ndl : fxli_mul_q30(ka, ndl);
+                ar += fxli_mulhi(k, pl->col[0][1][0]);
+                ag += fxli_mulhi(k, pl->col[0][1][1]);
+                ab += fxli_mulhi(k, pl->col[0][1][2]);
             }
             if (fl & FXL_PL_TERM(0, 2)) {
-                int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxl_dot_unit(n, pl->half)
+                int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
                                                       : half_dot(n, lp, eye);
-                k = fxl_pow_q30(nh, p->shininess[0]);
+                k = fxli_pow_q30(nh, p->shininess[0]);
                 if (ka != FXL_Q30_ONE)
-                    k = fxl_mul_q30(ka, k);
-                ar += fxl_mulhi(k, pl->col[0][2][0]);
-                ag += fxl_mulhi(k, pl->col[0][2][1]);
-                ab += fxl_mulhi(k, pl->col[0][2][2]);
+                    k = fxli_mul_q30(ka, k);
+                ar += fxli_mulhi(k, pl->col[0][2][0]);
+                ag += fxli_mulhi(k, pl->col[0][2][1]);
+                ab += fxli_mulhi(k, pl->col[0][2][2]);
             }
         }
     }
@@ -582,7 +582,7 @@ fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
 {
     if (!prog || !normal || !front)
         return FXL_ERR_NULL;
-    if (!fxl_program_ok(prog))
+    if (!fxli_program_ok(prog))
         return FXL_ERR_PROGRAM;
     if (!position && (prog->flags & FXL_PG_NEED_POS))
         return FXL_ERR_NULL;
@@ -598,7 +598,7 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
     size_t i;
     if (!prog || !normals || !front)
         return FXL_ERR_NULL;
-    if (!fxl_program_ok(prog)) /* once per call, not per vertex */
+    if (!fxli_program_ok(prog)) /* once per call, not per vertex */
         return FXL_ERR_PROGRAM;
     if (!positions && (prog->flags & FXL_PG_NEED_POS))
         return FXL_ERR_NULL;
@@ -608,7 +608,7 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
     return FXL_OK;
 }
 
-fxl_status fxl_shade_batch_separate(const fxl_program *prog, size_t count,
+fxl_status fxli_shade_batch_separate(const fxl_program *prog, size_t count,
                                     const fxl_vec3 *positions, const fxl_vec3 *normals,
                                     const fxl_color *vcolors, fxl_color *front,
                                     fxl_color *front_sec, fxl_color *back,
@@ -618,7 +618,7 @@ fxl_status fxl_shade_batch_separate(const fxl_program *prog, size_t count,
     unsigned f, c, faces;
     if (!prog || !normals || !front || !front_sec || !back != !back_sec)
         return FXL_ERR_NULL;
-    if (!fxl_program_ok(prog))
+    if (!fxli_program_ok(prog))
         return FXL_ERR_PROGRAM;
     if (!positions && (prog->flags & FXL_PG_NEED_POS))
         return FXL_ERR_NULL;

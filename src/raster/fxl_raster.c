@@ -103,11 +103,11 @@ static void shade_separate(const fxl_tri_ctx *c, const fxl_program *prog,
     for (j0 = 0; j0 < n; j0 += h) {
         uint32_t k = n - j0 < h ? n - j0 : h;
         if (c->separate4)
-            fxl_shade_batch_separate(prog, k, pos + j0, nrm + j0,
+            fxli_shade_batch_separate(prog, k, pos + j0, nrm + j0,
                                      vc ? vc + j0 : 0, front, front + h, back,
                                      back + h);
         else
-            fxl_shade_batch_separate(prog, k, pos + j0, nrm + j0,
+            fxli_shade_batch_separate(prog, k, pos + j0, nrm + j0,
                                      vc ? vc + j0 : 0, front, back, 0, 0);
         for (j = 0; j < k; j++) {
             fxl_raster_vertex *v = &wk[j0 + j];
@@ -150,12 +150,12 @@ static void vertex_pass(const fxl_tri_ctx *c, const fxl_program *prog,
             int32_t x, y, z;
 
             eye_clip(r, oc, i + j, &pos[j], v->clip);
-            v->out = (uint8_t)fxl_clip_outcode(v->clip);
+            v->out = (uint8_t)fxli_clip_outcode(v->clip);
             v->pad = 0;
             v->sx = v->sy = 0;
             v->sz = 0;
             if (v->out == 0) {
-                fxl_project(r, v->clip, &x, &y, &z);
+                fxli_project(r, v->clip, &x, &y, &z);
                 v->sx = x;
                 v->sy = y;
                 v->sz = (uint16_t)z;
@@ -337,14 +337,14 @@ static void to_svert(const fxl_raster *r, const fxl_cvert *cv, int nv,
 {
     int k;
 
-    fxl_project(r, cv->clip, &sv->x, &sv->y, &sv->z);
+    fxli_project(r, cv->clip, &sv->x, &sv->y, &sv->z);
     sv->w = cv->clip[3];
     for (k = 0; k < nv; k++)
         sv->v[k] = cv->v[k];
 }
 
 /* Whether the projected (unclipped) triangle a b c faces the viewer with a
- * nonzero area: the test fxl_raster_triangle culls with. */
+ * nonzero area: the test fxli_raster_triangle culls with. */
 static int front(const fxl_raster_vertex *a, const fxl_raster_vertex *b,
                  const fxl_raster_vertex *c)
 {
@@ -356,7 +356,7 @@ static int front(const fxl_raster_vertex *a, const fxl_raster_vertex *b,
 
 /* Whether the projected convex polygon s[0..n-1] faces away (its doubled
  * area, a sum of products below 2^39 each, is positive: y grows downwards,
- * see fxl_raster_triangle). */
+ * see fxli_raster_triangle). */
 static int polygon_back(const fxl_svert *s, int n)
 {
     int64_t area = 0;
@@ -406,12 +406,12 @@ static void draw_triangle(fxl_tri_ctx *c, const obj_ctx *oc,
                     s[k].v[j] = poly[k].v[j];
             }
         }
-        fxl_raster_triangle(c, &s[0], &s[1], &s[2]);
+        fxli_raster_triangle(c, &s[0], &s[1], &s[2]);
         return;
     }
     for (k = 0; k < 3; k++)
         make_cvert(c, oc, idx[k], 0, &poly[k]);
-    n = fxl_clip_polygon(poly, 3, o0 | o1 | o2, c->nv, tmp);
+    n = fxli_clip_polygon(poly, 3, o0 | o1 | o2, c->nv, tmp);
     for (k = 0; k < n; k++)
         to_svert(r, &poly[k], c->nv, &s[k]);
     if (c->separate4 && n >= 3 && polygon_back(s, n)) {
@@ -419,13 +419,13 @@ static void draw_triangle(fxl_tri_ctx *c, const obj_ctx *oc,
          * geometry, so the same points) */
         for (k = 0; k < 3; k++)
             make_cvert(c, oc, idx[k], 1, &poly[k]);
-        n = fxl_clip_polygon(poly, 3, o0 | o1 | o2, c->nv, tmp);
+        n = fxli_clip_polygon(poly, 3, o0 | o1 | o2, c->nv, tmp);
         for (k = 0; k < n; k++)
             to_svert(r, &poly[k], c->nv, &s[k]);
     }
     /* a convex polygon as a fan; facing is the same for every piece */
     for (k = 1; k + 1 < n; k++)
-        fxl_raster_triangle(c, &s[0], &s[k], &s[k + 1]);
+        fxli_raster_triangle(c, &s[0], &s[k], &s[k + 1]);
 }
 
 int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
@@ -452,7 +452,7 @@ int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
                 return FXL_ERR_RANGE;
     }
     /* fxl_shade* would refuse it and leave the colours unwritten */
-    if (!fxl_program_ok(prog))
+    if (!fxli_program_ok(prog))
         return FXL_ERR_PROGRAM;
 
     c.r = r;
@@ -525,7 +525,7 @@ int fxl_raster_draw(const fxl_raster *r, const fxl_program *prog,
         bot = 16 * (int32_t)y1 + 8;
         c.y0 = y0;
         c.y1 = y1;
-        fxl_clear_band(r, y0, y1);
+        fxli_clear_band(r, y0, y1);
         g = 0;
         for (o = 0; o < count; o++) {
             const fxl_mesh *m = objects[o].mesh;

@@ -34,7 +34,7 @@ static int64_t plane_dist(const fxl_fixed c[4], unsigned bit)
     }
 }
 
-unsigned fxl_clip_outcode(const fxl_fixed c[4])
+unsigned fxli_clip_outcode(const fxl_fixed c[4])
 {
     unsigned bit, out = 0;
 
@@ -62,16 +62,16 @@ static void intersect(const fxl_cvert *in, const fxl_cvert *out, int64_t d_in,
         den = 1;
     t = (d_in * ((int64_t)1 << 30)) / den;
     for (k = 0; k < 4; k++)
-        res->clip[k] = fxl_sat32(
+        res->clip[k] = fxli_sat32(
             in->clip[k] +
-            fxl_rshift_round64(((int64_t)out->clip[k] - in->clip[k]) * t, 30));
+            fxli_rshift_round64(((int64_t)out->clip[k] - in->clip[k]) * t, 30));
     for (k = 0; k < nv; k++)
-        res->v[k] = fxl_sat32(
+        res->v[k] = fxli_sat32(
             in->v[k] +
-            fxl_rshift_round64(((int64_t)out->v[k] - in->v[k]) * t, 30));
+            fxli_rshift_round64(((int64_t)out->v[k] - in->v[k]) * t, 30));
 }
 
-int fxl_clip_polygon(fxl_cvert *poly, int n, unsigned planes, int nv,
+int fxli_clip_polygon(fxl_cvert *poly, int n, unsigned planes, int nv,
                      fxl_cvert *tmp)
 {
     unsigned bit;
@@ -103,23 +103,23 @@ int fxl_clip_polygon(fxl_cvert *poly, int n, unsigned planes, int nv,
 }
 
 /* floor(a / b), b > 0, exactly: with 32-bit divides when b and the
- * quotient fit 32 bits, else fxl_floor_div. */
+ * quotient fit 32 bits, else fxli_floor_div. */
 static int64_t floor_div_q(int64_t a, int64_t b)
 {
     uint64_t u = a < 0 ? (uint64_t)0 - (uint64_t)a : (uint64_t)a;
     uint32_t q, b32 = (uint32_t)b;
 
     if (b > (int64_t)0xffffffff || (u >> 32) >= (uint64_t)b)
-        return fxl_floor_div(a, b);
+        return fxli_floor_div(a, b);
     q = (u >> 32) == 0 ? (uint32_t)u / b32
-                       : fxl_divlu((uint32_t)(u >> 32), (uint32_t)u, b32);
+                       : fxli_divlu((uint32_t)(u >> 32), (uint32_t)u, b32);
     if (a >= 0)
         return q;
     /* floor(-u / b) = -ceil(u / b) */
     return -(int64_t)q - (u - (uint64_t)q * b32 != 0 ? 1 : 0);
 }
 
-void fxl_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
+void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
                  int32_t *y, int32_t *z)
 {
     int64_t w = c[3] > 0 ? c[3] : 1;

@@ -67,57 +67,57 @@ typedef struct {
 } fxl_tri_ctx;
 
 /* Outcode of a clip-space position. */
-unsigned fxl_clip_outcode(const fxl_fixed c[4]);
+unsigned fxli_clip_outcode(const fxl_fixed c[4]);
 
 /* Clips the convex polygon poly[0..n-1] against the planes in `planes`
  * (in place; poly needs room for n + FXL_CLIP_PLANES vertices, tmp as
  * many). New vertices are interpolated from the inside vertex towards the
  * outside one, so two triangles sharing a clipped edge get the same point.
  * Returns the vertex count left (0 when nothing is inside). */
-int fxl_clip_polygon(fxl_cvert *poly, int n, unsigned planes, int nv,
+int fxli_clip_polygon(fxl_cvert *poly, int n, unsigned planes, int nv,
                      fxl_cvert *tmp);
 
 /* Viewport transform of a clip position with w > 0: x, y in 1/16 pixel,
  * z 0..65535. Used for both cached and clipped vertices, so a vertex
  * projects to the same point whichever way it is reached. */
-void fxl_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
+void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
                  int32_t *y, int32_t *z);
 
 /* Rasterises one projected triangle into the band (culling, fill rule,
  * depth test, shading). */
-void fxl_raster_triangle(const fxl_tri_ctx *t, const fxl_svert *a,
+void fxli_raster_triangle(const fxl_tri_ctx *t, const fxl_svert *a,
                          const fxl_svert *b, const fxl_svert *c);
 
 /* Stores a Q16.16 colour at element i of the band, which is screen pixel
  * (x, y) (for the dither pattern). */
-void fxl_put_pixel(const fxl_raster *r, size_t i, int x, int y, fxl_fixed cr,
+void fxli_put_pixel(const fxl_raster *r, size_t i, int x, int y, fxl_fixed cr,
                    fxl_fixed cg, fxl_fixed cb);
 
 /* 4x4 Bayer matrix of the RGB565 dither (fxl_raster_pixel.c): the threshold
- * of pixel (x, y) is (fxl_bayer4[y & 3][x & 3] + 0.5) / 16. */
-extern const uint8_t fxl_bayer4[4][4];
+ * of pixel (x, y) is (fxli_bayer4[y & 3][x & 3] + 0.5) / 16. */
+extern const uint8_t fxli_bayer4[4][4];
 
 /* Fills the band (rows y0..y1) with the background and the far depth. */
-void fxl_clear_band(const fxl_raster *r, int y0, int y1);
+void fxli_clear_band(const fxl_raster *r, int y0, int y1);
 
 /* (u1 2^32 + u0) / v for u1 < v, exactly, with 32-bit divides
  * (fxl_raster_span.c). */
-uint32_t fxl_divlu(uint32_t u1, uint32_t u0, uint32_t v);
+uint32_t fxli_divlu(uint32_t u1, uint32_t u0, uint32_t v);
 
 /* floor(a / b) and ceil(a / b), b > 0. */
-static inline int64_t fxl_floor_div(int64_t a, int64_t b)
+static inline int64_t fxli_floor_div(int64_t a, int64_t b)
 {
     int64_t q = a / b;
     return (a % b != 0 && a < 0) ? q - 1 : q;
 }
 
-static inline int64_t fxl_ceil_div(int64_t a, int64_t b)
+static inline int64_t fxli_ceil_div(int64_t a, int64_t b)
 {
     int64_t q = a / b;
     return (a % b != 0 && a > 0) ? q + 1 : q;
 }
 
-static inline int32_t fxl_sat32(int64_t v)
+static inline int32_t fxli_sat32(int64_t v)
 {
     return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (int32_t)v;
 }

@@ -10,7 +10,7 @@
 
 static int64_t mul_q16(fxl_fixed a, fxl_fixed b)
 {
-    return fxl_rshift_round64((int64_t)a * b, 16);
+    return fxli_rshift_round64((int64_t)a * b, 16);
 }
 
 void fxl_mat4_identity(fxl_mat4 *out)
@@ -32,7 +32,7 @@ void fxl_mat4_mul(fxl_mat4 *out, const fxl_mat4 *a, const fxl_mat4 *b)
             int64_t s = 0;
             for (k = 0; k < 4; k++)
                 s += mul_q16(a->m[i][k], b->m[k][j]);
-            t.m[i][j] = fxl_sat32(s);
+            t.m[i][j] = fxli_sat32(s);
         }
     *out = t;
 }
@@ -47,7 +47,7 @@ void fxl_mat4_apply(const fxl_mat4 *m, const fxl_vec4 *v, fxl_vec4 *out)
     in[2] = v->z;
     in[3] = v->w;
     for (i = 0; i < 4; i++)
-        res[i] = fxl_sat32(mul_q16(m->m[i][0], in[0]) +
+        res[i] = fxli_sat32(mul_q16(m->m[i][0], in[0]) +
                            mul_q16(m->m[i][1], in[1]) +
                            mul_q16(m->m[i][2], in[2]) +
                            mul_q16(m->m[i][3], in[3]));
@@ -64,7 +64,7 @@ void fxl_mat4_apply_point(const fxl_mat4 *m, const fxl_vec3 *p,
     int i;
 
     for (i = 0; i < 3; i++)
-        res[i] = fxl_sat32(mul_q16(m->m[i][0], p->x) +
+        res[i] = fxli_sat32(mul_q16(m->m[i][0], p->x) +
                            mul_q16(m->m[i][1], p->y) +
                            mul_q16(m->m[i][2], p->z) + m->m[i][3]);
     out->x = res[0];

@@ -5,7 +5,7 @@
 #include "fxl_raster_internal.h"
 
 /* 4x4 Bayer matrix: the threshold of pixel (x, y) is (B + 0.5) / 16. */
-const uint8_t fxl_bayer4[4][4] = {
+const uint8_t fxli_bayer4[4][4] = {
     {0, 8, 2, 10},
     {12, 4, 14, 6},
     {3, 11, 1, 9},
@@ -37,12 +37,12 @@ uint16_t fxl_rgb565(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither, int x,
     uint32_t thr = FXL_HALF;
 
     if (dither)
-        thr = (uint32_t)fxl_bayer4[y & 3][x & 3] * 4096u + 2048u;
+        thr = (uint32_t)fxli_bayer4[y & 3][x & 3] * 4096u + 2048u;
     return (uint16_t)((quant(r, 31, thr) << 11) | (quant(g, 63, thr) << 5) |
                       quant(b, 31, thr));
 }
 
-void fxl_put_pixel(const fxl_raster *r, size_t i, int x, int y, fxl_fixed cr,
+void fxli_put_pixel(const fxl_raster *r, size_t i, int x, int y, fxl_fixed cr,
                    fxl_fixed cg, fxl_fixed cb)
 {
     if (r->cfg.format == FXL_PIXEL_RGB565) {
@@ -55,7 +55,7 @@ void fxl_put_pixel(const fxl_raster *r, size_t i, int x, int y, fxl_fixed cr,
     }
 }
 
-void fxl_clear_band(const fxl_raster *r, int y0, int y1)
+void fxli_clear_band(const fxl_raster *r, int y0, int y1)
 {
     size_t n = (size_t)(y1 - y0 + 1) * (size_t)r->cfg.width, i;
 

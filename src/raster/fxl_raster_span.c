@@ -91,7 +91,7 @@ static int nlz32(uint32_t v)
 #endif
 }
 
-#define divlu fxl_divlu
+#define divlu fxli_divlu
 
 static int bitlen64(uint64_t v)
 {
@@ -103,7 +103,7 @@ static int bitlen64(uint64_t v)
 /* (u1 2^32 + u0) / v for u1 < v (the quotient fits 32 bits): two 32-bit
  * divides by the normalised divisor's high half with correction (Knuth's
  * algorithm D, base 2^16; Hacker's Delight divlu). Exact. */
-uint32_t fxl_divlu(uint32_t u1, uint32_t u0, uint32_t v)
+uint32_t fxli_divlu(uint32_t u1, uint32_t u0, uint32_t v)
 {
     const uint32_t b = 65536u;
     uint32_t vn1, vn0, un32, un21, un10, un1, un0, q1, q0, rhat;
@@ -159,7 +159,7 @@ static int64_t floor_div_e(int64_t a, int64_t b)
         int32_t a32 = (int32_t)a, b32 = (int32_t)b, q = a32 / b32;
         return (a32 % b32 != 0 && a32 < 0) ? (int64_t)q - 1 : q;
     }
-    return fxl_floor_div(a, b);
+    return fxli_floor_div(a, b);
 }
 
 static int64_t ceil_div_e(int64_t a, int64_t b)
@@ -251,17 +251,17 @@ static void vary_at(const tri *t, const int64_t bs[2], int i, int32_t *out)
 
         for (k = t->off; k < t->off + t->n; k++) {
             int32_t a0 = v0[k];
-            int64_t v = a0 + fxl_rshift_round64((int64_t)m1 * (v1[k] - a0), 30) +
-                        fxl_rshift_round64((int64_t)m2 * (v2[k] - a0), 30);
+            int64_t v = a0 + fxli_rshift_round64((int64_t)m1 * (v1[k] - a0), 30) +
+                        fxli_rshift_round64((int64_t)m2 * (v2[k] - a0), 30);
             out[k - t->off] = (int32_t)v;
         }
         return;
     }
     for (k = t->off; k < t->off + t->n; k++) {
         int64_t a0 = t->v[0]->v[k];
-        int64_t v = a0 + fxl_rshift_round64(l1 * (t->v[1]->v[k] - a0), 30) +
-                    fxl_rshift_round64(l2 * (t->v[2]->v[k] - a0), 30);
-        out[k - t->off] = fxl_sat32(v);
+        int64_t v = a0 + fxli_rshift_round64(l1 * (t->v[1]->v[k] - a0), 30) +
+                    fxli_rshift_round64(l2 * (t->v[2]->v[k] - a0), 30);
+        out[k - t->off] = fxli_sat32(v);
     }
 }
 
@@ -365,7 +365,7 @@ static uint32_t q565(int32_t c, uint32_t maxv, uint32_t thr)
 }
 
 /* The RGB565 thresholds (fxl_rgb565): rounding, then the 4x4 Bayer
- * matrix's (fxl_bayer4) rows, (m + 0.5) / 16 in Q16. */
+ * matrix's (fxli_bayer4) rows, (m + 0.5) / 16 in Q16. */
 #define T_(m) ((uint32_t)(m) * 4096u + 2048u)
 static const uint32_t thr565[5][4] = {
     {32768u, 32768u, 32768u, 32768u},
@@ -478,7 +478,7 @@ static void draw_span(const fxl_tri_ctx *c, const tri *t, int back, int py,
     int x, k, nv = t->n;
     int fast565 = r->cfg.shading == FXL_SHADE_GOURAUD &&
                   r->cfg.format == FXL_PIXEL_RGB565 && !c->separate;
-    const uint8_t *bay = fxl_bayer4[py & 3];
+    const uint8_t *bay = fxli_bayer4[py & 3];
     int dither = r->cfg.dither;
     int32_t ge1 = 0, ge2 = 0, gs1 = 0, gs2 = 0; /* g16: edge values, steps */
 
@@ -575,7 +575,7 @@ static void draw_span(const fxl_tri_ctx *c, const tri *t, int back, int py,
                     fxl_color col;
                     r->depth[i] = z;
                     shade_pixel(c, back, cur, &col);
-                    fxl_put_pixel(r, i, x, py, col.r, col.g, col.b);
+                    fxli_put_pixel(r, i, x, py, col.r, col.g, col.b);
                 }
                 zq += dzq;
                 for (k = 0; k < nv; k++)
@@ -589,7 +589,7 @@ static void draw_span(const fxl_tri_ctx *c, const tri *t, int back, int py,
     }
 }
 
-void fxl_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
+void fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
                          const fxl_svert *b, const fxl_svert *cc)
 {
     const fxl_raster *r = c->r;

@@ -8,7 +8,7 @@
  *     sanitize_canary shift      left shift of a negative value (C99 UB;
  *                                UBSan's shift-base check)
  *     sanitize_canary index      read past the end of the library's
- *                                power table fxl_log_table
+ *                                power table fxli_log_table
  *     sanitize_canary none       no UB: must exit 0
  * The operands come from the command line so nothing is folded away.
  */
@@ -32,7 +32,7 @@ int main(int argc, char **argv)
         r = neg << 4;
     } else if (strcmp(mode, "index") == 0) {
         /* one past the end, whatever size the table has */
-        r = (int32_t)fxl_log_table[sizeof fxl_log_table / sizeof fxl_log_table[0] - 1 + (size_t)k];
+        r = (int32_t)fxli_log_table[sizeof fxli_log_table / sizeof fxli_log_table[0] - 1 + (size_t)k];
     } else if (strcmp(mode, "none") != 0) {
         fprintf(stderr, "usage: sanitize_canary overflow|shift|index|none\n");
         return 2;

@@ -36,11 +36,11 @@ static void test_clz(void **state)
     int i;
     (void)state;
     for (i = 0; i < 32; i++)
-        assert_int_equal(fxl_clz32(1u << i), 31 - i);
+        assert_int_equal(fxli_clz32(1u << i), 31 - i);
     for (i = 0; i < 64; i++)
-        assert_int_equal(fxl_clz64((uint64_t)1 << i), 63 - i);
-    assert_int_equal(fxl_clz32(0xffffffffu), 0);
-    assert_int_equal(fxl_clz64(3), 62);
+        assert_int_equal(fxli_clz64((uint64_t)1 << i), 63 - i);
+    assert_int_equal(fxli_clz32(0xffffffffu), 0);
+    assert_int_equal(fxli_clz64(3), 62);
 }
 
 static void test_mul_dot(void **state)
@@ -48,16 +48,16 @@ static void test_mul_dot(void **state)
     int32_t a[3] = {1 << 30, 0, 0}, b[3] = {-(1 << 29), 7, 9};
     int32_t big[3] = {1 << 30, 1 << 30, 1 << 30}; /* |v|^2 = 3 */
     (void)state;
-    assert_int_equal(fxl_mul_q30(1 << 30, 1 << 30), 1 << 30);
-    assert_int_equal(fxl_mul_q30(-(1 << 30), 1 << 29), -(1 << 29));
+    assert_int_equal(fxli_mul_q30(1 << 30, 1 << 30), 1 << 30);
+    assert_int_equal(fxli_mul_q30(-(1 << 30), 1 << 29), -(1 << 29));
 #if FXL_MUL64 && FXL_ROUND
-    assert_int_equal(fxl_mul_q30(3, 1 << 29), 2); /* 1.5 rounds to 2 */
+    assert_int_equal(fxli_mul_q30(3, 1 << 29), 2); /* 1.5 rounds to 2 */
 #else
-    assert_true(fxl_mul_q30(3, 1 << 29) <= 2); /* composed: floor, within 2^-28 */
+    assert_true(fxli_mul_q30(3, 1 << 29) <= 2); /* composed: floor, within 2^-28 */
 #endif
-    assert_int_equal(fxl_dot_q30(a, b), -(1 << 29));
+    assert_int_equal(fxli_dot_q30(a, b), -(1 << 29));
     /* saturates instead of wrapping */
-    assert_int_equal(fxl_dot_q30(big, big), INT32_MAX);
+    assert_int_equal(fxli_dot_q30(big, big), INT32_MAX);
 }
 
 static void test_rsqrt(void **state)
@@ -66,7 +66,7 @@ static void test_rsqrt(void **state)
     uint64_t t;
     (void)state;
     for (t = (uint64_t)1 << 30; t < ((uint64_t)1 << 32); t += 99991) {
-        double r = fxl_rsqrt_norm((uint32_t)t) / Q31;
+        double r = fxli_rsqrt_norm((uint32_t)t) / Q31;
         double e = fabs(r * sqrt(t / Q30) - 1);
         if (e > worst) worst = e;
     }
@@ -80,7 +80,7 @@ static void test_recip(void **state)
     uint64_t m;
     (void)state;
     for (m = (uint64_t)1 << 31; m < ((uint64_t)1 << 32); m += 77773) {
-        double r = fxl_recip_norm((uint32_t)m) / Q31;
+        double r = fxli_recip_norm((uint32_t)m) / Q31;
         double e = fabs(r * (m / Q31) - 1);
         if (e > worst) worst = e;
     }
@@ -96,14 +96,14 @@ static void test_normalize(void **state)
     int32_t out[3];
     fxl_ufloat len;
     (void)state;
-    assert_int_equal(fxl_normalize3(zero, out, &len), 0);
+    assert_int_equal(fxli_normalize3(zero, out, &len), 0);
     assert_int_equal(out[0] | out[1] | out[2], 0);
-    assert_int_equal(fxl_normalize3(tiny, out, &len), 1);
+    assert_int_equal(fxli_normalize3(tiny, out, &len), 1);
     /* one Newton step leaves ~5e-8: about 50 Q2.30 steps */
     assert_true(abs(out[2] + (1 << 30)) <= (FXL_RSQRT_STEPS == 1 ? 64 : 2));
     assert_int_equal(out[0] | out[1], 0);
     assert_true(fabs(len.m * ldexp(1, len.e) - 1) < 1e-7);
-    assert_int_equal(fxl_normalize3(huge, out, &len), 1);
+    assert_int_equal(fxli_normalize3(huge, out, &len), 1);
     assert_true(fabs(out[0] / Q30 - sqrt(0.5)) < 1e-7);
     assert_true(fabs(len.m * ldexp(1, len.e) / (sqrt(2) * ldexp(1, 61)) - 1) < 1e-7);
     for (i = 0; i < 200000; i++) {
@@ -118,7 +118,7 @@ static void test_normalize(void **state)
         if (l == 0)
             continue;
         l = sqrt(l);
-        fxl_normalize3(v, out, &len);
+        fxli_normalize3(v, out, &len);
         for (k = 0; k < 3; k++) {
             double e = fabs(out[k] / Q30 - d[k] / l);
             if (e > worst) worst = e;
@@ -139,16 +139,16 @@ static void test_pow(void **state)
     int si, i;
     (void)state;
     /* exact corner values */
-    assert_int_equal(fxl_pow_q30(0, 0), 1 << 30);        /* 0^0 = 1 */
-    assert_int_equal(fxl_pow_q30(12345, 0), 1 << 30);
-    assert_int_equal(fxl_pow_q30(0, FXL_INT(128)), 0);
-    assert_int_equal(fxl_pow_q30(0, FXL_C(0.5)), 0);
-    assert_int_equal(fxl_pow_q30(1 << 30, FXL_INT(128)), 1 << 30);
-    assert_int_equal(fxl_pow_q30(-5, FXL_INT(2)), 0);      /* clamped */
+    assert_int_equal(fxli_pow_q30(0, 0), 1 << 30);        /* 0^0 = 1 */
+    assert_int_equal(fxli_pow_q30(12345, 0), 1 << 30);
+    assert_int_equal(fxli_pow_q30(0, FXL_INT(128)), 0);
+    assert_int_equal(fxli_pow_q30(0, FXL_C(0.5)), 0);
+    assert_int_equal(fxli_pow_q30(1 << 30, FXL_INT(128)), 1 << 30);
+    assert_int_equal(fxli_pow_q30(-5, FXL_INT(2)), 0);      /* clamped */
     /* balanced tables are not exact at their nodes: about 2e-5 relative
      * per unit of exponent with the default log table */
-    assert_true(abs(fxl_pow_q30(1 << 29, FXL_INT(1)) - (1 << 29)) < (1 << 29) / 20000);
-    assert_true(abs(fxl_pow_q30(1 << 29, FXL_INT(2)) - (1 << 28)) < (1 << 28) / 10000);
+    assert_true(abs(fxli_pow_q30(1 << 29, FXL_INT(1)) - (1 << 29)) < (1 << 29) / 20000);
+    assert_true(abs(fxli_pow_q30(1 << 29, FXL_INT(2)) - (1 << 28)) < (1 << 28) / 10000);
     for (si = 0; si < 12 + 100; si++) {
         double sd = si < 12 ? fixed_s[si] : uniform() * 128;
         fxl_fixed s = (fxl_fixed)lround(sd * 65536);
@@ -161,7 +161,7 @@ static void test_pow(void **state)
             xs[1] = (1 << 30) - i;          /* dense near 1 */
             xs[2] = i * 3 + 1;              /* dense near 0 */
             for (j = 0; j < 3; j++) {
-                double e = fabs(fxl_pow_q30(xs[j], s) / Q30 - pow(xs[j] / Q30, sd)) * 255;
+                double e = fabs(fxli_pow_q30(xs[j], s) / Q30 - pow(xs[j] / Q30, sd)) * 255;
                 if (e > worst) {
                     worst = e;
                     worst_x = xs[j] / Q30;
@@ -179,11 +179,11 @@ static void test_cos(void **state)
     double worst = 0;
     int32_t d;
     (void)state;
-    assert_int_equal(fxl_cos_deg_q30(0), 1 << 30);
-    assert_int_equal(fxl_cos_deg_q30(FXL_INT(90)), 0);
-    assert_true(abs(fxl_cos_deg_q30(FXL_INT(60)) - (1 << 29)) <= 2);
+    assert_int_equal(fxli_cos_deg_q30(0), 1 << 30);
+    assert_int_equal(fxli_cos_deg_q30(FXL_INT(90)), 0);
+    assert_true(abs(fxli_cos_deg_q30(FXL_INT(60)) - (1 << 29)) <= 2);
     for (d = 0; d <= FXL_INT(90); d += 331) {
-        double e = fabs(fxl_cos_deg_q30(d) / Q30 - cos(d / 65536.0 * M_PI / 180));
+        double e = fabs(fxli_cos_deg_q30(d) / Q30 - cos(d / 65536.0 * M_PI / 180));
         if (e > worst) worst = e;
     }
     printf("cos max error %.3g\n", worst);
