@@ -4,5 +4,27 @@
 # docs/bench.md is what `make bench` writes today. make builds the
 # measurements first (mk/figures.mk). Fails naming the file, what it says
 # and what was measured; `make figures` rewrites them.
+# First, tools/mcu/stack.py on a call graph whose answer is known.
 set -eu
-sh tools/figures/figures.sh "${FXL_BUILD:-build}" check
+B=${FXL_BUILD:-build}
+t=$B/stack-selftest; rm -rf "$t"; mkdir -p "$t/sub"
+cat > "$t/sub/x.ci" <<'CI'
+graph: { title: "x.c"
+node: { title: "api_a" label: "api_a\nx.c:1:1\n16 bytes (static)" }
+node: { title: "x.c:b" label: "b\nx.c:2:1\n32 bytes (static)" }
+node: { title: "x.c:c" label: "c\nx.c:3:1\n8 bytes (static)" }
+node: { title: "x.c:d" label: "d\nx.c:4:1\n100 bytes (static)" }
+node: { title: "memcpy" label: "__builtin_memcpy\n<built-in>" shape : ellipse }
+edge: { sourcename: "api_a" targetname: "x.c:b" }
+edge: { sourcename: "x.c:b" targetname: "x.c:c" }
+edge: { sourcename: "x.c:b" targetname: "memcpy" }
+edge: { sourcename: "api_a" targetname: "x.c:d" }
+edge: { sourcename: "x.c:d" targetname: "__indirect_call" }
+}
+CI
+got=$(python3 tools/mcu/stack.py "$t" | awk '$1 == "api_a" {print $2, $4}')
+[ "$got" = "116 +callback" ] || { echo "FAIL stack.py self-test: api_a gives '$got', want '116 +callback' (16 + 100, and the callback flagged)"; exit 1; }
+echo 'edge: { sourcename: "x.c:c" targetname: "api_a" }' >> "$t/sub/x.ci"
+if python3 tools/mcu/stack.py "$t" >/dev/null 2>&1; then echo "FAIL stack.py self-test: recursion not refused"; exit 1; fi
+echo "ok   stack.py self-test (deepest chain 116 B, callback flagged, recursion refused)"
+sh tools/figures/figures.sh "$B" check

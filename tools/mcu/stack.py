@@ -26,7 +26,7 @@ FRAME = re.compile(r'\\n(\d+) bytes \(([a-z,]+)\)')
 def load(dirs):
     frame, kind, calls = {}, {}, {}
     for d in dirs:
-        files = sorted(glob.glob(os.path.join(d, '*.ci')))
+        files = sorted(glob.glob(os.path.join(d, '**', '*.ci'), recursive=True))
         if not files:
             sys.exit('stack.py: no .ci files in %s (build with -fcallgraph-info=su)' % d)
         for f in files:
