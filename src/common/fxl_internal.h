@@ -60,6 +60,24 @@ static inline int fxli_clz64(uint64_t x)
     return hi ? fxli_clz32(hi) : 32 + fxli_clz32((uint32_t)x);
 }
 
+/* Bits needed for v: 0 for 0, else 64 - clz64(v). */
+static inline int fxli_bitlen64(uint64_t v)
+{
+    return v ? 64 - fxli_clz64(v) : 0;
+}
+
+/* |v| for v > INT64_MIN. */
+static inline int64_t fxli_abs64(int64_t v)
+{
+    return v < 0 ? -v : v;
+}
+
+/* A Q16.16 value clamped to [0, 1]. */
+static inline fxl_fixed fxli_clamp01(fxl_fixed v)
+{
+    return v < 0 ? 0 : v > FXL_ONE ? FXL_ONE : v;
+}
+
 /* Rounded arithmetic right shift by s (0..63) of a signed 64-bit value. */
 static inline int64_t fxli_rshift_round64(int64_t v, int s)
 {
