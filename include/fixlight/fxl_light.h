@@ -7,7 +7,10 @@
  *   1. fxl_state: set it up with fxl_state_init() (OpenGL's defaults) and the
  *      setters below, which mirror glLight, glMaterial, glLightModel and
  *      glColorMaterial. Every setter validates its arguments: on an error it
- *      returns a negative fxl_status and changes nothing.
+ *      returns a negative fxl_status and changes nothing. Every boolean
+ *      argument (fxl_light_enable, fxl_normalize_enable, the local viewer
+ *      and two-side of fxl_light_modeli) is 0 or 1 exactly; any other int
+ *      is FXL_ERR_RANGE.
  *   2. fxl_compile(): turns a state into a fxl_program that holds only the
  *      work the scene needs (folded colour products, unit vectors, cosines,
  *      the path each light takes). Do it once per scene change.
@@ -157,12 +160,13 @@ typedef struct {
  * @return #FXL_OK, or #FXL_ERR_NULL if st is NULL */
 fxl_status fxl_state_init(fxl_state *st);
 
-/** Enable (on != 0) or disable light `light`. glEnable(GL_LIGHTi) /
- * glDisable(GL_LIGHTi). A disabled light keeps its parameters.
+/** Enable (on = 1) or disable (on = 0) light `light`. glEnable(GL_LIGHTi) /
+ * glDisable(GL_LIGHTi). A disabled light keeps its parameters. `on` other
+ * than 0 or 1: FXL_ERR_RANGE, as for every boolean setter.
  * @param st    the state
  * @param light light index, 0..FXL_MAX_LIGHTS-1
- * @param on    nonzero: enable; 0: disable
- * @return #FXL_OK, #FXL_ERR_NULL, #FXL_ERR_INDEX */
+ * @param on    1: enable; 0: disable
+ * @return #FXL_OK, #FXL_ERR_NULL, #FXL_ERR_INDEX, #FXL_ERR_RANGE */
 fxl_status fxl_light_enable(fxl_state *st, unsigned light, int on);
 
 /** glLightfv: FXL_AMBIENT, FXL_DIFFUSE, FXL_SPECULAR (4 values),
@@ -246,7 +250,8 @@ fxl_status fxl_materialf(fxl_state *st, fxl_face face, fxl_pname pname,
 fxl_status fxl_light_modelv(fxl_state *st, fxl_pname pname,
                             const fxl_fixed *values);
 /** glLightModeli: FXL_LIGHT_MODEL_LOCAL_VIEWER and FXL_LIGHT_MODEL_TWO_SIDE
- * take 0 or 1; FXL_LIGHT_MODEL_COLOR_CONTROL takes FXL_SINGLE_COLOR or
+ * take 0 or 1 (not any nonzero value, unlike GL's glLightModeli);
+ * FXL_LIGHT_MODEL_COLOR_CONTROL takes FXL_SINGLE_COLOR or
  * FXL_SEPARATE_SPECULAR_COLOR. Other values: FXL_ERR_RANGE.
  * @param st    the state
  * @param pname FXL_LIGHT_MODEL_LOCAL_VIEWER, FXL_LIGHT_MODEL_TWO_SIDE or

@@ -61,13 +61,24 @@ fxl_status fxl_state_init(fxl_state *st)
     return FXL_OK;
 }
 
+/* Every boolean setter (fxl_light_enable, fxl_normalize_enable, the
+ * model's local viewer and two-side) takes exactly 0 or 1, as
+ * glLightModeli does for its booleans: any other int is a caller's bug
+ * (a mask, a count, -1) that would otherwise pass silently. */
+static int bool_ok(int v)
+{
+    return v == 0 || v == 1;
+}
+
 fxl_status fxl_light_enable(fxl_state *st, unsigned light, int on)
 {
     if (!st)
         return FXL_ERR_NULL;
     if (light >= FXL_MAX_LIGHTS)
         return FXL_ERR_INDEX;
-    st->light[light].enabled = on != 0;
+    if (!bool_ok(on))
+        return FXL_ERR_RANGE;
+    st->light[light].enabled = (uint8_t)on;
     return FXL_OK;
 }
 
@@ -234,7 +245,7 @@ fxl_status fxl_light_modeli(fxl_state *st, fxl_pname pname, int value)
     switch (pname) {
     case FXL_LIGHT_MODEL_LOCAL_VIEWER:
     case FXL_LIGHT_MODEL_TWO_SIDE:
-        if (value != 0 && value != 1)
+        if (!bool_ok(value))
             return FXL_ERR_RANGE;
         if (pname == FXL_LIGHT_MODEL_LOCAL_VIEWER)
             st->local_viewer = (uint8_t)value;
@@ -255,7 +266,7 @@ fxl_status fxl_normalize_enable(fxl_state *st, int on)
 {
     if (!st)
         return FXL_ERR_NULL;
-    if (on != 0 && on != 1)
+    if (!bool_ok(on))
         return FXL_ERR_RANGE;
     st->normalize = (uint8_t)on;
     return FXL_OK;

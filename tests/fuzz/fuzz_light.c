@@ -4,8 +4,8 @@
  *
  * The input bytes drive a sequence of setter calls (valid and invalid:
  * NULL pointers, light indices beyond FXL_MAX_LIGHTS, unknown faces and
- * parameter names, values outside their GL range, arbitrary int32 bit
- * patterns), then a compile and a list of vertices. Checked, each failure
+ * parameter names, values outside their GL range, booleans other than 0
+ * or 1, arbitrary int32 bit patterns), then a compile and a list of vertices. Checked, each failure
  * an abort() (a libFuzzer finding):
  *   1. every setter returns exactly the status its documentation gives
  *      (precedence when several apply: NULL, then INDEX, then ENUM, then
@@ -364,7 +364,7 @@ static void one_call(input *in, fxl_state *st, fxl_state *model, int step)
     fxl_state before;
     fxl_fixed v[4];
     fxl_status got, want;
-    uint8_t op = u8(in), nullbits = u8(in);
+    uint8_t op = u8(in), nullbits = u8(in), k8;
     int st_null = (nullbits & 0x3f) == 0x3f;  /* 1 in 64 */
     int v_null = (nullbits & 0x3f) == 0x3e;
     fxl_state *sp = st_null ? NULL : st;
@@ -377,13 +377,17 @@ static void one_call(input *in, fxl_state *st, fxl_state *model, int step)
     memcpy(&before, st, sizeof before);
     switch (op % 10) {
     case 0: {
-        int on = (int)(int8_t)u8(in);
+        /* mostly 0 or 1 (3 in 4 enable), else 2..9 or -24..-1 */
+        uint8_t k = u8(in);
+        int on = k < 208 ? k % 4 != 0 : k < 232 ? (k & 7) + 2 : (int)(int8_t)k;
         what = "fxl_light_enable";
         i = light_index(in);
         got = fxl_light_enable(sp, i, on);
-        want = st_null ? FXL_ERR_NULL : i >= FXL_MAX_LIGHTS ? FXL_ERR_INDEX : FXL_OK;
+        want = st_null ? FXL_ERR_NULL
+               : i >= FXL_MAX_LIGHTS ? FXL_ERR_INDEX
+               : on != 0 && on != 1 ? FXL_ERR_RANGE : FXL_OK;
         if (want == FXL_OK)
-            model->light[i].enabled = on != 0;
+            model->light[i].enabled = (uint8_t)on;
         break;
     }
     case 1:
@@ -507,7 +511,19 @@ static void one_call(input *in, fxl_state *st, fxl_state *model, int step)
         break;
     default:
         what = "fxl_state_init";
-        if ((u8(in) & 7) != 0) { /* rarely: back to the defaults */
+        k8 = u8(in) & 7;
+        if (k8 == 1) {
+            /* the boolean contract: 0 or 1, anything else FXL_ERR_RANGE */
+            uint8_t k = u8(in);
+            int on = k < 192 ? (int)(k & 1) : (int)(int8_t)k;
+            what = "fxl_normalize_enable";
+            got = fxl_normalize_enable(sp, on);
+            want = st_null ? FXL_ERR_NULL : on != 0 && on != 1 ? FXL_ERR_RANGE : FXL_OK;
+            if (want == FXL_OK)
+                model->normalize = (uint8_t)on;
+            break;
+        }
+        if (k8 != 0) { /* rarely: back to the defaults */
             memcpy(&before, st, sizeof before);
             got = want = FXL_OK;
             break;
@@ -875,6 +891,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             c[2] = vc[i].b / 65536.0;
             c[3] = vc[i].a / 65536.0;
             stat_vertices++;
+            /* normalisation off takes normals as unit length (documented);
+             * the reference normalises, so it is no yardstick here */
+            if (!st.normalize)
+                continue;
             if (!in_budget_domain(&sc, p, n, c, &why))
                 continue;
             stat_budget++;

@@ -77,6 +77,7 @@ int fxl_state_equal(const fxl_state *a, const fxl_state *b)
     if (!color_eq(&a->model_ambient, &b->model_ambient) ||
         a->local_viewer != b->local_viewer || a->two_side != b->two_side ||
         a->separate_specular != b->separate_specular ||
+        a->normalize != b->normalize ||
         a->color_material != b->color_material)
         return 0;
     if (a->color_material != FXL_NONE &&
@@ -93,7 +94,7 @@ int fxl_state_equal(const fxl_state *a, const fxl_state *b)
     }
     for (i = 0; i < FXL_MAX_LIGHTS; i++) {
         const fxl_light *x = &a->light[i], *y = &b->light[i];
-        if ((x->enabled != 0) != (y->enabled != 0) ||
+        if (x->enabled != y->enabled ||
             !color_eq(&x->ambient, &y->ambient) ||
             !color_eq(&x->diffuse, &y->diffuse) ||
             !color_eq(&x->specular, &y->specular) ||

@@ -117,6 +117,8 @@ static void setters(void)
     REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_LOCAL_VIEWER, 2), FXL_ERR_RANGE);
     REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, -1), FXL_ERR_RANGE);
     REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_COLOR_CONTROL, 2), FXL_ERR_RANGE);
+    REJECTS(fxl_light_enable(&st, 0, 2), FXL_ERR_RANGE);
+    REJECTS(fxl_normalize_enable(&st, -1), FXL_ERR_RANGE);
 }
 
 /* The Q16.16 edge: the most extreme int32 values where any value is

@@ -79,12 +79,33 @@ static void test_validation(void **state)
     REJECTS(fxl_materialv(&st, FXL_FRONT, FXL_POSITION, v4), FXL_ERR_ENUM);
     REJECTS(fxl_light_modelv(&st, FXL_LIGHT_MODEL_TWO_SIDE, v4), FXL_ERR_ENUM);
     REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, 2), FXL_ERR_RANGE);
+    /* every boolean setter: exactly 0 or 1, the same contract (a mask or
+     * -1 is refused, not taken as "on") */
+    REJECTS(fxl_light_enable(&st, 0, 2), FXL_ERR_RANGE);
+    REJECTS(fxl_light_enable(&st, 0, -1), FXL_ERR_RANGE);
+    REJECTS(fxl_light_enable(&st, 0, 0x100), FXL_ERR_RANGE);
+    REJECTS(fxl_light_enable(NULL, 0, 2), FXL_ERR_NULL);
+    REJECTS(fxl_light_enable(&st, FXL_MAX_LIGHTS, 2), FXL_ERR_INDEX);
+    REJECTS(fxl_normalize_enable(&st, 2), FXL_ERR_RANGE);
+    REJECTS(fxl_normalize_enable(&st, -1), FXL_ERR_RANGE);
+    REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_LOCAL_VIEWER, -1), FXL_ERR_RANGE);
+    REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, 0x10001), FXL_ERR_RANGE);
     REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_COLOR_CONTROL, 5), FXL_ERR_RANGE);
     REJECTS(fxl_light_modeli(&st, FXL_LIGHT_MODEL_AMBIENT, 0), FXL_ERR_ENUM);
     REJECTS(fxl_color_material(&st, FXL_FRONT, FXL_SHININESS), FXL_ERR_ENUM);
     REJECTS(fxl_color_material(&st, (fxl_face)0, FXL_DIFFUSE), FXL_ERR_ENUM);
 
     /* accepted edge values */
+    assert_int_equal(fxl_light_enable(&st, 0, 1), FXL_OK);
+    assert_int_equal(st.light[0].enabled, 1);
+    assert_int_equal(fxl_light_enable(&st, 0, 0), FXL_OK);
+    assert_int_equal(st.light[0].enabled, 0);
+    assert_int_equal(fxl_normalize_enable(&st, 0), FXL_OK);
+    assert_int_equal(st.normalize, 0);
+    assert_int_equal(fxl_normalize_enable(&st, 1), FXL_OK);
+    assert_int_equal(st.normalize, 1);
+    assert_int_equal(fxl_light_modeli(&st, FXL_LIGHT_MODEL_LOCAL_VIEWER, 1), FXL_OK);
+    assert_int_equal(st.local_viewer, 1);
     assert_int_equal(fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, FXL_INT(90)), FXL_OK);
     assert_int_equal(fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, 0), FXL_OK);
     assert_int_equal(fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, FXL_INT(180)), FXL_OK);
