@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cmd/cli.h"
 #include "emit/compile.h"
 #include "io/output.h"
 #include "scene/scene_fxl.h"
@@ -80,138 +81,191 @@ static int mcu_mul64(const char *who, const char *name)
     return -1;
 }
 
-int compile_main(const char *prog, int argc, char **argv)
-{
-    const char *in = NULL, *out = "-", *name = NULL;
-    const char *target_opt = NULL, *target = NULL;
-    char err[SCENE_ERR_LEN], nbuf[64], who[256];
-    int with_state = 0, mul64 = -1, i;
-    scene sc;
-    fxl_state st;
-    fxl_program pg;
-    fxl_status rc;
-    out_file of;
-    FILE *o;
+typedef struct {
+    const char *in, *out, *name;
+    const char *target_opt, *target; /* the last --mul64/--mcu, for the file's first line */
+    int with_state;                  /* 0, 1 --state, 2 --state-only */
+    int mul64;                       /* -1: the host library's setting */
+    char nbuf[64];                   /* the default name */
+} compile_opts;
 
-    snprintf(who, sizeof who, "%s compile", prog);
+/* --mul64 N or --mcu CORE: the FXL_MUL64 setting to compile for, which
+ * must agree with a target given before. Returns 0 or 2 (message printed). */
+static int target_option(const char *who, const char *a, const char *v,
+                         compile_opts *co)
+{
+    int m;
+
+    if (strcmp(a, "--mul64") == 0) {
+        if (strcmp(v, "0") != 0 && strcmp(v, "1") != 0) {
+            fprintf(stderr, "%s: --mul64 must be 0 or 1, got '%s'\n", who, v);
+            return 2;
+        }
+        m = v[0] - '0';
+        if (co->mul64 >= 0 && m != co->mul64) {
+            fprintf(stderr, "%s: %s %s contradicts the target given before\n", who, a, v);
+            return 2;
+        }
+    } else {
+        m = mcu_mul64(who, v);
+        if (m < 0)
+            return 2;
+        if (co->mul64 >= 0 && m != co->mul64) {
+            fprintf(stderr, "%s: --mcu %s (FXL_MUL64=%d) contradicts the target given before\n", who, v, m);
+            return 2;
+        }
+    }
+    co->mul64 = m;
+    co->target_opt = a;
+    co->target = v;
+    return 0;
+}
+
+/* The command line into co (the name defaulted and checked). Returns 0 or
+ * the exit status (message printed). */
+static int compile_options(const char *prog, const char *who, int argc,
+                           char **argv, compile_opts *co)
+{
+    int i;
+
+    memset(co, 0, sizeof *co);
+    co->out = "-";
+    co->mul64 = -1;
     for (i = 0; i < argc; i++) {
         const char *a = argv[i];
         if (strcmp(a, "--state") == 0) {
-            with_state = 1;
+            co->with_state = 1;
         } else if (strcmp(a, "--state-only") == 0) {
-            with_state = 2;
+            co->with_state = 2;
         } else if (strcmp(a, "-o") == 0 || strcmp(a, "--name") == 0 ||
                    strcmp(a, "--mul64") == 0 || strcmp(a, "--mcu") == 0) {
             const char *v = i + 1 < argc ? argv[++i] : NULL;
-            int m;
             if (v == NULL) {
                 fprintf(stderr, "%s: %s needs a value\n", who, a);
                 return 2;
             }
             if (strcmp(a, "-o") == 0)
-                out = v;
+                co->out = v;
             else if (strcmp(a, "--name") == 0)
-                name = v;
-            else if (strcmp(a, "--mul64") == 0) {
-                if (strcmp(v, "0") != 0 && strcmp(v, "1") != 0) {
-                    fprintf(stderr, "%s: --mul64 must be 0 or 1, got '%s'\n", who, v);
-                    return 2;
-                }
-                m = v[0] - '0';
-                if (mul64 >= 0 && m != mul64) {
-                    fprintf(stderr, "%s: %s %s contradicts the target given before\n", who, a, v);
-                    return 2;
-                }
-                mul64 = m;
-            } else {
-                m = mcu_mul64(who, v);
-                if (m < 0)
-                    return 2;
-                if (mul64 >= 0 && m != mul64) {
-                    fprintf(stderr, "%s: --mcu %s (FXL_MUL64=%d) contradicts the target given before\n", who, v, m);
-                    return 2;
-                }
-                mul64 = m;
-            }
-            if (strcmp(a, "--mul64") == 0 || strcmp(a, "--mcu") == 0) {
-                target_opt = a; /* the last one, for the file's first line */
-                target = v;
-            }
+                co->name = v;
+            else if (target_option(who, a, v, co) != 0)
+                return 2;
         } else if (a[0] == '-') {
             fprintf(stderr, "%s: unknown option '%s'\n", who, a);
             return usage(prog);
-        } else if (in == NULL) {
-            in = a;
+        } else if (co->in == NULL) {
+            co->in = a;
         } else {
             return usage(prog);
         }
     }
-    if (in == NULL)
+    if (co->in == NULL)
         return usage(prog);
-    if (!name) {
-        default_name(in, nbuf, sizeof nbuf);
-        name = nbuf;
+    if (!co->name) {
+        default_name(co->in, co->nbuf, sizeof co->nbuf);
+        co->name = co->nbuf;
     }
-    if (!valid_name(name)) {
-        fprintf(stderr, "%s: --name %s is not a C identifier\n", prog, name);
+    if (!valid_name(co->name)) {
+        fprintf(stderr, "%s: --name %s is not a C identifier\n", prog, co->name);
         return 2;
     }
-    if (compile_check_layout() < 0)
-        return 1;
-    if (scene_load(in, &sc, err, sizeof err) < 0) {
+    return 0;
+}
+
+/* The scene file into st and its program, compiled for co->mul64 (which
+ * becomes the setting used). Returns 0 or the exit status. */
+static int compile_scene(const char *prog, compile_opts *co, fxl_state *st,
+                         fxl_program *pg)
+{
+    char err[SCENE_ERR_LEN];
+    scene sc;
+    fxl_status rc;
+
+    if (scene_load(co->in, &sc, err, sizeof err) < 0) {
         fprintf(stderr, "%s\n", err);
         return 2;
     }
-    for (i = FXL_MAX_LIGHTS; i < SCENE_MAX_LIGHTS; i++)
-        if (sc.light[i].enabled) {
-            fprintf(stderr, "%s: light %d is used, but the library was built with FXL_MAX_LIGHTS=%d\n",
-                    in, i, FXL_MAX_LIGHTS);
-            return 2;
-        }
-    memset(&st, 0, sizeof st);
-    memset(&pg, 0, sizeof pg);
-    rc = scene_to_fxl(&sc, &st);
+    if (cli_lights_fit(co->in, &sc) < 0)
+        return 2;
+    memset(st, 0, sizeof *st);
+    memset(pg, 0, sizeof *pg);
+    rc = scene_to_fxl(&sc, st);
     if (rc == FXL_OK)
-        rc = mul64 < 0 ? fxl_compile(&st, &pg) : compile_for_mul64(mul64, &st, &pg);
+        rc = co->mul64 < 0 ? fxl_compile(st, pg) : compile_for_mul64(co->mul64, st, pg);
     if (rc != FXL_OK) {
-        fprintf(stderr, "%s: %s: the library refused the scene (status %d)\n", prog, in, (int)rc);
+        fprintf(stderr, "%s: %s: the library refused the scene (status %d)\n", prog, co->in, (int)rc);
         return 1;
     }
-    if (mul64 < 0)
-        mul64 = FXL_MUL64;
-    /* without -o the file goes to standard output, as with -o - */
-    if (out_open(&of, who, out) < 0)
-        return 1;
-    o = of.f;
+    if (co->mul64 < 0)
+        co->mul64 = FXL_MUL64;
+    return 0;
+}
+
+/* The file's first comment and includes. */
+static void emit_header(FILE *o, const compile_opts *co, const fxl_program *pg)
+{
+    const char *t = co->target;
+
     fprintf(o, "/* Generated by `host_sim compile %s%s%s%s%s`: do not edit, regenerate.\n"
                " * The lighting of this scene compiled by fxl_compile() for\n"
                " * fxl_shade(&%s_program, ...): const, so it lives in flash and needs no\n"
                " * set-up at run time (%u light%s compiled). */\n",
-            in, target ? " " : "", target ? target_opt : "", target ? " " : "",
-            target ? target : "", name, (unsigned)pg.nlights, pg.nlights == 1 ? "" : "s");
+            co->in, t ? " " : "", t ? co->target_opt : "", t ? " " : "", t ? t : "",
+            co->name, (unsigned)pg->nlights, pg->nlights == 1 ? "" : "s");
     fputs("#include <stdint.h>\n#include \"fixlight/fixlight.h\"\n\n", o);
-    if (with_state != 2) {
-        /* The program depends on the library's build options (FXL_MUL64 sets
-         * the accumulator scale, and is 0 by default on armv6-m) and layout:
-         * refuse to build against a library that differs from this one. */
-        fprintf(o, "/* Made for a library built with these options (FXL_MUL64=%d: the default\n"
-                   " * on %s). For the other setting regenerate with\n"
-                   " * `host_sim compile --mcu CORE` or `--mul64 0|1`; the other options must\n"
-                   " * match the host_sim build (CFLAGS=-DFXL_...=N). */\n"
-                   "#if FXL_MAX_LIGHTS != %d || FXL_MUL64 != %d || FXL_ROUND != %d || FXL_RSQRT_STEPS != %d || \\\n"
-                   "    FXL_POW_LOG_BITS != %d || FXL_POW_EXP_BITS != %d\n"
-                   "#error \"%s: generated for other fixlight build options: regenerate (host_sim compile --mcu CORE or --mul64 0|1)\"\n"
-                   "#endif\n"
-                   "typedef char %s_layout_check[sizeof(fxl_program) == %lu ? 1 : -1];\n\n",
-                mul64, mul64 ? "Cortex-M3/M4/M7/M33, RV32IM" : "Cortex-M0/M0+/M1/M23",
-                FXL_MAX_LIGHTS, mul64, FXL_ROUND, FXL_RSQRT_STEPS, FXL_POW_LOG_BITS, FXL_POW_EXP_BITS,
-                name, name, (unsigned long)sizeof(fxl_program));
-        compile_emit_program(o, name, &pg);
+}
+
+/* The program depends on the library's build options (FXL_MUL64 sets the
+ * accumulator scale, and is 0 by default on armv6-m) and layout: the file
+ * refuses to build against a library that differs from this one. */
+static void emit_build_check(FILE *o, const compile_opts *co)
+{
+    int mul64 = co->mul64;
+
+    fprintf(o, "/* Made for a library built with these options (FXL_MUL64=%d: the default\n"
+               " * on %s). For the other setting regenerate with\n"
+               " * `host_sim compile --mcu CORE` or `--mul64 0|1`; the other options must\n"
+               " * match the host_sim build (CFLAGS=-DFXL_...=N). */\n"
+               "#if FXL_MAX_LIGHTS != %d || FXL_MUL64 != %d || FXL_ROUND != %d || FXL_RSQRT_STEPS != %d || \\\n"
+               "    FXL_POW_LOG_BITS != %d || FXL_POW_EXP_BITS != %d\n"
+               "#error \"%s: generated for other fixlight build options: regenerate (host_sim compile --mcu CORE or --mul64 0|1)\"\n"
+               "#endif\n"
+               "typedef char %s_layout_check[sizeof(fxl_program) == %lu ? 1 : -1];\n\n",
+            mul64, mul64 ? "Cortex-M3/M4/M7/M33, RV32IM" : "Cortex-M0/M0+/M1/M23",
+            FXL_MAX_LIGHTS, mul64, FXL_ROUND, FXL_RSQRT_STEPS, FXL_POW_LOG_BITS, FXL_POW_EXP_BITS,
+            co->name, co->name, (unsigned long)sizeof(fxl_program));
+}
+
+int compile_main(const char *prog, int argc, char **argv)
+{
+    char who[256];
+    compile_opts co;
+    fxl_state st;
+    fxl_program pg;
+    out_file of;
+    int rc;
+
+    snprintf(who, sizeof who, "%s compile", prog);
+    rc = compile_options(prog, who, argc, argv, &co);
+    if (rc != 0)
+        return rc;
+    if (compile_check_layout() < 0)
+        return 1;
+    rc = compile_scene(prog, &co, &st, &pg);
+    if (rc != 0)
+        return rc;
+    /* without -o the file goes to standard output, as with -o - */
+    if (out_open(&of, who, co.out) < 0)
+        return 1;
+    emit_header(of.f, &co, &pg);
+    if (co.with_state != 2) {
+        emit_build_check(of.f, &co);
+        compile_emit_program(of.f, co.name, &pg);
     }
-    if (with_state) {
-        if (with_state != 2)
-            fputc('\n', o);
-        compile_emit_state(o, name, &st);
+    if (co.with_state) {
+        if (co.with_state != 2)
+            fputc('\n', of.f);
+        compile_emit_state(of.f, co.name, &st);
     }
     return out_commit(&of) < 0 ? 1 : 0;
 }

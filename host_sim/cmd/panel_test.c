@@ -16,6 +16,7 @@
  * magenta, red, blue, black. gradient: red rises with x, green with y, blue
  * falls with x.
  */
+#include "cmd/cli.h"
 #include "cmd/panel_test.h"
 #include "panel/panel.h"
 
@@ -40,36 +41,74 @@ static uint16_t pattern_px(int gradient, int x, int y, int w, int h)
     return (uint16_t)(r << 11 | g << 5 | b);
 }
 
-static int int_arg(const char *prog, const char *opt, const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    long v = strtol(s, &end, 10);
+/* The command line: the panel's options, the pattern and the band. */
+typedef struct {
+    panel_opts o;
+    const char *pat;
+    long band;
+} panel_test_opts;
 
-    if (*s == '\0' || *end != '\0' || v < lo || v > hi) {
-        fprintf(stderr, "%s panel-test: %s: bad value '%s' (%ld..%ld)\n", prog, opt, s, lo, hi);
+/* Returned by panel_test_options when the pattern is to be drawn. */
+#define PANEL_TEST_DRAW (-1)
+
+/* One option with a value (a is the option, val its value). Returns 0 or
+ * -1 (message printed). */
+static int panel_test_option(const char *who, const char *a, const char *val,
+                             panel_test_opts *t)
+{
+    panel_opts *o = &t->o;
+    long v;
+
+    if (strcmp(a, "--panel") == 0) o->panel = val;
+    else if (strcmp(a, "--spi") == 0) o->spi_dev = val;
+    else if (strcmp(a, "--gpiochip") == 0) o->gpiochip = val;
+    else if (strcmp(a, "--pattern") == 0) t->pat = val;
+    else if (strcmp(a, "--dc") == 0 || strcmp(a, "--reset") == 0 ||
+             strcmp(a, "--backlight") == 0) {
+        if (cli_int(who, a, val, a[2] == 'd' ? 0 : -1, 65535, &v) != 0)
+            return -1;
+        *(a[2] == 'd' ? &o->dc : a[2] == 'r' ? &o->reset : &o->backlight) = (int)v;
+    } else if (strcmp(a, "--width") == 0 || strcmp(a, "--height") == 0) {
+        if (cli_int(who, a, val, 1, 4096, &v) != 0)
+            return -1;
+        *(a[2] == 'w' ? &o->width : &o->height) = (int)v;
+    } else if (strcmp(a, "--x-offset") == 0 || strcmp(a, "--y-offset") == 0) {
+        if (cli_int(who, a, val, 0, 4096, &v) != 0)
+            return -1;
+        *(a[2] == 'x' ? &o->x_offset : &o->y_offset) = (int)v;
+    } else if (strcmp(a, "--spi-mode") == 0) {
+        if (cli_int(who, a, val, 0, 3, &v) != 0)
+            return -1;
+        o->spi_mode = (int)v;
+    } else if (strcmp(a, "--band") == 0) {
+        if (cli_int(who, a, val, 1, 4096, &t->band) != 0)
+            return -1;
+    } else if (strcmp(a, "--speed") == 0) {
+        if (cli_int(who, a, val, 1000, 200000000, &v) != 0)
+            return -1;
+        o->speed_hz = (unsigned)v;
+    } else {
+        fprintf(stderr, "%s: unknown option '%s' (--help)\n", who, a);
         return -1;
     }
-    *out = v;
     return 0;
 }
 
-int panel_test_main(const char *prog, int argc, char **argv)
+/* The command line into t, with the defaults of the header comment.
+ * Returns PANEL_TEST_DRAW, or the exit status (0 after --help). */
+static int panel_test_options(const char *prog, const char *who, int argc,
+                              char **argv, panel_test_opts *t)
 {
-    panel_opts o;
-    const char *pat = "bars";
-    long band = 16, v;
-    char err[400];
-    panel *p;
-    uint16_t *buf;
-    int i, w, h, y, flushes = 0, rc = 0;
-    struct timespec t0, t1;
+    int i;
 
-    memset(&o, 0, sizeof o);
-    o.spi_dev = "/dev/spidev0.0";
-    o.gpiochip = "gpiochip0";
-    o.dc = 25;
-    o.reset = 27;
-    o.backlight = 18;
+    memset(t, 0, sizeof *t);
+    t->pat = "bars";
+    t->band = 16;
+    t->o.spi_dev = "/dev/spidev0.0";
+    t->o.gpiochip = "gpiochip0";
+    t->o.dc = 25;
+    t->o.reset = 27;
+    t->o.backlight = 18;
     for (i = 0; i < argc; i++) {
         const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
 
@@ -81,84 +120,81 @@ int panel_test_main(const char *prog, int argc, char **argv)
             return 0;
         }
         if (val == NULL) {
-            fprintf(stderr, "%s panel-test: %s needs a value\n", prog, a);
+            fprintf(stderr, "%s: %s needs a value\n", who, a);
             return 2;
         }
         i++;
-        if (strcmp(a, "--panel") == 0) o.panel = val;
-        else if (strcmp(a, "--spi") == 0) o.spi_dev = val;
-        else if (strcmp(a, "--gpiochip") == 0) o.gpiochip = val;
-        else if (strcmp(a, "--pattern") == 0) pat = val;
-        else if (strcmp(a, "--dc") == 0 || strcmp(a, "--reset") == 0 ||
-                 strcmp(a, "--backlight") == 0) {
-            if (int_arg(prog, a, val, a[2] == 'd' ? 0 : -1, 65535, &v) != 0)
-                return 2;
-            *(a[2] == 'd' ? &o.dc : a[2] == 'r' ? &o.reset : &o.backlight) = (int)v;
-        } else if (strcmp(a, "--width") == 0 || strcmp(a, "--height") == 0) {
-            if (int_arg(prog, a, val, 1, 4096, &v) != 0)
-                return 2;
-            *(a[2] == 'w' ? &o.width : &o.height) = (int)v;
-        } else if (strcmp(a, "--x-offset") == 0 || strcmp(a, "--y-offset") == 0) {
-            if (int_arg(prog, a, val, 0, 4096, &v) != 0)
-                return 2;
-            *(a[2] == 'x' ? &o.x_offset : &o.y_offset) = (int)v;
-        } else if (strcmp(a, "--spi-mode") == 0) {
-            if (int_arg(prog, a, val, 0, 3, &v) != 0)
-                return 2;
-            o.spi_mode = (int)v;
-        } else if (strcmp(a, "--band") == 0) {
-            if (int_arg(prog, a, val, 1, 4096, &band) != 0)
-                return 2;
-        } else if (strcmp(a, "--speed") == 0) {
-            if (int_arg(prog, a, val, 1000, 200000000, &v) != 0)
-                return 2;
-            o.speed_hz = (unsigned)v;
-        } else {
-            fprintf(stderr, "%s panel-test: unknown option '%s' (--help)\n", prog, a);
+        if (panel_test_option(who, a, val, t) != 0)
             return 2;
-        }
     }
-    if (o.panel == NULL) {
-        fprintf(stderr, "%s panel-test: --panel st7789|ili9341 is required\n", prog);
+    if (t->o.panel == NULL) {
+        fprintf(stderr, "%s: --panel st7789|ili9341 is required\n", who);
         return 2;
     }
-    if (strcmp(pat, "bars") != 0 && strcmp(pat, "gradient") != 0) {
-        fprintf(stderr, "%s panel-test: unknown pattern '%s' (bars, gradient)\n", prog, pat);
+    if (strcmp(t->pat, "bars") != 0 && strcmp(t->pat, "gradient") != 0) {
+        fprintf(stderr, "%s: unknown pattern '%s' (bars, gradient)\n", who, t->pat);
         return 2;
     }
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    p = panel_open(&o, err, sizeof err);
-    if (p == NULL) {
-        fprintf(stderr, "%s panel-test: %s\n", prog, err);
-        return 2;
-    }
-    w = panel_width(p);
-    h = panel_height(p);
-    if (band > h)
-        band = h;
-    buf = malloc((size_t)w * (size_t)band * sizeof *buf);
-    if (buf == NULL) {
-        fprintf(stderr, "%s panel-test: out of memory\n", prog);
-        panel_close(p);
-        return 2;
-    }
-    for (y = 0; y < h && rc == 0; y += (int)band) {
-        int y1 = y + (int)band - 1 < h ? y + (int)band - 1 : h - 1, x, yy;
+    return PANEL_TEST_DRAW;
+}
+
+/* The pattern through panel_flush, band lines at a time, in buf (w * band
+ * pixels). Returns 0, or 1 after a failed flush (message printed). */
+static int draw_pattern(const char *who, panel *p, int gradient, int band,
+                        uint16_t *buf, int *flushes)
+{
+    int w = panel_width(p), h = panel_height(p), y;
+
+    for (y = 0; y < h; y += band) {
+        int y1 = y + band - 1 < h ? y + band - 1 : h - 1, x, yy;
 
         for (yy = y; yy <= y1; yy++)
             for (x = 0; x < w; x++)
                 buf[(size_t)(yy - y) * (size_t)w + (size_t)x] =
-                    pattern_px(pat[0] == 'g', x, yy, w, h);
+                    pattern_px(gradient, x, yy, w, h);
+        (*flushes)++;
         if (panel_flush(p, 0, y, w - 1, y1, buf) != 0) {
-            fprintf(stderr, "%s panel-test: %s\n", prog, panel_error(p));
-            rc = 1;
+            fprintf(stderr, "%s: %s\n", who, panel_error(p));
+            return 1;
         }
-        flushes++;
     }
+    return 0;
+}
+
+int panel_test_main(const char *prog, int argc, char **argv)
+{
+    panel_test_opts t;
+    char err[400], who[256];
+    panel *p;
+    uint16_t *buf;
+    int w, h, flushes = 0, rc;
+    struct timespec t0, t1;
+
+    snprintf(who, sizeof who, "%s panel-test", prog);
+    rc = panel_test_options(prog, who, argc, argv, &t);
+    if (rc != PANEL_TEST_DRAW)
+        return rc;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    p = panel_open(&t.o, err, sizeof err);
+    if (p == NULL) {
+        fprintf(stderr, "%s: %s\n", who, err);
+        return 2;
+    }
+    w = panel_width(p);
+    h = panel_height(p);
+    if (t.band > h)
+        t.band = h;
+    buf = malloc((size_t)w * (size_t)t.band * sizeof *buf);
+    if (buf == NULL) {
+        fprintf(stderr, "%s: out of memory\n", who);
+        panel_close(p);
+        return 2;
+    }
+    rc = draw_pattern(who, p, t.pat[0] == 'g', (int)t.band, buf, &flushes);
     clock_gettime(CLOCK_MONOTONIC, &t1);
     if (rc == 0)
         printf("panel-test: %s %dx%d %s: %d flushes of up to %ld lines, %ld pixel bytes, "
-               "%.3f s including init\n", o.panel, w, h, pat, flushes, band, 2L * w * h,
+               "%.3f s including init\n", t.o.panel, w, h, t.pat, flushes, t.band, 2L * w * h,
                (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) * 1e-9);
     free(buf);
     panel_close(p);

@@ -8,13 +8,14 @@
  * either whole or absent; a device, a FIFO or standard output written
  * through), and the panel gets the band as it is (RGB565).
  */
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "cmd/cli.h"
 #include "mesh/mesh.h"
 #include "io/output.h"
+#include "io/rgb565.h"
 #include "panel/panel.h"
 #include "cmd/render.h"
 #include "scene/render_setup.h"
@@ -34,7 +35,7 @@ static int sink_flush(void *user, int x0, int y0, int x1, int y1,
                       const void *pixels)
 {
     sink *s = user;
-    int w = x1 - x0 + 1, y, x;
+    int w = x1 - x0 + 1, y;
 
     if (s->ppm != NULL) {
         for (y = y0; y <= y1; y++) {
@@ -42,14 +43,8 @@ static int sink_flush(void *user, int x0, int y0, int x1, int y1,
             if (s->format == FXL_PIXEL_RGB888) {
                 src = (const unsigned char *)pixels + (size_t)(y - y0) * (size_t)w * 3;
             } else {
-                const uint16_t *p = (const uint16_t *)pixels + (size_t)(y - y0) * (size_t)w;
-                for (x = 0; x < w; x++) {
-                    unsigned r5 = p[x] >> 11, g6 = (p[x] >> 5) & 63, b5 = p[x] & 31;
-                    /* bit replication: 31 -> 255, 0 -> 0 */
-                    s->row[3 * x] = (unsigned char)(r5 << 3 | r5 >> 2);
-                    s->row[3 * x + 1] = (unsigned char)(g6 << 2 | g6 >> 4);
-                    s->row[3 * x + 2] = (unsigned char)(b5 << 3 | b5 >> 2);
-                }
+                rgb565_to_rgb888((const uint16_t *)pixels + (size_t)(y - y0) * (size_t)w,
+                                 (size_t)w, s->row);
                 src = s->row;
             }
             if (fwrite(src, 3, (size_t)w, s->ppm) != (size_t)w) {
@@ -81,19 +76,14 @@ static int usage(const char *prog)
     return 2;
 }
 
-static int int_arg(const char *prog, const char *opt, const char *v, int lo,
-                   int hi, int *out)
+/* cli_int into an int option (lo..hi within int) */
+static int int_option(const char *who, const char *opt, const char *v, int lo,
+                      int hi, int *out)
 {
-    char *end;
     long n;
 
-    errno = 0;
-    n = v ? strtol(v, &end, 10) : 0;
-    if (v == NULL || *v == '\0' || *end != '\0' || errno || n < lo || n > hi) {
-        fprintf(stderr, "%s render: %s needs an integer %d..%d, got '%s'\n",
-                prog, opt, lo, hi, v ? v : "");
+    if (cli_int(who, opt, v, lo, hi, &n) < 0)
         return -1;
-    }
     *out = (int)n;
     return 0;
 }
@@ -104,7 +94,8 @@ static const char *const value_opts[] = {
     "-o", "--frames", "--band-height", "--panel", "--spi", "--gpiochip",
     "--dc", "--reset", "--backlight"};
 
-static int parse_options(const char *prog, int argc, char **argv, options *o)
+static int parse_options(const char *prog, const char *who, int argc,
+                         char **argv, options *o)
 {
     int i;
 
@@ -140,11 +131,11 @@ static int parse_options(const char *prog, int argc, char **argv, options *o)
         if (strcmp(a, "-o") == 0)
             o->out = v;
         else if (strcmp(a, "--frames") == 0) {
-            if (int_arg(prog, a, v, 1, 100000, &o->frames) < 0)
+            if (int_option(who, a, v, 1, 100000, &o->frames) < 0)
                 return 2;
             o->frames_given = 1;
         } else if (strcmp(a, "--band-height") == 0) {
-            if (int_arg(prog, a, v, 1, 4096, &o->band_height) < 0)
+            if (int_option(who, a, v, 1, 4096, &o->band_height) < 0)
                 return 2;
         } else if (strcmp(a, "--panel") == 0) {
             if (strcmp(v, "st7789") != 0 && strcmp(v, "ili9341") != 0) {
@@ -157,13 +148,13 @@ static int parse_options(const char *prog, int argc, char **argv, options *o)
         else if (strcmp(a, "--gpiochip") == 0)
             o->chip = v;
         else if (strcmp(a, "--dc") == 0) {
-            if (int_arg(prog, a, v, 0, 65535, &o->dc) < 0)
+            if (int_option(who, a, v, 0, 65535, &o->dc) < 0)
                 return 2;
         } else if (strcmp(a, "--reset") == 0) {
-            if (int_arg(prog, a, v, -1, 65535, &o->reset) < 0)
+            if (int_option(who, a, v, -1, 65535, &o->reset) < 0)
                 return 2;
         } else if (strcmp(a, "--backlight") == 0) {
-            if (int_arg(prog, a, v, -1, 65535, &o->backlight) < 0)
+            if (int_option(who, a, v, -1, 65535, &o->backlight) < 0)
                 return 2;
         }
     }
@@ -205,9 +196,11 @@ static int frame_name(const char *out, int frame, int frames, char *buf,
     return k < 0 || (size_t)k >= len ? -1 : 0;
 }
 
-int render_main(const char *prog, int argc, char **argv)
-{
-    char err[SCENE_ERR_LEN + SCENE_PATH_LEN];
+/* Everything one `host_sim render` run holds, zeroed first so that
+ * render_release can free whatever the steps got to. */
+typedef struct {
+    const char *prog;
+    char who[256];           /* "PROG render", the prefix of output messages */
     options o;
     scene sc;
     host_mesh hm;
@@ -217,162 +210,209 @@ int render_main(const char *prog, int argc, char **argv)
     fxl_raster_config cfg;
     fxl_raster r;
     fxl_raster_object obj;
-    void *band = NULL;
-    uint16_t *depth = NULL;
+    void *band;
+    uint16_t *depth;
     sink s;
     out_file of;
-    char who[256];
-    int rc, frame, stream, status = 0;
-    size_t i;
+    char frame_path[OUT_PATH_LEN + 16]; /* of.path while a frame's file is open */
+} render_job;
 
-    memset(&of, 0, sizeof of);
-    snprintf(who, sizeof who, "%s render", prog);
-    rc = parse_options(prog, argc, argv, &o);
-    if (rc != 0)
-        return rc;
-    if (scene_load(o.scene, &sc, err, sizeof err) < 0) {
+/* The scene file, its mesh and its compiled program. Returns 0, or the
+ * exit status (message printed, nothing left to free). */
+static int render_load(render_job *j)
+{
+    char err[SCENE_ERR_LEN + SCENE_PATH_LEN];
+
+    if (scene_load(j->o.scene, &j->sc, err, sizeof err) < 0) {
         fprintf(stderr, "%s\n", err);
         return 2;
     }
-    for (i = FXL_MAX_LIGHTS; i < SCENE_MAX_LIGHTS; i++)
-        if (sc.light[i].enabled) {
-            fprintf(stderr, "%s: light %lu is used, but the library was built "
-                            "with FXL_MAX_LIGHTS=%d\n",
-                    o.scene, (unsigned long)i, FXL_MAX_LIGHTS);
-            return 2;
-        }
-    if (o.band_height > 0)
-        sc.render.band_height = o.band_height;
-    if (o.panel != NULL)
-        sc.render.pixel_format = SCENE_PIXEL_RGB565;
-    if (mesh_from_scene(&sc, &hm, err, sizeof err) < 0) {
+    if (cli_lights_fit(j->o.scene, &j->sc) < 0)
+        return 2;
+    if (j->o.band_height > 0)
+        j->sc.render.band_height = j->o.band_height;
+    if (j->o.panel != NULL)
+        j->sc.render.pixel_format = SCENE_PIXEL_RGB565;
+    if (mesh_from_scene(&j->sc, &j->hm, err, sizeof err) < 0) {
         fprintf(stderr, "%s\n", err);
         return 2;
     }
-    if (scene_to_fxl(&sc, &st) != FXL_OK || fxl_compile(&st, &pg) != FXL_OK) {
-        fprintf(stderr, "%s: %s: the library refused the scene\n", prog, o.scene);
-        mesh_free(&hm);
+    if (scene_to_fxl(&j->sc, &j->st) != FXL_OK || fxl_compile(&j->st, &j->pg) != FXL_OK) {
+        fprintf(stderr, "%s: %s: the library refused the scene\n", j->prog, j->o.scene);
+        mesh_free(&j->hm);
         return 1;
     }
+    return 0;
+}
 
-    memset(&s, 0, sizeof s);
-    if (o.panel != NULL) {
-        panel_opts po;
-        memset(&po, 0, sizeof po);
-        po.panel = o.panel;
-        po.spi_dev = o.spi;
-        po.gpiochip = o.chip;
-        po.dc = o.dc;
-        po.reset = o.reset;
-        po.backlight = o.backlight;
-        s.pn = panel_open(&po, err, sizeof err);
-        if (s.pn == NULL) {
-            fprintf(stderr, "%s render: %s\n", prog, err);
-            mesh_free(&hm);
-            return 2;
-        }
-        /* the frame fills the panel */
-        sc.render.width = panel_width(s.pn);
-        sc.render.height = panel_height(s.pn);
-    }
+/* --panel: opens it, and the frame takes the panel's size. Returns 0 or 2. */
+static int render_open_panel(render_job *j)
+{
+    char err[SCENE_ERR_LEN + SCENE_PATH_LEN];
+    panel_opts po;
 
-    render_config(&sc, &cfg);
-    band = malloc(FXL_RASTER_BAND_BYTES(cfg.width, cfg.band_height, cfg.format));
-    depth = malloc(FXL_RASTER_DEPTH_BYTES(cfg.width, cfg.band_height));
-    obj.work = malloc((size_t)hm.nv * sizeof *obj.work);
-    s.row = malloc((size_t)cfg.width * 3);
-    if (band == NULL || depth == NULL || obj.work == NULL || s.row == NULL) {
-        fprintf(stderr, "%s render: out of memory\n", prog);
-        status = 1;
-        goto done;
+    memset(&po, 0, sizeof po);
+    po.panel = j->o.panel;
+    po.spi_dev = j->o.spi;
+    po.gpiochip = j->o.chip;
+    po.dc = j->o.dc;
+    po.reset = j->o.reset;
+    po.backlight = j->o.backlight;
+    j->s.pn = panel_open(&po, err, sizeof err);
+    if (j->s.pn == NULL) {
+        fprintf(stderr, "%s render: %s\n", j->prog, err);
+        return 2;
     }
-    if (fxl_raster_init(&r, &cfg, band, depth) != FXL_OK) {
-        fprintf(stderr, "%s render: the renderer refused the configuration\n", prog);
-        status = 1;
-        goto done;
-    }
-    if (o.stats)
-        fprintf(stderr,
-                "%s: %dx%d, band %d lines, %lu vertices, %lu triangles; "
-                "library RAM: state %lu + colour band %lu + depth band %lu + "
-                "vertex work %lu = %lu bytes\n",
-                o.scene, cfg.width, cfg.height, cfg.band_height,
-                (unsigned long)hm.nv, (unsigned long)hm.nt,
-                (unsigned long)sizeof r,
-                (unsigned long)FXL_RASTER_BAND_BYTES(cfg.width, cfg.band_height, cfg.format),
-                (unsigned long)FXL_RASTER_DEPTH_BYTES(cfg.width, cfg.band_height),
-                (unsigned long)(hm.nv * sizeof *obj.work),
-                (unsigned long)(sizeof r +
-                                FXL_RASTER_BAND_BYTES(cfg.width, cfg.band_height, cfg.format) +
-                                FXL_RASTER_DEPTH_BYTES(cfg.width, cfg.band_height) +
-                                hm.nv * sizeof *obj.work));
-    fm = mesh_fxl(&hm);
-    obj.mesh = &fm;
-    s.format = cfg.format;
-    s.width = cfg.width;
+    j->sc.render.width = panel_width(j->s.pn);
+    j->sc.render.height = panel_height(j->s.pn);
+    return 0;
+}
 
-    /* A stream (standard output, a device, a FIFO) gets every frame, one
-     * PPM after the other (a netpbm multi-image stream); a regular file
-     * name gets one file a frame when --frames is given. */
-    stream = o.out != NULL && out_is_stream(o.out);
-    if (stream && out_open(&of, who, o.out) < 0) {
-        status = 1;
-        goto done;
-    }
-    for (frame = 0; frame < o.frames; frame++) {
-        char name[OUT_PATH_LEN + 16];
-        double mv[16];
+/* The band, depth band, vertex work and PPM row buffers, and the renderer
+ * set up on them. Returns 0 or 1. */
+static int render_set_up(render_job *j)
+{
+    fxl_raster_config *cfg = &j->cfg;
 
-        render_modelview_matrix(&sc.render, frame, o.frames, mv);
-        render_mat_fxl(mv, &obj.modelview);
-        if (o.out != NULL && !stream) {
-            if (!o.frames_given)
-                snprintf(name, sizeof name, "%s", o.out);
-            else if (frame_name(o.out, frame, o.frames, name, sizeof name) < 0) {
-                fprintf(stderr, "%s: cannot create frame names from '%s': too long\n", who, o.out);
-                status = 1;
-                goto done;
-            }
-            if (out_open(&of, who, name) < 0) {
-                status = 1;
-                goto done;
-            }
-        }
-        s.ppm = of.f;
-        if (s.ppm != NULL)
-            fprintf(s.ppm, "P6\n%d %d\n255\n", cfg.width, cfg.height);
-        s.failed = 0;
-        rc = fxl_raster_draw(&r, &pg, &obj, 1, sink_flush, &s);
-        if (rc != 0 && s.failed != 1) {
-            /* the renderer or the panel failed: the file is not committed */
-            if (s.failed == 2)
-                fprintf(stderr, "%s: panel: %s\n", who, panel_error(s.pn));
-            else
-                fprintf(stderr, "%s: renderer error %d\n", who, rc);
-            status = 1;
-            goto done;
-        }
-        /* a failed write (s.failed == 1) is reported by out_commit, which
-         * removes the temporary file */
-        if (of.f != NULL && (!stream || frame == o.frames - 1) && out_commit(&of) < 0) {
-            status = 1;
-            goto done;
-        }
-        if (stream && rc != 0) { /* a write to the stream failed: stop */
-            out_commit(&of);
-            status = 1;
-            goto done;
-        }
+    render_config(&j->sc, cfg);
+    j->band = malloc(FXL_RASTER_BAND_BYTES(cfg->width, cfg->band_height, cfg->format));
+    j->depth = malloc(FXL_RASTER_DEPTH_BYTES(cfg->width, cfg->band_height));
+    j->obj.work = malloc((size_t)j->hm.nv * sizeof *j->obj.work);
+    j->s.row = malloc((size_t)cfg->width * 3);
+    if (j->band == NULL || j->depth == NULL || j->obj.work == NULL || j->s.row == NULL) {
+        fprintf(stderr, "%s render: out of memory\n", j->prog);
+        return 1;
     }
-done:
-    out_abort(&of); /* after a commit: nothing left to do */
-    free(band);
-    free(depth);
-    free(obj.work);
-    free(s.row);
-    panel_close(s.pn);
-    mesh_free(&hm);
-    return status;
+    if (fxl_raster_init(&j->r, cfg, j->band, j->depth) != FXL_OK) {
+        fprintf(stderr, "%s render: the renderer refused the configuration\n", j->prog);
+        return 1;
+    }
+    j->fm = mesh_fxl(&j->hm);
+    j->obj.mesh = &j->fm;
+    j->s.format = cfg->format;
+    j->s.width = cfg->width;
+    return 0;
+}
+
+/* --stats: the frame's size and the RAM the library uses for it. */
+static void render_print_stats(const render_job *j)
+{
+    const fxl_raster_config *cfg = &j->cfg;
+    size_t band = FXL_RASTER_BAND_BYTES(cfg->width, cfg->band_height, cfg->format);
+    size_t depth = FXL_RASTER_DEPTH_BYTES(cfg->width, cfg->band_height);
+    size_t work = j->hm.nv * sizeof *j->obj.work;
+
+    fprintf(stderr,
+            "%s: %dx%d, band %d lines, %lu vertices, %lu triangles; "
+            "library RAM: state %lu + colour band %lu + depth band %lu + "
+            "vertex work %lu = %lu bytes\n",
+            j->o.scene, cfg->width, cfg->height, cfg->band_height,
+            (unsigned long)j->hm.nv, (unsigned long)j->hm.nt,
+            (unsigned long)sizeof j->r, (unsigned long)band,
+            (unsigned long)depth, (unsigned long)work,
+            (unsigned long)(sizeof j->r + band + depth + work));
+}
+
+/* Opens frame `frame`'s own file: the -o name as it is, or numbered when
+ * --frames is given. Returns 0 or -1 (message printed). */
+static int render_open_frame_file(render_job *j, int frame)
+{
+    if (!j->o.frames_given)
+        snprintf(j->frame_path, sizeof j->frame_path, "%s", j->o.out);
+    else if (frame_name(j->o.out, frame, j->o.frames, j->frame_path,
+                        sizeof j->frame_path) < 0) {
+        fprintf(stderr, "%s: cannot create frame names from '%s': too long\n",
+                j->who, j->o.out);
+        return -1;
+    }
+    return out_open(&j->of, j->who, j->frame_path);
+}
+
+/* Draws frame `frame` to its destinations: its modelview, its file (unless
+ * the output is one stream, opened by render_frames), the PPM header, the
+ * bands, and the commit. Returns 0, or 1 (message printed). */
+static int render_frame(render_job *j, int frame, int stream)
+{
+    double mv[16];
+    int rc;
+
+    render_modelview_matrix(&j->sc.render, frame, j->o.frames, mv);
+    render_mat_fxl(mv, &j->obj.modelview);
+    if (j->o.out != NULL && !stream && render_open_frame_file(j, frame) < 0)
+        return 1;
+    j->s.ppm = j->of.f;
+    if (j->s.ppm != NULL)
+        fprintf(j->s.ppm, "P6\n%d %d\n255\n", j->cfg.width, j->cfg.height);
+    j->s.failed = 0;
+    rc = fxl_raster_draw(&j->r, &j->pg, &j->obj, 1, sink_flush, &j->s);
+    if (rc != 0 && j->s.failed != 1) {
+        /* the renderer or the panel failed: the file is not committed */
+        if (j->s.failed == 2)
+            fprintf(stderr, "%s: panel: %s\n", j->who, panel_error(j->s.pn));
+        else
+            fprintf(stderr, "%s: renderer error %d\n", j->who, rc);
+        return 1;
+    }
+    /* a failed write (s.failed == 1) is reported by out_commit, which
+     * removes the temporary file */
+    if (j->of.f != NULL && (!stream || frame == j->o.frames - 1) && out_commit(&j->of) < 0)
+        return 1;
+    if (stream && rc != 0) { /* a write to the stream failed: stop */
+        out_commit(&j->of);
+        return 1;
+    }
+    return 0;
+}
+
+/* Every frame. A stream (standard output, a device, a FIFO) gets every
+ * frame, one PPM after the other (a netpbm multi-image stream); a regular
+ * file name gets one file a frame when --frames is given. Returns 0 or 1. */
+static int render_frames(render_job *j)
+{
+    int frame, stream = j->o.out != NULL && out_is_stream(j->o.out);
+
+    if (stream && out_open(&j->of, j->who, j->o.out) < 0)
+        return 1;
+    for (frame = 0; frame < j->o.frames; frame++)
+        if (render_frame(j, frame, stream) != 0)
+            return 1;
+    return 0;
+}
+
+static void render_release(render_job *j)
+{
+    out_abort(&j->of); /* after a commit: nothing left to do */
+    free(j->band);
+    free(j->depth);
+    free(j->obj.work);
+    free(j->s.row);
+    panel_close(j->s.pn);
+    mesh_free(&j->hm);
+}
+
+int render_main(const char *prog, int argc, char **argv)
+{
+    render_job j;
+    int rc;
+
+    memset(&j, 0, sizeof j);
+    j.prog = prog;
+    snprintf(j.who, sizeof j.who, "%s render", prog);
+    rc = parse_options(prog, j.who, argc, argv, &j.o);
+    if (rc == 0)
+        rc = render_load(&j);
+    if (rc != 0)
+        return rc; /* nothing allocated yet */
+    if (j.o.panel != NULL)
+        rc = render_open_panel(&j);
+    if (rc == 0)
+        rc = render_set_up(&j);
+    if (rc == 0 && j.o.stats)
+        render_print_stats(&j);
+    if (rc == 0)
+        rc = render_frames(&j);
+    render_release(&j);
+    return rc;
 }
 
 int mesh_main(const char *prog, int argc, char **argv)

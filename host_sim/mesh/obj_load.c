@@ -142,135 +142,174 @@ static int resize(void **p, size_t n, size_t elem)
     return 0;
 }
 
+/* Splits a line (comment already cut) into words at white space, in place;
+ * no limit on the words: a polygon may have any number of corners.
+ * Returns the number of words, or -1 when out of memory. */
+static long split_words(char *p, char ***wd, size_t *wcap)
+{
+    size_t nw = 0;
+
+    while (*p) {
+        while (*p && isspace((unsigned char)*p))
+            p++;
+        if (!*p)
+            break;
+        if (push((void **)wd, wcap, nw + 1, sizeof **wd) < 0)
+            return -1;
+        (*wd)[nw++] = p;
+        while (*p && !isspace((unsigned char)*p))
+            p++;
+        if (*p)
+            *p++ = '\0';
+    }
+    return (long)nw;
+}
+
+/* Where a statement is read: for its messages ("PATH:LINE: ..."). */
+typedef struct {
+    const char *path;
+    unsigned long line;
+    char *err;
+    size_t errlen;
+} obj_at;
+
+/* "v X Y Z [R G B]" (or "v X Y Z W", the weight ignored), "vn X Y Z".
+ * Returns 0, or -1 with the message in at->err. */
+static int read_vertex(obj *o, char **wd, size_t nw, const obj_at *at)
+{
+    int isv = wd[0][1] == '\0';
+    double x[6] = {0, 0, 0, 1, 1, 1};
+    size_t want = isv ? (nw == 7 ? 6 : 3) : 3, i;
+
+    if (!(nw - 1 == want || (isv && nw == 5)))
+        return oerr(at->err, at->errlen, at->path, at->line,
+                    "'%s' needs %s numbers, got %lu", wd[0],
+                    isv ? "3 (X Y Z) or 6 (X Y Z R G B)" : "3",
+                    (unsigned long)(nw - 1));
+    for (i = 0; i < want; i++) {
+        char msg[SCENE_ERR_LEN];
+        if (scene_parse_number(wd[1 + i], &x[i], msg, sizeof msg) < 0)
+            return oerr(at->err, at->errlen, at->path, at->line, "%s", msg);
+    }
+    if (!isv) {
+        if (push((void **)&o->vn, &o->capvn, 3 * (o->nvn + 1), sizeof *o->vn) < 0)
+            return oerr(at->err, at->errlen, at->path, at->line, "out of memory");
+        memcpy(&o->vn[3 * o->nvn], x, 3 * sizeof *x);
+        o->nvn++;
+        return 0;
+    }
+    /* the colour array is kept as long as the position one */
+    if (push((void **)&o->v, &o->capv, 3 * (o->nv + 1), sizeof *o->v) < 0 ||
+        resize((void **)&o->vc, o->capv, sizeof *o->vc) < 0)
+        return oerr(at->err, at->errlen, at->path, at->line, "out of memory");
+    memcpy(&o->v[3 * o->nv], x, 3 * sizeof *x);
+    memcpy(&o->vc[3 * o->nv], x + 3, 3 * sizeof *x);
+    if (want == 6)
+        o->any_color = 1;
+    o->nv++;
+    return 0;
+}
+
+/* "f A B C ..." with three or more corners. Returns 0, or -1 with the
+ * message in at->err. */
+static int read_face(obj *o, char **wd, size_t nw, const obj_at *at)
+{
+    size_t i;
+
+    if (nw < 4)
+        return oerr(at->err, at->errlen, at->path, at->line,
+                    "a face needs at least 3 vertices, got %lu",
+                    (unsigned long)(nw - 1));
+    if (push((void **)&o->corner, &o->capc, 2 * (o->ncorner + nw), sizeof *o->corner) < 0 ||
+        push((void **)&o->face, &o->capf, 2 * (o->nface + 1), sizeof *o->face) < 0 ||
+        resize((void **)&o->face_line, o->capf, sizeof *o->face_line) < 0)
+        return oerr(at->err, at->errlen, at->path, at->line, "out of memory");
+    o->face[2 * o->nface] = o->ncorner;
+    o->face[2 * o->nface + 1] = nw - 1;
+    o->face_line[o->nface] = at->line;
+    for (i = 1; i < nw; i++) {
+        char msg[SCENE_ERR_LEN];
+        long vi, ni;
+        if (parse_ref(wd[i], o->nv, o->nvn, &vi, &ni, msg, sizeof msg) < 0)
+            return oerr(at->err, at->errlen, at->path, at->line, "%s", msg);
+        o->corner[2 * o->ncorner] = vi;
+        o->corner[2 * o->ncorner + 1] = ni;
+        o->ncorner++;
+    }
+    o->nface++;
+    return 0;
+}
+
+/* Statements that carry nothing a lit, untextured mesh uses. */
+static int is_ignored_statement(const char *w)
+{
+    static const char *const ignored[] = {"vt", "vp", "o", "g", "s",
+                                          "usemtl", "mtllib", "l", "p"};
+    size_t k;
+
+    for (k = 0; k < sizeof ignored / sizeof ignored[0]; k++)
+        if (strcmp(w, ignored[k]) == 0)
+            return 1;
+    return 0;
+}
+
+/* One line of the file (len bytes, read by getline). Returns 0, or -1 with
+ * the message in at->err. */
+static int read_line(obj *o, char *buf, ssize_t len, char ***wd, size_t *wcap,
+                     const obj_at *at)
+{
+    char *p = buf, *hash;
+    long nw;
+
+    /* a NUL byte would hide the rest of the line: refused, not skipped */
+    if (memchr(buf, '\0', (size_t)len) != NULL)
+        return oerr(at->err, at->errlen, at->path, at->line, "NUL byte in the line");
+    /* a UTF-8 byte-order mark (Windows editors) starts the first line */
+    if (at->line == 1 && len >= 3 && memcmp(buf, "\xef\xbb\xbf", 3) == 0)
+        p += 3;
+    hash = strchr(p, '#');
+    if (hash)
+        *hash = '\0';
+    nw = split_words(p, wd, wcap);
+    if (nw < 0)
+        return oerr(at->err, at->errlen, at->path, at->line, "out of memory");
+    if (nw == 0 || is_ignored_statement((*wd)[0]))
+        return 0;
+    if (strcmp((*wd)[0], "v") == 0 || strcmp((*wd)[0], "vn") == 0)
+        return read_vertex(o, *wd, (size_t)nw, at);
+    if (strcmp((*wd)[0], "f") == 0)
+        return read_face(o, *wd, (size_t)nw, at);
+    return oerr(at->err, at->errlen, at->path, at->line,
+                "unknown OBJ statement '%s'", (*wd)[0]);
+}
+
 static int read_obj(FILE *f, const char *path, obj *o, char *err,
                     size_t errlen)
 {
     char *buf = NULL, **wd = NULL;
     size_t cap = 0, wcap = 0;
-    unsigned long line = 0;
+    obj_at at;
     ssize_t len;
     int rc = 0;
 
+    at.path = path;
+    at.line = 0;
+    at.err = err;
+    at.errlen = errlen;
     errno = 0;
     while ((len = getline(&buf, &cap, f)) >= 0) {
-        char *p = buf, *hash;
-        size_t nw = 0, i;
-
-        line++;
-        /* a NUL byte would hide the rest of the line: refused, not skipped */
-        if (memchr(buf, '\0', (size_t)len) != NULL) {
-            rc = oerr(err, errlen, path, line, "NUL byte in the line");
-            goto out;
-        }
-        /* a UTF-8 byte-order mark (Windows editors) starts the first line */
-        if (line == 1 && len >= 3 && memcmp(buf, "\xef\xbb\xbf", 3) == 0)
-            p += 3;
-        hash = strchr(p, '#');
-        if (hash)
-            *hash = '\0';
-        while (*p) {
-            while (*p && isspace((unsigned char)*p))
-                p++;
-            if (!*p)
-                break;
-            /* no limit on the words: a polygon may have any number of corners */
-            if (push((void **)&wd, &wcap, nw + 1, sizeof *wd) < 0)
-                goto oom;
-            wd[nw++] = p;
-            while (*p && !isspace((unsigned char)*p))
-                p++;
-            if (*p)
-                *p++ = '\0';
-        }
-        if (nw == 0)
-            continue;
-        if (strcmp(wd[0], "v") == 0 || strcmp(wd[0], "vn") == 0) {
-            int isv = wd[0][1] == '\0';
-            double x[6] = {0, 0, 0, 1, 1, 1};
-            size_t want = isv ? (nw == 7 ? 6 : 3) : 3;
-            /* "v x y z w" (a weight) is accepted and the weight ignored */
-            if (!(nw - 1 == want || (isv && nw == 5))) {
-                rc = oerr(err, errlen, path, line,
-                          "'%s' needs %s numbers, got %lu", wd[0],
-                          isv ? "3 (X Y Z) or 6 (X Y Z R G B)" : "3",
-                          (unsigned long)(nw - 1));
-                goto out;
-            }
-            for (i = 0; i < want; i++) {
-                char msg[SCENE_ERR_LEN];
-                if (scene_parse_number(wd[1 + i], &x[i], msg, sizeof msg) < 0) {
-                    rc = oerr(err, errlen, path, line, "%s", msg);
-                    goto out;
-                }
-            }
-            if (isv) {
-                if (push((void **)&o->v, &o->capv, 3 * (o->nv + 1), sizeof *o->v) < 0)
-                    goto oom;
-                /* the colour array is kept as long as the position one */
-                if (resize((void **)&o->vc, o->capv, sizeof *o->vc) < 0)
-                    goto oom;
-                memcpy(&o->v[3 * o->nv], x, 3 * sizeof *x);
-                memcpy(&o->vc[3 * o->nv], x + 3, 3 * sizeof *x);
-                if (want == 6)
-                    o->any_color = 1;
-                o->nv++;
-            } else {
-                if (push((void **)&o->vn, &o->capvn, 3 * (o->nvn + 1), sizeof *o->vn) < 0)
-                    goto oom;
-                memcpy(&o->vn[3 * o->nvn], x, 3 * sizeof *x);
-                o->nvn++;
-            }
-        } else if (strcmp(wd[0], "f") == 0) {
-            if (nw < 4) {
-                rc = oerr(err, errlen, path, line,
-                          "a face needs at least 3 vertices, got %lu",
-                          (unsigned long)(nw - 1));
-                goto out;
-            }
-            if (push((void **)&o->corner, &o->capc, 2 * (o->ncorner + nw), sizeof *o->corner) < 0)
-                goto oom;
-            if (push((void **)&o->face, &o->capf, 2 * (o->nface + 1), sizeof *o->face) < 0)
-                goto oom;
-            if (resize((void **)&o->face_line, o->capf, sizeof *o->face_line) < 0)
-                goto oom;
-            o->face[2 * o->nface] = o->ncorner;
-            o->face[2 * o->nface + 1] = nw - 1;
-            o->face_line[o->nface] = line;
-            for (i = 1; i < nw; i++) {
-                char msg[SCENE_ERR_LEN];
-                long vi, ni;
-                if (parse_ref(wd[i], o->nv, o->nvn, &vi, &ni, msg, sizeof msg) < 0) {
-                    rc = oerr(err, errlen, path, line, "%s", msg);
-                    goto out;
-                }
-                o->corner[2 * o->ncorner] = vi;
-                o->corner[2 * o->ncorner + 1] = ni;
-                o->ncorner++;
-            }
-            o->nface++;
-        } else if (strcmp(wd[0], "vt") == 0 || strcmp(wd[0], "vp") == 0 ||
-                   strcmp(wd[0], "o") == 0 || strcmp(wd[0], "g") == 0 ||
-                   strcmp(wd[0], "s") == 0 || strcmp(wd[0], "usemtl") == 0 ||
-                   strcmp(wd[0], "mtllib") == 0 || strcmp(wd[0], "l") == 0 ||
-                   strcmp(wd[0], "p") == 0) {
-            continue;
-        } else {
-            rc = oerr(err, errlen, path, line, "unknown OBJ statement '%s'",
-                      wd[0]);
-            goto out;
-        }
+        at.line++;
+        rc = read_line(o, buf, len, &wd, &wcap, &at);
+        if (rc < 0)
+            break;
     }
-    if (ferror(f))
+    if (rc == 0 && ferror(f))
         /* the line that could not be read */
-        rc = oerr(err, errlen, path, line + 1, "read error: %s",
+        rc = oerr(err, errlen, path, at.line + 1, "read error: %s",
                   strerror(errno ? errno : EIO));
-    else if (o->nface == 0)
+    else if (rc == 0 && o->nface == 0)
         /* an empty file is reported at its (empty) first line */
-        rc = oerr(err, errlen, path, line ? line : 1, "no faces in the file");
-    goto out;
-oom:
-    rc = oerr(err, errlen, path, line, "out of memory");
-out:
+        rc = oerr(err, errlen, path, at.line ? at.line : 1, "no faces in the file");
     free(buf);
     free(wd);
     return rc;
@@ -370,111 +409,158 @@ static int smooth_normals(const obj *o, double **smooth, double **weight,
     return 0;
 }
 
+/* The render vertices being made from an obj: the table that finds a
+ * (position, normal) pair already made, and the smooth normals (NULL when
+ * every corner has a normal index). */
+typedef struct {
+    const obj *o;
+    host_mesh *m;
+    slot *tab;
+    size_t tabn;               /* a power of two, over twice the corners */
+    double *smooth, *weight, *facen;
+} obj_builder;
+
+static void builder_free(obj_builder *b)
+{
+    free(b->tab);
+    free(b->smooth);
+    free(b->weight);
+    free(b->facen);
+}
+
+/* The table, the smooth normals if a corner needs them, the colour array.
+ * Returns 0 or -1 (out of memory). */
+static int builder_init(obj_builder *b, const obj *o, host_mesh *m)
+{
+    size_t i;
+
+    memset(b, 0, sizeof *b);
+    b->o = o;
+    b->m = m;
+    for (i = 0; i < o->ncorner; i++)
+        if (o->corner[2 * i + 1] < 0)
+            break;
+    if (i < o->ncorner && smooth_normals(o, &b->smooth, &b->weight, &b->facen) < 0)
+        return -1;
+    b->tabn = 1;
+    while (b->tabn < 2 * o->ncorner + 16)
+        b->tabn *= 2;
+    b->tab = malloc(b->tabn * sizeof *b->tab);
+    if (b->tab == NULL)
+        return -1;
+    for (i = 0; i < b->tabn; i++)
+        b->tab[i].vi = -2;
+    if (o->any_color) {
+        m->col = malloc(sizeof *m->col); /* grown with the vertices */
+        if (m->col == NULL)
+            return -1;
+    }
+    return 0;
+}
+
+/* The render vertex of corner c of face `face`: the one made before for
+ * the same (position, normal) pair, or a new one. Returns its index, or -1
+ * with the message in at->err. */
+static long corner_vertex(obj_builder *b, size_t face, size_t c, const obj_at *at)
+{
+    const obj *o = b->o;
+    long vi = o->corner[2 * c], ni = o->corner[2 * c + 1];
+    const double *nrm;
+    double col[4], unit[3];
+    size_t h;
+    long got;
+
+    if (ni >= 0) {
+        nrm = &o->vn[3 * ni];
+    } else if (vlen(&b->smooth[3 * vi]) > 1e-9 * b->weight[vi]) {
+        nrm = &b->smooth[3 * vi]; /* key (vi, -1): shared by all faces */
+    } else {
+        /* the faces around the position cancel (or have no area):
+         * this face's own normal, a render vertex of this face only */
+        nrm = &b->facen[3 * face];
+        ni = -2 - (long)face;
+    }
+    h = hash2(vi, ni) & (b->tabn - 1);
+    while (b->tab[h].vi != -2 && !(b->tab[h].vi == vi && b->tab[h].ni == ni))
+        h = (h + 1) & (b->tabn - 1);
+    if (b->tab[h].vi != -2)
+        return (long)b->tab[h].out;
+    if (b->m->nv >= MESH_MAX_VERTICES)
+        return oerr(at->err, at->errlen, at->path, at->line,
+                    "more than %u distinct vertices (uint16 indices)",
+                    MESH_MAX_VERTICES);
+    col[0] = o->vc[3 * vi];
+    col[1] = o->vc[3 * vi + 1];
+    col[2] = o->vc[3 * vi + 2];
+    col[3] = 1.0;
+    got = mesh_add_vertex(b->m, &o->v[3 * vi], usable_normal(nrm, unit),
+                          o->any_color ? col : NULL);
+    if (got < 0)
+        return oerr(at->err, at->errlen, at->path, at->line, "out of memory");
+    b->tab[h].vi = vi;
+    b->tab[h].ni = ni;
+    b->tab[h].out = (uint32_t)got;
+    return got;
+}
+
+/* Face `face` as a fan of triangles, in the file's winding (OBJ:
+ * counter-clockwise). Returns 0, or -1 with the message in at->err. */
+static int add_face(obj_builder *b, size_t face, const obj_at *at)
+{
+    size_t c0 = b->o->face[2 * face], n = b->o->face[2 * face + 1], k;
+    uint32_t idx[3] = {0, 0, 0};
+
+    for (k = 0; k < n; k++) {
+        long out = corner_vertex(b, face, c0 + k, at);
+        if (out < 0)
+            return -1;
+        if (k < 2) {
+            idx[k] = (uint32_t)out;
+            continue;
+        }
+        idx[2] = (uint32_t)out;
+        if (mesh_add_triangle_as_is(b->m, idx[0], idx[1], idx[2]) < 0)
+            return oerr(at->err, at->errlen, at->path, at->line, "out of memory");
+        idx[1] = (uint32_t)out;
+    }
+    return 0;
+}
+
+static void obj_free(obj *o)
+{
+    free(o->v);
+    free(o->vc);
+    free(o->vn);
+    free(o->corner);
+    free(o->face);
+    free(o->face_line);
+}
+
 int mesh_read_obj(FILE *f, const char *path, host_mesh *m, char *err,
                   size_t errlen)
 {
     obj o;
-    slot *tab = NULL;
-    double *smooth = NULL, *weight = NULL, *facen = NULL;
-    size_t tabn, i, k;
-    unsigned long line = 1;
+    obj_builder b;
+    obj_at at;
+    size_t i;
     int rc;
 
     memset(m, 0, sizeof *m);
     memset(&o, 0, sizeof o);
+    memset(&b, 0, sizeof b);
+    at.path = path;
+    at.line = 1; /* out of memory before the first face: line 1 */
+    at.err = err;
+    at.errlen = errlen;
     rc = read_obj(f, path, &o, err, errlen);
-    if (rc < 0)
-        goto done;
-    for (i = 0; i < o.ncorner; i++)
-        if (o.corner[2 * i + 1] < 0)
-            break;
-    if (i < o.ncorner && smooth_normals(&o, &smooth, &weight, &facen) < 0)
-        goto oom;
-    tabn = 1;
-    while (tabn < 2 * o.ncorner + 16)
-        tabn *= 2;
-    tab = malloc(tabn * sizeof *tab);
-    if (tab == NULL)
-        goto oom;
-    for (i = 0; i < tabn; i++)
-        tab[i].vi = -2;
-    if (o.any_color) {
-        m->col = malloc(sizeof *m->col); /* grown with the vertices */
-        if (m->col == NULL)
-            goto oom;
+    if (rc == 0 && builder_init(&b, &o, m) < 0)
+        rc = oerr(err, errlen, path, at.line, "out of memory");
+    for (i = 0; rc == 0 && i < o.nface; i++) {
+        at.line = o.face_line[i];
+        rc = add_face(&b, i, &at);
     }
-    for (i = 0; i < o.nface; i++) {
-        size_t c0 = o.face[2 * i], n = o.face[2 * i + 1];
-        uint32_t idx[3] = {0, 0, 0};
-        line = o.face_line[i];
-        for (k = 0; k < n; k++) {
-            long vi = o.corner[2 * (c0 + k)], ni = o.corner[2 * (c0 + k) + 1];
-            const double *nrm = NULL;
-            size_t h;
-            uint32_t out;
-            if (ni >= 0) {
-                nrm = &o.vn[3 * ni];
-            } else if (vlen(&smooth[3 * vi]) > 1e-9 * weight[vi]) {
-                nrm = &smooth[3 * vi]; /* key (vi, -1): shared by all faces */
-            } else {
-                /* the faces around the position cancel (or have no area):
-                 * this face's own normal, a render vertex of this face only */
-                nrm = &facen[3 * i];
-                ni = -2 - (long)i;
-            }
-            h = hash2(vi, ni) & (tabn - 1);
-            while (tab[h].vi != -2 && !(tab[h].vi == vi && tab[h].ni == ni))
-                h = (h + 1) & (tabn - 1);
-            if (tab[h].vi == -2) {
-                double col[4], unit[3];
-                long got;
-                col[0] = o.vc[3 * vi];
-                col[1] = o.vc[3 * vi + 1];
-                col[2] = o.vc[3 * vi + 2];
-                col[3] = 1.0;
-                if (m->nv >= MESH_MAX_VERTICES) {
-                    rc = oerr(err, errlen, path, line,
-                              "more than %u distinct vertices (uint16 indices)",
-                              MESH_MAX_VERTICES);
-                    goto done;
-                }
-                got = mesh_add_vertex(m, &o.v[3 * vi], usable_normal(nrm, unit),
-                                      o.any_color ? col : NULL);
-                if (got < 0)
-                    goto oom;
-                tab[h].vi = vi;
-                tab[h].ni = ni;
-                tab[h].out = (uint32_t)got;
-            }
-            out = tab[h].out;
-            if (k == 0)
-                idx[0] = out;
-            else if (k == 1)
-                idx[1] = out;
-            else {
-                idx[2] = out;
-                /* the file's winding is kept (OBJ: counter-clockwise) */
-                if (mesh_add_triangle_as_is(m, idx[0], idx[1], idx[2]) < 0)
-                    goto oom;
-                idx[1] = out;
-            }
-        }
-    }
-    rc = 0;
-    goto done;
-oom:
-    rc = oerr(err, errlen, path, line, "out of memory");
-done:
-    free(tab);
-    free(smooth);
-    free(weight);
-    free(facen);
-    free(o.v);
-    free(o.vc);
-    free(o.vn);
-    free(o.corner);
-    free(o.face);
-    free(o.face_line);
+    builder_free(&b);
+    obj_free(&o);
     if (rc < 0)
         mesh_free(m);
     return rc;

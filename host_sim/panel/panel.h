@@ -15,7 +15,8 @@ typedef struct {
     const char *gpiochip; /* name, number or path: "gpiochip0", "0", "/dev/gpiochip0" */
     int dc, reset, backlight; /* line offsets on gpiochip; reset, backlight: -1 = none */
     int width, height;    /* 0 = the controller's default (240x240 st7789, 240x320 ili9341) */
-    /* Additions (zero = default, so existing initialisers keep working): */
+    /* Tuning for particular modules; zero is the default for each, so a
+     * zeroed panel_opts with only the fields above set works: */
     unsigned speed_hz;    /* SPI clock, 0 = PANEL_DEFAULT_SPEED_HZ */
     int x_offset, y_offset; /* panel origin in controller RAM (e.g. 135x240 modules) */
     int spi_mode;         /* 0 (default) or 3: 240x240 ST7789 modules without a CS pin need mode 3 */
@@ -40,7 +41,8 @@ int panel_flush(void *p, int x0, int y0, int x1, int y1, const void *rgb565);
 /* Releases the lines and closes the devices. NULL is allowed. */
 void panel_close(panel *p);
 
-/* Additions. */
+/* The panel's size as opened (the options' or the controller's default;
+ * 0 for NULL), so a frame can be sized to fill it. */
 int panel_width(const panel *p);
 int panel_height(const panel *p);
 const char *panel_error(const panel *p); /* last flush error, "" if none */

@@ -199,40 +199,102 @@ static struct gpiod_line *request(panel *p, int line, const char *what, int init
     return l;
 }
 
+/* The options panel_open refuses before it touches a device. Returns 0,
+ * or -1 with the message in err. */
+static int check_opts(const panel_opts *o, const st77xx_model *m, char *err,
+                      size_t errlen)
+{
+    if (o->spi_dev == NULL || o->gpiochip == NULL || o->dc < 0) {
+        seterr(err, errlen, "panel %s needs an SPI device, a GPIO chip and a DC line", m->name);
+        return -1;
+    }
+    if ((o->reset >= 0 && o->reset == o->dc) || (o->backlight >= 0 && o->backlight == o->dc) ||
+        (o->reset >= 0 && o->reset == o->backlight)) {
+        seterr(err, errlen, "DC, reset and backlight must be different lines (%d, %d, %d)",
+               o->dc, o->reset, o->backlight);
+        return -1;
+    }
+    if (o->spi_mode != 0 && o->spi_mode != 3) {
+        seterr(err, errlen, "SPI mode %d: 0 or 3 only", o->spi_mode);
+        return -1;
+    }
+    if (o->width < 0 || o->height < 0 || o->width > 0xFFFF || o->height > 0xFFFF ||
+        o->x_offset < 0 || o->y_offset < 0) {
+        seterr(err, errlen, "bad panel size %dx%d or offset %d,%d", o->width, o->height,
+               o->x_offset, o->y_offset);
+        return -1;
+    }
+    return 0;
+}
+
+/* The GPIO chip and the DC, reset and backlight lines. Returns 0, or -1
+ * with the message in err. */
+static int open_lines(panel *p, const panel_opts *o, char *err, size_t errlen)
+{
+    int e;
+
+    p->chip = gpiod_chip_open_lookup(o->gpiochip);
+    if (p->chip == NULL) {
+        e = errno;
+        seterr(err, errlen, "GPIO chip '%s': cannot open: %s: %s%s", o->gpiochip,
+               e == ENOTTY ? "not a GPIO chip" : why(e), strerror(e),
+               e == EACCES ? " (add the user to the gpio group, or a udev rule)" : "");
+        return -1;
+    }
+    snprintf(p->chipname, sizeof p->chipname, "%s", gpiod_chip_name(p->chip));
+    /* DC idles high (data), reset idles high (not in reset), backlight off
+     * until the controller is initialised. */
+    if ((p->dc = request(p, o->dc, "DC", 1, err, errlen)) == NULL)
+        return -1;
+    p->dc_level = 1;
+    if (o->reset >= 0 && (p->rst = request(p, o->reset, "reset", 1, err, errlen)) == NULL)
+        return -1;
+    if (o->backlight >= 0 && (p->bl = request(p, o->backlight, "backlight", 0, err, errlen)) == NULL)
+        return -1;
+    return 0;
+}
+
+/* The SPI device in the options' mode, 8 bits a word, at the clock.
+ * Returns 0, or -1 with the message in err. */
+static int open_spi(panel *p, const panel_opts *o, char *err, size_t errlen)
+{
+    uint8_t mode = o->spi_mode == 3 ? SPI_MODE_3 : SPI_MODE_0, bits = 8;
+    uint32_t speed;
+    int e;
+
+    p->fd = open(o->spi_dev, O_RDWR | O_CLOEXEC);
+    if (p->fd < 0) {
+        e = errno;
+        seterr(err, errlen, "SPI device %s: cannot open: %s: %s%s", o->spi_dev, why(e), strerror(e),
+               e == ENOENT ? " (spidev not enabled? on a Raspberry Pi: dtparam=spi=on)"
+               : e == EACCES ? " (add the user to the spi group)" : "");
+        return -1;
+    }
+    speed = p->speed_hz;
+    if (ioctl(p->fd, SPI_IOC_WR_MODE, &mode) < 0 ||
+        ioctl(p->fd, SPI_IOC_WR_BITS_PER_WORD, &bits) < 0 ||
+        ioctl(p->fd, SPI_IOC_WR_MAX_SPEED_HZ, &speed) < 0) {
+        e = errno;
+        seterr(err, errlen, "SPI device %s: cannot set mode %d, 8 bits, %u Hz: %s", o->spi_dev,
+               o->spi_mode, p->speed_hz, strerror(e));
+        return -1;
+    }
+    p->chunk = spidev_bufsiz();
+    return 0;
+}
+
 panel *panel_open(const panel_opts *o, char *err, size_t errlen)
 {
     const st77xx_model *m;
     panel *p;
-    uint8_t mode, bits = 8;
-    uint32_t speed;
-    int e;
 
     if (o == NULL || o->panel == NULL || (m = st77xx_find(o->panel)) == NULL) {
         seterr(err, errlen, "unknown panel '%s' (st7789 or ili9341)",
                o && o->panel ? o->panel : "(none)");
         return NULL;
     }
-    if (o->spi_dev == NULL || o->gpiochip == NULL || o->dc < 0) {
-        seterr(err, errlen, "panel %s needs an SPI device, a GPIO chip and a DC line", m->name);
+    if (check_opts(o, m, err, errlen) < 0)
         return NULL;
-    }
-    if ((o->reset >= 0 && o->reset == o->dc) || (o->backlight >= 0 && o->backlight == o->dc) ||
-        (o->reset >= 0 && o->reset == o->backlight)) {
-        seterr(err, errlen, "DC, reset and backlight must be different lines (%d, %d, %d)",
-               o->dc, o->reset, o->backlight);
-        return NULL;
-    }
-    if (o->spi_mode != 0 && o->spi_mode != 3) {
-        seterr(err, errlen, "SPI mode %d: 0 or 3 only", o->spi_mode);
-        return NULL;
-    }
-    mode = o->spi_mode == 3 ? SPI_MODE_3 : SPI_MODE_0;
-    if (o->width < 0 || o->height < 0 || o->width > 0xFFFF || o->height > 0xFFFF ||
-        o->x_offset < 0 || o->y_offset < 0) {
-        seterr(err, errlen, "bad panel size %dx%d or offset %d,%d", o->width, o->height,
-               o->x_offset, o->y_offset);
-        return NULL;
-    }
     p = calloc(1, sizeof *p);
     if (p == NULL) {
         seterr(err, errlen, "out of memory");
@@ -250,45 +312,8 @@ panel *panel_open(const panel_opts *o, char *err, size_t errlen)
     p->rst_line = o->reset;
     p->bl_line = o->backlight;
     p->dc_level = -1;
-
-    p->chip = gpiod_chip_open_lookup(o->gpiochip);
-    if (p->chip == NULL) {
-        e = errno;
-        seterr(err, errlen, "GPIO chip '%s': cannot open: %s: %s%s", o->gpiochip,
-               e == ENOTTY ? "not a GPIO chip" : why(e), strerror(e),
-               e == EACCES ? " (add the user to the gpio group, or a udev rule)" : "");
+    if (open_lines(p, o, err, errlen) < 0 || open_spi(p, o, err, errlen) < 0)
         goto fail;
-    }
-    snprintf(p->chipname, sizeof p->chipname, "%s", gpiod_chip_name(p->chip));
-    /* DC idles high (data), reset idles high (not in reset), backlight off
-     * until the controller is initialised. */
-    if ((p->dc = request(p, o->dc, "DC", 1, err, errlen)) == NULL)
-        goto fail;
-    p->dc_level = 1;
-    if (o->reset >= 0 && (p->rst = request(p, o->reset, "reset", 1, err, errlen)) == NULL)
-        goto fail;
-    if (o->backlight >= 0 && (p->bl = request(p, o->backlight, "backlight", 0, err, errlen)) == NULL)
-        goto fail;
-
-    p->fd = open(o->spi_dev, O_RDWR | O_CLOEXEC);
-    if (p->fd < 0) {
-        e = errno;
-        seterr(err, errlen, "SPI device %s: cannot open: %s: %s%s", o->spi_dev, why(e), strerror(e),
-               e == ENOENT ? " (spidev not enabled? on a Raspberry Pi: dtparam=spi=on)"
-               : e == EACCES ? " (add the user to the spi group)" : "");
-        goto fail;
-    }
-    speed = p->speed_hz;
-    if (ioctl(p->fd, SPI_IOC_WR_MODE, &mode) < 0 ||
-        ioctl(p->fd, SPI_IOC_WR_BITS_PER_WORD, &bits) < 0 ||
-        ioctl(p->fd, SPI_IOC_WR_MAX_SPEED_HZ, &speed) < 0) {
-        e = errno;
-        seterr(err, errlen, "SPI device %s: cannot set mode %d, 8 bits, %u Hz: %s", o->spi_dev,
-               o->spi_mode, p->speed_hz, strerror(e));
-        goto fail;
-    }
-    p->chunk = spidev_bufsiz();
-
     p->io.ctx = p;
     p->io.cmd = io_cmd;
     p->io.data = io_data;

@@ -260,6 +260,11 @@ row "compile --mcu unknown" 2 "compile: unknown --mcu 'cortex-a53'" "$T/out/m.c"
     "$HS" compile "$T/render.scene" --mcu cortex-a53 -o "$T/out/m.c"
 row "render --frames 0" 2 "--frames needs an integer 1..100000, got '0'" "$T/out/f0.ppm" \
     "$HS" render "$T/render.scene" -o "$T/out/f0.ppm" --frames 0
+# every command words an integer option out of range the same way (cli.h)
+row "panel-test --band 0" 2 "panel-test: --band needs an integer 1..4096, got '0'\$" - \
+    "$HS" panel-test --panel st7789 --band 0
+row "panel-test --speed beyond long" 2 "panel-test: --speed needs an integer 1000..200000000, got '99999999999999999999'\$" - \
+    "$HS" panel-test --panel st7789 --speed 99999999999999999999
 
 echo "$checks checks, $fails failed"
 [ "$fails" -eq 0 ]

@@ -17,6 +17,7 @@
  */
 #include "fixlight/fixlight.h"
 #include "fixlight/fxl_raster.h"
+#include "io/rgb565.h"
 #include "mcu_io.h"
 
 #ifndef FRAME_OUT
@@ -76,18 +77,13 @@ static int null_flush(void *user, int x0, int y0, int x1, int y1, const void *px
 static int ppm_flush(void *user, int x0, int y0, int x1, int y1, const void *pixels)
 {
     ppm_sink *s = user;
-    int w = x1 - x0 + 1, y, x;
+    int w = x1 - x0 + 1, y;
     for (y = y0; y <= y1; y++) {
         if (frame_cfg.format == FXL_PIXEL_RGB888) {
             put(s, (const unsigned char *)pixels + (size_t)(y - y0) * (size_t)w * 3, (size_t)w * 3);
         } else {
-            const uint16_t *p = (const uint16_t *)pixels + (size_t)(y - y0) * (size_t)w;
-            for (x = 0; x < w; x++) {
-                unsigned r5 = p[x] >> 11, g6 = (p[x] >> 5) & 63, b5 = p[x] & 31;
-                frame_row[3 * x] = (unsigned char)(r5 << 3 | r5 >> 2);
-                frame_row[3 * x + 1] = (unsigned char)(g6 << 2 | g6 >> 4);
-                frame_row[3 * x + 2] = (unsigned char)(b5 << 3 | b5 >> 2);
-            }
+            rgb565_to_rgb888((const uint16_t *)pixels + (size_t)(y - y0) * (size_t)w,
+                             (size_t)w, frame_row);
             put(s, frame_row, (size_t)w * 3);
         }
     }
