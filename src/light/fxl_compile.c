@@ -26,7 +26,8 @@ static int64_t product_q32(fxl_fixed a, fxl_fixed b)
     return sat_q32((int64_t)a * b);
 }
 
-/* p / k (k > 0, Q16.16) for p in Q32.32, saturated. */
+/* p / k (k != 0, Q16.16) for p in Q32.32, saturated: truncated toward
+ * zero, in two steps so that no product exceeds 64 bits. */
 static int64_t divide_q32(int64_t p, fxl_fixed k)
 {
     int64_t q = p / k, r = p % k;
@@ -47,16 +48,6 @@ static int64_t scale_q30(int64_t v, int32_t f)
 static const fxl_fixed *color_ptr(const fxl_color *c)
 {
     return &c->r;
-}
-
-static int64_t bitlen64(uint64_t v)
-{
-    return v ? 64 - fxli_clz64(v) : 0;
-}
-
-static fxl_fixed clamp01(fxl_fixed v)
-{
-    return v < 0 ? 0 : v > FXL_ONE ? FXL_ONE : v;
 }
 
 /* Does face f take material colour `which` (FXL_AMBIENT...) from the vertex? */
@@ -104,124 +95,39 @@ static uint64_t mag64(int64_t v)
     return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
 }
 
-/* The geometry of a light: its path flags, unit vectors, cosine. Returns 0
- * if the light can never contribute (a directional spot pointing away);
- * *k0 and *spot get the constant factors folded into its colours. */
-static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_light *pl,
-                         fxl_fixed *k0out, int32_t *spotout)
+static void keep_max(uint64_t *maxmag, int64_t v)
 {
-    fxl_fixed k0 = FXL_ONE;
-    int32_t spot = FXL_Q30_ONE;
-    unsigned i;
-
-    pl->flags = 0;
-    for (i = 0; i < 3; i++) {
-        pl->dir[i] = pl->half[i] = pl->spot_dir[i] = 0;
-        pl->pos[i] = 0;
-        /* k = m * 2^e with m in [2^29, 2^30): the per-vertex attenuation then
-         * needs no normalisation of its terms */
-        if (l->attenuation[i] == 0) {
-            pl->att_m[i] = 0;
-            pl->att_e[i] = 0;
-        } else {
-            int n = fxli_clz32((uint32_t)l->attenuation[i]) - 2;
-            pl->att_m[i] = n >= 0 ? l->attenuation[i] * ((int32_t)1 << n) : l->attenuation[i] >> -n;
-            pl->att_e[i] = (int8_t)(-16 - n);
-        }
-    }
-    pl->spot_cos = 0;
-    pl->spot_exp = l->spot_exponent;
-
-    if (l->position.w != 0) {
-        const fxl_fixed *pv = &l->position.x;
-        pl->flags |= FXL_PL_POSITIONAL;
-        for (i = 0; i < 3; i++) {
-            /* x / w in Q32.32, saturated to the Q16.16 range */
-            int64_t q = ((int64_t)pv[i] * 65536) / l->position.w;
-            int64_t r = ((int64_t)pv[i] * 65536) % l->position.w;
-            if (q > ((int64_t)1 << 31)) q = (int64_t)1 << 31;
-            if (q < -((int64_t)1 << 31)) q = -((int64_t)1 << 31);
-            pl->pos[i] = sat_q32(q * 65536 + (r * 65536) / l->position.w);
-        }
-        if (((pl->pos[0] | pl->pos[1] | pl->pos[2]) & 0xffff) == 0)
-            pl->flags |= FXL_PL_POS_Q16;
-        if (l->attenuation[1] != 0 || l->attenuation[2] != 0)
-            pl->flags |= FXL_PL_ATT;
-        else
-            k0 = l->attenuation[0]; /* constant: folded into the colours */
-        if (l->spot_cutoff != FXL_INT(180)) {
-            pl->flags |= FXL_PL_SPOT;
-            if (l->spot_exponent != 0)
-                pl->flags |= FXL_PL_SPOT_POW;
-            unit_q30(l->spot_direction.x, l->spot_direction.y, l->spot_direction.z,
-                     pl->spot_dir);
-            pl->spot_cos = fxli_cos_deg_q30(l->spot_cutoff);
-        }
-    } else {
-        /* A directional light has no attenuation, and its spot factor, if
-         * any, is the same for every vertex: it is folded in here. */
-        unit_q30(l->position.x, l->position.y, l->position.z, pl->dir);
-        if (l->spot_cutoff != FXL_INT(180)) {
-            int32_t sdir[3], sd;
-            unit_q30(l->spot_direction.x, l->spot_direction.y, l->spot_direction.z, sdir);
-            /* the cone test on the plain cosine, as fxl_shade's positional
-             * one (docs/lighting.md, section 5) */
-            sd = -fxli_dot_q30(pl->dir, sdir);
-            if (sd < fxli_cos_deg_q30(l->spot_cutoff) - FXL_SPOT_EDGE_TOL)
-                return 0;
-            if (sd < 0)
-                sd = 0;
-            spot = fxli_pow_q30(sd, l->spot_exponent);
-        }
-        if (!st->local_viewer) {
-            int64_t h[3];
-            h[0] = pl->dir[0];
-            h[1] = pl->dir[1];
-            h[2] = (int64_t)pl->dir[2] + FXL_Q30_ONE;
-            fxli_normalize3(h, pl->half, 0);
-            pl->flags |= FXL_PL_HALF_CONST;
-        }
-    }
-    *k0out = k0;
-    *spotout = spot;
-    return 1;
+    if (mag64(v) > *maxmag)
+        *maxmag = mag64(v);
 }
 
-/* a Q32.32 value in accumulator scale: v * 2^(frac - 32) */
-static int64_t to_acc(int64_t v, int frac)
+/* ---- step 1: the scene-wide path flags ---------------------------------- */
+static uint16_t scene_flags(const fxl_state *st)
 {
-    return frac >= 32 ? v * ((int64_t)1 << (frac - 32)) : fxli_rshift_round64(v, 32 - frac);
-}
-
-fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
-{
-    /* initialised only to silence gcc's -Wmaybe-uninitialized (a false
-     * positive with FXL_MAX_LIGHTS=1 FXL_MUL64=0: make variants, all-min) */
-    fxl_fixed k0[FXL_MAX_LIGHTS] = {0};
-    int32_t spot[FXL_MAX_LIGHTS] = {0};
-    const fxl_light *src[FXL_MAX_LIGHTS] = {0};
-    int64_t base[2][3], cm_base[2][3];
-    uint64_t maxmag = 0;
-    unsigned i, f, t, c, n = 0, kept = 0;
-    int mant_bits;
-
-    if (!st || !prog)
-        return FXL_ERR_NULL;
-
-    prog->flags = 0;
+    uint16_t flags = 0;
     if (st->two_side)
-        prog->flags |= FXL_PG_TWO_SIDE;
+        flags |= FXL_PG_TWO_SIDE;
     if (st->local_viewer)
-        prog->flags |= FXL_PG_LOCAL_VIEWER | FXL_PG_NEED_POS;
+        flags |= FXL_PG_LOCAL_VIEWER | FXL_PG_NEED_POS;
     if (st->separate_specular)
-        prog->flags |= FXL_PG_SEPARATE;
+        flags |= FXL_PG_SEPARATE;
     if (st->color_material != FXL_NONE)
-        prog->flags |= FXL_PG_CM;
+        flags |= FXL_PG_CM;
     if (!st->normalize)
-        prog->flags |= FXL_PG_UNIT_NORMALS;
+        flags |= FXL_PG_UNIT_NORMALS;
+    return flags;
+}
 
-    /* The scene colour e_cm + a_cm*a_cs (less what the vertex colour gives)
-     * and the routing of each term to an accumulator. */
+/* ---- step 2: the scene colour of each face ------------------------------ */
+/* e_cm + a_cm*a_cs (less what the vertex colour gives) in Q32.32 into base,
+ * a_cs where the vertex colour is the ambient into cm_base, the lit alpha,
+ * shininess and the routing of each term to an accumulator; the largest
+ * magnitude into *maxmag. */
+static void fold_scene_colours(const fxl_state *st, fxl_program *prog,
+                               int64_t base[2][3], int64_t cm_base[2][3],
+                               uint64_t *maxmag)
+{
+    unsigned f, c;
     for (f = 0; f < 2; f++) {
         const fxl_material *m = &st->material[f];
         const fxl_fixed *e = color_ptr(&m->emission), *a = color_ptr(&m->ambient);
@@ -229,7 +135,7 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
         int amb_vc = from_vertex(st, f, FXL_AMBIENT);
         int em_vc = from_vertex(st, f, FXL_EMISSION);
         prog->shininess[f] = m->shininess;
-        prog->alpha[f] = clamp01(m->diffuse.a);
+        prog->alpha[f] = fxli_clamp01(m->diffuse.a);
         if (from_vertex(st, f, FXL_DIFFUSE))
             prog->flags |= f ? FXL_PG_CM_ALPHA_B : FXL_PG_CM_ALPHA_F;
         if (em_vc)
@@ -240,8 +146,8 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
                 b += product_q32(a[c], acs[c]);
             base[f][c] = sat_q32(b);
             cm_base[f][c] = amb_vc ? (int64_t)acs[c] * 65536 : 0;
-            if (mag64(base[f][c]) > maxmag) maxmag = mag64(base[f][c]);
-            if (mag64(cm_base[f][c]) > maxmag) maxmag = mag64(cm_base[f][c]);
+            keep_max(maxmag, base[f][c]);
+            keep_max(maxmag, cm_base[f][c]);
         }
         prog->route[f][0] = amb_vc ? FXL_ACC_PRIMARY_VC : FXL_ACC_PRIMARY;
         prog->route[f][1] = from_vertex(st, f, FXL_DIFFUSE) ? FXL_ACC_PRIMARY_VC : FXL_ACC_PRIMARY;
@@ -249,27 +155,152 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
                                       (st->separate_specular ? FXL_ACC_SECONDARY : 0));
     }
     prog->ngroups = st->color_material != FXL_NONE ? 4 : st->separate_specular ? 2 : 1;
+}
 
-    /* Pass 1: each enabled light's geometry, and the largest colour value
-     * of the scene, which sets the one mantissa scale all colours share. */
+/* ---- step 3: each light's geometry ---------------------------------------- */
+/* k = m * 2^e with m in [2^29, 2^30): the per-vertex attenuation then needs
+ * no normalisation of its terms. 0 stays 0. */
+static void attenuation_mantissas(const fxl_light *l, fxl_program_light *pl)
+{
+    unsigned i;
+    for (i = 0; i < 3; i++) {
+        if (l->attenuation[i] == 0) {
+            pl->att_m[i] = 0;
+            pl->att_e[i] = 0;
+        } else {
+            int n = fxli_clz32((uint32_t)l->attenuation[i]) - 2;
+            pl->att_m[i] = n >= 0 ? l->attenuation[i] * ((int32_t)1 << n) : l->attenuation[i] >> -n;
+            pl->att_e[i] = (int8_t)(-16 - n);
+        }
+    }
+}
+
+/* A positional light: x/w y/w z/w, the attenuation path (or a constant k0
+ * to fold into the colours), the spot cone. */
+static void positional_light(const fxl_light *l, fxl_program_light *pl, fxl_fixed *k0)
+{
+    const fxl_fixed *pv = &l->position.x;
+    unsigned i;
+    pl->flags |= FXL_PL_POSITIONAL;
+    for (i = 0; i < 3; i++) /* x / w in Q32.32, saturated to the Q16.16 range */
+        pl->pos[i] = divide_q32((int64_t)pv[i] * 65536, l->position.w);
+    if (((pl->pos[0] | pl->pos[1] | pl->pos[2]) & 0xffff) == 0)
+        pl->flags |= FXL_PL_POS_Q16;
+    if (l->attenuation[1] != 0 || l->attenuation[2] != 0)
+        pl->flags |= FXL_PL_ATT;
+    else
+        *k0 = l->attenuation[0]; /* constant: folded into the colours */
+    if (l->spot_cutoff != FXL_INT(180)) {
+        pl->flags |= FXL_PL_SPOT;
+        if (l->spot_exponent != 0)
+            pl->flags |= FXL_PL_SPOT_POW;
+        unit_q30(l->spot_direction.x, l->spot_direction.y, l->spot_direction.z,
+                 pl->spot_dir);
+        pl->spot_cos = fxli_cos_deg_q30(l->spot_cutoff);
+    }
+}
+
+/* A directional light has no attenuation, and its spot factor, if any, is
+ * the same for every vertex: it goes to *spot, to be folded into the
+ * colours. Returns 0 if the spot points away (the light never contributes). */
+static int directional_light(const fxl_state *st, const fxl_light *l,
+                             fxl_program_light *pl, int32_t *spot)
+{
+    unit_q30(l->position.x, l->position.y, l->position.z, pl->dir);
+    if (l->spot_cutoff != FXL_INT(180)) {
+        int32_t sdir[3], sd;
+        unit_q30(l->spot_direction.x, l->spot_direction.y, l->spot_direction.z, sdir);
+        /* the cone test on the plain cosine, as fxl_shade's positional
+         * one (docs/lighting.md, section 5) */
+        sd = -fxli_dot_q30(pl->dir, sdir);
+        if (sd < fxli_cos_deg_q30(l->spot_cutoff) - FXL_SPOT_EDGE_TOL)
+            return 0;
+        if (sd < 0)
+            sd = 0;
+        *spot = fxli_pow_q30(sd, l->spot_exponent);
+    }
+    if (!st->local_viewer) {
+        int64_t h[3];
+        h[0] = pl->dir[0];
+        h[1] = pl->dir[1];
+        h[2] = (int64_t)pl->dir[2] + FXL_Q30_ONE;
+        fxli_normalize3(h, pl->half, 0);
+        pl->flags |= FXL_PL_HALF_CONST;
+    }
+    return 1;
+}
+
+/* The geometry of a light: its path flags, unit vectors, cosine. Returns 0
+ * if the light can never contribute (a directional spot pointing away);
+ * *k0 and *spot get the constant factors folded into its colours. */
+static int compile_light(const fxl_state *st, const fxl_light *l, fxl_program_light *pl,
+                         fxl_fixed *k0, int32_t *spot)
+{
+    unsigned i;
+
+    pl->flags = 0;
+    for (i = 0; i < 3; i++) {
+        pl->dir[i] = pl->half[i] = pl->spot_dir[i] = 0;
+        pl->pos[i] = 0;
+    }
+    attenuation_mantissas(l, pl);
+    pl->spot_cos = 0;
+    pl->spot_exp = l->spot_exponent;
+    *k0 = FXL_ONE;
+    *spot = FXL_Q30_ONE;
+    if (l->position.w != 0) {
+        positional_light(l, pl, k0);
+        return 1;
+    }
+    return directional_light(st, l, pl, spot);
+}
+
+/* What pass 1 keeps of each light for pass 2: its state and the constant
+ * factors folded into its colours. */
+typedef struct {
+    const fxl_light *src;
+    fxl_fixed k0;
+    int32_t spot;
+} folded_light;
+
+/* Pass 1: the geometry of every enabled light that can contribute, in
+ * prog->light[0..n-1], and the largest of its colour products into
+ * *maxmag. Returns n. */
+static unsigned compile_lights(const fxl_state *st, fxl_program *prog,
+                               folded_light *fl, uint64_t *maxmag)
+{
+    unsigned i, f, t, c, n = 0;
     for (i = 0; i < FXL_MAX_LIGHTS; i++) {
         const fxl_light *l = &st->light[i];
-        if (!l->enabled || !compile_light(st, l, &prog->light[n], &k0[n], &spot[n]))
+        if (!l->enabled || !compile_light(st, l, &prog->light[n], &fl[n].k0, &fl[n].spot))
             continue;
-        src[n] = l;
+        fl[n].src = l;
         for (f = 0; f < 2; f++)
             for (t = 0; t < 3; t++)
-                for (c = 0; c < 3; c++) {
-                    uint64_t v = mag64(light_product(st, l, f, t, c, k0[n], spot[n]));
-                    if (v > maxmag)
-                        maxmag = v;
-                }
+                for (c = 0; c < 3; c++)
+                    keep_max(maxmag, light_product(st, l, f, t, c, fl[n].k0, fl[n].spot));
         n++;
     }
-    /* mantissa = Q32.32 value * 2^(mant_bits - 32), below 2^28 in magnitude,
-     * so that 3 terms of 8 lights and the base fit the 64-bit accumulators
-     * (k * mantissa < 2^58), and k * mantissa / 2^32 summed fits 32 bits */
-    mant_bits = 60 - (int)bitlen64(maxmag);
+    return n;
+}
+
+/* ---- step 4: the one mantissa scale, and the paths it allows ------------- */
+/* a Q32.32 value in accumulator scale: v * 2^(frac - 32) */
+static int64_t to_acc(int64_t v, int frac)
+{
+    return frac >= 32 ? v * ((int64_t)1 << (frac - 32)) : fxli_rshift_round64(v, 32 - frac);
+}
+
+/* mantissa = Q32.32 value * 2^(mant_bits - 32), below 2^28 in magnitude,
+ * so that 3 terms of 8 lights and the base fit the 64-bit accumulators
+ * (k * mantissa < 2^58), and k * mantissa / 2^32 summed fits 32 bits.
+ * Sets the scale, the accumulator scale, the scene colour in it, and the
+ * shortcut paths the scale allows. */
+static void choose_scale(const fxl_state *st, fxl_program *prog, uint64_t maxmag,
+                         int64_t base[2][3], int64_t cm_base[2][3])
+{
+    unsigned f, c;
+    int mant_bits = 60 - fxli_bitlen64(maxmag);
     if (mant_bits > 32)
         mant_bits = 32;
     prog->mant_bits = (int8_t)mant_bits;
@@ -288,8 +319,16 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
             prog->base[f][c] = to_acc(base[f][c], prog->acc_frac);
             prog->cm_base[f][c] = to_acc(cm_base[f][c], prog->acc_frac);
         }
+}
 
-    /* Pass 2: the mantissas; a light whose every one is zero is dropped. */
+/* ---- step 5: each light's colours in that scale --------------------------- */
+/* Pass 2: the mantissas of the n lights of pass 1; a light whose every one
+ * is zero is dropped (the others move down). Sets prog->nlights. */
+static void fold_light_colours(const fxl_state *st, fxl_program *prog,
+                               const folded_light *fl, unsigned n)
+{
+    unsigned i, f, t, c, kept = 0;
+    int mant_bits = prog->mant_bits;
     for (i = 0; i < n; i++) {
         fxl_program_light *pl = &prog->light[kept];
         if (kept != i)
@@ -298,7 +337,7 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
             for (t = 0; t < 3; t++) {
                 int nonzero = 0;
                 for (c = 0; c < 3; c++) {
-                    int64_t v = light_product(st, src[i], f, t, c, k0[i], spot[i]);
+                    int64_t v = light_product(st, fl[i].src, f, t, c, fl[i].k0, fl[i].spot);
                     int32_t mant = (int32_t)fxli_rshift_round64(v, 32 - mant_bits);
                     pl->col[f][t][c] = mant;
                     nonzero |= mant != 0;
@@ -314,6 +353,24 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
         kept++;
     }
     prog->nlights = (uint8_t)kept;
+}
+
+fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
+{
+    /* initialised only to silence gcc's -Wmaybe-uninitialized (a false
+     * positive with FXL_MAX_LIGHTS=1 FXL_MUL64=0: make variants, all-min) */
+    folded_light fl[FXL_MAX_LIGHTS] = {{0, 0, 0}};
+    int64_t base[2][3], cm_base[2][3];
+    uint64_t maxmag = 0;
+    unsigned n;
+
+    if (!st || !prog)
+        return FXL_ERR_NULL;
+    prog->flags = scene_flags(st);
+    fold_scene_colours(st, prog, base, cm_base, &maxmag);
+    n = compile_lights(st, prog, fl, &maxmag);
+    choose_scale(st, prog, maxmag, base, cm_base);
+    fold_light_colours(st, prog, fl, n);
     /* last: the mark of this build (fxl_program.h) */
     prog->magic = FXL_PROGRAM_MAGIC;
     return FXL_OK;
