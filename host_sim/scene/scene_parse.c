@@ -21,6 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fixlight/fxl_params.h"
 #include "scene/scene_parse.h"
 
 #ifndef M_PI
@@ -355,10 +356,61 @@ static void copy(double *dst, const double *src, int n)
         dst[i] = src[i];
 }
 
+/* The ranges of the lighting parameters, from the library's table
+ * (fixlight/fxl_params.h): the parser refuses what the setters would, with
+ * a message naming the range. */
+typedef struct {
+    const char *word;
+    int range, lo, hi, also;
+} range_row;
+#define LIMITS(lo, hi, also) lo, hi, also
+#define RANGE_ROW(P, GL, W, F, N, K, R, LIM, ...) {W, R, LIMITS LIM},
+static const range_row light_ranges[] = {FXL_LIGHT_PARAMS(RANGE_ROW)};
+static const range_row material_ranges[] = {FXL_MATERIAL_PARAMS(RANGE_ROW)};
+static const range_row model_ranges[] = {FXL_MODEL_PARAMS(RANGE_ROW)};
+
+static const range_row *range_of(const range_row *t, size_t nt, const char *word)
+{
+    size_t i;
+    for (i = 0; i < nt; i++)
+        if (strcmp(t[i].word, word) == 0)
+            return &t[i];
+    return NULL; /* not reached: every statement word has a row */
+}
+
+/* a->v[0] against row r (FXL_PR_SPAN, FXL_PR_SPAN_OR, FXL_PR_BOOL):
+ * 0, or -1 with "WORD VALUE is outside LO..HI[ and not ALSO]" or "WORD
+ * VALUE must be 0 or 1" */
+static int check_range(ctx *c, const call *a, const range_row *r)
+{
+    double v = a->v[0];
+    switch (r->range) {
+    case FXL_PR_SPAN:
+        if (!(v >= r->lo && v <= r->hi))
+            return fail(c->r, "%s %s is outside %d..%d", r->word, a->arg[0], r->lo, r->hi);
+        return 0;
+    case FXL_PR_SPAN_OR:
+        if (!((v >= r->lo && v <= r->hi) || v == r->also))
+            return fail(c->r, "%s %s is outside %d..%d and not %d", r->word, a->arg[0],
+                        r->lo, r->hi, r->also);
+        return 0;
+    case FXL_PR_BOOL:
+        if (v != 0.0 && v != 1.0)
+            return fail(c->r, "%s %s must be 0 or 1", r->word, a->arg[0]);
+        return 0;
+    default:
+        return 0;
+    }
+}
+
+#define LIGHT_RANGE(word) range_of(light_ranges, NELEM(light_ranges), word)
+#define MATERIAL_RANGE(word) range_of(material_ranges, NELEM(material_ranges), word)
+#define MODEL_RANGE(word) range_of(model_ranges, NELEM(model_ranges), word)
+
 static int flag01(ctx *c, const call *a, const char *name, int *out)
 {
-    if (a->v[0] != 0.0 && a->v[0] != 1.0)
-        return fail(c->r, "%s %s must be 0 or 1", name, a->arg[0]);
+    if (check_range(c, a, MODEL_RANGE(name)) < 0)
+        return -1;
     *out = a->v[0] != 0.0;
     return 0;
 }
@@ -480,8 +532,8 @@ static int mat_shininess(ctx *c, const call *a)
 {
     int i;
 
-    if (!(a->v[0] >= 0.0 && a->v[0] <= 128.0))
-        return fail(c->r, "shininess %s is outside 0..128", a->arg[0]);
+    if (check_range(c, a, MATERIAL_RANGE("shininess")) < 0)
+        return -1;
     for (i = 0; i < 2; i++)
         if (a->target & (1 << i))
             c->sc->material[i].shininess = a->v[0];
@@ -607,17 +659,16 @@ static int light_spot_direction(ctx *c, const call *a)
 
 static int light_spot_exponent(ctx *c, const call *a)
 {
-    if (!(a->v[0] >= 0.0 && a->v[0] <= 128.0))
-        return fail(c->r, "spot_exponent %s is outside 0..128", a->arg[0]);
+    if (check_range(c, a, LIGHT_RANGE("spot_exponent")) < 0)
+        return -1;
     light_of(c, a)->spot_exponent = a->v[0];
     return 0;
 }
 
 static int light_spot_cutoff(ctx *c, const call *a)
 {
-    if (!((a->v[0] >= 0.0 && a->v[0] <= 90.0) || a->v[0] == 180.0))
-        return fail(c->r, "spot_cutoff %s is outside 0..90 and not 180",
-                    a->arg[0]);
+    if (check_range(c, a, LIGHT_RANGE("spot_cutoff")) < 0)
+        return -1;
     light_of(c, a)->spot_cutoff = a->v[0];
     return 0;
 }
