@@ -10,6 +10,7 @@
 # per-function profile of the 8-light scene on M0+ and M4 (plugin prof=on).
 set -u
 B=$1; shift; CORES="$*"
+export INSNCOUNT=${INSNCOUNT:-$B/mcu/insncount.so}  # the plugin this BUILD made
 O=$B/mcu/bench; mkdir -p "$O"; rm -f "$O"/*.tab "$O/frame.host"
 fail=0
 percore() { # name outfile logfile  -> writes "scene impl per_vertex" lines
