@@ -15,6 +15,7 @@
 #include "cmd/cli.h"
 #include "mesh/mesh.h"
 #include "io/output.h"
+#include "io/ppm.h"
 #include "io/rgb565.h"
 #include "panel/panel.h"
 #include "cmd/render.h"
@@ -342,7 +343,7 @@ static int render_frame(render_job *j, int frame, int stream)
         return 1;
     j->s.ppm = j->of.f;
     if (j->s.ppm != NULL)
-        fprintf(j->s.ppm, "P6\n%d %d\n255\n", j->cfg.width, j->cfg.height);
+        ppm_write_header(j->s.ppm, j->cfg.width, j->cfg.height);
     j->s.failed = 0;
     rc = fxl_raster_draw(&j->r, &j->pg, &j->obj, 1, sink_flush, &j->s);
     if (rc != 0 && j->s.failed != 1) {

@@ -9,46 +9,30 @@
 #include <sys/stat.h>
 
 #include "mesh/mesh.h"
+#include "util/grow.h"
 #include "scene/scene_fxl.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
 
-static int grow(void **p, uint32_t *cap, uint32_t need, size_t elem)
-{
-    uint32_t ncap;
-    void *np;
-
-    if (need <= *cap)
-        return 0;
-    ncap = *cap ? *cap : 64;
-    while (ncap < need)
-        ncap *= 2;
-    np = realloc(*p, (size_t)ncap * elem);
-    if (np == NULL)
-        return -1;
-    *p = np;
-    *cap = ncap;
-    return 0;
-}
-
 long mesh_add_vertex(host_mesh *m, const double p[3], const double n[3],
                      const double *col)
 {
-    uint32_t cv = m->cap_v, i = m->nv;
+    size_t cv = m->cap_v;
+    uint32_t i = m->nv;
     double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
 
     if (m->nv >= MESH_MAX_VERTICES)
         return -1;
-    if (grow((void **)&m->pos, &cv, m->nv + 1, sizeof *m->pos) < 0)
+    if (grow_array((void **)&m->pos, &cv, m->nv + 1, sizeof *m->pos) < 0)
         return -1;
     cv = m->cap_v;
-    if (grow((void **)&m->nrm, &cv, m->nv + 1, sizeof *m->nrm) < 0)
+    if (grow_array((void **)&m->nrm, &cv, m->nv + 1, sizeof *m->nrm) < 0)
         return -1;
     if (col != NULL || m->col != NULL) {
         cv = m->cap_v;
-        if (grow((void **)&m->col, &cv, m->nv + 1, sizeof *m->col) < 0)
+        if (grow_array((void **)&m->col, &cv, m->nv + 1, sizeof *m->col) < 0)
             return -1;
     }
     m->cap_v = cv;
@@ -82,7 +66,8 @@ static void vec_of(const fxl_vec3 *v, double out[3])
 int mesh_add_triangle(host_mesh *m, uint32_t a, uint32_t b, uint32_t c)
 {
     double pa[3], pb[3], pc[3], e1[3], e2[3], cr[3], ns[3] = {0, 0, 0}, d[3];
-    uint32_t idx[3] = {a, b, c}, cap = m->cap_t;
+    uint32_t idx[3] = {a, b, c};
+    size_t cap = m->cap_t;
     int k;
 
     vec_of(&m->pos[a], pa);
@@ -107,7 +92,7 @@ int mesh_add_triangle(host_mesh *m, uint32_t a, uint32_t b, uint32_t c)
         idx[1] = c;
         idx[2] = b;
     }
-    if (grow((void **)&m->idx, &cap, 3 * (m->nt + 1), sizeof *m->idx) < 0)
+    if (grow_array((void **)&m->idx, &cap, 3 * (m->nt + 1), sizeof *m->idx) < 0)
         return -1;
     m->cap_t = cap;
     for (k = 0; k < 3; k++)
@@ -118,9 +103,9 @@ int mesh_add_triangle(host_mesh *m, uint32_t a, uint32_t b, uint32_t c)
 
 int mesh_add_triangle_as_is(host_mesh *m, uint32_t a, uint32_t b, uint32_t c)
 {
-    uint32_t cap = m->cap_t;
+    size_t cap = m->cap_t;
 
-    if (grow((void **)&m->idx, &cap, 3 * (m->nt + 1), sizeof *m->idx) < 0)
+    if (grow_array((void **)&m->idx, &cap, 3 * (m->nt + 1), sizeof *m->idx) < 0)
         return -1;
     m->cap_t = cap;
     m->idx[3 * m->nt] = (uint16_t)a;

@@ -28,7 +28,7 @@ typedef struct {
     fxl_color *col;  /* per-vertex colours, or NULL */
     uint16_t *idx;   /* 3 per triangle */
     uint32_t nv, nt;
-    uint32_t cap_v, cap_t;
+    size_t cap_v, cap_t; /* allocated vertices, indices (util/grow.h) */
 } host_mesh;
 
 /* The mesh a scene asks for (`mesh`, `mesh_colors`). Generated kinds

@@ -22,6 +22,7 @@
 #include <sys/stat.h>
 
 #include "mesh/mesh.h"
+#include "util/grow.h"
 #include "scene/scene_parse.h"
 
 typedef struct {
@@ -49,24 +50,6 @@ static int oerr(char *err, size_t errlen, const char *path, unsigned long line,
         vsnprintf(err + k, errlen - (size_t)k, fmt, ap);
     va_end(ap);
     return -1;
-}
-
-static int push(void **p, size_t *cap, size_t need, size_t elem)
-{
-    size_t ncap;
-    void *np;
-
-    if (need <= *cap)
-        return 0;
-    ncap = *cap ? 2 * *cap : 256;
-    while (ncap < need)
-        ncap *= 2;
-    np = realloc(*p, ncap * elem);
-    if (np == NULL)
-        return -1;
-    *p = np;
-    *cap = ncap;
-    return 0;
 }
 
 /* "a", "a/b", "a//c", "a/b/c" with 1-based or negative (relative) indices */
@@ -154,7 +137,7 @@ static long split_words(char *p, char ***wd, size_t *wcap)
             p++;
         if (!*p)
             break;
-        if (push((void **)wd, wcap, nw + 1, sizeof **wd) < 0)
+        if (grow_array((void **)wd, wcap, nw + 1, sizeof **wd) < 0)
             return -1;
         (*wd)[nw++] = p;
         while (*p && !isspace((unsigned char)*p))
@@ -192,14 +175,14 @@ static int read_vertex(obj *o, char **wd, size_t nw, const obj_at *at)
             return oerr(at->err, at->errlen, at->path, at->line, "%s", msg);
     }
     if (!isv) {
-        if (push((void **)&o->vn, &o->capvn, 3 * (o->nvn + 1), sizeof *o->vn) < 0)
+        if (grow_array((void **)&o->vn, &o->capvn, 3 * (o->nvn + 1), sizeof *o->vn) < 0)
             return oerr(at->err, at->errlen, at->path, at->line, "out of memory");
         memcpy(&o->vn[3 * o->nvn], x, 3 * sizeof *x);
         o->nvn++;
         return 0;
     }
     /* the colour array is kept as long as the position one */
-    if (push((void **)&o->v, &o->capv, 3 * (o->nv + 1), sizeof *o->v) < 0 ||
+    if (grow_array((void **)&o->v, &o->capv, 3 * (o->nv + 1), sizeof *o->v) < 0 ||
         resize((void **)&o->vc, o->capv, sizeof *o->vc) < 0)
         return oerr(at->err, at->errlen, at->path, at->line, "out of memory");
     memcpy(&o->v[3 * o->nv], x, 3 * sizeof *x);
@@ -220,8 +203,8 @@ static int read_face(obj *o, char **wd, size_t nw, const obj_at *at)
         return oerr(at->err, at->errlen, at->path, at->line,
                     "a face needs at least 3 vertices, got %lu",
                     (unsigned long)(nw - 1));
-    if (push((void **)&o->corner, &o->capc, 2 * (o->ncorner + nw), sizeof *o->corner) < 0 ||
-        push((void **)&o->face, &o->capf, 2 * (o->nface + 1), sizeof *o->face) < 0 ||
+    if (grow_array((void **)&o->corner, &o->capc, 2 * (o->ncorner + nw), sizeof *o->corner) < 0 ||
+        grow_array((void **)&o->face, &o->capf, 2 * (o->nface + 1), sizeof *o->face) < 0 ||
         resize((void **)&o->face_line, o->capf, sizeof *o->face_line) < 0)
         return oerr(at->err, at->errlen, at->path, at->line, "out of memory");
     o->face[2 * o->nface] = o->ncorner;

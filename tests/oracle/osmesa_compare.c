@@ -51,6 +51,7 @@ int main(void)
 #include "oracle/osmesa_oracle.h"
 #include "oracle/ref_lighting.h"
 #include "scene/scene_fxl.h"
+#include "util/clamp.h"
 #include "oracle/scene_gen.h"
 
 #define BUDGET_OSM_REF 1.0   /* OSMesa must be this close to the reference */
@@ -238,11 +239,6 @@ static int push(pstat *p, double a, double b, const scene_sample *s)
         p->worst_b = b;
     }
     return 0;
-}
-
-static double clamp01(double x)
-{
-    return x > 1.0 ? 1.0 : x >= 0.0 ? x : 0.0;
 }
 
 static void each_scene(const scene *sc, const scene_sample *s, size_t n,

@@ -47,6 +47,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/ppm.h"
 #include "mesh/mesh.h"
 #include "scene/render_setup.h"
 #include "scene/scene_parse.h"
@@ -58,40 +59,6 @@
 #define BUDGET_MEAN 0.10    /* mean absolute error, all channels */
 #define BUDGET_EQUAL 0.90   /* share of pixels equal in all channels */
 #define BUDGET_BIAS 0.05    /* |mean signed error| of each channel */
-
-typedef struct {
-    int w, h;
-    unsigned char *px; /* RGB888, top row first */
-} image;
-
-static int read_ppm(const char *path, image *im)
-{
-    FILE *f = fopen(path, "rb");
-    int maxv, c;
-    size_t n;
-
-    if (!f) {
-        perror(path);
-        return -1;
-    }
-    if (fscanf(f, "P6 %d %d %d", &im->w, &im->h, &maxv) != 3 || maxv != 255 ||
-        im->w <= 0 || im->h <= 0 || im->w > 4096 || im->h > 4096) {
-        fprintf(stderr, "%s: not a binary PPM (P6, maxval 255)\n", path);
-        fclose(f);
-        return -1;
-    }
-    c = fgetc(f); /* the one whitespace after maxval */
-    (void)c;
-    n = (size_t)im->w * (size_t)im->h * 3;
-    im->px = malloc(n);
-    if (!im->px || fread(im->px, 1, n, f) != n) {
-        fprintf(stderr, "%s: short file\n", path);
-        fclose(f);
-        return -1;
-    }
-    fclose(f);
-    return 0;
-}
 
 typedef struct {
     uint32_t a, b; /* a < b */
@@ -297,22 +264,6 @@ static int build_mask(const scene *sc, const host_mesh *hm, mask *mk)
     return 0;
 }
 
-static int write_ppm(const char *path, int w, int h, const unsigned char *px)
-{
-    FILE *f = fopen(path, "wb");
-    size_t n = (size_t)w * (size_t)h * 3;
-    if (!f) {
-        perror(path);
-        return -1;
-    }
-    fprintf(f, "P6\n%d %d\n255\n", w, h);
-    if (fwrite(px, 1, n, f) != n || fclose(f) != 0) {
-        perror(path);
-        return -1;
-    }
-    return 0;
-}
-
 int main(int argc, char **argv)
 {
     char err[SCENE_ERR_LEN + SCENE_PATH_LEN];
@@ -322,7 +273,7 @@ int main(int argc, char **argv)
     double radius = 1.0;
     scene sc;
     host_mesh hm;
-    image A, B;
+    ppm_image A, B;
     mask mk;
     unsigned long hist[256] = { 0 }, chan_eq[3] = { 0 };
     unsigned long npx, nmasked = 0, nused = 0, neq = 0, masked_diff = 0;
@@ -368,7 +319,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s\n", err);
         return 2;
     }
-    if (read_ppm(pa, &A) != 0 || read_ppm(pb, &B) != 0)
+    if (ppm_read(pa, &A) != 0 || ppm_read(pb, &B) != 0)
         return 2;
     if (A.w != B.w || A.h != B.h || A.w != sc.render.width ||
         A.h != sc.render.height) {
@@ -470,7 +421,7 @@ int main(int argc, char **argv)
             if (!any && mk.m[p])
                 dp[3 * p] = dp[3 * p + 1] = dp[3 * p + 2] = 48;
         }
-        if (write_ppm(diff, A.w, A.h, dp) != 0)
+        if (ppm_write(diff, A.w, A.h, dp) != 0)
             return 2;
         if (budget)
             printf("   diff image (|fixlight - OSMesa| x %d, edge mask dark "

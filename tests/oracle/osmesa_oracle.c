@@ -2,6 +2,7 @@
  * osmesa_oracle.c - see osmesa_oracle.h.
  */
 #include "oracle/osmesa_oracle.h"
+#include "util/clamp.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -213,11 +214,6 @@ static void draw_batch(const scene_sample *s, size_t n)
     /* only the rows used */
     glReadPixels(0, 0, OSM_W, (GLsizei)((n + OSM_W - 1) / OSM_W), GL_RGBA,
                  GL_FLOAT, osm_pixels);
-}
-
-static double clamp01(double x)
-{
-    return x > 1.0 ? 1.0 : x >= 0.0 ? x : 0.0; /* NaN -> 0 */
 }
 
 int osm_shade(const scene *sc, const scene_sample *s, size_t n,

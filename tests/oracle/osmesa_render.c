@@ -32,6 +32,7 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
+#include "io/ppm.h"
 #include "mesh/mesh.h"
 #include "oracle/osmesa_oracle.h"
 #include "scene/render_setup.h"
@@ -157,7 +158,7 @@ int main(int argc, char **argv)
         perror(out);
         return 3;
     }
-    fprintf(f, "P6\n%d %d\n255\n", w, h);
+    ppm_write_header(f, w, h);
     /* OSMesa's row 0 is the bottom (y up by default) */
     for (y = h - 1; y >= 0; y--)
         for (i = 0; i < w; i++) {

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "oracle/ref_lighting.h"
+#include "util/clamp.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -33,15 +34,6 @@ static double powz(double x, double e)
     if (x <= 0.0)
         return 0.0;
     return pow(x, e);
-}
-
-static double clamp01(double x)
-{
-    if (x > 1.0)
-        return 1.0;
-    if (x < 0.0)
-        return 0.0;
-    return x; /* NaN never arises (see ref_lighting.h) */
 }
 
 /* att * v when att may be +infinity: the sign of v decides. */

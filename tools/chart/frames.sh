@@ -12,7 +12,7 @@ set -u
 B=$1; O=$2
 make --no-print-directory "$B/mcu/cortex-m4/frame-frame240.elf" "$B/mcu/cortex-m4/frame-frame240_pixel.elf" \
     "$B/host_sim" "$B/mcu/insncount.so" > "$O/frames.build.log" 2>&1 || { echo "FAIL frames: build"; exit 1; }
-cc -O2 -o "$O/ppmdiff" tools/chart/ppmdiff.c || exit 1
+cc -O2 -Ihost_sim -o "$O/ppmdiff" tools/chart/ppmdiff.c host_sim/io/ppm.c || exit 1
 for m in gouraud pixel; do
     sed -e 's/^pixel_format .*/pixel_format rgb888/' -e 's/^dither .*/dither 0/' -e "s/^shading .*/shading $m/" \
         tools/bench/frame240.scene > "$O/f888_$m.scene"

@@ -4,22 +4,18 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "io/ppm.h"
+
+/* ppm_read, or exit 2 (its message names the file) */
 static unsigned char *load(const char *path, int *w, int *h)
 {
-    FILE *f = fopen(path, "rb");
-    unsigned char *p;
-    int mx;
-    if (!f || fscanf(f, "P6 %d %d %d", w, h, &mx) != 3 || fgetc(f) == EOF) {
-        fprintf(stderr, "ppmdiff: cannot read %s\n", path);
+    ppm_image im;
+
+    if (ppm_read(path, &im) != 0)
         exit(2);
-    }
-    p = malloc((size_t)*w * (size_t)*h * 3);
-    if (!p || fread(p, 3, (size_t)*w * (size_t)*h, f) != (size_t)*w * (size_t)*h) {
-        fprintf(stderr, "ppmdiff: short %s\n", path);
-        exit(2);
-    }
-    fclose(f);
-    return p;
+    *w = im.w;
+    *h = im.h;
+    return im.px;
 }
 
 int main(int argc, char **argv)
