@@ -1,4 +1,4 @@
-# `host_sim compile --mul64 0|1` / `--mcu CORE` (issue 16, item 11).
+# `host_sim compile --mul64 0|1` / `--mcu CORE`: one host_sim for every core.
 # A const program depends on the library's FXL_MUL64 setting: it sets the
 # accumulator scale (acc_frac, base) and the last bits of every unit vector
 # fxl_compile makes. So host_sim links two more copies of the library, one

@@ -39,7 +39,7 @@ $(BUILD)/test_osmesa_compare: $(OSMESA_CMP_SRC) $(OSMESA_DEPS) tests/oracle/scen
 
 all: $(BUILD)/osmesa_eval $(BUILD)/osmesa_render $(BUILD)/osmesa_image
 
-# Whole-image comparison (issue 3, item 3): `host_sim render`'s frame drawn
+# Whole-image comparison: `host_sim render`'s frame drawn
 # by OSMesa (osmesa_render), compared outside an edge mask (osmesa_image).
 OSMESA_RENDER_SRC := tests/oracle/osmesa_render.c tests/oracle/osmesa_oracle.c
 $(BUILD)/osmesa_render: $(OSMESA_RENDER_SRC) $(OSMESA_DEPS)

@@ -3,7 +3,8 @@
  * double precision, exactly as written in the file (with GL's defaults for
  * what the file leaves out). Host code only; the library never sees this.
  *
- * Contract: ../shared/spec/scene-format.md (copied to docs/scene-format.md).
+ * Contract: docs/scene-format.md (the scene format is a contract: a file
+ * that parses today parses the same way tomorrow).
  * Every number stored here has already been checked to be finite and within
  * the Q16.16 range (|x| < 32768), so converting it to fxl_fixed cannot fail.
  */

@@ -1,7 +1,7 @@
 /*
  * scene_parse.h - reading scene files and samples files (host only).
  *
- * Contract: docs/scene-format.md (../shared/spec/scene-format.md). Every
+ * Contract: docs/scene-format.md. Every
  * error is reported in `err` as "FILE:LINE: message" (no trailing newline),
  * or "FILE: message" when the file cannot be opened or read. `err` may be
  * NULL or errlen 0 to discard the message; SCENE_ERR_LEN is always enough.

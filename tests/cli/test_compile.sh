@@ -1,7 +1,7 @@
 #!/bin/sh
-# tests/cli/test_compile.sh - `host_sim compile --mul64 0|1` and `--mcu CORE`
-# (issue 16, item 11): one host_sim makes the const program of either
-# FXL_MUL64 setting, exactly as a host_sim built with that setting does.
+# tests/cli/test_compile.sh - `host_sim compile --mul64 0|1` and `--mcu CORE`:
+# one host_sim makes the const program of either FXL_MUL64 setting, exactly
+# as a host_sim built with that setting does.
 #   - every scenes/*.scene and tests/data/eval/*.scene: `compile --state --mul64 0`
 #     equals build/host-mul32/host_sim's plain output (a library built with
 #     -DFXL_MUL64=0), and that host_sim's `--mul64 1` equals the default

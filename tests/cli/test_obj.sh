@@ -4,8 +4,8 @@
 # HOST_SIM=path overrides the program under test. Expected normals are
 # worked out by hand from the files written here (Q16.16: 1.0 = 65536,
 # 1/sqrt(3) = 37837), never taken from the program's output.
-#   - corners without a normal index in a file with vn lines (issue 16: a
-#     segfault) get the smooth normal; a corner's own vn is kept
+#   - corners without a normal index in a file with vn lines (they once
+#     crashed the loader) get the smooth normal; a corner's own vn is kept
 #   - a polygon of any size (the old limit was 63 corners) is a fan
 #   - smooth normals do not depend on the corner a quad's fan starts at;
 #     the two sides of a sheet sharing positions keep their face normals
@@ -58,7 +58,7 @@ mesh_ok() {
     [ $rc -eq 0 ] && ok "$1: renders" || bad "$1: render exit $rc ($(cat "$T/err"))"
 }
 
-# ---- issue 16: vn lines, corners without a normal index ---------------------
+# ---- vn lines, corners without a normal index ------------------------------
 # the triangle (0,0,0) (1,0,0) (0,1,0) is counter-clockwise about +z
 TRI='v 0 0 0\nv 1 0 0\nv 0 1 0\n'
 printf "$TRI"'vn 0 0 1\nf 1 2 3\n' >"$T/vn_plain.obj"

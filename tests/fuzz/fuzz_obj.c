@@ -16,7 +16,7 @@
  *   - on error: the mesh is left empty (all pointers NULL, counts 0), and
  *     the message is NUL-terminated within the buffer, one line, and starts
  *     with "<fuzz-obj>:LINE: " with LINE >= 1.
- * The sanitizers catch out-of-bounds accesses (the crash of issue 16: a
+ * The sanitizers catch out-of-bounds accesses (as the loader once did: a
  * corner without a normal index in a file with `vn` lines read a smooth
  * normal array that was never made), leaks, overflows.
  */

@@ -56,7 +56,7 @@ def write(path, data):
     with open(path, 'wb') as f:
         f.write(data)
 
-# issue 16 item 3: `mesh cube 30000`, `model_scale 2.5`, `shading pixel`,
+# a cube at the edge of the range: `mesh cube 30000`, `model_scale 2.5`, `shading pixel`,
 # `cull 0` (eye coordinates saturate; the per-pixel step overflowed)
 for d, name, mode in (('regressions', 'span-step-overflow-pixel', 0x11),
                       ('corpus', 'span-step-saturated-gouraud565', 0x0d)):

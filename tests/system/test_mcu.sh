@@ -1,6 +1,6 @@
 #!/bin/sh
 # tests/system/test_mcu.sh - the library on every microcontroller core gives
-# bit-identical results to the host build (issue 5, item 2).
+# bit-identical results to the host build.
 # Needs the images of `make mcu-images` (make test / make test-mcu build
 # them): build/mcu/host/selftest and build/mcu/<core>/selftest.elf.
 # Each prints one hash a case (scene files and random scenes of every
@@ -40,7 +40,7 @@ for c in $CORES; do
     fi
     echo "ok   $c: $n cases bit-identical to the host ($v), const programs = fxl_compile"
 done
-# Whole frames (item 2): tools/mcu/frame.c on each core draws the scenes of
+# Whole frames: tools/mcu/frame.c on each core draws the scenes of
 # tools/mcu/frames/ (mesh from host_sim mesh, no libm on the target) and
 # writes the PPM through semihosting; it must equal `host_sim render` of the
 # same scene (the host build of the core's FXL_MUL64 setting) byte for byte.

@@ -296,7 +296,7 @@ static void raster(void)
     CHECK(flushes == 0, "a refused fxl_raster_draw flushed %d bands", flushes);
 }
 
-/* The renderer at its edges (issue 16, item 3; run sanitized by `make
+/* The renderer at its edges (run sanitized by `make
  * sanitize`, where any overflow is a failure): each row a projection and a
  * model matrix, drawn at every shading mode, both formats, cull 0 and 1,
  * viewports from 1 x 1 to 4096 wide or high, band heights 1 and the whole

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tools/chart/chart.sh - `make chart` (issue 5, item 5): accuracy against
+# tools/chart/chart.sh - `make chart`: accuracy against
 # speed for every method the engine offers.
 #
 # A method is a set of build options of include/fixlight/fxl_config.h (power

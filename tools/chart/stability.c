@@ -1,5 +1,5 @@
 /*
- * stability.c - `make stability` (issue 5, item 6): drives the library
+ * stability.c - `make stability`: drives the library
  * toward each breaking point, one axis at a time, and prints the worst error
  * against the double reference (tests/oracle/ref_lighting.c) at each point:
  *     <axis> <value> <max error in 1/255> <samples>

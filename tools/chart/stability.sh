@@ -1,5 +1,5 @@
 #!/bin/sh
-# tools/chart/stability.sh - `make stability` (issue 5, item 6). Builds the
+# tools/chart/stability.sh - `make stability`. Builds the
 # library once per method (host; the cores are bit-identical to the host
 # build of the same options, `make test-mcu`), links tools/chart/stability.c
 # with it, sweeps every axis and writes docs/stability.md (a table per axis,

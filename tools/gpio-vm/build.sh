@@ -3,7 +3,7 @@
 # $OUT (default build/gpio-vm): run by `make gpio-vm` (mk/panel.mk), which
 # caches the result. Needs tools/gpio-vm/install.sh's packages; no network.
 #
-# Adapted from /work/shared/examples/gpio/install.sh (same method): Debian
+# Why out of tree: Debian
 # 12's kernel has CONFIG_GPIO_SIM, CONFIG_IRQ_SIM and CONFIG_SPI_GPIO off,
 # so gpio-sim, irq_sim and spi-gpio are built out of tree from Debian's own
 # linux-source-6.1 against the matching linux-headers, plus the small board

@@ -1,7 +1,5 @@
 #!/bin/sh
-# /init of the gpio-vm test initramfs (busybox). Adapted from
-# /work/shared/examples/gpio/guest-init.sh (gpio-mockup dropped).
-# Loads gpio-sim, creates one
+# /init of the gpio-vm test initramfs (busybox). Loads gpio-sim, creates one
 # simulated chip via configfs, runs the test command, prints a result line
 # on the serial console and powers off.
 # Reads /gpiotest.conf (written by run.sh): GPIO_SIM_LINES, GPIO_SIM_NUM_LINES,

@@ -3,9 +3,9 @@
 # needs (Debian 12 amd64, root or sudo). Fetches packages only; the module
 # build is `make gpio-vm` (tools/gpio-vm/build.sh, cached under build/).
 #
-# Adapted from /work/shared/examples/gpio/install.sh (the gpio-sim test VM
-# recipe this project started from): same kernel/headers/source matching,
-# but split into "fetch packages" (here) and "build modules" (build.sh).
+# The kernel, its headers and its source must be of the same upload (the
+# modules are built against them); fetching packages (here) is kept apart
+# from building modules (build.sh), so a build needs no network.
 #
 # Installs: qemu-system-x86 cpio busybox-static gpiod libgpiod-dev xz-utils
 #   gcc make libc6-dev binutils, linux-headers-$KVER and linux-source-6.1 of

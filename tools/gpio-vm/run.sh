@@ -3,9 +3,8 @@
 # 12's 6.1 kernel + gpio-sim, optionally spi-gpio + spidev on its lines)
 # and report its result. Needs `make gpio-vm` (build/gpio-vm) once.
 #
-# Adapted from /work/shared/examples/gpio/run.sh (the gpio-sim test VM
-# recipe): same initramfs and QEMU invocation (TCG, q35, PVH boot of the
-# uncompressed vmlinux); gpio-mockup dropped, --env added, paths changed.
+# QEMU: TCG (no KVM needed), q35, PVH boot of the uncompressed vmlinux, so
+# no bootloader or disk image is involved.
 #
 #   run.sh [options] -c 'SHELL COMMAND'        (run in the guest's /test, busybox sh)
 #   run.sh [options] TEST_BINARY [ARGS...]

@@ -1,6 +1,6 @@
 /*
- * frame.c - a whole frame of the band renderer on a core (issue 5, items 2
- * and 3). Built with the data of one scene file: frame_mesh (`host_sim
+ * frame.c - a whole frame of the band renderer on a core, for its
+ * instruction count and its image. Built with the data of one scene file: frame_mesh (`host_sim
  * mesh --name frame`), frame_state (`host_sim compile --state-only --name
  * frame`) and frame_cfg / frame_modelview / the band and work buffers
  * (tools/mcu/gen_frame). No libm, no float: only the library.

@@ -7,8 +7,8 @@
  *
  * insmod spi_gpio_sim_board.ko chip=gpio-sim-tft sck=4 mosi=5 cs=6 miso=7
  *
- * Copied unchanged from /work/shared/examples/gpio/kmod-src/ (the gpio-sim
- * test VM recipe fixlight's tools/gpio-vm/ is adapted from).
+ * Taken unchanged from the gpio-sim test VM recipe tools/gpio-vm/ is
+ * built on (GPL-2.0, as the kernel modules it loads beside).
  */
 #include <linux/module.h>
 #include <linux/platform_device.h>
