@@ -1,4 +1,4 @@
-# Microcontroller harness (issue 5): the library on Cortex-M0+/M4/M4F/M7 and
+# Microcontroller harness: the library on Cortex-M0+/M4/M4F/M7 and
 # RV32IMAC, run under QEMU. Everything it needs is in tools/mcu/ (startup
 # code, linker scripts, semihosting, the instruction-count plugin) and
 # tools/bench/; the cores and their flags are in mk/cross.mk.
@@ -75,7 +75,8 @@ MCU_SC_SRC    = $(patsubst %,$(MCU_GEN)/$(1)/%.c,$(MCU_SC_NAMES))
 BENCH_SCENES := $(wildcard tools/bench/scenes/*.scene)
 BENCH_SRC    := $(patsubst tools/bench/scenes/%.scene,$(MCU_GEN)/b_%.c,$(BENCH_SCENES))
 
-# one host_sim makes both settings' programs (compile --mul64 N, issue 16)
+# one host_sim makes both settings' programs (compile --mul64 N), so the
+# cores of either FXL_MUL64 setting need no second host build
 SC_MUL64_mul64 := 1
 SC_MUL64_mul32 := 0
 define sc_rule
@@ -145,7 +146,7 @@ test-mcu: mcu-images
 tests/system/test_mcu.sh: mcu-images
 TESTS += tests/system/test_mcu.sh
 
-# ---- whole frames: the renderer on the cores (items 2 and 3) ---------------
+# ---- whole frames: the renderer on the cores -------------------------------
 # Each frame scene becomes C data on the host (mesh: host_sim mesh; state:
 # host_sim compile --state-only; set-up and buffers: tools/mcu/gen_frame) and
 # is drawn by tools/mcu/frame.c on a core, which writes the PPM through
@@ -212,7 +213,7 @@ BENCH_FRAME_ELFS := $(foreach n,$(FRAME_BENCH_NAMES),$(foreach c,$(FRAME_BENCH_C
                     $(MCU_OUT)/host/frame-$(n))
 mcu-images: $(MCU_FRAME_ELFS) $(MCU_FRAME_REFS)
 
-# ---- chart and stability (items 5 and 6; separate targets, minutes) --------
+# ---- chart and stability (separate targets: they take minutes) ------------
 #   make chart      accuracy against speed for every method: docs/chart.{md,svg,png}
 #   make stability  each method driven to its breaking points: docs/stability.{md,svg,png}
 .PHONY: chart stability
