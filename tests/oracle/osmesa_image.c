@@ -1,7 +1,7 @@
 /*
  * osmesa_image.c - `osmesa_image SCENE FIXLIGHT.ppm OSMESA.ppm [options]`:
  * compares the frame `host_sim render` drew with the one `osmesa_render`
- * drew (issue 3, item 3), pixel by pixel, with the pixels near the scene's
+ * drew, pixel by pixel, with the pixels near the scene's
  * coverage discontinuities masked. Host code, needs no OSMesa itself.
  *
  * The edge mask (docs/osmesa-differences.md, "Whole-image comparison"):

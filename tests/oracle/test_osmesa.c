@@ -741,7 +741,7 @@ int main(void)
     departs("D2 cutoff 90, e=0, vertex in the plane", f, 0, 0.8);
     shade(&sc, 0, 0, 1, 0, 0, -1, NULL, f, NULL);
     expect("cutoff 90, e=0, vertex behind: 0 (agrees)", f, 0, 0, 0, 1);
-    /* issue 16's example: light (10,0,-5), spot +x, vertex 10 behind */
+    /* a vertex behind a cutoff-90 spot's plane: light (10,0,-5), spot +x, vertex 10 behind */
     sc.light[0].position[0] = 10;
     sc.light[0].position[2] = -5;
     sc.light[0].spot_direction[0] = 1;

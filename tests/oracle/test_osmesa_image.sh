@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/oracle/test_osmesa_image.sh - the whole-image comparison (issue 3, item 3):
+# tests/oracle/test_osmesa_image.sh - the whole-image comparison:
 # every example scene (scenes/*.scene) and the coverage scenes
 # tests/data/image/*.scene drawn by `host_sim render` and by OSMesa
 # (build/osmesa_render: the same Q16.16 mesh, matrices and eye-space

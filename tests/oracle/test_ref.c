@@ -296,7 +296,7 @@ static void test_spot_cutoff_90(void **state)
     NEAR4(c, 0, 0, 0, 1);
 }
 
-/* Issue 16's example: light at (10, 0, -5), spot direction +x, exponent 0;
+/* A vertex behind a cutoff-90 spot's plane: light at (10, 0, -5), spot direction +x, exponent 0;
  * the vertex (0, 0, -5) is 10 behind the spot's plane, its normal toward
  * the light. Cutoff 90 and 89.99 both leave it dark (GL's clamped test
  * would light it at 90: 0.8); in front, on the axis, it gets d_cm 0.8. */

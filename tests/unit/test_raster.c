@@ -692,7 +692,7 @@ static void test_shading_modes(void **state)
     free(f.rgb);
 }
 
-/* Issue 16, item 3: a cube of edge 30000 scaled by 2.5 around the eye
+/* A cube of edge 30000 scaled by 2.5 around the eye
  * (eye coordinates saturate at +-32768), per-pixel shading, cull 0: the
  * per-pixel step of the eye position overflowed int32 (UBSan: `make
  * sanitize`), in every band height. */
@@ -736,7 +736,7 @@ static void test_saturated_eye_coordinates(void **state)
     mesh_free(&hm);
 }
 
-/* Issue 16, item 6: Gouraud with separate specular interpolates each
+/* Gouraud with separate specular interpolates each
  * vertex's primary and secondary colour apart and adds them per pixel (GL
  * 2.1, 3.9), instead of interpolating the per-vertex sum min(1, P + S).
  * Emission 0.6 (the primary colour everywhere), a full specular at vertex

@@ -144,7 +144,8 @@ static void test_shade_args(void **state)
 /* |got - want| in Q16.16 steps */
 #define NEAR(got, want, tol) assert_true(((got) > (want) ? (got) - (want) : (want) - (got)) <= (tol))
 
-/* Programs not made by fxl_compile (issue 16): zeroed, erased-flash 0xff,
+/* Programs not made by fxl_compile (a program in flash may be any bytes):
+ * zeroed, erased-flash 0xff,
  * random garbage, and a compiled one whose counts were changed, are all
  * refused with FXL_ERR_PROGRAM by fxl_shade, fxl_shade_batch (once per
  * call: count 0 too) and fxl_raster_draw, with nothing written; a compiled
@@ -409,7 +410,7 @@ static void test_corners(void **state)
     }
     /* ... but the half-space behind the plane stays dark (the cone test on
      * the plain dot product, docs/lighting.md section 5; GL's clamped one
-     * gave 0.84 at cutoff 90). Issue 16's example: light (10, 0, -5), spot
+     * gave 0.84 at cutoff 90). The case: light (10, 0, -5), spot
      * +x, exponent 0, the vertex (0, 0, -5) 10 behind, facing the light;
      * cutoff 90 and 89.99 alike. A directional spot is the same test, at
      * compile time: light from +x (travelling -x), spot +x. */
