@@ -108,12 +108,27 @@ $(MCU_OUT)/host-$(1)/selftest: $(call SELFTEST_SRC,$(1)) $(MCU_DIR)/common/io_ho
 	    $(call SELFTEST_SRC,$(1)) $(MCU_DIR)/common/io_host.c $(HOSTREF_LIB_$(1)) $(HOST_LIBS) -o $$@
 endef
 $(foreach v,$(MCU_VARIANTS),$(eval $(call host_rules,$(v))))
-# float baseline on the host: -ffreestanding as on the cores (calls glibc's sqrtf/powf)
-$(MCU_OUT)/host/bench: $(BENCH_PROG_SRC) tools/bench/float_light.c $(MCU_DIR)/common/io_host.c $(IMG_DEPS) $(LIB)
+# float baseline on the host: -ffreestanding as on the cores (calls glibc's sqrtf/powf);
+# the tuned float (float_tuned.c): -fno-math-errno (sqrt = one instruction) and
+# no fused multiply-add, on the host and on every core, so all give the same bits
+TUNED_CFLAGS := -fno-math-errno -ffp-contract=off
+$(MCU_OUT)/host/bench: $(BENCH_PROG_SRC) tools/bench/float_light.c tools/bench/float_tuned.c $(MCU_DIR)/common/io_host.c $(IMG_DEPS) $(LIB)
 	@mkdir -p $(@D)
 	$(CC) $(OPT) -std=c99 -ffreestanding -Iinclude -c tools/bench/float_light.c -o $(@D)/float_light.o
+	$(CC) $(OPT) -std=c99 $(TUNED_CFLAGS) -Iinclude -c tools/bench/float_tuned.c -o $(@D)/float_tuned.o
 	$(CC) $(HOST_CFLAGS) -I$(MCU_DIR) -I$(MCU_DIR)/common -Itools/bench $(BENCH_PROG_SRC) $(@D)/float_light.o \
-	      $(MCU_DIR)/common/io_host.c $(LIB) $(HOST_LIBS) -o $@
+	      $(@D)/float_tuned.o $(MCU_DIR)/common/io_host.c $(LIB) $(HOST_LIBS) -o $@
+# accuracy of fixlight and both float baselines against the double reference, on
+# the bench scenes (tools/bench/bench_accuracy.c); host-mul32: FXL_MUL64=0 as on M0+
+BENCH_ACC_SRC := tools/bench/bench_accuracy.c tests/oracle/ref_lighting.c tests/oracle/fxl_scene.c $(BENCH_SRC)
+$(MCU_OUT)/host/bench_accuracy $(MCU_OUT)/host-mul32/bench_accuracy: $(MCU_OUT)/%/bench_accuracy: $(BENCH_ACC_SRC) \
+	    tools/bench/float_light.c tools/bench/float_tuned.c $(IMG_DEPS) $(HOST_LIB) $(LIB) $(HOSTREF_LIB_mul32)
+	@mkdir -p $(@D)
+	$(CC) $(OPT) -std=c99 -ffreestanding -Iinclude -c tools/bench/float_light.c -o $(@D)/acc_float_light.o
+	$(CC) $(OPT) -std=c99 $(TUNED_CFLAGS) -Iinclude -c tools/bench/float_tuned.c -o $(@D)/acc_float_tuned.o
+	$(CC) $(HOST_CFLAGS) $(if $(filter host-mul32,$*),-DFXL_MUL64=0) -Itools/bench $(BENCH_ACC_SRC) \
+	      $(@D)/acc_float_light.o $(@D)/acc_float_tuned.o $(HOST_LIB) \
+	      $(if $(filter host-mul32,$*),$(HOSTREF_LIB_mul32),$(LIB)) $(HOST_LIBS) -o $@
 
 # ---- core images ------------------------------------------------------------
 define core_rules
@@ -122,10 +137,11 @@ $(MCU_OUT)/$(1)/selftest.elf: $(call SELFTEST_SRC,$(call variant,$(1))) $(IMG_DE
 	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) $(call SELFTEST_SRC,$(call variant,$(1))) $(MCU_DIR)/common/semihost.c \
 	    $(call IMG_START,$(1)) $(IMG_LDFLAGS_$(1)) $(BUILD)/$(1)/libfixlight.a -lc -lgcc -Wl,-Map=$$@.map -o $$@
 	@echo $(call variant,$(1)) > $$(@D)/variant
-$(MCU_OUT)/$(1)/bench.elf: $(BENCH_PROG_SRC) tools/bench/float_light.c $(IMG_DEPS) $(BUILD)/$(1)/libfixlight.a
+$(MCU_OUT)/$(1)/bench.elf: $(BENCH_PROG_SRC) tools/bench/float_light.c tools/bench/float_tuned.c $(IMG_DEPS) $(BUILD)/$(1)/libfixlight.a
 	@mkdir -p $$(@D)
 	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) -ffreestanding -c tools/bench/float_light.c -o $$(@D)/float_light.o
-	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) $(BENCH_PROG_SRC) $$(@D)/float_light.o $(MCU_DIR)/common/semihost.c \
+	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) $(TUNED_CFLAGS) -c tools/bench/float_tuned.c -o $$(@D)/float_tuned.o
+	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) $(BENCH_PROG_SRC) $$(@D)/float_light.o $$(@D)/float_tuned.o $(MCU_DIR)/common/semihost.c \
 	    $(call IMG_START,$(1)) $(IMG_LDFLAGS_$(1)) $(BUILD)/$(1)/libfixlight.a -lm -lc -lgcc -Wl,-Map=$$@.map -o $$@
 endef
 $(foreach c,$(MCU_LIST),$(eval $(call core_rules,$(c))))
@@ -227,10 +243,12 @@ size: $(MCU_LIBS) $(MCU_LIBS_OS)
 	@sh $(MCU_DIR)/size.sh $(BUILD) $(MCU_LIST)
 
 # ---- bench -----------------------------------------------------------------
-bench: $(MCU_BENCH_ELFS) $(MCU_OUT)/host/bench $(BENCH_FRAME_ELFS) $(PLUGIN)
+BENCH_DEPS := $(MCU_BENCH_ELFS) $(MCU_OUT)/host/bench $(MCU_OUT)/host/bench_accuracy \
+              $(MCU_OUT)/host-mul32/bench_accuracy $(BENCH_FRAME_ELFS) $(PLUGIN)
+bench: $(BENCH_DEPS)
 	sh tools/bench/bench.sh $(BUILD) $(MCU_LIST)
 # the cores' measurement without rewriting docs/bench.md (mk/figures.mk)
-bench-measure: $(MCU_BENCH_ELFS) $(MCU_OUT)/host/bench $(BENCH_FRAME_ELFS) $(PLUGIN)
+bench-measure: $(BENCH_DEPS)
 	@BENCH_DOC=0 BENCH_HOST=0 sh tools/bench/bench.sh $(BUILD) $(MCU_LIST) > $(MCU_OUT)/bench-measure.log 2>&1 || \
 	    { cat $(MCU_OUT)/bench-measure.log; exit 1; }
 

@@ -3,83 +3,23 @@
  * fxl_shade_batch() and by the float baseline (float_light.c), each between
  * two bench_mark() calls. Built for the host (callgrind --dump-before=
  * bench_mark) and for every core (QEMU + tools/mcu/plugin/insncount.so).
+ * and by the tuned float (float_tuned.c).
  * Prints, in mark order, one line per region:
- *     R <scene> <fxl|float> <vertices>
+ *     R <scene> <fxl|float|tuned> <vertices>
  * tools/bench/bench.sh pairs them with the marks. Also prints
- *     D <scene> <max |fxl - float| in Q16.16 units>
- * a sanity check that both compute the same equation.
- * The scenes are the ladder files (tools/bench/scenes/, as `host_sim
- * compile --state` output) plus variants made here with the public setters:
- * the same scene with a disabled light, a zero specular product, an
- * explicit 180-degree cutoff - each must cost what the plain scene costs.
+ *     D <scene> <float|tuned> <max |fxl - impl| in Q16.16 units>
+ * a sanity check that all compute the same equation, and
+ *     H <scene> <float|tuned> <FNV-1a hash of the output floats' bits>
+ * which bench.sh compares with the host build's: equal hashes = the core
+ * computes the very bits the host does (bench_accuracy.c measures the
+ * accuracy on the host). The scenes: tools/bench/bench_ladder.h.
  */
 #include "fixlight/fixlight.h"
 #include "float_light.h"
 #include "mcu_io.h"
 #include "bench_verts.h"
-
-extern const fxl_state b_dir_diffuse_state, b_dir_specular_state, b_pos_att_local_state,
-    b_spot_state, b_mixed8_state, b_two_sided_state;
-
-#define Q(x) ((fxl_fixed)((x) * 65536.0 + ((x) < 0 ? -0.5 : 0.5)))
-
-/* -DBENCH_NORMALIZE=0 (make chart): every scene with normalisation off
- * (fxl_normalize_enable(st, 0); the bench normals are unit length). */
-#ifndef BENCH_NORMALIZE
-#define BENCH_NORMALIZE 1
-#endif
-
-static void none(fxl_state *st) { (void)st; }
-
-/* diffuse-only scene with a shiny material but a black light specular */
-static void zero_spec(fxl_state *st)
-{
-    const fxl_fixed spec[4] = {Q(0.9), Q(0.9), Q(0.9), Q(1)}, black[4] = {0, 0, 0, Q(1)};
-    fxl_materialv(st, FXL_FRONT_AND_BACK, FXL_SPECULAR, spec);
-    fxl_materialf(st, FXL_FRONT_AND_BACK, FXL_SHININESS, Q(32));
-    fxl_lightv(st, 0, FXL_SPECULAR, black);
-}
-
-/* a second light, a full positional spot, set up and then disabled */
-static void disabled_light(fxl_state *st)
-{
-    const fxl_fixed pos[4] = {Q(0), Q(3), Q(0), Q(1)}, dir[3] = {Q(0), Q(-3), Q(-5)};
-    const fxl_fixed white[4] = {Q(1), Q(1), Q(1), Q(1)};
-    fxl_lightv(st, 1, FXL_POSITION, pos);
-    fxl_lightv(st, 1, FXL_SPOT_DIRECTION, dir);
-    fxl_lightv(st, 1, FXL_DIFFUSE, white);
-    fxl_lightv(st, 1, FXL_SPECULAR, white);
-    fxl_lightf(st, 1, FXL_SPOT_CUTOFF, Q(45));
-    fxl_lightf(st, 1, FXL_SPOT_EXPONENT, Q(8));
-    fxl_light_attenuation(st, 1, Q(1), Q(0.05), Q(0.01));
-    fxl_light_enable(st, 1, 1);
-    fxl_light_enable(st, 1, 0);
-}
-
-/* a spot direction and exponent with the cutoff left at (set to) 180 */
-static void cutoff180(fxl_state *st)
-{
-    const fxl_fixed dir[3] = {Q(-1), Q(-1), Q(-2)};
-    fxl_lightv(st, 0, FXL_SPOT_DIRECTION, dir);
-    fxl_lightf(st, 0, FXL_SPOT_EXPONENT, Q(20));
-    fxl_lightf(st, 0, FXL_SPOT_CUTOFF, Q(180));
-}
-
-static const struct {
-    const char *name;
-    const fxl_state *st;
-    void (*variant)(fxl_state *);
-} ladder[] = {
-    {"dir_diffuse", &b_dir_diffuse_state, none},
-    {"dir_specular", &b_dir_specular_state, none},
-    {"pos_att_local", &b_pos_att_local_state, none},
-    {"spot", &b_spot_state, none},
-    {"mixed8", &b_mixed8_state, none},
-    {"two_sided", &b_two_sided_state, none},
-    {"dir_diffuse+zero_spec_product", &b_dir_diffuse_state, zero_spec},
-    {"dir_specular+disabled_light", &b_dir_specular_state, disabled_light},
-    {"pos_att_local+cutoff180", &b_pos_att_local_state, cutoff180},
-};
+#include "bench_ladder.h"
+#include "float_tuned.h"
 
 static fxl_vec3 pos[BENCH_NV], nrm[BENCH_NV];
 static fxl_color front[BENCH_NV], back[BENCH_NV];
@@ -87,6 +27,7 @@ static float fpos[BENCH_NV][3], fnrm[BENCH_NV][3], ffront[BENCH_NV][4], fback[BE
 static fxl_program pg;
 static fxl_state st;
 static flt_scene fs;
+static tnd_scene ts;
 
 __attribute__((noinline)) static void run_float(int n)
 {
@@ -95,10 +36,58 @@ __attribute__((noinline)) static void run_float(int n)
         flt_shade(&fs, fpos[i], fnrm[i], ffront[i], fback[i]);
 }
 
+__attribute__((noinline)) static void run_tuned(int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        tnd_shade(&ts, fpos[i], fnrm[i], ffront[i], fback[i]);
+}
+
 static int32_t absdiff(fxl_fixed a, float b)
 {
     float d = (float)a - b * 65536.0f;
     return (int32_t)(d < 0 ? -d : d);
+}
+
+static uint32_t fnv(uint32_t h, const float *v, int n)
+{
+    int i, b;
+    for (i = 0; i < n; i++) {
+        union { float f; uint32_t u; } x;
+        x.f = v[i];
+        for (b = 0; b < 32; b += 8)
+            h = (h ^ ((x.u >> b) & 0xffu)) * 16777619u;
+    }
+    return h;
+}
+
+static void region_line(const char *name, const char *impl)
+{
+    io_puts("R "); io_puts(name); io_puts(" "); io_puts(impl); io_puts(" "); io_putu(BENCH_NV); io_puts("\n");
+}
+
+/* after a float region: its D and H lines */
+static void check(const char *name, const char *impl, int two)
+{
+    int32_t dmax = 0;
+    uint32_t h = 2166136261u;
+    int i, c;
+    for (i = 0; i < BENCH_NV; i++) {
+        const fxl_fixed *a = &front[i].r, *b = &back[i].r;
+        for (c = 0; c < 4; c++) {
+            int32_t d = absdiff(a[c], ffront[i][c]);
+            if (d > dmax) dmax = d;
+            if (two) {
+                d = absdiff(b[c], fback[i][c]);
+                if (d > dmax) dmax = d;
+            }
+        }
+        h = fnv(h, ffront[i], 4);
+        if (two)
+            h = fnv(h, fback[i], 4);
+    }
+    io_puts("D "); io_puts(name); io_puts(" "); io_puts(impl); io_puts(" "); io_puti(dmax); io_puts("\n");
+    io_puts("H "); io_puts(name); io_puts(" "); io_puts(impl); io_puts(" "); io_puthex(h); io_puts("\n");
 }
 
 int main(void)
@@ -117,12 +106,13 @@ int main(void)
     flt_setup(&fs, &st);
     fxl_shade_batch(&pg, BENCH_NV, pos, nrm, NULL, front, NULL);
     run_float(BENCH_NV);
+    tnd_setup(&ts, &st);
+    run_tuned(BENCH_NV);
     /* calibration: an empty region (the marks' own cost) */
     io_puts("R empty - 1\n");
     bench_mark();
     bench_mark();
     for (k = 0; k < sizeof ladder / sizeof ladder[0]; k++) {
-        int32_t dmax = 0;
         st = *ladder[k].st;
         ladder[k].variant(&st);
         if (!BENCH_NORMALIZE)
@@ -130,28 +120,23 @@ int main(void)
         if (fxl_compile(&st, &pg) != FXL_OK)
             bad++;
         flt_setup(&fs, &st);
+        tnd_setup(&ts, &st);
         io_puts("R "); io_puts(ladder[k].name); io_puts(" fxl "); io_putu(BENCH_NV); io_puts("\n");
         bench_mark();
         if (fxl_shade_batch(&pg, BENCH_NV, pos, nrm, NULL, front, st.two_side ? back : NULL) != FXL_OK)
             bad++;
         bench_mark();
-        io_puts("R "); io_puts(ladder[k].name); io_puts(" float "); io_putu(BENCH_NV); io_puts("\n");
+        /* the marks right around the calls (as for fxl), no call through a pointer */
+        region_line(ladder[k].name, "float");
         bench_mark();
         run_float(BENCH_NV);
         bench_mark();
-        for (i = 0; i < BENCH_NV; i++) {
-            const fxl_fixed *a = &front[i].r, *b = &back[i].r;
-            int c;
-            for (c = 0; c < 4; c++) {
-                int32_t d = absdiff(a[c], ffront[i][c]);
-                if (d > dmax) dmax = d;
-                if (st.two_side) {
-                    d = absdiff(b[c], fback[i][c]);
-                    if (d > dmax) dmax = d;
-                }
-            }
-        }
-        io_puts("D "); io_puts(ladder[k].name); io_puts(" "); io_puti(dmax); io_puts("\n");
+        check(ladder[k].name, "float", st.two_side);
+        region_line(ladder[k].name, "tuned");
+        bench_mark();
+        run_tuned(BENCH_NV);
+        bench_mark();
+        check(ladder[k].name, "tuned", st.two_side);
     }
     io_puts(bad ? "BENCH FAIL\n" : "BENCH DONE\n");
     return bad;
