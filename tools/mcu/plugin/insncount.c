@@ -11,6 +11,11 @@
  * Each HIST line also gives taken= (times control did not fall through to the next insn) and
  * regs= (sum of register-list lengths, for push/pop/ldm/stm) for a cycle model (cyclemodel.py).
  * hwin=LO:HI restricts the histogram to region pairs LO..HI (1-based) and implies hist=on.
+ * hist=region (fixlight addition): also one histogram per region pair, printed when the
+ * region ends as "RHIST <pair> <mnemonic> <count> <taken> <regs>" lines (the cycle model
+ * tools/mcu/cyclemodel.py turns each region's into estimated cycles). A taken branch is
+ * charged to the branch when both it and its successor ran inside the region; regs counts
+ * 32-bit registers moved (a d register in vpush/vpop/vldm/vstm counts as 2).
  * prof=on (fixlight addition): also counts instructions per function symbol inside the
  * same region pairs (hwin, default all) and prints "SYM <count> <name>" lines at exit.
  *
@@ -57,10 +62,11 @@ static uint64_t marks;
 static uint64_t mark_addr = 0;  /* 0: use symbol name */
 static const char *mark_sym = "bench_mark";
 static bool hist;
+static bool hist_region;        /* hist=region: per-pair histograms too */
 
 /* histogram: one counter per distinct mnemonic, counting only inside odd..even mark windows */
 #define MAXM 512
-typedef struct { char name[24]; uint64_t n, taken, regs; } hent;
+typedef struct { char name[24]; uint64_t n, taken, regs; uint64_t rn, rtaken, rregs; } hent;
 typedef struct { int slot; int nregs; uint64_t va, end; } iinfo;   /* per translated insn */
 static iinfo *prev_ii;          /* last executed insn (histogram mode) -> taken-branch detection */
 static hent H[MAXM];
@@ -86,7 +92,7 @@ static int sym_slot(const char *s)
 static void on_mark(unsigned int vcpu, void *ud)
 {
     (void)vcpu; (void)ud;
-    char buf[96];
+    char buf[160];
     marks++;
     snprintf(buf, sizeof buf, "MARK %llu %llu\n", (unsigned long long)marks, (unsigned long long)insns);
     qemu_plugin_outs(buf);
@@ -95,14 +101,29 @@ static void on_mark(unsigned int vcpu, void *ud)
     in_region = (marks & 1) && pair >= hlo && pair <= hhi;
     if (prof && in_region && !was) memcpy(sym_start, sym_now, sizeof sym_now[0] * (size_t)nsym);
     if (prof && was && !in_region) for (int k = 0; k < nsym; k++) sym_acc[k] += sym_now[k] - sym_start[k];
+    if (hist_region && was && !in_region) {  /* the region of pair `pair` has ended */
+        for (int k = 0; k < nH; k++) if (H[k].rn) {
+            snprintf(buf, sizeof buf, "RHIST %llu %s %llu %llu %llu\n", (unsigned long long)pair, H[k].name,
+                     (unsigned long long)H[k].rn, (unsigned long long)H[k].rtaken, (unsigned long long)H[k].rregs);
+            qemu_plugin_outs(buf);
+            H[k].rn = H[k].rtaken = H[k].rregs = 0;
+        }
+    }
 }
 static void on_insn_hist(unsigned int vcpu, void *ud)
 {
     (void)vcpu;
     iinfo *ii = ud;
-    if (prev_ii && prev_ii->end != ii->va && in_region) H[prev_ii->slot].taken++; /* control left prev linearly? */
+    static bool prev_in;        /* the previous insn ran inside a region */
+    if (prev_ii && prev_ii->end != ii->va && in_region && prev_in) { /* control did not fall through */
+        H[prev_ii->slot].taken++; H[prev_ii->slot].rtaken++;
+    }
     prev_ii = ii;
-    if (in_region) { H[ii->slot].n++; H[ii->slot].regs += ii->nregs; }
+    prev_in = in_region;
+    if (in_region) {
+        H[ii->slot].n++; H[ii->slot].regs += ii->nregs;
+        H[ii->slot].rn++; H[ii->slot].rregs += ii->nregs;
+    }
 }
 static int target_arm;
 static int hist_slot(const struct qemu_plugin_insn *insn, int *nregs)
@@ -115,13 +136,15 @@ static int hist_slot(const struct qemu_plugin_insn *insn, int *nregs)
     }
     while (p && p[i] && p[i] != ' ' && p[i] != '\t' && i < 23) { m[i] = p[i]; i++; }
     m[i] = 0;
-    *nregs = 0;   /* registers in a {list} (push/pop/ldm/stm/vpush...): ranges r4-r7 count as 4 */
-    const char *b = d ? strchr(d, '{') : NULL;
+    *nregs = 0;   /* registers in a {list} (push/pop/ldm/stm/vpush...): ranges r4-r7 count as 4, */
+    const char *b = d ? strchr(d, '{') : NULL;  /* a d register as two 32-bit transfers */
     if (b) {
-        int lo = -1;
+        int lo = -1, w = 1;
         for (const char *c = b + 1; *c && *c != '}'; c++) {
-            if ((*c == 'r' || *c == 's' || *c == 'd') && c[1] >= '0' && c[1] <= '9') { lo = atoi(c + 1); (*nregs)++; }
-            else if (*c == '-' && (c[1] == 'r' || c[1] == 's' || c[1] == 'd') && lo >= 0) { *nregs += atoi(c + 2) - lo; lo = -1; c++; }
+            if ((*c == 'r' || *c == 's' || *c == 'd') && c[1] >= '0' && c[1] <= '9') {
+                w = *c == 'd' ? 2 : 1; lo = atoi(c + 1); *nregs += w;
+            }
+            else if (*c == '-' && (c[1] == 'r' || c[1] == 's' || c[1] == 'd') && lo >= 0) { *nregs += (atoi(c + 2) - lo) * w; lo = -1; c++; }
             else if (!strncmp(c, "lr", 2) || !strncmp(c, "pc", 2) || !strncmp(c, "ip", 2) || !strncmp(c, "fp", 2) || !strncmp(c, "sl", 2) || !strncmp(c, "sb", 2)) { (*nregs)++; c++; }
         }
     }
@@ -203,6 +226,7 @@ int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_t *info, int argc, 
             char *e; hlo = strtoull(argv[i] + 5, &e, 10); hhi = (*e == ':') ? strtoull(e + 1, NULL, 10) : hlo;
             hist = true;
         } else if (!strcmp(argv[i], "hist=on") || !strcmp(argv[i], "hist=true")) hist = true;
+        else if (!strcmp(argv[i], "hist=region")) hist = hist_region = true;
         else if (!strcmp(argv[i], "prof=on")) prof = true;
     }
     qemu_plugin_register_vcpu_tb_trans_cb(id, tb_trans);
