@@ -32,7 +32,10 @@
  *            GL's enums for them are consecutive too). The field holds
  *            N * NAMES values.
  *   RANGE    one of FXL_PR_* below
- *   LIMITS   (lo, hi, also): integers, in the value's unit (degrees ...)
+ *   LIMITS   (lo, hi, also): integers 0..255, in the value's unit (degrees
+ *            ...; the setters keep them in a byte, and a row that does not
+ *            fit stops the library's build). BOOL and CHOICE rows give
+ *            their ints' range; also is used by SPAN_OR only.
  *   DEFAULT  (d0, d1, d2, d3): GL's default, decimal; the first N * NAMES
  *            are used
  *   DEFAULT0 light table only: light 0's default (GL gives light 0 a white

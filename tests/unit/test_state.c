@@ -12,6 +12,7 @@
 #include <cmocka.h>
 
 #include "fixlight/fixlight.h"
+#include "fixlight/fxl_params.h"
 #include "fixlight/fxl_raster.h"
 #include "light/fxl_program.h" /* FXL_PROGRAM_MAGIC (tests are built with -Isrc) */
 
@@ -51,6 +52,122 @@ static void test_defaults(void **state)
     assert_int_equal(st.light[LAST].attenuation[0], FXL_ONE);
     assert_int_equal(st.light[0].enabled, 0);
     assert_int_equal(fxl_state_init(NULL), FXL_ERR_NULL);
+}
+
+/* ---- every default against the table, and the table against GL ---------
+ * fxl_state_init takes the light and material defaults from
+ * fixlight/fxl_params.h: after it, every field the table names holds the
+ * table's default (light 0 its DEFAULT0) in every light slot and both
+ * faces. The fields are compared as the arrays of fxl_fixed they are. */
+typedef struct {
+    const char *word;
+    size_t off;
+    int count;     /* N * NAMES values */
+    double d[4];   /* the table's default */
+    double d0[4];  /* light 0's (lights only) */
+} default_row;
+#define D4(a, b, c, e) {a, b, c, e}
+#define LIGHT_DEF(P, GL, W, F, N, K, R, LIM, D, D0) {W, offsetof(fxl_light, F), (N) * (K), D4 D, D4 D0},
+#define MATERIAL_DEF(P, GL, W, F, N, K, R, LIM, D) {W, offsetof(fxl_material, F), (N) * (K), D4 D, D4 D},
+static const default_row light_defs[] = {FXL_LIGHT_PARAMS(LIGHT_DEF)};
+static const default_row material_defs[] = {FXL_MATERIAL_PARAMS(MATERIAL_DEF)};
+#define NROWS(t) (sizeof(t) / sizeof((t)[0]))
+
+static fxl_fixed q16(double x) /* FXL_C's rounding, at run time */
+{
+    return (fxl_fixed)(x >= 0 ? x * 65536.0 + 0.5 : x * 65536.0 - 0.5);
+}
+
+static void check_fields(const void *base, const default_row *t, size_t nt, int use_d0,
+                         const char *what, unsigned index)
+{
+    size_t i;
+    int k;
+    for (i = 0; i < nt; i++) {
+        const fxl_fixed *f = (const fxl_fixed *)(const void *)((const unsigned char *)base + t[i].off);
+        for (k = 0; k < t[i].count; k++) {
+            fxl_fixed want = q16(use_d0 ? t[i].d0[k] : t[i].d[k]);
+            if (f[k] != want)
+                fail_msg("%s %u %s[%d] = %ld after fxl_state_init, the table says %ld", what,
+                         index, t[i].word, k, (long)f[k], (long)want);
+        }
+    }
+}
+
+static void test_defaults_table(void **state)
+{
+    unsigned i;
+    (void)state;
+    memset(&st, 0x5a, sizeof st); /* no field may keep what was there */
+    assert_int_equal(fxl_state_init(&st), FXL_OK);
+    for (i = 0; i < FXL_MAX_LIGHTS; i++) {
+        check_fields(&st.light[i], light_defs, NROWS(light_defs), i == 0, "light", i);
+        assert_int_equal(st.light[i].enabled, 0);
+    }
+    for (i = 0; i < 2; i++)
+        check_fields(&st.material[i], material_defs, NROWS(material_defs), 0, "material", i);
+}
+
+/* The defaults GL documents (OpenGL 2.1 tables 6.9-6.11; the defaults
+ * column of docs/scene-format.md), written out here by hand, not taken from
+ * the table: the model's defaults in the state, and the table's light and
+ * material defaults themselves. */
+static void test_defaults_gl(void **state)
+{
+    static const struct {
+        const char *word;
+        double d[4], d0[4];
+    } gl_light[] = {
+        {"ambient", {0, 0, 0, 1}, {0, 0, 0, 1}},
+        {"diffuse", {0, 0, 0, 1}, {1, 1, 1, 1}},
+        {"specular", {0, 0, 0, 1}, {1, 1, 1, 1}},
+        {"position", {0, 0, 1, 0}, {0, 0, 1, 0}},
+        {"spot_direction", {0, 0, -1}, {0, 0, -1}},
+        {"spot_exponent", {0}, {0}},
+        {"spot_cutoff", {180}, {180}},
+        {"attenuation", {1, 0, 0}, {1, 0, 0}},
+    };
+    static const struct {
+        const char *word;
+        double d[4];
+    } gl_material[] = {
+        {"ambient", {0.2, 0.2, 0.2, 1}}, {"diffuse", {0.8, 0.8, 0.8, 1}},
+        {"specular", {0, 0, 0, 1}},      {"emission", {0, 0, 0, 1}},
+        {"shininess", {0}},
+    };
+    size_t i;
+    int k;
+    (void)state;
+    assert_int_equal(NROWS(light_defs), NROWS(gl_light));
+    for (i = 0; i < NROWS(gl_light); i++) {
+        assert_string_equal(light_defs[i].word, gl_light[i].word);
+        for (k = 0; k < light_defs[i].count; k++) {
+            assert_true(light_defs[i].d[k] == gl_light[i].d[k]);
+            assert_true(light_defs[i].d0[k] == gl_light[i].d0[k]);
+        }
+    }
+    assert_int_equal(NROWS(material_defs), NROWS(gl_material));
+    for (i = 0; i < NROWS(gl_material); i++) {
+        assert_string_equal(material_defs[i].word, gl_material[i].word);
+        for (k = 0; k < material_defs[i].count; k++)
+            assert_true(material_defs[i].d[k] == gl_material[i].d[k]);
+    }
+    /* the model: a_cs 0.2 0.2 0.2 1, infinite viewer, one-sided, single
+     * colour; no colour material (GL's glColorMaterial defaults, front and
+     * back, ambient and diffuse, apply once it is enabled); normalisation
+     * on (fixlight's choice, unlike GL's default: fxl_light.h) */
+    memset(&st, 0x5a, sizeof st);
+    assert_int_equal(fxl_state_init(&st), FXL_OK);
+    assert_int_equal(st.model_ambient.r, q16(0.2));
+    assert_int_equal(st.model_ambient.g, q16(0.2));
+    assert_int_equal(st.model_ambient.b, q16(0.2));
+    assert_int_equal(st.model_ambient.a, FXL_ONE);
+    assert_int_equal(st.local_viewer, 0);
+    assert_int_equal(st.two_side, 0);
+    assert_int_equal(st.separate_specular, FXL_SINGLE_COLOR);
+    assert_int_equal(st.color_material, FXL_NONE);
+    assert_int_equal(st.color_material_face, FXL_FRONT_AND_BACK);
+    assert_int_equal(st.normalize, 1);
 }
 
 static void test_validation(void **state)
@@ -458,6 +575,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup(test_defaults, setup),
+        cmocka_unit_test_setup(test_defaults_table, setup),
+        cmocka_unit_test_setup(test_defaults_gl, setup),
         cmocka_unit_test_setup(test_validation, setup),
         cmocka_unit_test_setup(test_shade_args, setup),
         cmocka_unit_test_setup(test_corners, setup),
