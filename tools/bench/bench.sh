@@ -8,26 +8,63 @@
 # and the command; BENCH_DOC=0: not docs/bench.md; BENCH_HOST=0: no host
 # callgrind figures), plus a
 # per-function profile of the 8-light scene on M0+ and M4 (plugin prof=on).
+# Three implementations per scene: fxl (fixlight), float (tools/bench/
+# float_light.c: the plain port, newlib powf) and tuned (float_tuned.c).
+# Estimated cycles: the plugin's per-region histograms (hist=region) through
+# tools/mcu/cyclemodel.py (TRM timings, zero wait states; none for cortex-m7).
+# Accuracy: BUILD/mcu/host{,-mul32}/bench_accuracy (host, against the double
+# reference); the host build's output bits of the bench vertices (H lines)
+# are compared with each core's.
+# BUILD/mcu/bench/<core>.tab: "scene impl insns [cycles]" per vertex.
 set -u
 B=$1; shift; CORES="$*"
 export INSNCOUNT=${INSNCOUNT:-$B/mcu/insncount.so}  # the plugin this BUILD made
 O=$B/mcu/bench; mkdir -p "$O"; rm -f "$O"/*.tab "$O/frame.host"
 fail=0
-percore() { # name outfile logfile  -> writes "scene impl per_vertex" lines
+percore() { # outfile tabfile logfile [cycfile] -> "scene impl insns [cycles]" per vertex
+    # region k (R line k, k = 0 the empty one) lies between marks 2k+1 and 2k+2:
+    # pair k+1 of the plugin's histograms (cyclemodel.py's "C <pair> <cycles>")
     awk -v out="$2" '
-        FNR == NR { if ($1 == "R") { name[n] = $2; impl[n] = $3; nv[n] = $4; n++ } next }
+        FILENAME == ARGV[1] { if ($1 == "R") { name[n] = $2; impl[n] = $3; nv[n] = $4; n++ } next }
         $1 == "MARK" { m[$2] = $3 }
+        $1 == "C" { cy[$2] = $3; have = 1 }
         END { cal = m[2] - m[1]
               for (k = 1; k < n; k++) { d = m[2*k+2] - m[2*k+1] - cal
-                  printf "%s %s %.0f\n", name[k], impl[k], d / nv[k] > out } }' "$1" "$3"
+                  if (have) printf "%s %s %.0f %.0f\n", name[k], impl[k], d / nv[k], (cy[k+1] - cy[1]) / nv[k] > out
+                  else printf "%s %s %.0f\n", name[k], impl[k], d / nv[k] > out } }' "$1" "$3" ${4:+"$4"}
 }
+python3 tools/mcu/cyclemodel.py --selftest > "$O/cyclemodel.selftest" || { cat "$O/cyclemodel.selftest"; fail=1; }
+has_model() { case $1 in cortex-m0plus|cortex-m4|cortex-m4f|rv32imac) return 0 ;; esac; return 1; }
 for c in $CORES; do
     elf=$B/mcu/$c/bench.elf
-    if ! sh tools/mcu/run.sh "$c" "$elf" "$O/$c.log" > "$O/$c.out" 2> "$O/$c.err" || ! grep -q "BENCH DONE" "$O/$c.out"; then
+    if ! sh tools/mcu/run.sh "$c" "$elf" "$O/$c.log" hist=region > "$O/$c.out" 2> "$O/$c.err" || ! grep -q "BENCH DONE" "$O/$c.out"; then
         echo "FAIL $c: $(tail -n 2 "$O/$c.err" "$O/$c.out" | tr '\n' ' ')"; fail=1; continue
     fi
-    percore "$O/$c.out" "$O/$c.tab" "$O/$c.log"
+    if has_model "$c"; then
+        python3 tools/mcu/cyclemodel.py "$c" "$O/$c.log" > "$O/$c.cyc" || fail=1
+        percore "$O/$c.out" "$O/$c.tab" "$O/$c.log" "$O/$c.cyc"
+    else
+        percore "$O/$c.out" "$O/$c.tab" "$O/$c.log"
+    fi
 done
+# accuracy against the double reference (host; FXL_MUL64=0 for fixlight on cortex-m0plus)
+for v in host host-mul32; do
+    "$B/mcu/$v/bench_accuracy" > "$O/acc.$v" 2> "$O/acc.$v.err" || { echo "FAIL $v bench_accuracy: $(tail -n 2 "$O/acc.$v.err")"; fail=1; }
+done
+# the same bits on every core as on the host? (H lines: hash of the 32 bench vertices' outputs)
+"$B/mcu/host/bench" > "$O/host.native.out" 2> "$O/host.native.err" || { echo "FAIL host bench: $(tail -n 2 "$O/host.native.err")"; fail=1; }
+{
+    for c in $CORES; do
+        [ -f "$O/$c.out" ] || continue
+        awk -v c="$c" 'FNR == NR { if ($1 == "H") h[$2 " " $3] = $4; next }
+            $1 == "H" { n[$3]++; if (h[$2 " " $3] == $4) e[$3]++; else if (!($3 in d)) d[$3] = $2 }
+            END { printf "| %s | %d of %d | %d of %d%s |\n", c, e["tuned"], n["tuned"], e["float"], n["float"],
+                          ("float" in d) ? " (first differing: " d["float"] ")" : "" }' "$O/host.native.out" "$O/$c.out"
+    done
+} > "$O/bits.md"
+if awk -F'|' '{ split($3, a, " of "); if (a[1] + 0 != a[2] + 0) bad = 1 } END { exit !bad }' "$O/bits.md"; then
+    echo "FAIL the tuned float's bits differ between the host and a core:"; cat "$O/bits.md"; fail=1
+fi
 # host: callgrind, one dump per mark; dump 2k+2 holds region k (pair 2k+1, 2k+2)
 if [ "${BENCH_HOST:-1}" = 0 ]; then
     : # BENCH_HOST=0: the cores only (tools/figures needs no host figure)
@@ -48,22 +85,51 @@ elif command -v valgrind >/dev/null 2>&1; then
 else
     echo "FAIL valgrind not found (apt-get install valgrind)"; fail=1
 fi
-# the table
+# the tables: per scene and implementation, accuracy beside instructions and
+# estimated cycles per lit vertex on every core
 cols="$CORES host"
+impl_name() { case $1 in fxl) echo "fixlight" ;; float) echo "float, newlib powf" ;; tuned) echo "tuned float" ;; esac; }
+first=$(echo $CORES | cut -d' ' -f1)
 {
-    printf '| scene |'; for c in $cols; do printf ' %s fxl | %s float | ratio |' "$c" "$c"; done; echo
-    printf '|---|'; for c in $cols; do printf -- '---:|---:|---:|'; done; echo
-    for s in $(awk '$2 == "fxl" {print $1}' "$O/$(echo $CORES | cut -d' ' -f1).tab"); do
+    printf '| scene | implementation | max error | p99.9 | equal 8-bit |'
+    for c in $cols; do
+        if has_model "$c"; then printf ' %s insns | %s cycles |' "$c" "$c"; else printf ' %s insns |' "$c"; fi
+    done; echo
+    printf '|---|---|---:|---:|---:|'
+    for c in $cols; do if has_model "$c"; then printf -- '---:|---:|'; else printf -- '---:|'; fi; done; echo
+    for s in $(awk '$2 == "fxl" {print $1}' "$O/$first.tab"); do
+        for i in fxl tuned float; do
+            printf '| %s | %s |' "$s" "$(impl_name $i)"
+            awk -v s="$s" -v i="$i" '$1 == "A" && $2 == s && $3 == i { printf " %.4f | %.4f | %.2f%% |", $4, $5, $6; f = 1 }
+                END { if (!f) printf " - | - | - |" }' "$O/acc.host" 2>/dev/null
+            for c in $cols; do
+                awk -v s="$s" -v i="$i" -v m="$(has_model "$c" && echo 1)" '$1 == s && $2 == i { a = $3; y = $4 }
+                    END { printf " %s |", a == "" ? "-" : a; if (m) printf " %s |", y == "" ? "-" : y }' "$O/$c.tab" 2>/dev/null
+            done
+            echo
+        done
+    done
+} > "$O/table.md"
+# fixlight with FXL_MUL64=0 (its build on cortex-m0plus): accuracy
+{
+    echo "| scene | max error | p99.9 | equal 8-bit |"
+    echo "|---|---:|---:|---:|"
+    awk '$1 == "A" && $3 == "fxl" { printf "| %s | %.4f | %.4f | %.2f%% |\n", $2, $4, $5, $6 }' "$O/acc.host-mul32"
+} > "$O/acc-mul32.md"
+# fixlight against the tuned float, estimated cycles (< 1: fixlight is faster)
+{
+    echo "| scene | cortex-m0plus fxl / tuned | cortex-m4 fxl / tuned (soft float) | cortex-m4 fxl / cortex-m4f tuned | cortex-m4f fxl / tuned | rv32imac fxl / tuned |"
+    echo "|---|---:|---:|---:|---:|---:|"
+    for s in $(awk '$2 == "fxl" {print $1}' "$O/$first.tab"); do
         printf '| %s |' "$s"
-        for c in $cols; do
-            a=$(awk -v s="$s" '$1 == s && $2 == "fxl" {print $3}' "$O/$c.tab" 2>/dev/null)
-            b=$(awk -v s="$s" '$1 == s && $2 == "float" {print $3}' "$O/$c.tab" 2>/dev/null)
-            r=$(awk -v a="${a:-0}" -v b="${b:-0}" 'BEGIN { if (a > 0) printf "%.1fx", b / a; else print "-" }')
-            printf ' %s | %s | %s |' "${a:--}" "${b:--}" "$r"
+        for pr in cortex-m0plus:cortex-m0plus cortex-m4:cortex-m4 cortex-m4:cortex-m4f cortex-m4f:cortex-m4f rv32imac:rv32imac; do
+            a=$(awk -v s="$s" '$1 == s && $2 == "fxl" {print $4}' "$O/${pr%%:*}.tab" 2>/dev/null)
+            b=$(awk -v s="$s" '$1 == s && $2 == "tuned" {print $4}' "$O/${pr##*:}.tab" 2>/dev/null)
+            awk -v a="${a:-0}" -v b="${b:-0}" 'BEGIN { if (a > 0 && b > 0) printf " %.2f |", a / b; else printf " - |" }'
         done
         echo
     done
-} > "$O/table.md"
+} > "$O/ratio.md"
 # where the instructions go: 8 mixed lights, fixlight, on M0+ and M4
 fx_pair=$(awk '$1 == "R" {n++; if ($2 == "mixed8" && $3 == "fxl") {print n; exit}}' "$O/$(echo $CORES | cut -d' ' -f1).out")
 {
@@ -105,14 +171,16 @@ if [ "${BENCH_HOST:-1}" != 0 ] && command -v valgrind >/dev/null 2>&1 && [ -x "$
 fi
 for c in $FCORES; do
     elf=$B/mcu/$c/frame-$FR.elf
-    if ! sh tools/mcu/run.sh "$c" "$elf" "$O/$c.$FR.log" prof=on hwin=2:2 > "$O/$c.$FR.out" 2> "$O/$c.$FR.err" \
+    if ! sh tools/mcu/run.sh "$c" "$elf" "$O/$c.$FR.log" prof=on hwin=1:2 hist=region > "$O/$c.$FR.out" 2> "$O/$c.$FR.err" \
         || ! grep -q "FRAME DONE" "$O/$c.$FR.out"; then
         echo "FAIL $c frame: $(tail -n 2 "$O/$c.$FR.err" "$O/$c.$FR.out" | tr '\n' ' ')"; fail=1; continue
     fi
     light_syms "$elf.map" > "$O/$c.$FR.light"
     tot=$(awk '$1 == "MARK" { m[$2] = $3 } END { print m[4] - m[3] - (m[2] - m[1]) }' "$O/$c.$FR.log")
     lit=$(awk 'FNR == NR { L[$1] = 1; next } $1 == "SYM" && ($3 in L) { s += $2 } END { print s + 0 }' "$O/$c.$FR.light" "$O/$c.$FR.log")
-    echo "$FR $c $tot $lit" >> "$O/frame.tab"
+    cyc=-   # estimated cycles: the draw's pair (2) minus the empty one (1)
+    has_model "$c" && cyc=$(python3 tools/mcu/cyclemodel.py "$c" "$O/$c.$FR.log" | awk '$2 == 1 { a = $3 } $2 == 2 { b = $3 } END { print b - a }')
+    echo "$FR $c $tot $lit $cyc" >> "$O/frame.tab"
     if [ "$c" = cortex-m4 ] && [ "$FR" = frame240 ]; then
         grep '^SYM' "$O/$c.$FR.log" | sort -k2 -nr | head -n 16 | \
             awk 'FNR == NR { L[$1] = 1; next } { printf "%10d  %s%s\n", $2, $3, ($3 in L) ? "  (lighting)" : "" }' "$O/$c.$FR.light" - > "$O/frame.prof"
@@ -125,30 +193,78 @@ cat "$O/frame.host" >> "$O/frame.tab" 2>/dev/null
 done
 fhead=$(grep -h '^FRAME [0-9]' "$O"/*.frame240.out 2>/dev/null | head -n 1 | sed 's/ hash.*//')
 {
-    echo "| frame | core | instructions per frame | lighting (fxl_shade_batch / fxl_shade and callees) | lighting share | rest (transform, clip, raster, helpers) | per pixel | frames/s at 168 MHz, 1 instr/cycle |"
-    echo "|---|---|---:|---:|---:|---:|---:|---:|"
-    awk '{ printf "| %s | %s | %d | %d | %.1f%% | %d | %.1f | %.1f |\n", ($1 == "frame240" ? "Gouraud" : "per pixel"), $2, $3, $4, 100 * $4 / $3, $3 - $4, $3 / 57600, 168e6 / $3 }' "$O/frame.tab"
+    echo "| frame | core | instructions per frame | lighting (fxl_shade_batch / fxl_shade and callees) | lighting share | rest (transform, clip, raster, helpers) | per pixel | frames/s at 168 MHz, 1 instr/cycle | estimated cycles per frame | frames/s at 168 MHz, estimated cycles |"
+    echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+    awk '{ y = ($5 == "" || $5 == "-") ? 0 : $5
+           printf "| %s | %s | %d | %d | %.1f%% | %d | %.1f | %.1f | %s | %s |\n", ($1 == "frame240" ? "Gouraud" : "per pixel"), $2, $3, $4, 100 * $4 / $3, $3 - $4, $3 / 57600, 168e6 / $3,
+                  y ? y : "-", y ? sprintf("%.1f", 168e6 / y) : "-" }' "$O/frame.tab"
 } > "$O/frame.md"
 cat "$O/table.md"; echo; cat "$O/profile.md"; echo; echo "240x240 frame: ${fhead#FRAME }"; cat "$O/frame.md"; cat "$O/frame.prof" 2>/dev/null
 {
-    echo "# fixlight bench: instructions per lit vertex"
+    pw=$(awk '$1 == "P" { print $2 " (x^y >= 1/256), absolute " $3 }' "$O/acc.host")
+    echo "# fixlight bench: instructions and estimated cycles per lit vertex"
     echo
     echo "Measured $(date -u +%Y-%m-%d) with \`make bench\` (tools/bench/bench.sh; QEMU $(qemu-system-arm --version | head -n 1 | awk '{print $4}'),"
     echo "$(arm-none-eabi-gcc --version | head -n 1), -O2; host: $(cc --version | head -n 1), valgrind --tool=callgrind)."
     echo
-    echo "Exact instruction counts (QEMU TCG plugin tools/mcu/plugin/insncount.c, marks around"
-    echo "a batch of 32 vertices - the front hemisphere of a unit sphere at z = -5 - minus the"
-    echo "marks' own cost, divided by 32). *fxl*: \`fxl_shade_batch\` of a program compiled on the"
-    echo "core; *float*: tools/bench/float_light.c, the same equation in single-precision float with"
-    echo "the C library's sqrtf/powf, same compiler and flags (soft float on cortex-m0plus and"
-    echo "cortex-m4, hard float on cortex-m4f (FPv4-SP) and cortex-m7 (FPv5-D16), -ffreestanding);"
-    echo "*ratio* = float / fxl. cortex-m0plus runs on QEMU's microbit (a Cortex-M0, same ARMv6-M"
-    echo "instructions). The fixlight library is the same on cortex-m4 and cortex-m4f (integer"
-    echo "only, -mgeneral-regs-only on hard-float cores)."
+    echo "Three implementations of the same equation on the same 32 vertices (the front hemisphere"
+    echo "of a unit sphere at z = -5), each compiled with the same compiler and -O2 for each core:"
+    echo
+    echo "- *fixlight*: \`fxl_shade_batch\` of a program compiled on the core (integer only; the same"
+    echo "  library on cortex-m4 and cortex-m4f, -mgeneral-regs-only on hard-float cores)."
+    echo "- *tuned float*: tools/bench/float_tuned.c, single precision written for an FPU core:"
+    echo "  \`__builtin_sqrtf\` with -fno-math-errno (one VSQRT on cortex-m4f/m7), one reciprocal per"
+    echo "  normalisation, the half vector's n.h from two dot products, x^y as 2^(y log2 x) with"
+    echo "  Remez polynomials (tools/bench/pow_fit.py; measured max relative error $pw),"
+    echo "  a one-sided path for one-sided scenes, sums in locals, -ffp-contract=off."
+    echo "- *float, newlib powf*: tools/bench/float_light.c, the plain port: the C library's sqrtf and"
+    echo "  powf (-ffreestanding: sqrtf stays a call), three divides per normalisation, one generic"
+    echo "  two-sided loop."
+    echo
+    echo "Both float ones are soft float on cortex-m0plus, cortex-m4 (no FPU) and rv32imac, hard"
+    echo "float on cortex-m4f (FPv4-SP) and cortex-m7 (FPv5-D16)."
+    echo
+    echo "*insns*: exact instruction counts (QEMU TCG plugin tools/mcu/plugin/insncount.c, marks"
+    echo "around the batch minus the marks' own cost, divided by 32). *cycles*: estimated, not"
+    echo "measured: the plugin's per-mnemonic histogram of the same region (with taken branches and"
+    echo "register-list lengths) weighted by tools/mcu/cyclemodel.py with the instruction timings of"
+    echo "the Cortex-M0+ and Cortex-M4/FPv4 technical reference manuals, **zero wait states** (no"
+    echo "flash wait states, no bus contention; taken-branch refill 2 cycles on M4, loads 2, VDIV and"
+    echo "VSQRT 14, LDM/STM/PUSH/POP 1+N; the script lists every weight). rv32imac: a *generic"
+    echo "single-issue* model (loads 2, taken branches 2, DIV 33), not any vendor's core. cortex-m7:"
+    echo "no cycle model (dual issue, branch prediction, caches; ARM publishes no per-instruction"
+    echo "table). cortex-m0plus runs on QEMU's microbit (a Cortex-M0: the same ARMv6-M"
+    echo "instructions, timed here as an M0+ with the single-cycle multiplier)."
+    echo
+    echo "*Accuracy* (tools/bench/bench_accuracy.c, on the host): each implementation against the"
+    echo "double reference (tests/oracle/ref_lighting.c) over 16,384 vertices of each scene (the whole"
+    echo "unit sphere at z = -5), every R G B A channel (front, and back when two-sided) as in the"
+    echo "accuracy budget: the largest error and the 99.9th percentile in 1/255, and the share of"
+    echo "channels equal to the reference after rounding to 8 bits. fixlight's figures are its"
+    echo "FXL_MUL64=1 build (every core but cortex-m0plus); the FXL_MUL64=0 build's are below."
+    echo "The host's single precision is IEEE like the cores' soft and hard float, so the tuned"
+    echo "float's host figures are the cores': its output bits for the bench vertices equal the"
+    echo "host build's on each core (table below, compared by hash). The newlib-powf float's are"
+    echo "the host's with glibc's powf and cosf, which differ from newlib's in the last bits."
     echo "The +variants must cost what the plain scene costs (a disabled light, a zero specular"
     echo "product, a 180-degree cutoff cost nothing)."
     echo
     cat "$O/table.md"
+    echo
+    echo "fixlight against the tuned float, estimated cycles per vertex (below 1: fixlight is faster;"
+    echo "the third column is the issue-10 comparison, fixlight on an M4 against the tuned float on an M4F):"
+    echo
+    cat "$O/ratio.md"
+    echo
+    echo "fixlight's accuracy with FXL_MUL64=0 (the cortex-m0plus build):"
+    echo
+    cat "$O/acc-mul32.md"
+    echo
+    echo "Output bits of the 32 bench vertices equal to the host build's (scenes of 9):"
+    echo
+    echo "| core | tuned float | float, newlib powf |"
+    echo "|---|---:|---:|"
+    cat "$O/bits.md"
     echo
     cat "$O/profile.md"
     echo
@@ -161,7 +277,8 @@ cat "$O/table.md"; echo; cat "$O/profile.md"; echo; echo "240x240 frame: ${fhead
     echo "counted: the whole draw call with a flush callback that does nothing (a firmware's display"
     echo "transfer is not included). Lighting = the plugin's per-function counts (prof=on) of the"
     echo "functions in the library's lighting objects; host: callgrind's inclusive cost of"
-    echo "fxl_shade_batch. Target: <= 5.6 M instructions per frame on Cortex-M4. Not run on"
+    echo "fxl_shade_batch. Estimated cycles: the same cycle model as above (zero wait states)."
+    echo "Target: <= 5.6 M instructions per frame on Cortex-M4. Not run on"
     echo "cortex-m0plus: QEMU's only ARMv6-M machine (microbit) has 16 KiB of RAM and the frame"
     echo "needs 64 KiB (bands 15 KiB + vertex work 49 KiB); the 64x64 self-test frames of"
     echo "\`make test-mcu\` do run there. Each core's PPM equals the host build's byte for byte."
