@@ -1,10 +1,13 @@
 /*
  * scene.c - GL's default lighting state for a scene (scene-format.md's
- * table of defaults; OpenGL 2.1 tables 6.9-6.11).
+ * table of defaults; OpenGL 2.1 tables 6.9-6.11), taken from the library's
+ * table of parameters (fixlight/fxl_params.h, through scene_params.h), and
+ * the render defaults (docs/render-scene.md).
  */
 #include <string.h>
 
 #include "scene/scene.h"
+#include "scene/scene_params.h"
 
 static void set4(double *d, double a, double b, double c, double e)
 {
@@ -14,46 +17,44 @@ static void set4(double *d, double a, double b, double c, double e)
     d[3] = e;
 }
 
+/* Row p's default (light 0's when first) into the struct at base. */
+static void put_default(void *base, const scene_param *p, int first)
+{
+    double *d = scene_param_doubles(base, p);
+    int k;
+
+    if (d == NULL) {
+        *scene_param_int(base, p) = (int)p->def[0];
+        return;
+    }
+    for (k = 0; k < scene_param_count(p); k++)
+        d[k] = first ? p->def0[k] : p->def[k];
+}
+
+static void put_defaults(void *base, const scene_param_table *t, int first)
+{
+    size_t j;
+
+    for (j = 0; j < t->n; j++)
+        put_default(base, &t->row[j], first);
+}
+
 void scene_defaults(scene *sc)
 {
     int i;
 
     memset(sc, 0, sizeof *sc);
-    set4(sc->model_ambient, 0.2, 0.2, 0.2, 1.0);
-    sc->local_viewer = 0;
-    sc->two_side = 0;
-    sc->separate_specular = 0;
+    /* the lighting defaults: fixlight/fxl_params.h's table */
+    put_defaults(sc, &scene_model_params, 0);
     /* glColorMaterial's defaults (front and back, ambient and diffuse),
      * but disabled until a `color_material` statement enables it. */
     sc->color_material = SCENE_CM_NONE;
     sc->color_material_face = 3;
-
-    for (i = 0; i < 2; i++) {
-        scene_material *m = &sc->material[i];
-        set4(m->ambient, 0.2, 0.2, 0.2, 1.0);
-        set4(m->diffuse, 0.8, 0.8, 0.8, 1.0);
-        set4(m->specular, 0.0, 0.0, 0.0, 1.0);
-        set4(m->emission, 0.0, 0.0, 0.0, 1.0);
-        m->shininess = 0.0;
-    }
-
-    for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
-        scene_light *l = &sc->light[i];
-        double c = i == 0 ? 1.0 : 0.0;
-        l->enabled = 0;
-        set4(l->ambient, 0.0, 0.0, 0.0, 1.0);
-        set4(l->diffuse, c, c, c, 1.0);
-        set4(l->specular, c, c, c, 1.0);
-        set4(l->position, 0.0, 0.0, 1.0, 0.0);
-        l->spot_direction[0] = 0.0;
-        l->spot_direction[1] = 0.0;
-        l->spot_direction[2] = -1.0;
-        l->spot_exponent = 0.0;
-        l->spot_cutoff = 180.0;
-        l->attenuation[0] = 1.0;
-        l->attenuation[1] = 0.0;
-        l->attenuation[2] = 0.0;
-    }
+    for (i = 0; i < 2; i++)
+        put_defaults(&sc->material[i], &scene_material_params, 0);
+    /* a light is disabled until a statement names it */
+    for (i = 0; i < SCENE_MAX_LIGHTS; i++)
+        put_defaults(&sc->light[i], &scene_light_params, i == 0);
 
     {
         scene_render *r = &sc->render;

@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "scene/scene_fxl.h"
+#include "scene/scene_params.h"
 
 fxl_fixed scene_fixed(double x)
 {
@@ -34,61 +35,76 @@ static void fixv(fxl_fixed *dst, const double *src, int n)
             return s_;             \
     } while (0)
 
+/* Each setter is given every parameter of the table, in the table's
+ * order: n values per name through the v setter, a scalar through the f
+ * one. */
 static fxl_status set_material(fxl_state *st, fxl_face face,
                                const scene_material *m)
 {
+    const scene_param_table *t = &scene_material_params;
     fxl_fixed v[4];
+    size_t j;
 
-    fixv(v, m->ambient, 4);
-    TRY(fxl_materialv(st, face, FXL_AMBIENT, v));
-    fixv(v, m->diffuse, 4);
-    TRY(fxl_materialv(st, face, FXL_DIFFUSE, v));
-    fixv(v, m->specular, 4);
-    TRY(fxl_materialv(st, face, FXL_SPECULAR, v));
-    fixv(v, m->emission, 4);
-    TRY(fxl_materialv(st, face, FXL_EMISSION, v));
-    TRY(fxl_materialf(st, face, FXL_SHININESS, scene_fixed(m->shininess)));
+    for (j = 0; j < t->n; j++) {
+        const scene_param *p = &t->row[j];
+        fixv(v, scene_param_cdoubles(m, p), scene_param_count(p));
+        if (p->n == 1)
+            TRY(fxl_materialf(st, face, (fxl_pname)p->pname, v[0]));
+        else
+            TRY(fxl_materialv(st, face, (fxl_pname)p->pname, v));
+    }
     return FXL_OK;
 }
 
 static fxl_status set_light(fxl_state *st, unsigned i, const scene_light *l)
 {
+    const scene_param_table *t = &scene_light_params;
     fxl_fixed v[4];
+    size_t j;
 
-    fixv(v, l->ambient, 4);
-    TRY(fxl_lightv(st, i, FXL_AMBIENT, v));
-    fixv(v, l->diffuse, 4);
-    TRY(fxl_lightv(st, i, FXL_DIFFUSE, v));
-    fixv(v, l->specular, 4);
-    TRY(fxl_lightv(st, i, FXL_SPECULAR, v));
-    fixv(v, l->position, 4);
-    TRY(fxl_lightv(st, i, FXL_POSITION, v));
-    fixv(v, l->spot_direction, 3);
-    TRY(fxl_lightv(st, i, FXL_SPOT_DIRECTION, v));
-    TRY(fxl_lightf(st, i, FXL_SPOT_EXPONENT, scene_fixed(l->spot_exponent)));
-    TRY(fxl_lightf(st, i, FXL_SPOT_CUTOFF, scene_fixed(l->spot_cutoff)));
-    fixv(v, l->attenuation, 3);
-    TRY(fxl_light_attenuation(st, i, v[0], v[1], v[2]));
+    for (j = 0; j < t->n; j++) {
+        const scene_param *p = &t->row[j];
+        fixv(v, scene_param_cdoubles(l, p), scene_param_count(p));
+        if (p->names > 1) /* the attenuation factors: all three at once,
+                             so that no step in between is all zero */
+            TRY(fxl_light_attenuation(st, i, v[0], v[1], v[2]));
+        else if (p->n == 1)
+            TRY(fxl_lightf(st, i, (fxl_pname)p->pname, v[0]));
+        else
+            TRY(fxl_lightv(st, i, (fxl_pname)p->pname, v));
+    }
     TRY(fxl_light_enable(st, i, l->enabled));
+    return FXL_OK;
+}
+
+/* the model: fixed-point rows through fxl_light_modelv, the int rows
+ * (0 or 1 in a scene: FXL_SINGLE_COLOR / FXL_SEPARATE_SPECULAR_COLOR for
+ * color_control) through fxl_light_modeli */
+static fxl_status set_model(fxl_state *st, const scene *sc)
+{
+    const scene_param_table *t = &scene_model_params;
+    fxl_fixed v[4];
+    size_t j;
+
+    for (j = 0; j < t->n; j++) {
+        const scene_param *p = &t->row[j];
+        const double *d = scene_param_cdoubles(sc, p);
+        if (d == NULL) {
+            TRY(fxl_light_modeli(st, (fxl_pname)p->pname, *scene_param_cint(sc, p) ? 1 : 0));
+            continue;
+        }
+        fixv(v, d, scene_param_count(p));
+        TRY(fxl_light_modelv(st, (fxl_pname)p->pname, v));
+    }
     return FXL_OK;
 }
 
 fxl_status scene_to_fxl(const scene *sc, fxl_state *st)
 {
-    fxl_fixed v[4];
     unsigned i;
 
     TRY(fxl_state_init(st));
-
-    fixv(v, sc->model_ambient, 4);
-    TRY(fxl_light_modelv(st, FXL_LIGHT_MODEL_AMBIENT, v));
-    TRY(fxl_light_modeli(st, FXL_LIGHT_MODEL_LOCAL_VIEWER,
-                         sc->local_viewer ? 1 : 0));
-    TRY(fxl_light_modeli(st, FXL_LIGHT_MODEL_TWO_SIDE, sc->two_side ? 1 : 0));
-    TRY(fxl_light_modeli(st, FXL_LIGHT_MODEL_COLOR_CONTROL,
-                         sc->separate_specular ? FXL_SEPARATE_SPECULAR_COLOR
-                                               : FXL_SINGLE_COLOR));
-
+    TRY(set_model(st, sc));
     TRY(set_material(st, FXL_FRONT, &sc->material[0]));
     TRY(set_material(st, FXL_BACK, &sc->material[1]));
 
