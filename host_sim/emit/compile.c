@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "emit/compile.h"
+#include "fixlight/fxl_params.h"
 
 /* The emitter walks a table of each struct's fields (name, offset, element
  * kind, array dimensions), so the output reads like the struct. When the
@@ -72,29 +73,24 @@ static const field prog_fields[] = {
     FLD(fxl_program, cm_base, K_I64, 2, 3, 0),
     SUB(fxl_program, light, fxl_program_light, light_prog_fields, FXL_MAX_LIGHTS),
     END};
+/* The state's lighting fields from the library's table
+ * (fixlight/fxl_params.h), in its order (the fields' order): Q16.16 values,
+ * an array of N * NAMES of them unless there is one; the model's int rows
+ * are uint8_t. */
+#define DIM(N, K) ((N) * (K) == 1 ? 0 : (N) * (K))
+#define KIND_OF(R) ((R) == FXL_PR_BOOL || (R) == FXL_PR_CHOICE ? K_U8 : K_Q16)
+#define LIGHT_FLD(P, GL, W, F, N, K, R, LIM, D, D0) FLD(fxl_light, F, KIND_OF(R), DIM(N, K), 0, 0),
+#define MATERIAL_FLD(P, GL, W, F, N, K, R, LIM, D) FLD(fxl_material, F, KIND_OF(R), DIM(N, K), 0, 0),
+#define MODEL_FLD(P, GL, W, F, N, K, R, LIM, D) FLD(fxl_state, F, KIND_OF(R), DIM(N, K), 0, 0),
 static const field material_fields[] = {
-    FLD(fxl_material, ambient, K_Q16, 4, 0, 0),
-    FLD(fxl_material, diffuse, K_Q16, 4, 0, 0),
-    FLD(fxl_material, specular, K_Q16, 4, 0, 0),
-    FLD(fxl_material, emission, K_Q16, 4, 0, 0),
-    FLD(fxl_material, shininess, K_Q16, 0, 0, 0),
+    FXL_MATERIAL_PARAMS(MATERIAL_FLD)
     END};
 static const field light_fields[] = {
     FLD(fxl_light, enabled, K_U8, 0, 0, 0),
-    FLD(fxl_light, ambient, K_Q16, 4, 0, 0),
-    FLD(fxl_light, diffuse, K_Q16, 4, 0, 0),
-    FLD(fxl_light, specular, K_Q16, 4, 0, 0),
-    FLD(fxl_light, position, K_Q16, 4, 0, 0),
-    FLD(fxl_light, spot_direction, K_Q16, 3, 0, 0),
-    FLD(fxl_light, spot_exponent, K_Q16, 0, 0, 0),
-    FLD(fxl_light, spot_cutoff, K_Q16, 0, 0, 0),
-    FLD(fxl_light, attenuation, K_Q16, 3, 0, 0),
+    FXL_LIGHT_PARAMS(LIGHT_FLD)
     END};
 static const field state_fields[] = {
-    FLD(fxl_state, model_ambient, K_Q16, 4, 0, 0),
-    FLD(fxl_state, local_viewer, K_U8, 0, 0, 0),
-    FLD(fxl_state, two_side, K_U8, 0, 0, 0),
-    FLD(fxl_state, separate_specular, K_U8, 0, 0, 0),
+    FXL_MODEL_PARAMS(MODEL_FLD)
     FLD(fxl_state, color_material, K_U8, 0, 0, 0),
     FLD(fxl_state, color_material_face, K_U8, 0, 0, 0),
     FLD(fxl_state, normalize, K_U8, 0, 0, 0),
