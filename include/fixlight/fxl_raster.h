@@ -30,7 +30,7 @@
  *
  * RAM (all caller-provided), for a frame W x H with bands of B lines:
  *   sizeof(fxl_raster)                         state (120 bytes on Cortex-M)
- *   W * B * (3 for RGB888 | 2 for RGB565)      colour band (FXL_RASTER_BAND_BYTES)
+ *   W * B * FXL_PIXEL_BYTES(format)            colour band (FXL_RASTER_BAND_BYTES)
  *   W * B * 2                                  depth band  (FXL_RASTER_DEPTH_BYTES)
  *   vertex_count * sizeof(fxl_raster_vertex)   per object (40 bytes a vertex)
  *   and 4,712 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
@@ -173,26 +173,33 @@ typedef struct {
     fxl_mat4 projection;      /**< eye -> clip space */
 } fxl_raster_config;
 
-/** A renderer: a configuration and its two band buffers (fxl_raster_init()).
- * Internal layout: read nothing from it. */
-typedef struct {
-    fxl_raster_config cfg; /**< the checked configuration */
-    void *pixels;      /**< colour band, cfg.width * cfg.band_height pixels */
-    uint16_t *depth;   /**< depth band, cfg.width * cfg.band_height */
-    uint32_t bg565;    /**< background as RGB565 */
-    uint8_t bg888[3];  /**< background as RGB888 */
-} fxl_raster;
+/* the renderer's layout (for sizeof only): fxl_raster */
+#include "fxl_raster_private.h"
+
+/** Bytes one pixel of each ::fxl_pixel_format takes in the colour band. */
+/**@{*/
+#define FXL_PIXEL_RGB888_BYTES 3u /* R, G, B */
+#define FXL_PIXEL_RGB565_BYTES 2u /* one uint16_t */
+/**@}*/
+
+/** Bytes a pixel of pixel format `format` (a ::fxl_pixel_format) takes in
+ * the colour band; 0 for a value that is no format (fxl_raster_init()
+ * refuses it). An integer constant expression for a constant `format`.
+ * @param format a ::fxl_pixel_format
+ * @return 3 for RGB888, 2 for RGB565, else 0 */
+#define FXL_PIXEL_BYTES(format)                                            \
+    ((format) == FXL_PIXEL_RGB888   ? FXL_PIXEL_RGB888_BYTES               \
+     : (format) == FXL_PIXEL_RGB565 ? FXL_PIXEL_RGB565_BYTES               \
+                                    : 0u)
 
 /** Bytes of the colour band buffer for a frame `width` wide, bands of
  * `band_height` lines and pixel format `format`.
  * @param width       frame width in pixels
  * @param band_height lines per band
- * @param format      a ::fxl_pixel_format (2 bytes a pixel for RGB565, else 3)
+ * @param format      a ::fxl_pixel_format (FXL_PIXEL_BYTES() a pixel)
  * @return the size as a size_t */
-
 #define FXL_RASTER_BAND_BYTES(width, band_height, format)                  \
-    ((size_t)(width) * (size_t)(band_height) *                             \
-     ((format) == FXL_PIXEL_RGB565 ? 2u : 3u))
+    ((size_t)(width) * (size_t)(band_height) * FXL_PIXEL_BYTES(format))
 /** Bytes of the depth band buffer (16 bits a pixel).
  * @param width       frame width in pixels
  * @param band_height lines per band

@@ -88,17 +88,67 @@ void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
 void fxli_raster_triangle(const fxl_tri_ctx *t, const fxl_svert *a,
                          const fxl_svert *b, const fxl_svert *c);
 
-/* Stores a Q16.16 colour at element i of the band, which is screen pixel
- * (x, y) (for the dither pattern). */
-void fxli_put_pixel(const fxl_raster *r, size_t i, int x, int y, fxl_fixed cr,
-                   fxl_fixed cg, fxl_fixed cb);
-
-/* 4x4 Bayer matrix of the RGB565 dither (fxl_raster_pixel.c): the threshold
- * of pixel (x, y) is (fxli_bayer4[y & 3][x & 3] + 0.5) / 16. */
-extern const uint8_t fxli_bayer4[4][4];
-
 /* Fills the band (rows y0..y1) with the background and the far depth. */
 void fxli_clear_band(const fxl_raster *r, int y0, int y1);
+
+/* Eye position and clip position of mesh vertex i of object o: the vertex
+ * pass's, and recomputed (the same bits) where the work array does not
+ * keep them (fxl_raster_vertex.c). */
+void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
+                   uint32_t i, fxl_vec3 *eye, fxl_fixed clip[4]);
+
+/* The vertex pass of object o (fxl_raster_vertex.c). */
+void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o);
+
+/* Whether the projected (unclipped) triangle a b c faces the viewer with a
+ * nonzero area: the test fxli_raster_triangle culls with. */
+static inline int fxli_front(const fxl_raster_vertex *a,
+                             const fxl_raster_vertex *b,
+                             const fxl_raster_vertex *c)
+{
+    int64_t area = ((int64_t)b->sx - a->sx) * ((int64_t)c->sy - a->sy) -
+                   ((int64_t)b->sy - a->sy) * ((int64_t)c->sx - a->sx);
+
+    return area < 0;
+}
+
+/* Triangle idx of object o in the band c->y0..c->y1, crossing the clip
+ * planes `planes` (0: inside all): clipped, coloured, rasterised
+ * (fxl_raster_prim.c). */
+void fxli_draw_triangle(fxl_tri_ctx *c, const fxl_raster_object *o,
+                        const uint32_t idx[3], unsigned planes);
+
+/* Two 16-bit values in one int32 without an implementation-defined
+ * conversion: (hi - 32768) 2^16 + lo is in [-2^31, 2^31 - 1], and its two's
+ * complement bits are hi ^ 0x8000 : lo. */
+static inline fxl_fixed fxli_pack16(uint16_t lo, uint16_t hi)
+{
+    return ((int32_t)hi - 32768) * 65536 + (int32_t)lo;
+}
+
+static inline void fxli_unpack16(fxl_fixed v, uint16_t *lo, uint16_t *hi)
+{
+    *lo = (uint16_t)((uint32_t)v & 0xffffu);
+    *hi = (uint16_t)(((uint32_t)v >> 16) ^ 0x8000u);
+}
+
+/* Flat and per-pixel shading: the vertex pass keeps a vertex's eye-space
+ * normal (Q16.16) in its work entry's unused colours, col[0][k] and
+ * col[1][k] the halves of component k (fxli_pack16). */
+static inline void fxli_work_set_normal(fxl_raster_vertex *w,
+                                        const fxl_vec3 *n)
+{
+    fxli_unpack16(n->x, &w->col[0][0], &w->col[1][0]);
+    fxli_unpack16(n->y, &w->col[0][1], &w->col[1][1]);
+    fxli_unpack16(n->z, &w->col[0][2], &w->col[1][2]);
+}
+
+static inline void fxli_work_normal(const fxl_raster_vertex *w, fxl_vec3 *n)
+{
+    n->x = fxli_pack16(w->col[0][0], w->col[1][0]);
+    n->y = fxli_pack16(w->col[0][1], w->col[1][1]);
+    n->z = fxli_pack16(w->col[0][2], w->col[1][2]);
+}
 
 /* (u1 2^32 + u0) / v for u1 < v, exactly, with 32-bit divides
  * (fxl_raster_span.c). */

@@ -72,11 +72,6 @@ void fxl_mat4_apply_point(const fxl_mat4 *m, const fxl_vec3 *p,
     out->z = res[2];
 }
 
-static int64_t abs64(int64_t v)
-{
-    return v < 0 ? -v : v;
-}
-
 void fxl_mat4_normal_matrix(const fxl_mat4 *m, fxl_mat4 *out)
 {
     int64_t a[3][3], c[3][3], maxv = 0, det, rowmax = 0;
@@ -86,8 +81,8 @@ void fxl_mat4_normal_matrix(const fxl_mat4 *m, fxl_mat4 *out)
      * only matrices with an entry beyond 256.0 lose low bits here. */
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++)
-            if (abs64(m->m[i][j]) > maxv)
-                maxv = abs64(m->m[i][j]);
+            if (fxli_abs64(m->m[i][j]) > maxv)
+                maxv = fxli_abs64(m->m[i][j]);
     while ((maxv >> sh) >= ((int64_t)1 << 24))
         sh++;
     for (i = 0; i < 3; i++)
@@ -108,8 +103,8 @@ void fxl_mat4_normal_matrix(const fxl_mat4 *m, fxl_mat4 *out)
     maxv = 0;
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++)
-            if (abs64(c[i][j]) > maxv)
-                maxv = abs64(c[i][j]);
+            if (fxli_abs64(c[i][j]) > maxv)
+                maxv = fxli_abs64(c[i][j]);
     fxl_mat4_identity(out);
     for (i = 0; i < 4; i++)
         for (j = 0; j < 4; j++)
@@ -130,7 +125,7 @@ void fxl_mat4_normal_matrix(const fxl_mat4 *m, fxl_mat4 *out)
      * transpose: out[i][j] = C[i][j] is already the transposed inverse
      * (the adjugate is C^T, the inverse transpose is C / det). */
     for (i = 0; i < 3; i++) {
-        int64_t s = abs64(c[i][0]) + abs64(c[i][1]) + abs64(c[i][2]);
+        int64_t s = fxli_abs64(c[i][0]) + fxli_abs64(c[i][1]) + fxli_abs64(c[i][2]);
         if (s > rowmax)
             rowmax = s;
     }

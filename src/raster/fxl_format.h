@@ -1,0 +1,58 @@
+/*
+ * fxl_format.h - the pixel formats of the colour band, one description
+ * each (fxl_format.c's table), each format's code in its own file
+ * (fxl_format_rgb888.c, fxl_format_rgb565.c).
+ *
+ * A format says how many bytes a pixel takes (FXL_PIXEL_BYTES), how a
+ * colour becomes a pixel (pack: the background, once per frame), how a
+ * band is filled with one pixel (fill), how the generic span stores a
+ * pixel (put), and may give a Gouraud span loop of its own (span_gouraud,
+ * chosen once per triangle, so that its inner loop packs inline: no call
+ * per pixel). Adding a format: a value in fxl_pixel_format, its bytes in
+ * FXL_PIXEL_BYTES, a file fxl_format_<name>.c and a row in the table.
+ */
+#ifndef FXL_FORMAT_H
+#define FXL_FORMAT_H
+
+#include "fxl_raster_tri.h"
+
+/* The fxl_pixel_format values are 0 .. FXLI_FORMAT_COUNT - 1. */
+#define FXLI_FORMAT_COUNT 2
+
+typedef struct {
+    unsigned bytes; /* FXL_PIXEL_BYTES(format) */
+    /* A Q16.16 colour (channels clamped to [0, 1]) as the bytes of one
+     * pixel as it lies in the band (the rest of px zero); dither != 0: the
+     * format's ordered dither at screen pixel (x, y), else rounding. */
+    void (*pack)(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither, int x,
+                 int y, uint8_t px[4]);
+    /* n pixels from the band's start set to the packed pixel px. */
+    void (*fill)(void *pixels, size_t n, const uint8_t px[4]);
+    /* Stores a Q16.16 colour at element i of r's band, which is screen
+     * pixel (x, y) (for the dither pattern). */
+    void (*put)(const fxl_raster *r, size_t i, int x, int y, fxl_fixed cr,
+                fxl_fixed cg, fxl_fixed cb);
+    /* Gouraud (not separate specular) rows of a g16 triangle, or 0 (the
+     * generic fxli_draw_span on each line). */
+    fxli_rows_fn rows_gouraud;
+} fxli_format;
+
+/* The description of format f, or 0 when f is not a format. */
+const fxli_format *fxli_format_of(fxl_pixel_format f);
+
+/* Each format's operations (fxl_format_<name>.c). */
+void fxli_rgb888_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
+                      int x, int y, uint8_t px[4]);
+void fxli_rgb888_fill(void *pixels, size_t n, const uint8_t px[4]);
+void fxli_rgb888_put(const fxl_raster *r, size_t i, int x, int y,
+                     fxl_fixed cr, fxl_fixed cg, fxl_fixed cb);
+
+void fxli_rgb565_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
+                      int x, int y, uint8_t px[4]);
+void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4]);
+void fxli_rgb565_put(const fxl_raster *r, size_t i, int x, int y,
+                     fxl_fixed cr, fxl_fixed cg, fxl_fixed cb);
+void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
+                              int py0, int py1);
+
+#endif

@@ -1,0 +1,166 @@
+/*
+ * fxl_format_rgb565.c - the RGB565 pixel format: one uint16_t a pixel,
+ * native byte order, R in bits 15..11, G 10..5, B 4..0; each channel
+ * rounded to nearest or, with dither, by a 4x4 ordered (Bayer) threshold
+ * in screen coordinates. Its Gouraud span loop (the common firmware case)
+ * packs inline.
+ */
+#include "fxl_format.h"
+
+/* The thresholds (Q16, in (0, 1)): rounding (row 0), then the rows of the
+ * 4x4 Bayer matrix B, (B + 0.5) / 16, for dithered screen line y & 3. */
+#define T_(m) ((uint32_t)(m) * 4096u + 2048u)
+static const uint32_t thr565[5][4] = {
+    {32768u, 32768u, 32768u, 32768u},
+    {T_(0), T_(8), T_(2), T_(10)},
+    {T_(12), T_(4), T_(14), T_(6)},
+    {T_(3), T_(11), T_(1), T_(9)},
+    {T_(15), T_(7), T_(13), T_(5)},
+};
+#undef T_
+
+/* The threshold row of screen line y. */
+static const uint32_t *thr_row(int dither, int y)
+{
+    return thr565[dither ? 1 + (y & 3) : 0];
+}
+
+/* The pixel of channels r g b in [0, 2^16] (Q16.16 in [0, 1]) with
+ * threshold th < 2^16: floor(c maxv + th) each, at most maxv. The one
+ * definition of the RGB565 packing. */
+static inline uint16_t pack565(uint32_t r, uint32_t g, uint32_t b,
+                               uint32_t th)
+{
+    return (uint16_t)((((r * 31u + th) >> 16) << 11) |
+                      (((g * 63u + th) >> 16) << 5) | ((b * 31u + th) >> 16));
+}
+
+uint16_t fxl_rgb565(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither, int x,
+                    int y)
+{
+    return pack565((uint32_t)fxli_clamp01(r), (uint32_t)fxli_clamp01(g),
+                   (uint32_t)fxli_clamp01(b), thr_row(dither, y)[x & 3]);
+}
+
+void fxli_rgb565_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
+                      int x, int y, uint8_t px[4])
+{
+    uint16_t v = fxl_rgb565(r, g, b, dither, x, y);
+    const unsigned char *s = (const unsigned char *)&v;
+
+    /* the native byte order the band holds */
+    px[0] = s[0];
+    px[1] = s[1];
+    px[2] = px[3] = 0;
+}
+
+void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4])
+{
+    uint16_t *p = (uint16_t *)pixels, v;
+    unsigned char *d = (unsigned char *)&v;
+    size_t i;
+
+    d[0] = px[0];
+    d[1] = px[1];
+    for (i = 0; i < n; i++)
+        p[i] = v;
+}
+
+void fxli_rgb565_put(const fxl_raster *r, size_t i, int x, int y,
+                     fxl_fixed cr, fxl_fixed cg, fxl_fixed cb)
+{
+    ((uint16_t *)r->pixels)[i] = fxl_rgb565(cr, cg, cb, r->cfg.dither, x, y);
+}
+
+/* A perspective point's colour clamped to [0, 1] (what the packing
+ * needs): the linear steps between two clamped points stay inside. */
+static void clamp3(int32_t *c)
+{
+    int k;
+
+    for (k = 0; k < 3; k++)
+        c[k] = fxli_clamp01(c[k]);
+}
+
+/* The Gouraud span of a g16 triangle: colours from fxli_vary_g at the
+ * start and every FXL_RASTER_SEG pixels, stepped linearly between. Depth
+ * is the generic span's Q30 accumulator kept as Q32, so that its high word
+ * is the depth. */
+static void span_gouraud(const fxl_tri_ctx *c, const fxl_tri *t, int py,
+                         int lo, int hi)
+{
+    const fxl_raster *r = c->r;
+    size_t row = (size_t)(py - c->y0) * (size_t)r->cfg.width;
+    uint16_t *pix = (uint16_t *)r->pixels + row, *dep = r->depth + row;
+    /* edge values at the start and their per-pixel steps */
+    int32_t e1, e2, s1 = -16 * (int32_t)t->e[1].dy,
+                    s2 = -16 * (int32_t)t->e[2].dy, q1, q2;
+    int32_t za = t->v[0]->z, cur[3], end[3];
+    uint64_t zq, dzq = (uint64_t)t->dzq << 2;
+    const uint32_t *thr = thr_row(r->cfg.dither, py);
+    int x = lo;
+
+    fxli_edges_g32(t, lo, py, &e1, &e2);
+    q1 = fxli_weight_g32(t, e1);
+    q2 = fxli_weight_g32(t, e2);
+    /* 0 <= zq < 2^46 (a convex combination: q1 + q2 <= 2^30) */
+    zq = ((uint64_t)((int64_t)za * FXL_Q30 + (int64_t)q1 * (t->v[1]->z - za) +
+                     (int64_t)q2 * (t->v[2]->z - za)))
+         << 2;
+    fxli_vary_g(t, e1, e2, cur);
+    clamp3(cur);
+    for (;;) {
+        int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG, stop;
+        int32_t d0 = 0, d1 = 0, d2 = 0;
+        int32_t cr = cur[0], cg = cur[1], cb = cur[2];
+
+        if (n > 0) {
+            e1 += n * s1;
+            e2 += n * s2;
+            fxli_vary_g(t, e1, e2, end);
+            clamp3(end);
+            if (n == FXL_RASTER_SEG) {
+                d0 = (end[0] - cr) / FXL_RASTER_SEG;
+                d1 = (end[1] - cg) / FXL_RASTER_SEG;
+                d2 = (end[2] - cb) / FXL_RASTER_SEG;
+            } else {
+                d0 = (end[0] - cr) / n;
+                d1 = (end[1] - cg) / n;
+                d2 = (end[2] - cb) / n;
+            }
+        }
+        stop = x + (n > 0 ? n : 1);
+        for (; x < stop; x++) {
+            /* the high word: floor(zq / 2^32) (two's complement), clamped
+             * as in the generic span */
+            uint32_t zh = (uint32_t)(zq >> 32);
+            uint32_t z = zh <= 65535u ? zh : zh >= 0x80000000u ? 0u : 65535u;
+
+            if (z < dep[x]) {
+                /* cr, cg, cb in [0, 2^16] */
+                dep[x] = (uint16_t)z;
+                pix[x] = pack565((uint32_t)cr, (uint32_t)cg, (uint32_t)cb,
+                                 thr[x & 3]);
+            }
+            zq += dzq;
+            cr += d0;
+            cg += d1;
+            cb += d2;
+        }
+        if (n == 0)
+            break;
+        cur[0] = end[0];
+        cur[1] = end[1];
+        cur[2] = end[2];
+    }
+}
+
+void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
+                              int py0, int py1)
+{
+    int py, lo, hi;
+
+    for (py = py0; py <= py1; py++)
+        if (fxli_line_span(t, py, c->r->cfg.width, &lo, &hi))
+            span_gouraud(c, t, py, lo, hi);
+}

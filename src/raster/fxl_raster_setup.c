@@ -1,0 +1,232 @@
+/*
+ * fxl_raster_setup.c - one projected triangle into the band: facing and
+ * culling, the rows it covers, exact edge functions with the top-left
+ * rule, the weights' and the depth's per-pixel steps, the varyings' set-up,
+ * and one span per line, filled by the span loop chosen for the triangle.
+ *
+ * After orienting the triangle so that its doubled area A = E_ab(c) is
+ * positive, a pixel centre is inside when each E >= 0, with E == 0 only on
+ * top or left edges: adjacent triangles evaluate the same integers for
+ * their shared edge with opposite signs, so each pixel centre belongs to
+ * exactly one of them. A line's span is solved from the three inequalities
+ * (fxli_line_span, fxl_raster_tri.h).
+ */
+#include "fxl_format.h"
+
+#define Q30 FXL_Q30
+
+static void edge_setup(fxl_edge *e, const fxl_svert *a, const fxl_svert *b)
+{
+    e->dx = (int64_t)b->x - a->x;
+    e->dy = (int64_t)b->y - a->y;
+    e->ax = a->x;
+    e->ay = a->y;
+    /* inside is E >= 0: a left edge goes up (dy < 0), a top edge is
+     * horizontal going right (dy == 0, dx > 0) */
+    e->bias = (e->dy < 0 || (e->dy == 0 && e->dx > 0)) ? 0 : 1;
+}
+
+/* Orders a b cc so that the area is positive (t->v, t->area, t->back);
+ * returns 0 for a degenerate or culled triangle. */
+static int orient(const fxl_tri_ctx *c, fxl_tri *t, const fxl_svert *a,
+                  const fxl_svert *b, const fxl_svert *cc)
+{
+    t->area = ((int64_t)b->x - a->x) * ((int64_t)cc->y - a->y) -
+              ((int64_t)b->y - a->y) * ((int64_t)cc->x - a->x);
+    if (t->area == 0)
+        return 0; /* degenerate: no pixel centre is strictly inside */
+    /* y grows downwards on screen, so GL's counter-clockwise front face
+     * has a negative area here */
+    t->back = t->area > 0;
+    if (t->back && c->r->cfg.cull)
+        return 0;
+    t->v[0] = a;
+    t->v[1] = t->back ? b : cc;
+    t->v[2] = t->back ? cc : b;
+    if (!t->back)
+        t->area = -t->area;
+    return 1;
+}
+
+/* The band rows *py0..*py1 whose pixel centres the triangle's box covers
+ * (none: *py0 > *py1), and t->g32. */
+static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
+{
+    int64_t ymin = t->v[0]->y, ymax = ymin, xmin = t->v[0]->x, xmax = xmin;
+    int k;
+
+    for (k = 1; k < 3; k++) {
+        ymin = t->v[k]->y < ymin ? t->v[k]->y : ymin;
+        ymax = t->v[k]->y > ymax ? t->v[k]->y : ymax;
+        xmin = t->v[k]->x < xmin ? t->v[k]->x : xmin;
+        xmax = t->v[k]->x > xmax ? t->v[k]->x : xmax;
+    }
+    t->g32 = xmax - xmin < 32768 && ymax - ymin < 32768;
+    /* ceil((ymin - 8) / 16), floor((ymax - 8) / 16) (arithmetic shifts) */
+    *py0 = (int)((ymin - 8 + 15) >> 4);
+    *py1 = (int)((ymax - 8) >> 4);
+    if (*py0 < c->y0)
+        *py0 = c->y0;
+    if (*py1 > c->y1)
+        *py1 = c->y1;
+}
+
+/* The per-pixel step of the weight of edge e: -16 dy / A, |16 dy| < 2^24.
+ * A step beyond 2^32 (a needle) means no two pixels of a line are inside,
+ * so it is never applied; it is capped to keep products in range. */
+static int64_t weight_step(const fxl_tri *t, const fxl_edge *e)
+{
+    int64_t d;
+
+    if (t->area <= (int64_t)0xffffffff) {
+        /* |16 dy| 2^30 / A by one divlu, or capped when the quotient is
+         * 2^32 or more (the same values as fxli_div64 and the cap) */
+        int64_t n = -16 * e->dy;
+        uint64_t u = (uint64_t)(n < 0 ? -n : n) << 30;
+        uint32_t A = (uint32_t)t->area;
+        d = (u >> 32) >= A ? ((int64_t)1 << 32)
+                           : (int64_t)fxli_divlu((uint32_t)(u >> 32),
+                                                 (uint32_t)u, A);
+        if (n < 0)
+            d = -d;
+    } else {
+        d = fxli_div64(-16 * e->dy * Q30, t->area);
+    }
+    return d > ((int64_t)1 << 32)    ? ((int64_t)1 << 32)
+           : d < -((int64_t)1 << 32) ? -((int64_t)1 << 32)
+                                     : d;
+}
+
+/* Edges, the area's scalings, the weights' and the depth's steps. */
+static void weights_setup(fxl_tri *t)
+{
+    int64_t za = t->v[0]->z;
+    int k;
+
+    edge_setup(&t->e[0], t->v[1], t->v[2]);
+    edge_setup(&t->e[1], t->v[2], t->v[0]);
+    edge_setup(&t->e[2], t->v[0], t->v[1]);
+    t->rs = fxli_bitlen64((uint64_t)t->area) - 32;
+    if (t->rs < 0)
+        t->rs = 0;
+    t->area_s = t->area >> t->rs;
+    t->inva = 0;
+    t->es = 0;
+    if (t->g32) {
+        /* area < 2^30 (the box is below 2^15 each way) */
+        t->es = fxli_clz32((uint32_t)t->area) - 2;
+        t->inva = fxli_divlu(0x1fffffffu, 0xffffffffu,
+                             (uint32_t)t->area << t->es);
+    }
+    for (k = 0; k < 2; k++)
+        t->db[k] = weight_step(t, &t->e[k + 1]);
+    t->dzq = t->db[0] * (t->v[1]->z - za) + t->db[1] * (t->v[2]->z - za);
+}
+
+/* Which varyings the spans interpolate (t->off, t->n), whether they are
+ * small, and whether fxli_vary_g can take them (t->g16). */
+static void varyings_setup(const fxl_tri_ctx *c, fxl_tri *t)
+{
+    int nonneg = 1, k, j;
+
+    t->off = 0;
+    t->n = c->nv;
+    t->small = 0;
+    if (c->r->cfg.shading == FXL_SHADE_GOURAUD) {
+        /* the face's colour, or with separate specular the face's primary
+         * and secondary colours (fxl_raster_prim.c chose the face) */
+        t->off = c->separate ? 0 : t->back ? 3 : 0;
+        t->n = c->separate ? 6 : 3;
+        t->small = 1;
+        for (k = 0; k < 3; k++)
+            for (j = 0; j < t->n; j++) {
+                int32_t q = t->v[k]->v[t->off + j];
+                t->small = t->small && q > -65536 && q < 65536;
+                nonneg = nonneg && q >= 0;
+            }
+    }
+    /* fxli_vary_g: colours in 0..65535 (differences below 2^16) */
+    t->g16 = t->small && t->g32 && nonneg &&
+             c->r->cfg.shading == FXL_SHADE_GOURAUD && !c->separate;
+    if (!t->g16)
+        return;
+    for (k = 0; k < 3; k++) {
+        int32_t a0 = t->v[0]->v[t->off + k];
+        t->gc0[k] = a0;
+        t->gd1[k] = t->v[1]->v[t->off + k] - a0;
+        t->gd2[k] = t->v[2]->v[t->off + k] - a0;
+    }
+}
+
+/* The perspective weights rw (t->affine: all 1). */
+static void perspective_setup(fxl_tri *t)
+{
+    int64_t wmin = t->v[0]->w;
+    int k;
+
+    if (t->g16) {
+        /* fxli_vary_g only needs rw_k proportional to 1 / w_k: the
+         * products of the other two w (below 2^62), cut to at most 2^30
+         * together, no divide */
+        uint64_t w0 = (uint64_t)(t->v[0]->w > 0 ? t->v[0]->w : 1),
+                 w1 = (uint64_t)(t->v[1]->w > 0 ? t->v[1]->w : 1),
+                 w2 = (uint64_t)(t->v[2]->w > 0 ? t->v[2]->w : 1);
+        uint64_t p0 = w1 * w2, p1 = w0 * w2, p2 = w0 * w1,
+                 mx = p0 > p1 ? p0 : p1;
+        int sh;
+
+        mx = mx > p2 ? mx : p2;
+        sh = fxli_bitlen64(mx) - 30;
+        if (sh < 0)
+            sh = 0;
+        t->rw[0] = (int64_t)(p0 >> sh);
+        t->rw[1] = (int64_t)(p1 >> sh);
+        t->rw[2] = (int64_t)(p2 >> sh);
+    } else {
+        for (k = 1; k < 3; k++)
+            if (t->v[k]->w < wmin)
+                wmin = t->v[k]->w;
+        for (k = 0; k < 3; k++)
+            t->rw[k] = t->v[k]->w == wmin && wmin > 0
+                           ? Q30
+                           : fxli_div64(wmin * Q30,
+                                        t->v[k]->w > 0 ? t->v[k]->w : 1);
+    }
+    t->affine = t->rw[0] == Q30 && t->rw[1] == Q30 && t->rw[2] == Q30;
+}
+
+/* The generic span on each line py0..py1 of the triangle. */
+static void draw_rows(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
+                      int py1)
+{
+    int py, lo, hi;
+
+    for (py = py0; py <= py1; py++)
+        if (fxli_line_span(t, py, c->r->cfg.width, &lo, &hi))
+            fxli_draw_span(c, t, py, lo, hi);
+}
+
+void fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
+                          const fxl_svert *b, const fxl_svert *cc)
+{
+    fxl_tri t;
+    int py0, py1;
+    fxli_rows_fn rows;
+
+    if (!orient(c, &t, a, b, cc))
+        return;
+    cover_rows(c, &t, &py0, &py1);
+    if (py0 > py1)
+        return;
+    weights_setup(&t);
+    varyings_setup(c, &t);
+    perspective_setup(&t);
+    /* the format's own Gouraud loop where it has one, else the generic
+     * (called directly: `make stack` sees the deepest path, through
+     * fxl_shade; the format's loops through the table are shallower) */
+    rows = t.g16 ? fxli_format_of(c->r->cfg.format)->rows_gouraud : 0;
+    if (rows)
+        rows(c, &t, py0, py1);
+    else
+        draw_rows(c, &t, py0, py1);
+}

@@ -1,0 +1,150 @@
+/*
+ * fxl_raster_vertex.c - the vertex pass, once per object and frame: every
+ * vertex transformed to eye and clip space, classified against the clip
+ * planes and projected; with Gouraud shading lit (fxl_shade_batch), with
+ * flat and per-pixel shading its eye-space normal kept. Results go to the
+ * object's work array, which the band loop reads.
+ */
+#include "fxl_raster_internal.h"
+
+/* Vertices lit per fxl_shade_batch call in the Gouraud vertex pass (stack:
+ * 72 bytes a vertex). */
+#define SHADE_BATCH 8
+
+static uint16_t col16(fxl_fixed c)
+{
+    return (uint16_t)(c < 0 ? 0 : c > 65535 ? 65535 : c);
+}
+
+void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
+                   uint32_t i, fxl_vec3 *eye, fxl_fixed clip[4])
+{
+    fxl_vec4 e4, c4;
+
+    fxl_mat4_apply_point(&o->modelview, &o->mesh->positions[i], eye);
+    e4.x = eye->x;
+    e4.y = eye->y;
+    e4.z = eye->z;
+    e4.w = FXL_ONE;
+    fxl_mat4_apply(&r->cfg.projection, &e4, &c4);
+    clip[0] = c4.x;
+    clip[1] = c4.y;
+    clip[2] = c4.z;
+    clip[3] = c4.w;
+}
+
+/* Gouraud with separate specular: each vertex's primary and secondary
+ * colours, kept apart (GL interpolates them apart and adds them per
+ * fragment). col[0] and col[1] get the front primary and secondary colour;
+ * with separate4 the back ones go to clip[0..2] (after the outcode and the
+ * projection are done with them), batches of 4 so that the four colour
+ * sets fit the vertex pass's two arrays. */
+static void shade_separate(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
+                           uint32_t n, const fxl_vec3 *pos,
+                           const fxl_vec3 *nrm, const fxl_color *vc,
+                           fxl_color *front, fxl_color *back)
+{
+    uint32_t j0, j, h = c->separate4 ? SHADE_BATCH / 2 : SHADE_BATCH;
+
+    for (j0 = 0; j0 < n; j0 += h) {
+        uint32_t k = n - j0 < h ? n - j0 : h;
+        if (c->separate4)
+            fxli_shade_batch_separate(c->prog, k, pos + j0, nrm + j0,
+                                      vc ? vc + j0 : 0, front, front + h,
+                                      back, back + h);
+        else
+            fxli_shade_batch_separate(c->prog, k, pos + j0, nrm + j0,
+                                      vc ? vc + j0 : 0, front, back, 0, 0);
+        for (j = 0; j < k; j++) {
+            fxl_raster_vertex *v = &wk[j0 + j];
+            const fxl_color *fs = c->separate4 ? &front[h + j] : &back[j];
+            v->col[0][0] = col16(front[j].r);
+            v->col[0][1] = col16(front[j].g);
+            v->col[0][2] = col16(front[j].b);
+            v->col[1][0] = col16(fs->r);
+            v->col[1][1] = col16(fs->g);
+            v->col[1][2] = col16(fs->b);
+            if (c->separate4) {
+                const fxl_color *bp = &back[j], *bs = &back[h + j];
+                v->clip[0] = fxli_pack16(col16(bp->r), col16(bp->g));
+                v->clip[1] = fxli_pack16(col16(bp->b), col16(bs->r));
+                v->clip[2] = fxli_pack16(col16(bs->g), col16(bs->b));
+            }
+        }
+    }
+}
+
+/* Gouraud: the n vertices of wk lit at pos with normals nrm. */
+static void shade_gouraud(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
+                          uint32_t n, const fxl_vec3 *pos,
+                          const fxl_vec3 *nrm, const fxl_color *vc)
+{
+    fxl_color front[SHADE_BATCH], back[SHADE_BATCH];
+    uint32_t j;
+
+    if (c->separate) {
+        shade_separate(c, wk, n, pos, nrm, vc, front, back);
+        return;
+    }
+    fxl_shade_batch(c->prog, n, pos, nrm, vc, front, back);
+    for (j = 0; j < n; j++) {
+        fxl_raster_vertex *v = &wk[j];
+        v->col[0][0] = col16(front[j].r);
+        v->col[0][1] = col16(front[j].g);
+        v->col[0][2] = col16(front[j].b);
+        v->col[1][0] = col16(back[j].r);
+        v->col[1][1] = col16(back[j].g);
+        v->col[1][2] = col16(back[j].b);
+    }
+}
+
+/* Clip position, outcode and (inside every plane) screen position of mesh
+ * vertex i into v; its eye position into eye. */
+static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
+                         uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
+{
+    int32_t x, y, z;
+
+    fxli_eye_clip(r, o, i, eye, v->clip);
+    v->out = (uint8_t)fxli_clip_outcode(v->clip);
+    v->pad = 0;
+    v->sx = v->sy = 0;
+    v->sz = 0;
+    if (v->out == 0) {
+        fxli_project(r, v->clip, &x, &y, &z);
+        v->sx = x;
+        v->sy = y;
+        v->sz = (uint16_t)z;
+    }
+}
+
+void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
+{
+    const fxl_raster *r = c->r;
+    const fxl_mesh *m = o->mesh;
+    fxl_raster_vertex *wk = o->work;
+    int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
+    fxl_mat4 normal;
+    uint32_t i, j;
+
+    /* once per object and frame: the band loop reads the normals it
+     * carries from the work array */
+    fxl_mat4_normal_matrix(&o->modelview, &normal);
+    /* a batch at a time: every vertex transformed, classified and
+     * projected, and with Gouraud lit (fxl_shade_batch) from the same eye
+     * positions */
+    for (i = 0; i < m->vertex_count; i += SHADE_BATCH) {
+        fxl_vec3 pos[SHADE_BATCH], nrm[SHADE_BATCH];
+        uint32_t n = m->vertex_count - i < SHADE_BATCH ? m->vertex_count - i
+                                                       : SHADE_BATCH;
+        for (j = 0; j < n; j++) {
+            place_vertex(r, o, i + j, &wk[i + j], &pos[j]);
+            fxl_mat4_apply_point(&normal, &m->normals[i + j], &nrm[j]);
+            if (!gouraud)
+                fxli_work_set_normal(&wk[i + j], &nrm[j]);
+        }
+        if (gouraud)
+            shade_gouraud(c, &wk[i], n, pos, nrm,
+                          m->colors ? &m->colors[i] : 0);
+    }
+}
