@@ -127,7 +127,8 @@ typedef struct {
     uint8_t pad;        /**< padding */
     /** Gouraud: lit front / back colour, 0..65535; with separate specular
      * the front primary / secondary colour (and, for a two-sided program
-     * drawn with cull 0, the back pair packed in clip[0..2]) */
+     * drawn with cull 0, the back pair packed in clip[0..2]); flat and
+     * per-pixel shading: the eye-space normal, split in 16-bit halves */
     uint16_t col[2][3];
 } fxl_raster_vertex;
 
