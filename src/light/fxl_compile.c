@@ -355,6 +355,28 @@ static void fold_light_colours(const fxl_state *st, fxl_program *prog,
     prog->nlights = (uint8_t)kept;
 }
 
+/* ---- step 6: the shading kernel for what the scene has ------------------- */
+/* The most specialised kernel (fxl_program.h) whose conditions the kept
+ * lights meet; each gives the general kernel's bits, only faster. */
+static unsigned choose_kernel(const fxl_program *prog)
+{
+    unsigned i, any_pos = 0, any_spec = 0;
+    if (!(prog->flags & FXL_PG_SIMPLE))
+        return FXL_KERNEL_GENERAL;
+    for (i = 0; i < prog->nlights; i++) {
+        unsigned fl = prog->light[i].flags;
+        if (fl & (FXL_PL_ATT | FXL_PL_SPOT))
+            return FXL_KERNEL_GENERAL; /* att*spot varies per vertex */
+        if (fl & FXL_PL_POSITIONAL)
+            any_pos = 1;
+        if (fl & FXL_PL_TERM(0, 2))
+            any_spec = 1;
+    }
+    if (any_pos || (prog->flags & FXL_PG_LOCAL_VIEWER))
+        return FXL_KERNEL_POINT;
+    return any_spec ? FXL_KERNEL_DIR_SPEC : FXL_KERNEL_DIR;
+}
+
 fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
 {
     /* initialised only to silence gcc's -Wmaybe-uninitialized (a false
@@ -371,6 +393,7 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
     n = compile_lights(st, prog, fl, &maxmag);
     choose_scale(st, prog, maxmag, base, cm_base);
     fold_light_colours(st, prog, fl, n);
+    prog->flags |= (uint16_t)(choose_kernel(prog) << FXL_PG_KERNEL_SHIFT);
     /* last: the mark of this build (fxl_program.h) */
     prog->magic = FXL_PROGRAM_MAGIC;
     return FXL_OK;

@@ -42,6 +42,23 @@
 #define FXL_PG_SIMPLE 0x400u     /* ... and one-sided: shade_simple() */
 #define FXL_PG_UNIT_NORMALS 0x800u /* normals used as given (no GL_NORMALIZE) */
 
+/* fxl_program.flags bits 12..14: the shading kernel fxl_compile chose for
+ * the scene (src/light/fxl_shade.c), an index rather than a function
+ * pointer, so that a program emitted as const data by `host_sim compile`
+ * is valid in any firmware. fxl_shade_batch dispatches on it once per
+ * call. Every kernel computes exactly what the general one does, with the
+ * same roundings in the same order (tests/unit/test_kernels.c): the index
+ * only changes the speed. A program of an older build (bits 0) runs the
+ * general kernel. */
+#define FXL_PG_KERNEL_SHIFT 12
+#define FXL_PG_KERNEL_MASK (7u << FXL_PG_KERNEL_SHIFT)
+#define FXL_PG_KERNEL(flags) (((unsigned)(flags) & FXL_PG_KERNEL_MASK) >> FXL_PG_KERNEL_SHIFT)
+#define FXL_KERNEL_GENERAL 0u  /* any scene */
+#define FXL_KERNEL_DIR 1u      /* FXL_PG_SIMPLE, infinite viewer, directional lights, no specular */
+#define FXL_KERNEL_DIR_SPEC 2u /* ... with specular */
+#define FXL_KERNEL_POINT 3u    /* FXL_PG_SIMPLE, no light with attenuation or spot cone */
+#define FXL_KERNEL_COUNT 4u
+
 /* fxl_program_light.flags */
 #define FXL_PL_POSITIONAL 0x01u
 #define FXL_PL_ATT 0x02u       /* attenuation varies with distance */
@@ -66,11 +83,12 @@
  * fxl_raster_draw; prog not NULL): this build's mark, and the counts that
  * index arrays, so that even a marked program edited by hand cannot make
  * the shading loops read past light[] or write past the accumulator
- * groups. Inline: a few instructions per fxl_shade call. */
+ * groups, nor pick a kernel that does not exist. Inline: a few instructions per fxl_shade call. */
 static inline int fxli_program_ok(const fxl_program *prog)
 {
     return prog->magic == FXL_PROGRAM_MAGIC && prog->nlights <= FXL_MAX_LIGHTS &&
-           prog->ngroups >= 1 && prog->ngroups <= FXL_ACC_COUNT;
+           prog->ngroups >= 1 && prog->ngroups <= FXL_ACC_COUNT &&
+           FXL_PG_KERNEL(prog->flags) < FXL_KERNEL_COUNT;
 }
 
 #endif

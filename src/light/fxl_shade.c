@@ -19,6 +19,7 @@
 #include "../common/fxl_internal.h"
 #include "fxl_program.h"
 #include "../common/fxl_vec.h"
+#include "../common/fxl_pow_inline.h"
 
 /* Accumulator of one light's term: k (Q2.30) times a colour mantissa. With
  * FXL_MUL64 the accumulators keep the full 62-bit products (scale
@@ -219,15 +220,20 @@ static inline int32_t q16_to_q30(fxl_fixed v)
 
 /* The vertex normal as a Q2.30 unit vector: normalised, or (normalisation
  * off) taken as given. */
-static inline void normal_q30(const fxl_program *p, const fxl_vec3 *nrm, int32_t n[3])
+static inline void normal_q30_as(int unit, const fxl_vec3 *nrm, int32_t n[3])
 {
-    if (p->flags & FXL_PG_UNIT_NORMALS) {
+    if (unit) {
         n[0] = q16_to_q30(nrm->x);
         n[1] = q16_to_q30(nrm->y);
         n[2] = q16_to_q30(nrm->z);
     } else {
         fxli_normalize_inline(nrm->x, nrm->y, nrm->z, n, 0);
     }
+}
+
+static inline void normal_q30(const fxl_program *p, const fxl_vec3 *nrm, int32_t n[3])
+{
+    normal_q30_as((p->flags & FXL_PG_UNIT_NORMALS) != 0, nrm, n);
 }
 
 /* The unit vector from vertex v to the eye: -v/|v|. */
@@ -562,8 +568,7 @@ static void shade_vertex(const fxl_program *p, const fxl_vec3 *pos, const fxl_ve
         *back = *front;
 }
 
-/* One vertex, by the lean path when the program allows it (the same choice
- * for fxl_shade and fxl_shade_batch, so both give the same bits). */
+/* One vertex, by the lean path when the program allows it. */
 static inline void light_vertex(const fxl_program *p, const fxl_vec3 *pos,
                                 const fxl_vec3 *nrm, const fxl_color *vc, fxl_color *front,
                                 fxl_color *back)
@@ -576,18 +581,193 @@ static inline void light_vertex(const fxl_program *p, const fxl_vec3 *pos,
     shade_vertex(p, pos, nrm, vc, front, back);
 }
 
+/* ---- the kernels (fxl_program.h, FXL_KERNEL_*) -----------------------------
+ * Each kernel lights a whole batch; fxl_shade_batch has checked the
+ * arguments and picks one per call. The specialised ones are shade_simple()
+ * with what the scene cannot have taken out and the per-light constants
+ * taken out of the vertex loop: the same products and roundings in the same
+ * order, and sums of the same exact 32-bit terms (no partial sum of at most
+ * 25 terms below 2^26 can overflow, so their order does not matter), hence
+ * the same bits. A term whose mantissas are all zero adds fxli_mulhi(k, 0)
+ * = 0, so adding it is the same as skipping it. Each kernel is its own
+ * function: a firmware whose programs are all const data links the ones
+ * they name, plus the dispatch (whose switch calls every kernel, so
+ * --gc-sections keeps them all today; see fxl_shade_batch). */
+
+/* The three 32-bit sums of shade_simple() to Q16.16 colour. */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((always_inline))
+#endif
+static inline void store_simple(int32_t ar, int32_t ag, int32_t ab, int sh, int32_t rnd,
+                                fxl_fixed alpha, fxl_color *out)
+{
+    ar = (ar + rnd) >> sh;
+    ag = (ag + rnd) >> sh;
+    ab = (ab + rnd) >> sh;
+    out->r = ar < 0 ? 0 : ar > FXL_ONE ? FXL_ONE : ar;
+    out->g = ag < 0 ? 0 : ag > FXL_ONE ? FXL_ONE : ag;
+    out->b = ab < 0 ? 0 : ab > FXL_ONE ? FXL_ONE : ab;
+    out->a = alpha;
+}
+
+/* The sums every vertex starts from: base32 plus the ambient term of each
+ * light whose att*spot is 1 everywhere (all lights of the specialised
+ * kernels), fxli_mulhi(1, col) as shade_simple() adds it per vertex. */
+static void simple_start(const fxl_program *p, int32_t s[3])
+{
+    unsigned i, c;
+    for (c = 0; c < 3; c++)
+        s[c] = p->base32[c];
+    for (i = 0; i < p->nlights; i++)
+        for (c = 0; c < 3; c++)
+            s[c] += fxli_mulhi(FXL_Q30_ONE, p->light[i].col[0][0][c]);
+}
+
+/* shade_simple()'s final shift: sh = mant_bits - 18 (> 0 for every
+ * compiled FXL_PG_SIMPLE program; none when it is not, as there) */
+static void simple_shift(const fxl_program *p, int *sh, int32_t *rnd)
+{
+    int s = p->mant_bits - 18;
+    *sh = s > 0 ? s : 0;
+    *rnd = s > 0 ? (int32_t)1 << (s - 1) : 0;
+}
+
+/* Directional lights, infinite viewer, one face: n.L and n.h with the
+ * light's constant direction and half vector. spec: some light has a
+ * specular term (the power, x^s for the program's one s, inline). */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((always_inline))
+#endif
+static inline void dir_kernel(const fxl_program *p, size_t count, const fxl_vec3 *nrm,
+                              fxl_color *front, fxl_color *back, int spec)
+{
+    const fxl_program_light *lt = p->light, *end = p->light + p->nlights;
+    const int unit = (p->flags & FXL_PG_UNIT_NORMALS) != 0;
+    const fxl_fixed shin = p->shininess[0], alpha = p->alpha[0];
+    int32_t s0[3], rnd;
+    int sh;
+    size_t v;
+
+    simple_start(p, s0);
+    simple_shift(p, &sh, &rnd);
+    for (v = 0; v < count; v++) {
+        const fxl_program_light *pl;
+        int32_t n[3], ar = s0[0], ag = s0[1], ab = s0[2];
+        normal_q30_as(unit, &nrm[v], n);
+        for (pl = lt; pl < end; pl++) {
+            int32_t ndl = fxli_dot_unit(n, pl->dir);
+            if (ndl <= 0)
+                continue;
+            ar += fxli_mulhi(ndl, pl->col[0][1][0]);
+            ag += fxli_mulhi(ndl, pl->col[0][1][1]);
+            ab += fxli_mulhi(ndl, pl->col[0][1][2]);
+            if (spec && (pl->flags & FXL_PL_TERM(0, 2))) {
+                int32_t nh = fxli_dot_unit(n, pl->half);
+                int32_t k = shin > 0 ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE;
+                ar += fxli_mulhi(k, pl->col[0][2][0]);
+                ag += fxli_mulhi(k, pl->col[0][2][1]);
+                ab += fxli_mulhi(k, pl->col[0][2][2]);
+            }
+        }
+        store_simple(ar, ag, ab, sh, rnd, alpha, &front[v]);
+        if (back)
+            back[v] = front[v];
+    }
+}
+
+static void kernel_dir(const fxl_program *p, size_t count, const fxl_vec3 *pos,
+                       const fxl_vec3 *nrm, const fxl_color *vc, fxl_color *front,
+                       fxl_color *back)
+{
+    (void)pos;
+    (void)vc;
+    dir_kernel(p, count, nrm, front, back, 0);
+}
+
+static void kernel_dir_spec(const fxl_program *p, size_t count, const fxl_vec3 *pos,
+                            const fxl_vec3 *nrm, const fxl_color *vc, fxl_color *front,
+                            fxl_color *back)
+{
+    (void)pos;
+    (void)vc;
+    dir_kernel(p, count, nrm, front, back, 1);
+}
+
+/* Positional lights without attenuation or spot cone (att*spot = 1), and
+ * directional ones; local or infinite viewer; one face. */
+static void kernel_point(const fxl_program *p, size_t count, const fxl_vec3 *pos,
+                         const fxl_vec3 *nrm, const fxl_color *vc, fxl_color *front,
+                         fxl_color *back)
+{
+    const fxl_program_light *lt = p->light, *end = p->light + p->nlights;
+    const int unit = (p->flags & FXL_PG_UNIT_NORMALS) != 0;
+    const int local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
+    const fxl_fixed shin = p->shininess[0], alpha = p->alpha[0];
+    int32_t s0[3], rnd;
+    int sh;
+    size_t v;
+
+    (void)vc;
+    simple_start(p, s0);
+    simple_shift(p, &sh, &rnd);
+    for (v = 0; v < count; v++) {
+        const fxl_program_light *pl;
+        int32_t n[3], eyev[3], ar = s0[0], ag = s0[1], ab = s0[2];
+        const int32_t *eye = 0;
+        normal_q30_as(unit, &nrm[v], n);
+        if (local) {
+            eye_vector(&pos[v], eyev);
+            eye = eyev;
+        }
+        for (pl = lt; pl < end; pl++) {
+            unsigned fl = pl->flags;
+            const int32_t *lp = pl->dir;
+            int32_t l[3], ndl;
+            if (!(fl & (FXL_PL_TERM(0, 1) | FXL_PL_TERM(0, 2))))
+                continue;
+            if (fl & FXL_PL_POSITIONAL) {
+                int ae;
+                /* no attenuation or cone: returns 1 (Q2.30), ae 0 */
+                (void)positional(pl, &pos[v], l, &ae, 0);
+                lp = l;
+            }
+            ndl = fxli_dot_unit(n, lp);
+            if (ndl <= 0)
+                continue;
+            ar += fxli_mulhi(ndl, pl->col[0][1][0]);
+            ag += fxli_mulhi(ndl, pl->col[0][1][1]);
+            ab += fxli_mulhi(ndl, pl->col[0][1][2]);
+            if (fl & FXL_PL_TERM(0, 2)) {
+                int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
+                                                      : half_dot(n, lp, eye);
+                int32_t k = fxli_pow_q30(nh, shin); /* a call: flash before speed here */
+                ar += fxli_mulhi(k, pl->col[0][2][0]);
+                ag += fxli_mulhi(k, pl->col[0][2][1]);
+                ab += fxli_mulhi(k, pl->col[0][2][2]);
+            }
+        }
+        store_simple(ar, ag, ab, sh, rnd, alpha, &front[v]);
+        if (back)
+            back[v] = front[v];
+    }
+}
+
+/* Any program: shade_simple() where it applies, else shade_vertex(). */
+static void kernel_general(const fxl_program *p, size_t count, const fxl_vec3 *pos,
+                           const fxl_vec3 *nrm, const fxl_color *vc, fxl_color *front,
+                           fxl_color *back)
+{
+    size_t i;
+    for (i = 0; i < count; i++)
+        light_vertex(p, pos ? &pos[i] : 0, &nrm[i], vc ? &vc[i] : 0, &front[i],
+                     back ? &back[i] : 0);
+}
+
 fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
                      const fxl_vec3 *normal, const fxl_color *vcolor,
                      fxl_color *front, fxl_color *back)
 {
-    if (!prog || !normal || !front)
-        return FXL_ERR_NULL;
-    if (!fxli_program_ok(prog))
-        return FXL_ERR_PROGRAM;
-    if (!position && (prog->flags & FXL_PG_NEED_POS))
-        return FXL_ERR_NULL;
-    light_vertex(prog, position, normal, vcolor, front, back);
-    return FXL_OK;
+    return fxl_shade_batch(prog, 1, position, normal, vcolor, front, back);
 }
 
 fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
@@ -595,16 +775,28 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
                            const fxl_color *vcolors, fxl_color *front,
                            fxl_color *back)
 {
-    size_t i;
     if (!prog || !normals || !front)
         return FXL_ERR_NULL;
     if (!fxli_program_ok(prog)) /* once per call, not per vertex */
         return FXL_ERR_PROGRAM;
     if (!positions && (prog->flags & FXL_PG_NEED_POS))
         return FXL_ERR_NULL;
-    for (i = 0; i < count; i++)
-        light_vertex(prog, positions ? &positions[i] : 0, &normals[i],
-                     vcolors ? &vcolors[i] : 0, &front[i], back ? &back[i] : 0);
+    /* direct calls, not a table of pointers: the stack analysis (make
+     * stack) follows them */
+    switch (FXL_PG_KERNEL(prog->flags)) {
+    case FXL_KERNEL_DIR:
+        kernel_dir(prog, count, positions, normals, vcolors, front, back);
+        break;
+    case FXL_KERNEL_DIR_SPEC:
+        kernel_dir_spec(prog, count, positions, normals, vcolors, front, back);
+        break;
+    case FXL_KERNEL_POINT:
+        kernel_point(prog, count, positions, normals, vcolors, front, back);
+        break;
+    default: /* FXL_KERNEL_GENERAL (fxli_program_ok: nothing else) */
+        kernel_general(prog, count, positions, normals, vcolors, front, back);
+        break;
+    }
     return FXL_OK;
 }
 
