@@ -19,7 +19,7 @@ V=$B/figures; mkdir -p "$V"
     for f in "$B"/mcu/bench/*.tab; do
         c=$(basename "$f" .tab)
         case $c in frame) continue ;; esac
-        awk -v c="$c" '{ print "BENCH", c "." $1 "." $2, $3 }' "$f"
+        awk -v c="$c" '{ print "BENCH", c "." $1 "." $2, $3; if (NF >= 4) print "CYCLES", c "." $1 "." $2, $4 }' "$f"
     done
     awk '{ print "FRAME", $2 "." $1 ".total", $3; print "FRAME", $2 "." $1 ".light", $4 }' "$B/mcu/bench/frame.tab"
     awk '{ print "STACK", $2 "." $3, $4 }' "$B/stack/stack.tab"
