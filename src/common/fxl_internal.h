@@ -124,6 +124,20 @@ static inline uint32_t fxli_umulhi(uint32_t a, uint32_t b)
 #endif
 }
 
+/* The exact 64-bit product of two unsigned 32-bit values. Without
+ * FXL_MUL64 it is composed of four 16x16-bit products (no __aeabi_lmul
+ * call on armv6-m, which has no 32x32->64 multiply): the same bits. */
+static inline uint64_t fxli_umul_wide(uint32_t a, uint32_t b)
+{
+#if FXL_MUL64
+    return (uint64_t)a * b;
+#else
+    uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16;
+    uint64_t mid = (uint64_t)(ah * bl) + (al * bh); /* below 2^33 */
+    return ((uint64_t)(ah * bh) << 32) + (mid << 16) + al * bl;
+#endif
+}
+
 /* a * b for two Q2.30 values, Q2.30 result (|a|,|b| <= 2^31). */
 static inline int32_t fxli_mul_q30(int32_t a, int32_t b)
 {
