@@ -6,19 +6,12 @@
 #include <string.h>
 
 #include "scene/render_setup.h"
+#include "util/mat4d.h"
 #include "scene/scene_fxl.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
-
-static void identity(double m[16])
-{
-    int i;
-
-    for (i = 0; i < 16; i++)
-        m[i] = i % 5 == 0 ? 1.0 : 0.0;
-}
 
 static void normalize(double v[3])
 {
@@ -38,21 +31,6 @@ static void cross(const double a[3], const double b[3], double out[3])
     out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-void render_mat_mul(const double a[16], const double b[16], double out[16])
-{
-    double t[16];
-    int i, j, k;
-
-    for (i = 0; i < 4; i++)
-        for (j = 0; j < 4; j++) {
-            double s = 0.0;
-            for (k = 0; k < 4; k++)
-                s += a[4 * i + k] * b[4 * k + j];
-            t[4 * i + j] = s;
-        }
-    memcpy(out, t, sizeof t);
-}
-
 void render_view_matrix(const scene_render *r, double out[16])
 {
     double f[3], s[3], u[3];
@@ -64,7 +42,7 @@ void render_view_matrix(const scene_render *r, double out[16])
     cross(f, r->up, s);
     normalize(s);
     cross(s, f, u);
-    identity(out);
+    mat4d_identity(out);
     for (i = 0; i < 3; i++) {
         out[i] = s[i];
         out[4 + i] = u[i];
@@ -92,7 +70,7 @@ void render_projection_matrix(const scene_render *r, double out[16])
 void render_model_matrix(const scene_render *r, int frame, int frames,
                          double out[16])
 {
-    double rot[16], t[16], a, c, s, x, y, z, k;
+    double rot[16], t[16], a;
     double ax[3];
 
     memcpy(out, r->model, 16 * sizeof *out);
@@ -100,34 +78,19 @@ void render_model_matrix(const scene_render *r, int frame, int frames,
         return;
     memcpy(ax, r->up, sizeof ax);
     normalize(ax);
-    x = ax[0];
-    y = ax[1];
-    z = ax[2];
     a = 2.0 * M_PI * (double)frame / (double)frames;
-    c = cos(a);
-    s = sin(a);
-    k = 1.0 - c;
-    identity(rot);
-    rot[0] = x * x * k + c;
-    rot[1] = x * y * k - z * s;
-    rot[2] = x * z * k + y * s;
-    rot[4] = y * x * k + z * s;
-    rot[5] = y * y * k + c;
-    rot[6] = y * z * k - x * s;
-    rot[8] = z * x * k - y * s;
-    rot[9] = z * y * k + x * s;
-    rot[10] = z * z * k + c;
+    mat4d_rotation(rot, cos(a), sin(a), ax[0], ax[1], ax[2]);
     /* about the target: T(target) R T(-target) M */
-    identity(t);
+    mat4d_identity(t);
     t[3] = -r->target[0];
     t[7] = -r->target[1];
     t[11] = -r->target[2];
-    render_mat_mul(t, out, out);
-    render_mat_mul(rot, out, out);
+    mat4d_mul(t, out, out);
+    mat4d_mul(rot, out, out);
     t[3] = r->target[0];
     t[7] = r->target[1];
     t[11] = r->target[2];
-    render_mat_mul(t, out, out);
+    mat4d_mul(t, out, out);
 }
 
 void render_modelview_matrix(const scene_render *r, int frame, int frames,
@@ -137,7 +100,7 @@ void render_modelview_matrix(const scene_render *r, int frame, int frames,
 
     render_view_matrix(r, v);
     render_model_matrix(r, frame, frames, m);
-    render_mat_mul(v, m, out);
+    mat4d_mul(v, m, out);
 }
 
 void render_mat_fxl(const double m[16], fxl_mat4 *out)

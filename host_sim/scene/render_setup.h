@@ -29,8 +29,6 @@ void render_model_matrix(const scene_render *r, int frame, int frames,
 void render_modelview_matrix(const scene_render *r, int frame, int frames,
                              double out[16]);
 
-/* out = a * b */
-void render_mat_mul(const double a[16], const double b[16], double out[16]);
 
 /* To Q16.16, rounded (entries beyond the range saturate). */
 void render_mat_fxl(const double m[16], fxl_mat4 *out);

@@ -23,6 +23,7 @@
 
 #include "fixlight/fxl_params.h"
 #include "scene/scene_parse.h"
+#include "util/mat4d.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -844,31 +845,6 @@ static int st_choice(ctx *c, char **w, size_t nw, const char *const *names,
     return fail(c->r, "%s '%s' must be %s", w[0], w[1], list);
 }
 
-/* dst = dst * m (row-major 4x4): GL's order, so a later model_* statement
- * is applied to the vertices first, as with glRotate/glTranslate. */
-static void mat_post(double *dst, const double *m)
-{
-    double t[16];
-    int i, j, k;
-
-    for (i = 0; i < 4; i++)
-        for (j = 0; j < 4; j++) {
-            double sum = 0.0;
-            for (k = 0; k < 4; k++)
-                sum += dst[4 * i + k] * m[4 * k + j];
-            t[4 * i + j] = sum;
-        }
-    copy(dst, t, 16);
-}
-
-static void mat_identity(double *m)
-{
-    int i;
-
-    for (i = 0; i < 16; i++)
-        m[i] = i % 5 == 0 ? 1.0 : 0.0;
-}
-
 static const struct {
     const char *word;
     int kind;
@@ -1040,7 +1016,7 @@ static int st_mesh_colors(ctx *c, char **w, size_t nw)
 
 static int st_model_rotate(ctx *c, char **w, size_t nw)
 {
-    double v[4], m[16], len, x, y, z, cs, sn, t;
+    double v[4], m[16], len, x, y, z;
 
     if (nums_exact(c, w, nw, 1, 4, v) < 0)
         return -1;
@@ -1051,21 +1027,9 @@ static int st_model_rotate(ctx *c, char **w, size_t nw)
     x = v[1] / len;
     y = v[2] / len;
     z = v[3] / len;
-    cs = cos(v[0] * M_PI / 180.0);
-    sn = sin(v[0] * M_PI / 180.0);
-    t = 1.0 - cs;
     /* glRotate's matrix */
-    mat_identity(m);
-    m[0] = x * x * t + cs;
-    m[1] = x * y * t - z * sn;
-    m[2] = x * z * t + y * sn;
-    m[4] = y * x * t + z * sn;
-    m[5] = y * y * t + cs;
-    m[6] = y * z * t - x * sn;
-    m[8] = z * x * t - y * sn;
-    m[9] = z * y * t + x * sn;
-    m[10] = z * z * t + cs;
-    mat_post(c->sc->render.model, m);
+    mat4d_rotation(m, cos(v[0] * M_PI / 180.0), sin(v[0] * M_PI / 180.0), x, y, z);
+    mat4d_mul(c->sc->render.model, m, c->sc->render.model);
     return 0;
 }
 
@@ -1075,11 +1039,11 @@ static int st_model_translate(ctx *c, char **w, size_t nw)
 
     if (nums_exact(c, w, nw, 1, 3, v) < 0)
         return -1;
-    mat_identity(m);
+    mat4d_identity(m);
     m[3] = v[0];
     m[7] = v[1];
     m[11] = v[2];
-    mat_post(c->sc->render.model, m);
+    mat4d_mul(c->sc->render.model, m, c->sc->render.model);
     return 0;
 }
 
@@ -1101,11 +1065,11 @@ static int st_model_scale(ctx *c, char **w, size_t nw)
     }
     if (v[0] == 0.0 || v[1] == 0.0 || v[2] == 0.0)
         return fail(c->r, "model_scale: a scale factor of 0 flattens the mesh");
-    mat_identity(m);
+    mat4d_identity(m);
     m[0] = v[0];
     m[5] = v[1];
     m[10] = v[2];
-    mat_post(c->sc->render.model, m);
+    mat4d_mul(c->sc->render.model, m, c->sc->render.model);
     return 0;
 }
 
@@ -1113,7 +1077,7 @@ static int st_model_reset(ctx *c, char **w, size_t nw)
 {
     if (nw != 1)
         return fail(c->r, "'model_reset' takes no argument, got '%s'", w[1]);
-    mat_identity(c->sc->render.model);
+    mat4d_identity(c->sc->render.model);
     return 0;
 }
 

@@ -50,6 +50,7 @@
 #include "io/ppm.h"
 #include "mesh/mesh.h"
 #include "scene/render_setup.h"
+#include "util/mat4d.h"
 #include "scene/scene_parse.h"
 
 /* The budget, in 1/255 (see docs/osmesa-differences.md for the figures it
@@ -180,7 +181,7 @@ static int build_mask(const scene *sc, const host_mesh *hm, mask *mk)
 
     render_projection_matrix(&sc->render, proj);
     render_modelview_matrix(&sc->render, 0, 1, mv);
-    render_mat_mul(proj, mv, pm);
+    mat4d_mul(proj, mv, pm);
     clip = malloc(sizeof *clip * (hm->nv ? hm->nv : 1));
     e = malloc(sizeof *e * 3 * (hm->nt ? hm->nt : 1));
     order = malloc(sizeof *order * (hm->nv ? hm->nv : 1));
