@@ -26,5 +26,14 @@ got=$(python3 tools/mcu/stack.py "$t" | awk '$1 == "api_a" {print $2, $4}')
 [ "$got" = "116 +callback" ] || { echo "FAIL stack.py self-test: api_a gives '$got', want '116 +callback' (16 + 100, and the callback flagged)"; exit 1; }
 echo 'edge: { sourcename: "x.c:c" targetname: "api_a" }' >> "$t/sub/x.ci"
 if python3 tools/mcu/stack.py "$t" >/dev/null 2>&1; then echo "FAIL stack.py self-test: recursion not refused"; exit 1; fi
-echo "ok   stack.py self-test (deepest chain 116 B, callback flagged, recursion refused)"
+echo 'edge: { sourcename: "x.c:c" targetname: "__indirect_call" }' > "$t/sub/y.ci"
+if python3 tools/mcu/stack.py --indirect /dev/null "$t" >/dev/null 2>&1; then echo "FAIL stack.py self-test: an unlisted call through a pointer not refused"; exit 1; fi
+echo "ok   stack.py self-test (deepest chain 116 B, callback flagged, recursion and unlisted pointer calls refused)"
+# every function of the pixel-format table is a listed target of a pointer call
+tab=$(sed -n '/^static const fxli_format formats/,/^};/p' src/raster/fxl_format.c | tail -n +2 | grep -o 'fxli_[a-z0-9_]*' | sort -u)
+[ -n "$tab" ] || { echo "FAIL the pixel-format table of src/raster/fxl_format.c was not found"; exit 1; }
+for f in $tab; do
+    grep -q "[: ]$f\b" tools/mcu/stack_indirect.txt || { echo "FAIL $f (src/raster/fxl_format.c's table) is not in tools/mcu/stack_indirect.txt: make stack would not count it"; exit 1; }
+done
+echo "ok   the $(echo $tab | wc -w) functions of the pixel-format table are in tools/mcu/stack_indirect.txt"
 sh tools/figures/figures.sh "$B" check

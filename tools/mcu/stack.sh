@@ -15,7 +15,7 @@ for b in cortex-m0plus:-Os cortex-m0plus:-O2 cortex-m4:-O2 rv32imac:-O2; do
     c=${b%%:*}; o=${b#*:}; d=$O/$c$o
     make --no-print-directory -s MCU=$c BUILD=$d OPT=$o CFLAGS="-fcallgraph-info=su" lib >/dev/null
     echo "$c $o (bytes of stack below the call; library frames only):"
-    python3 tools/mcu/stack.py --only "$O/public.txt" "$d/lib" > "$O/$c$o.txt"
+    python3 tools/mcu/stack.py --only "$O/public.txt" --indirect tools/mcu/stack_indirect.txt "$d/lib" > "$O/$c$o.txt"
     cat "$O/$c$o.txt"
     awk -v b="$c$o" '{ print "STACK", b, $1, $2 }' "$O/$c$o.txt" >> "$O/stack.tab.new"
     echo
