@@ -8,6 +8,9 @@
 # with newlib's nosys stubs; not run). Each program lights a vertex and
 # draws a frame and exits 0 only on the exact expected result.
 set -u
+# a consumer brings its own flags: none of the calling make's (a sanitized
+# `make test` exports CFLAGS, which would reach cmake and the Makefile)
+unset CFLAGS CXXFLAGS LDFLAGS CPPFLAGS MAKEFLAGS MFLAGS MAKELEVEL
 ROOT=$(pwd)
 O=${FXL_BUILD:-build}/consumers
 case $O in /*) ;; *) O=$ROOT/$O ;; esac

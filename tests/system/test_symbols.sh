@@ -8,7 +8,8 @@ B=${FXL_BUILD:-build}
 lib=$B/libfixlight.a
 [ -f "$lib" ] || { echo "FAIL $lib missing"; exit 1; }
 tmp=$B/symbols; mkdir -p "$tmp"
-nm -g --defined-only "$lib" | awk 'NF == 3 && $2 ~ /[TDRB]/ {print $3}' | sort -u > "$tmp/defined"
+# (a sanitized build adds the sanitizers' own symbols: __odr_asan.NAME etc.)
+nm -g --defined-only "$lib" | awk 'NF == 3 && $2 ~ /[TDRB]/ && $3 !~ /^__(odr_asan|asan|ubsan|tsan|sancov)/ {print $3}' | sort -u > "$tmp/defined"
 # declarations: a name followed by '(' at the start of a declaration line or
 # after a return type (not the ones in comments: those lines start with *)
 grep -hv '^ *\*\|^/\*\*' include/fixlight/*.h | grep -o '\bfxl_[a-z0-9_]*(' | tr -d '(' | sort -u > "$tmp/declared"

@@ -392,7 +392,9 @@ static void raster_edges(void)
                                 fxl_mat4_identity(&cfg.projection);
                                 cfg.projection.m[0][0] = rows[row].proj_xy;
                                 cfg.projection.m[1][1] = rows[row].proj_xy;
-                                cfg.projection.m[3][2] = -rows[row].proj_w;
+                                /* -w, with -INT32_MIN saturated to INT32_MAX */
+                                cfg.projection.m[3][2] =
+                                    rows[row].proj_w == INT32_MIN ? INT32_MAX : -rows[row].proj_w;
                                 cfg.projection.m[3][3] = 0;
                                 fxl_mat4_identity(&obj.modelview);
                                 obj.modelview.m[0][0] = obj.modelview.m[1][1] =
