@@ -2,6 +2,8 @@
  * scene_params.c - see scene_params.h: fixlight/fxl_params.h expanded once
  * for host code.
  */
+#include <string.h>
+
 #include "fixlight/fxl_params.h"
 #include "scene/scene_params.h"
 
@@ -22,6 +24,16 @@ static const scene_param model_rows[] = {FXL_MODEL_PARAMS(MODEL_ROW)};
 const scene_param_table scene_light_params = {light_rows, NROWS(light_rows)};
 const scene_param_table scene_material_params = {material_rows, NROWS(material_rows)};
 const scene_param_table scene_model_params = {model_rows, NROWS(model_rows)};
+
+const scene_param *scene_param_find(const scene_param_table *t, const char *word)
+{
+    size_t j;
+
+    for (j = 0; j < t->n; j++)
+        if (strcmp(t->row[j].word, word) == 0)
+            return &t->row[j];
+    return NULL;
+}
 
 int scene_param_count(const scene_param *p)
 {

@@ -3,8 +3,9 @@
  * host code walks them: for each row, its field in the library's struct
  * (fxl_light, fxl_material, fxl_state) and in the scene's (scene_light,
  * scene_material, scene; same names), how many values, and GL's default.
- * Used by the scene's defaults (scene.c), the scene-to-state conversion
- * (scene_fxl.c) and the tests' state-to-scene conversion and quantiser.
+ * Used by the scene parser (scene_parse.c: statement words, ranges), the
+ * scene's defaults (scene.c), the scene-to-state conversion (scene_fxl.c)
+ * and the tests' state-to-scene conversion, quantiser and OSMesa oracle.
  *
  * A field holds n * names values: fxl_fixed in the library's struct, double
  * in the scene's, except the model's int rows (is_int: local_viewer,
@@ -40,6 +41,8 @@ extern const scene_param_table scene_light_params;    /* FXL_LIGHT_PARAMS */
 extern const scene_param_table scene_material_params; /* FXL_MATERIAL_PARAMS */
 extern const scene_param_table scene_model_params;    /* FXL_MODEL_PARAMS */
 
+/* The row of table t with scene word `word`, or NULL. */
+const scene_param *scene_param_find(const scene_param_table *t, const char *word);
 /* n * names */
 int scene_param_count(const scene_param *p);
 /* the model's int rows (FXL_PR_BOOL, FXL_PR_CHOICE) */

@@ -4,7 +4,9 @@
  * A line is split into words; the first word selects a handler from the
  * `statements` table. The lighting statements pick their parameter from a
  * second table (struct param) that also gives the count of numbers it
- * takes, so adding a statement or a parameter is adding a row.
+ * takes; for `model`, `material` and `light` its rows, their ranges and
+ * fields come from the library's table of parameters
+ * (fixlight/fxl_params.h), so a new lighting parameter is a row there.
  *
  * Range policy: a number with |x| >= 32768 is REJECTED with an error, not
  * saturated: such a value cannot be represented in the library's Q16.16
@@ -22,6 +24,7 @@
 #include <string.h>
 
 #include "fixlight/fxl_params.h"
+#include "scene/scene_params.h"
 #include "scene/scene_parse.h"
 #include "util/mat4d.h"
 
@@ -264,12 +267,14 @@ typedef struct {
 typedef struct call call;
 typedef struct {
     const char *word;
-    int nums; /* numbers it takes (0: nothing may follow) */
+    int nums; /* numbers it takes (0: nothing may follow; -1: words, which
+                 its handler checks) */
     int (*set)(ctx *c, const call *a);
 } param;
 
 struct call {
     const char *what; /* the statement as written up to the parameter */
+    const char *word; /* the parameter word */
     int target;       /* light number, or face bits (1 front, 2 back) */
     char **arg;       /* the words after the parameter, as written */
     int n;
@@ -328,6 +333,7 @@ static int run_param(ctx *c, const char *kind, const param *t, size_t nt,
                     w[nhead], names);
     join_words(what, sizeof what, w, nhead + 1);
     a.what = what;
+    a.word = p->word;
     a.target = target;
     a.arg = w + nhead + 1;
     a.n = (int)(nw - nhead - 1);
@@ -357,104 +363,122 @@ static void copy(double *dst, const double *src, int n)
         dst[i] = src[i];
 }
 
-/* The ranges of the lighting parameters, from the library's table
- * (fixlight/fxl_params.h): the parser refuses what the setters would, with
- * a message naming the range. */
-typedef struct {
-    const char *word;
-    int range, lo, hi, also;
-} range_row;
-#define LIMITS(lo, hi, also) lo, hi, also
-#define RANGE_ROW(P, GL, W, F, N, K, R, LIM, ...) {W, R, LIMITS LIM},
-static const range_row light_ranges[] = {FXL_LIGHT_PARAMS(RANGE_ROW)};
-static const range_row material_ranges[] = {FXL_MATERIAL_PARAMS(RANGE_ROW)};
-static const range_row model_ranges[] = {FXL_MODEL_PARAMS(RANGE_ROW)};
+/* ---- the lighting parameters ------------------------------------------- */
 
-static const range_row *range_of(const range_row *t, size_t nt, const char *word)
-{
-    size_t i;
-    for (i = 0; i < nt; i++)
-        if (strcmp(t[i].word, word) == 0)
-            return &t[i];
-    return NULL; /* not reached: every statement word has a row */
-}
+/* The model, material and light statements take their parameters from the
+ * library's table (fixlight/fxl_params.h, as scene_params.h gives it to
+ * host code): a statement row per table row (its word, how many numbers)
+ * and one handler per table, which checks the values against the row's
+ * range (the parser refuses what the setters would, with a message naming
+ * the range) and stores them in the row's field of the scene. */
 
-/* a->v[0] against row r (FXL_PR_SPAN, FXL_PR_SPAN_OR, FXL_PR_BOOL):
- * 0, or -1 with "WORD VALUE is outside LO..HI[ and not ALSO]" or "WORD
- * VALUE must be 0 or 1" */
-static int check_range(ctx *c, const call *a, const range_row *r)
+/* call.v holds a row's numbers */
+#define NUMS_FIT(P, GL, W, F, N, K, ...) &&(N) * (K) <= 4
+typedef char scene_parse_assert_rows_fit[1 FXL_LIGHT_PARAMS(NUMS_FIT) FXL_MATERIAL_PARAMS(NUMS_FIT)
+                                             FXL_MODEL_PARAMS(NUMS_FIT) ? 1 : -1];
+
+/* a's values against row p's range: 0, or -1 with "WORD VALUE is outside
+ * LO..HI[ and not ALSO]", "WORD VALUE must be 0 or 1", or for factors
+ * (GL's attenuation k0 k1 k2) the first negative one, or all of them when
+ * they are all zero (also when they are once rounded to Q16.16). */
+static int check_row(ctx *c, const call *a, const scene_param *p)
 {
-    double v = a->v[0];
-    switch (r->range) {
-    case FXL_PR_SPAN:
-        if (!(v >= r->lo && v <= r->hi))
-            return fail(c->r, "%s %s is outside %d..%d", r->word, a->arg[0], r->lo, r->hi);
-        return 0;
-    case FXL_PR_SPAN_OR:
-        if (!((v >= r->lo && v <= r->hi) || v == r->also))
-            return fail(c->r, "%s %s is outside %d..%d and not %d", r->word, a->arg[0],
-                        r->lo, r->hi, r->also);
-        return 0;
-    case FXL_PR_BOOL:
-        if (v != 0.0 && v != 1.0)
-            return fail(c->r, "%s %s must be 0 or 1", r->word, a->arg[0]);
-        return 0;
-    default:
+    char all[200];
+    int i, zero = 1, zero_q16 = 1;
+
+    if (p->range == FXL_PR_FACTORS) {
+        for (i = 0; i < a->n; i++) {
+            if (a->v[i] < 0.0)
+                return fail(c->r, "%s factor k%d %s is negative (each factor must be >= 0)",
+                            p->word, i, a->arg[i]);
+            zero &= a->v[i] == 0.0;
+            zero_q16 &= q16_is_zero(a->v[i]);
+        }
+        join_words(all, sizeof all, a->arg, (size_t)a->n);
+        if (zero)
+            return fail(c->r, "%s %s is all zero (at least one factor must be > 0)", p->word,
+                        all);
+        /* The library sees the values rounded to Q16.16, where anything
+         * below 2^-17 is 0; it must not get all factors zero. */
+        if (zero_q16)
+            return fail(c->r,
+                        "%s %s is all zero in Q16.16 (factors below 2^-17 round to 0)",
+                        p->word, all);
         return 0;
     }
+    for (i = 0; i < a->n; i++) {
+        double v = a->v[i];
+        if (p->range == FXL_PR_SPAN && !(v >= p->lo && v <= p->hi))
+            return fail(c->r, "%s %s is outside %d..%d", p->word, a->arg[i], p->lo, p->hi);
+        if (p->range == FXL_PR_SPAN_OR && !((v >= p->lo && v <= p->hi) || v == p->also))
+            return fail(c->r, "%s %s is outside %d..%d and not %d", p->word, a->arg[i], p->lo,
+                        p->hi, p->also);
+        if (p->range == FXL_PR_BOOL && v != 0.0 && v != 1.0)
+            return fail(c->r, "%s %s must be 0 or 1", p->word, a->arg[i]);
+    }
+    return 0;
 }
 
-#define LIGHT_RANGE(word) range_of(light_ranges, NELEM(light_ranges), word)
-#define MATERIAL_RANGE(word) range_of(material_ranges, NELEM(material_ranges), word)
-#define MODEL_RANGE(word) range_of(model_ranges, NELEM(model_ranges), word)
-
-static int flag01(ctx *c, const call *a, const char *name, int *out)
+/* a's checked values into row p's field of the scene struct at base (a
+ * boolean as 0 or 1) */
+static void store_row(void *base, const scene_param *p, const call *a)
 {
-    if (check_range(c, a, MODEL_RANGE(name)) < 0)
-        return -1;
-    *out = a->v[0] != 0.0;
-    return 0;
+    if (scene_param_is_int(p))
+        *scene_param_int(base, p) = a->v[0] != 0.0;
+    else
+        copy(scene_param_doubles(base, p), a->v, scene_param_count(p));
+}
+
+/* The words of the CHOICE rows, for their ints lo and lo + 1: the table
+ * has the ints (FXL_SINGLE_COLOR 0, FXL_SEPARATE_SPECULAR_COLOR 1), the
+ * words are the scene format's. */
+static const struct {
+    const char *row;
+    const char *word[2];
+} choices[] = {
+    {"color_control", {"single", "separate"}},
+};
+
+/* CHOICE row p: one word, stored as its int at base */
+static int choice_row(ctx *c, const call *a, const scene_param *p, void *base)
+{
+    size_t i;
+    int k;
+
+    for (i = 0; i < NELEM(choices); i++) {
+        const char *const *w = choices[i].word;
+        if (strcmp(choices[i].row, p->word) != 0)
+            continue;
+        if (a->n != 1)
+            return fail(c->r, "'%s' needs one word (%s or %s), got %d", a->what, w[0], w[1],
+                        a->n);
+        for (k = 0; k < 2; k++)
+            if (strcmp(a->arg[0], w[k]) == 0) {
+                *scene_param_int(base, p) = p->lo + k;
+                return 0;
+            }
+        return fail(c->r, "%s '%s' must be %s or %s", p->word, a->arg[0], w[0], w[1]);
+    }
+    return fail(c->r, "'%s': the scene parser has no words for it", a->what);
 }
 
 /* ---- model ------------------------------------------------------------- */
 
-static int model_ambient(ctx *c, const call *a)
+static int model_row(ctx *c, const call *a)
 {
-    copy(c->sc->model_ambient, a->v, 4);
+    const scene_param *p = scene_param_find(&scene_model_params, a->word);
+
+    if (p->range == FXL_PR_CHOICE)
+        return choice_row(c, a, p, c->sc);
+    if (check_row(c, a, p) < 0)
+        return -1;
+    store_row(c->sc, p, a);
     return 0;
 }
 
-static int model_local_viewer(ctx *c, const call *a)
-{
-    return flag01(c, a, "local_viewer", &c->sc->local_viewer);
-}
-
-static int model_two_side(ctx *c, const call *a)
-{
-    return flag01(c, a, "two_side", &c->sc->two_side);
-}
-
-static int model_color_control(ctx *c, const call *a)
-{
-    if (a->n != 1)
-        return fail(c->r, "'%s' needs one word (single or separate), got %d",
-                    a->what, a->n);
-    if (strcmp(a->arg[0], "single") == 0)
-        c->sc->separate_specular = 0;
-    else if (strcmp(a->arg[0], "separate") == 0)
-        c->sc->separate_specular = 1;
-    else
-        return fail(c->r, "color_control '%s' must be single or separate",
-                    a->arg[0]);
-    return 0;
-}
-
-static const param model_params[] = {
-    {"ambient", 4, model_ambient},
-    {"local_viewer", 1, model_local_viewer},
-    {"two_side", 1, model_two_side},
-    {"color_control", -1, model_color_control},
-};
+/* a CHOICE row takes a word (nums -1: model_row checks it) */
+#define MODEL_STATEMENT(P, GL, W, F, N, K, R, ...) {W, (R) == FXL_PR_CHOICE ? -1 : (N) * (K), model_row},
+static const param model_params[] = {FXL_MODEL_PARAMS(MODEL_STATEMENT)};
 
 static int st_model(ctx *c, char **w, size_t nw)
 {
@@ -481,73 +505,37 @@ static void side_word(const char *w, int *face, size_t *used)
     }
 }
 
-enum { M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION };
-
-static void set_material_color(ctx *c, const call *a, int which)
+/* the faces in a->target's bits (1 front, 2 back) */
+static int material_row(ctx *c, const call *a)
 {
+    const scene_param *p = scene_param_find(&scene_material_params, a->word);
     int i;
 
-    for (i = 0; i < 2; i++) {
-        scene_material *m = &c->sc->material[i];
-        double *dst = which == M_AMBIENT    ? m->ambient
-                      : which == M_DIFFUSE  ? m->diffuse
-                      : which == M_SPECULAR ? m->specular
-                                            : m->emission;
-        if (a->target & (1 << i))
-            copy(dst, a->v, 4);
-    }
-}
-
-static int mat_ambient(ctx *c, const call *a)
-{
-    set_material_color(c, a, M_AMBIENT);
-    return 0;
-}
-
-static int mat_diffuse(ctx *c, const call *a)
-{
-    set_material_color(c, a, M_DIFFUSE);
-    return 0;
-}
-
-static int mat_specular(ctx *c, const call *a)
-{
-    set_material_color(c, a, M_SPECULAR);
-    return 0;
-}
-
-static int mat_emission(ctx *c, const call *a)
-{
-    set_material_color(c, a, M_EMISSION);
-    return 0;
-}
-
-static int mat_ambient_and_diffuse(ctx *c, const call *a)
-{
-    set_material_color(c, a, M_AMBIENT);
-    set_material_color(c, a, M_DIFFUSE);
-    return 0;
-}
-
-static int mat_shininess(ctx *c, const call *a)
-{
-    int i;
-
-    if (check_range(c, a, MATERIAL_RANGE("shininess")) < 0)
+    if (check_row(c, a, p) < 0)
         return -1;
     for (i = 0; i < 2; i++)
         if (a->target & (1 << i))
-            c->sc->material[i].shininess = a->v[0];
+            store_row(&c->sc->material[i], p, a);
     return 0;
 }
 
+/* not a row: the ambient and the diffuse row at once */
+static int mat_ambient_and_diffuse(ctx *c, const call *a)
+{
+    call row = *a;
+
+    row.word = "ambient";
+    if (material_row(c, &row) < 0)
+        return -1;
+    row.word = "diffuse";
+    return material_row(c, &row);
+}
+
+#define MATERIAL_STATEMENT(P, GL, W, F, N, K, ...) {W, (N) * (K), material_row},
 static const param material_params[] = {
-    {"ambient", 4, mat_ambient},
-    {"diffuse", 4, mat_diffuse},
-    {"specular", 4, mat_specular},
-    {"emission", 4, mat_emission},
+    FXL_MATERIAL_COLOR_PARAMS(MATERIAL_STATEMENT)
     {"ambient_and_diffuse", 4, mat_ambient_and_diffuse},
-    {"shininess", 1, mat_shininess},
+    FXL_MATERIAL_OTHER_PARAMS(MATERIAL_STATEMENT)
 };
 
 static int st_material(ctx *c, char **w, size_t nw)
@@ -623,94 +611,19 @@ static int st_color_material(ctx *c, char **w, size_t nw)
 
 /* ---- light ------------------------------------------------------------- */
 
-static scene_light *light_of(ctx *c, const call *a)
+/* light a->target */
+static int light_row(ctx *c, const call *a)
 {
-    return &c->sc->light[a->target];
-}
+    const scene_param *p = scene_param_find(&scene_light_params, a->word);
 
-static int light_ambient(ctx *c, const call *a)
-{
-    copy(light_of(c, a)->ambient, a->v, 4);
-    return 0;
-}
-
-static int light_diffuse(ctx *c, const call *a)
-{
-    copy(light_of(c, a)->diffuse, a->v, 4);
-    return 0;
-}
-
-static int light_specular(ctx *c, const call *a)
-{
-    copy(light_of(c, a)->specular, a->v, 4);
-    return 0;
-}
-
-static int light_position(ctx *c, const call *a)
-{
-    copy(light_of(c, a)->position, a->v, 4);
-    return 0;
-}
-
-static int light_spot_direction(ctx *c, const call *a)
-{
-    copy(light_of(c, a)->spot_direction, a->v, 3);
-    return 0;
-}
-
-static int light_spot_exponent(ctx *c, const call *a)
-{
-    if (check_range(c, a, LIGHT_RANGE("spot_exponent")) < 0)
+    if (check_row(c, a, p) < 0)
         return -1;
-    light_of(c, a)->spot_exponent = a->v[0];
+    store_row(&c->sc->light[a->target], p, a);
     return 0;
 }
 
-static int light_spot_cutoff(ctx *c, const call *a)
-{
-    if (check_range(c, a, LIGHT_RANGE("spot_cutoff")) < 0)
-        return -1;
-    light_of(c, a)->spot_cutoff = a->v[0];
-    return 0;
-}
-
-static int light_attenuation(ctx *c, const call *a)
-{
-    static const char *const k[3] = {"k0", "k1", "k2"};
-    int i;
-
-    for (i = 0; i < 3; i++)
-        if (a->v[i] < 0.0)
-            return fail(c->r,
-                        "attenuation factor %s %s is negative (each factor "
-                        "must be >= 0)",
-                        k[i], a->arg[i]);
-    if (a->v[0] == 0.0 && a->v[1] == 0.0 && a->v[2] == 0.0)
-        return fail(c->r,
-                    "attenuation %s %s %s is all zero (at least one factor "
-                    "must be > 0)",
-                    a->arg[0], a->arg[1], a->arg[2]);
-    /* The library sees the values rounded to Q16.16, where anything below
-     * 2^-17 is 0; it must not get an all-zero attenuation. */
-    if (q16_is_zero(a->v[0]) && q16_is_zero(a->v[1]) && q16_is_zero(a->v[2]))
-        return fail(c->r,
-                    "attenuation %s %s %s is all zero in Q16.16 (factors "
-                    "below 2^-17 round to 0)",
-                    a->arg[0], a->arg[1], a->arg[2]);
-    copy(light_of(c, a)->attenuation, a->v, 3);
-    return 0;
-}
-
-static const param light_params[] = {
-    {"ambient", 4, light_ambient},
-    {"diffuse", 4, light_diffuse},
-    {"specular", 4, light_specular},
-    {"position", 4, light_position},
-    {"spot_direction", 3, light_spot_direction},
-    {"spot_exponent", 1, light_spot_exponent},
-    {"spot_cutoff", 1, light_spot_cutoff},
-    {"attenuation", 3, light_attenuation},
-};
+#define LIGHT_STATEMENT(P, GL, W, F, N, K, ...) {W, (N) * (K), light_row},
+static const param light_params[] = {FXL_LIGHT_PARAMS(LIGHT_STATEMENT)};
 
 static int st_light(ctx *c, char **w, size_t nw)
 {
@@ -738,27 +651,6 @@ static int st_light(ctx *c, char **w, size_t nw)
 
 /* ---- render statements (docs/render-scene.md) ---------------------------- */
 
-/* w[first .. first + count - 1] as numbers into out; the statement must
- * have exactly first + count words. */
-static int nums_exact(ctx *c, char **w, size_t nw, size_t first, int count,
-                      double *out)
-{
-    char what[200];
-    int i;
-
-    join_words(what, sizeof what, w, first);
-    if (nw != first + (size_t)count)
-        return fail(c->r, "'%s' needs %d number%s, got %lu", what, count,
-                    count == 1 ? "" : "s", (unsigned long)(nw - first));
-    for (i = 0; i < count; i++) {
-        char msg[SCENE_ERR_LEN];
-        if (scene_parse_number(w[first + (size_t)i], &out[i], msg,
-                               sizeof msg) < 0)
-            return fail(c->r, "%s: %s", what, msg);
-    }
-    return 0;
-}
-
 /* A number for an integer argument: as scene_parse_number(), but a finite
  * number beyond the Q16.16 range is returned as it is, so that int_range()
  * names the allowed integers ("image width 100000 is not an integer
@@ -775,9 +667,10 @@ static int int_number(const char *word, double *out, char *msg, size_t len)
     return 0;
 }
 
-/* nums_exact() for integer arguments (int_number) */
-static int ints_exact(ctx *c, char **w, size_t nw, size_t first, int count,
-                      double *out)
+/* w[first .. first + count - 1] as numbers (read by `number`) into out;
+ * the statement must have exactly first + count words. */
+static int words_exact(ctx *c, char **w, size_t nw, size_t first, int count, double *out,
+                       int (*number)(const char *word, double *out, char *msg, size_t len))
 {
     char what[200];
     int i;
@@ -788,10 +681,23 @@ static int ints_exact(ctx *c, char **w, size_t nw, size_t first, int count,
                     count == 1 ? "" : "s", (unsigned long)(nw - first));
     for (i = 0; i < count; i++) {
         char msg[SCENE_ERR_LEN];
-        if (int_number(w[first + (size_t)i], &out[i], msg, sizeof msg) < 0)
+        if (number(w[first + (size_t)i], &out[i], msg, sizeof msg) < 0)
             return fail(c->r, "%s: %s", what, msg);
     }
     return 0;
+}
+
+static int nums_exact(ctx *c, char **w, size_t nw, size_t first, int count,
+                      double *out)
+{
+    return words_exact(c, w, nw, first, count, out, scene_parse_number);
+}
+
+/* nums_exact() for integer arguments (int_number) */
+static int ints_exact(ctx *c, char **w, size_t nw, size_t first, int count,
+                      double *out)
+{
+    return words_exact(c, w, nw, first, count, out, int_number);
 }
 
 /* An integer lo..hi named `name` in messages. */

@@ -9,11 +9,14 @@
  * X(...) per parameter, in the order of the fields of fxl_light,
  * fxl_material and fxl_state. Its users: the setters' range checks and
  * fxl_state_init()'s defaults (src/light/fxl_state.c); host_sim's scene
- * parser (ranges and their messages), its scene-to-state conversion and the
- * `host_sim compile` emitter; the tests' state-to-scene conversion,
- * quantiser and OSMesa oracle. Adding a parameter is a row here, its field
- * in fxl_light.h (and host_sim/scene/scene.h), what it does (fxl_compile,
- * fxl_shade, the double reference) and its documentation.
+ * parser (statement words, number counts, ranges and their messages), its
+ * scene-to-state conversion and the `host_sim compile` emitter; the tests'
+ * state-to-scene conversion, quantiser and OSMesa oracle. Adding a
+ * parameter is a row here, its name in fxl_pname and its field in
+ * fxl_light.h (and host_sim/scene/scene.h), what it does (fxl_compile,
+ * fxl_shade, the double reference), its documentation, and the checks that
+ * write GL's facts out by hand on purpose (tests/unit/test_state.c's
+ * defaults, tests/fuzz/fuzz_light.c's model, the messages in tests/cli).
  *
  * Only what the setters' documentation in fxl_light.h already promises is
  * here; a firmware needs this header only to walk the table (a binding, a
@@ -74,8 +77,14 @@
 
 /** glMaterial: a face's material (fxl_materialv, fxl_materialf; scene
  * statements `material [SIDE] WORD ...`). FXL_AMBIENT_AND_DIFFUSE is not a
- * row: it sets the ambient and diffuse rows at once. */
-#define FXL_MATERIAL_PARAMS(X)                                                           \
+ * row: it sets the ambient and diffuse rows at once. The colours and the
+ * other rows are also apart (FXL_MATERIAL_COLOR_PARAMS,
+ * FXL_MATERIAL_OTHER_PARAMS): the scene format lists the name
+ * ambient_and_diffuse after the colours, before the others. */
+#define FXL_MATERIAL_PARAMS(X) FXL_MATERIAL_COLOR_PARAMS(X) FXL_MATERIAL_OTHER_PARAMS(X)
+
+/** The material's colours: the rows colour material can stand for. */
+#define FXL_MATERIAL_COLOR_PARAMS(X)                                                     \
     X(FXL_AMBIENT, GL_AMBIENT, "ambient", ambient, 4, 1, FXL_PR_ANY, (0, 0, 0),            \
       (0.2, 0.2, 0.2, 1))                                                                  \
     X(FXL_DIFFUSE, GL_DIFFUSE, "diffuse", diffuse, 4, 1, FXL_PR_ANY, (0, 0, 0),            \
@@ -83,7 +92,10 @@
     X(FXL_SPECULAR, GL_SPECULAR, "specular", specular, 4, 1, FXL_PR_ANY, (0, 0, 0),        \
       (0, 0, 0, 1))                                                                        \
     X(FXL_EMISSION, GL_EMISSION, "emission", emission, 4, 1, FXL_PR_ANY, (0, 0, 0),        \
-      (0, 0, 0, 1))                                                                        \
+      (0, 0, 0, 1))
+
+/** The material's rows after its colours. */
+#define FXL_MATERIAL_OTHER_PARAMS(X)                                                     \
     X(FXL_SHININESS, GL_SHININESS, "shininess", shininess, 1, 1, FXL_PR_SPAN,             \
       (0, 128, 0), (0, 0, 0, 0))
 

@@ -1,7 +1,9 @@
 /*
  * osmesa_oracle.c - see osmesa_oracle.h.
  */
+#include "fixlight/fxl_params.h"
 #include "oracle/osmesa_oracle.h"
+#include "scene/scene_params.h"
 #include "util/clamp.h"
 
 #include <stdio.h>
@@ -85,20 +87,74 @@ void osm_shutdown(void)
     osm_pixels = NULL;
 }
 
-static void fv4(float out[4], const double in[4])
+/* The GL enum of each row of the library's table (fixlight/fxl_params.h),
+ * in the table's order, so light_gl[j] is that of scene_light_params.row[j]
+ * (both are expansions of the same table). scene_params.h has the rest of
+ * each row; the GL enums are only here, where GL's headers are. */
+#define GL_OF(P, GL, ...) GL,
+static const GLenum light_gl[] = {FXL_LIGHT_PARAMS(GL_OF)};
+static const GLenum material_gl[] = {FXL_MATERIAL_PARAMS(GL_OF)};
+static const GLenum model_gl[] = {FXL_MODEL_PARAMS(GL_OF)};
+
+/* A row with NAMES > 1 (attenuation) is set by its consecutive GL enums,
+ * one value each (fxl_params.h: GL's enums for them are consecutive). */
+typedef char osm_assert_attenuation_enums[GL_LINEAR_ATTENUATION == GL_CONSTANT_ATTENUATION + 1 &&
+                                                  GL_QUADRATIC_ATTENUATION == GL_CONSTANT_ATTENUATION + 2
+                                              ? 1 : -1];
+
+/* Row p's values (double, as the scene has them) as GL's floats, the rest
+ * of v 0 (a spot direction: x y z 0). */
+static void row_floats(const scene_param *p, const void *base, float v[4])
 {
+    const double *d = scene_param_cdoubles(base, p);
     int k;
-    for (k = 0; k < 4; k++) out[k] = (float)in[k];
+    for (k = 0; k < 4; k++)
+        v[k] = k < scene_param_count(p) ? (float)d[k] : 0.0f;
 }
 
-static void set_material(GLenum face, const scene_material *m)
+/* glMaterialfv / glLightfv and glMaterialf / glLightf */
+typedef void(GLAPIENTRY *set_fv)(GLenum target, GLenum pname, const GLfloat *v);
+typedef void(GLAPIENTRY *set_f)(GLenum target, GLenum pname, GLfloat v);
+
+/* Every row of table t (GL enums gl) of the scene struct at base, for
+ * target (a face, a light): a vector through fv, a scalar through f (one
+ * call per name: enum + k gets v[k]). */
+static void set_rows(const scene_param_table *t, const GLenum *gl, GLenum target,
+                     const void *base, set_fv fv, set_f f)
 {
     float v[4];
-    fv4(v, m->ambient);  glMaterialfv(face, GL_AMBIENT, v);
-    fv4(v, m->diffuse);  glMaterialfv(face, GL_DIFFUSE, v);
-    fv4(v, m->specular); glMaterialfv(face, GL_SPECULAR, v);
-    fv4(v, m->emission); glMaterialfv(face, GL_EMISSION, v);
-    glMaterialf(face, GL_SHININESS, (float)m->shininess);
+    size_t j;
+    int k;
+    for (j = 0; j < t->n; j++) {
+        row_floats(&t->row[j], base, v);
+        if (t->row[j].n > 1)
+            fv(target, gl[j], v);
+        else
+            for (k = 0; k < t->row[j].names; k++)
+                f(target, gl[j] + (GLenum)k, v[k]);
+    }
+}
+
+/* The model: the colour through glLightModelfv, the booleans as 0 or 1,
+ * the colour control's FXL_SINGLE_COLOR / FXL_SEPARATE_SPECULAR_COLOR
+ * (0 / 1, the one CHOICE row) as GL's enums. */
+static void set_model(const scene *sc)
+{
+    const scene_param_table *t = &scene_model_params;
+    float v[4];
+    size_t j;
+    for (j = 0; j < t->n; j++) {
+        const scene_param *p = &t->row[j];
+        const int *i = scene_param_cint(sc, p);
+        if (i == NULL) {
+            row_floats(p, sc, v);
+            glLightModelfv(model_gl[j], v);
+        } else if (p->range == FXL_PR_CHOICE) {
+            glLightModeli(model_gl[j], *i ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
+        } else {
+            glLightModeli(model_gl[j], *i ? 1 : 0);
+        }
+    }
 }
 
 /* The whole lighting state of sc (every value, defaults included, so no
@@ -112,7 +168,6 @@ void osm_set_state(const scene *sc)
     static const GLenum cm_face[] = {
         GL_FRONT_AND_BACK, GL_FRONT, GL_BACK, GL_FRONT_AND_BACK
     };
-    float v[4];
     int i;
 
     glMatrixMode(GL_MODELVIEW);
@@ -128,16 +183,11 @@ void osm_set_state(const scene *sc)
     glFrontFace(GL_CCW);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
-    fv4(v, sc->model_ambient);
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, v);
-    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, sc->local_viewer ? 1 : 0);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, sc->two_side ? 1 : 0);
-    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL,
-                  sc->separate_specular ? GL_SEPARATE_SPECULAR_COLOR
-                                        : GL_SINGLE_COLOR);
-
-    set_material(GL_FRONT, &sc->material[0]);
-    set_material(GL_BACK, &sc->material[1]);
+    set_model(sc);
+    set_rows(&scene_material_params, material_gl, GL_FRONT, &sc->material[0], glMaterialfv,
+             glMaterialf);
+    set_rows(&scene_material_params, material_gl, GL_BACK, &sc->material[1], glMaterialfv,
+             glMaterialf);
 
     for (i = 0; i < 8; i++) {
         const scene_light *l = &sc->light[i];
@@ -146,21 +196,8 @@ void osm_set_state(const scene *sc)
             glDisable(li);
             continue;
         }
-        fv4(v, l->ambient);  glLightfv(li, GL_AMBIENT, v);
-        fv4(v, l->diffuse);  glLightfv(li, GL_DIFFUSE, v);
-        fv4(v, l->specular); glLightfv(li, GL_SPECULAR, v);
         /* modelview is identity: the position is taken as eye space */
-        fv4(v, l->position); glLightfv(li, GL_POSITION, v);
-        v[0] = (float)l->spot_direction[0];
-        v[1] = (float)l->spot_direction[1];
-        v[2] = (float)l->spot_direction[2];
-        v[3] = 0;
-        glLightfv(li, GL_SPOT_DIRECTION, v);
-        glLightf(li, GL_SPOT_EXPONENT, (float)l->spot_exponent);
-        glLightf(li, GL_SPOT_CUTOFF, (float)l->spot_cutoff);
-        glLightf(li, GL_CONSTANT_ATTENUATION, (float)l->attenuation[0]);
-        glLightf(li, GL_LINEAR_ATTENUATION, (float)l->attenuation[1]);
-        glLightf(li, GL_QUADRATIC_ATTENUATION, (float)l->attenuation[2]);
+        set_rows(&scene_light_params, light_gl, li, l, glLightfv, glLightf);
         glEnable(li);
     }
 

@@ -1,6 +1,14 @@
 /*
  * ref_lighting.c - double-precision reference of docs/lighting.md.
  * See ref_lighting.h for the conventions on degenerate inputs.
+ *
+ * It reads the scene's fields by name and does not walk the table of
+ * parameters (fixlight/fxl_params.h), on purpose: it is the yardstick the
+ * library, its table and the scene conversion are measured against, and a
+ * reference that took its facts (which parameters there are, their
+ * fields, counts and defaults) from that table would follow a wrong row
+ * instead of catching it. An independent check cannot take its facts from
+ * what it checks; a new parameter is written into it from the equation.
  */
 #include <math.h>
 #include <stddef.h>

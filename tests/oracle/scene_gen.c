@@ -6,7 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fixlight/fxl_params.h"
 #include "oracle/scene_gen.h"
+#include "scene/scene_params.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -162,37 +164,49 @@ static void q16v(double *v, int n)
         v[i] = gen_q16(v[i]);
 }
 
+/* Row p's values v (on the grid) kept in the row's range
+ * (fixlight/fxl_params.h), so that the library accepts the scene: a value
+ * beyond a limit is put on it (the limits are whole numbers, so on the
+ * grid), all-zero factors get a smallest k0. */
+static void keep_in_range(const scene_param *p, double *v)
+{
+    int i, n = scene_param_count(p), zero = 1;
+
+    for (i = 0; i < n; i++) {
+        int span = p->range == FXL_PR_SPAN || (p->range == FXL_PR_SPAN_OR && v[i] != p->also);
+        if (span && v[i] > p->hi)
+            v[i] = p->hi;
+        if (span && v[i] < p->lo)
+            v[i] = p->lo;
+        zero &= v[i] == 0.0;
+    }
+    if (p->range == FXL_PR_FACTORS && zero)
+        v[0] = 1.0 / 65536.0;
+}
+
+/* every fixed-point row of table t in the scene struct at base onto the
+ * Q16.16 grid and into its range (the model's int rows are left as they
+ * are) */
+static void quantise_rows(const scene_param_table *t, void *base)
+{
+    size_t j;
+    for (j = 0; j < t->n; j++) {
+        double *v = scene_param_doubles(base, &t->row[j]);
+        if (v == NULL)
+            continue;
+        q16v(v, scene_param_count(&t->row[j]));
+        keep_in_range(&t->row[j], v);
+    }
+}
+
 void gen_quantise_scene(scene *sc)
 {
     int i;
-    q16v(sc->model_ambient, 4);
-    for (i = 0; i < 2; i++) {
-        scene_material *m = &sc->material[i];
-        q16v(m->ambient, 4);
-        q16v(m->diffuse, 4);
-        q16v(m->specular, 4);
-        q16v(m->emission, 4);
-        m->shininess = gen_q16(m->shininess);
-    }
-    for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
-        scene_light *l = &sc->light[i];
-        q16v(l->ambient, 4);
-        q16v(l->diffuse, 4);
-        q16v(l->specular, 4);
-        q16v(l->position, 4);
-        q16v(l->spot_direction, 3);
-        l->spot_exponent = gen_q16(l->spot_exponent);
-        l->spot_cutoff = gen_q16(l->spot_cutoff);
-        q16v(l->attenuation, 3);
-        /* keep the scene valid after rounding */
-        if (l->attenuation[0] == 0.0 && l->attenuation[1] == 0.0 &&
-            l->attenuation[2] == 0.0)
-            l->attenuation[0] = 1.0 / 65536.0;
-        if (l->spot_cutoff != 180.0 && l->spot_cutoff > 90.0)
-            l->spot_cutoff = 90.0;
-        if (l->spot_exponent > 128.0)
-            l->spot_exponent = 128.0;
-    }
+    quantise_rows(&scene_model_params, sc);
+    for (i = 0; i < 2; i++)
+        quantise_rows(&scene_material_params, &sc->material[i]);
+    for (i = 0; i < SCENE_MAX_LIGHTS; i++)
+        quantise_rows(&scene_light_params, &sc->light[i]);
 }
 
 void gen_quantise_sample(scene_sample *s)
