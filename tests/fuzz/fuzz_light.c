@@ -197,6 +197,12 @@ static fxl_pname pname_arg(input *in, const fxl_pname *valid, int nvalid)
 }
 
 /* ---- the documented behaviour of every setter (the shadow model) -------- */
+/* Written out by hand from fxl_light.h's documentation (which name sets
+ * which field, the ranges 0..128 and 0..90 or 180, the factors' rule), not
+ * from fixlight/fxl_params.h, on purpose: the setters take their checks
+ * from that table, so a model made from it too would share a wrong row
+ * with them (a range, a count, a name) and never disagree. An independent
+ * check cannot take its facts from what it checks. */
 static int exponent_ok(fxl_fixed v)
 {
     return v >= 0 && v <= FXL_INT(128);
