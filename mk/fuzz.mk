@@ -34,10 +34,12 @@ FUZZ_OPTS    ?= -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=
 
 FUZZ_COMMON := $(LIB_SRC) host_sim/scene/scene.c host_sim/scene/scene_fxl.c
 FUZZ_SRC_parse := tests/fuzz/fuzz_parse.c host_sim/scene/scene_parse.c
-FUZZ_SRC_light := tests/fuzz/fuzz_light.c tests/oracle/fxl_scene.c tests/oracle/ref_lighting.c
+FUZZ_SRC_light := tests/fuzz/fuzz_light.c tests/oracle/fxl_scene.c tests/oracle/ref_lighting.c \
+                  tests/oracle/budget_domain.c
 FUZZ_SRC_obj := tests/fuzz/fuzz_obj.c host_sim/mesh/obj_load.c host_sim/mesh/mesh.c host_sim/scene/scene_parse.c
 FUZZ_SRC_raster := tests/fuzz/fuzz_raster.c
-FUZZ_HDR := $(LIB_HDR) $(HOST_HDR) tests/oracle/fxl_scene.h tests/oracle/ref_lighting.h
+FUZZ_HDR := $(LIB_HDR) $(HOST_HDR) tests/oracle/fxl_scene.h tests/oracle/ref_lighting.h \
+            tests/oracle/budget_domain.h
 
 # Each target is built from its own FUZZ_SRC_TARGET (its harness first) and
 # FUZZ_COMMON; $$(FUZZ_SRC_$$*) is expanded a second time, once the stem is

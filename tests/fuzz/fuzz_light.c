@@ -23,7 +23,8 @@
  *      vcolor NULL is the same as (1,1,1,1), back NULL changes nothing,
  *      position NULL is refused exactly when fxl_program_needs_position();
  *   6. accuracy: where the inputs are in the budget domain
- *      (in_budget_domain() below, documented in docs/fuzzing.md), every
+ *      (in_budget_domain(), tests/oracle/budget_domain.c, documented in
+ *      docs/fuzzing.md), every
  *      channel is within 1/255 of the double reference (tests/oracle/ref_lighting.c)
  *      of the same state, converted by tests/oracle/fxl_scene.c;
  *   7. a program not made by fxl_compile() (zeroed, 0xff-filled, light
@@ -40,6 +41,7 @@
 #include <string.h>
 
 #include "fixlight/fixlight.h"
+#include "oracle/budget_domain.h"
 #include "oracle/fxl_scene.h"
 #include "oracle/ref_lighting.h"
 #include "scene/scene.h"
@@ -48,9 +50,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 /* Budget of check 6: max |fix - ref| per channel, in units of 1/255. */
 #define FZ_BUDGET 1.0
-/* Budget domain: see in_budget_domain(). */
-#define FZ_EDGE_MARGIN 1e-6  /* as tests/oracle/scene_gen.c's EDGE_MARGIN */
-#define FZ_MAGNITUDE 64.0    /* max sum of |terms| per channel */
 #define FZ_MAX_VERTS 16
 
 #define FAIL(...)                                                              \
@@ -551,177 +550,7 @@ static void one_call(input *in, fxl_state *st, fxl_state *model, int step)
              "effect", step, what, status_name(got));
 }
 
-/* ---- the budget domain --------------------------------------------------- */
-static double dot3(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static double norm3(double v[3])
-{
-    double len = sqrt(dot3(v, v));
-    int k;
-    for (k = 0; k < 3; k++)
-        v[k] = len > 0.0 ? v[k] / len : 0.0;
-    return len;
-}
-
-static double amax3(const double v[4])
-{
-    double m = fabs(v[0]);
-    if (fabs(v[1]) > m) m = fabs(v[1]);
-    if (fabs(v[2]) > m) m = fabs(v[2]);
-    return m;
-}
-
-/* 1 when the double reference is a fair yardstick for this vertex, i.e.
- * every condition below holds (else 0 and *why says which failed):
- *   - no positional light's x/w, y/w, z/w reaches the Q16.16 range (the
- *     library documents that it saturates them);
- *   - conditioning: per face, |e_cm| + |a_cm a_cs| + sum over lights of
- *     att (|a_cm a_cl| + |d_cm d_cl| + |s_cm s_cl|) <= FZ_MAGNITUDE (the
- *     largest |channel| of each colour; the vertex colour where colour
- *     material replaces a material colour). Beyond it the cancellation
- *     of large terms makes the comparison meaningless;
- *   - every colour product the compile step folds (material x light
- *     colour, divided by a constant k0) below 32767: beyond it the library
- *     saturates it, as documented (README, number formats);
- *     att must be finite (k0 = 0 at distance 0 is infinite);
- *   - the discontinuities of the equation, as tests/oracle/scene_gen.c keeps its
- *     samples away from them: for every enabled light, with a nonzero
- *     normal, |n.L| >= 1e-6 (f_i), and for a spot |cos to the axis -
- *     cos(cutoff)| >= 1e-6 (the cone edge);
- *   - and one singularity scene_gen never meets by chance but the fuzzer
- *     does: h_i = L + eye of length < 1e-6 (the light exactly behind the
- *     vertex seen from the eye) leaves the half vector's direction
- *     undefined, so (n.h)^s jumps there. */
-static int in_budget_domain(const scene *sc, const double pos[3],
-                            const double nrm[3], const double vc[4],
-                            const char **why)
-{
-    double n[3] = { nrm[0], nrm[1], nrm[2] }, eye[3];
-    double mag[2] = { 0.0, 0.0 };
-    int zero_normal = norm3(n) == 0.0;
-    int i, f;
-
-    if (sc->local_viewer) {
-        eye[0] = -pos[0];
-        eye[1] = -pos[1];
-        eye[2] = -pos[2];
-        norm3(eye);
-    } else {
-        eye[0] = eye[1] = 0.0;
-        eye[2] = 1.0;
-    }
-    for (f = 0; f < 2; f++) {
-        const scene_material *m = &sc->material[f];
-        int cm = sc->color_material != SCENE_CM_NONE &&
-                 ((sc->color_material_face >> f) & 1);
-        double vm = amax3(vc);
-        double ma = cm && (sc->color_material == SCENE_CM_AMBIENT ||
-                           sc->color_material == SCENE_CM_AMBIENT_AND_DIFFUSE)
-                        ? vm : amax3(m->ambient);
-        double md = cm && (sc->color_material == SCENE_CM_DIFFUSE ||
-                           sc->color_material == SCENE_CM_AMBIENT_AND_DIFFUSE)
-                        ? vm : amax3(m->diffuse);
-        double ms = cm && sc->color_material == SCENE_CM_SPECULAR ? vm
-                                                                  : amax3(m->specular);
-        double me = cm && sc->color_material == SCENE_CM_EMISSION ? vm
-                                                                  : amax3(m->emission);
-        mag[f] = me + ma * amax3(sc->model_ambient);
-        for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
-            const scene_light *l = &sc->light[i];
-            double att = 1.0;
-            if (!l->enabled)
-                continue;
-            if (l->position[3] != 0.0) {
-                double v[3], d, den;
-                int k;
-                for (k = 0; k < 3; k++) {
-                    double q = l->position[k] / l->position[3];
-                    if (!(fabs(q) < 32767.0)) {
-                        *why = "light position x/w beyond Q16.16";
-                        return 0;
-                    }
-                    v[k] = q - pos[k];
-                }
-                d = sqrt(dot3(v, v));
-                den = l->attenuation[0] + l->attenuation[1] * d +
-                      l->attenuation[2] * d * d;
-                if (!(den > 0.0)) {
-                    *why = "infinite attenuation";
-                    return 0;
-                }
-                att = 1.0 / den;
-            }
-            mag[f] += att * (ma * amax3(l->ambient) + md * amax3(l->diffuse) +
-                             ms * amax3(l->specular));
-            {
-                /* the library folds each material x light product (the
-                 * light colour alone where the vertex colour stands in for
-                 * the material's), divided by a constant k0, at compile
-                 * time and saturates it at +-32767 (documented) */
-                int cma = cm && (sc->color_material == SCENE_CM_AMBIENT ||
-                                 sc->color_material == SCENE_CM_AMBIENT_AND_DIFFUSE);
-                int cmd = cm && (sc->color_material == SCENE_CM_DIFFUSE ||
-                                 sc->color_material == SCENE_CM_AMBIENT_AND_DIFFUSE);
-                int cms = cm && sc->color_material == SCENE_CM_SPECULAR;
-                double k0 = l->position[3] != 0.0 && l->attenuation[1] == 0.0 &&
-                                    l->attenuation[2] == 0.0
-                                ? l->attenuation[0] : 1.0;
-                double pa = (cma ? 1.0 : amax3(m->ambient)) * amax3(l->ambient) / k0;
-                double pd = (cmd ? 1.0 : amax3(m->diffuse)) * amax3(l->diffuse) / k0;
-                double ps = (cms ? 1.0 : amax3(m->specular)) * amax3(l->specular) / k0;
-                if (!(pa < 32767.0 && pd < 32767.0 && ps < 32767.0)) {
-                    *why = "a colour product beyond +-32767 (saturates, documented)";
-                    return 0;
-                }
-            }
-        }
-        if (!(mag[f] <= FZ_MAGNITUDE)) {
-            *why = "sum of |terms| beyond FZ_MAGNITUDE";
-            return 0;
-        }
-    }
-    for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
-        const scene_light *l = &sc->light[i];
-        double L[3], h[3];
-        int k;
-        if (!l->enabled)
-            continue;
-        if (l->position[3] == 0.0) {
-            for (k = 0; k < 3; k++)
-                L[k] = l->position[k];
-        } else {
-            for (k = 0; k < 3; k++)
-                L[k] = l->position[k] / l->position[3] - pos[k];
-        }
-        if (norm3(L) == 0.0)
-            continue; /* L = 0: no edge */
-        if (!zero_normal && fabs(dot3(n, L)) < FZ_EDGE_MARGIN) {
-            *why = "n.L within 1e-6 of 0";
-            return 0;
-        }
-        if (l->spot_cutoff != 180.0) {
-            double s[3] = { l->spot_direction[0], l->spot_direction[1],
-                            l->spot_direction[2] };
-            double c;
-            norm3(s);
-            c = -dot3(L, s);
-            if (fabs(c - ref_cos_deg(l->spot_cutoff)) < FZ_EDGE_MARGIN) {
-                *why = "spot cone edge within 1e-6";
-                return 0;
-            }
-        }
-        for (k = 0; k < 3; k++)
-            h[k] = L[k] + eye[k];
-        if (!zero_normal && sqrt(dot3(h, h)) < FZ_EDGE_MARGIN) {
-            *why = "half vector of length < 1e-6";
-            return 0;
-        }
-    }
-    return 1;
-}
+/* ---- the budget domain: tests/oracle/budget_domain.c ---------------------- */
 
 /* ---- lighting and the checks on the outputs ----------------------------- */
 static void __attribute__((noinline)) scrub_stack(uint8_t pattern)

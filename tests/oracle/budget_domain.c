@@ -1,0 +1,159 @@
+/*
+ * budget_domain.c - the inputs where the double reference is a fair
+ * yardstick for the 1/255 accuracy budget (see budget_domain.h). Shared by
+ * tests/fuzz/fuzz_light.c and tests/oracle/worst_search.c. Host code only.
+ */
+#include <math.h>
+
+#include "oracle/budget_domain.h"
+#include "oracle/ref_lighting.h"
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static double norm3(double v[3])
+{
+    double len = sqrt(dot3(v, v));
+    int k;
+    for (k = 0; k < 3; k++)
+        v[k] = len > 0.0 ? v[k] / len : 0.0;
+    return len;
+}
+
+static double amax3(const double v[4])
+{
+    double m = fabs(v[0]);
+    if (fabs(v[1]) > m) m = fabs(v[1]);
+    if (fabs(v[2]) > m) m = fabs(v[2]);
+    return m;
+}
+
+int in_budget_domain(const scene *sc, const double pos[3],
+                            const double nrm[3], const double vc[4],
+                            const char **why)
+{
+    double n[3] = { nrm[0], nrm[1], nrm[2] }, eye[3];
+    double mag[2] = { 0.0, 0.0 };
+    int zero_normal = norm3(n) == 0.0;
+    int i, f;
+
+    if (sc->local_viewer) {
+        eye[0] = -pos[0];
+        eye[1] = -pos[1];
+        eye[2] = -pos[2];
+        norm3(eye);
+    } else {
+        eye[0] = eye[1] = 0.0;
+        eye[2] = 1.0;
+    }
+    for (f = 0; f < 2; f++) {
+        const scene_material *m = &sc->material[f];
+        int cm = sc->color_material != SCENE_CM_NONE &&
+                 ((sc->color_material_face >> f) & 1);
+        double vm = amax3(vc);
+        double ma = cm && (sc->color_material == SCENE_CM_AMBIENT ||
+                           sc->color_material == SCENE_CM_AMBIENT_AND_DIFFUSE)
+                        ? vm : amax3(m->ambient);
+        double md = cm && (sc->color_material == SCENE_CM_DIFFUSE ||
+                           sc->color_material == SCENE_CM_AMBIENT_AND_DIFFUSE)
+                        ? vm : amax3(m->diffuse);
+        double ms = cm && sc->color_material == SCENE_CM_SPECULAR ? vm
+                                                                  : amax3(m->specular);
+        double me = cm && sc->color_material == SCENE_CM_EMISSION ? vm
+                                                                  : amax3(m->emission);
+        mag[f] = me + ma * amax3(sc->model_ambient);
+        for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
+            const scene_light *l = &sc->light[i];
+            double att = 1.0;
+            if (!l->enabled)
+                continue;
+            if (l->position[3] != 0.0) {
+                double v[3], d, den;
+                int k;
+                for (k = 0; k < 3; k++) {
+                    double q = l->position[k] / l->position[3];
+                    if (!(fabs(q) < 32767.0)) {
+                        *why = "light position x/w beyond Q16.16";
+                        return 0;
+                    }
+                    v[k] = q - pos[k];
+                }
+                d = sqrt(dot3(v, v));
+                den = l->attenuation[0] + l->attenuation[1] * d +
+                      l->attenuation[2] * d * d;
+                if (!(den > 0.0)) {
+                    *why = "infinite attenuation";
+                    return 0;
+                }
+                att = 1.0 / den;
+            }
+            mag[f] += att * (ma * amax3(l->ambient) + md * amax3(l->diffuse) +
+                             ms * amax3(l->specular));
+            {
+                /* the library folds each material x light product (the
+                 * light colour alone where the vertex colour stands in for
+                 * the material's), divided by a constant k0, at compile
+                 * time and saturates it at +-32767 (documented) */
+                int cma = cm && (sc->color_material == SCENE_CM_AMBIENT ||
+                                 sc->color_material == SCENE_CM_AMBIENT_AND_DIFFUSE);
+                int cmd = cm && (sc->color_material == SCENE_CM_DIFFUSE ||
+                                 sc->color_material == SCENE_CM_AMBIENT_AND_DIFFUSE);
+                int cms = cm && sc->color_material == SCENE_CM_SPECULAR;
+                double k0 = l->position[3] != 0.0 && l->attenuation[1] == 0.0 &&
+                                    l->attenuation[2] == 0.0
+                                ? l->attenuation[0] : 1.0;
+                double pa = (cma ? 1.0 : amax3(m->ambient)) * amax3(l->ambient) / k0;
+                double pd = (cmd ? 1.0 : amax3(m->diffuse)) * amax3(l->diffuse) / k0;
+                double ps = (cms ? 1.0 : amax3(m->specular)) * amax3(l->specular) / k0;
+                if (!(pa < 32767.0 && pd < 32767.0 && ps < 32767.0)) {
+                    *why = "a colour product beyond +-32767 (saturates, documented)";
+                    return 0;
+                }
+            }
+        }
+        if (!(mag[f] <= BUDGET_MAGNITUDE)) {
+            *why = "sum of |terms| beyond BUDGET_MAGNITUDE";
+            return 0;
+        }
+    }
+    for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
+        const scene_light *l = &sc->light[i];
+        double L[3], h[3];
+        int k;
+        if (!l->enabled)
+            continue;
+        if (l->position[3] == 0.0) {
+            for (k = 0; k < 3; k++)
+                L[k] = l->position[k];
+        } else {
+            for (k = 0; k < 3; k++)
+                L[k] = l->position[k] / l->position[3] - pos[k];
+        }
+        if (norm3(L) == 0.0)
+            continue; /* L = 0: no edge */
+        if (!zero_normal && fabs(dot3(n, L)) < BUDGET_EDGE_MARGIN) {
+            *why = "n.L within 1e-6 of 0";
+            return 0;
+        }
+        if (l->spot_cutoff != 180.0) {
+            double s[3] = { l->spot_direction[0], l->spot_direction[1],
+                            l->spot_direction[2] };
+            double c;
+            norm3(s);
+            c = -dot3(L, s);
+            if (fabs(c - ref_cos_deg(l->spot_cutoff)) < BUDGET_EDGE_MARGIN) {
+                *why = "spot cone edge within 1e-6";
+                return 0;
+            }
+        }
+        for (k = 0; k < 3; k++)
+            h[k] = L[k] + eye[k];
+        if (!zero_normal && sqrt(dot3(h, h)) < BUDGET_EDGE_MARGIN) {
+            *why = "half vector of length < 1e-6";
+            return 0;
+        }
+    }
+    return 1;
+}

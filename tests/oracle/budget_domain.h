@@ -1,0 +1,44 @@
+/*
+ * budget_domain.h - the budget domain of the accuracy checks: the inputs
+ * (a scene and one vertex) on which fixlight must stay within 1/255 of the
+ * double reference (tests/oracle/ref_lighting.c). Documented in
+ * docs/fuzzing.md (fuzz_light); used by tests/fuzz/fuzz_light.c and the
+ * worst-case search tests/oracle/worst_search.c. Host code only.
+ */
+#ifndef TESTS_BUDGET_DOMAIN_H
+#define TESTS_BUDGET_DOMAIN_H
+
+#include "scene/scene.h"
+
+/* as tests/oracle/scene_gen.c's EDGE_MARGIN: distance (in cosine, or in
+ * the half vector's length) kept from the equation's discontinuities */
+#define BUDGET_EDGE_MARGIN 1e-6
+/* max sum of |terms| per face and channel */
+#define BUDGET_MAGNITUDE 64.0
+
+/* 1 when the double reference is a fair yardstick for this vertex, i.e.
+ * every condition below holds (else 0 and *why says which failed):
+ *   - no positional light's x/w, y/w, z/w reaches the Q16.16 range (the
+ *     library documents that it saturates them);
+ *   - conditioning: per face, |e_cm| + |a_cm a_cs| + sum over lights of
+ *     att (|a_cm a_cl| + |d_cm d_cl| + |s_cm s_cl|) <= BUDGET_MAGNITUDE (the
+ *     largest |channel| of each colour; the vertex colour where colour
+ *     material replaces a material colour). Beyond it the cancellation
+ *     of large terms makes the comparison meaningless;
+ *   - every colour product the compile step folds (material x light
+ *     colour, divided by a constant k0) below 32767: beyond it the library
+ *     saturates it, as documented (README, number formats);
+ *     att must be finite (k0 = 0 at distance 0 is infinite);
+ *   - the discontinuities of the equation, as tests/oracle/scene_gen.c keeps its
+ *     samples away from them: for every enabled light, with a nonzero
+ *     normal, |n.L| >= 1e-6 (f_i), and for a spot |cos to the axis -
+ *     cos(cutoff)| >= 1e-6 (the cone edge);
+ *   - and one singularity scene_gen never meets by chance but the fuzzer
+ *     does: h_i = L + eye of length < 1e-6 (the light exactly behind the
+ *     vertex seen from the eye) leaves the half vector's direction
+ *     undefined, so (n.h)^s jumps there. */
+int in_budget_domain(const scene *sc, const double pos[3],
+                     const double nrm[3], const double vc[4],
+                     const char **why);
+
+#endif
