@@ -363,6 +363,72 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
                            const fxl_color *vcolors, fxl_color *front,
                            fxl_color *back);
 
+/* ---- paying only for the kernels a firmware uses ------------------------ */
+/* fxl_compile() picks, from what the scene has, one of five shading
+ * kernels and records it in the program; fxl_shade_batch() dispatches to
+ * it, so it (and fxl_shade()) links all five. A firmware whose programs are
+ * all const data from `host_sim compile` can link only the kernels they
+ * name instead: `host_sim compile` writes, next to NAME_program,
+ *
+ *     const fxl_shade_batch_fn NAME_shade_batch = fxl_shade_batch_<kernel>;
+ *
+ * and the firmware calls NAME_shade_batch(&NAME_program, ...) where it
+ * would call fxl_shade_batch(&NAME_program, ...). Built with
+ * -ffunction-sections -fdata-sections and linked with -Wl,--gc-sections,
+ * the image then holds that kernel and what it calls, not the others (nor
+ * fxl_compile or the state setters, if it calls neither). Each entry takes
+ * fxl_shade_batch()'s arguments, makes its checks, and gives its bits; it
+ * also refuses (#FXL_ERR_PROGRAM) a program that names another kernel,
+ * except fxl_shade_batch_general(), which lights any program (the general
+ * kernel computes what every specialised one does, only slower). The
+ * kernels:
+ *   general   any scene (two-sided, colour material, separate specular, ...)
+ *   dir       one-sided, directional lights, infinite viewer, no specular
+ *   dir_spec  ... with specular
+ *   point     one-sided, no light with attenuation or a spot cone
+ *   att_spot  one-sided, some light with attenuation or a spot cone
+ * (one-sided also means colour products below 64, no colour material and
+ * no separate specular; other scenes get the general kernel.) */
+
+/** The type of fxl_shade_batch() and of each kernel's entry. */
+typedef fxl_status (*fxl_shade_batch_fn)(const fxl_program *prog, size_t count,
+                                         const fxl_vec3 *positions,
+                                         const fxl_vec3 *normals,
+                                         const fxl_color *vcolors, fxl_color *front,
+                                         fxl_color *back);
+
+/** fxl_shade_batch() through the general kernel only: any program. */
+fxl_status fxl_shade_batch_general(const fxl_program *prog, size_t count,
+                                   const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                   const fxl_color *vcolors, fxl_color *front,
+                                   fxl_color *back);
+/** fxl_shade_batch() for a program whose kernel is `dir` (else #FXL_ERR_PROGRAM). */
+fxl_status fxl_shade_batch_dir(const fxl_program *prog, size_t count,
+                               const fxl_vec3 *positions, const fxl_vec3 *normals,
+                               const fxl_color *vcolors, fxl_color *front, fxl_color *back);
+/** fxl_shade_batch() for a program whose kernel is `dir_spec` (else #FXL_ERR_PROGRAM). */
+fxl_status fxl_shade_batch_dir_spec(const fxl_program *prog, size_t count,
+                                    const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                    const fxl_color *vcolors, fxl_color *front,
+                                    fxl_color *back);
+/** fxl_shade_batch() for a program whose kernel is `point` (else #FXL_ERR_PROGRAM). */
+fxl_status fxl_shade_batch_point(const fxl_program *prog, size_t count,
+                                 const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                 const fxl_color *vcolors, fxl_color *front, fxl_color *back);
+/** fxl_shade_batch() for a program whose kernel is `att_spot` (else #FXL_ERR_PROGRAM). */
+fxl_status fxl_shade_batch_att_spot(const fxl_program *prog, size_t count,
+                                    const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                    const fxl_color *vcolors, fxl_color *front,
+                                    fxl_color *back);
+
+/** The name of the kernel fxl_compile() recorded in prog ("general",
+ * "dir", "dir_spec", "point", "att_spot": fxl_shade_batch_<name> lights
+ * it), or NULL (prog NULL, or naming no kernel of this version). The mark
+ * is not checked (a program of another build configuration is named too).
+ * For `host_sim compile` and tools; a firmware that does not call it does
+ * not link it. */
+const char *fxl_program_kernel_name(const fxl_program *prog);
+
 #ifdef __cplusplus
 }
 #endif

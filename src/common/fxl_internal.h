@@ -88,6 +88,18 @@ static inline int64_t fxli_rshift_round64(int64_t v, int s)
     return v >> s;
 }
 
+/* Inlining that the build's -O level must not undo: FXLI_ALWAYS_INLINE
+ * for small helpers whose pointer arguments must stay registers,
+ * FXLI_NOINLINE for a function that must stay its own (its own section
+ * with -ffunction-sections, or its own registers). */
+#if defined(__GNUC__) || defined(__clang__)
+#define FXLI_ALWAYS_INLINE inline __attribute__((always_inline))
+#define FXLI_NOINLINE __attribute__((noinline))
+#else
+#define FXLI_ALWAYS_INLINE inline
+#define FXLI_NOINLINE
+#endif
+
 /* Hides what the compiler knows of a value's range. GCC, knowing a factor
  * is non-negative, widens it as unsigned and then turns a signed 32x32->64
  * product (one SMULL) into three multiplies; this keeps it one. No effect

@@ -12,15 +12,7 @@ uint32_t fxli_rsqrt_norm(uint32_t t)
 
 uint32_t fxli_recip_norm(uint32_t m)
 {
-    /* m / 2^31 in [1, 2): steps of 1/32 = 2^26 in m. */
-    uint32_t y = fxli_interp_q31(fxli_recip_table, (m >> 26) - 32, m & 0x3ffffffu, 26);
-    /* One Newton step y' = y (2 - m y): error 1.2e-4 -> 1.5e-8. m y / 2^31
-     * lies in (2^30, 2^32) (m >= 2^31, y > 2^30), so 2 - m y fits 32 bits
-     * and both products are 32x32 -> 64 (exact, fxli_umul_wide). */
-    uint64_t my = fxli_umul_wide(m, y) >> 31;       /* Q1.31 ~ 1 */
-    uint64_t two_minus = ((uint64_t)2 << 31) - my;  /* Q1.31 ~ 1 */
-    uint64_t r = fxli_umul_wide(y, (uint32_t)two_minus) >> 31;
-    return r > 0x80000000u ? 0x80000000u : (uint32_t)r;
+    return fxli_recip_inline(m);
 }
 
 int32_t fxli_dot_q30(const int32_t a[3], const int32_t b[3])

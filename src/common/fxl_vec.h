@@ -54,12 +54,43 @@ static inline int32_t fxli_dot_unit(const int32_t a[3], const int32_t b[3])
 #endif
 }
 
-/* fxli_normalize_inline(x, y, z, out, len): the unit vector in Q2.30, and,
+/* (x, y, z) * 2^j: a left shift (as a product: no shift of a negative
+ * value) for j >= 0, an arithmetic right shift for j < 0. The callers pick
+ * j so that the scaled components fit 32 bits. */
+static FXLI_ALWAYS_INLINE void fxli_scale3(int32_t *x, int32_t *y, int32_t *z, int j)
+{
+    if (j >= 0) {
+        *x *= (int32_t)1 << j;
+        *y *= (int32_t)1 << j;
+        *z *= (int32_t)1 << j;
+    } else {
+        *x >>= -j;
+        *y >>= -j;
+        *z >>= -j;
+    }
+}
+
+/* 1 / (m / 2^31) for m in [2^31, 2^32), as Q1.31 in (2^30, 2^31]
+ * (fxli_recip_norm; inline for the shading kernels' attenuation). */
+static inline uint32_t fxli_recip_inline(uint32_t m)
+{
+    /* m / 2^31 in [1, 2): steps of 1/32 = 2^26 in m. */
+    uint32_t y = fxli_interp_q31(fxli_recip_table, (m >> 26) - 32, m & 0x3ffffffu, 26);
+    /* One Newton step y' = y (2 - m y): error 1.2e-4 -> 1.5e-8. m y / 2^31
+     * lies in (2^30, 2^32) (m >= 2^31, y > 2^30), so 2 - m y fits 32 bits
+     * and both products are 32x32 -> 64 (exact, fxli_umul_wide). */
+    uint64_t my = fxli_umul_wide(m, y) >> 31;       /* Q1.31 ~ 1 */
+    uint64_t two_minus = ((uint64_t)2 << 31) - my;  /* Q1.31 ~ 1 */
+    uint64_t r = fxli_umul_wide(y, (uint32_t)two_minus) >> 31;
+    return r > 0x80000000u ? 0x80000000u : (uint32_t)r;
+}
+
+/* fxli_normalize_body(x, y, z, out, len): the unit vector in Q2.30, and,
  * when len is not NULL, |(x, y, z)| = len->m * 2^len->e (len->m in
  * [2^30, 2^31)) in the components' own units. */
 #if FXL_MUL64
-static inline int fxli_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3],
-                                       fxl_ufloat *len)
+static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t z,
+                                                int32_t out[3], fxl_ufloat *len)
 {
     uint64_t s = (uint64_t)((int64_t)x * x) + (uint64_t)((int64_t)y * y) +
                  (uint64_t)((int64_t)z * z);
@@ -89,15 +120,7 @@ static inline int fxli_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t
      * [2^29, 2^30): then unit = v 2^j * r / 2^30 is always the same shift,
      * and the scaled components fit 32 bits. */
     j = 14 - e / 2;
-    if (j >= 0) {
-        x *= (int32_t)1 << j;
-        y *= (int32_t)1 << j;
-        z *= (int32_t)1 << j;
-    } else {
-        x >>= -j;
-        y >>= -j;
-        z >>= -j;
-    }
+    fxli_scale3(&x, &y, &z, j);
     {
         int32_t ux = (int32_t)(((int64_t)x * (int32_t)r) >> 30);
         int32_t uy = (int32_t)(((int64_t)y * (int32_t)r) >> 30);
@@ -120,8 +143,8 @@ static inline uint32_t fxli_abs32(int32_t v)
 /* Without 64-bit products: scale the vector so its largest component lies
  * in [2^29, 2^30), take the squares' high words (relative error 2^-25),
  * and the unit vector as high words of v * r (Q2.28, times 4). */
-static inline int fxli_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3],
-                                       fxl_ufloat *len)
+static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t z,
+                                                int32_t out[3], fxl_ufloat *len)
 {
     uint32_t m = fxli_abs32(x) | fxli_abs32(y) | fxli_abs32(z), s, t, r, ax, ay, az;
     int j, sh;
@@ -131,15 +154,7 @@ static inline int fxli_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t
         return 0;
     }
     j = fxli_clz32(m) - 2; /* -2 .. 29 */
-    if (j >= 0) {
-        x *= (int32_t)1 << j;
-        y *= (int32_t)1 << j;
-        z *= (int32_t)1 << j;
-    } else {
-        x >>= -j;
-        y >>= -j;
-        z >>= -j;
-    }
+    fxli_scale3(&x, &y, &z, j);
     ax = fxli_abs32(x);
     ay = fxli_abs32(y);
     az = fxli_abs32(z);
@@ -166,5 +181,13 @@ static inline int fxli_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t
     return 1;
 }
 #endif
+
+/* The same, left to the compiler to inline or not (the usual choice:
+ * fxli_normalize_body where a hot loop must not pay a call). */
+static inline int fxli_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3],
+                                       fxl_ufloat *len)
+{
+    return fxli_normalize_body(x, y, z, out, len);
+}
 
 #endif

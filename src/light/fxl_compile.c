@@ -366,7 +366,7 @@ static unsigned choose_kernel(const fxl_program *prog)
     for (i = 0; i < prog->nlights; i++) {
         unsigned fl = prog->light[i].flags;
         if (fl & (FXL_PL_ATT | FXL_PL_SPOT))
-            return FXL_KERNEL_GENERAL; /* att*spot varies per vertex */
+            return FXL_KERNEL_ATT_SPOT; /* att*spot varies per vertex */
         if (fl & FXL_PL_POSITIONAL)
             any_pos = 1;
         if (fl & FXL_PL_TERM(0, 2))

@@ -57,7 +57,8 @@
 #define FXL_KERNEL_DIR 1u      /* FXL_PG_SIMPLE, infinite viewer, directional lights, no specular */
 #define FXL_KERNEL_DIR_SPEC 2u /* ... with specular */
 #define FXL_KERNEL_POINT 3u    /* FXL_PG_SIMPLE, no light with attenuation or spot cone */
-#define FXL_KERNEL_COUNT 4u
+#define FXL_KERNEL_ATT_SPOT 4u /* FXL_PG_SIMPLE, some light with attenuation or a spot cone */
+#define FXL_KERNEL_COUNT 5u
 
 /* fxl_program_light.flags */
 #define FXL_PL_POSITIONAL 0x01u

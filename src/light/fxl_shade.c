@@ -582,45 +582,55 @@ static inline void light_vertex(const fxl_program *p, const fxl_vec3 *pos,
 }
 
 /* ---- the kernels (fxl_program.h, FXL_KERNEL_*) -----------------------------
- * Each kernel lights a whole batch; fxl_shade_batch has checked the
- * arguments and picks one per call. The specialised ones are shade_simple()
- * with what the scene cannot have taken out and the per-light constants
- * taken out of the vertex loop: the same products and roundings in the same
- * order, and sums of the same exact 32-bit terms (no partial sum of at most
- * 25 terms below 2^26 can overflow, so their order does not matter), hence
- * the same bits. A term whose mantissas are all zero adds fxli_mulhi(k, 0)
- * = 0, so adding it is the same as skipping it. Each kernel is its own
- * function: a firmware whose programs are all const data links the ones
- * they name, plus the dispatch (whose switch calls every kernel, so
- * --gc-sections keeps them all today; see fxl_shade_batch). */
+ * Each kernel lights a whole batch; its entry (fxl_shade_batch_<kernel>,
+ * or fxl_shade_batch's switch) has checked the arguments. The specialised
+ * ones are shade_simple() with what the scene cannot have taken out and
+ * the per-light constants taken out of the vertex loop: the same products
+ * and roundings in the same order, and sums of the same exact 32-bit terms
+ * (no partial sum of at most 25 terms below 2^26 can overflow, so their
+ * order does not matter), hence the same bits. A term whose mantissas are
+ * all zero adds fxli_mulhi(k, 0) = 0, so adding it is the same as skipping
+ * it. Each kernel is its own function (FXLI_NOINLINE: its own section
+ * with -ffunction-sections), so that a firmware calling only the entries
+ * its programs name links only those kernels (--gc-sections). */
 
-/* The three 32-bit sums of shade_simple() to Q16.16 colour. */
-#if defined(__GNUC__) || defined(__clang__)
-__attribute__((always_inline))
-#endif
-static inline void store_simple(int32_t ar, int32_t ag, int32_t ab, int sh, int32_t rnd,
-                                fxl_fixed alpha, fxl_color *out)
+/* s += k * col (Q2.30 times three mantissas: high words, as shade_simple) */
+static FXLI_ALWAYS_INLINE void mac3(int32_t s[3], int32_t k, const int32_t col[3])
 {
-    ar = (ar + rnd) >> sh;
-    ag = (ag + rnd) >> sh;
-    ab = (ab + rnd) >> sh;
-    out->r = ar < 0 ? 0 : ar > FXL_ONE ? FXL_ONE : ar;
-    out->g = ag < 0 ? 0 : ag > FXL_ONE ? FXL_ONE : ag;
-    out->b = ab < 0 ? 0 : ab > FXL_ONE ? FXL_ONE : ab;
-    out->a = alpha;
+    s[0] += fxli_mulhi(k, col[0]);
+    s[1] += fxli_mulhi(k, col[1]);
+    s[2] += fxli_mulhi(k, col[2]);
 }
 
+/* The three 32-bit sums of shade_simple() to Q16.16 colour, into front[v]
+ * (and back[v]: one-sided, the same colour). */
+static FXLI_ALWAYS_INLINE void store_simple(const int32_t s[3], int sh, int32_t rnd,
+                                            fxl_fixed alpha, fxl_color *front,
+                                            fxl_color *back, size_t v)
+{
+    int32_t r = (s[0] + rnd) >> sh, g = (s[1] + rnd) >> sh, b = (s[2] + rnd) >> sh;
+    front[v].r = r < 0 ? 0 : r > FXL_ONE ? FXL_ONE : r;
+    front[v].g = g < 0 ? 0 : g > FXL_ONE ? FXL_ONE : g;
+    front[v].b = b < 0 ? 0 : b > FXL_ONE ? FXL_ONE : b;
+    front[v].a = alpha;
+    if (back)
+        back[v] = front[v];
+}
+
+/* Lights whose att*spot varies per vertex; every other light's is 1. */
+#define FXL_PL_VARIES (FXL_PL_ATT | FXL_PL_SPOT)
+
 /* The sums every vertex starts from: base32 plus the ambient term of each
- * light whose att*spot is 1 everywhere (all lights of the specialised
- * kernels), fxli_mulhi(1, col) as shade_simple() adds it per vertex. */
+ * light whose att*spot is 1 everywhere, fxli_mulhi(1, col) as
+ * shade_simple() adds it per vertex. */
 static void simple_start(const fxl_program *p, int32_t s[3])
 {
     unsigned i, c;
     for (c = 0; c < 3; c++)
         s[c] = p->base32[c];
     for (i = 0; i < p->nlights; i++)
-        for (c = 0; c < 3; c++)
-            s[c] += fxli_mulhi(FXL_Q30_ONE, p->light[i].col[0][0][c]);
+        if (!(p->light[i].flags & FXL_PL_VARIES))
+            mac3(s, FXL_Q30_ONE, p->light[i].col[0][0]);
 }
 
 /* shade_simple()'s final shift: sh = mant_bits - 18 (> 0 for every
@@ -632,14 +642,40 @@ static void simple_shift(const fxl_program *p, int *sh, int32_t *rnd)
     *rnd = s > 0 ? (int32_t)1 << (s - 1) : 0;
 }
 
+/* One light's diffuse and specular terms for the unit light vector lp,
+ * att*spot ka (Q2.30, FXL_Q30_ONE when 1), as shade_simple() adds them.
+ * pow_inline: the power inline for a program's one exponent shin > 0
+ * (the same bits as fxli_pow_q30, without the call). */
+static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light *pl,
+                                           const int32_t n[3], const int32_t *lp,
+                                           const int32_t *eye, int32_t ka,
+                                           fxl_fixed shin, int pow_inline)
+{
+    unsigned fl = pl->flags;
+    int32_t ndl = fxli_dot_unit(n, lp), k;
+    if (ndl <= 0)
+        return;
+    if (fl & FXL_PL_TERM(0, 1))
+        mac3(s, ka == FXL_Q30_ONE ? ndl : fxli_mul_q30(ka, ndl), pl->col[0][1]);
+    if (fl & FXL_PL_TERM(0, 2)) {
+        int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
+                                              : half_dot(n, lp, eye);
+        if (pow_inline)
+            k = shin > 0 ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE;
+        else
+            k = fxli_pow_q30(nh, shin); /* a call: flash before speed here */
+        if (ka != FXL_Q30_ONE)
+            k = fxli_mul_q30(ka, k);
+        mac3(s, k, pl->col[0][2]);
+    }
+}
+
 /* Directional lights, infinite viewer, one face: n.L and n.h with the
  * light's constant direction and half vector. spec: some light has a
  * specular term (the power, x^s for the program's one s, inline). */
-#if defined(__GNUC__) || defined(__clang__)
-__attribute__((always_inline))
-#endif
-static inline void dir_kernel(const fxl_program *p, size_t count, const fxl_vec3 *nrm,
-                              fxl_color *front, fxl_color *back, int spec)
+static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
+                                          const fxl_vec3 *nrm, fxl_color *front,
+                                          fxl_color *back, int spec)
 {
     const fxl_program_light *lt = p->light, *end = p->light + p->nlights;
     const int unit = (p->flags & FXL_PG_UNIT_NORMALS) != 0;
@@ -652,52 +688,48 @@ static inline void dir_kernel(const fxl_program *p, size_t count, const fxl_vec3
     simple_shift(p, &sh, &rnd);
     for (v = 0; v < count; v++) {
         const fxl_program_light *pl;
-        int32_t n[3], ar = s0[0], ag = s0[1], ab = s0[2];
+        int32_t n[3], s[3];
+        s[0] = s0[0];
+        s[1] = s0[1];
+        s[2] = s0[2];
         normal_q30_as(unit, &nrm[v], n);
         for (pl = lt; pl < end; pl++) {
             int32_t ndl = fxli_dot_unit(n, pl->dir);
             if (ndl <= 0)
                 continue;
-            ar += fxli_mulhi(ndl, pl->col[0][1][0]);
-            ag += fxli_mulhi(ndl, pl->col[0][1][1]);
-            ab += fxli_mulhi(ndl, pl->col[0][1][2]);
+            mac3(s, ndl, pl->col[0][1]);
             if (spec && (pl->flags & FXL_PL_TERM(0, 2))) {
                 int32_t nh = fxli_dot_unit(n, pl->half);
-                int32_t k = shin > 0 ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE;
-                ar += fxli_mulhi(k, pl->col[0][2][0]);
-                ag += fxli_mulhi(k, pl->col[0][2][1]);
-                ab += fxli_mulhi(k, pl->col[0][2][2]);
+#ifdef __OPTIMIZE_SIZE__
+                mac3(s, fxli_pow_q30(nh, shin), pl->col[0][2]); /* -Os: one copy */
+#else
+                mac3(s, shin > 0 ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE,
+                     pl->col[0][2]);
+#endif
             }
         }
-        store_simple(ar, ag, ab, sh, rnd, alpha, &front[v]);
-        if (back)
-            back[v] = front[v];
+        store_simple(s, sh, rnd, alpha, front, back, v);
     }
 }
 
-static void kernel_dir(const fxl_program *p, size_t count, const fxl_vec3 *pos,
-                       const fxl_vec3 *nrm, const fxl_color *vc, fxl_color *front,
-                       fxl_color *back)
+static FXLI_NOINLINE void kernel_dir(const fxl_program *p, size_t count,
+                                     const fxl_vec3 *nrm, fxl_color *front, fxl_color *back)
 {
-    (void)pos;
-    (void)vc;
     dir_kernel(p, count, nrm, front, back, 0);
 }
 
-static void kernel_dir_spec(const fxl_program *p, size_t count, const fxl_vec3 *pos,
-                            const fxl_vec3 *nrm, const fxl_color *vc, fxl_color *front,
-                            fxl_color *back)
+static FXLI_NOINLINE void kernel_dir_spec(const fxl_program *p, size_t count,
+                                          const fxl_vec3 *nrm, fxl_color *front,
+                                          fxl_color *back)
 {
-    (void)pos;
-    (void)vc;
     dir_kernel(p, count, nrm, front, back, 1);
 }
 
 /* Positional lights without attenuation or spot cone (att*spot = 1), and
  * directional ones; local or infinite viewer; one face. */
-static void kernel_point(const fxl_program *p, size_t count, const fxl_vec3 *pos,
-                         const fxl_vec3 *nrm, const fxl_color *vc, fxl_color *front,
-                         fxl_color *back)
+static FXLI_NOINLINE void kernel_point(const fxl_program *p, size_t count,
+                                       const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                                       fxl_color *front, fxl_color *back)
 {
     const fxl_program_light *lt = p->light, *end = p->light + p->nlights;
     const int unit = (p->flags & FXL_PG_UNIT_NORMALS) != 0;
@@ -707,13 +739,15 @@ static void kernel_point(const fxl_program *p, size_t count, const fxl_vec3 *pos
     int sh;
     size_t v;
 
-    (void)vc;
     simple_start(p, s0);
     simple_shift(p, &sh, &rnd);
     for (v = 0; v < count; v++) {
         const fxl_program_light *pl;
-        int32_t n[3], eyev[3], ar = s0[0], ag = s0[1], ab = s0[2];
+        int32_t n[3], eyev[3], s[3];
         const int32_t *eye = 0;
+        s[0] = s0[0];
+        s[1] = s0[1];
+        s[2] = s0[2];
         normal_q30_as(unit, &nrm[v], n);
         if (local) {
             eye_vector(&pos[v], eyev);
@@ -722,7 +756,7 @@ static void kernel_point(const fxl_program *p, size_t count, const fxl_vec3 *pos
         for (pl = lt; pl < end; pl++) {
             unsigned fl = pl->flags;
             const int32_t *lp = pl->dir;
-            int32_t l[3], ndl;
+            int32_t l[3];
             if (!(fl & (FXL_PL_TERM(0, 1) | FXL_PL_TERM(0, 2))))
                 continue;
             if (fl & FXL_PL_POSITIONAL) {
@@ -731,36 +765,230 @@ static void kernel_point(const fxl_program *p, size_t count, const fxl_vec3 *pos
                 (void)positional(pl, &pos[v], l, &ae, 0);
                 lp = l;
             }
-            ndl = fxli_dot_unit(n, lp);
-            if (ndl <= 0)
-                continue;
-            ar += fxli_mulhi(ndl, pl->col[0][1][0]);
-            ag += fxli_mulhi(ndl, pl->col[0][1][1]);
-            ab += fxli_mulhi(ndl, pl->col[0][1][2]);
-            if (fl & FXL_PL_TERM(0, 2)) {
-                int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
-                                                      : half_dot(n, lp, eye);
-                int32_t k = fxli_pow_q30(nh, shin); /* a call: flash before speed here */
-                ar += fxli_mulhi(k, pl->col[0][2][0]);
-                ag += fxli_mulhi(k, pl->col[0][2][1]);
-                ab += fxli_mulhi(k, pl->col[0][2][2]);
-            }
+            light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, shin, 0);
         }
-        store_simple(ar, ag, ab, sh, rnd, alpha, &front[v]);
-        if (back)
-            back[v] = front[v];
+        store_simple(s, sh, rnd, alpha, front, back, v);
+    }
+}
+
+/* p - v in 32 bits for a light coordinate p on the Q16.16 grid (pos >> 16)
+ * and a vertex coordinate v: 0 when the difference does not fit (the two
+ * more than 32767 apart: positional() takes the 64-bit path then). The
+ * subtraction is done unsigned (no signed overflow); it overflowed iff p
+ * and v differ in sign and the result's sign is not p's. */
+static FXLI_ALWAYS_INLINE int sub_fits(int32_t p, int32_t v, int32_t *d)
+{
+    uint32_t r = (uint32_t)p - (uint32_t)v;
+    *d = (int32_t)r;
+    return ((((uint32_t)p ^ (uint32_t)v) & ((uint32_t)p ^ r)) >> 31) == 0;
+}
+
+/* The unit vector l (Q2.30) from vertex v to the light and the distance
+ * len, as positional() computes them (the same paths, hence the same
+ * bits): 32-bit P - V for a light on the Q16.16 grid when it fits, else
+ * the 64-bit difference. */
+static FXLI_ALWAYS_INLINE void light_vector(const fxl_program_light *pl, const fxl_vec3 *v,
+                                            int32_t l[3], fxl_ufloat *len)
+{
+    int32_t x, y, z;
+    if ((pl->flags & FXL_PL_POS_Q16) &&
+        sub_fits((int32_t)(pl->pos[0] >> 16), v->x, &x) &
+        sub_fits((int32_t)(pl->pos[1] >> 16), v->y, &y) &
+        sub_fits((int32_t)(pl->pos[2] >> 16), v->z, &z)) {
+        FXL_OPAQUE(x); /* 32-bit from here on (one SMULL a square) */
+        FXL_OPAQUE(y);
+        FXL_OPAQUE(z);
+        fxli_normalize_body(x, y, z, l, len); /* inline: no call per light */
+        len->e -= 16;
+    } else {
+        int64_t d[3];
+        d[0] = pl->pos[0] - (int64_t)v->x * 65536;
+        d[1] = pl->pos[1] - (int64_t)v->y * 65536;
+        d[2] = pl->pos[2] - (int64_t)v->z * 65536;
+        fxli_normalize3(d, l, len);
+        len->e -= 32; /* d[] was Q32.32 */
+    }
+}
+
+/* attenuation() with its loops written out: the same terms, exponents,
+ * alignment and sum (a term is used iff it is nonzero, as there), the
+ * reciprocal inline. */
+static FXLI_ALWAYS_INLINE void attenuation_unrolled(const fxl_program_light *pl,
+                                                    const fxl_ufloat *len, uint32_t *m,
+                                                    int *e)
+{
+    uint32_t t0 = (uint32_t)pl->att_m[0], t1 = 0, t2 = 0, sum = 0, top;
+    int e0 = pl->att_e[0], e1 = pl->att_e[1] + len->e + 32;
+    int e2 = pl->att_e[2] + 2 * len->e + 64, emax = -10000, sh;
+    if (pl->att_m[1])
+        t1 = fxli_umulhi((uint32_t)pl->att_m[1], len->m);
+    if (pl->att_m[2])
+        t2 = fxli_umulhi((uint32_t)pl->att_m[2], fxli_umulhi(len->m, len->m));
+    if (t0)
+        emax = e0;
+    if (t1 && e1 > emax)
+        emax = e1;
+    if (t2 && e2 > emax)
+        emax = e2;
+    if (t0 && emax - e0 < 32)
+        sum += t0 >> (emax - e0);
+    if (t1 && emax - e1 < 32)
+        sum += t1 >> (emax - e1);
+    if (t2 && emax - e2 < 32)
+        sum += t2 >> (emax - e2);
+    if (sum == 0) {
+        *m = 1u << 30; /* k0 = 0 at distance 0: infinite, saturates */
+        *e = 200;
+        return;
+    }
+    sh = fxli_clz32(sum);
+    top = sum << sh;
+    *m = fxli_recip_inline(top) >> 1;
+    *e = sh - emax - 31;
+}
+
+/* Lights with attenuation or a spot cone (and any others), local or
+ * infinite viewer, one face: shade_simple() with each light's steps
+ * chosen by its flags, positional() and attenuation() inline and the
+ * constant ambient terms summed once per batch. A vertex where a light's
+ * attenuation exceeds 1 is lit by shade_vertex(), as shade_simple() leaves
+ * it to (its partial sums dropped). */
+static FXLI_NOINLINE void kernel_att_spot(const fxl_program *p, size_t count,
+                                          const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                                          const fxl_color *vc, fxl_color *front,
+                                          fxl_color *back)
+{
+    const fxl_program_light *lt = p->light, *end = p->light + p->nlights;
+    const int unit = (p->flags & FXL_PG_UNIT_NORMALS) != 0;
+    const int local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
+    const fxl_fixed shin = p->shininess[0], alpha = p->alpha[0];
+    int32_t s0[3], rnd;
+    int sh;
+    size_t v;
+
+    simple_start(p, s0);
+    simple_shift(p, &sh, &rnd);
+    for (v = 0; v < count; v++) {
+        const fxl_program_light *pl;
+        int32_t n[3], eyev[3], s[3];
+        const int32_t *eye = 0;
+        s[0] = s0[0];
+        s[1] = s0[1];
+        s[2] = s0[2];
+        normal_q30_as(unit, &nrm[v], n);
+        if (local) {
+            eye_vector(&pos[v], eyev);
+            eye = eyev;
+        }
+        for (pl = lt; pl < end; pl++) {
+            unsigned fl = pl->flags;
+            const int32_t *lp = pl->dir;
+            int32_t l[3], ka = FXL_Q30_ONE;
+            if (!(fl & (FXL_PL_TERM(0, 1) | FXL_PL_TERM(0, 2))) && !(fl & FXL_PL_VARIES))
+                continue; /* its constant ambient term is in s0 */
+#ifdef __OPTIMIZE_SIZE__
+            /* -Os: positional() as shade_simple() calls it (one copy of
+             * the light's steps in the image) */
+            if (fl & FXL_PL_POSITIONAL) {
+                int ae;
+                ka = positional(pl, &pos[v], l, &ae, 0);
+                if (!ka)
+                    continue;
+                if (ae)
+                    goto general;
+                lp = l;
+                if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
+                    mac3(s, ka, pl->col[0][0]);
+            }
+            light_terms(s, pl, n, lp, eye, ka, shin, 0);
+#else
+            if (fl & FXL_PL_POSITIONAL) {
+                fxl_ufloat len;
+                int32_t sd = 0;
+                int ae = 0;
+                light_vector(pl, &pos[v], l, &len);
+                lp = l;
+                if (fl & FXL_PL_SPOT) {
+                    /* positional()'s cone test, before the attenuation: a
+                     * vertex outside adds nothing either way */
+                    sd = -fxli_dot_unit(l, pl->spot_dir);
+                    if (sd < pl->spot_cos - FXL_SPOT_EDGE_TOL)
+                        continue;
+                    if (sd < 0)
+                        sd = 0;
+                }
+                if (fl & FXL_PL_ATT) {
+                    uint32_t am;
+                    int e;
+                    attenuation_unrolled(pl, &len, &am, &e);
+                    if (e <= 0)
+                        ka = e <= -31 ? 0 : (int32_t)(am >> -e);
+                    else {
+                        ka = (int32_t)am;
+                        ae = e;
+                    }
+                }
+                if (fl & FXL_PL_SPOT_POW) /* fxli_pow_q30's bits, without the call */
+                    ka = fxli_mul_q30(ka, pl->spot_exp > 0
+                                              ? fxli_pow_pos_inline(sd, pl->spot_exp)
+                                              : FXL_Q30_ONE);
+                if (!ka)
+                    continue;
+                if (ae)
+                    goto general; /* att > 1 here: shade_vertex */
+                if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
+                    mac3(s, ka, pl->col[0][0]);
+            }
+            light_terms(s, pl, n, lp, eye, ka, shin, 1);
+#endif
+        }
+        store_simple(s, sh, rnd, alpha, front, back, v);
+        continue;
+    general:
+        shade_vertex(p, &pos[v], &nrm[v], vc ? &vc[v] : 0, &front[v], back ? &back[v] : 0);
     }
 }
 
 /* Any program: shade_simple() where it applies, else shade_vertex(). */
-static void kernel_general(const fxl_program *p, size_t count, const fxl_vec3 *pos,
-                           const fxl_vec3 *nrm, const fxl_color *vc, fxl_color *front,
-                           fxl_color *back)
+static FXLI_NOINLINE void kernel_general(const fxl_program *p, size_t count,
+                                         const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                                         const fxl_color *vc, fxl_color *front,
+                                         fxl_color *back)
 {
     size_t i;
     for (i = 0; i < count; i++)
         light_vertex(p, pos ? &pos[i] : 0, &nrm[i], vc ? &vc[i] : 0, &front[i],
                      back ? &back[i] : 0);
+}
+
+/* ---- the entries ----------------------------------------------------------- */
+
+/* fxl_shade_batch's checks, once per call, not per vertex (one copy for
+ * every entry) */
+static fxl_status batch_ok(const fxl_program *prog,
+                                              const fxl_vec3 *positions,
+                                              const fxl_vec3 *normals, const fxl_color *front)
+{
+    if (!prog || !normals || !front)
+        return FXL_ERR_NULL;
+    if (!fxli_program_ok(prog))
+        return FXL_ERR_PROGRAM;
+    if (!positions && (prog->flags & FXL_PG_NEED_POS))
+        return FXL_ERR_NULL;
+    return FXL_OK;
+}
+
+/* The same for an entry of one kernel: also FXL_ERR_PROGRAM for a program
+ * that names another kernel (that kernel would not light it right). */
+static FXLI_ALWAYS_INLINE fxl_status kernel_ok(const fxl_program *prog, unsigned kernel,
+                                               const fxl_vec3 *positions,
+                                               const fxl_vec3 *normals,
+                                               const fxl_color *front)
+{
+    fxl_status st = batch_ok(prog, positions, normals, front);
+    if (st == FXL_OK && FXL_PG_KERNEL(prog->flags) != kernel)
+        st = FXL_ERR_PROGRAM;
+    return st;
 }
 
 fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
@@ -775,29 +1003,86 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
                            const fxl_color *vcolors, fxl_color *front,
                            fxl_color *back)
 {
-    if (!prog || !normals || !front)
-        return FXL_ERR_NULL;
-    if (!fxli_program_ok(prog)) /* once per call, not per vertex */
-        return FXL_ERR_PROGRAM;
-    if (!positions && (prog->flags & FXL_PG_NEED_POS))
-        return FXL_ERR_NULL;
+    fxl_status st = batch_ok(prog, positions, normals, front);
+    if (st != FXL_OK)
+        return st;
     /* direct calls, not a table of pointers: the stack analysis (make
      * stack) follows them */
     switch (FXL_PG_KERNEL(prog->flags)) {
     case FXL_KERNEL_DIR:
-        kernel_dir(prog, count, positions, normals, vcolors, front, back);
+        kernel_dir(prog, count, normals, front, back);
         break;
     case FXL_KERNEL_DIR_SPEC:
-        kernel_dir_spec(prog, count, positions, normals, vcolors, front, back);
+        kernel_dir_spec(prog, count, normals, front, back);
         break;
     case FXL_KERNEL_POINT:
-        kernel_point(prog, count, positions, normals, vcolors, front, back);
+        kernel_point(prog, count, positions, normals, front, back);
+        break;
+    case FXL_KERNEL_ATT_SPOT:
+        kernel_att_spot(prog, count, positions, normals, vcolors, front, back);
         break;
     default: /* FXL_KERNEL_GENERAL (fxli_program_ok: nothing else) */
         kernel_general(prog, count, positions, normals, vcolors, front, back);
         break;
     }
     return FXL_OK;
+}
+
+fxl_status fxl_shade_batch_general(const fxl_program *prog, size_t count,
+                                   const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                   const fxl_color *vcolors, fxl_color *front,
+                                   fxl_color *back)
+{
+    /* any program: the general kernel gives every kernel's bits */
+    fxl_status st = batch_ok(prog, positions, normals, front);
+    if (st == FXL_OK)
+        kernel_general(prog, count, positions, normals, vcolors, front, back);
+    return st;
+}
+
+fxl_status fxl_shade_batch_dir(const fxl_program *prog, size_t count,
+                               const fxl_vec3 *positions, const fxl_vec3 *normals,
+                               const fxl_color *vcolors, fxl_color *front, fxl_color *back)
+{
+    fxl_status st = kernel_ok(prog, FXL_KERNEL_DIR, positions, normals, front);
+    (void)vcolors;
+    if (st == FXL_OK)
+        kernel_dir(prog, count, normals, front, back);
+    return st;
+}
+
+fxl_status fxl_shade_batch_dir_spec(const fxl_program *prog, size_t count,
+                                    const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                    const fxl_color *vcolors, fxl_color *front,
+                                    fxl_color *back)
+{
+    fxl_status st = kernel_ok(prog, FXL_KERNEL_DIR_SPEC, positions, normals, front);
+    (void)vcolors;
+    if (st == FXL_OK)
+        kernel_dir_spec(prog, count, normals, front, back);
+    return st;
+}
+
+fxl_status fxl_shade_batch_point(const fxl_program *prog, size_t count,
+                                 const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                 const fxl_color *vcolors, fxl_color *front, fxl_color *back)
+{
+    fxl_status st = kernel_ok(prog, FXL_KERNEL_POINT, positions, normals, front);
+    (void)vcolors;
+    if (st == FXL_OK)
+        kernel_point(prog, count, positions, normals, front, back);
+    return st;
+}
+
+fxl_status fxl_shade_batch_att_spot(const fxl_program *prog, size_t count,
+                                    const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                    const fxl_color *vcolors, fxl_color *front,
+                                    fxl_color *back)
+{
+    fxl_status st = kernel_ok(prog, FXL_KERNEL_ATT_SPOT, positions, normals, front);
+    if (st == FXL_OK)
+        kernel_att_spot(prog, count, positions, normals, vcolors, front, back);
+    return st;
 }
 
 fxl_status fxli_shade_batch_separate(const fxl_program *prog, size_t count,
@@ -843,4 +1128,16 @@ fxl_status fxli_shade_batch_separate(const fxl_program *prog, size_t count,
         }
     }
     return FXL_OK;
+}
+
+const char *fxl_program_kernel_name(const fxl_program *prog)
+{
+    /* indexed by FXL_KERNEL_* (fxl_program.h) */
+    static const char *const names[FXL_KERNEL_COUNT] = {"general", "dir", "dir_spec",
+                                                        "point", "att_spot"};
+    /* no check of the mark: host_sim compile names the kernel of a
+     * program compiled for another FXL_MUL64 setting (the same indices) */
+    if (!prog || FXL_PG_KERNEL(prog->flags) >= FXL_KERNEL_COUNT)
+        return 0;
+    return names[FXL_PG_KERNEL(prog->flags)];
 }

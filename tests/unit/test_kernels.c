@@ -44,7 +44,37 @@ static void colour(fxl_fixed c[4], double hi)
     c[3] = FXL_ONE;
 }
 
-enum { CL_DIR, CL_DIR_SPEC, CL_POINT };
+enum { CL_DIR, CL_DIR_SPEC, CL_POINT, CL_ATT_SPOT };
+
+/* light i of an attenuation/spot scene: varying attenuation (k0 below 1
+ * now and then: attenuation above 1 near the light, the general path's
+ * vertices; k0 = 0: infinite at distance 0), a spot cone, or both; light 0
+ * always gets one of them, so that the scene needs the kernel */
+static void att_spot(fxl_state *st, unsigned i, int must)
+{
+    unsigned kind = next() % 4; /* 0 plain (unless must), 1 att, 2 spot, 3 both */
+    if (must && kind == 0)
+        kind = 1 + next() % 3;
+    if (kind & 1) {
+        fxl_fixed k0 = next() % 5 == 0 ? rnd(0, 0.9) : rnd(0.5, 3);
+        fxl_fixed k1 = next() % 3 ? rnd(0, 0.5) : 0, k2 = next() % 3 ? rnd(0, 0.2) : 0;
+        if (next() % 8 == 0)
+            k0 = 0;
+        if (k1 == 0 && k2 == 0)
+            k2 = rnd(0.001, 0.2);
+        fxl_light_attenuation(st, i, k0, k1, k2);
+    }
+    if (kind & 2) {
+        fxl_fixed d[3];
+        d[0] = rnd(-1, 1);
+        d[1] = rnd(-1, 1);
+        d[2] = rnd(-1, 1);
+        d[0] += d[0] == 0 && d[1] == 0 && d[2] == 0 ? FXL_ONE : 0;
+        fxl_lightv(st, i, FXL_SPOT_DIRECTION, d);
+        fxl_lightf(st, i, FXL_SPOT_CUTOFF, next() % 6 == 0 ? FXL_INT(90) : rnd(1, 89));
+        fxl_lightf(st, i, FXL_SPOT_EXPONENT, next() % 3 == 0 ? 0 : rnd(0, 128));
+    }
+}
 
 /* a random scene of class cl, into st */
 static void scene(fxl_state *st, int cl)
@@ -69,10 +99,10 @@ static void scene(fxl_state *st, int cl)
     fxl_materialf(st, FXL_FRONT_AND_BACK, FXL_SHININESS, next() % 8 ? rnd(0, 128) : 0);
     if (next() % 3 == 0)
         fxl_normalize_enable(st, 0);
-    if (cl == CL_POINT && next() % 2)
+    if ((cl == CL_POINT || cl == CL_ATT_SPOT) && next() % 2)
         fxl_light_modeli(st, FXL_LIGHT_MODEL_LOCAL_VIEWER, 1);
     for (i = 0; i < n; i++) {
-        int positional = cl == CL_POINT && (i == 0 || next() % 3);
+        int positional = (cl == CL_POINT || cl == CL_ATT_SPOT) && (i == 0 || next() % 3);
         v[0] = rnd(-4, 4);
         v[1] = rnd(-4, 4);
         v[2] = rnd(-4, 4);
@@ -92,6 +122,8 @@ static void scene(fxl_state *st, int cl)
         fxl_lightv(st, i, FXL_SPECULAR, v);
         if (positional && next() % 3 == 0) /* constant: folded into the colours */
             fxl_light_attenuation(st, i, rnd(0.5, 3), 0, 0);
+        if (cl == CL_ATT_SPOT && positional)
+            att_spot(st, i, i == 0);
         fxl_light_enable(st, i, 1);
     }
 }
@@ -126,6 +158,37 @@ static void vertices(fxl_vec3 *pos, fxl_vec3 *nrm)
     }
 }
 
+/* some vertices at a light (distance 0), just off it (attenuation above
+ * 1 when k0 < 1), or more than 32767 away on an axis (the 64-bit P - V) */
+static void near_lights(const fxl_state *st, fxl_vec3 *pos)
+{
+    unsigned i;
+    for (i = 0; i < NV; i++) {
+        const fxl_light *l = &st->light[next() % FXL_MAX_LIGHTS];
+        switch (next() % 10) {
+        case 0:
+            if (l->position.w == FXL_ONE) { /* exactly at the light */
+                pos[i].x = l->position.x;
+                pos[i].y = l->position.y;
+                pos[i].z = l->position.z;
+            }
+            break;
+        case 1:
+            if (l->position.w == FXL_ONE) { /* within 1/16 of it */
+                pos[i].x = l->position.x + rnd(-0.0625, 0.0625);
+                pos[i].y = l->position.y + rnd(-0.0625, 0.0625);
+                pos[i].z = l->position.z + rnd(-0.0625, 0.0625);
+            }
+            break;
+        case 2:
+            pos[i].x = next() % 2 ? rnd(32000, 32767) : rnd(-32767, -32000);
+            break;
+        default:
+            break;
+        }
+    }
+}
+
 static void check_class(int cl, unsigned want)
 {
     static fxl_state st;
@@ -143,6 +206,8 @@ static void check_class(int cl, unsigned want)
         gen = prog;
         gen.flags = (uint16_t)(gen.flags & ~FXL_PG_KERNEL_MASK); /* FXL_KERNEL_GENERAL */
         vertices(pos, nrm);
+        if (cl == CL_ATT_SPOT)
+            near_lights(&st, pos);
         memset(f1, 0x55, sizeof f1);
         memset(f2, 0xaa, sizeof f2);
         memset(b1, 0x55, sizeof b1);
@@ -185,6 +250,12 @@ static void test_point(void **state)
     check_class(CL_POINT, FXL_KERNEL_POINT);
 }
 
+static void test_att_spot(void **state)
+{
+    (void)state;
+    check_class(CL_ATT_SPOT, FXL_KERNEL_ATT_SPOT);
+}
+
 /* scenes the specialised kernels do not cover get the general one */
 static void test_general_choice(void **state)
 {
@@ -197,11 +268,15 @@ static void test_general_choice(void **state)
     fxl_lightv(&st, 0, FXL_POSITION, pos);
     fxl_light_attenuation(&st, 0, FXL_ONE, FXL_ONE / 4, 0);
     assert_int_equal(fxl_compile(&st, &prog), FXL_OK);
+    assert_int_equal(FXL_PG_KERNEL(prog.flags), FXL_KERNEL_ATT_SPOT);
+    fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, 1); /* two-sided: general */
+    assert_int_equal(fxl_compile(&st, &prog), FXL_OK);
     assert_int_equal(FXL_PG_KERNEL(prog.flags), FXL_KERNEL_GENERAL);
+    fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, 0);
     fxl_light_attenuation(&st, 0, FXL_ONE, 0, 0);
     fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, FXL_INT(30));
     assert_int_equal(fxl_compile(&st, &prog), FXL_OK);
-    assert_int_equal(FXL_PG_KERNEL(prog.flags), FXL_KERNEL_GENERAL);
+    assert_int_equal(FXL_PG_KERNEL(prog.flags), FXL_KERNEL_ATT_SPOT);
     fxl_lightf(&st, 0, FXL_SPOT_CUTOFF, FXL_INT(180));
     fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, 1);
     assert_int_equal(fxl_compile(&st, &prog), FXL_OK);
@@ -218,12 +293,75 @@ static void test_general_choice(void **state)
     }
 }
 
+/* Each kernel's entry: fxl_shade_batch's bits for a program of its
+ * kernel, FXL_ERR_PROGRAM (nothing written) for one of another kernel;
+ * fxl_shade_batch_general lights every program; fxl_program_kernel_name
+ * names the entry. One scene of each class. */
+static void test_entries(void **state)
+{
+    static const struct {
+        int cl;
+        fxl_shade_batch_fn fn;
+        const char *name;
+    } k[] = {
+        {CL_DIR, fxl_shade_batch_dir, "dir"},
+        {CL_DIR_SPEC, fxl_shade_batch_dir_spec, "dir_spec"},
+        {CL_POINT, fxl_shade_batch_point, "point"},
+        {CL_ATT_SPOT, fxl_shade_batch_att_spot, "att_spot"},
+    };
+    static fxl_state st;
+    static fxl_program prog[4];
+    static fxl_vec3 pos[NV], nrm[NV];
+    static fxl_color f1[NV], b1[NV], f2[NV], b2[NV];
+    unsigned i, j;
+    (void)state;
+    for (i = 0; i < 4; i++) {
+        do {
+            scene(&st, k[i].cl);
+            assert_int_equal(fxl_compile(&st, &prog[i]), FXL_OK);
+        } while (!(prog[i].flags & FXL_PG_SIMPLE));
+        assert_string_equal(fxl_program_kernel_name(&prog[i]), k[i].name);
+    }
+    vertices(pos, nrm);
+    for (i = 0; i < 4; i++) {
+        assert_int_equal(fxl_shade_batch(&prog[i], NV, pos, nrm, NULL, f1, b1), FXL_OK);
+        memset(f2, 0, sizeof f2);
+        memset(b2, 0, sizeof b2);
+        assert_int_equal(fxl_shade_batch_general(&prog[i], NV, pos, nrm, NULL, f2, b2), FXL_OK);
+        assert_memory_equal(f1, f2, sizeof f1);
+        assert_memory_equal(b1, b2, sizeof b1);
+        for (j = 0; j < 4; j++) {
+            memset(f2, 0x33, sizeof f2);
+            if (i == j) {
+                assert_int_equal(k[j].fn(&prog[i], NV, pos, nrm, NULL, f2, b2), FXL_OK);
+                assert_memory_equal(f1, f2, sizeof f1);
+                assert_memory_equal(b1, b2, sizeof b1);
+            } else {
+                assert_int_equal(k[j].fn(&prog[i], NV, pos, nrm, NULL, f2, b2), FXL_ERR_PROGRAM);
+                assert_int_equal(f2[0].r, 0x33333333);
+            }
+        }
+        /* the entries' argument checks are fxl_shade_batch's */
+        assert_int_equal(k[i].fn(&prog[i], NV, pos, NULL, NULL, f2, b2), FXL_ERR_NULL);
+        assert_int_equal(k[i].fn(NULL, NV, pos, nrm, NULL, f2, b2), FXL_ERR_NULL);
+    }
+    prog[0].magic ^= 1; /* named all the same; refused by every entry */
+    assert_string_equal(fxl_program_kernel_name(&prog[0]), "dir");
+    assert_int_equal(fxl_shade_batch_general(&prog[0], NV, pos, nrm, NULL, f2, b2), FXL_ERR_PROGRAM);
+    assert_int_equal(fxl_shade_batch_dir(&prog[0], NV, pos, nrm, NULL, f2, b2), FXL_ERR_PROGRAM);
+    prog[0].flags = (uint16_t)(prog[0].flags | FXL_PG_KERNEL_MASK); /* no such kernel */
+    assert_null(fxl_program_kernel_name(&prog[0]));
+    assert_null(fxl_program_kernel_name(NULL));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_dir),
         cmocka_unit_test(test_dir_spec),
         cmocka_unit_test(test_point),
+        cmocka_unit_test(test_att_spot),
+        cmocka_unit_test(test_entries),
         cmocka_unit_test(test_general_choice),
     };
     printf("FXL_MUL64=%d\n", FXL_MUL64);
