@@ -11,7 +11,7 @@
 #include "fixlight/fixlight.h"
 
 extern const fxl_state b_dir_diffuse_state, b_dir_specular_state, b_pos_att_local_state,
-    b_spot_state, b_mixed8_state, b_two_sided_state;
+    b_spot_state, b_mixed8_state, b_mixed8_live_state, b_two_sided_state;
 
 #define Q(x) ((fxl_fixed)((x) * 65536.0 + ((x) < 0 ? -0.5 : 0.5)))
 
@@ -67,6 +67,7 @@ static const struct {
     {"pos_att_local", &b_pos_att_local_state, none},
     {"spot", &b_spot_state, none},
     {"mixed8", &b_mixed8_state, none},
+    {"mixed8_live", &b_mixed8_live_state, none},
     {"two_sided", &b_two_sided_state, none},
     {"dir_diffuse+zero_spec_product", &b_dir_diffuse_state, zero_spec},
     {"dir_specular+disabled_light", &b_dir_specular_state, disabled_light},
