@@ -74,7 +74,7 @@ test: all $(TESTS)
 # no cross builds, QEMU, OSMesa or VM.
 CHECK_TESTS = $(filter $(BUILD)/test_fixed $(BUILD)/test_state $(BUILD)/test_raster \
                 $(BUILD)/test_ref $(BUILD)/test_accuracy $(BUILD)/test_bad_input \
-                tests/cli/test_bad_input.sh tests/cli/test_eval.sh tests/system/test_symbols.sh \
+                tests/cli/test_bad_input.sh tests/cli/test_eval.sh tests/system/test_symbols.sh $(BUILD)/test_worst \
                 $(BUILD)/test_fuzz_%,$(TESTS))
 .PHONY: check
 check: all $(CHECK_TESTS)

@@ -32,7 +32,8 @@ FUZZ_SAN     := -fsanitize=fuzzer,address,undefined -fsanitize=shift,signed-inte
 FUZZ_CFLAGS  := -std=c11 -g -O1 -Wall -Wextra -Werror -Iinclude -Ihost_sim -Idrivers -Itests -D_POSIX_C_SOURCE=200809L $(FUZZ_SAN)
 FUZZ_OPTS    ?= -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1
 
-FUZZ_COMMON := $(LIB_SRC) host_sim/scene/scene.c host_sim/scene/scene_fxl.c
+FUZZ_COMMON := $(LIB_SRC) host_sim/scene/scene.c host_sim/scene/scene_fxl.c host_sim/scene/scene_params.c \
+               $(wildcard host_sim/util/*.c)
 FUZZ_SRC_parse := tests/fuzz/fuzz_parse.c host_sim/scene/scene_parse.c
 FUZZ_SRC_light := tests/fuzz/fuzz_light.c tests/oracle/fxl_scene.c tests/oracle/ref_lighting.c \
                   tests/oracle/budget_domain.c
