@@ -642,6 +642,42 @@ static void simple_shift(const fxl_program *p, int *sh, int32_t *rnd)
     *rnd = s > 0 ? (int32_t)1 << (s - 1) : 0;
 }
 
+/* What every vertex of a one-sided batch shares (each kernel's set-up) */
+typedef struct {
+    int32_t s0[3];      /* simple_start() */
+    int32_t rnd;        /* simple_shift() */
+    int sh;
+    int unit, local;    /* FXL_PG_UNIT_NORMALS, FXL_PG_LOCAL_VIEWER */
+    fxl_fixed shin, alpha;
+} batch_setup;
+
+static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
+{
+    simple_start(p, b->s0);
+    simple_shift(p, &b->sh, &b->rnd);
+    b->unit = (p->flags & FXL_PG_UNIT_NORMALS) != 0;
+    b->local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
+    b->shin = p->shininess[0];
+    b->alpha = p->alpha[0];
+}
+
+/* A vertex's start: the sums from s0, the unit normal, and the unit eye
+ * vector into eyev (returned; NULL for the infinite viewer). */
+static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
+                                                      const fxl_vec3 *pos,
+                                                      const fxl_vec3 *nrm, int32_t s[3],
+                                                      int32_t n[3], int32_t eyev[3])
+{
+    s[0] = b->s0[0];
+    s[1] = b->s0[1];
+    s[2] = b->s0[2];
+    normal_q30_as(b->unit, nrm, n);
+    if (!b->local)
+        return 0;
+    eye_vector(pos, eyev);
+    return eyev;
+}
+
 /* One light's diffuse and specular terms for the unit light vector lp,
  * att*spot ka (Q2.30, FXL_Q30_ONE when 1), as shade_simple() adds them.
  * pow_inline: the power inline for a program's one exponent shin > 0
@@ -678,21 +714,15 @@ static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
                                           fxl_color *back, int spec)
 {
     const fxl_program_light *lt = p->light, *end = p->light + p->nlights;
-    const int unit = (p->flags & FXL_PG_UNIT_NORMALS) != 0;
-    const fxl_fixed shin = p->shininess[0], alpha = p->alpha[0];
-    int32_t s0[3], rnd;
-    int sh;
+    batch_setup b;
     size_t v;
 
-    simple_start(p, s0);
-    simple_shift(p, &sh, &rnd);
+    batch_begin(p, &b);
+    b.local = 0; /* so it is (the kernel's condition), known to the compiler */
     for (v = 0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], s[3];
-        s[0] = s0[0];
-        s[1] = s0[1];
-        s[2] = s0[2];
-        normal_q30_as(unit, &nrm[v], n);
+        (void)vertex_begin(&b, 0, &nrm[v], s, n, 0);
         for (pl = lt; pl < end; pl++) {
             int32_t ndl = fxli_dot_unit(n, pl->dir);
             if (ndl <= 0)
@@ -701,74 +731,34 @@ static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
             if (spec && (pl->flags & FXL_PL_TERM(0, 2))) {
                 int32_t nh = fxli_dot_unit(n, pl->half);
 #ifdef __OPTIMIZE_SIZE__
-                mac3(s, fxli_pow_q30(nh, shin), pl->col[0][2]); /* -Os: one copy */
+                mac3(s, fxli_pow_q30(nh, b.shin), pl->col[0][2]); /* -Os: one copy */
 #else
-                mac3(s, shin > 0 ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE,
+                mac3(s, b.shin > 0 ? fxli_pow_pos_inline(nh, b.shin) : FXL_Q30_ONE,
                      pl->col[0][2]);
 #endif
             }
         }
-        store_simple(s, sh, rnd, alpha, front, back, v);
+        store_simple(s, b.sh, b.rnd, b.alpha, front, back, v);
     }
 }
 
-static FXLI_NOINLINE void kernel_dir(const fxl_program *p, size_t count,
-                                     const fxl_vec3 *nrm, fxl_color *front, fxl_color *back)
+/* Every kernel's parameters: fxl_shade_batch's, checked. */
+#define KERNEL_PARAMS                                                          \
+    const fxl_program *p, size_t count, const fxl_vec3 *pos, const fxl_vec3 *nrm, \
+        const fxl_color *vc, fxl_color *front, fxl_color *back
+
+static FXLI_NOINLINE void kernel_dir(KERNEL_PARAMS)
 {
+    (void)pos;
+    (void)vc;
     dir_kernel(p, count, nrm, front, back, 0);
 }
 
-static FXLI_NOINLINE void kernel_dir_spec(const fxl_program *p, size_t count,
-                                          const fxl_vec3 *nrm, fxl_color *front,
-                                          fxl_color *back)
+static FXLI_NOINLINE void kernel_dir_spec(KERNEL_PARAMS)
 {
+    (void)pos;
+    (void)vc;
     dir_kernel(p, count, nrm, front, back, 1);
-}
-
-/* Positional lights without attenuation or spot cone (att*spot = 1), and
- * directional ones; local or infinite viewer; one face. */
-static FXLI_NOINLINE void kernel_point(const fxl_program *p, size_t count,
-                                       const fxl_vec3 *pos, const fxl_vec3 *nrm,
-                                       fxl_color *front, fxl_color *back)
-{
-    const fxl_program_light *lt = p->light, *end = p->light + p->nlights;
-    const int unit = (p->flags & FXL_PG_UNIT_NORMALS) != 0;
-    const int local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
-    const fxl_fixed shin = p->shininess[0], alpha = p->alpha[0];
-    int32_t s0[3], rnd;
-    int sh;
-    size_t v;
-
-    simple_start(p, s0);
-    simple_shift(p, &sh, &rnd);
-    for (v = 0; v < count; v++) {
-        const fxl_program_light *pl;
-        int32_t n[3], eyev[3], s[3];
-        const int32_t *eye = 0;
-        s[0] = s0[0];
-        s[1] = s0[1];
-        s[2] = s0[2];
-        normal_q30_as(unit, &nrm[v], n);
-        if (local) {
-            eye_vector(&pos[v], eyev);
-            eye = eyev;
-        }
-        for (pl = lt; pl < end; pl++) {
-            unsigned fl = pl->flags;
-            const int32_t *lp = pl->dir;
-            int32_t l[3];
-            if (!(fl & (FXL_PL_TERM(0, 1) | FXL_PL_TERM(0, 2))))
-                continue;
-            if (fl & FXL_PL_POSITIONAL) {
-                int ae;
-                /* no attenuation or cone: returns 1 (Q2.30), ae 0 */
-                (void)positional(pl, &pos[v], l, &ae, 0);
-                lp = l;
-            }
-            light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, shin, 0);
-        }
-        store_simple(s, sh, rnd, alpha, front, back, v);
-    }
 }
 
 /* p - v in 32 bits for a light coordinate p on the Q16.16 grid (pos >> 16)
@@ -847,45 +837,46 @@ static FXLI_ALWAYS_INLINE void attenuation_unrolled(const fxl_program_light *pl,
     *e = sh - emax - 31;
 }
 
-/* Lights with attenuation or a spot cone (and any others), local or
+/* att 0: positional lights without attenuation or spot cone (att*spot =
+ * 1), and directional ones, local or infinite viewer, one face: the light
+ * vector from positional() (a call: flash before speed here), the power
+ * from fxli_pow_q30.
+ * att 1: lights with attenuation or a spot cone (and any others), local or
  * infinite viewer, one face: shade_simple() with each light's steps
  * chosen by its flags, positional() and attenuation() inline and the
  * constant ambient terms summed once per batch. A vertex where a light's
  * attenuation exceeds 1 is lit by shade_vertex(), as shade_simple() leaves
  * it to (its partial sums dropped). */
-static FXLI_NOINLINE void kernel_att_spot(const fxl_program *p, size_t count,
-                                          const fxl_vec3 *pos, const fxl_vec3 *nrm,
-                                          const fxl_color *vc, fxl_color *front,
-                                          fxl_color *back)
+static FXLI_ALWAYS_INLINE void local_kernel(const fxl_program *p, size_t count,
+                                            const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                                            const fxl_color *vc, fxl_color *front,
+                                            fxl_color *back, int att)
 {
     const fxl_program_light *lt = p->light, *end = p->light + p->nlights;
-    const int unit = (p->flags & FXL_PG_UNIT_NORMALS) != 0;
-    const int local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
-    const fxl_fixed shin = p->shininess[0], alpha = p->alpha[0];
-    int32_t s0[3], rnd;
-    int sh;
+    batch_setup b;
     size_t v;
 
-    simple_start(p, s0);
-    simple_shift(p, &sh, &rnd);
+    batch_begin(p, &b);
     for (v = 0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], eyev[3], s[3];
-        const int32_t *eye = 0;
-        s[0] = s0[0];
-        s[1] = s0[1];
-        s[2] = s0[2];
-        normal_q30_as(unit, &nrm[v], n);
-        if (local) {
-            eye_vector(&pos[v], eyev);
-            eye = eyev;
-        }
+        const int32_t *eye = vertex_begin(&b, &pos[v], &nrm[v], s, n, eyev);
         for (pl = lt; pl < end; pl++) {
             unsigned fl = pl->flags;
             const int32_t *lp = pl->dir;
             int32_t l[3], ka = FXL_Q30_ONE;
-            if (!(fl & (FXL_PL_TERM(0, 1) | FXL_PL_TERM(0, 2))) && !(fl & FXL_PL_VARIES))
+            if (!(fl & (FXL_PL_TERM(0, 1) | FXL_PL_TERM(0, 2))) && !(att && (fl & FXL_PL_VARIES)))
                 continue; /* its constant ambient term is in s0 */
+            if (!att) {
+                if (fl & FXL_PL_POSITIONAL) {
+                    int ae;
+                    /* no attenuation or cone: returns 1 (Q2.30), ae 0 */
+                    (void)positional(pl, &pos[v], l, &ae, 0);
+                    lp = l;
+                }
+                light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, b.shin, 0);
+                continue;
+            }
 #ifdef __OPTIMIZE_SIZE__
             /* -Os: positional() as shade_simple() calls it (one copy of
              * the light's steps in the image) */
@@ -900,7 +891,7 @@ static FXLI_NOINLINE void kernel_att_spot(const fxl_program *p, size_t count,
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
             }
-            light_terms(s, pl, n, lp, eye, ka, shin, 0);
+            light_terms(s, pl, n, lp, eye, ka, b.shin, 0);
 #else
             if (fl & FXL_PL_POSITIONAL) {
                 fxl_ufloat len;
@@ -939,21 +930,29 @@ static FXLI_NOINLINE void kernel_att_spot(const fxl_program *p, size_t count,
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
             }
-            light_terms(s, pl, n, lp, eye, ka, shin, 1);
+            light_terms(s, pl, n, lp, eye, ka, b.shin, 1);
 #endif
         }
-        store_simple(s, sh, rnd, alpha, front, back, v);
+        store_simple(s, b.sh, b.rnd, b.alpha, front, back, v);
         continue;
-    general:
+    general: /* reached only with att */
         shade_vertex(p, &pos[v], &nrm[v], vc ? &vc[v] : 0, &front[v], back ? &back[v] : 0);
     }
 }
 
+static FXLI_NOINLINE void kernel_point(KERNEL_PARAMS)
+{
+    (void)vc;
+    local_kernel(p, count, pos, nrm, 0, front, back, 0);
+}
+
+static FXLI_NOINLINE void kernel_att_spot(KERNEL_PARAMS)
+{
+    local_kernel(p, count, pos, nrm, vc, front, back, 1);
+}
+
 /* Any program: shade_simple() where it applies, else shade_vertex(). */
-static FXLI_NOINLINE void kernel_general(const fxl_program *p, size_t count,
-                                         const fxl_vec3 *pos, const fxl_vec3 *nrm,
-                                         const fxl_color *vc, fxl_color *front,
-                                         fxl_color *back)
+static FXLI_NOINLINE void kernel_general(KERNEL_PARAMS)
 {
     size_t i;
     for (i = 0; i < count; i++)
@@ -1010,13 +1009,13 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
      * stack) follows them */
     switch (FXL_PG_KERNEL(prog->flags)) {
     case FXL_KERNEL_DIR:
-        kernel_dir(prog, count, normals, front, back);
+        kernel_dir(prog, count, positions, normals, vcolors, front, back);
         break;
     case FXL_KERNEL_DIR_SPEC:
-        kernel_dir_spec(prog, count, normals, front, back);
+        kernel_dir_spec(prog, count, positions, normals, vcolors, front, back);
         break;
     case FXL_KERNEL_POINT:
-        kernel_point(prog, count, positions, normals, front, back);
+        kernel_point(prog, count, positions, normals, vcolors, front, back);
         break;
     case FXL_KERNEL_ATT_SPOT:
         kernel_att_spot(prog, count, positions, normals, vcolors, front, back);
@@ -1028,61 +1027,42 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
     return FXL_OK;
 }
 
-fxl_status fxl_shade_batch_general(const fxl_program *prog, size_t count,
-                                   const fxl_vec3 *positions, const fxl_vec3 *normals,
-                                   const fxl_color *vcolors, fxl_color *front,
-                                   fxl_color *back)
+/* An entry of one kernel: kernel_ok's checks, then the kernel (a
+ * constant k: the call is direct once this is inlined). */
+static FXLI_ALWAYS_INLINE fxl_status run_kernel(void (*k)(KERNEL_PARAMS), unsigned kernel,
+                                                KERNEL_PARAMS)
 {
-    /* any program: the general kernel gives every kernel's bits */
-    fxl_status st = batch_ok(prog, positions, normals, front);
+    fxl_status st = kernel == FXL_KERNEL_GENERAL ? batch_ok(p, pos, nrm, front)
+                                                 : kernel_ok(p, kernel, pos, nrm, front);
     if (st == FXL_OK)
-        kernel_general(prog, count, positions, normals, vcolors, front, back);
+        k(p, count, pos, nrm, vc, front, back);
     return st;
 }
 
-fxl_status fxl_shade_batch_dir(const fxl_program *prog, size_t count,
-                               const fxl_vec3 *positions, const fxl_vec3 *normals,
-                               const fxl_color *vcolors, fxl_color *front, fxl_color *back)
+/* any program: the general kernel gives every kernel's bits */
+fxl_status fxl_shade_batch_general(KERNEL_PARAMS)
 {
-    fxl_status st = kernel_ok(prog, FXL_KERNEL_DIR, positions, normals, front);
-    (void)vcolors;
-    if (st == FXL_OK)
-        kernel_dir(prog, count, normals, front, back);
-    return st;
+    return run_kernel(kernel_general, FXL_KERNEL_GENERAL, p, count, pos, nrm, vc, front, back);
 }
 
-fxl_status fxl_shade_batch_dir_spec(const fxl_program *prog, size_t count,
-                                    const fxl_vec3 *positions, const fxl_vec3 *normals,
-                                    const fxl_color *vcolors, fxl_color *front,
-                                    fxl_color *back)
+fxl_status fxl_shade_batch_dir(KERNEL_PARAMS)
 {
-    fxl_status st = kernel_ok(prog, FXL_KERNEL_DIR_SPEC, positions, normals, front);
-    (void)vcolors;
-    if (st == FXL_OK)
-        kernel_dir_spec(prog, count, normals, front, back);
-    return st;
+    return run_kernel(kernel_dir, FXL_KERNEL_DIR, p, count, pos, nrm, vc, front, back);
 }
 
-fxl_status fxl_shade_batch_point(const fxl_program *prog, size_t count,
-                                 const fxl_vec3 *positions, const fxl_vec3 *normals,
-                                 const fxl_color *vcolors, fxl_color *front, fxl_color *back)
+fxl_status fxl_shade_batch_dir_spec(KERNEL_PARAMS)
 {
-    fxl_status st = kernel_ok(prog, FXL_KERNEL_POINT, positions, normals, front);
-    (void)vcolors;
-    if (st == FXL_OK)
-        kernel_point(prog, count, positions, normals, front, back);
-    return st;
+    return run_kernel(kernel_dir_spec, FXL_KERNEL_DIR_SPEC, p, count, pos, nrm, vc, front, back);
 }
 
-fxl_status fxl_shade_batch_att_spot(const fxl_program *prog, size_t count,
-                                    const fxl_vec3 *positions, const fxl_vec3 *normals,
-                                    const fxl_color *vcolors, fxl_color *front,
-                                    fxl_color *back)
+fxl_status fxl_shade_batch_point(KERNEL_PARAMS)
 {
-    fxl_status st = kernel_ok(prog, FXL_KERNEL_ATT_SPOT, positions, normals, front);
-    if (st == FXL_OK)
-        kernel_att_spot(prog, count, positions, normals, vcolors, front, back);
-    return st;
+    return run_kernel(kernel_point, FXL_KERNEL_POINT, p, count, pos, nrm, vc, front, back);
+}
+
+fxl_status fxl_shade_batch_att_spot(KERNEL_PARAMS)
+{
+    return run_kernel(kernel_att_spot, FXL_KERNEL_ATT_SPOT, p, count, pos, nrm, vc, front, back);
 }
 
 fxl_status fxli_shade_batch_separate(const fxl_program *prog, size_t count,
