@@ -239,7 +239,7 @@ stability:
 	BUILD=$(BUILD) sh tools/chart/stability.sh
 
 # ---- size ------------------------------------------------------------------
-size: $(MCU_LIBS) $(MCU_LIBS_OS)
+size: $(MCU_LIBS) $(MCU_LIBS_OS) $(BUILD)/host_sim
 	@sh $(MCU_DIR)/size.sh $(BUILD) $(MCU_LIST)
 
 # ---- bench -----------------------------------------------------------------

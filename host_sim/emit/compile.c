@@ -212,12 +212,27 @@ int compile_check_layout(void)
     return 0;
 }
 
+/* NAME_shade_batch: the entry of the program's kernel (fxl_light.h), so
+ * that a firmware calling it links only that kernel */
+static void emit_kernel_entry(FILE *o, const char *name, const fxl_program *p)
+{
+    const char *k = fxl_program_kernel_name(p);
+    if (!k)
+        return;
+    fprintf(o, "/* %s_shade_batch(&%s_program, ...) is fxl_shade_batch(&%s_program, ...)\n"
+               " * linking only this program's kernel, %s (-Wl,--gc-sections) */\n",
+            name, name, name, k);
+    fprintf(o, "extern const fxl_shade_batch_fn %s_shade_batch;\n", name);
+    fprintf(o, "const fxl_shade_batch_fn %s_shade_batch = fxl_shade_batch_%s;\n", name, k);
+}
+
 void compile_emit_program(FILE *o, const char *name, const fxl_program *p)
 {
     fprintf(o, "extern const fxl_program %s_program;\n", name);
     fprintf(o, "const fxl_program %s_program = {\n", name);
     emit_fields(o, prog_fields, p, 1, p->nlights); /* unused light slots: 0 */
     fputs("};\n", o);
+    emit_kernel_entry(o, name, p);
 }
 
 void compile_emit_state(FILE *o, const char *name, const fxl_state *s)

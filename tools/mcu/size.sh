@@ -54,6 +54,48 @@ for c in "$@"; do
     done
     printf '%-14s %9s %8s %9s %8s %11s %11s %12s %10s\n' "$1" "$2" "$3" "$4" "$5" "$light_Os" "$light" "$ps B" "$ss B"
 done
+
+# The fixlight flash of a firmware per scene kind: tools/mcu/flash_probe.c
+# linked (Cortex-M0+, -Os, --gc-sections) with one bench scene's const
+# program from `host_sim compile`, calling the program's own entry
+# (probe_shade_batch: only its kernel), minus the same image without the
+# call (the program's data, the vector table, nothing of fixlight). The
+# difference is everything the call links: fixlight code, its const tables,
+# and the libgcc and libc helpers it needs (memset). Last, the generic
+# fxl_shade_batch (dispatch to all five kernels) with the dir_specular program.
+fw() { # fw OUT CALL PROGRAM.c: the image's flash (text + data)
+    arm-none-eabi-gcc -mcpu=cortex-m0plus -mthumb -Os -std=c99 -ffunction-sections -fdata-sections \
+        -Iinclude -DPROBE_CALL=$2 tools/mcu/flash_probe.c "$3" -nostartfiles -nostdlib \
+        -T tools/mcu/arm/m.ld -Wl,-e,main -Wl,--gc-sections -Wl,-Map="$1.map" \
+        "$B/cortex-m0plus-Os/libfixlight.a" -Wl,--start-group -lc -lgcc -Wl,--end-group -o "$1" || return 1
+    arm-none-eabi-size "$1" | awk 'NR == 2 {print $1 + $2}'
+}
+HS=$B/host_sim
+allk=
+if [ -x "$HS" ] && [ -f "$B/cortex-m0plus-Os/libfixlight.a" ]; then
+    echo
+    echo "fixlight flash of a firmware per scene kind (Cortex-M0+ -Os, one const program, --gc-sections):"
+    printf '%-16s %-10s %9s\n' scene kernel "flash B"
+    for s in tools/bench/scenes/*.scene; do
+        n=$(basename "$s" .scene)
+        "$HS" compile "$s" --mcu cortex-m0plus --name probe -o "$tmp/fw_$n.c" 2>"$tmp/fw_$n.err" || { cat "$tmp/fw_$n.err"; rc=1; continue; }
+        k=$(sed -n 's/.*probe_shade_batch = fxl_shade_batch_\([a-z_]*\);.*/\1/p' "$tmp/fw_$n.c")
+        with=$(fw "$tmp/fw_$n.elf" 1 "$tmp/fw_$n.c") && without=$(fw "$tmp/fw0_$n.elf" 0 "$tmp/fw_$n.c") || { rc=1; continue; }
+        printf '%-16s %-10s %9s\n' "$n" "$k" $((with - without))
+        echo "SIZE cortex-m0plus.fw_$n $((with - without))" >> "$tab.new"
+        [ "$n" = dir_specular ] && allk=$(fw "$tmp/fw2_$n.elf" 2 "$tmp/fw_$n.c") && allk=$((allk - without))
+    done
+    if [ -n "$allk" ]; then
+        printf '%-16s %-10s %9s\n' "fxl_shade_batch" "(all five)" "$allk"
+        echo "SIZE cortex-m0plus.fw_all_kernels $allk" >> "$tab.new"
+    else
+        echo "FAIL no dir_specular scene for the generic fxl_shade_batch firmware"; rc=1
+    fi
+    echo "(the image with the call minus the same image without it: fixlight code, const tables,"
+    echo " libgcc helpers; the program's own data, about 1.4 KiB, is in neither difference)"
+else
+    echo "FAIL $HS or $B/cortex-m0plus-Os/libfixlight.a missing: no per-scene firmware sizes"; rc=1
+fi
 mv "$tab.new" "$tab"
 echo "flash = text + rodata of libfixlight.a (size -t); RAM = its data + bss;"
 echo "light-Os/-O2 = flash of the lighting engine alone (all but the fxl_raster* renderer objects)."
