@@ -761,6 +761,9 @@ static FXLI_NOINLINE void kernel_dir_spec(KERNEL_PARAMS)
     dir_kernel(p, count, nrm, front, back, 1);
 }
 
+/* The attenuation/spot kernel's inline light steps (-O2; at -Os it calls
+ * positional() instead, and clang would warn of them unused). */
+#ifndef __OPTIMIZE_SIZE__
 /* p - v in 32 bits for a light coordinate p on the Q16.16 grid (pos >> 16)
  * and a vertex coordinate v: 0 when the difference does not fit (the two
  * more than 32767 apart: positional() takes the 64-bit path then). The
@@ -836,6 +839,7 @@ static FXLI_ALWAYS_INLINE void attenuation_unrolled(const fxl_program_light *pl,
     *m = fxli_recip_inline(top) >> 1;
     *e = sh - emax - 31;
 }
+#endif
 
 /* att 0: positional lights without attenuation or spot cone (att*spot =
  * 1), and directional ones, local or infinite viewer, one face: the light
