@@ -3,6 +3,7 @@
  * reciprocal, normalisation, dot product.
  */
 #include "fxl_internal.h"
+#define FXLI_NORMALIZE_HOME /* fxli_normalize_len is defined here */
 #include "fxl_vec.h"
 
 uint32_t fxli_rsqrt_norm(uint32_t t)
@@ -31,9 +32,21 @@ static uint64_t mag64(int64_t v)
     return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
 }
 
+int fxli_normalize_len(int32_t x, int32_t y, int32_t z, int32_t out[3], fxl_ufloat *len)
+{
+    return fxli_normalize_body(x, y, z, out, len);
+}
+
+/* the callers below: the body inline, or at -Os the one copy above */
+#ifdef __OPTIMIZE_SIZE__
+#define NORMALIZE fxli_normalize_len
+#else
+#define NORMALIZE fxli_normalize_body
+#endif
+
 int fxli_normalize_q16(int32_t x, int32_t y, int32_t z, int32_t out[3])
 {
-    return fxli_normalize_inline(x, y, z, out, 0);
+    return NORMALIZE(x, y, z, out, 0);
 }
 
 int fxli_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len)
@@ -52,7 +65,7 @@ int fxli_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len)
     sh = fxli_clz64(m) - 34;
     for (i = 0; i < 3; i++)
         w[i] = (int32_t)(sh >= 0 ? v[i] * ((int64_t)1 << sh) : v[i] >> -sh);
-    fxli_normalize_inline(w[0], w[1], w[2], out, len);
+    NORMALIZE(w[0], w[1], w[2], out, len);
     if (len)
         len->e -= sh; /* |v| = |w| 2^-sh */
     return 1;

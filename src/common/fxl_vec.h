@@ -182,12 +182,21 @@ static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t 
 }
 #endif
 
+/* fxli_normalize_body as a function of fxl_math.c: the one copy that
+ * -Os builds call (FXLI_NORMALIZE_HOME: the file that defines it). */
+int fxli_normalize_len(int32_t x, int32_t y, int32_t z, int32_t out[3], fxl_ufloat *len);
+
 /* The same, left to the compiler to inline or not (the usual choice:
- * fxli_normalize_body where a hot loop must not pay a call). */
+ * fxli_normalize_body where a hot loop must not pay a call); at -Os a call
+ * of fxl_math.c's copy, so that an image holds one. */
 static inline int fxli_normalize_inline(int32_t x, int32_t y, int32_t z, int32_t out[3],
                                        fxl_ufloat *len)
 {
+#if defined(__OPTIMIZE_SIZE__) && !defined(FXLI_NORMALIZE_HOME)
+    return fxli_normalize_len(x, y, z, out, len);
+#else
     return fxli_normalize_body(x, y, z, out, len);
+#endif
 }
 
 #endif
