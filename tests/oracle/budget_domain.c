@@ -30,6 +30,58 @@ static double amax3(const double v[4])
     return m;
 }
 
+/* The compile step keeps every colour product and base colour of a program
+ * at one fixed-point scale, 2^-mant_bits, set by the largest of them
+ * (src/light/fxl_compile.c: mant_bits = 60 - bitlen of the largest Q32.32
+ * magnitude, at most 32): each product is rounded to within half a step.
+ * A light whose attenuation varies multiplies its products, and so their
+ * rounding, by its attenuation att at the vertex. Where 3 products' half
+ * steps times att exceed half a display step, the rounding alone can break
+ * the budget: README (number formats) documents this limit, and it is
+ * excluded here. (Upper bounds of each magnitude are used, so the scale
+ * estimated here is never finer than the library's.) */
+static int scale_ok(const scene *sc, int f, double ma, double md, double ms,
+                    double me, const double pos[3], const char **why)
+{
+    double maxmag = me + ma * amax3(sc->model_ambient), q;
+    int i, mant_bits;
+
+    for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
+        const scene_light *l = &sc->light[i];
+        double p[3] = { ma * amax3(l->ambient), md * amax3(l->diffuse), ms * amax3(l->specular) };
+        int k;
+        if (!l->enabled)
+            continue;
+        for (k = 0; k < 3; k++)
+            if (p[k] > maxmag)
+                maxmag = p[k];
+    }
+    if (maxmag <= 0.0)
+        return 1;
+    mant_bits = 60 - ((int)floor(log2(maxmag * 4294967296.0)) + 1);
+    if (mant_bits > 32)
+        mant_bits = 32;
+    q = ldexp(1.0, -mant_bits);
+    for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
+        const scene_light *l = &sc->light[i];
+        double v[3], d, att;
+        int k;
+        if (!l->enabled || l->position[3] == 0.0 ||
+            (l->attenuation[1] == 0.0 && l->attenuation[2] == 0.0))
+            continue; /* constant attenuation: folded into the products */
+        for (k = 0; k < 3; k++)
+            v[k] = l->position[k] / l->position[3] - pos[k];
+        d = sqrt(dot3(v, v));
+        att = 1.0 / (l->attenuation[0] + l->attenuation[1] * d + l->attenuation[2] * d * d);
+        if (!(att * 3.0 * q / 2.0 <= 0.5 / 255.0)) {
+            *why = "attenuation x the program's colour scale step beyond half a display step";
+            return 0;
+        }
+    }
+    (void)f;
+    return 1;
+}
+
 int in_budget_domain(const scene *sc, const double pos[3],
                             const double nrm[3], const double vc[4],
                             const char **why)
@@ -113,6 +165,8 @@ int in_budget_domain(const scene *sc, const double pos[3],
                 }
             }
         }
+        if (!scale_ok(sc, f, ma, md, ms, me, pos, why))
+            return 0;
         if (!(mag[f] <= BUDGET_MAGNITUDE)) {
             *why = "sum of |terms| beyond BUDGET_MAGNITUDE";
             return 0;

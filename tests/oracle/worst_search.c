@@ -795,8 +795,12 @@ static double replay_one(const char *dir, const char *name, int verbose,
     snprintf(spath, sizeof spath, "%s/%s.scene", dir, name);
     snprintf(mpath, sizeof mpath, "%s/%s.samples", dir, name);
     if ((f = fopen(spath, "r")) != NULL) {
-        if (fgets(line, sizeof line, f) && strncmp(line, "# expect: over-budget", 21) == 0)
-            *expect_fail = 1;
+        if (fgets(line, sizeof line, f)) {
+            if (strncmp(line, "# expect: over-budget", 21) == 0)
+                *expect_fail = 1;
+            else if (strncmp(line, "# expect: outside-domain", 24) == 0)
+                *expect_fail = 2; /* a documented limit: must stay outside */
+        }
         fclose(f);
     }
     if (scene_load(spath, &sc, err, sizeof err) != 0 ||
@@ -811,8 +815,11 @@ static double replay_one(const char *dir, const char *name, int verbose,
         p.s = s[i];
         evaluate(&p, -1, &r);
         if (r.err < 0.0) {
-            fprintf(stderr, "worst_search: %s sample %zu is outside the budget "
-                            "domain (%s)\n", mpath, i + 1, r.why);
+            if (*expect_fail != 2)
+                fprintf(stderr, "worst_search: %s sample %zu is outside the budget "
+                                "domain (%s)\n", mpath, i + 1, r.why);
+            else if (verbose)
+                printf("    outside the domain as documented: %s\n", r.why);
             (*outside)++;
             continue;
         }
@@ -876,7 +883,12 @@ static int replay_dir(const char *dir, int verbose, double *worst_by_cat)
         double w = replay_one(dir, names[i], verbose, &xf, &outside);
         double bound = c >= 0 ? cat_bound(c) : 0.0;
         const char *verdict = "ok";
-        if (w < 0.0 || outside) {
+        if (xf == 2) {
+            /* a documented limit of the domain: every sample outside it */
+            verdict = w == 0.0 && outside > 0 ? "ok (outside the domain: a documented limit)"
+                                              : "FAIL: marked outside-domain but inside it now";
+            fails += !(w == 0.0 && outside > 0);
+        } else if (w < 0.0 || outside) {
             verdict = "FAIL (unreadable or outside the domain)";
             fails++;
         } else if (w > BUDGET) {
