@@ -388,7 +388,11 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
  *   point     one-sided, no light with attenuation or a spot cone
  *   att_spot  one-sided, some light with attenuation or a spot cone
  * (one-sided also means colour products below 64, no colour material and
- * no separate specular; other scenes get the general kernel.) */
+ * no separate specular; other scenes get the general kernel.) att_spot
+ * also links the general kernel's per-vertex path, for vertices where a
+ * light's attenuation exceeds 1 (k0 < 1 near the light); the renderer
+ * (fxl_raster_draw) calls fxl_shade, hence all five. `make size` lists the
+ * fixlight flash of a firmware per scene kind. */
 
 /** The type of fxl_shade_batch() and of each kernel's entry. */
 typedef fxl_status (*fxl_shade_batch_fn)(const fxl_program *prog, size_t count,
