@@ -848,20 +848,22 @@ static FXLI_ALWAYS_INLINE void attenuation_unrolled(const fxl_program_light *pl,
  * att 1: lights with attenuation or a spot cone (and any others), local or
  * infinite viewer, one face: shade_simple() with each light's steps
  * chosen by its flags, positional() and attenuation() inline and the
- * constant ambient terms summed once per batch. A vertex where a light's
- * attenuation exceeds 1 is lit by shade_vertex(), as shade_simple() leaves
- * it to (its partial sums dropped). */
-static FXLI_ALWAYS_INLINE void local_kernel(const fxl_program *p, size_t count,
-                                            const fxl_vec3 *pos, const fxl_vec3 *nrm,
-                                            const fxl_color *vc, fxl_color *front,
-                                            fxl_color *back, int att)
+ * constant ambient terms summed once per batch. It stops at a vertex
+ * where a light's attenuation exceeds 1, which shade_simple() leaves to
+ * shade_vertex() (its partial sums dropped), and returns its index; the
+ * caller lights it with shade_vertex() and resumes, so that the kernel's
+ * frame is not on the stack below shade_vertex's.
+ * Lights vertices v0..count-1; returns count when it has lit them all. */
+static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, size_t count,
+                                              const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                                              fxl_color *front, fxl_color *back, int att)
 {
     const fxl_program_light *lt = p->light, *end = p->light + p->nlights;
     batch_setup b;
     size_t v;
 
     batch_begin(p, &b);
-    for (v = 0; v < count; v++) {
+    for (v = v0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], eyev[3], s[3];
         const int32_t *eye = vertex_begin(&b, &pos[v], &nrm[v], s, n, eyev);
@@ -890,7 +892,7 @@ static FXLI_ALWAYS_INLINE void local_kernel(const fxl_program *p, size_t count,
                 if (!ka)
                     continue;
                 if (ae)
-                    goto general;
+                    return v;
                 lp = l;
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
@@ -930,7 +932,7 @@ static FXLI_ALWAYS_INLINE void local_kernel(const fxl_program *p, size_t count,
                 if (!ka)
                     continue;
                 if (ae)
-                    goto general; /* att > 1 here: shade_vertex */
+                    return v; /* att > 1 here: shade_vertex */
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
             }
@@ -938,21 +940,31 @@ static FXLI_ALWAYS_INLINE void local_kernel(const fxl_program *p, size_t count,
 #endif
         }
         store_simple(s, b.sh, b.rnd, b.alpha, front, back, v);
-        continue;
-    general: /* reached only with att */
-        shade_vertex(p, &pos[v], &nrm[v], vc ? &vc[v] : 0, &front[v], back ? &back[v] : 0);
     }
+    return count;
 }
 
 static FXLI_NOINLINE void kernel_point(KERNEL_PARAMS)
 {
     (void)vc;
-    local_kernel(p, count, pos, nrm, 0, front, back, 0);
+    (void)local_kernel(p, 0, count, pos, nrm, front, back, 0);
+}
+
+/* att_spot's vertices from v0 on, up to the first one for shade_vertex */
+static FXLI_NOINLINE size_t att_spot_run(const fxl_program *p, size_t v0, size_t count,
+                                         const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                                         fxl_color *front, fxl_color *back)
+{
+    return local_kernel(p, v0, count, pos, nrm, front, back, 1);
 }
 
 static FXLI_NOINLINE void kernel_att_spot(KERNEL_PARAMS)
 {
-    local_kernel(p, count, pos, nrm, vc, front, back, 1);
+    size_t v = 0;
+    while ((v = att_spot_run(p, v, count, pos, nrm, front, back)) < count) {
+        shade_vertex(p, &pos[v], &nrm[v], vc ? &vc[v] : 0, &front[v], back ? &back[v] : 0);
+        v++;
+    }
 }
 
 /* Any program: shade_simple() where it applies, else shade_vertex(). */
