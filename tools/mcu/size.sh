@@ -28,8 +28,8 @@ for c in "$@"; do
         [ -f "$lib" ] || { echo "FAIL $lib missing"; rc=1; continue 2; }
         set -- $(${p}size -t "$lib" | tail -n 1)
         line="$line $1 $(($2 + $3))"
-        # the lighting engine alone (every member but the renderer's fxl_raster*)
-        eval "light$(echo "$o" | tr - _)=$(${p}size "$lib" | awk 'NR > 1 && $6 !~ /fxl_raster/ {t += $1} END {print t + 0}')"
+        # the lighting engine alone (every member but the renderer's: src/raster/, fxl_raster*, fxl_format*)
+        eval "light$(echo "$o" | tr - _)=$(${p}size "$lib" | awk 'NR > 1 && $6 !~ /fxl_(raster|format)/ {t += $1} END {print t + 0}')"
     done
     ${p}gcc $a -Iinclude -c "$tmp/probe.c" -o "$tmp/probe_$c.o" || { rc=1; continue; }
     ps=$(symsize "$tmp/probe_$c.o" probe_program)
@@ -45,7 +45,7 @@ for c in "$@"; do
     # the const tables, and the engine a firmware lighting a fixed scene from
     # `host_sim compile` data links (no fxl_compile, fxl_state, fxl_trig)
     echo "SIZE $c.tables_os $(${p}size "$B/$c-Os/libfixlight.a" | awk '$6 ~ /fxl_tables/ {t += $1} END {print t + 0}')" >> "$tab.new"
-    echo "SIZE $c.shade_only_os $(${p}size "$B/$c-Os/libfixlight.a" | awk 'NR > 1 && $6 !~ /fxl_(raster|compile|state|trig)/ {t += $1} END {print t + 0}')" >> "$tab.new"
+    echo "SIZE $c.shade_only_os $(${p}size "$B/$c-Os/libfixlight.a" | awk 'NR > 1 && $6 !~ /fxl_(raster|format|compile|state|trig)/ {t += $1} END {print t + 0}')" >> "$tab.new"
     # program and state per light-slot count (FXL_MAX_LIGHTS)
     for n in 1 2 4 8; do
         ${p}gcc $a -Iinclude -DFXL_MAX_LIGHTS=$n -c "$tmp/probe.c" -o "$tmp/probe_${c}_$n.o" || { rc=1; continue; }
@@ -98,7 +98,7 @@ else
 fi
 mv "$tab.new" "$tab"
 echo "flash = text + rodata of libfixlight.a (size -t); RAM = its data + bss;"
-echo "light-Os/-O2 = flash of the lighting engine alone (all but the fxl_raster* renderer objects)."
+echo "light-Os/-O2 = flash of the lighting engine alone (all but the renderer objects, fxl_raster* and fxl_format*)."
 echo "fxl_program: the RAM of a compiled 8-light scene (FXL_MAX_LIGHTS slots), 0 when it is"
 echo "const data from 'host_sim compile'; the power/rsqrt tables are const (in flash)."
 exit $rc
