@@ -401,25 +401,65 @@ typedef fxl_status (*fxl_shade_batch_fn)(const fxl_program *prog, size_t count,
                                          const fxl_color *vcolors, fxl_color *front,
                                          fxl_color *back);
 
-/** fxl_shade_batch() through the general kernel only: any program. */
+/** fxl_shade_batch() through the general kernel only: any program.
+ * @param prog      the program (see fxl_shade_batch())
+ * @param count     number of vertices
+ * @param positions count eye-space positions, Q16.16 (as fxl_shade_batch())
+ * @param normals   count eye-space normals, Q16.16
+ * @param vcolors   count vertex colours for colour material, or NULL
+ * @param front     out: count lit front colours
+ * @param back      out: count lit back colours, or NULL
+ * @return as fxl_shade_batch(), and #FXL_ERR_PROGRAM for a program that is not one */
 fxl_status fxl_shade_batch_general(const fxl_program *prog, size_t count,
                                    const fxl_vec3 *positions, const fxl_vec3 *normals,
                                    const fxl_color *vcolors, fxl_color *front,
                                    fxl_color *back);
-/** fxl_shade_batch() for a program whose kernel is `dir` (else #FXL_ERR_PROGRAM). */
+/** fxl_shade_batch() for a program whose kernel is `dir` (else #FXL_ERR_PROGRAM).
+ * @param prog      the program (see fxl_shade_batch())
+ * @param count     number of vertices
+ * @param positions count eye-space positions, Q16.16 (as fxl_shade_batch())
+ * @param normals   count eye-space normals, Q16.16
+ * @param vcolors   count vertex colours for colour material, or NULL
+ * @param front     out: count lit front colours
+ * @param back      out: count lit back colours, or NULL
+ * @return as fxl_shade_batch(), and #FXL_ERR_PROGRAM for one of another kernel */
 fxl_status fxl_shade_batch_dir(const fxl_program *prog, size_t count,
                                const fxl_vec3 *positions, const fxl_vec3 *normals,
                                const fxl_color *vcolors, fxl_color *front, fxl_color *back);
-/** fxl_shade_batch() for a program whose kernel is `dir_spec` (else #FXL_ERR_PROGRAM). */
+/** fxl_shade_batch() for a program whose kernel is `dir_spec` (else #FXL_ERR_PROGRAM).
+ * @param prog      the program (see fxl_shade_batch())
+ * @param count     number of vertices
+ * @param positions count eye-space positions, Q16.16 (as fxl_shade_batch())
+ * @param normals   count eye-space normals, Q16.16
+ * @param vcolors   count vertex colours for colour material, or NULL
+ * @param front     out: count lit front colours
+ * @param back      out: count lit back colours, or NULL
+ * @return as fxl_shade_batch(), and #FXL_ERR_PROGRAM for one of another kernel */
 fxl_status fxl_shade_batch_dir_spec(const fxl_program *prog, size_t count,
                                     const fxl_vec3 *positions, const fxl_vec3 *normals,
                                     const fxl_color *vcolors, fxl_color *front,
                                     fxl_color *back);
-/** fxl_shade_batch() for a program whose kernel is `point` (else #FXL_ERR_PROGRAM). */
+/** fxl_shade_batch() for a program whose kernel is `point` (else #FXL_ERR_PROGRAM).
+ * @param prog      the program (see fxl_shade_batch())
+ * @param count     number of vertices
+ * @param positions count eye-space positions, Q16.16 (as fxl_shade_batch())
+ * @param normals   count eye-space normals, Q16.16
+ * @param vcolors   count vertex colours for colour material, or NULL
+ * @param front     out: count lit front colours
+ * @param back      out: count lit back colours, or NULL
+ * @return as fxl_shade_batch(), and #FXL_ERR_PROGRAM for one of another kernel */
 fxl_status fxl_shade_batch_point(const fxl_program *prog, size_t count,
                                  const fxl_vec3 *positions, const fxl_vec3 *normals,
                                  const fxl_color *vcolors, fxl_color *front, fxl_color *back);
-/** fxl_shade_batch() for a program whose kernel is `att_spot` (else #FXL_ERR_PROGRAM). */
+/** fxl_shade_batch() for a program whose kernel is `att_spot` (else #FXL_ERR_PROGRAM).
+ * @param prog      the program (see fxl_shade_batch())
+ * @param count     number of vertices
+ * @param positions count eye-space positions, Q16.16 (as fxl_shade_batch())
+ * @param normals   count eye-space normals, Q16.16
+ * @param vcolors   count vertex colours for colour material, or NULL
+ * @param front     out: count lit front colours
+ * @param back      out: count lit back colours, or NULL
+ * @return as fxl_shade_batch(), and #FXL_ERR_PROGRAM for one of another kernel */
 fxl_status fxl_shade_batch_att_spot(const fxl_program *prog, size_t count,
                                     const fxl_vec3 *positions, const fxl_vec3 *normals,
                                     const fxl_color *vcolors, fxl_color *front,
@@ -430,7 +470,9 @@ fxl_status fxl_shade_batch_att_spot(const fxl_program *prog, size_t count,
  * it), or NULL (prog NULL, or naming no kernel of this version). The mark
  * is not checked (a program of another build configuration is named too).
  * For `host_sim compile` and tools; a firmware that does not call it does
- * not link it. */
+ * not link it.
+ * @param prog a compiled program, or NULL
+ * @return the kernel's name (a string constant), or NULL */
 const char *fxl_program_kernel_name(const fxl_program *prog);
 
 #ifdef __cplusplus
