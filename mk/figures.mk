@@ -19,7 +19,7 @@ figures: figures-measure
 
 check-figures: figures-measure
 	sh tools/figures/figures.sh $(BUILD) check
-tests/system/test_figures.sh: figures-measure
+tests/system/test_figures.sh: figures-measure $(BUILD)/test_accuracy
 
 # not in sanitized runs (make sanitize): the figures come from cross builds
 # and QEMU, which a host sanitizer does not reach

@@ -37,3 +37,13 @@ for f in $tab; do
 done
 echo "ok   the $(echo $tab | wc -w) functions of the pixel-format table are in tools/mcu/stack_indirect.txt"
 sh tools/figures/figures.sh "$B" check
+# README's accuracy table equals build/test_accuracy's output today
+"$B/test_accuracy" > "$B/figures/accuracy.txt" 2>&1 || true
+awk '$NF == "ok" && NF == 7 {print $1, $2, $3, $4, $5, $6}' "$B/figures/accuracy.txt" > "$B/figures/acc_measured"
+grep -E '^\| [a-z_]+ \| [0-9]+ \| [0-9]+ \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ % \|' README.md | tr -d '|%' |
+    awk '{print $1, $2, $3, $4, $5, $6}' > "$B/figures/acc_readme"
+if [ ! -s "$B/figures/acc_measured" ] || ! cmp -s "$B/figures/acc_measured" "$B/figures/acc_readme"; then
+    echo "FAIL README's accuracy table differs from build/test_accuracy (measured < > README):"
+    diff "$B/figures/acc_measured" "$B/figures/acc_readme"; exit 1
+fi
+echo "ok   README's accuracy table ($(wc -l < "$B/figures/acc_measured") categories) equals build/test_accuracy"
