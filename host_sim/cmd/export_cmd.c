@@ -226,7 +226,8 @@ static void export_write(FILE *o, const export_opts *eo, const export_frame *f)
             cfg->width, cfg->height, cfg->format == FXL_PIXEL_RGB565 ? "RGB565" : "RGB888",
             cfg->shading == FXL_SHADE_FLAT ? "flat" : cfg->shading == FXL_SHADE_PIXEL ? "per-pixel" : "Gouraud",
             cfg->band_height, f->n, f->n == 1 ? "" : "s", nv, nt, nm, band, depth,
-            nv * (unsigned long)sizeof(fxl_raster_vertex), (unsigned long)sizeof(fxl_raster), nm);
+            cfg->vertices == FXL_VERTICES_BAND ? 0ul : nv * (unsigned long)sizeof(fxl_raster_vertex),
+            (unsigned long)sizeof(fxl_raster), nm);
     fputs("#include <stdint.h>\n#include \"fixlight/fixlight.h\"\n#include \"fixlight/fxl_raster.h\"\n\n", o);
     compile_emit_build_check(o, nm, eo->mul64);
     for (k = 0; k < f->n; k++) {
@@ -240,14 +241,18 @@ static void export_write(FILE *o, const export_opts *eo, const export_frame *f)
     frame_emit_config(o, (snprintf(on, sizeof on, "%s_cfg", nm), on), cfg);
     fprintf(o, "static uint16_t %s_band[%lu];\n", nm, (band + 1) / 2);
     fprintf(o, "static uint16_t %s_depth[%lu];\n", nm, depth / 2);
-    for (k = 0; k < f->n; k++)
+    /* FXL_VERTICES_BAND (`vertices band`): no work arrays */
+    for (k = 0; k < f->n && cfg->vertices != FXL_VERTICES_BAND; k++)
         fprintf(o, "static fxl_raster_vertex %s_%d_work[%lu];\n", nm, k, (unsigned long)f->hm[k].nv);
     fprintf(o, "static fxl_raster %s_raster;\n", nm);
     fprintf(o, "static const fxl_raster_object %s_objects[%d] = {\n", nm, f->n);
     for (k = 0; k < f->n; k++) {
         fprintf(o, "    {&%s_%d_mesh, ", nm, k);
         frame_emit_mat(o, &f->mv[k]);
-        fprintf(o, ", %s_%d_work, &%s_%d_program},\n", nm, k, nm, k);
+        if (cfg->vertices == FXL_VERTICES_BAND)
+            fprintf(o, ", 0, &%s_%d_program},\n", nm, k);
+        else
+            fprintf(o, ", %s_%d_work, &%s_%d_program},\n", nm, k, nm, k);
     }
     fprintf(o, "};\n\n");
     fprintf(o, "int %s_draw(fxl_flush_fn flush, void *user);\n", nm);

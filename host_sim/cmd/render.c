@@ -79,6 +79,7 @@ static int sink_flush(void *user, int x0, int y0, int x1, int y1,
 typedef struct {
     const char *scene, *out, *raw, *panel, *spi, *chip;
     int frames, frames_given, band_height, dc, reset, backlight, stats;
+    int vertices;            /* --vertices: SCENE_VERTICES_* + 1, 0 = the scene's */
     int panel_w, panel_h;    /* --panel-size, 0 = the controller's default */
 } options;
 
@@ -86,7 +87,7 @@ static int usage(const char *prog)
 {
     fprintf(stderr,
             "usage: %s render SCENE [-o OUT.ppm|-] [--raw OUT.bin|-] [--frames N] "
-            "[--band-height N] [--stats]\n"
+            "[--band-height N] [--vertices frame|band] [--stats]\n"
             "           [--panel st7789|ili9341 --spi DEV --gpiochip CHIP "
             "--dc N [--reset N] [--backlight N] [--panel-size WxH]]\n",
             prog);
@@ -108,7 +109,7 @@ static int int_option(const char *who, const char *opt, const char *v, int lo,
 /* the options that take a value (every other word starting with '-' is
  * unknown: said so before asking for a value) */
 static const char *const value_opts[] = {
-    "-o", "--raw", "--frames", "--band-height", "--panel", "--spi", "--gpiochip",
+    "-o", "--raw", "--frames", "--band-height", "--vertices", "--panel", "--spi", "--gpiochip",
     "--dc", "--reset", "--backlight", "--panel-size"};
 
 /* --panel-size WxH, each 1..4096 (the renderer's image limit) */
@@ -177,6 +178,13 @@ static int parse_options(const char *prog, const char *who, int argc,
         } else if (strcmp(a, "--band-height") == 0) {
             if (int_option(who, a, v, 1, 4096, &o->band_height) < 0)
                 return 2;
+        } else if (strcmp(a, "--vertices") == 0) {
+            if (strcmp(v, "frame") != 0 && strcmp(v, "band") != 0) {
+                fprintf(stderr, "%s render: --vertices must be frame or band, got '%s'\n", prog, v);
+                return 2;
+            }
+            o->vertices = 1 + (strcmp(v, "band") == 0 ? SCENE_VERTICES_BAND
+                                                      : SCENE_VERTICES_FRAME);
         } else if (strcmp(a, "--panel") == 0) {
             if (strcmp(v, "st7789") != 0 && strcmp(v, "ili9341") != 0) {
                 fprintf(stderr, "%s render: --panel must be st7789 or ili9341, got '%s'\n", prog, v);
@@ -309,6 +317,8 @@ static int render_load(render_job *j)
         return 2;
     if (j->o.band_height > 0)
         j->sc.render.band_height = j->o.band_height;
+    if (j->o.vertices > 0)
+        j->sc.render.vertices = j->o.vertices - 1;
     if (j->o.panel != NULL)
         j->sc.render.pixel_format = SCENE_PIXEL_RGB565;
     for (k = 0; k < j->sc.object_count; k++) {
@@ -371,7 +381,8 @@ static int render_set_up(render_job *j)
         fprintf(stderr, "%s render: out of memory\n", j->prog);
         return 1;
     }
-    for (k = 0; k < j->nobj; k++) {
+    /* FXL_VERTICES_BAND: no work array (the library must not need one) */
+    for (k = 0; k < j->nobj && cfg->vertices != FXL_VERTICES_BAND; k++) {
         j->obj[k].work = malloc((size_t)j->hm[k].nv * sizeof *j->obj[k].work);
         if (j->obj[k].work == NULL) {
             fprintf(stderr, "%s render: out of memory\n", j->prog);
@@ -419,7 +430,8 @@ static void render_print_stats(const render_job *j)
         nv += j->hm[k].nv;
         nt += j->hm[k].nt;
     }
-    work = nv * sizeof *j->obj[0].work;
+    if (cfg->vertices != FXL_VERTICES_BAND)
+        work = nv * sizeof *j->obj[0].work;
 
     fprintf(stderr,
             "%s: %dx%d, band %d lines, %lu vertices, %lu triangles; "

@@ -30,5 +30,5 @@ void frame_emit_config(FILE *o, const char *name, const fxl_raster_config *cfg)
             (long)cfg->background.g, (long)cfg->background.b,
             (long)cfg->background.a);
     frame_emit_mat(o, &cfg->projection);
-    fprintf(o, "\n};\n");
+    fprintf(o, ",\n    (fxl_vertex_mode)%d\n};\n", (int)cfg->vertices);
 }

@@ -131,6 +131,8 @@ void render_config(const scene *sc, fxl_raster_config *cfg)
                                                      : FXL_SHADE_GOURAUD;
     cfg->dither = r->dither;
     cfg->cull = r->cull;
+    cfg->vertices = r->vertices == SCENE_VERTICES_BAND ? FXL_VERTICES_BAND
+                                                       : FXL_VERTICES_FRAME;
     cfg->background.r = scene_fixed(r->background[0]);
     cfg->background.g = scene_fixed(r->background[1]);
     cfg->background.b = scene_fixed(r->background[2]);

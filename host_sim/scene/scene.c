@@ -78,6 +78,7 @@ void scene_defaults(scene *sc)
         r->dither = 0;
         r->band_height = 16;
         r->cull = 1;
+        r->vertices = SCENE_VERTICES_FRAME;
     }
     sc->object_count = 1;
     scene_object_get(sc, &sc->object[0]);

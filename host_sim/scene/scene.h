@@ -59,6 +59,8 @@ enum { /* scene_render.colors: per-vertex colours (used by color_material) */
 };
 
 enum { SCENE_SHADE_FLAT = 0, SCENE_SHADE_GOURAUD = 1, SCENE_SHADE_PIXEL = 2 };
+/* `vertices frame|band`: fxl_raster_config.vertices */
+enum { SCENE_VERTICES_FRAME = 0, SCENE_VERTICES_BAND = 1 };
 enum { /* scene_render.pixel_format: the fxl_pixel_format values */
     SCENE_PIXEL_RGB888 = 0, SCENE_PIXEL_RGB565 = 1, SCENE_PIXEL_RGB565_SWAP = 2,
     SCENE_PIXEL_GRAY4 = 3, SCENE_PIXEL_MONO1 = 4
@@ -88,6 +90,7 @@ typedef struct {
     int dither;
     int band_height;                   /* lines; clamped to the height */
     int cull;
+    int vertices;                      /* SCENE_VERTICES_* */
 } scene_render;
 
 /* ---- several objects (docs/render-scene.md: `object`) ---------------- */

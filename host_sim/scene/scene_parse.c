@@ -1126,6 +1126,13 @@ static int st_dither(ctx *c, char **w, size_t nw)
     return st_flag(c, w, nw, &c->sc->render.dither);
 }
 
+static int st_vertices(ctx *c, char **w, size_t nw)
+{
+    /* in SCENE_VERTICES_* order */
+    static const char *const names[] = {"frame", "band"};
+    return st_choice(c, w, nw, names, 2, &c->sc->render.vertices);
+}
+
 static int st_cull(ctx *c, char **w, size_t nw)
 {
     return st_flag(c, w, nw, &c->sc->render.cull);
@@ -1169,6 +1176,7 @@ static const struct {
     {"dither", st_dither, 0},
     {"band_height", st_band_height, 0},
     {"cull", st_cull, 0},
+    {"vertices", st_vertices, 0},
     {"object", st_object, 0},
 };
 

@@ -11,6 +11,8 @@
  *      (modelview, projection), classified against the clip planes and
  *      projected; with Gouraud shading it is also lit (fxl_shade_batch) and
  *      its colours kept. Results go to the object's `work` array.
+ *      (FXL_VERTICES_BAND: no vertex pass and no work array; steps 2 and 3
+ *      transform, and light, each triangle's vertices where they need them.)
  *   2. with bin memory (fxl_raster_set_bins()): the triangles sorted by
  *      the bands they touch, once;
  *   3. per band: clear colour and depth, then for each triangle that
@@ -38,7 +40,8 @@
  *                                              W * ((B + 7) / 8) MONO1;
  *                                              twice in two-buffer mode
  *   W * B * 2                                  depth band  (FXL_RASTER_DEPTH_BYTES)
- *   vertex_count * sizeof(fxl_raster_vertex)   per object (40 bytes a vertex)
+ *   vertex_count * sizeof(fxl_raster_vertex)   per object (40 bytes a vertex),
+ *                                              none with FXL_VERTICES_BAND
  *   FXL_RASTER_BIN_BYTES(pairs, bands)         bins, optional (fxl_raster_set_bins)
  *   and 3,792 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
  *   (clip polygons, a shading batch, per-pixel lighting; `make stack`), plus
@@ -103,7 +106,9 @@ typedef struct {
 typedef struct {
     const fxl_mesh *mesh;      /**< the mesh (not copied) */
     fxl_mat4 modelview;        /**< object -> eye space */
-    fxl_raster_vertex *work;   /**< mesh->vertex_count entries */
+    /** mesh->vertex_count entries (FXL_VERTICES_FRAME); unused, may be
+     * NULL, with FXL_VERTICES_BAND */
+    fxl_raster_vertex *work;
     /** The program that lights this object (its vertex pass, flat and
      * per-pixel shading), so objects of different materials share one
      * fxl_raster_draw() call; NULL: the program passed to fxl_raster_draw().
@@ -127,6 +132,20 @@ typedef enum {
                               pixels a call) at each visible pixel */
 } fxl_shading;
 
+/** Where the vertex pass keeps its results: RAM against time. */
+typedef enum {
+    /** Once per frame, into each object's `work` array
+     * (vertex_count * sizeof(fxl_raster_vertex) bytes): every vertex
+     * transformed and lit once. */
+    FXL_VERTICES_FRAME = 0,
+    /** No work array (`work` may be NULL): a triangle's three vertices are
+     * transformed again wherever it is looked at (sorting into bins, and
+     * each band it touches) and lit again in each band it is drawn in.
+     * No vertex RAM; the same pixels, bit for bit; more time (a vertex
+     * shared by six triangles is lit up to six times a band it is in). */
+    FXL_VERTICES_BAND = 1
+} fxl_vertex_mode;
+
 /** A frame's configuration, checked and kept by fxl_raster_init(). */
 typedef struct {
     /** Frame width and height in pixels, 1..FXL_RASTER_MAX_DIM. */
@@ -148,6 +167,9 @@ typedef struct {
                                  colour) */
     fxl_color background;     /**< Q16.16, each channel clamped to [0, 1] */
     fxl_mat4 projection;      /**< eye -> clip space */
+    /** FXL_VERTICES_FRAME (0, the default of a zeroed configuration) or
+     * FXL_VERTICES_BAND: see ::fxl_vertex_mode */
+    fxl_vertex_mode vertices;
 } fxl_raster_config;
 
 /* the renderer's layout (for sizeof only): fxl_raster */
@@ -216,7 +238,7 @@ typedef struct {
  * (FXL_RASTER_DEPTH_BYTES). Errors: FXL_ERR_NULL, FXL_ERR_RANGE (size, band
  * height; for FXL_PIXEL_MONO1 also a band height that is neither a multiple
  * of 8 nor the frame's height, since every band must start a page),
- * FXL_ERR_ENUM (format, shading).
+ * FXL_ERR_ENUM (format, shading, vertices).
  * @param r      the renderer to set up
  * @param cfg    the configuration (copied)
  * @param pixels the colour band buffer (kept, owned by the caller)

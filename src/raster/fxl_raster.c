@@ -36,7 +36,9 @@ fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
     f = fxli_format_of(cfg->format);
     if (f == 0 ||
         (cfg->shading != FXL_SHADE_FLAT && cfg->shading != FXL_SHADE_GOURAUD &&
-         cfg->shading != FXL_SHADE_PIXEL))
+         cfg->shading != FXL_SHADE_PIXEL) ||
+        (cfg->vertices != FXL_VERTICES_FRAME &&
+         cfg->vertices != FXL_VERTICES_BAND))
         return FXL_ERR_ENUM;
     r->cfg = *cfg;
     r->pixels = pixels;
@@ -72,8 +74,9 @@ typedef struct {
     int16_t hi[TRI_CHUNKS];
 } tri_runs;
 
-/* FXL_OK, or why the objects cannot be drawn. */
-static fxl_status check_objects(const fxl_raster_object *objects,
+/* FXL_OK, or why the objects cannot be drawn by r. */
+static fxl_status check_objects(const fxl_raster *r,
+                                const fxl_raster_object *objects,
                                 size_t count)
 {
     size_t o;
@@ -81,7 +84,8 @@ static fxl_status check_objects(const fxl_raster_object *objects,
     for (o = 0; o < count; o++) {
         const fxl_mesh *m = objects[o].mesh;
         uint32_t i;
-        if (m == 0 || objects[o].work == 0 || m->positions == 0 ||
+        if (m == 0 || m->positions == 0 ||
+            (objects[o].work == 0 && r->cfg.vertices != FXL_VERTICES_BAND) ||
             m->normals == 0 || (m->indices == 0 && m->triangle_count > 0))
             return FXL_ERR_NULL;
         if (m->vertex_count < 1 || m->vertex_count > 65536u)
@@ -111,11 +115,14 @@ static void frame_setup(fxl_tri_ctx *c, const fxl_raster *r,
 
 /* Object o's program into c (its own, or the frame's prog), with what
  * depends on it: before its vertex pass and before its triangles in each
- * band. */
+ * band; with FXL_VERTICES_BAND also its normal matrix (once per object and
+ * band: the triangles light their own vertices). */
 static void object_program(fxl_tri_ctx *c, const fxl_raster_object *o,
                            const fxl_program *prog)
 {
     frame_setup(c, c->r, o->program ? o->program : prog);
+    if (c->r->cfg.vertices == FXL_VERTICES_BAND)
+        fxl_mat4_normal_matrix(&o->modelview, &c->normal);
 }
 
 /* Widens run q's rows by the triangle a b c (which a band can draw: not all
@@ -148,9 +155,10 @@ static void run_add(const fxl_raster *r, tri_runs *tr, size_t q,
 }
 
 /* The runs' row ranges over all objects' triangles, in order. */
-static void runs_setup(const fxl_raster *r, const fxl_raster_object *objects,
+static void runs_setup(const fxl_tri_ctx *c, const fxl_raster_object *objects,
                        size_t count, tri_runs *tr)
 {
+    const fxl_raster *r = c->r;
     size_t o, total = 0, g = 0;
     int k;
 
@@ -164,11 +172,13 @@ static void runs_setup(const fxl_raster *r, const fxl_raster_object *objects,
     for (o = 0; o < count; o++) {
         const fxl_mesh *m = objects[o].mesh;
         const uint16_t *ix = m->indices;
-        const fxl_raster_vertex *w = objects[o].work;
         uint32_t t;
 
-        for (t = 0; t < m->triangle_count; t++, ix += 3, g++)
-            run_add(r, tr, g / tr->run, &w[ix[0]], &w[ix[1]], &w[ix[2]]);
+        for (t = 0; t < m->triangle_count; t++, ix += 3, g++) {
+            fxl_tri_work tw;
+            fxli_tri_place(c, &objects[o], ix, &tw);
+            run_add(r, tr, g / tr->run, tw.v[0], tw.v[1], tw.v[2]);
+        }
     }
 }
 
@@ -201,7 +211,6 @@ static void band_object(fxl_tri_ctx *c, const fxl_raster_object *o,
 {
     const fxl_mesh *m = o->mesh;
     const uint16_t *ix = m->indices;
-    const fxl_raster_vertex *w = o->work;
     /* rows of the band's first and last pixel centres, 1/16 pixel */
     int32_t top = 16 * (int32_t)c->y0 + 8, bot = 16 * (int32_t)c->y1 + 8;
     uint32_t t;
@@ -210,6 +219,7 @@ static void band_object(fxl_tri_ctx *c, const fxl_raster_object *o,
     for (t = 0; t < m->triangle_count; t++, ix += 3, ++*g) {
         uint32_t idx[3];
         unsigned planes;
+        fxl_tri_work tw;
 
         if (*g % tr->run == 0) {
             size_t q = *g / tr->run;
@@ -224,13 +234,15 @@ static void band_object(fxl_tri_ctx *c, const fxl_raster_object *o,
                 continue;
             }
         }
-        if (!band_may_draw(c->r, &w[ix[0]], &w[ix[1]], &w[ix[2]], top, bot,
+        fxli_tri_place(c, o, ix, &tw);
+        if (!band_may_draw(c->r, tw.v[0], tw.v[1], tw.v[2], top, bot,
                            &planes))
             continue;
+        fxli_tri_shade(c, o, ix, &tw);
         idx[0] = ix[0];
         idx[1] = ix[1];
         idx[2] = ix[2];
-        fxli_draw_triangle(c, o, idx, planes);
+        fxli_draw_triangle(c, o, idx, tw.v, planes);
     }
 }
 
@@ -298,9 +310,10 @@ static int tri_bands(const fxl_raster *r, const fxl_raster_vertex *va,
 
 /* Sorts the frame's triangles into r's bins (nb bands); returns 0 (bins
  * unused) when they do not fit. */
-static int bins_build(const fxl_raster *r, const fxl_raster_object *objects,
+static int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
                       size_t count, int nb)
 {
+    const fxl_raster *r = c->r;
     uint16_t *start = r->bins, *entry;
     size_t o, total = 0, pairs = 0;
     int b, b0, b1;
@@ -317,13 +330,15 @@ static int bins_build(const fxl_raster *r, const fxl_raster_object *objects,
     for (o = 0; o < count; o++) {
         const fxl_mesh *m = objects[o].mesh;
         const uint16_t *ix = m->indices;
-        const fxl_raster_vertex *w = objects[o].work;
         uint32_t t;
 
-        for (t = 0; t < m->triangle_count; t++, ix += 3)
-            if (tri_bands(r, &w[ix[0]], &w[ix[1]], &w[ix[2]], nb, &b0, &b1))
+        for (t = 0; t < m->triangle_count; t++, ix += 3) {
+            fxl_tri_work tw;
+            fxli_tri_place(c, &objects[o], ix, &tw);
+            if (tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, &b0, &b1))
                 for (b = b0; b <= b1; b++)
                     start[b]++;
+        }
     }
     for (b = 0; b < nb; b++)
         pairs += start[b];
@@ -337,13 +352,14 @@ static int bins_build(const fxl_raster *r, const fxl_raster_object *objects,
     entry = start + nb + 1;
     for (o = count; o-- > 0;) {
         const fxl_mesh *m = objects[o].mesh;
-        const fxl_raster_vertex *w = objects[o].work;
         uint32_t t;
 
         total -= m->triangle_count; /* the object's first frame number */
         for (t = m->triangle_count; t-- > 0;) {
             const uint16_t *ix = m->indices + 3 * (size_t)t;
-            if (tri_bands(r, &w[ix[0]], &w[ix[1]], &w[ix[2]], nb, &b0, &b1))
+            fxl_tri_work tw;
+            fxli_tri_place(c, &objects[o], ix, &tw);
+            if (tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, &b0, &b1))
                 for (b = b0; b <= b1; b++)
                     entry[--start[b]] = (uint16_t)(total + t);
         }
@@ -366,7 +382,7 @@ static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
     for (k = start[b]; k < start[b + 1]; k++) {
         uint32_t g = entry[k], idx[3];
         const uint16_t *ix;
-        const fxl_raster_vertex *w;
+        fxl_tri_work tw;
 
         while (g - base >= o->mesh->triangle_count) {
             base += o->mesh->triangle_count;
@@ -375,13 +391,14 @@ static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
             c->has_vcolor = o->mesh->colors != 0;
         }
         ix = o->mesh->indices + 3 * (size_t)(g - base);
-        w = o->work;
+        fxli_tri_place(c, o, ix, &tw);
+        fxli_tri_shade(c, o, ix, &tw);
         idx[0] = ix[0];
         idx[1] = ix[1];
         idx[2] = ix[2];
-        fxli_draw_triangle(c, o, idx,
-                           (unsigned)(w[idx[0]].out | w[idx[1]].out |
-                                      w[idx[2]].out));
+        fxli_draw_triangle(c, o, idx, tw.v,
+                           (unsigned)(tw.v[0]->out | tw.v[1]->out |
+                                      tw.v[2]->out));
     }
 }
 
@@ -455,7 +472,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
 
     if (r == 0 || prog == 0 || flush == 0 || (objects == 0 && count > 0))
         return FXL_ERR_NULL;
-    st = check_objects(objects, count);
+    st = check_objects(r, objects, count);
     if (st != FXL_OK)
         return st;
     /* fxl_shade* would refuse it and leave the colours unwritten */
@@ -465,15 +482,17 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
         if (objects[o].program && !fxli_program_ok(objects[o].program))
             return FXL_ERR_PROGRAM;
     frame_setup(&c, r, prog);
-    for (o = 0; o < count; o++) {
-        object_program(&c, &objects[o], prog);
-        fxli_vertex_pass(&c, &objects[o]);
+    if (r->cfg.vertices != FXL_VERTICES_BAND) {
+        for (o = 0; o < count; o++) {
+            object_program(&c, &objects[o], prog);
+            fxli_vertex_pass(&c, &objects[o]);
+        }
     }
     nb = (int)FXL_RASTER_BANDS(r->cfg.height, r->cfg.band_height);
-    binned = bins_build(r, objects, count, nb);
+    binned = bins_build(&c, objects, count, nb);
     tr.run = 1;
     if (!binned)
-        runs_setup(r, objects, count, &tr);
+        runs_setup(&c, objects, count, &tr);
 
     for (y0 = 0, b = 0; y0 < r->cfg.height; y0 += r->cfg.band_height, b++) {
         size_t g = 0;

@@ -64,7 +64,20 @@ typedef struct {
      * cull 0): the work array keeps the back colours in clip[0..2] (see
      * fxl_raster.c, pack16) and the clip position is recomputed */
     int separate4;
+    /* FXL_VERTICES_BAND: the current object's normal matrix (set with its
+     * program), for the vertices each triangle places and lights itself */
+    fxl_mat4 normal;
 } fxl_tri_ctx;
+
+/* A triangle's three work records: pointers into its object's work array
+ * (FXL_VERTICES_FRAME), or into `own`, where FXL_VERTICES_BAND places (and
+ * lights) the three vertices each time the triangle is looked at. The
+ * same functions fill both, so both modes give the same bits. */
+typedef struct {
+    const fxl_raster_vertex *v[3];
+    fxl_raster_vertex own[3];
+    fxl_vec3 eye[3]; /* FXL_VERTICES_BAND: own's eye positions */
+} fxl_tri_work;
 
 /* Outcode of a clip-space position. */
 unsigned fxli_clip_outcode(const fxl_fixed c[4]);
@@ -97,8 +110,20 @@ void fxli_clear_band(const fxl_raster *r, int y0, int y1);
 void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
                    uint32_t i, fxl_vec3 *eye, fxl_fixed clip[4]);
 
-/* The vertex pass of object o (fxl_raster_vertex.c). */
+/* The vertex pass of object o (fxl_raster_vertex.c; FXL_VERTICES_FRAME). */
 void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o);
+
+/* The work records of the triangle with mesh indices ix of object o into
+ * tw->v: its work array's (FXL_VERTICES_FRAME), or placed into tw->own
+ * (clip position, outcode, screen position; FXL_VERTICES_BAND). */
+void fxli_tri_place(const fxl_tri_ctx *c, const fxl_raster_object *o,
+                    const uint16_t ix[3], fxl_tri_work *tw);
+
+/* FXL_VERTICES_BAND: what the vertex pass adds to the placed records of
+ * fxli_tri_place (Gouraud: the lit colours; flat, per-pixel: the eye
+ * normals), before the triangle is drawn; nothing in FXL_VERTICES_FRAME. */
+void fxli_tri_shade(const fxl_tri_ctx *c, const fxl_raster_object *o,
+                    const uint16_t ix[3], fxl_tri_work *tw);
 
 /* a b exactly, 64 bits, for two int32 values: one SMULL where the core has
  * it (FXL_MUL64), else fxli_umul_wide's four 16x16-bit products (no
@@ -128,11 +153,14 @@ static inline int fxli_front(const fxl_raster_vertex *a,
     return area < 0;
 }
 
-/* Triangle idx of object o in the band c->y0..c->y1, crossing the clip
- * planes `planes` (0: inside all): clipped, coloured, rasterised
+/* Triangle idx of object o, with its work records wv (fxli_tri_place,
+ * fxli_tri_shade), in the band c->y0..c->y1, crossing the clip planes
+ * `planes` (0: inside all): clipped, coloured, rasterised
  * (fxl_raster_prim.c). */
 void fxli_draw_triangle(fxl_tri_ctx *c, const fxl_raster_object *o,
-                        const uint32_t idx[3], unsigned planes);
+                        const uint32_t idx[3],
+                        const fxl_raster_vertex *const wv[3],
+                        unsigned planes);
 
 /* Two 16-bit values in one int32 without an implementation-defined
  * conversion: (hi - 32768) 2^16 + lo is in [-2^31, 2^31 - 1], and its two's

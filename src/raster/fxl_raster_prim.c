@@ -62,7 +62,9 @@ static void face_normal(const fxl_vec3 p[3], const fxl_vec3 n[3],
  * normal, turned to agree with the sum of its vertex normals (so a mesh
  * wound the other way round is still lit on the side its normals say). */
 static void flat_colors(const fxl_tri_ctx *c, const fxl_raster_object *o,
-                        const uint32_t idx[3], fxl_color out[2])
+                        const uint32_t idx[3],
+                        const fxl_raster_vertex *const wv[3],
+                        fxl_color out[2])
 {
     const fxl_mesh *m = o->mesh;
     fxl_vec3 p[3], n[3], cen, fn;
@@ -71,7 +73,7 @@ static void flat_colors(const fxl_tri_ctx *c, const fxl_raster_object *o,
 
     for (k = 0; k < 3; k++) {
         fxl_mat4_apply_point(&o->modelview, &m->positions[idx[k]], &p[k]);
-        fxli_work_normal(&o->work[idx[k]], &n[k]);
+        fxli_work_normal(wv[k], &n[k]);
     }
     face_normal(p, n, &fn);
     cen.x = (fxl_fixed)(((int64_t)p[0].x + p[1].x + p[2].x) / 3);
@@ -109,16 +111,16 @@ static void separate4_colors(const fxl_raster_vertex *w, int back,
     }
 }
 
-/* Per-pixel shading's varyings of mesh vertex i: eye position, eye normal,
- * vertex colour. */
+/* Per-pixel shading's varyings of mesh vertex i (work record w): eye
+ * position, eye normal, vertex colour. */
 static void pixel_varyings(const fxl_raster_object *o, uint32_t i,
-                           int32_t v[FXL_RV_MAX])
+                           const fxl_raster_vertex *w, int32_t v[FXL_RV_MAX])
 {
     const fxl_mesh *m = o->mesh;
     fxl_vec3 p, n;
 
     fxl_mat4_apply_point(&o->modelview, &m->positions[i], &p);
-    fxli_work_normal(&o->work[i], &n);
+    fxli_work_normal(w, &n);
     v[0] = p.x;
     v[1] = p.y;
     v[2] = p.z;
@@ -132,13 +134,13 @@ static void pixel_varyings(const fxl_raster_object *o, uint32_t i,
     }
 }
 
-/* The clip vertex of mesh vertex i with the shading mode's varyings (with
- * separate4: face `back`'s colours). */
+/* The clip vertex of mesh vertex i (work record w) with the shading mode's
+ * varyings (with separate4: face `back`'s colours). */
 static void make_cvert(const fxl_tri_ctx *c, const fxl_raster_object *o,
-                       uint32_t i, int back, fxl_cvert *cv)
+                       uint32_t i, const fxl_raster_vertex *w, int back,
+                       fxl_cvert *cv)
 {
     const fxl_raster *r = c->r;
-    const fxl_raster_vertex *w = &o->work[i];
     int k;
 
     for (k = 0; k < FXL_RV_MAX; k++)
@@ -157,7 +159,7 @@ static void make_cvert(const fxl_tri_ctx *c, const fxl_raster_object *o,
             cv->v[3 + k] = w->col[1][k];
         }
     } else if (r->cfg.shading == FXL_SHADE_PIXEL) {
-        pixel_varyings(o, i, cv->v);
+        pixel_varyings(o, i, w, cv->v);
     }
 }
 
@@ -189,21 +191,20 @@ static int polygon_back(const fxl_svert *s, int n)
 /* A triangle inside every clip plane: the cached screen positions; the
  * varyings straight from the work array (Gouraud) or pixel_varyings. */
 static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
-                           const uint32_t idx[3])
+                           const uint32_t idx[3],
+                           const fxl_raster_vertex *const wv[3])
 {
-    const fxl_raster_vertex *w = o->work;
     fxl_svert s[3];
     int k, j;
 
     for (k = 0; k < 3; k++) {
-        const fxl_raster_vertex *v = &w[idx[k]];
+        const fxl_raster_vertex *v = wv[k];
         s[k].x = v->sx;
         s[k].y = v->sy;
         s[k].z = v->sz;
         s[k].w = v->clip[3];
         if (c->separate4) {
-            separate4_colors(v, !fxli_front(&w[idx[0]], &w[idx[1]], &w[idx[2]]),
-                             s[k].v);
+            separate4_colors(v, !fxli_front(wv[0], wv[1], wv[2]), s[k].v);
         } else if (c->r->cfg.shading == FXL_SHADE_GOURAUD) {
             for (j = 0; j < 3; j++) {
                 s[k].v[j] = v->col[0][j];
@@ -213,7 +214,7 @@ static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
             int32_t pv[FXL_RV_MAX];
             for (j = 0; j < FXL_RV_MAX; j++)
                 pv[j] = 0;
-            pixel_varyings(o, idx[k], pv);
+            pixel_varyings(o, idx[k], v, pv);
             for (j = 0; j < c->nv; j++)
                 s[k].v[j] = pv[j];
         }
@@ -224,14 +225,15 @@ static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
 /* The triangle clipped against `planes` and projected into s (face `back`'s
  * colours with separate4); returns the polygon's vertex count. */
 static int clip_project(const fxl_tri_ctx *c, const fxl_raster_object *o,
-                        const uint32_t idx[3], unsigned planes, int back,
-                        fxl_svert s[3 + FXL_CLIP_PLANES])
+                        const uint32_t idx[3],
+                        const fxl_raster_vertex *const wv[3], unsigned planes,
+                        int back, fxl_svert s[3 + FXL_CLIP_PLANES])
 {
     fxl_cvert poly[3 + FXL_CLIP_PLANES], tmp[3 + FXL_CLIP_PLANES];
     int k, n;
 
     for (k = 0; k < 3; k++)
-        make_cvert(c, o, idx[k], back, &poly[k]);
+        make_cvert(c, o, idx[k], wv[k], back, &poly[k]);
     n = fxli_clip_polygon(poly, 3, planes, c->nv, tmp);
     for (k = 0; k < n; k++)
         to_svert(c->r, &poly[k], c->nv, &s[k]);
@@ -239,22 +241,24 @@ static int clip_project(const fxl_tri_ctx *c, const fxl_raster_object *o,
 }
 
 void fxli_draw_triangle(fxl_tri_ctx *c, const fxl_raster_object *o,
-                        const uint32_t idx[3], unsigned planes)
+                        const uint32_t idx[3],
+                        const fxl_raster_vertex *const wv[3],
+                        unsigned planes)
 {
     fxl_svert s[3 + FXL_CLIP_PLANES];
     int k, n;
 
     if (c->r->cfg.shading == FXL_SHADE_FLAT)
-        flat_colors(c, o, idx, c->flat);
+        flat_colors(c, o, idx, wv, c->flat);
     if (planes == 0) {
-        draw_unclipped(c, o, idx);
+        draw_unclipped(c, o, idx, wv);
         return;
     }
-    n = clip_project(c, o, idx, planes, 0, s);
+    n = clip_project(c, o, idx, wv, planes, 0, s);
     /* back-facing with separate4: the same clip with the back colours (the
      * same geometry, so the same points) */
     if (c->separate4 && n >= 3 && polygon_back(s, n))
-        n = clip_project(c, o, idx, planes, 1, s);
+        n = clip_project(c, o, idx, wv, planes, 1, s);
     /* a convex polygon as a fan; facing is the same for every piece */
     for (k = 1; k + 1 < n; k++)
         fxli_raster_triangle(c, &s[0], &s[k], &s[k + 1]);

@@ -3,7 +3,9 @@
  * vertex transformed to eye and clip space, classified against the clip
  * planes and projected; with Gouraud shading lit (fxl_shade_batch), with
  * flat and per-pixel shading its eye-space normal kept. Results go to the
- * object's work array, which the band loop reads.
+ * object's work array, which the band loop reads. With FXL_VERTICES_BAND
+ * the same steps run per triangle (fxli_tri_place, fxli_tri_shade) into
+ * three records of its own.
  */
 #include "fxl_raster_internal.h"
 
@@ -116,6 +118,45 @@ static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
         v->sy = y;
         v->sz = (uint16_t)z;
     }
+}
+
+void fxli_tri_place(const fxl_tri_ctx *c, const fxl_raster_object *o,
+                    const uint16_t ix[3], fxl_tri_work *tw)
+{
+    int k;
+
+    if (c->r->cfg.vertices != FXL_VERTICES_BAND) {
+        for (k = 0; k < 3; k++)
+            tw->v[k] = &o->work[ix[k]];
+        return;
+    }
+    for (k = 0; k < 3; k++) {
+        place_vertex(c->r, o, ix[k], &tw->own[k], &tw->eye[k]);
+        tw->v[k] = &tw->own[k];
+    }
+}
+
+void fxli_tri_shade(const fxl_tri_ctx *c, const fxl_raster_object *o,
+                    const uint16_t ix[3], fxl_tri_work *tw)
+{
+    const fxl_mesh *m = o->mesh;
+    fxl_vec3 nrm[3];
+    fxl_color vc[3];
+    int k;
+
+    if (c->r->cfg.vertices != FXL_VERTICES_BAND)
+        return;
+    for (k = 0; k < 3; k++) {
+        fxl_mat4_apply_point(&c->normal, &m->normals[ix[k]], &nrm[k]);
+        if (m->colors)
+            vc[k] = m->colors[ix[k]];
+    }
+    if (c->r->cfg.shading == FXL_SHADE_GOURAUD) {
+        shade_gouraud(c, tw->own, 3, tw->eye, nrm, m->colors ? vc : 0);
+        return;
+    }
+    for (k = 0; k < 3; k++)
+        fxli_work_set_normal(&tw->own[k], &nrm[k]);
 }
 
 void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)

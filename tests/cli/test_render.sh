@@ -6,6 +6,7 @@
 #   - --frames N writes OUT_0000.ppm ... (also N = 1; 5 digits above 10000
 #     frames) and the frames differ; -o - (every mode), a FIFO, /dev/stdout,
 #     a symbolic link, the mode of a replaced file
+#   - --vertices band / `vertices band` (no vertex work): the same pixels
 #   - render statement and OBJ errors: FILE:LINE message, exit 2, no file
 #   - `eval` ignores render statements; the output is written atomically
 LC_ALL=C
@@ -50,7 +51,45 @@ for s in scenes/*.scene "$FIX"/obj_cube.scene; do
     else
         ok "$n: band heights 1 7 16 $height identical"
     fi
+    # FXL_VERTICES_BAND: no work array, the same bits (band heights 1, 16)
+    diff=""
+    for bh in 1 16; do
+        "$HS" render "$s" -o "$T/$n.v$bh.ppm" --band-height "$bh" --vertices band 2>/dev/null
+        [ "$(hash "$T/$n.v$bh.ppm")" = "$h" ] || diff="$diff $bh"
+    done
+    if [ -n "$diff" ]; then
+        bad "$n: --vertices band at band heights$diff gives other pixels"
+    else
+        ok "$n: --vertices band identical (band heights 1, 16)"
+    fi
 done
+# the scene statement, and a bad value of it and of the option
+printf 'vertices band\n' > "$T/vb.scene"
+if "$HS" render "$T/vb.scene" -o "$T/vb.ppm" --stats 2>"$T/err" &&
+    grep -q 'vertex work 0 ' "$T/err" &&
+    "$HS" render "$T/vb.scene" -o "$T/vf.ppm" --vertices frame 2>/dev/null &&
+    cmp -s "$T/vb.ppm" "$T/vf.ppm"; then
+    ok "'vertices band': no vertex work (--stats), the pixels of --vertices frame"
+else
+    bad "'vertices band': $(cat "$T/err")"
+fi
+printf 'image 8 8\nvertices bands\n' > "$T/vbad.scene"
+"$HS" render "$T/vbad.scene" -o "$T/vbad.ppm" 2>"$T/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "vbad.scene:2: vertices 'bands' must be frame|band" "$T/err" &&
+    [ ! -e "$T/vbad.ppm" ]; then
+    ok "'vertices bands': FILE:LINE message, exit 2, no file"
+else
+    bad "'vertices bands': exit $rc: $(cat "$T/err")"
+fi
+"$HS" render scenes/matte_sphere.scene -o "$T/vo.ppm" --vertices 1 2>"$T/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q -- "--vertices must be frame or band, got '1'" "$T/err" &&
+    [ ! -e "$T/vo.ppm" ]; then
+    ok "--vertices 1: refused, exit 2, no file"
+else
+    bad "--vertices 1: exit $rc: $(cat "$T/err")"
+fi
 
 # ---- --frames -----------------------------------------------------------
 if "$HS" render scenes/vertex_colors.scene -o "$T/seq.ppm" --frames 3 2>"$T/err" &&

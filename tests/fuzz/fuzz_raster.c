@@ -27,7 +27,9 @@
  *   4. the frame does not depend on the band height or on the previous
  *      contents of the work arrays and band buffers: drawn again as one
  *      band (work arrays and buffers pre-filled with another pattern), it
- *      is identical bit for bit.
+ *      is identical bit for bit;
+ *   5. FXL_VERTICES_BAND (every work array NULL) returns the same status
+ *      after the same flushes and draws the same frame bit for bit.
  * No UB: the target is built with -fsanitize=fuzzer,address,undefined (and
  * replayed under `make sanitize`), so any UBSan or ASan report is a
  * finding.
@@ -386,11 +388,12 @@ static unsigned long stat_frames, stat_refused, stat_stopped, stat_bands;
 /* Draws the frame with band height bh; returns fxl_raster_draw's value and
  * checks the flushes (checks 2 and 3). */
 static int draw(const fxl_raster_config *cfg0, int bh, uint8_t fill,
-                const fxl_program *pg, fxl_raster_object *objs, size_t n,
+                const fxl_program *pg, fxl_raster_object *objs0, size_t n,
                 fz_object *fo, int expect, int stop_at, int stop_value,
                 uint8_t *frame)
 {
     fxl_raster_config cfg = *cfg0;
+    fxl_raster_object objs[FZ_MAX_OBJS];
     fxl_raster r;
     size_t bb, db, i;
     void *band;
@@ -407,8 +410,13 @@ static int draw(const fxl_raster_config *cfg0, int bh, uint8_t fill,
         FAIL("out of memory");
     memset(band, fill, bb);
     memset(depth, fill, db);
-    for (i = 0; i < n; i++)
+    for (i = 0; i < n; i++) {
         memset(fo[i].work, fill, fo[i].work_n * sizeof *fo[i].work);
+        objs[i] = objs0[i];
+        /* band mode must not read (or need) a work array */
+        if (cfg.vertices == FXL_VERTICES_BAND)
+            objs[i].work = NULL;
+    }
     if (fxl_raster_init(&r, &cfg, band, depth) != FXL_OK)
         FAIL("fxl_raster_init refused a valid configuration");
     s.cfg = &cfg;
@@ -453,6 +461,7 @@ static void check_init(input *in)
     c.band_height = (int)(int32_t)u32(in);
     c.format = (fxl_pixel_format)(u8(in) % 7); /* 5, 6: no format */
     c.shading = (fxl_shading)(u8(in) % 4);
+    c.vertices = (fxl_vertex_mode)(u8(in) % 4); /* 2, 3: no mode */
     fxl_mat4_identity(&c.projection);
     if (c.width >= 1 && c.width <= FXL_RASTER_MAX_DIM && c.height >= 1 &&
         c.height <= FXL_RASTER_MAX_DIM && c.band_height >= 1 &&
@@ -460,7 +469,8 @@ static void check_init(input *in)
         /* MONO1: every band starts a page */
         (c.format != FXL_PIXEL_MONO1 || c.band_height % 8 == 0 ||
          c.band_height == c.height))
-        want = (int)c.format <= (int)FXL_PIXEL_MONO1 && c.shading <= FXL_SHADE_PIXEL
+        want = (int)c.format <= (int)FXL_PIXEL_MONO1 && c.shading <= FXL_SHADE_PIXEL &&
+                       c.vertices <= FXL_VERTICES_BAND
                    ? FXL_OK
                    : FXL_ERR_ENUM;
     else
@@ -468,9 +478,9 @@ static void check_init(input *in)
     memset(&r, 0x5c, sizeof r);
     memcpy(&r0, &r, sizeof r);
     if (fxl_raster_init(&r, &c, px, dp) != want)
-        FAIL("fxl_raster_init(%d x %d, band %d, format %d, shading %d) != %d",
-             c.width, c.height, c.band_height, (int)c.format, (int)c.shading,
-             want);
+        FAIL("fxl_raster_init(%d x %d, band %d, format %d, shading %d, "
+             "vertices %d) != %d", c.width, c.height, c.band_height,
+             (int)c.format, (int)c.shading, (int)c.vertices, want);
     if (want != FXL_OK && memcmp(&r, &r0, sizeof r) != 0)
         FAIL("a refused fxl_raster_init changed the renderer");
 }
@@ -483,7 +493,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fz_object fo[FZ_MAX_OBJS];
     fxl_raster_object objs[FZ_MAX_OBJS];
     size_t n, i;
-    uint8_t mode = u8(&in), *f1, *f2;
+    uint8_t mode = u8(&in), *f1, *f2, *f3;
     int expect = 0, stop_at = -1, stop_value = 0, nbands, rc;
     size_t frame_bytes;
 
@@ -552,12 +562,37 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     frame_bytes = 3 * (size_t)cfg.width * (size_t)cfg.height;
     f1 = malloc(frame_bytes);
     f2 = malloc(frame_bytes);
-    if (!f1 || !f2)
+    f3 = malloc(frame_bytes);
+    if (!f1 || !f2 || !f3)
         FAIL("out of memory");
     memset(f1, 0x11, frame_bytes);
     memset(f2, 0x22, frame_bytes);
+    memset(f3, 0x33, frame_bytes);
     rc = draw(&cfg, cfg.band_height, 0x00, &pg, objs, n, fo, expect, stop_at,
               stop_value, f1);
+    if ((size_t)cfg.width * (size_t)cfg.height <= FZ_MAX_PIXELS ||
+        cfg.band_height == cfg.height) {
+        /* check 5: the same with FXL_VERTICES_BAND (draw checks the
+         * status and the flushes; the bands flushed before a stop are
+         * compared too) */
+        fxl_raster_config cb = cfg;
+        size_t lines, k;
+        cb.vertices = FXL_VERTICES_BAND;
+        draw(&cb, cfg.band_height, 0x5a, &pg, objs, n, fo, expect, stop_at,
+             stop_value, f3);
+        lines = expect != 0 ? 0
+                : rc != 0 ? (size_t)(stop_at + 1) * (size_t)cfg.band_height
+                          : (size_t)cfg.height;
+        if (lines > (size_t)cfg.height)
+            lines = (size_t)cfg.height;
+        if (memcmp(f1, f3, 3 * (size_t)cfg.width * lines) != 0) {
+            for (k = 0; f1[k] == f3[k]; k++)
+                ;
+            FAIL("FXL_VERTICES_BAND draws another frame (first at pixel "
+                 "%zu, %zu)", (k / 3) % (size_t)cfg.width,
+                 (k / 3) / (size_t)cfg.width);
+        }
+    }
     nbands = (cfg.height + cfg.band_height - 1) / cfg.band_height;
     stat_frames++;
     if (expect != 0) {
@@ -581,6 +616,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     free(f1);
     free(f2);
+    free(f3);
     for (i = 0; i < n; i++)
         free_mesh(&fo[i]);
     return 0;

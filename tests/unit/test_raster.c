@@ -931,6 +931,132 @@ static void test_bins_same_pixels(void **state)
     mesh_free(&hm);
 }
 
+/* FXL_VERTICES_BAND (no work array) draws what FXL_VERTICES_FRAME does,
+ * bit for bit: every shading mode, cull 0 and 1, with and without bins,
+ * thin and thick bands, a second object crossing the near plane and the
+ * frame's edges with a program of its own (separate specular, two-sided:
+ * the back colours packed into the work record; colour material from the
+ * mesh's colours). */
+static void test_band_vertices(void **state)
+{
+    static const int bh[] = {1, 16};
+    fxl_program pg = lit_program(1, 1), pg2;
+    host_mesh hm;
+    fxl_mesh fm;
+    fxl_color *cols;
+    fxl_raster_object o[2];
+    fxl_state st;
+    double mv[16];
+    scene_render sr;
+    uint32_t i;
+    int m, b, cull, bins, k;
+
+    (void)state;
+    memset(&hm, 0, sizeof hm);
+    assert_int_equal(mesh_torus(&hm, 1.0, 0.4, 24, 12), 0);
+    fm = mesh_fxl(&hm);
+    cols = malloc(hm.nv * sizeof *cols);
+    assert_non_null(cols);
+    for (i = 0; i < hm.nv; i++) {
+        cols[i].r = (fxl_fixed)(i * 977u % 65536u);
+        cols[i].g = (fxl_fixed)(i * 331u % 65536u);
+        cols[i].b = FXL_C(0.5);
+        cols[i].a = FXL_ONE;
+    }
+    fm.colors = cols;
+    assert_int_equal(fxl_state_init(&st), FXL_OK);
+    assert_int_equal(fxl_light_enable(&st, 0, 1), FXL_OK);
+    assert_int_equal(fxl_materialv(&st, FXL_FRONT_AND_BACK, FXL_SPECULAR,
+                                   (fxl_fixed[4]){FXL_ONE, FXL_ONE, FXL_ONE, FXL_ONE}), FXL_OK);
+    assert_int_equal(fxl_materialf(&st, FXL_FRONT_AND_BACK, FXL_SHININESS, FXL_INT(12)), FXL_OK);
+    assert_int_equal(fxl_color_material(&st, FXL_FRONT_AND_BACK, FXL_AMBIENT_AND_DIFFUSE), FXL_OK);
+    assert_int_equal(fxl_light_modeli(&st, FXL_LIGHT_MODEL_TWO_SIDE, 1), FXL_OK);
+    assert_int_equal(fxl_light_modeli(&st, FXL_LIGHT_MODEL_COLOR_CONTROL,
+                                      FXL_SEPARATE_SPECULAR_COLOR), FXL_OK);
+    assert_int_equal(fxl_compile(&st, &pg2), FXL_OK);
+    memset(&sr, 0, sizeof sr);
+    sr.eye[1] = 1.5;
+    sr.eye[2] = 3.0;
+    sr.up[1] = 1.0;
+    memcpy(sr.model, (double[16]){1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, sizeof sr.model);
+    render_modelview_matrix(&sr, 0, 1, mv);
+    memset(o, 0, sizeof o);
+    for (k = 0; k < 2; k++) {
+        o[k].mesh = &fm;
+        render_mat_fxl(mv, &o[k].modelview);
+    }
+    o[1].program = &pg2;
+    o[1].modelview.m[0][3] += FXL_C(0.9);
+    o[1].modelview.m[1][3] -= FXL_C(0.5);
+    o[1].modelview.m[2][3] += FXL_C(2.2);
+    for (m = 0; m < 3; m++)
+        for (cull = 0; cull < 2; cull++)
+            for (b = 0; b < 2; b++)
+                for (bins = 0; bins < 2; bins++) {
+                    frame ref, f;
+                    fxl_raster_config c;
+                    size_t bands = FXL_RASTER_BANDS(H, bh[b]);
+                    size_t all = FXL_RASTER_BIN_BYTES(2 * (size_t)hm.nt * bands, bands);
+                    uint16_t *bm = bins ? malloc(all) : NULL;
+
+                    base_config(&c, W, H, bh[b]);
+                    c.shading = (fxl_shading)m;
+                    c.format = m == 1 ? FXL_PIXEL_RGB565 : FXL_PIXEL_RGB888;
+                    c.dither = m == 1;
+                    c.cull = cull;
+                    perspective(&c.projection, W, H, 45, 0.5, 20);
+                    render_bins = bm;
+                    render_bin_bytes = bins ? all : 0;
+                    for (k = 0; k < 2; k++) {
+                        o[k].work = malloc(hm.nv * sizeof *o[k].work);
+                        assert_non_null(o[k].work);
+                    }
+                    assert_int_equal(render(&c, &pg, o, 2, &ref), 0);
+                    for (k = 0; k < 2; k++) {
+                        free(o[k].work);
+                        o[k].work = NULL;
+                    }
+                    /* a work array NULL is refused in frame mode only */
+                    {
+                        fxl_raster r;
+                        uint8_t band[W * 3], dummy;
+                        uint16_t depth[W];
+                        fxl_raster_config c1 = c;
+                        c1.band_height = 1;
+                        assert_int_equal(fxl_raster_init(&r, &c1, band, depth), FXL_OK);
+                        assert_int_equal(fxl_raster_draw(&r, &pg, o, 2, collect, &dummy),
+                                         FXL_ERR_NULL);
+                    }
+                    c.vertices = FXL_VERTICES_BAND;
+                    assert_int_equal(render(&c, &pg, o, 2, &f), 0);
+                    assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
+                    /* and not a blank frame */
+                    {
+                        size_t q, on = 0;
+                        for (q = 0; q < (size_t)W * H * 3; q++)
+                            on += ref.rgb[q] != 0;
+                        assert_true(on > (size_t)W * H / 2);
+                    }
+                    free(f.rgb);
+                    free(ref.rgb);
+                    free(bm);
+                    render_bins = NULL;
+                    render_bin_bytes = 0;
+                }
+    {
+        /* a mode that is no mode */
+        fxl_raster_config c;
+        fxl_raster r;
+        uint8_t band[W * 3];
+        uint16_t depth[W];
+        base_config(&c, W, H, 1);
+        c.vertices = (fxl_vertex_mode)2;
+        assert_int_equal(fxl_raster_init(&r, &c, band, depth), FXL_ERR_ENUM);
+    }
+    free(cols);
+    mesh_free(&hm);
+}
+
 /* The edges of the triangle a b c (1/16 pixel) as fxl_raster_setup.c sets
  * them up, oriented to a positive area; returns 0 for a degenerate one. */
 static int walk_tri(fxl_tri *t, fxl_svert sv[3], const int32_t x[3],
@@ -1181,6 +1307,7 @@ int main(void)
         cmocka_unit_test(test_separate_specular),
         cmocka_unit_test(test_object_programs),
         cmocka_unit_test(test_bins_same_pixels),
+        cmocka_unit_test(test_band_vertices),
         cmocka_unit_test(test_span_walk),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

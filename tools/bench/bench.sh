@@ -154,7 +154,7 @@ light_syms() { # map -> names of functions in the lighting objects
                          if (o ~ /libfixlight\.a\(fxl_(shade|math|pow|tables|trig|compile|state)\.o\)/) print n }' "$1" | sort -u
 }
 : > "$O/frame.tab"
-for FR in frame240 frame240_pixel; do
+for FR in frame240 frame240_pixel frame240_band; do
 FCORES=""
 for c in $CORES; do [ -f "$B/mcu/$c/frame-$FR.elf" ] && FCORES="$FCORES $c"; done
 # host: the same program under callgrind; lighting = inclusive cost of fxl_shade_batch (fxl_shade per pixel)
@@ -211,13 +211,16 @@ cortex-m4f STM32F407 168
 cortex-m7 i.MX-RT1062 600
 rv32imac ESP32-C3 160'
 echo "$PARTS" > "$O/parts.tab"
+# the frames' names in the tables
+FNAME='function fname(n) { return n == "frame240" ? "Gouraud" : n == "frame240_band" ? "Gouraud, vertices per band" : "per pixel" } '
+
 {
     echo "| frame | core | part at its clock | instructions per frame | estimated cycles per frame | frames/s at that clock | clock for 30 frames/s | lighting share | instructions per pixel |"
     echo "|---|---|---|---:|---:|---:|---:|---:|---:|"
-    awk 'FNR == NR { part[$1] = $2; mhz[$1] = $3; next }
+    awk "$FNAME"'FNR == NR { part[$1] = $2; mhz[$1] = $3; next }
          $2 != "host" { y = ($5 == "" || $5 == "-") ? 0 : $5; c = y ? y : $3; m = mhz[$2]
            gsub("-", " ", part[$2])
-           printf "| %s | %s | %s, %d MHz | %d | %s | %.1f%s | %.0f MHz%s | %.1f%% | %.1f |\n", ($1 == "frame240" ? "Gouraud" : "per pixel"), $2,
+           printf "| %s | %s | %s, %d MHz | %d | %s | %.1f%s | %.0f MHz%s | %.1f%% | %.1f |\n", fname($1), $2,
                   part[$2], m, $3, y ? sprintf("%d", y) : "- (no cycle model)", m * 1e6 / c, y ? "" : " (1 instr/cycle)",
                   30 * c / 1e6, y ? "" : " (1 instr/cycle)", 100 * $4 / $3, $3 / 57600 }' "$O/parts.tab" "$O/frame.tab"
 } > "$O/frame.md"
@@ -229,11 +232,11 @@ echo "$PARTS" > "$O/parts.tab"
 {
     echo "| frame | core | rendering at the part's clock | SPI at 62.5 MHz | SPI at 80 MHz | frames/s with two buffers, 62.5 / 80 MHz | bound by |"
     echo "|---|---|---:|---:|---:|---:|---|"
-    awk -v bits=$((fw * fh * fbpp)) 'FNR == NR { mhz[$1] = $3; next }
+    awk -v bits=$((fw * fh * fbpp)) "$FNAME"'FNR == NR { mhz[$1] = $3; next }
          $2 != "host" { y = ($5 == "" || $5 == "-") ? 0 : $5; c = y ? y : $3
            r = c / (mhz[$2] * 1e6); s1 = bits / 62.5e6; s2 = bits / 80e6
            f1 = 1 / (r > s1 ? r : s1); f2 = 1 / (r > s2 ? r : s2)
-           printf "| %s | %s | %.1f ms%s | %.1f ms | %.1f ms | %.1f / %.1f | %s |\n", ($1 == "frame240" ? "Gouraud" : "per pixel"), $2,
+           printf "| %s | %s | %.1f ms%s | %.1f ms | %.1f ms | %.1f / %.1f | %s |\n", fname($1), $2,
                   1e3 * r, y ? "" : " (1 instr/cycle)", 1e3 * s1, 1e3 * s2, f1, f2,
                   (r > s1) ? "rendering" : ((r > s2) ? "rendering at 80 MHz, SPI at 62.5 MHz" : "SPI") }' "$O/parts.tab" "$O/frame.tab"
 } > "$O/frame_spi.md"
@@ -242,11 +245,11 @@ echo "$PARTS" > "$O/parts.tab"
 # (as gen_frame sizes them), and the stack below fxl_raster_draw at -O2 (make
 # stack; - where not measured)
 {
-    echo "| core | renderer state | colour band | second colour band (two-buffer) | depth band | vertex work | bins (2 bands a triangle) | stack below fxl_raster_draw | total, one buffer / two |"
-    echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
-    awk '$1 == "frame240" && $2 != "host" && $6 != "-" { st = ($10 == "-") ? 0 : $10; bn = ($11 == "-" || $11 == "") ? 0 : $11
+    echo "| frame | core | renderer state | colour band | second colour band (two-buffer) | depth band | vertex work | bins (2 bands a triangle) | stack below fxl_raster_draw | total, one buffer / two |"
+    echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+    awk "$FNAME"'($1 == "frame240" || $1 == "frame240_band") && $2 != "host" && $6 != "-" { st = ($10 == "-") ? 0 : $10; bn = ($11 == "-" || $11 == "") ? 0 : $11
            one = $6 + $7 + $8 + $9 + bn + st
-           printf "| %s | %d | %d | %d | %d | %d | %d | %s | %d / %d |\n", $2, $6, $7, $7, $8, $9, bn, ($10 == "-") ? "-" : $10, one, one + $7 }' "$O/frame.tab"
+           printf "| %s | %s | %d | %d | %d | %d | %d | %d | %s | %d / %d |\n", fname($1), $2, $6, $7, $7, $8, $9, bn, ($10 == "-") ? "-" : $10, one, one + $7 }' "$O/frame.tab"
 } > "$O/frame_ram.md"
 cat "$O/table.md"; echo; cat "$O/profile.md"; echo; echo "240x240 frame: ${fhead#FRAME }"; cat "$O/frame.md"; echo; cat "$O/frame_spi.md"; echo; cat "$O/frame_ram.md"; cat "$O/frame.prof" 2>/dev/null
 {
@@ -333,6 +336,10 @@ cat "$O/table.md"; echo; cat "$O/profile.md"; echo; echo "240x240 frame: ${fhead
     echo "rates are at 1 instruction a cycle (marked). Each core's PPM equals host_sim render's byte"
     echo "for byte (the host build of the same FXL_MUL64 setting). The part named per core is the clock the frame rate is quoted at (RP2040,"
     echo "STM32F407, i.MX RT1062, ESP32-C3); the RV32 cycle model is a generic single-issue core."
+    echo "\"Gouraud, vertices per band\" is tools/bench/frame240_band.scene: the same frame with"
+    echo "\`vertices band\` (FXL_VERTICES_BAND): no vertex work array, each triangle's vertices"
+    echo "transformed again wherever it is looked at and lit again in each band it is drawn in"
+    echo "(the same pixels; the RAM it saves against the time it costs)."
     echo
     cat "$O/frame.md"
     echo
@@ -346,7 +353,7 @@ cat "$O/table.md"; echo; cat "$O/profile.md"; echo; echo "240x240 frame: ${fhead
     echo
     cat "$O/frame_spi.md"
     echo
-    echo "RAM of the Gouraud frame (bytes, each core's own sizes; the stack from \`make stack\` at -O2,"
+    echo "RAM of the Gouraud frames (bytes, each core's own sizes; the stack from \`make stack\` at -O2,"
     echo "the build these frames use):"
     echo
     cat "$O/frame_ram.md"

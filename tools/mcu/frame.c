@@ -117,7 +117,8 @@ int main(void)
     }
     obj.mesh = &frame_mesh;
     obj.modelview = frame_modelview;
-    obj.work = frame_work;
+    /* FXL_VERTICES_BAND: no work array at all */
+    obj.work = frame_cfg.vertices == FXL_VERTICES_BAND ? 0 : frame_work;
 
     bench_mark();
     bench_mark();
@@ -152,7 +153,8 @@ int main(void)
     io_puts("FRAME RAM state "); io_putu((uint32_t)sizeof(fxl_raster));
     io_puts(" band "); io_putu((uint32_t)frame_band_bytes);
     io_puts(" depth "); io_putu((uint32_t)frame_depth_bytes);
-    io_puts(" work "); io_putu((uint32_t)(frame_mesh.vertex_count * sizeof(fxl_raster_vertex)));
+    io_puts(" work "); io_putu(frame_cfg.vertices == FXL_VERTICES_BAND ? 0u :
+                               (uint32_t)(frame_mesh.vertex_count * sizeof(fxl_raster_vertex)));
     io_puts(" bins "); io_putu((uint32_t)frame_bin_bytes);
     io_puts("\n");
     io_puts("FRAME DONE\n");

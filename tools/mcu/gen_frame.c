@@ -66,7 +66,10 @@ int main(int argc, char **argv)
     /* the second band of the two-buffer pass */
     fprintf(o, "uint16_t frame_band2[%lu];\n", (band + 1) / 2);
     fprintf(o, "uint16_t frame_depth[%lu];\n", depth / 2);
-    fprintf(o, "fxl_raster_vertex frame_work[%lu];\n", (unsigned long)hm.nv);
+    /* FXL_VERTICES_BAND needs no work array: one entry keeps the symbol
+     * (frame.c passes NULL) */
+    fprintf(o, "fxl_raster_vertex frame_work[%lu];\n",
+            cfg.vertices == FXL_VERTICES_BAND ? 1ul : (unsigned long)hm.nv);
     /* bins for 2 bands a triangle (enough when no triangle is taller than a
      * band and none crosses a clip plane; a frame that needs more is drawn
      * without them, the same pixels) */
