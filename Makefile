@@ -68,6 +68,17 @@ $(BUILD)/host_sim: $(HOST_MAIN) $(HOST_LIB) $(LIB)
 
 include $(wildcard mk/*.mk)
 
+# Sanitized runs (make sanitize: CFLAGS has -fsanitize) instrument host code
+# only; these runners test cross-built firmware and images on QEMU (the
+# library for each core, the example firmware, the exported frame, the
+# no-float check of the core objects), which a sanitized host build
+# cannot instrument, so the plain `make test` alone runs them (rebuilding
+# every core's images once per sanitizer took most of `.ci/run`'s time).
+ifneq ($(findstring -fsanitize,$(CFLAGS)),)
+TESTS := $(filter-out tests/system/test_mcu.sh tests/system/test_nofloat.sh \
+                      tests/system/test_export.sh tests/system/test_oled_fw.sh,$(TESTS))
+endif
+
 test: all $(TESTS)
 	@sh tests/run_all.sh $(TESTS)
 

@@ -11,7 +11,9 @@
 # constant tables), float-cast-overflow (not in gcc's `undefined`).
 # tests/unit/sanitize_canary.c proves each of these traps in each build.
 #
-# Nothing is excluded: the OSMesa tests run sanitized too (Mesa's own
+# The runners of cross-built code (QEMU images, the example firmware, the
+# exported frame, the no-float check) are left to the plain `make test`
+# (Makefile: a sanitizer instruments host code only); the OSMesa tests run sanitized too (Mesa's own
 # libraries are not instrumented; tests/lsan.supp suppresses the leak
 # reports of allocations Mesa itself keeps until exit, nothing else).
 

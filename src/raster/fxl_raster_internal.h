@@ -113,17 +113,41 @@ void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
 /* The vertex pass of object o (fxl_raster_vertex.c; FXL_VERTICES_FRAME). */
 void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o);
 
-/* The work records of the triangle with mesh indices ix of object o into
- * tw->v: its work array's (FXL_VERTICES_FRAME), or placed into tw->own
- * (clip position, outcode, screen position; FXL_VERTICES_BAND). */
-void fxli_tri_place(const fxl_tri_ctx *c, const fxl_raster_object *o,
-                    const uint16_t ix[3], fxl_tri_work *tw);
+/* FXL_VERTICES_BAND: the three vertices of the triangle with mesh indices
+ * ix of object o placed into tw->own (clip position, outcode, screen
+ * position), tw->v pointing at them; then (fxli_tri_shade_band) what the
+ * vertex pass adds: Gouraud the lit colours, flat and per-pixel the eye
+ * normals (fxl_raster_vertex.c). */
+void fxli_tri_place_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
+                         const uint16_t ix[3], fxl_tri_work *tw);
+void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
+                         const uint16_t ix[3], fxl_tri_work *tw);
 
-/* FXL_VERTICES_BAND: what the vertex pass adds to the placed records of
- * fxli_tri_place (Gouraud: the lit colours; flat, per-pixel: the eye
- * normals), before the triangle is drawn; nothing in FXL_VERTICES_FRAME. */
-void fxli_tri_shade(const fxl_tri_ctx *c, const fxl_raster_object *o,
-                    const uint16_t ix[3], fxl_tri_work *tw);
+/* The work records of the triangle with mesh indices ix of object o into
+ * tw->v: its work array's (FXL_VERTICES_FRAME: inline, the frame mode's
+ * band loop pays nothing for the other mode), or placed into tw->own. */
+static inline void fxli_tri_place(const fxl_tri_ctx *c,
+                                  const fxl_raster_object *o,
+                                  const uint16_t ix[3], fxl_tri_work *tw)
+{
+    if (c->r->cfg.vertices == FXL_VERTICES_BAND) {
+        fxli_tri_place_band(c, o, ix, tw);
+        return;
+    }
+    tw->v[0] = &o->work[ix[0]];
+    tw->v[1] = &o->work[ix[1]];
+    tw->v[2] = &o->work[ix[2]];
+}
+
+/* Before a placed triangle is drawn: lit (FXL_VERTICES_BAND; nothing to
+ * do in FXL_VERTICES_FRAME, where the vertex pass lit it). */
+static inline void fxli_tri_shade(const fxl_tri_ctx *c,
+                                  const fxl_raster_object *o,
+                                  const uint16_t ix[3], fxl_tri_work *tw)
+{
+    if (c->r->cfg.vertices == FXL_VERTICES_BAND)
+        fxli_tri_shade_band(c, o, ix, tw);
+}
 
 /* a b exactly, 64 bits, for two int32 values: one SMULL where the core has
  * it (FXL_MUL64), else fxli_umul_wide's four 16x16-bit products (no

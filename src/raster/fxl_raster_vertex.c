@@ -120,32 +120,25 @@ static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
     }
 }
 
-void fxli_tri_place(const fxl_tri_ctx *c, const fxl_raster_object *o,
-                    const uint16_t ix[3], fxl_tri_work *tw)
+void fxli_tri_place_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
+                         const uint16_t ix[3], fxl_tri_work *tw)
 {
     int k;
 
-    if (c->r->cfg.vertices != FXL_VERTICES_BAND) {
-        for (k = 0; k < 3; k++)
-            tw->v[k] = &o->work[ix[k]];
-        return;
-    }
     for (k = 0; k < 3; k++) {
         place_vertex(c->r, o, ix[k], &tw->own[k], &tw->eye[k]);
         tw->v[k] = &tw->own[k];
     }
 }
 
-void fxli_tri_shade(const fxl_tri_ctx *c, const fxl_raster_object *o,
-                    const uint16_t ix[3], fxl_tri_work *tw)
+void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
+                         const uint16_t ix[3], fxl_tri_work *tw)
 {
     const fxl_mesh *m = o->mesh;
     fxl_vec3 nrm[3];
     fxl_color vc[3];
     int k;
 
-    if (c->r->cfg.vertices != FXL_VERTICES_BAND)
-        return;
     for (k = 0; k < 3; k++) {
         fxl_mat4_apply_point(&c->normal, &m->normals[ix[k]], &nrm[k]);
         if (m->colors)
