@@ -68,7 +68,7 @@ endef
 $(foreach o,-O2 -Os,$(eval $(call fw_lib_rules,$(o))))
 
 # ---- generated data ----------------------------------------------------------
-FW_RENAME = $(foreach s,cfg modelview format band_bytes depth_bytes band band2 depth work row bins bin_bytes,-Dframe_$(s)=fw$(1)_$(s))
+FW_RENAME = $(foreach s,cfg modelview format band_bytes depth_bytes band band2 depth work row bins bin_bytes vcache vcache_bytes,-Dframe_$(s)=fw$(1)_$(s))
 FW_COMMON_SRC := $(FW_DIR)/common/startup.c $(FW_DIR)/common/clock.c $(FW_DIR)/common/uart0.c
 FW_COMMON_HDR := $(wildcard $(FW_DIR)/common/*.h) drivers/panel_io.h
 
@@ -94,6 +94,7 @@ $(FW_GEN)/$(1)/index.c: mk/firmware.mk
 	  for k in $(FW_FRAMES_$(1)); do \
 	    echo "extern const fxl_raster_config fw$$$${k}_cfg; extern const fxl_mat4 fw$$$${k}_modelview;"; done; \
 	  echo 'extern uint16_t fw0_band[], fw0_depth[]; extern fxl_raster_vertex fw0_work[];'; \
+	  echo 'extern fxl_raster_vcache_entry fw0_vcache[]; extern const unsigned long fw0_vcache_bytes;'; \
 	  echo 'const unsigned fw_frame_count = $(words $(FW_FRAMES_$(1)));'; \
 	  echo 'const fxl_raster_config *const fw_frame_cfg[] = {'; \
 	  for k in $(FW_FRAMES_$(1)); do echo "    &fw$$$${k}_cfg,"; done; echo '};'; \
@@ -101,7 +102,9 @@ $(FW_GEN)/$(1)/index.c: mk/firmware.mk
 	  for k in $(FW_FRAMES_$(1)); do echo "    &fw$$$${k}_modelview,"; done; echo '};'; \
 	  echo 'void *const fw_band = fw0_band;'; \
 	  echo 'uint16_t *const fw_depth = fw0_depth;'; \
-	  echo 'fxl_raster_vertex *const fw_work = fw0_work;'; } > $$@.tmp && mv $$@.tmp $$@
+	  echo 'fxl_raster_vertex *const fw_work = fw0_work;'; \
+	  echo 'fxl_raster_vcache_entry *const fw_vcache = fw0_vcache;'; \
+	  echo 'const unsigned long *const fw_vcache_bytes = &fw0_vcache_bytes;'; } > $$@.tmp && mv $$@.tmp $$@
 
 $(FW_GEN)/$(1)/setup_%.o: $(FW_GEN)/$(1)/setup_%.c $(LIB_HDR)
 	$(FW_CC) $(call FW_CFLAGS,$(FW_OPT_$(1))) $$(call FW_RENAME,$$*) -c $$< -o $$@

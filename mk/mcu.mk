@@ -172,7 +172,7 @@ TESTS += tests/system/test_mcu.sh
 # the bench frames (tools/bench/frame240*.scene: Gouraud and per pixel) are
 # counted by `make bench`.
 FRAME_TEST_SCENES := $(wildcard $(MCU_DIR)/frames/*.scene)
-FRAME_BENCH_SCENES := tools/bench/frame240.scene tools/bench/frame240_pixel.scene tools/bench/frame240_band.scene
+FRAME_BENCH_SCENES := tools/bench/frame240.scene tools/bench/frame240_pixel.scene tools/bench/frame240_band.scene tools/bench/frame240_band0.scene
 FRAME_TEST_NAMES  := $(basename $(notdir $(FRAME_TEST_SCENES)))
 FRAME_BENCH_NAMES := $(basename $(notdir $(FRAME_BENCH_SCENES)))
 # cortex-m0plus: the frames need more than the microbit's 16 KiB, so the

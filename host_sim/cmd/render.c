@@ -270,6 +270,7 @@ typedef struct {
     void *band;
     uint16_t *depth;
     uint16_t *bins; /* fxl_raster_set_bins: room for every (triangle, band) pair */
+    void *vcache;   /* fxl_raster_set_vertex_cache: the scene's vertex_cache */
     sink s;
     out_file of, rf;         /* the PPM, the --raw file */
     char frame_path[OUT_PATH_LEN + 16]; /* of.path while a frame's file is open */
@@ -401,6 +402,15 @@ static int render_set_up(render_job *j)
         for (k = 0; k < j->nobj; k++)
             pairs += (size_t)j->hm[k].nt * bands;
         bytes = FXL_RASTER_BIN_BYTES(pairs < 65535u ? pairs : 65535u, bands);
+        size_t vbytes = FXL_RASTER_VCACHE_BYTES(j->sc.render.vertex_cache);
+        if (vbytes > 0 && cfg->vertices == FXL_VERTICES_BAND) {
+            j->vcache = malloc(vbytes);
+            if (j->vcache == NULL ||
+                fxl_raster_set_vertex_cache(&j->r, j->vcache, vbytes) != FXL_OK) {
+                fprintf(stderr, "%s render: out of memory\n", j->prog);
+                return 1;
+            }
+        }
         j->bins = malloc(bytes);
         if (j->bins == NULL || fxl_raster_set_bins(&j->r, j->bins, bytes) != FXL_OK) {
             fprintf(stderr, "%s render: out of memory\n", j->prog);
@@ -591,6 +601,7 @@ static void render_release(render_job *j)
     free(j->band);
     free(j->depth);
     free(j->bins);
+    free(j->vcache);
     for (k = 0; k < j->nobj; k++) {
         free(j->obj[k].work);
         mesh_free(&j->hm[k]);

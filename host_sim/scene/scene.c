@@ -79,6 +79,7 @@ void scene_defaults(scene *sc)
         r->band_height = 16;
         r->cull = 1;
         r->vertices = SCENE_VERTICES_FRAME;
+        r->vertex_cache = 0;
     }
     sc->object_count = 1;
     scene_object_get(sc, &sc->object[0]);

@@ -91,6 +91,7 @@ typedef struct {
     int band_height;                   /* lines; clamped to the height */
     int cull;
     int vertices;                      /* SCENE_VERTICES_* */
+    int vertex_cache;                  /* entries, 0..65536 (0: none) */
 } scene_render;
 
 /* ---- several objects (docs/render-scene.md: `object`) ---------------- */

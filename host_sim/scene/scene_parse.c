@@ -1133,6 +1133,16 @@ static int st_vertices(ctx *c, char **w, size_t nw)
     return st_choice(c, w, nw, names, 2, &c->sc->render.vertices);
 }
 
+static int st_vertex_cache(ctx *c, char **w, size_t nw)
+{
+    double v;
+
+    if (ints_exact(c, w, nw, 1, 1, &v) < 0)
+        return -1;
+    return int_range(c, "vertex_cache", w[1], v, 0, 65536,
+                     &c->sc->render.vertex_cache);
+}
+
 static int st_cull(ctx *c, char **w, size_t nw)
 {
     return st_flag(c, w, nw, &c->sc->render.cull);
@@ -1177,6 +1187,7 @@ static const struct {
     {"band_height", st_band_height, 0},
     {"cull", st_cull, 0},
     {"vertices", st_vertices, 0},
+    {"vertex_cache", st_vertex_cache, 0},
     {"object", st_object, 0},
 };
 

@@ -44,6 +44,8 @@
  *                                              none with FXL_VERTICES_BAND
  *                                              (more time: docs/bench.md)
  *   FXL_RASTER_BIN_BYTES(pairs, bands)         bins, optional (fxl_raster_set_bins)
+ *   FXL_RASTER_VCACHE_BYTES(entries)           FXL_VERTICES_BAND's vertex cache,
+ *                                              optional (fxl_raster_set_vertex_cache)
  *   and 3,792 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
  *   (clip polygons, a shading batch, per-pixel lighting; `make stack`), plus
  *   the flush callback's. 240 x 240 RGB565 with B = 16: 7680 + 7680 bytes
@@ -285,6 +287,29 @@ fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
  * @param bytes the size of bins in bytes
  * @return #FXL_OK, #FXL_ERR_NULL (r NULL; nothing changed) */
 fxl_status fxl_raster_set_bins(fxl_raster *r, uint16_t *bins, size_t bytes);
+
+/** Bytes of a vertex cache of `entries` entries (fxl_raster_set_vertex_cache();
+ * 56 bytes an entry).
+ * @param entries entries of the cache (a power of two is used in full)
+ * @return the size as a size_t */
+#define FXL_RASTER_VCACHE_BYTES(entries)                                   \
+    ((size_t)(entries) * sizeof(fxl_raster_vcache_entry))
+
+/** Gives a FXL_VERTICES_BAND renderer a vertex cache: the caller's memory
+ * (aligned for uint32_t, kept until the next call; scratch, cleared by
+ * every fxl_raster_draw()), of which the largest power of two of entries
+ * that fits is used (FXL_RASTER_VCACHE_BYTES(); fewer than one: none).
+ * A vertex placed (and lit) for one triangle is kept, direct-mapped by its
+ * index, for the next triangles that share it in the frame, which then
+ * copy it instead of transforming and lighting it again: the same pixels,
+ * less time; docs/bench.md measures 128 entries. Ignored with
+ * FXL_VERTICES_FRAME, whose work array holds every vertex anyway.
+ * @param r     a renderer set up by fxl_raster_init()
+ * @param cache FXL_RASTER_VCACHE_BYTES(entries) bytes, or NULL: none
+ * @param bytes the size of cache in bytes
+ * @return #FXL_OK, #FXL_ERR_NULL (r NULL; nothing changed) */
+fxl_status fxl_raster_set_vertex_cache(fxl_raster *r, void *cache,
+                                       size_t bytes);
 
 /** Renders one frame of `count` objects, each lit by its own `program` or
  * else by `prog`, and hands each band to flush(user, 0, y0, width - 1, y1,

@@ -11,6 +11,15 @@
 
 #include <stdint.h>
 
+/** One entry of the FXL_VERTICES_BAND vertex cache
+ * (fxl_raster_set_vertex_cache()): a placed, perhaps lit, vertex. Internal
+ * layout, subject to change: read nothing from it. */
+typedef struct {
+    fxl_raster_vertex v; /**< placed; lit when key's bit 0 is set */
+    fxl_vec3 eye;        /**< its eye position */
+    uint32_t key;        /**< object number << 17 | index << 1 | lit */
+} fxl_raster_vcache_entry;
+
 /** A renderer: a configuration and its two band buffers (fxl_raster_init()).
  * Internal layout, subject to change: read nothing from it. */
 typedef struct {
@@ -35,6 +44,10 @@ typedef struct {
      * sorted by band once per frame */
     uint16_t *bins;
     size_t bin_bytes;  /**< its size in bytes */
+    /** FXL_VERTICES_BAND's vertex cache (fxl_raster_set_vertex_cache()),
+     * or 0; vcache_mask + 1 entries, a power of two */
+    fxl_raster_vcache_entry *vcache;
+    uint32_t vcache_mask;
 } fxl_raster;
 
 #endif /* FXL_RASTER_PRIVATE_H */

@@ -47,6 +47,8 @@ fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
     r->depth = depth;
     r->bins = 0;
     r->bin_bytes = 0;
+    r->vcache = 0;
+    r->vcache_mask = 0;
     r->wait = 0;
     r->wait_user = 0;
     r->issued = 0;
@@ -55,6 +57,21 @@ fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
     /* rounded, not dithered: one colour for the whole band */
     f->pack(cfg->background.r, cfg->background.g, cfg->background.b, 0, 0, 0,
             r->bg);
+    return FXL_OK;
+}
+
+fxl_status fxl_raster_set_vertex_cache(fxl_raster *r, void *cache,
+                                       size_t bytes)
+{
+    size_t n = bytes / sizeof(fxl_raster_vcache_entry), p = 1;
+
+    if (r == 0)
+        return FXL_ERR_NULL;
+    /* the largest power of two that fits, at most 2^16 (one an index) */
+    while (p * 2 <= n && p < 65536u)
+        p *= 2;
+    r->vcache = cache != 0 && n > 0 ? (fxl_raster_vcache_entry *)cache : 0;
+    r->vcache_mask = r->vcache != 0 ? (uint32_t)(p - 1) : 0;
     return FXL_OK;
 }
 
@@ -482,11 +499,22 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
         if (objects[o].program && !fxli_program_ok(objects[o].program))
             return FXL_ERR_PROGRAM;
     frame_setup(&c, r, prog);
+    c.objects = objects;
+    c.vcache = 0;
+    c.vcache_mask = 0;
     if (r->cfg.vertices != FXL_VERTICES_BAND) {
         for (o = 0; o < count; o++) {
             object_program(&c, &objects[o], prog);
             fxli_vertex_pass(&c, &objects[o]);
         }
+    } else if (r->vcache != 0 && count < 32767u) {
+        /* the vertex cache, emptied (its keys hold object numbers below
+         * 2^15 - 1: a frame of more objects is drawn without it) */
+        uint32_t k;
+        c.vcache = r->vcache;
+        c.vcache_mask = r->vcache_mask;
+        for (k = 0; k <= c.vcache_mask; k++)
+            c.vcache[k].key = 0xffffffffu;
     }
     nb = (int)FXL_RASTER_BANDS(r->cfg.height, r->cfg.band_height);
     binned = bins_build(&c, objects, count, nb);

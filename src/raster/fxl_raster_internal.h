@@ -67,6 +67,11 @@ typedef struct {
     /* FXL_VERTICES_BAND: the current object's normal matrix (set with its
      * program), for the vertices each triangle places and lights itself */
     fxl_mat4 normal;
+    /* FXL_VERTICES_BAND: the frame's objects (their numbers key the
+     * vertex cache) and the vertex cache (r's, or 0 for none) */
+    const fxl_raster_object *objects;
+    fxl_raster_vcache_entry *vcache;
+    uint32_t vcache_mask;
 } fxl_tri_ctx;
 
 /* A triangle's three work records: pointers into its object's work array
@@ -77,6 +82,8 @@ typedef struct {
     const fxl_raster_vertex *v[3];
     fxl_raster_vertex own[3];
     fxl_vec3 eye[3]; /* FXL_VERTICES_BAND: own's eye positions */
+    uint8_t lit[3];  /* ... own[k] lit already (from the vertex cache) */
+    uint32_t key[3]; /* ... own[k]'s vertex cache key (lit bit clear) */
 } fxl_tri_work;
 
 /* Outcode of a clip-space position. */

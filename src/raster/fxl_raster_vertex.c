@@ -120,36 +120,89 @@ static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
     }
 }
 
+/* The vertex cache entry of key `key` (index ix of object number on),
+ * direct-mapped: consecutive indices to consecutive entries, each object
+ * at its own offset. */
+static fxl_raster_vcache_entry *vcache_slot(const fxl_tri_ctx *c,
+                                            uint32_t on, uint32_t ix)
+{
+    return &c->vcache[(ix + on * 40503u) & c->vcache_mask];
+}
+
 void fxli_tri_place_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
                          const uint16_t ix[3], fxl_tri_work *tw)
 {
+    const fxl_raster *r = c->r;
+    /* keyed while the object numbers fit the key's 15 bits (the cache
+     * is off for a frame of more objects, fxl_raster_draw) */
+    uint32_t on = (uint32_t)(o - c->objects);
     int k;
 
     for (k = 0; k < 3; k++) {
-        place_vertex(c->r, o, ix[k], &tw->own[k], &tw->eye[k]);
         tw->v[k] = &tw->own[k];
+        tw->lit[k] = 0;
+        tw->key[k] = on << 17 | (uint32_t)ix[k] << 1;
+        if (c->vcache != 0) {
+            fxl_raster_vcache_entry *e = vcache_slot(c, on, ix[k]);
+            if ((e->key | 1u) == (tw->key[k] | 1u)) {
+                tw->own[k] = e->v;
+                tw->eye[k] = e->eye;
+                tw->lit[k] = (uint8_t)(e->key & 1u);
+                continue;
+            }
+            place_vertex(r, o, ix[k], &tw->own[k], &tw->eye[k]);
+            e->v = tw->own[k];
+            e->eye = tw->eye[k];
+            e->key = tw->key[k];
+            continue;
+        }
+        place_vertex(r, o, ix[k], &tw->own[k], &tw->eye[k]);
     }
 }
 
 void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
                          const uint16_t ix[3], fxl_tri_work *tw)
 {
+    const fxl_raster *r = c->r;
     const fxl_mesh *m = o->mesh;
-    fxl_vec3 nrm[3];
+    fxl_raster_vertex wk[3];
+    fxl_vec3 nrm[3], eye[3];
     fxl_color vc[3];
-    int k;
+    int k, n = 0, at[3];
 
+    /* the vertices not lit yet, gathered (a batch of n) */
     for (k = 0; k < 3; k++) {
-        fxl_mat4_apply_point(&c->normal, &m->normals[ix[k]], &nrm[k]);
+        if (tw->lit[k])
+            continue;
+        at[n] = k;
+        wk[n] = tw->own[k];
+        eye[n] = tw->eye[k];
+        fxl_mat4_apply_point(&c->normal, &m->normals[ix[k]], &nrm[n]);
         if (m->colors)
-            vc[k] = m->colors[ix[k]];
+            vc[n] = m->colors[ix[k]];
+        n++;
     }
-    if (c->r->cfg.shading == FXL_SHADE_GOURAUD) {
-        shade_gouraud(c, tw->own, 3, tw->eye, nrm, m->colors ? vc : 0);
+    if (n == 0)
         return;
+    if (r->cfg.shading == FXL_SHADE_GOURAUD)
+        shade_gouraud(c, wk, (uint32_t)n, eye, nrm, m->colors ? vc : 0);
+    else
+        for (k = 0; k < n; k++)
+            fxli_work_set_normal(&wk[k], &nrm[k]);
+    for (k = 0; k < n; k++) {
+        int j = at[k];
+        tw->own[j] = wk[k];
+        tw->lit[j] = 1;
+        if (c->vcache != 0) {
+            /* kept lit, unless another vertex took the entry meanwhile */
+            fxl_raster_vcache_entry *e =
+                vcache_slot(c, tw->key[j] >> 17, (tw->key[j] >> 1) & 0xffffu);
+            if (e->key == tw->key[j]) {
+                e->v = wk[k];
+                e->key = tw->key[j] | 1u;
+            }
+        }
     }
-    for (k = 0; k < 3; k++)
-        fxli_work_set_normal(&tw->own[k], &nrm[k]);
 }
 
 void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)

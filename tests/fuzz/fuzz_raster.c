@@ -28,8 +28,10 @@
  *      contents of the work arrays and band buffers: drawn again as one
  *      band (work arrays and buffers pre-filled with another pattern), it
  *      is identical bit for bit;
- *   5. FXL_VERTICES_BAND (every work array NULL) returns the same status
- *      after the same flushes and draws the same frame bit for bit.
+ *   5. FXL_VERTICES_BAND (every work array NULL), with a vertex cache of
+ *      0..16 entries (from the input's length: collisions), returns the
+ *      same status after the same flushes and draws the same frame bit
+ *      for bit.
  * No UB: the target is built with -fsanitize=fuzzer,address,undefined (and
  * replayed under `make sanitize`), so any UBSan or ASan report is a
  * finding.
@@ -384,6 +386,8 @@ static int fz_flush(void *user, int x0, int y0, int x1, int y1,
 }
 
 static unsigned long stat_frames, stat_refused, stat_stopped, stat_bands;
+/* check 5's vertex cache entries (0: none) */
+static size_t vcache_entries;
 
 /* Draws the frame with band height bh; returns fxl_raster_draw's value and
  * checks the flushes (checks 2 and 3). */
@@ -395,6 +399,7 @@ static int draw(const fxl_raster_config *cfg0, int bh, uint8_t fill,
     fxl_raster_config cfg = *cfg0;
     fxl_raster_object objs[FZ_MAX_OBJS];
     fxl_raster r;
+    void *vcache = NULL;
     size_t bb, db, i;
     void *band;
     uint16_t *depth;
@@ -419,6 +424,14 @@ static int draw(const fxl_raster_config *cfg0, int bh, uint8_t fill,
     }
     if (fxl_raster_init(&r, &cfg, band, depth) != FXL_OK)
         FAIL("fxl_raster_init refused a valid configuration");
+    if (cfg.vertices == FXL_VERTICES_BAND && vcache_entries > 0) {
+        vcache = malloc(FXL_RASTER_VCACHE_BYTES(vcache_entries));
+        if (!vcache)
+            FAIL("out of memory");
+        memset(vcache, fill, FXL_RASTER_VCACHE_BYTES(vcache_entries));
+        if (fxl_raster_set_vertex_cache(&r, vcache, FXL_RASTER_VCACHE_BYTES(vcache_entries)) != FXL_OK)
+            FAIL("fxl_raster_set_vertex_cache refused");
+    }
     s.cfg = &cfg;
     s.band = band;
     s.frame = frame;
@@ -441,6 +454,7 @@ static int draw(const fxl_raster_config *cfg0, int bh, uint8_t fill,
              "%d", rc, s.flushes, s.next_y, nbands);
     }
     stat_bands += (unsigned long)s.flushes;
+    free(vcache);
     free(band);
     free(depth);
     return rc;
@@ -578,6 +592,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fxl_raster_config cb = cfg;
         size_t lines, k;
         cb.vertices = FXL_VERTICES_BAND;
+        vcache_entries = size % 17;
         draw(&cb, cfg.band_height, 0x5a, &pg, objs, n, fo, expect, stop_at,
              stop_value, f3);
         lines = expect != 0 ? 0

@@ -132,6 +132,9 @@ static void base_config(fxl_raster_config *c, int w, int h, int bh)
 /* Bin memory render() gives the renderer (fxl_raster_set_bins), or none. */
 static uint16_t *render_bins;
 static size_t render_bin_bytes;
+/* ... and vertex cache memory (fxl_raster_set_vertex_cache), or none */
+static void *render_vcache;
+static size_t render_vcache_bytes;
 
 /* Renders objects into f (allocated); returns fxl_raster_draw's value. */
 static int render(const fxl_raster_config *c, const fxl_program *pg,
@@ -152,6 +155,7 @@ static int render(const fxl_raster_config *c, const fxl_program *pg,
     assert_non_null(f->rgb);
     assert_int_equal(fxl_raster_init(&r, c, band, depth), FXL_OK);
     assert_int_equal(fxl_raster_set_bins(&r, render_bins, render_bin_bytes), FXL_OK);
+    assert_int_equal(fxl_raster_set_vertex_cache(&r, render_vcache, render_vcache_bytes), FXL_OK);
     rc = fxl_raster_draw(&r, pg, objs, n, collect, f);
     dump(f);
     if (rc == 0) {
@@ -949,7 +953,7 @@ static void test_band_vertices(void **state)
     double mv[16];
     scene_render sr;
     uint32_t i;
-    int m, b, cull, bins, k;
+    int m, b, cull, bins, k, vc;
 
     (void)state;
     memset(&hm, 0, sizeof hm);
@@ -1028,8 +1032,25 @@ static void test_band_vertices(void **state)
                                          FXL_ERR_NULL);
                     }
                     c.vertices = FXL_VERTICES_BAND;
-                    assert_int_equal(render(&c, &pg, o, 2, &f), 0);
-                    assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
+                    /* without a vertex cache, and with caches of 1, 4 (7
+                     * entries' bytes: a power of two is used), 16 and
+                     * 1024 entries (collisions, and none), the memory
+                     * pre-filled with a pattern */
+                    for (vc = 0; vc < 5; vc++) {
+                        static const size_t ents[5] = {0, 1, 7, 16, 1024};
+                        size_t vb = FXL_RASTER_VCACHE_BYTES(ents[vc]);
+                        render_vcache = vb ? malloc(vb) : NULL;
+                        render_vcache_bytes = vb;
+                        if (vb)
+                            memset(render_vcache, 0x3c + vc, vb);
+                        assert_int_equal(render(&c, &pg, o, 2, &f), 0);
+                        assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
+                        free(render_vcache);
+                        render_vcache = NULL;
+                        render_vcache_bytes = 0;
+                        if (vc < 4)
+                            free(f.rgb);
+                    }
                     /* and not a blank frame */
                     {
                         size_t q, on = 0;
@@ -1052,6 +1073,7 @@ static void test_band_vertices(void **state)
         base_config(&c, W, H, 1);
         c.vertices = (fxl_vertex_mode)2;
         assert_int_equal(fxl_raster_init(&r, &c, band, depth), FXL_ERR_ENUM);
+        assert_int_equal(fxl_raster_set_vertex_cache(NULL, band, sizeof band), FXL_ERR_NULL);
     }
     free(cols);
     mesh_free(&hm);

@@ -154,7 +154,7 @@ light_syms() { # map -> names of functions in the lighting objects
                          if (o ~ /libfixlight\.a\(fxl_(shade|math|pow|tables|trig|compile|state)\.o\)/) print n }' "$1" | sort -u
 }
 : > "$O/frame.tab"
-for FR in frame240 frame240_pixel frame240_band; do
+for FR in frame240 frame240_pixel frame240_band frame240_band0; do
 FCORES=""
 for c in $CORES; do [ -f "$B/mcu/$c/frame-$FR.elf" ] && FCORES="$FCORES $c"; done
 # host: the same program under callgrind; lighting = inclusive cost of fxl_shade_batch (fxl_shade per pixel)
@@ -183,8 +183,9 @@ for c in $FCORES; do
     has_model "$c" && cyc=$(python3 tools/mcu/cyclemodel.py "$c" "$O/$c.$FR.log" | awk '$2 == 1 { a = $3 } $2 == 2 { b = $3 } END { print b - a }')
     ram=$(awk '$1 == "FRAME" && $2 == "RAM" { print $4, $6, $8, $10 }' "$O/$c.$FR.out")
     bins=$(awk '$1 == "FRAME" && $2 == "RAM" { print $12 }' "$O/$c.$FR.out")
+    vcache=$(awk '$1 == "FRAME" && $2 == "RAM" { print $14 }' "$O/$c.$FR.out")
     stk=$(awk -v k="$c-O2" '$1 == "STACK" && $2 == k && $3 == "fxl_raster_draw" { print $4 }' "$B/stack/stack.tab" 2>/dev/null)
-    echo "$FR $c $tot $lit $cyc ${ram:-- - - -} ${stk:--} ${bins:--}" >> "$O/frame.tab"
+    echo "$FR $c $tot $lit $cyc ${ram:-- - - -} ${stk:--} ${bins:--} ${vcache:--}" >> "$O/frame.tab"
     if [ "$c" = cortex-m4 ] && [ "$FR" = frame240 ]; then
         grep '^SYM' "$O/$c.$FR.log" | sort -k2 -nr | head -n 16 | \
             awk 'FNR == NR { L[$1] = 1; next } { printf "%10d  %s%s\n", $2, $3, ($3 in L) ? "  (lighting)" : "" }' "$O/$c.$FR.light" - > "$O/frame.prof"
@@ -212,7 +213,7 @@ cortex-m7 i.MX-RT1062 600
 rv32imac ESP32-C3 160'
 echo "$PARTS" > "$O/parts.tab"
 # the frames' names in the tables
-FNAME='function fname(n) { return n == "frame240" ? "Gouraud" : n == "frame240_band" ? "Gouraud, vertices per band" : "per pixel" } '
+FNAME='function fname(n) { return n == "frame240" ? "Gouraud" : n == "frame240_band" ? "Gouraud, vertices per band, 128-entry cache" : n == "frame240_band0" ? "Gouraud, vertices per band, no cache" : "per pixel" } '
 
 {
     echo "| frame | core | part at its clock | instructions per frame | estimated cycles per frame | frames/s at that clock | clock for 30 frames/s | lighting share | instructions per pixel |"
@@ -245,11 +246,11 @@ FNAME='function fname(n) { return n == "frame240" ? "Gouraud" : n == "frame240_b
 # (as gen_frame sizes them), and the stack below fxl_raster_draw at -O2 (make
 # stack; - where not measured)
 {
-    echo "| frame | core | renderer state | colour band | second colour band (two-buffer) | depth band | vertex work | bins (2 bands a triangle) | stack below fxl_raster_draw | total, one buffer / two |"
-    echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
-    awk "$FNAME"'($1 == "frame240" || $1 == "frame240_band") && $2 != "host" && $6 != "-" { st = ($10 == "-") ? 0 : $10; bn = ($11 == "-" || $11 == "") ? 0 : $11
-           one = $6 + $7 + $8 + $9 + bn + st
-           printf "| %s | %s | %d | %d | %d | %d | %d | %d | %s | %d / %d |\n", fname($1), $2, $6, $7, $7, $8, $9, bn, ($10 == "-") ? "-" : $10, one, one + $7 }' "$O/frame.tab"
+    echo "| frame | core | renderer state | colour band | second colour band (two-buffer) | depth band | vertex work | vertex cache | bins (2 bands a triangle) | stack below fxl_raster_draw | total, one buffer / two |"
+    echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    awk "$FNAME"'$1 != "frame240_pixel" && $2 != "host" && $6 != "-" { st = ($10 == "-") ? 0 : $10; bn = ($11 == "-" || $11 == "") ? 0 : $11
+           vc = ($12 == "-" || $12 == "") ? 0 : $12; one = $6 + $7 + $8 + $9 + vc + bn + st
+           printf "| %s | %s | %d | %d | %d | %d | %d | %d | %d | %s | %d / %d |\n", fname($1), $2, $6, $7, $7, $8, $9, vc, bn, ($10 == "-") ? "-" : $10, one, one + $7 }' "$O/frame.tab"
 } > "$O/frame_ram.md"
 cat "$O/table.md"; echo; cat "$O/profile.md"; echo; echo "240x240 frame: ${fhead#FRAME }"; cat "$O/frame.md"; echo; cat "$O/frame_spi.md"; echo; cat "$O/frame_ram.md"; cat "$O/frame.prof" 2>/dev/null
 {
@@ -336,10 +337,12 @@ cat "$O/table.md"; echo; cat "$O/profile.md"; echo; echo "240x240 frame: ${fhead
     echo "rates are at 1 instruction a cycle (marked). Each core's PPM equals host_sim render's byte"
     echo "for byte (the host build of the same FXL_MUL64 setting). The part named per core is the clock the frame rate is quoted at (RP2040,"
     echo "STM32F407, i.MX RT1062, ESP32-C3); the RV32 cycle model is a generic single-issue core."
-    echo "\"Gouraud, vertices per band\" is tools/bench/frame240_band.scene: the same frame with"
-    echo "\`vertices band\` (FXL_VERTICES_BAND): no vertex work array, each triangle's vertices"
-    echo "transformed again wherever it is looked at and lit again in each band it is drawn in"
-    echo "(the same pixels; the RAM it saves against the time it costs)."
+    echo "\"Gouraud, vertices per band\" is the same frame with \`vertices band\` (FXL_VERTICES_BAND):"
+    echo "no vertex work array, each triangle's vertices transformed again wherever it is looked at"
+    echo "and lit again in each band it is drawn in (the same pixels), with a vertex cache of 128"
+    echo "entries (tools/bench/frame240_band.scene, \`vertex_cache 128\`: 7 KiB that keep the vertices"
+    echo "the next triangles share) and without one (frame240_band0.scene): the RAM it saves against"
+    echo "the time it costs."
     echo
     cat "$O/frame.md"
     echo

@@ -28,7 +28,8 @@ V=$B/figures; mkdir -p "$V"
            if (NF >= 9 && $6 != "-") { print "FRAME", $2 "." $1 ".state", $6; print "FRAME", $2 "." $1 ".band", $7
                                        print "FRAME", $2 "." $1 ".depth", $8; print "FRAME", $2 "." $1 ".work", $9 }
            if (NF >= 10 && $10 != "-") print "FRAME", $2 "." $1 ".stack", $10
-           if (NF >= 11 && $11 != "-") print "FRAME", $2 "." $1 ".bins", $11 }' "$B/mcu/bench/frame.tab"
+           if (NF >= 11 && $11 != "-") print "FRAME", $2 "." $1 ".bins", $11
+           if (NF >= 12 && $12 != "-") print "FRAME", $2 "." $1 ".vcache", $12 }' "$B/mcu/bench/frame.tab"
     awk '{ print "STACK", $2 "." $3, $4 }' "$B/stack/stack.tab"
     # the example firmware (make fw-measure: tools/fw/measure.sh)
     cat "$B/fw/fw.tab"

@@ -42,6 +42,8 @@ extern const unsigned long frame_band_bytes, frame_depth_bytes;
 extern uint16_t frame_band[], frame_band2[], frame_depth[], frame_bins[];
 extern const unsigned long frame_bin_bytes;
 extern fxl_raster_vertex frame_work[];
+extern fxl_raster_vcache_entry frame_vcache[];
+extern const unsigned long frame_vcache_bytes;
 extern unsigned char frame_row[]; /* 3 * width bytes */
 
 static fxl_state st;
@@ -111,7 +113,9 @@ int main(void)
     st = frame_state;
     if (fxl_compile(&st, &pg) != FXL_OK ||
         fxl_raster_init(&ras, &frame_cfg, frame_band, frame_depth) != FXL_OK ||
-        fxl_raster_set_bins(&ras, frame_bins, frame_bin_bytes) != FXL_OK) {
+        fxl_raster_set_bins(&ras, frame_bins, frame_bin_bytes) != FXL_OK ||
+        fxl_raster_set_vertex_cache(&ras, frame_vcache_bytes ? frame_vcache : 0,
+                                    frame_vcache_bytes) != FXL_OK) {
         io_puts("FRAME FAIL set-up\n");
         return 1;
     }
@@ -149,13 +153,15 @@ int main(void)
     io_puts(" triangles "); io_putu(frame_mesh.triangle_count);
     io_puts(" hash "); io_puthex(s.hash); io_puts("\n");
     /* the renderer's RAM on this core: its state, the colour band (twice
-     * in two-buffer mode), the depth band, the vertex work and the bins */
+     * in two-buffer mode), the depth band, the vertex work, the bins and
+     * the vertex cache */
     io_puts("FRAME RAM state "); io_putu((uint32_t)sizeof(fxl_raster));
     io_puts(" band "); io_putu((uint32_t)frame_band_bytes);
     io_puts(" depth "); io_putu((uint32_t)frame_depth_bytes);
     io_puts(" work "); io_putu(frame_cfg.vertices == FXL_VERTICES_BAND ? 0u :
                                (uint32_t)(frame_mesh.vertex_count * sizeof(fxl_raster_vertex)));
     io_puts(" bins "); io_putu((uint32_t)frame_bin_bytes);
+    io_puts(" vcache "); io_putu((uint32_t)frame_vcache_bytes);
     io_puts("\n");
     io_puts("FRAME DONE\n");
     return 0;

@@ -78,6 +78,14 @@ int main(int argc, char **argv)
     fprintf(o, "const unsigned long frame_bin_bytes = %lu;\n", bins);
     fprintf(o, "uint16_t frame_bins[%lu];\n", bins / 2);
     fprintf(o, "unsigned char frame_row[%lu];\n", 3ul * (unsigned long)cfg.width);
+    /* FXL_VERTICES_BAND's vertex cache (the scene's vertex_cache entries;
+     * one entry's symbol when none) */
+    {
+        unsigned long ve = cfg.vertices == FXL_VERTICES_BAND ? (unsigned long)sc.render.vertex_cache : 0ul;
+        fprintf(o, "const unsigned long frame_vcache_bytes = %lu;\n",
+                (unsigned long)FXL_RASTER_VCACHE_BYTES(ve));
+        fprintf(o, "fxl_raster_vcache_entry frame_vcache[%lu];\n", ve ? ve : 1ul);
+    }
     mesh_free(&hm);
     if (fclose(o) != 0) {
         perror(argv[2]);

@@ -10,9 +10,11 @@
  *                   frame k's renderer configuration and modelview
  *                   (tools/mcu/gen_frame of frame k's scene: what
  *                   `host_sim render` of that scene uses)
- *   fw_band, fw_depth, fw_work
+ *   fw_band, fw_depth, fw_work, fw_vcache, fw_vcache_bytes
  *                   the RAM the renderer needs (gen_frame of frame 0: the
- *                   band buffers and the per-vertex work array)
+ *                   band buffers, the per-vertex work array (one entry
+ *                   with `vertices band`) and the vertex cache of
+ *                   `vertex_cache N`, fw_vcache_bytes of it: 0 for none)
  */
 #ifndef FW_FRAMES_H
 #define FW_FRAMES_H
@@ -26,5 +28,7 @@ extern const fxl_mat4 *const fw_frame_modelview[];
 extern void *const fw_band;
 extern uint16_t *const fw_depth;
 extern fxl_raster_vertex *const fw_work;
+extern fxl_raster_vcache_entry *const fw_vcache;
+extern const unsigned long *const fw_vcache_bytes;
 
 #endif

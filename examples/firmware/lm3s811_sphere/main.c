@@ -4,7 +4,10 @@
  * dither), within the part's 8 KiB of RAM: the mesh, the compiled lighting
  * program and each frame's set-up are const (flash); RAM holds the
  * renderer's state, one 8-line band (96 bytes of pixels, 1,536 of depth),
- * the per-vertex work array and the stack. Each band fxl_raster_draw
+ * a 16-entry vertex cache and the stack: the scene draws with `vertices
+ * band` (FXL_VERTICES_BAND), so there is no per-vertex work array; each
+ * triangle's vertices are transformed and lit where they are needed, the
+ * cache keeping those the next triangles share. Each band fxl_raster_draw
  * finishes goes through the flush callback to the controller over I2C0
  * (i2c0_panel_io.c, drivers/ssd1306). Only fixlight's public headers, the
  * library built for Cortex-M3 and the drivers.
@@ -71,14 +74,17 @@ int main(void)
     uart0_puts("\n");
     f.io = &io;
     for (k = 0; k < fw_frame_count; k++) {
-        if (fxl_raster_init(&ras, fw_frame_cfg[k], fw_band, fw_depth) != FXL_OK) {
+        if (fxl_raster_init(&ras, fw_frame_cfg[k], fw_band, fw_depth) != FXL_OK ||
+            fxl_raster_set_vertex_cache(&ras, *fw_vcache_bytes ? fw_vcache : 0,
+                                        *fw_vcache_bytes) != FXL_OK) {
             uart0_puts("FAIL fxl_raster_init\n");
             return 1;
         }
         f.band_height = fw_frame_cfg[k]->band_height;
         obj.mesh = &sphere_mesh;
         obj.modelview = *fw_frame_modelview[k];
-        obj.work = fw_work;
+        /* FXL_VERTICES_BAND: no work array */
+        obj.work = fw_frame_cfg[k]->vertices == FXL_VERTICES_BAND ? 0 : fw_work;
         bench_mark();
         rc = fxl_raster_draw(&ras, &sphere_program, &obj, 1, flush_band, &f);
         bench_mark();
