@@ -204,6 +204,7 @@ static void export_write(FILE *o, const export_opts *eo, const export_frame *f)
     unsigned long band = (unsigned long)FXL_RASTER_BAND_BYTES(cfg->width, cfg->band_height, cfg->format);
     unsigned long depth = (unsigned long)FXL_RASTER_DEPTH_BYTES(cfg->width, cfg->band_height);
     unsigned long nv = 0, nt = 0;
+    unsigned long vce = cfg->vertices == FXL_VERTICES_BAND ? (unsigned long)f->sc.render.vertex_cache : 0ul;
     char on[64];
     int k;
 
@@ -244,6 +245,10 @@ static void export_write(FILE *o, const export_opts *eo, const export_frame *f)
     /* FXL_VERTICES_BAND (`vertices band`): no work arrays */
     for (k = 0; k < f->n && cfg->vertices != FXL_VERTICES_BAND; k++)
         fprintf(o, "static fxl_raster_vertex %s_%d_work[%lu];\n", nm, k, (unsigned long)f->hm[k].nv);
+    /* `vertex_cache N` with `vertices band`: the vertex cache */
+    if (vce > 0)
+        fprintf(o, "/* the vertex cache (vertex_cache %lu): %lu bytes */\nstatic fxl_raster_vcache_entry %s_vcache[%lu];\n",
+                vce, (unsigned long)FXL_RASTER_VCACHE_BYTES(vce), nm, vce);
     fprintf(o, "static fxl_raster %s_raster;\n", nm);
     fprintf(o, "static const fxl_raster_object %s_objects[%d] = {\n", nm, f->n);
     for (k = 0; k < f->n; k++) {
@@ -258,6 +263,9 @@ static void export_write(FILE *o, const export_opts *eo, const export_frame *f)
     fprintf(o, "int %s_draw(fxl_flush_fn flush, void *user);\n", nm);
     fprintf(o, "int %s_draw(fxl_flush_fn flush, void *user)\n{\n", nm);
     fprintf(o, "    fxl_status st = fxl_raster_init(&%s_raster, &%s_cfg, %s_band, %s_depth);\n\n", nm, nm, nm, nm);
+    if (vce > 0)
+        fprintf(o, "    if (st == FXL_OK)\n        st = fxl_raster_set_vertex_cache(&%s_raster, %s_vcache, sizeof %s_vcache);\n",
+                nm, nm, nm);
     fprintf(o, "    if (st != FXL_OK)\n        return (int)st;\n");
     fprintf(o, "    return fxl_raster_draw(&%s_raster, &%s_0_program, %s_objects, %d, flush, user);\n}\n",
             nm, nm, nm, f->n);
