@@ -15,9 +15,9 @@
  * (fxl_raster_set_vertex_cache()): a placed, perhaps lit, vertex. Internal
  * layout, subject to change: read nothing from it. */
 typedef struct {
-    fxl_raster_vertex v; /**< placed; lit when key's bit 0 is set */
+    fxl_raster_vertex v; /**< placed; lit when v.pad is 1 */
     fxl_vec3 eye;        /**< its eye position */
-    uint32_t key;        /**< object number << 17 | index << 1 | lit */
+    uint32_t key;        /**< object number << 16 | index; all ones: empty */
 } fxl_raster_vcache_entry;
 
 /** A renderer: a configuration and its two band buffers (fxl_raster_init()).

@@ -507,9 +507,9 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
             object_program(&c, &objects[o], prog);
             fxli_vertex_pass(&c, &objects[o]);
         }
-    } else if (r->vcache != 0 && count < 32767u) {
+    } else if (r->vcache != 0 && count < 65535u) {
         /* the vertex cache, emptied (its keys hold object numbers below
-         * 2^15 - 1: a frame of more objects is drawn without it) */
+         * 65,535: a frame of more objects is drawn without it) */
         uint32_t k;
         c.vcache = r->vcache;
         c.vcache_mask = r->vcache_mask;

@@ -81,10 +81,11 @@ typedef struct {
 typedef struct {
     const fxl_raster_vertex *v[3];
     fxl_raster_vertex own[3];
-    fxl_vec3 eye[3]; /* FXL_VERTICES_BAND: own's eye positions */
-    uint8_t lit[3];  /* ... own[k] lit already (from the vertex cache) */
-    uint32_t key[3]; /* ... own[k]'s vertex cache key (lit bit clear) */
 } fxl_tri_work;
+/* (Kept small: it is live below every triangle drawn, on the deepest
+ * stack path. FXL_VERTICES_BAND marks a lit record with pad = 1; the eye
+ * positions lighting needs come from the vertex cache or are transformed
+ * again, the same bits.) */
 
 /* Outcode of a clip-space position. */
 unsigned fxli_clip_outcode(const fxl_fixed c[4]);

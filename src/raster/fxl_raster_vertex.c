@@ -133,30 +133,28 @@ void fxli_tri_place_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
                          const uint16_t ix[3], fxl_tri_work *tw)
 {
     const fxl_raster *r = c->r;
-    /* keyed while the object numbers fit the key's 15 bits (the cache
-     * is off for a frame of more objects, fxl_raster_draw) */
+    /* key: object number << 16 | index (the cache is off for a frame of
+     * 65,535 objects or more, fxl_raster_draw: 0xffffffff is empty) */
     uint32_t on = (uint32_t)(o - c->objects);
     int k;
 
     for (k = 0; k < 3; k++) {
+        fxl_vec3 eye;
         tw->v[k] = &tw->own[k];
-        tw->lit[k] = 0;
-        tw->key[k] = on << 17 | (uint32_t)ix[k] << 1;
         if (c->vcache != 0) {
+            uint32_t key = on << 16 | ix[k];
             fxl_raster_vcache_entry *e = vcache_slot(c, on, ix[k]);
-            if ((e->key | 1u) == (tw->key[k] | 1u)) {
-                tw->own[k] = e->v;
-                tw->eye[k] = e->eye;
-                tw->lit[k] = (uint8_t)(e->key & 1u);
+            if (e->key == key) {
+                tw->own[k] = e->v; /* pad: lit or not */
                 continue;
             }
-            place_vertex(r, o, ix[k], &tw->own[k], &tw->eye[k]);
+            place_vertex(r, o, ix[k], &tw->own[k], &eye);
             e->v = tw->own[k];
-            e->eye = tw->eye[k];
-            e->key = tw->key[k];
+            e->eye = eye;
+            e->key = key;
             continue;
         }
-        place_vertex(r, o, ix[k], &tw->own[k], &tw->eye[k]);
+        place_vertex(r, o, ix[k], &tw->own[k], &eye); /* pad 0: not lit */
     }
 }
 
@@ -165,18 +163,26 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
 {
     const fxl_raster *r = c->r;
     const fxl_mesh *m = o->mesh;
+    uint32_t on = (uint32_t)(o - c->objects);
     fxl_raster_vertex wk[3];
     fxl_vec3 nrm[3], eye[3];
     fxl_color vc[3];
     int k, n = 0, at[3];
 
-    /* the vertices not lit yet, gathered (a batch of n) */
+    /* the vertices not lit yet (pad 0), gathered (a batch of n), with
+     * their eye positions: the cache's, or transformed again as
+     * fxli_eye_clip did */
     for (k = 0; k < 3; k++) {
-        if (tw->lit[k])
+        const fxl_raster_vcache_entry *e =
+            c->vcache != 0 ? vcache_slot(c, on, ix[k]) : 0;
+        if (tw->own[k].pad)
             continue;
         at[n] = k;
         wk[n] = tw->own[k];
-        eye[n] = tw->eye[k];
+        if (e != 0 && e->key == (on << 16 | ix[k]))
+            eye[n] = e->eye;
+        else
+            fxl_mat4_apply_point(&o->modelview, &m->positions[ix[k]], &eye[n]);
         fxl_mat4_apply_point(&c->normal, &m->normals[ix[k]], &nrm[n]);
         if (m->colors)
             vc[n] = m->colors[ix[k]];
@@ -191,16 +197,13 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
             fxli_work_set_normal(&wk[k], &nrm[k]);
     for (k = 0; k < n; k++) {
         int j = at[k];
+        wk[k].pad = 1;
         tw->own[j] = wk[k];
-        tw->lit[j] = 1;
         if (c->vcache != 0) {
             /* kept lit, unless another vertex took the entry meanwhile */
-            fxl_raster_vcache_entry *e =
-                vcache_slot(c, tw->key[j] >> 17, (tw->key[j] >> 1) & 0xffffu);
-            if (e->key == tw->key[j]) {
+            fxl_raster_vcache_entry *e = vcache_slot(c, on, ix[j]);
+            if (e->key == (on << 16 | ix[j]))
                 e->v = wk[k];
-                e->key = tw->key[j] | 1u;
-            }
         }
     }
 }
