@@ -1133,14 +1133,19 @@ static int st_vertices(ctx *c, char **w, size_t nw)
     return st_choice(c, w, nw, names, 2, &c->sc->render.vertices);
 }
 
-static int st_vertex_cache(ctx *c, char **w, size_t nw)
+/* `NAME N` with one integer N in lo..hi into *out. */
+static int st_int(ctx *c, char **w, size_t nw, int lo, int hi, int *out)
 {
     double v;
 
     if (ints_exact(c, w, nw, 1, 1, &v) < 0)
         return -1;
-    return int_range(c, "vertex_cache", w[1], v, 0, 65536,
-                     &c->sc->render.vertex_cache);
+    return int_range(c, w[0], w[1], v, lo, hi, out);
+}
+
+static int st_vertex_cache(ctx *c, char **w, size_t nw)
+{
+    return st_int(c, w, nw, 0, 65536, &c->sc->render.vertex_cache);
 }
 
 static int st_cull(ctx *c, char **w, size_t nw)
@@ -1150,12 +1155,7 @@ static int st_cull(ctx *c, char **w, size_t nw)
 
 static int st_band_height(ctx *c, char **w, size_t nw)
 {
-    double v;
-
-    if (ints_exact(c, w, nw, 1, 1, &v) < 0)
-        return -1;
-    return int_range(c, "band_height", w[1], v, 1, 4096,
-                     &c->sc->render.band_height);
+    return st_int(c, w, nw, 1, 4096, &c->sc->render.band_height);
 }
 
 /* ---- the statement table ------------------------------------------------ */

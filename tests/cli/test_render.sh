@@ -41,26 +41,22 @@ for s in scenes/*.scene "$FIX"/obj_cube.scene; do
         ok "$n: two runs identical ($h)"
     fi
     height=$(sed -n 2p "$T/$n.ppm" | cut -d' ' -f2)
+    # the same bits at every band height, and with FXL_VERTICES_BAND (no
+    # work array) at band heights 1 and 16
     diff=""
-    for bh in 1 7 16 "$height"; do
-        "$HS" render "$s" -o "$T/$n.b$bh.ppm" --band-height "$bh" 2>/dev/null
-        [ "$(hash "$T/$n.b$bh.ppm")" = "$h" ] || diff="$diff $bh"
+    for opts in "--band-height 1" "--band-height 7" "--band-height 16" "--band-height $height" \
+        "--band-height 1 --vertices band" "--band-height 16 --vertices band"; do
+        rm -f "$T/$n.x.ppm"
+        # shellcheck disable=SC2086
+        if ! "$HS" render "$s" -o "$T/$n.x.ppm" $opts 2>/dev/null ||
+            [ "$(hash "$T/$n.x.ppm")" != "$h" ]; then
+            diff="$diff [$opts]"
+        fi
     done
     if [ -n "$diff" ]; then
-        bad "$n: band heights$diff give other pixels"
+        bad "$n: other pixels with$diff"
     else
-        ok "$n: band heights 1 7 16 $height identical"
-    fi
-    # FXL_VERTICES_BAND: no work array, the same bits (band heights 1, 16)
-    diff=""
-    for bh in 1 16; do
-        "$HS" render "$s" -o "$T/$n.v$bh.ppm" --band-height "$bh" --vertices band 2>/dev/null
-        [ "$(hash "$T/$n.v$bh.ppm")" = "$h" ] || diff="$diff $bh"
-    done
-    if [ -n "$diff" ]; then
-        bad "$n: --vertices band at band heights$diff gives other pixels"
-    else
-        ok "$n: --vertices band identical (band heights 1, 16)"
+        ok "$n: band heights 1 7 16 $height, and --vertices band at 1 and 16: identical"
     fi
 done
 # the scene statement, and a bad value of it and of the option

@@ -129,6 +129,46 @@ static void base_config(fxl_raster_config *c, int w, int h, int bh)
     fxl_mat4_identity(&c->projection);
 }
 
+/* Two tori over one mesh (hm, fm: made here): the first in front of the
+ * camera, the second nearer and to the right, crossing the near plane and
+ * the right and bottom edges; programs NULL and no work arrays. */
+static void torus_pair(host_mesh *hm, fxl_mesh *fm, fxl_raster_object o[2])
+{
+    double mv[16];
+    scene_render sr;
+    int k;
+
+    memset(hm, 0, sizeof *hm);
+    assert_int_equal(mesh_torus(hm, 1.0, 0.4, 24, 12), 0);
+    *fm = mesh_fxl(hm);
+    memset(&sr, 0, sizeof sr);
+    sr.eye[1] = 1.5;
+    sr.eye[2] = 3.0;
+    sr.up[1] = 1.0;
+    memcpy(sr.model, (double[16]){1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, sizeof sr.model);
+    render_modelview_matrix(&sr, 0, 1, mv);
+    memset(o, 0, 2 * sizeof *o);
+    for (k = 0; k < 2; k++) {
+        o[k].mesh = fm;
+        render_mat_fxl(mv, &o[k].modelview);
+    }
+    o[1].modelview.m[0][3] += FXL_C(0.9);
+    o[1].modelview.m[1][3] -= FXL_C(0.5);
+    o[1].modelview.m[2][3] += FXL_C(2.2);
+}
+
+/* The torus_pair frames' configuration: band height bh, shading mode m
+ * (Gouraud: RGB565 dithered), culling cull. */
+static void pair_config(fxl_raster_config *c, int bh, int m, int cull)
+{
+    base_config(c, W, H, bh);
+    c->shading = (fxl_shading)m;
+    c->format = m == 1 ? FXL_PIXEL_RGB565 : FXL_PIXEL_RGB888;
+    c->dither = m == 1;
+    c->cull = cull;
+    perspective(&c->projection, W, H, 45, 0.5, 20);
+}
+
 /* Bin memory render() gives the renderer (fxl_raster_set_bins), or none. */
 static uint16_t *render_bins;
 static size_t render_bin_bytes;
@@ -187,24 +227,13 @@ static void test_bands_equal_whole_frame(void **state)
     fxl_program pg = lit_program(1, 1);
     host_mesh hm;
     fxl_mesh fm;
-    fxl_raster_object o = {0};
-    double mv[16];
-    scene_render sr;
+    fxl_raster_object pair[2], o;
     int m, b;
 
     (void)state;
-    memset(&hm, 0, sizeof hm);
-    assert_int_equal(mesh_torus(&hm, 1.0, 0.4, 24, 12), 0);
-    fm = mesh_fxl(&hm);
-    o.mesh = &fm;
+    torus_pair(&hm, &fm, pair); /* the first of the pair only */
+    o = pair[0];
     o.work = malloc(hm.nv * sizeof *o.work);
-    memset(&sr, 0, sizeof sr);
-    sr.eye[1] = 1.5;
-    sr.eye[2] = 3.0;
-    sr.up[1] = 1.0;
-    memcpy(sr.model, (double[16]){1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, sizeof sr.model);
-    render_modelview_matrix(&sr, 0, 1, mv);
-    render_mat_fxl(mv, &o.modelview);
     for (m = 0; m < 3; m++) {
         frame whole, f;
         fxl_raster_config c;
@@ -847,32 +876,14 @@ static void test_bins_same_pixels(void **state)
     host_mesh hm;
     fxl_mesh fm;
     fxl_raster_object o[2];
-    double mv[16];
-    scene_render sr;
     int m, b, cull, k;
 
     (void)state;
-    memset(&hm, 0, sizeof hm);
-    assert_int_equal(mesh_torus(&hm, 1.0, 0.4, 24, 12), 0);
-    fm = mesh_fxl(&hm);
-    memset(&sr, 0, sizeof sr);
-    sr.eye[1] = 1.5;
-    sr.eye[2] = 3.0;
-    sr.up[1] = 1.0;
-    memcpy(sr.model, (double[16]){1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, sizeof sr.model);
-    render_modelview_matrix(&sr, 0, 1, mv);
-    memset(o, 0, sizeof o); /* program NULL: the draw's */
+    torus_pair(&hm, &fm, o); /* programs NULL: the draw's */
     for (k = 0; k < 2; k++) {
-        o[k].mesh = &fm;
         o[k].work = malloc(hm.nv * sizeof *o[k].work);
         assert_non_null(o[k].work);
-        render_mat_fxl(mv, &o[k].modelview);
     }
-    /* the second: nearer, to the right: crosses the near plane and the
-     * right and bottom edges */
-    o[1].modelview.m[0][3] += FXL_C(0.9);
-    o[1].modelview.m[1][3] -= FXL_C(0.5);
-    o[1].modelview.m[2][3] += FXL_C(2.2);
     for (m = 0; m < 3; m++)
         for (cull = 0; cull < 2; cull++)
             for (b = 0; b < 4; b++) {
@@ -882,12 +893,7 @@ static void test_bins_same_pixels(void **state)
                 uint16_t *bins;
                 int v;
 
-                base_config(&c, W, H, bh[b]);
-                c.shading = (fxl_shading)m;
-                c.format = m == 1 ? FXL_PIXEL_RGB565 : FXL_PIXEL_RGB888;
-                c.dither = m == 1;
-                c.cull = cull;
-                perspective(&c.projection, W, H, 45, 0.5, 20);
+                pair_config(&c, bh[b], m, cull);
                 render_bins = NULL;
                 render_bin_bytes = 0;
                 assert_int_equal(render(&c, &pg, o, 2, &ref), 0);
@@ -950,15 +956,11 @@ static void test_band_vertices(void **state)
     fxl_color *cols;
     fxl_raster_object o[2];
     fxl_state st;
-    double mv[16];
-    scene_render sr;
     uint32_t i;
     int m, b, cull, bins, k, vc;
 
     (void)state;
-    memset(&hm, 0, sizeof hm);
-    assert_int_equal(mesh_torus(&hm, 1.0, 0.4, 24, 12), 0);
-    fm = mesh_fxl(&hm);
+    torus_pair(&hm, &fm, o);
     cols = malloc(hm.nv * sizeof *cols);
     assert_non_null(cols);
     for (i = 0; i < hm.nv; i++) {
@@ -978,21 +980,7 @@ static void test_band_vertices(void **state)
     assert_int_equal(fxl_light_modeli(&st, FXL_LIGHT_MODEL_COLOR_CONTROL,
                                       FXL_SEPARATE_SPECULAR_COLOR), FXL_OK);
     assert_int_equal(fxl_compile(&st, &pg2), FXL_OK);
-    memset(&sr, 0, sizeof sr);
-    sr.eye[1] = 1.5;
-    sr.eye[2] = 3.0;
-    sr.up[1] = 1.0;
-    memcpy(sr.model, (double[16]){1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, sizeof sr.model);
-    render_modelview_matrix(&sr, 0, 1, mv);
-    memset(o, 0, sizeof o);
-    for (k = 0; k < 2; k++) {
-        o[k].mesh = &fm;
-        render_mat_fxl(mv, &o[k].modelview);
-    }
     o[1].program = &pg2;
-    o[1].modelview.m[0][3] += FXL_C(0.9);
-    o[1].modelview.m[1][3] -= FXL_C(0.5);
-    o[1].modelview.m[2][3] += FXL_C(2.2);
     for (m = 0; m < 3; m++)
         for (cull = 0; cull < 2; cull++)
             for (b = 0; b < 2; b++)
@@ -1003,12 +991,7 @@ static void test_band_vertices(void **state)
                     size_t all = FXL_RASTER_BIN_BYTES(2 * (size_t)hm.nt * bands, bands);
                     uint16_t *bm = bins ? malloc(all) : NULL;
 
-                    base_config(&c, W, H, bh[b]);
-                    c.shading = (fxl_shading)m;
-                    c.format = m == 1 ? FXL_PIXEL_RGB565 : FXL_PIXEL_RGB888;
-                    c.dither = m == 1;
-                    c.cull = cull;
-                    perspective(&c.projection, W, H, 45, 0.5, 20);
+                    pair_config(&c, bh[b], m, cull);
                     render_bins = bm;
                     render_bin_bytes = bins ? all : 0;
                     for (k = 0; k < 2; k++) {
