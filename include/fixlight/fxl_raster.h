@@ -40,7 +40,7 @@
  *                                              W * ((B + 7) / 8) MONO1;
  *                                              twice in two-buffer mode
  *   W * B * 2                                  depth band  (FXL_RASTER_DEPTH_BYTES)
- *   vertex_count * sizeof(fxl_raster_vertex)   per object (40 bytes a vertex),
+ *   vertex_count * sizeof(fxl_raster_vertex)   per object (28 bytes a vertex),
  *                                              none with FXL_VERTICES_BAND
  *                                              (more time: docs/bench.md)
  *   FXL_RASTER_BIN_BYTES(pairs, bands)         bins, optional (fxl_raster_set_bins)
@@ -86,21 +86,24 @@ typedef struct {
     uint32_t triangle_count;   /**< number of triangles (3 indices each) */
 } fxl_mesh;
 
-/** Per-vertex results of the vertex pass (the caller's RAM; read nothing
- * from it). */
+/** Per-vertex results of the vertex pass (the caller's RAM, 28 bytes a
+ * vertex; read nothing from it). A triangle that crosses a clip plane
+ * transforms its vertices again from the mesh (the same bits). */
 typedef struct {
-    fxl_fixed clip[4];  /**< clip-space x y z w */
     /** Screen position, 1/16 pixel (when out == 0). */
     /**@{*/
     int32_t sx, sy;     /* screen position, 1/16 pixel (when out == 0) */
     /**@}*/
+    fxl_fixed w;        /**< clip-space w, Q16.16 (when out == 0) */
     uint16_t sz;        /**< depth 0..65535 (when out == 0) */
     uint8_t out;        /**< clip planes the vertex is outside of (bits) */
-    uint8_t pad;        /**< padding */
+    uint8_t pad;        /**< FXL_VERTICES_BAND: 1 once lit */
     /** Gouraud: lit front / back colour, 0..65535; with separate specular
-     * the front primary / secondary colour (and, for a two-sided program
-     * drawn with cull 0, the back pair packed in clip[0..2]); flat and
-     * per-pixel shading: the eye-space normal, split in 16-bit halves */
+     * the primary / secondary colour; flat and per-pixel shading: the
+     * eye-space normal, split in 16-bit halves. (An object whose program
+     * is two-sided with separate specular, drawn with cull 0, needs four
+     * colours a vertex: it is drawn as FXL_VERTICES_BAND draws, its work
+     * array unused.) */
     uint16_t col[2][3];
 } fxl_raster_vertex;
 
@@ -302,8 +305,9 @@ fxl_status fxl_raster_set_bins(fxl_raster *r, uint16_t *bins, size_t bytes);
  * A vertex placed (and lit) for one triangle is kept, direct-mapped by its
  * index, for the next triangles that share it in the frame, which then
  * copy it instead of transforming and lighting it again: the same pixels,
- * less time; docs/bench.md measures 128 entries. Ignored with
- * FXL_VERTICES_FRAME, whose work array holds every vertex anyway.
+ * less time; docs/bench.md measures 128 entries. Used by the objects
+ * drawn that way: all with FXL_VERTICES_BAND; with FXL_VERTICES_FRAME only
+ * those whose records would need four colours (see fxl_raster_vertex).
  * @param r     a renderer set up by fxl_raster_init()
  * @param cache FXL_RASTER_VCACHE_BYTES(entries) bytes, or NULL: none
  * @param bytes the size of cache in bytes

@@ -16,6 +16,9 @@
  * layout, subject to change: read nothing from it. */
 typedef struct {
     fxl_raster_vertex v; /**< placed; lit when v.pad is 1 */
+    /** with separate specular, two-sided, cull 0: the back primary and
+     * secondary colours (v.col has the front ones) */
+    uint16_t back[2][3];
     fxl_vec3 eye;        /**< its eye position */
     uint32_t key;        /**< object number << 16 | index; all ones: empty */
 } fxl_raster_vcache_entry;

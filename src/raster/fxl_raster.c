@@ -91,8 +91,9 @@ typedef struct {
     int16_t hi[TRI_CHUNKS];
 } tri_runs;
 
-/* FXL_OK, or why the objects cannot be drawn by r. */
-static fxl_status check_objects(const fxl_raster *r,
+/* FXL_OK, or why the objects cannot be drawn by r (prog: the program of
+ * those whose own is NULL). */
+static fxl_status check_objects(const fxl_raster *r, const fxl_program *prog,
                                 const fxl_raster_object *objects,
                                 size_t count)
 {
@@ -102,7 +103,8 @@ static fxl_status check_objects(const fxl_raster *r,
         const fxl_mesh *m = objects[o].mesh;
         uint32_t i;
         if (m == 0 || m->positions == 0 ||
-            (objects[o].work == 0 && r->cfg.vertices != FXL_VERTICES_BAND) ||
+            (objects[o].work == 0 && r->cfg.vertices != FXL_VERTICES_BAND &&
+             !fxli_separate4(r, objects[o].program ? objects[o].program : prog)) ||
             m->normals == 0 || (m->indices == 0 && m->triangle_count > 0))
             return FXL_ERR_NULL;
         if (m->vertex_count < 1 || m->vertex_count > 65536u)
@@ -125,20 +127,19 @@ static void frame_setup(fxl_tri_ctx *c, const fxl_raster *r,
                                                 : 0;
     c->separate = r->cfg.shading == FXL_SHADE_GOURAUD &&
                   (prog->flags & FXL_PG_SEPARATE) != 0;
-    c->separate4 = c->separate && (prog->flags & FXL_PG_TWO_SIDE) != 0 &&
-                   !r->cfg.cull;
+    c->separate4 = fxli_separate4(r, prog);
     c->has_vcolor = 0;
 }
 
 /* Object o's program into c (its own, or the frame's prog), with what
  * depends on it: before its vertex pass and before its triangles in each
- * band; with FXL_VERTICES_BAND also its normal matrix (once per object and
- * band: the triangles light their own vertices). */
+ * band; drawn band-style (fxli_band_style) also its normal matrix (once per
+ * object and band: the triangles light their own vertices). */
 static void object_program(fxl_tri_ctx *c, const fxl_raster_object *o,
                            const fxl_program *prog)
 {
     frame_setup(c, c->r, o->program ? o->program : prog);
-    if (c->r->cfg.vertices == FXL_VERTICES_BAND)
+    if (fxli_band_style(c, o))
         fxl_mat4_normal_matrix(&o->modelview, &c->normal);
 }
 
@@ -489,7 +490,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
 
     if (r == 0 || prog == 0 || flush == 0 || (objects == 0 && count > 0))
         return FXL_ERR_NULL;
-    st = check_objects(r, objects, count);
+    st = check_objects(r, prog, objects, count);
     if (st != FXL_OK)
         return st;
     /* fxl_shade* would refuse it and leave the colours unwritten */
@@ -500,14 +501,17 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
             return FXL_ERR_PROGRAM;
     frame_setup(&c, r, prog);
     c.objects = objects;
+    c.frame_prog = prog;
     c.vcache = 0;
     c.vcache_mask = 0;
-    if (r->cfg.vertices != FXL_VERTICES_BAND) {
-        for (o = 0; o < count; o++) {
-            object_program(&c, &objects[o], prog);
-            fxli_vertex_pass(&c, &objects[o]);
-        }
-    } else if (r->vcache != 0 && count < 65535u) {
+    for (o = 0; o < count; o++) {
+        /* band-style objects have no vertex pass */
+        if (fxli_band_style(&c, &objects[o]))
+            continue;
+        object_program(&c, &objects[o], prog);
+        fxli_vertex_pass(&c, &objects[o]);
+    }
+    if (r->vcache != 0 && count < 65535u) {
         /* the vertex cache, emptied (its keys hold object numbers below
          * 65,535: a frame of more objects is drawn without it) */
         uint32_t k;

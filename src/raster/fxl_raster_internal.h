@@ -13,6 +13,7 @@
 #define FXL_RASTER_INTERNAL_H
 
 #include "../common/fxl_internal.h"
+#include "../light/fxl_program.h"
 #include "fixlight/fxl_raster.h"
 
 /* Varyings a clipped vertex carries: Gouraud 6 (front rgb, back rgb),
@@ -61,8 +62,9 @@ typedef struct {
      * colours, added per pixel */
     int separate;
     /* ... and both faces drawn with different colours (two-sided program,
-     * cull 0): the work array keeps the back colours in clip[0..2] (see
-     * fxl_raster.c, pack16) and the clip position is recomputed */
+     * cull 0): four colours a vertex, more than a work record holds, so the
+     * object is drawn as FXL_VERTICES_BAND draws (fxli_band_style), the
+     * back pair in its records' fxli_bvert.back */
     int separate4;
     /* FXL_VERTICES_BAND: the current object's normal matrix (set with its
      * program), for the vertices each triangle places and lights itself */
@@ -70,6 +72,7 @@ typedef struct {
     /* FXL_VERTICES_BAND: the frame's objects (their numbers key the
      * vertex cache) and the vertex cache (r's, or 0 for none) */
     const fxl_raster_object *objects;
+    const fxl_program *frame_prog; /* for objects whose program is NULL */
     fxl_raster_vcache_entry *vcache;
     uint32_t vcache_mask;
 } fxl_tri_ctx;
@@ -79,8 +82,13 @@ typedef struct {
  * lights) the three vertices each time the triangle is looked at. The
  * same functions fill both, so both modes give the same bits. */
 typedef struct {
-    const fxl_raster_vertex *v[3];
-    fxl_raster_vertex own[3];
+    fxl_raster_vertex v;
+    uint16_t back[2][3]; /* separate4: the back primary, secondary colour */
+} fxli_bvert;
+
+typedef struct {
+    const fxl_raster_vertex *v[3]; /* ->own[k].v, or the work array's */
+    fxli_bvert own[3];
 } fxl_tri_work;
 /* (Kept small: it is live below every triangle drawn, on the deepest
  * stack path. FXL_VERTICES_BAND marks a lit record with pad = 1; the eye
@@ -113,8 +121,8 @@ void fxli_raster_triangle(const fxl_tri_ctx *t, const fxl_svert *a,
 void fxli_clear_band(const fxl_raster *r, int y0, int y1);
 
 /* Eye position and clip position of mesh vertex i of object o: the vertex
- * pass's, and recomputed (the same bits) where the work array does not
- * keep them (fxl_raster_vertex.c). */
+ * pass's, and recomputed (the same bits) for a triangle that is clipped
+ * (fxl_raster_vertex.c). */
 void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
                    uint32_t i, fxl_vec3 *eye, fxl_fixed clip[4]);
 
@@ -134,11 +142,29 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
 /* The work records of the triangle with mesh indices ix of object o into
  * tw->v: its work array's (FXL_VERTICES_FRAME: inline, the frame mode's
  * band loop pays nothing for the other mode), or placed into tw->own. */
+/* Whether separate specular with both faces lit apart (four colours a
+ * vertex) applies to prog in r's frame. */
+static inline int fxli_separate4(const fxl_raster *r, const fxl_program *prog)
+{
+    return r->cfg.shading == FXL_SHADE_GOURAUD && !r->cfg.cull &&
+           (prog->flags & (FXL_PG_SEPARATE | FXL_PG_TWO_SIDE)) ==
+               (FXL_PG_SEPARATE | FXL_PG_TWO_SIDE);
+}
+
+/* Whether object o's triangles place their own vertices: FXL_VERTICES_BAND,
+ * or an object whose records would need four colours (separate4). */
+static inline int fxli_band_style(const fxl_tri_ctx *c,
+                                  const fxl_raster_object *o)
+{
+    return c->r->cfg.vertices == FXL_VERTICES_BAND ||
+           fxli_separate4(c->r, o->program ? o->program : c->frame_prog);
+}
+
 static inline void fxli_tri_place(const fxl_tri_ctx *c,
                                   const fxl_raster_object *o,
                                   const uint16_t ix[3], fxl_tri_work *tw)
 {
-    if (c->r->cfg.vertices == FXL_VERTICES_BAND) {
+    if (fxli_band_style(c, o)) {
         fxli_tri_place_band(c, o, ix, tw);
         return;
     }
@@ -153,7 +179,7 @@ static inline void fxli_tri_shade(const fxl_tri_ctx *c,
                                   const fxl_raster_object *o,
                                   const uint16_t ix[3], fxl_tri_work *tw)
 {
-    if (c->r->cfg.vertices == FXL_VERTICES_BAND)
+    if (fxli_band_style(c, o))
         fxli_tri_shade_band(c, o, ix, tw);
 }
 

@@ -103,11 +103,13 @@ static void separate4_colors(const fxl_raster_vertex *w, int back,
             v[3 + k] = w->col[1][k];
         }
     } else {
-        uint16_t u[6];
-        for (k = 0; k < 3; k++)
-            fxli_unpack16(w->clip[k], &u[2 * k], &u[2 * k + 1]);
-        for (k = 0; k < 6; k++)
-            v[k] = u[k];
+        /* separate4 objects are drawn band-style: w is a fxli_bvert's
+         * first member */
+        const fxli_bvert *b = (const fxli_bvert *)(const void *)w;
+        for (k = 0; k < 3; k++) {
+            v[k] = b->back[0][k];
+            v[3 + k] = b->back[1][k];
+        }
     }
 }
 
@@ -141,18 +143,18 @@ static void make_cvert(const fxl_tri_ctx *c, const fxl_raster_object *o,
                        fxl_cvert *cv)
 {
     const fxl_raster *r = c->r;
+    fxl_vec3 e;
     int k;
 
     for (k = 0; k < FXL_RV_MAX; k++)
         cv->v[k] = 0;
+    /* the work record keeps no clip position: transformed again, the
+     * vertex pass's bits */
+    fxli_eye_clip(r, o, i, &e, cv->clip);
     if (c->separate4) {
-        fxl_vec3 e;
-        fxli_eye_clip(r, o, i, &e, cv->clip);
         separate4_colors(w, back, cv->v);
         return;
     }
-    for (k = 0; k < 4; k++)
-        cv->clip[k] = w->clip[k];
     if (r->cfg.shading == FXL_SHADE_GOURAUD) {
         for (k = 0; k < 3; k++) {
             cv->v[k] = w->col[0][k];
@@ -202,7 +204,7 @@ static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
         s[k].x = v->sx;
         s[k].y = v->sy;
         s[k].z = v->sz;
-        s[k].w = v->clip[3];
+        s[k].w = v->w;
         if (c->separate4) {
             separate4_colors(v, !fxli_front(wv[0], wv[1], wv[2]), s[k].v);
         } else if (c->r->cfg.shading == FXL_SHADE_GOURAUD) {

@@ -13,6 +13,17 @@
  * 72 bytes a vertex). */
 #define SHADE_BATCH 8
 
+/* A separate4 back pair (primary, secondary rgb), copied. */
+static void copy_back(uint16_t dst[2][3], uint16_t src[2][3])
+{
+    int k;
+
+    for (k = 0; k < 3; k++) {
+        dst[0][k] = src[0][k];
+        dst[1][k] = src[1][k];
+    }
+}
+
 static uint16_t col16(fxl_fixed c)
 {
     return (uint16_t)(c < 0 ? 0 : c > 65535 ? 65535 : c);
@@ -38,13 +49,13 @@ void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
 /* Gouraud with separate specular: each vertex's primary and secondary
  * colours, kept apart (GL interpolates them apart and adds them per
  * fragment). col[0] and col[1] get the front primary and secondary colour;
- * with separate4 the back ones go to clip[0..2] (after the outcode and the
- * projection are done with them), batches of 4 so that the four colour
- * sets fit the vertex pass's two arrays. */
+ * with separate4 the back ones go to bk[j] (band-style records only),
+ * batches of 4 so that the four colour sets fit the two arrays. */
 static void shade_separate(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
-                           uint32_t n, const fxl_vec3 *pos,
-                           const fxl_vec3 *nrm, const fxl_color *vc,
-                           fxl_color *front, fxl_color *back)
+                           uint16_t (*bk)[2][3], uint32_t n,
+                           const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                           const fxl_color *vc, fxl_color *front,
+                           fxl_color *back)
 {
     uint32_t j0, j, h = c->separate4 ? SHADE_BATCH / 2 : SHADE_BATCH;
 
@@ -68,24 +79,30 @@ static void shade_separate(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
             v->col[1][2] = col16(fs->b);
             if (c->separate4) {
                 const fxl_color *bp = &back[j], *bs = &back[h + j];
-                v->clip[0] = fxli_pack16(col16(bp->r), col16(bp->g));
-                v->clip[1] = fxli_pack16(col16(bp->b), col16(bs->r));
-                v->clip[2] = fxli_pack16(col16(bs->g), col16(bs->b));
+                uint16_t (*b)[3] = bk[j0 + j];
+                b[0][0] = col16(bp->r);
+                b[0][1] = col16(bp->g);
+                b[0][2] = col16(bp->b);
+                b[1][0] = col16(bs->r);
+                b[1][1] = col16(bs->g);
+                b[1][2] = col16(bs->b);
             }
         }
     }
 }
 
-/* Gouraud: the n vertices of wk lit at pos with normals nrm. */
+/* Gouraud: the n vertices of wk lit at pos with normals nrm (separate4:
+ * the back colours to bk). */
 static void shade_gouraud(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
-                          uint32_t n, const fxl_vec3 *pos,
-                          const fxl_vec3 *nrm, const fxl_color *vc)
+                          uint16_t (*bk)[2][3], uint32_t n,
+                          const fxl_vec3 *pos, const fxl_vec3 *nrm,
+                          const fxl_color *vc)
 {
     fxl_color front[SHADE_BATCH], back[SHADE_BATCH];
     uint32_t j;
 
     if (c->separate) {
-        shade_separate(c, wk, n, pos, nrm, vc, front, back);
+        shade_separate(c, wk, bk, n, pos, nrm, vc, front, back);
         return;
     }
     fxl_shade_batch(c->prog, n, pos, nrm, vc, front, back);
@@ -106,14 +123,16 @@ static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
                          uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
 {
     int32_t x, y, z;
+    fxl_fixed clip[4];
 
-    fxli_eye_clip(r, o, i, eye, v->clip);
-    v->out = (uint8_t)fxli_clip_outcode(v->clip);
+    fxli_eye_clip(r, o, i, eye, clip);
+    v->out = (uint8_t)fxli_clip_outcode(clip);
     v->pad = 0;
     v->sx = v->sy = 0;
+    v->w = clip[3];
     v->sz = 0;
     if (v->out == 0) {
-        fxli_project(r, v->clip, &x, &y, &z);
+        fxli_project(r, clip, &x, &y, &z);
         v->sx = x;
         v->sy = y;
         v->sz = (uint16_t)z;
@@ -140,21 +159,22 @@ void fxli_tri_place_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
 
     for (k = 0; k < 3; k++) {
         fxl_vec3 eye;
-        tw->v[k] = &tw->own[k];
+        tw->v[k] = &tw->own[k].v;
         if (c->vcache != 0) {
             uint32_t key = on << 16 | ix[k];
             fxl_raster_vcache_entry *e = vcache_slot(c, on, ix[k]);
             if (e->key == key) {
-                tw->own[k] = e->v; /* pad: lit or not */
+                tw->own[k].v = e->v; /* pad: lit or not */
+                copy_back(tw->own[k].back, e->back);
                 continue;
             }
-            place_vertex(r, o, ix[k], &tw->own[k], &eye);
-            e->v = tw->own[k];
+            place_vertex(r, o, ix[k], &tw->own[k].v, &eye);
+            e->v = tw->own[k].v;
             e->eye = eye;
             e->key = key;
             continue;
         }
-        place_vertex(r, o, ix[k], &tw->own[k], &eye); /* pad 0: not lit */
+        place_vertex(r, o, ix[k], &tw->own[k].v, &eye); /* pad 0: not lit */
     }
 }
 
@@ -165,6 +185,7 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
     const fxl_mesh *m = o->mesh;
     uint32_t on = (uint32_t)(o - c->objects);
     fxl_raster_vertex wk[3];
+    uint16_t bk[3][2][3];
     fxl_vec3 nrm[3], eye[3];
     fxl_color vc[3];
     int k, n = 0, at[3];
@@ -175,10 +196,10 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
     for (k = 0; k < 3; k++) {
         const fxl_raster_vcache_entry *e =
             c->vcache != 0 ? vcache_slot(c, on, ix[k]) : 0;
-        if (tw->own[k].pad)
+        if (tw->own[k].v.pad)
             continue;
         at[n] = k;
-        wk[n] = tw->own[k];
+        wk[n] = tw->own[k].v;
         if (e != 0 && e->key == (on << 16 | ix[k]))
             eye[n] = e->eye;
         else
@@ -191,19 +212,23 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
     if (n == 0)
         return;
     if (r->cfg.shading == FXL_SHADE_GOURAUD)
-        shade_gouraud(c, wk, (uint32_t)n, eye, nrm, m->colors ? vc : 0);
+        shade_gouraud(c, wk, bk, (uint32_t)n, eye, nrm, m->colors ? vc : 0);
     else
         for (k = 0; k < n; k++)
             fxli_work_set_normal(&wk[k], &nrm[k]);
     for (k = 0; k < n; k++) {
         int j = at[k];
         wk[k].pad = 1;
-        tw->own[j] = wk[k];
+        tw->own[j].v = wk[k];
+        if (c->separate4)
+            copy_back(tw->own[j].back, bk[k]);
         if (c->vcache != 0) {
             /* kept lit, unless another vertex took the entry meanwhile */
             fxl_raster_vcache_entry *e = vcache_slot(c, on, ix[j]);
-            if (e->key == (on << 16 | ix[j]))
+            if (e->key == (on << 16 | ix[j])) {
                 e->v = wk[k];
+                copy_back(e->back, tw->own[j].back);
+            }
         }
     }
 }
@@ -233,8 +258,8 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
             if (!gouraud)
                 fxli_work_set_normal(&wk[i + j], &nrm[j]);
         }
-        if (gouraud)
-            shade_gouraud(c, &wk[i], n, pos, nrm,
+        if (gouraud) /* never separate4 (drawn band-style) */
+            shade_gouraud(c, &wk[i], 0, n, pos, nrm,
                           m->colors ? &m->colors[i] : 0);
     }
 }
