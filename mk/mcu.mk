@@ -199,9 +199,11 @@ $(MCU_GEN)/frame-$(1)/mesh.c: $(2) $(BUILD)/host_sim
 $(MCU_GEN)/frame-$(1)/state.c: $(2) $(BUILD)/host_sim
 	@mkdir -p $$(@D)
 	$(BUILD)/host_sim compile $(2) --state-only --name frame -o $$@
-$(MCU_GEN)/frame-$(1)/setup.c: $(2) $(MCU_OUT)/gen_frame
+# the bins sized by what the frame needs (host_sim render --stats)
+$(MCU_GEN)/frame-$(1)/setup.c: $(2) $(MCU_OUT)/gen_frame $(BUILD)/host_sim
 	@mkdir -p $$(@D)
-	$(MCU_OUT)/gen_frame $(2) $$@
+	$(MCU_OUT)/gen_frame $(2) $$@ $$$$($(BUILD)/host_sim render $(2) --stats -o /dev/null 2>&1 | \
+	    sed -n 's/.* needed \([0-9]*\) bytes of bins.*/\1/p')
 # the host build of the same firmware program (callgrind in make bench)
 $(MCU_OUT)/host/frame-$(1): $(MCU_DIR)/frame.c $(MCU_DIR)/fake_dma.c $(MCU_DIR)/fake_dma.h $(MCU_DIR)/common/ppm_out.c host_sim/io/rgb565.h $(call FRAME_SRC_GEN,$(1)) $(MCU_DIR)/common/io_host.c $(IMG_DEPS) $(LIB)
 	@mkdir -p $$(@D)

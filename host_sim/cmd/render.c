@@ -638,6 +638,13 @@ int render_main(const char *prog, int argc, char **argv)
         if (rc != 0)
             render_shutdown_panel(&j);
     }
+    if (rc == 0 && j.o.stats)
+        /* measured by the library while drawing: the bins a firmware
+         * drawing the same frame must give (fxl_raster_bins_needed) */
+        fprintf(stderr, "%s: the last frame needed %lu bytes of bins "
+                        "(fxl_raster_bins_needed); vertex cache %lu bytes\n",
+                j.o.scene, (unsigned long)fxl_raster_bins_needed(&j.r),
+                (unsigned long)(j.vcache ? FXL_RASTER_VCACHE_BYTES(j.sc.render.vertex_cache) : 0));
     render_release(&j);
     return rc;
 }

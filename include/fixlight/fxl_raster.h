@@ -291,6 +291,17 @@ fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
  * @return #FXL_OK, #FXL_ERR_NULL (r NULL; nothing changed) */
 fxl_status fxl_raster_set_bins(fxl_raster *r, uint16_t *bins, size_t bytes);
 
+/** The bin memory the last frame drawn needed, in bytes:
+ * FXL_RASTER_BIN_BYTES() of its (triangle, band) pairs, whether or not the
+ * renderer's bins were large enough to use. Counted when the renderer had
+ * bin memory for at least the band starts (FXL_RASTER_BIN_BYTES(0, bands))
+ * and the frame had at most 65,535 triangles; else (and before the first
+ * frame) 0. Draw a frame once with generous bins, on the host (`host_sim
+ * render --stats`) or the target, to size a firmware's.
+ * @param r a renderer set up by fxl_raster_init() (NULL: 0)
+ * @return the bytes, or 0 */
+size_t fxl_raster_bins_needed(const fxl_raster *r);
+
 /** Bytes of a vertex cache of `entries` entries (fxl_raster_set_vertex_cache();
  * 56 bytes an entry).
  * @param entries entries of the cache (a power of two is used in full)

@@ -47,6 +47,8 @@ typedef struct {
      * sorted by band once per frame */
     uint16_t *bins;
     size_t bin_bytes;  /**< its size in bytes */
+    /** the bin bytes the last frame needed (fxl_raster_bins_needed()) */
+    size_t bins_needed;
     /** FXL_VERTICES_BAND's vertex cache (fxl_raster_set_vertex_cache()),
      * or 0; vcache_mask + 1 entries, a power of two */
     fxl_raster_vcache_entry *vcache;

@@ -47,6 +47,7 @@ fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
     r->depth = depth;
     r->bins = 0;
     r->bin_bytes = 0;
+    r->bins_needed = 0;
     r->vcache = 0;
     r->vcache_mask = 0;
     r->wait = 0;
@@ -73,6 +74,11 @@ fxl_status fxl_raster_set_vertex_cache(fxl_raster *r, void *cache,
     r->vcache = cache != 0 && n > 0 ? (fxl_raster_vcache_entry *)cache : 0;
     r->vcache_mask = r->vcache != 0 ? (uint32_t)(p - 1) : 0;
     return FXL_OK;
+}
+
+size_t fxl_raster_bins_needed(const fxl_raster *r)
+{
+    return r != 0 ? r->bins_needed : 0;
 }
 
 fxl_status fxl_raster_set_bins(fxl_raster *r, uint16_t *bins, size_t bytes)
@@ -190,11 +196,12 @@ static void runs_setup(const fxl_tri_ctx *c, const fxl_raster_object *objects,
     for (o = 0; o < count; o++) {
         const fxl_mesh *m = objects[o].mesh;
         const uint16_t *ix = m->indices;
+        int bs = fxli_band_style(c, &objects[o]);
         uint32_t t;
 
         for (t = 0; t < m->triangle_count; t++, ix += 3, g++) {
             fxl_tri_work tw;
-            fxli_tri_place(c, &objects[o], ix, &tw);
+            fxli_tri_place(c, &objects[o], bs, ix, &tw);
             run_add(r, tr, g / tr->run, tw.v[0], tw.v[1], tw.v[2]);
         }
     }
@@ -231,6 +238,7 @@ static void band_object(fxl_tri_ctx *c, const fxl_raster_object *o,
     const uint16_t *ix = m->indices;
     /* rows of the band's first and last pixel centres, 1/16 pixel */
     int32_t top = 16 * (int32_t)c->y0 + 8, bot = 16 * (int32_t)c->y1 + 8;
+    int bs = fxli_band_style(c, o);
     uint32_t t;
 
     c->has_vcolor = m->colors != 0;
@@ -252,11 +260,11 @@ static void band_object(fxl_tri_ctx *c, const fxl_raster_object *o,
                 continue;
             }
         }
-        fxli_tri_place(c, o, ix, &tw);
+        fxli_tri_place(c, o, bs, ix, &tw);
         if (!band_may_draw(c->r, tw.v[0], tw.v[1], tw.v[2], top, bot,
                            &planes))
             continue;
-        fxli_tri_shade(c, o, ix, &tw);
+        fxli_tri_shade(c, o, bs, ix, &tw);
         idx[0] = ix[0];
         idx[1] = ix[1];
         idx[2] = ix[2];
@@ -327,15 +335,18 @@ static int tri_bands(const fxl_raster *r, const fxl_raster_vertex *va,
 }
 
 /* Sorts the frame's triangles into r's bins (nb bands); returns 0 (bins
- * unused) when they do not fit. */
+ * unused) when they do not fit. *needed gets the bytes the frame's bins
+ * take (FXL_RASTER_BIN_BYTES of its pairs) once pass 1 has counted them,
+ * else 0. */
 static int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
-                      size_t count, int nb)
+                      size_t count, int nb, size_t *needed)
 {
     const fxl_raster *r = c->r;
     uint16_t *start = r->bins, *entry;
     size_t o, total = 0, pairs = 0;
     int b, b0, b1;
 
+    *needed = 0;
     if (start == 0 || r->bin_bytes / 2 < (size_t)nb + 1)
         return 0;
     for (o = 0; o < count; o++)
@@ -348,11 +359,12 @@ static int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
     for (o = 0; o < count; o++) {
         const fxl_mesh *m = objects[o].mesh;
         const uint16_t *ix = m->indices;
+        int bs = fxli_band_style(c, &objects[o]);
         uint32_t t;
 
         for (t = 0; t < m->triangle_count; t++, ix += 3) {
             fxl_tri_work tw;
-            fxli_tri_place(c, &objects[o], ix, &tw);
+            fxli_tri_place(c, &objects[o], bs, ix, &tw);
             if (tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, &b0, &b1))
                 for (b = b0; b <= b1; b++)
                     start[b]++;
@@ -360,6 +372,7 @@ static int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
     }
     for (b = 0; b < nb; b++)
         pairs += start[b];
+    *needed = FXL_RASTER_BIN_BYTES(pairs, nb);
     if (pairs > 65535u || r->bin_bytes / 2 - ((size_t)nb + 1) < pairs)
         return 0;
     /* each band's end; pass 2, the triangles backwards, moves each end down
@@ -370,13 +383,14 @@ static int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
     entry = start + nb + 1;
     for (o = count; o-- > 0;) {
         const fxl_mesh *m = objects[o].mesh;
+        int bs = fxli_band_style(c, &objects[o]);
         uint32_t t;
 
         total -= m->triangle_count; /* the object's first frame number */
         for (t = m->triangle_count; t-- > 0;) {
             const uint16_t *ix = m->indices + 3 * (size_t)t;
             fxl_tri_work tw;
-            fxli_tri_place(c, &objects[o], ix, &tw);
+            fxli_tri_place(c, &objects[o], bs, ix, &tw);
             if (tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, &b0, &b1))
                 for (b = b0; b <= b1; b++)
                     entry[--start[b]] = (uint16_t)(total + t);
@@ -394,9 +408,11 @@ static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
     const fxl_raster_object *o = objects;
     uint32_t base = 0; /* frame number of o's first triangle */
     unsigned k;
+    int bs;
 
     object_program(c, o, prog);
     c->has_vcolor = o->mesh->colors != 0;
+    bs = fxli_band_style(c, o);
     for (k = start[b]; k < start[b + 1]; k++) {
         uint32_t g = entry[k], idx[3];
         const uint16_t *ix;
@@ -407,10 +423,11 @@ static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
             o++;
             object_program(c, o, prog);
             c->has_vcolor = o->mesh->colors != 0;
+            bs = fxli_band_style(c, o);
         }
         ix = o->mesh->indices + 3 * (size_t)(g - base);
-        fxli_tri_place(c, o, ix, &tw);
-        fxli_tri_shade(c, o, ix, &tw);
+        fxli_tri_place(c, o, bs, ix, &tw);
+        fxli_tri_shade(c, o, bs, ix, &tw);
         idx[0] = ix[0];
         idx[1] = ix[1];
         idx[2] = ix[2];
@@ -521,7 +538,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
             c.vcache[k].key = 0xffffffffu;
     }
     nb = (int)FXL_RASTER_BANDS(r->cfg.height, r->cfg.band_height);
-    binned = bins_build(&c, objects, count, nb);
+    binned = bins_build(&c, objects, count, nb, &r->bins_needed);
     tr.run = 1;
     if (!binned)
         runs_setup(&c, objects, count, &tr);

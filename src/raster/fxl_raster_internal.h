@@ -141,7 +141,8 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
 
 /* The work records of the triangle with mesh indices ix of object o into
  * tw->v: its work array's (FXL_VERTICES_FRAME: inline, the frame mode's
- * band loop pays nothing for the other mode), or placed into tw->own. */
+ * band loop pays nothing for the other mode), or placed into tw->own when
+ * band_style (fxli_band_style(c, o), found once per object). */
 /* Whether separate specular with both faces lit apart (four colours a
  * vertex) applies to prog in r's frame. */
 static inline int fxli_separate4(const fxl_raster *r, const fxl_program *prog)
@@ -161,10 +162,10 @@ static inline int fxli_band_style(const fxl_tri_ctx *c,
 }
 
 static inline void fxli_tri_place(const fxl_tri_ctx *c,
-                                  const fxl_raster_object *o,
+                                  const fxl_raster_object *o, int band_style,
                                   const uint16_t ix[3], fxl_tri_work *tw)
 {
-    if (fxli_band_style(c, o)) {
+    if (band_style) {
         fxli_tri_place_band(c, o, ix, tw);
         return;
     }
@@ -176,10 +177,10 @@ static inline void fxli_tri_place(const fxl_tri_ctx *c,
 /* Before a placed triangle is drawn: lit (FXL_VERTICES_BAND; nothing to
  * do in FXL_VERTICES_FRAME, where the vertex pass lit it). */
 static inline void fxli_tri_shade(const fxl_tri_ctx *c,
-                                  const fxl_raster_object *o,
+                                  const fxl_raster_object *o, int band_style,
                                   const uint16_t ix[3], fxl_tri_work *tw)
 {
-    if (fxli_band_style(c, o))
+    if (band_style)
         fxli_tri_shade_band(c, o, ix, tw);
 }
 

@@ -63,6 +63,7 @@ done
 printf 'vertices band\n' > "$T/vb.scene"
 if "$HS" render "$T/vb.scene" -o "$T/vb.ppm" --stats 2>"$T/err" &&
     grep -q 'vertex work 0 ' "$T/err" &&
+    grep -q 'the last frame needed [1-9][0-9]* bytes of bins' "$T/err" &&
     "$HS" render "$T/vb.scene" -o "$T/vf.ppm" --vertices frame 2>/dev/null &&
     cmp -s "$T/vb.ppm" "$T/vf.ppm"; then
     ok "'vertices band': no vertex work (--stats), the pixels of --vertices frame"

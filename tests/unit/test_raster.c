@@ -175,6 +175,8 @@ static size_t render_bin_bytes;
 /* ... and vertex cache memory (fxl_raster_set_vertex_cache), or none */
 static void *render_vcache;
 static size_t render_vcache_bytes;
+/* fxl_raster_bins_needed() after render()'s frame */
+static size_t render_bins_needed;
 
 /* Renders objects into f (allocated); returns fxl_raster_draw's value. */
 static int render(const fxl_raster_config *c, const fxl_program *pg,
@@ -196,7 +198,9 @@ static int render(const fxl_raster_config *c, const fxl_program *pg,
     assert_int_equal(fxl_raster_init(&r, c, band, depth), FXL_OK);
     assert_int_equal(fxl_raster_set_bins(&r, render_bins, render_bin_bytes), FXL_OK);
     assert_int_equal(fxl_raster_set_vertex_cache(&r, render_vcache, render_vcache_bytes), FXL_OK);
+    assert_int_equal(fxl_raster_bins_needed(&r), 0); /* no frame yet */
     rc = fxl_raster_draw(&r, pg, objs, n, collect, f);
+    render_bins_needed = fxl_raster_bins_needed(&r);
     dump(f);
     if (rc == 0) {
         assert_int_equal(f->bad_rect, 0);
@@ -915,7 +919,8 @@ static void test_bins_same_pixels(void **state)
                     for (e = bins[q] + 1; e < bins[q + 1]; e++)
                         assert_true(bins[bands + 1 + e - 1] < bins[bands + 1 + e]);
                 }
-                /* exactly enough, then one pair short */
+                /* exactly enough, then one pair short: the bytes needed
+                 * are counted either way */
                 for (v = 0; v < 2; v++) {
                     render_bin_bytes = FXL_RASTER_BIN_BYTES(pairs - (size_t)v, bands);
                     memset(bins, 0xa5, all);
@@ -923,12 +928,19 @@ static void test_bins_same_pixels(void **state)
                     assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
                     if (v == 0)
                         assert_int_equal(bins[bands], pairs);
+                    assert_int_equal(render_bins_needed, FXL_RASTER_BIN_BYTES(pairs, bands));
                     free(f.rgb);
                 }
-                /* room for the starts only; and set_bins NULL */
+                /* room for the starts only (counted), one word less (not
+                 * counted); and set_bins NULL */
+                render_bin_bytes = FXL_RASTER_BIN_BYTES(0, bands);
+                assert_int_equal(render(&c, &pg, o, 2, &f), 0);
+                assert_int_equal(render_bins_needed, FXL_RASTER_BIN_BYTES(pairs, bands));
+                free(f.rgb);
                 render_bin_bytes = FXL_RASTER_BIN_BYTES(0, bands) - 2;
                 assert_int_equal(render(&c, &pg, o, 2, &f), 0);
                 assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
+                assert_int_equal(render_bins_needed, 0);
                 free(f.rgb);
                 render_bins = NULL;
                 render_bin_bytes = 0;
@@ -936,6 +948,7 @@ static void test_bins_same_pixels(void **state)
                 free(ref.rgb);
             }
     assert_int_equal(fxl_raster_set_bins(NULL, NULL, 0), FXL_ERR_NULL);
+    assert_int_equal(fxl_raster_bins_needed(NULL), 0);
     for (k = 0; k < 2; k++)
         free(o[k].work);
     mesh_free(&hm);

@@ -243,10 +243,10 @@ FNAME='function fname(n) { return n == "frame240" ? "Gouraud" : n == "frame240_b
 } > "$O/frame_spi.md"
 # RAM of the Gouraud frame per core: the renderer's state, the colour band
 # (twice with the two-buffer flush), the depth band, the vertex work, the bins
-# (as gen_frame sizes them), and the stack below fxl_raster_draw at -O2 (make
+# (as gen_frame sizes them: the need host_sim render measures, + 1/8), and the stack below fxl_raster_draw at -O2 (make
 # stack; - where not measured)
 {
-    echo "| frame | core | renderer state | colour band | second colour band (two-buffer) | depth band | vertex work | vertex cache | bins (2 bands a triangle) | stack below fxl_raster_draw | total, one buffer / two |"
+    echo "| frame | core | renderer state | colour band | second colour band (two-buffer) | depth band | vertex work | vertex cache | bins (the frame's need + 1/8) | stack below fxl_raster_draw | total, one buffer / two |"
     echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     awk "$FNAME"'$1 != "frame240_pixel" && $2 != "host" && $6 != "-" { st = ($10 == "-") ? 0 : $10; bn = ($11 == "-" || $11 == "") ? 0 : $11
            vc = ($12 == "-" || $12 == "") ? 0 : $12; one = $6 + $7 + $8 + $9 + vc + bn + st

@@ -133,6 +133,12 @@ int main(void)
         io_puts("FRAME FAIL draw "); io_puti(rc); io_puts("\n");
         return 1;
     }
+    /* the frame counted is the binned one (gen_frame sized the bins) */
+    if (fxl_raster_bins_needed(&ras) > frame_bin_bytes) {
+        io_puts("FRAME FAIL bins: the frame needs "); io_putu((uint32_t)fxl_raster_bins_needed(&ras));
+        io_puts(" bytes\n");
+        return 1;
+    }
 
     if (ppm_out_open(&s, FRAME_OUT, frame_cfg.width, frame_cfg.height, frame_cfg.format, frame_row) != 0) {
         io_puts("FRAME FAIL cannot open " FRAME_OUT "\n");

@@ -15,6 +15,7 @@
  * matrices are made in double, as host_sim does; the target gets Q16.16).
  */
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "emit/frame_emit.h"
 #include "mesh/mesh.h"
@@ -32,8 +33,8 @@ int main(int argc, char **argv)
     FILE *o;
     unsigned long band, depth, bins;
 
-    if (argc != 3) {
-        fprintf(stderr, "usage: gen_frame SCENE OUT.c\n");
+    if (argc != 3 && argc != 4) {
+        fprintf(stderr, "usage: gen_frame SCENE OUT.c [BIN_BYTES]\n");
         return 2;
     }
     if (scene_load(argv[1], &sc, err, sizeof err) < 0 ||
@@ -70,11 +71,19 @@ int main(int argc, char **argv)
      * (frame.c passes NULL) */
     fprintf(o, "fxl_raster_vertex frame_work[%lu];\n",
             cfg.vertices == FXL_VERTICES_BAND ? 1ul : (unsigned long)hm.nv);
-    /* bins for 2 bands a triangle (enough when no triangle is taller than a
-     * band and none crosses a clip plane; a frame that needs more is drawn
-     * without them, the same pixels) */
-    bins = (unsigned long)FXL_RASTER_BIN_BYTES(2ul * hm.nt,
-                                               FXL_RASTER_BANDS(cfg.height, cfg.band_height));
+    /* bins: BIN_BYTES (what `host_sim render --stats` measured the frame
+     * to need, mk/mcu.mk, plus an eighth: the FXL_MUL64 = 0 build may round
+     * a vertex into another band) or, without it, 2 bands a triangle
+     * (enough when no triangle is taller than a band and none crosses a
+     * clip plane); a frame that needs more is drawn without them, the same
+     * pixels, and frame.c says so */
+    if (argc == 4) {
+        unsigned long need = strtoul(argv[3], 0, 10);
+        bins = (need + need / 8 + 1) & ~1ul;
+    } else {
+        bins = (unsigned long)FXL_RASTER_BIN_BYTES(2ul * hm.nt,
+                                                   FXL_RASTER_BANDS(cfg.height, cfg.band_height));
+    }
     fprintf(o, "const unsigned long frame_bin_bytes = %lu;\n", bins);
     fprintf(o, "uint16_t frame_bins[%lu];\n", bins / 2);
     fprintf(o, "unsigned char frame_row[%lu];\n", 3ul * (unsigned long)cfg.width);
