@@ -49,10 +49,9 @@ typedef struct {
     size_t bin_bytes;  /**< its size in bytes */
     /** the bin bytes the last frame needed (fxl_raster_bins_needed()) */
     size_t bins_needed;
-    /** FXL_VERTICES_BAND's vertex cache (fxl_raster_set_vertex_cache()),
-     * or 0; vcache_mask + 1 entries, a power of two */
+    /** the vertex cache (fxl_raster_set_vertex_cache()), or 0 */
     fxl_raster_vcache_entry *vcache;
-    uint32_t vcache_mask;
+    uint32_t vcache_mask; /**< its entries - 1 (entries: a power of two) */
 } fxl_raster;
 
 #endif /* FXL_RASTER_PRIVATE_H */
