@@ -12,6 +12,7 @@ char probe_program[sizeof(fxl_program)];
 char probe_state[sizeof(fxl_state)];
 char probe_raster[sizeof(fxl_raster)];
 char probe_rvertex[sizeof(fxl_raster_vertex)];
+char probe_rvcache[sizeof(fxl_raster_vcache_entry)];
 P
 # symsize OBJ NAME: the size of a probe symbol, in bytes
 symsize() { echo $((0x$(${p:-arm-none-eabi-}nm -S "$1" | awk -v n="$2" '$4 == n {print $2}'))); }
@@ -42,6 +43,7 @@ for c in "$@"; do
     echo "SIZE $c.ram_os $3" >> "$tab.new"
     echo "SIZE $c.raster_state $(symsize "$tmp/probe_$c.o" probe_raster)" >> "$tab.new"
     echo "SIZE $c.raster_vertex $(symsize "$tmp/probe_$c.o" probe_rvertex)" >> "$tab.new"
+    echo "SIZE $c.raster_vcache $(symsize "$tmp/probe_$c.o" probe_rvcache)" >> "$tab.new"
     # the const tables, and the engine a firmware lighting a fixed scene from
     # `host_sim compile` data links (no fxl_compile, fxl_state, fxl_trig, fxl_unit_round)
     echo "SIZE $c.tables_os $(${p}size "$B/$c-Os/libfixlight.a" | awk '$6 ~ /fxl_tables/ {t += $1} END {print t + 0}')" >> "$tab.new"
