@@ -33,7 +33,7 @@
  * (one pair of divides per segment, none per pixel).
  *
  * RAM (all caller-provided), for a frame W x H with bands of B lines:
- *   sizeof(fxl_raster)                         state (152 bytes on Cortex-M)
+ *   sizeof(fxl_raster)                         state (168 bytes on Cortex-M)
  *   FXL_RASTER_BAND_BYTES(W, B, format)        colour band: W * B * 3 RGB888,
  *                                              W * B * 2 RGB565(_SWAP),
  *                                              (W + 1) / 2 * B GRAY4,
@@ -46,7 +46,7 @@
  *   FXL_RASTER_BIN_BYTES(pairs, bands)         bins, optional (fxl_raster_set_bins)
  *   FXL_RASTER_VCACHE_BYTES(entries)           FXL_VERTICES_BAND's vertex cache,
  *                                              optional (fxl_raster_set_vertex_cache)
- *   and 3,792 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
+ *   and 4,008 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
  *   (clip polygons, a shading batch, per-pixel lighting; `make stack`), plus
  *   the flush callback's. 240 x 240 RGB565 with B = 16: 7680 + 7680 bytes
  *   of band.
