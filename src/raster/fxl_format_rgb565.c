@@ -83,42 +83,142 @@ typedef struct {
     uint64_t dzq;         /* depth step, Q32 */
 } g565;
 
-/* The Gouraud span of a g16 triangle: colours from fxli_vary_g at the
- * start and every FXL_RASTER_SEG pixels, clamped there, and stepped
- * linearly between (the steps truncated: the pixels between two points
- * stay between them, inside [0, 1]). Depth is the generic span's Q30
- * accumulator kept as Q32, so that its high word is the depth. Expanded
- * three times: for a triangle whose depth needs no clamp (fxli_depth_safe,
- * nearly all) with dither (1) or rounding (0, the threshold a constant),
- * so that each inner loop holds only what it needs (the compiler keeps the
- * channels pre-multiplied by 31, 63, 31 and steps them); else with the
- * clamp and the renderer's setting from the table (2). */
-static FXLI_ALWAYS_INLINE void span_body(const g565 *g, int py, int lo,
-                                         int hi, const int zsafe,
-                                         const int dither)
+/* The start of a Gouraud span of a g16 triangle: the edge values at its
+ * first pixel and the depth accumulator there, Q32 (the generic span's Q30
+ * accumulator times 4, so that its high word is the depth). */
+static FXLI_ALWAYS_INLINE uint64_t span_start(const g565 *g, int py, int lo,
+                                              int32_t *e1, int32_t *e2)
+{
+    int32_t q1, q2;
+
+    fxli_edges_g32(g->t, lo, py, e1, e2);
+    q1 = fxli_weight_g32(g->t, *e1);
+    q2 = fxli_weight_g32(g->t, *e2);
+    /* 0 <= zq < 2^46 (a convex combination: q1 + q2 <= 2^30) */
+    return ((uint64_t)((int64_t)g->za * FXL_Q30 + fxli_mul_us64(q1, g->dz1) +
+                       fxli_mul_us64(q2, g->dz2)))
+           << 2;
+}
+
+/* The colour steps of a segment n pixels long between two perspective
+ * points (the generic span's seg_step: truncated; n == 1 needs none). */
+static FXLI_ALWAYS_INLINE void seg_steps(const int32_t *cur,
+                                         const int32_t *end, int n,
+                                         int32_t *d)
+{
+    int k;
+
+    for (k = 0; k < 3; k++)
+        d[k] = n == FXL_RASTER_SEG ? (end[k] - cur[k]) / FXL_RASTER_SEG
+               : n >= 2           ? fxli_seg_div(end[k] - cur[k], n)
+                                  : 0;
+}
+
+/* The pixels x .. x + n - 1 (n >= 1) of a segment of a span whose depth
+ * needs no clamp: depth test and update from zq (Q32, the high word the
+ * depth), colours c stepped by d (in [0, 2^16] at every pixel), packed
+ * with the row's thresholds. The channels are stepped pre-multiplied by
+ * 31, 63, 31 (exact: below 2^22; the unsigned sums wrap back where a step
+ * is negative). The index runs from -n up to 0 from the segment's end, so
+ * that it is the loop's only counter. Returns zq after the pixels. */
+static FXLI_ALWAYS_INLINE uint64_t run565(uint16_t *pix, uint16_t *dep, int x,
+                                          int n, uint64_t zq, uint64_t dzq,
+                                          const int32_t *c, const int32_t *d,
+                                          const uint32_t *thr,
+                                          const int dither)
+{
+    uint32_t R = (uint32_t)c[0] * 31u, G = (uint32_t)c[1] * 63u,
+             B = (uint32_t)c[2] * 31u;
+    uint32_t dR = (uint32_t)d[0] * 31u, dG = (uint32_t)d[1] * 63u,
+             dB = (uint32_t)d[2] * 31u;
+    uint16_t *pe = pix + x + n, *de = dep + x + n;
+    int j;
+
+    for (j = -n; j < 0; j++) {
+        uint32_t z = (uint32_t)(zq >> 32);
+        if (z < de[j]) {
+            uint32_t th = dither ? thr[(x + n + j) & 3] : 32768u;
+            de[j] = (uint16_t)z;
+            pe[j] = (uint16_t)((((R + th) >> 16) << 11) |
+                               (((G + th) >> 16) << 5) | ((B + th) >> 16));
+        }
+        zq += dzq;
+        R += dR;
+        G += dG;
+        B += dB;
+    }
+    return zq;
+}
+
+/* The Gouraud span of a g16 triangle whose depth needs no clamp
+ * (fxli_depth_safe: nearly all): the pixels of fxli_draw_span, bit for
+ * bit. Colours from fxli_vary_g at the start, every FXL_RASTER_SEG pixels
+ * and the last pixel, clamped to [0, 1] there, and stepped linearly between
+ * (the steps truncated, as the generic span's seg_step: the pixels between
+ * two points stay between them, inside [0, 1]); the last pixel takes its
+ * point's colours. Spans are short in a typical mesh (a few pixels), so
+ * what a span costs besides its pixels matters as much as the pixels.
+ * dither: the Bayer threshold (1) or rounding (0, a constant). */
+static FXLI_ALWAYS_INLINE void span_fast(const g565 *g, int py, int lo,
+                                         int hi, const int dither)
 {
     const fxl_tri *t = g->t;
     size_t row = (size_t)(py - g->y0) * g->width;
     uint16_t *pix = g->pix + row, *dep = g->dep + row;
-    int32_t e1, e2, q1, q2, cur[3], end[3];
+    int32_t e1, e2, c[2][3], *cur = c[0], *end = c[1];
     uint64_t zq, dzq = g->dzq;
-    /* dither 2: the renderer's setting, from the table (row 0 rounds) */
-    const uint32_t *thr = thr_row(dither == 2 ? g->dither : dither, py);
+    const uint32_t *thr = thr_row(dither, py);
+    int x = lo;
+    uint32_t z;
+
+    zq = span_start(g, py, lo, &e1, &e2);
+    fxli_vary_g(t, e1, e2, cur);
+    clamp3(cur);
+    while (x < hi) {
+        int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG;
+        int32_t d[3], *sw;
+
+        e1 += n * g->s1;
+        e2 += n * g->s2;
+        fxli_vary_g(t, e1, e2, end);
+        clamp3(end);
+        seg_steps(cur, end, n, d);
+        zq = run565(pix, dep, x, n, zq, dzq, cur, d, thr, dither);
+        x += n;
+        sw = cur;
+        cur = end;
+        end = sw;
+    }
+    /* the last pixel (x == hi): its point's colours */
+    z = (uint32_t)(zq >> 32);
+    if (z < dep[x]) {
+        dep[x] = (uint16_t)z;
+        pix[x] = pack565((uint32_t)cur[0], (uint32_t)cur[1],
+                         (uint32_t)cur[2], dither ? thr[x & 3] : 32768u);
+    }
+}
+
+/* The Gouraud span of a g16 triangle whose depth may need the clamp
+ * (rare): one pass, colours from fxli_vary_g at the start and every
+ * FXL_RASTER_SEG pixels as in span_fast, each pixel's depth clamped as
+ * in the generic span, the renderer's dither setting from the table. */
+FXLI_NOINLINE static void span_clamp(const g565 *g, int py, int lo, int hi)
+{
+    const fxl_tri *t = g->t;
+    size_t row = (size_t)(py - g->y0) * g->width;
+    uint16_t *pix = g->pix + row, *dep = g->dep + row;
+    int32_t e1, e2, cur[3], end[3];
+    uint64_t zq, dzq = g->dzq;
+    /* row 0 of the table rounds */
+    const uint32_t *thr = thr_row(g->dither, py);
     int x = lo;
 
-    /* edge values at the start */
-    fxli_edges_g32(t, lo, py, &e1, &e2);
-    q1 = fxli_weight_g32(t, e1);
-    q2 = fxli_weight_g32(t, e2);
-    /* 0 <= zq < 2^46 (a convex combination: q1 + q2 <= 2^30) */
-    zq = ((uint64_t)((int64_t)g->za * FXL_Q30 + fxli_mul_us64(q1, g->dz1) +
-                     fxli_mul_us64(q2, g->dz2)))
-         << 2;
+    zq = span_start(g, py, lo, &e1, &e2);
     fxli_vary_g(t, e1, e2, cur);
     clamp3(cur);
     for (;;) {
         int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG, stop;
-        int32_t d0 = 0, d1 = 0, d2 = 0;
+        int32_t d[3] = {0, 0, 0};
         int32_t cr = cur[0], cg = cur[1], cb = cur[2];
 
         if (n > 0) {
@@ -126,36 +226,25 @@ static FXLI_ALWAYS_INLINE void span_body(const g565 *g, int py, int lo,
             e2 += n * g->s2;
             fxli_vary_g(t, e1, e2, end);
             clamp3(end);
-            if (n == FXL_RASTER_SEG) {
-                d0 = (end[0] - cr) / FXL_RASTER_SEG;
-                d1 = (end[1] - cg) / FXL_RASTER_SEG;
-                d2 = (end[2] - cb) / FXL_RASTER_SEG;
-            } else {
-                d0 = (end[0] - cr) / n;
-                d1 = (end[1] - cg) / n;
-                d2 = (end[2] - cb) / n;
-            }
+            seg_steps(cur, end, n, d);
         }
         stop = x + (n > 0 ? n : 1);
         for (; x < stop; x++) {
             /* the high word: floor(zq / 2^32) (two's complement), clamped
-             * as in the generic span (zsafe: inside already) */
+             * as in the generic span */
             uint32_t zh = (uint32_t)(zq >> 32);
-            uint32_t z = zsafe ? zh
-                         : zh <= 65535u ? zh
-                         : zh >= 0x80000000u ? 0u
-                                             : 65535u;
+            uint32_t z = zh <= 65535u ? zh : zh >= 0x80000000u ? 0u : 65535u;
 
             if (z < dep[x]) {
                 /* cr, cg, cb in [0, 2^16] */
                 dep[x] = (uint16_t)z;
                 pix[x] = pack565((uint32_t)cr, (uint32_t)cg, (uint32_t)cb,
-                                 dither ? thr[x & 3] : 32768u);
+                                 thr[x & 3]);
             }
             zq += dzq;
-            cr += d0;
-            cg += d1;
-            cb += d2;
+            cr += d[0];
+            cg += d[1];
+            cb += d[2];
         }
         if (n == 0)
             break;
@@ -168,18 +257,13 @@ static FXLI_ALWAYS_INLINE void span_body(const g565 *g, int py, int lo,
 FXLI_NOINLINE static void span_safe_dither(const g565 *g, int py, int lo,
                                            int hi)
 {
-    span_body(g, py, lo, hi, 1, 1);
+    span_fast(g, py, lo, hi, 1);
 }
 
 FXLI_NOINLINE static void span_safe_round(const g565 *g, int py, int lo,
                                           int hi)
 {
-    span_body(g, py, lo, hi, 1, 0);
-}
-
-FXLI_NOINLINE static void span_clamp(const g565 *g, int py, int lo, int hi)
-{
-    span_body(g, py, lo, hi, 0, 2);
+    span_fast(g, py, lo, hi, 0);
 }
 
 void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,

@@ -77,6 +77,15 @@ int64_t fxli_div64(int64_t a, int64_t b)
     return a < 0 ? -(int64_t)q : (int64_t)q;
 }
 
+#define R_(n) ((65535u / (n)) + 1u)
+#define R4_(n) R_(n), R_(n + 1), R_(n + 2), R_(n + 3)
+const uint16_t fxli_seg_recip[65] = {
+    0, 0, R_(2), R_(3), R4_(4), R4_(8), R4_(12), R4_(16), R4_(20),
+    R4_(24), R4_(28), R4_(32), R4_(36), R4_(40), R4_(44), R4_(48), R4_(52),
+    R4_(56), R4_(60), R_(64)};
+#undef R4_
+#undef R_
+
 /* d / n for n in 2..FXL_RASTER_SEG (a shift for a full segment); |d| <
  * 2^32, so the quotient fits int32. */
 static int32_t seg_step(int64_t d, int n)

@@ -299,6 +299,26 @@ static inline int fxli_walk_line(fxli_walk *w, int *lo, int *hi)
     return l <= h;
 }
 
+/* ceil(2^16 / n) for n = 0..64 (entries 0 and 1 unused), the reciprocals
+ * of fxli_seg_div (fxl_raster_span.c). */
+extern const uint16_t fxli_seg_recip[65];
+
+/* v / n truncated toward zero (C's division) for |v| < 2^17 and n in
+ * 2..64, without a divide (a segment's colour step: FXL_RASTER_SEG <= 64,
+ * colour differences below 2^17). q = (|v| ceil(2^16 / n)) >> 16 is
+ * floor(|v| / n) or a little more (|v| 2^15 < 2^32: no overflow); the
+ * remainder's test moves it down to the exact quotient. Cortex-M0+ has no
+ * divide instruction (a call of about 100 instructions). */
+static inline int32_t fxli_seg_div(int32_t v, int n)
+{
+    uint32_t a = (uint32_t)(v < 0 ? -v : v);
+    uint32_t q = (a * fxli_seg_recip[n]) >> 16;
+
+    while (q * (uint32_t)n > a)
+        q--;
+    return v < 0 ? -(int32_t)q : (int32_t)q;
+}
+
 /* The generic span: any shading, any format (fxl_raster_span.c). */
 void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
                     int hi);
