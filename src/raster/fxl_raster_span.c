@@ -162,6 +162,66 @@ static void vary_at(const fxl_tri *t, const int64_t bs[2], int i, int32_t *out)
     }
 }
 
+/* Where the core has no divide instruction (Cortex-M0+: a divide is a
+ * call of about 85 instructions) or no count-leading-zeros (M0+, RV32IMAC:
+ * a call), fxli_vary_g takes its two quotients from one reciprocal and
+ * its shift from a binary search; the same values either way. */
+#if defined(__arm__) && !defined(__ARM_FEATURE_IDIV)
+#define VARY_RECIP 1
+#else
+#define VARY_RECIP 0
+#endif
+#if defined(__arm__) && !defined(__ARM_FEATURE_CLZ)
+#define VARY_NOCLZ 1
+#elif defined(__riscv) && !defined(__riscv_zbb)
+#define VARY_NOCLZ 1
+#else
+#define VARY_NOCLZ 0
+#endif
+
+/* Bits of d >= 2^16 (17..32). */
+static inline int bitlen_hi(uint32_t d)
+{
+#if VARY_NOCLZ
+    int n = 17;
+
+    if (d >= (1u << 24)) {
+        d >>= 8;
+        n += 8;
+    }
+    if (d >= (1u << 20)) {
+        d >>= 4;
+        n += 4;
+    }
+    if (d >= (1u << 18)) {
+        d >>= 2;
+        n += 2;
+    }
+    if (d >= (1u << 17))
+        n++;
+    return n;
+#else
+    return 32 - fxli_clz32(d);
+#endif
+}
+
+/* floor(n / d) for d in [2^15, 2^16) and n < 2^31 + 2^15, given r =
+ * floor((2^32 - 1) / d) (in [2^16, 2^17)): q = ((n >> 16) r) >> 16 (below
+ * 2^32 before the shift) is at most the quotient (both factors are cut
+ * down) and at most 3 below it (the cut of n costs below 2^16 / d <= 2,
+ * the reciprocal's below (n >> 16) / 2^16 <= 1/2, the shift below 1); the
+ * remainder moves it up to the exact quotient. */
+static inline uint32_t div_recip(uint32_t n, uint32_t d, uint32_t r)
+{
+    uint32_t q = ((n >> 16) * r) >> 16, rem = n - q * d;
+
+    while (rem >= d) {
+        rem -= d;
+        q++;
+    }
+    return q;
+}
+
 /* Gouraud colours (0..65535) at the pixel whose edge values
  * (the weights of v[1], v[2] times the area) are e1, e2: perspective-correct
  * like the generic span's vary_at, l_k = e_k rw_k / sum(e_j rw_j), but in Q15 from two 32-bit
@@ -180,10 +240,18 @@ void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out)
     int32_t m1, m2;
 
     if (d >= 65536u) {
-        int sh = 16 - fxli_clz32(d); /* d >> sh in [2^15, 2^16), t_k <= d */
+        int sh = bitlen_hi(d) - 16; /* d >> sh in [2^15, 2^16), t_k <= d */
         d >>= sh;
         t1 >>= sh;
         t2 >>= sh;
+#if VARY_RECIP
+        {
+            uint32_t r = 0xffffffffu / d;
+            m1 = (int32_t)div_recip((t1 << 15) + (d >> 1), d, r);
+            m2 = (int32_t)div_recip((t2 << 15) + (d >> 1), d, r);
+        }
+        goto mix;
+#endif
     } else {
         /* w ratio beyond 2^14: keep 16 bits of the 64-bit values */
         int sh = fxli_bitlen64(sum) - 16;
@@ -198,6 +266,9 @@ void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out)
     /* t_k <= d < 2^16: t_k 2^15 + d / 2 < 2^32 */
     m1 = (int32_t)(((t1 << 15) + (d >> 1)) / d);
     m2 = (int32_t)(((t2 << 15) + (d >> 1)) / d);
+#if VARY_RECIP
+mix:
+#endif
     /* m_k <= 2^15, |v_k - v_0| < 2^16: the products fit 32 bits */
     out[0] = t->gc0[0] + ((m1 * t->gd1[0] + 16384) >> 15) +
              ((m2 * t->gd2[0] + 16384) >> 15);
