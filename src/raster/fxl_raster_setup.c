@@ -31,8 +31,10 @@ static void edge_setup(fxl_edge *e, const fxl_svert *a, const fxl_svert *b)
 static int orient(const fxl_tri_ctx *c, fxl_tri *t, const fxl_svert *a,
                   const fxl_svert *b, const fxl_svert *cc)
 {
-    t->area = ((int64_t)b->x - a->x) * ((int64_t)cc->y - a->y) -
-              ((int64_t)b->y - a->y) * ((int64_t)cc->x - a->x);
+    /* |coordinates| < 2^19 (fxl_raster_clip.c): the differences fit
+     * int32, so fxli_smul_wide (no 64-bit multiply call on armv6-m) */
+    t->area = fxli_smul_wide(b->x - a->x, cc->y - a->y) -
+              fxli_smul_wide(b->y - a->y, cc->x - a->x);
     if (t->area == 0)
         return 0; /* degenerate: no pixel centre is strictly inside */
     /* y grows downwards on screen, so GL's counter-clockwise front face
@@ -122,6 +124,19 @@ static int64_t weight_step(const fxl_tri *t, const fxl_edge *e)
                                      : d;
 }
 
+/* A weight step (|db| <= 2^32) times a depth difference (|dz| < 2^17).
+ * With FXL_MUL64 one SMULL when the step fits int32 (all but the capped
+ * ones) instead of a 64 x 64-bit product; without it the 64-bit multiply
+ * call measured cheaper than fxli_smul_wide's sign handling. */
+static int64_t step_times(int64_t db, int32_t dz)
+{
+#if FXL_MUL64
+    if (db >= -(int64_t)0x7fffffff && db <= (int64_t)0x7fffffff)
+        return (int64_t)(int32_t)db * dz;
+#endif
+    return db * dz;
+}
+
 /* Edges, the area's scalings, the weights' and the depth's steps. */
 static void weights_setup(fxl_tri *t)
 {
@@ -145,7 +160,8 @@ static void weights_setup(fxl_tri *t)
     }
     for (k = 0; k < 2; k++)
         t->db[k] = weight_step(t, &t->e[k + 1]);
-    t->dzq = t->db[0] * (t->v[1]->z - za) + t->db[1] * (t->v[2]->z - za);
+    t->dzq = step_times(t->db[0], t->v[1]->z - (int32_t)za) +
+             step_times(t->db[1], t->v[2]->z - (int32_t)za);
 }
 
 /* Which varyings the spans interpolate (t->off, t->n), whether they are
