@@ -75,6 +75,7 @@ static FXLI_ALWAYS_INLINE uint64_t run888(uint8_t *pix, uint16_t *dep, int x,
             p[2] = (uint8_t)(B >> 16);
         }
         zq += dzq;
+        FXL_OPAQUE(zq); /* the loop's sum, not zq + n dzq after it */
         R += dR;
         G += dG;
         B += dB;
@@ -124,12 +125,14 @@ static void span888(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
             e1 += n * s1;
             e2 += n * s2;
             fxli_vary_g(t, e1, e2, end);
-            /* n >= 2: the generic span's seg_step; n == 1: its step is 0,
-             * and the one pixel is at cur either way */
+            /* n >= 2: the generic span's seg_step (|end - cur| < 2^17:
+             * fxli_vary_g's colours stay within a few units of 0..65535:
+             * weights m_k >= 0 summing to at most 2^15 + 1); n == 1: its
+             * step is 0, and the one pixel is at cur either way */
             for (k = 0; k < 3; k++)
                 d[k] = n == FXL_RASTER_SEG ? (end[k] - cur[k]) / FXL_RASTER_SEG
-                       : n >= 2            ? (end[k] - cur[k]) / n
-                                           : 0;
+                       : n >= 2 ? fxli_seg_div(end[k] - cur[k], n)
+                                : 0;
         }
         stop = x + (n > 0 ? n : 1);
         if (zfast && inside3(cur) && (n == 0 || inside3(end))) {
