@@ -154,6 +154,15 @@ static FXLI_ALWAYS_INLINE uint64_t run565(uint16_t *pix, uint16_t *dep, int x,
     return zq;
 }
 
+/* fxli_vary_g in the span's own code (its loads, stores and the call
+ * saved), except on armv6-m, where the span's 8 low registers then spill
+ * more than the call costs (Cortex-M0+: 0.5 M cycles more a frame). */
+#if defined(__ARM_ARCH_6M__)
+#define VARY_G fxli_vary_g
+#else
+#define VARY_G fxli_vary_g_inline
+#endif
+
 /* The Gouraud span of a g16 triangle whose depth needs no clamp
  * (fxli_depth_safe: nearly all): the pixels of fxli_draw_span, bit for
  * bit. Colours from fxli_vary_g at the start, every FXL_RASTER_SEG pixels
@@ -176,7 +185,7 @@ static FXLI_ALWAYS_INLINE void span_fast(const g565 *g, int py, int lo,
     uint32_t z;
 
     zq = span_start(g, py, lo, &e1, &e2);
-    fxli_vary_g(t, e1, e2, cur);
+    VARY_G(t, e1, e2, cur);
     clamp3(cur);
     while (x < hi) {
         int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG;
@@ -184,7 +193,7 @@ static FXLI_ALWAYS_INLINE void span_fast(const g565 *g, int py, int lo,
 
         e1 += n * g->s1;
         e2 += n * g->s2;
-        fxli_vary_g(t, e1, e2, end);
+        VARY_G(t, e1, e2, end);
         clamp3(end);
         seg_steps(cur, end, n, d);
         zq = run565(pix, dep, x, n, zq, dzq, cur, d, thr, dither);

@@ -56,8 +56,124 @@ struct fxl_tri {
 int64_t fxli_div64(int64_t a, int64_t b);
 
 /* g16: the Gouraud colours (0..65535) at the pixel whose edge values (the
- * weights of v[1], v[2] times the area) are e1, e2 (fxl_raster_span.c). */
+ * weights of v[1], v[2] times the area) are e1, e2: fxli_vary_g_inline
+ * below, as a function (fxl_raster_span.c) for the generic span. */
 void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out);
+
+/* Where the core has no divide instruction (Cortex-M0+: a divide is a
+ * call of about 85 instructions) or no count-leading-zeros (M0+, RV32IMAC:
+ * a call), fxli_vary_g takes its two quotients from one reciprocal and
+ * its shift from a binary search; the same values either way. */
+#if defined(__arm__) && !defined(__ARM_FEATURE_IDIV)
+#define FXLI_VARY_RECIP 1
+#else
+#define FXLI_VARY_RECIP 0
+#endif
+#if defined(__arm__) && !defined(__ARM_FEATURE_CLZ)
+#define FXLI_VARY_NOCLZ 1
+#elif defined(__riscv) && !defined(__riscv_zbb)
+#define FXLI_VARY_NOCLZ 1
+#else
+#define FXLI_VARY_NOCLZ 0
+#endif
+
+/* Bits of d >= 2^16 (17..32). */
+static inline int fxli_bitlen_hi(uint32_t d)
+{
+#if FXLI_VARY_NOCLZ
+    int n = 17;
+
+    if (d >= (1u << 24)) {
+        d >>= 8;
+        n += 8;
+    }
+    if (d >= (1u << 20)) {
+        d >>= 4;
+        n += 4;
+    }
+    if (d >= (1u << 18)) {
+        d >>= 2;
+        n += 2;
+    }
+    if (d >= (1u << 17))
+        n++;
+    return n;
+#else
+    return 32 - fxli_clz32(d);
+#endif
+}
+
+/* floor(n / d) for d in [2^15, 2^16) and n < 2^31 + 2^15, given r =
+ * floor((2^32 - 1) / d) (in [2^16, 2^17)): q = ((n >> 16) r) >> 16 (below
+ * 2^32 before the shift) is at most the quotient (both factors are cut
+ * down) and at most 3 below it (the cut of n costs below 2^16 / d <= 2,
+ * the reciprocal's below (n >> 16) / 2^16 <= 1/2, the shift below 1); the
+ * remainder moves it up to the exact quotient. */
+static inline uint32_t fxli_div_recip(uint32_t n, uint32_t d, uint32_t r)
+{
+    uint32_t q = ((n >> 16) * r) >> 16, rem = n - q * d;
+
+    while (rem >= d) {
+        rem -= d;
+        q++;
+    }
+    return q;
+}
+
+/* Gouraud colours (0..65535) at the pixel whose edge values
+ * (the weights of v[1], v[2] times the area) are e1, e2: perspective-correct
+ * like the generic span's vary_at (fxl_raster_span.c), l_k = e_k rw_k /
+ * sum(e_j rw_j), but in Q15 from two 32-bit divides (or one reciprocal:
+ * FXLI_VARY_RECIP) by the denominator cut to 16 bits (an error of a few
+ * 1/65536 of the colour range) and 32-bit products. */
+static FXLI_ALWAYS_INLINE void fxli_vary_g_inline(const fxl_tri *t, int32_t e1,
+                                               int32_t e2, int32_t *out)
+{
+    uint32_t s0 = (uint32_t)((int32_t)t->area - e1 - e2) << t->es;
+    uint32_t s1 = (uint32_t)e1 << t->es, s2 = (uint32_t)e2 << t->es;
+    /* s_k < 2^30, rw_k <= 2^30, sum(s_k) >= 2^29 */
+    uint64_t p1 = fxli_umul_wide(s1, (uint32_t)t->rw[1]);
+    uint64_t p2 = fxli_umul_wide(s2, (uint32_t)t->rw[2]);
+    uint64_t sum = fxli_umul_wide(s0, (uint32_t)t->rw[0]) + p1 + p2;
+    uint32_t d = (uint32_t)(sum >> 30), t1 = (uint32_t)(p1 >> 30),
+             t2 = (uint32_t)(p2 >> 30);
+    int32_t m1, m2;
+    int recip = 0; /* FXLI_VARY_RECIP: m1, m2 taken by the reciprocal */
+
+    if (d >= 65536u) {
+        int sh = fxli_bitlen_hi(d) - 16; /* d >> sh in [2^15, 2^16), t_k <= d */
+        d >>= sh;
+        t1 >>= sh;
+        t2 >>= sh;
+        recip = FXLI_VARY_RECIP;
+    } else {
+        /* w ratio beyond 2^14: keep 16 bits of the 64-bit values */
+        int sh = fxli_bitlen64(sum) - 16;
+        if (sh < 0)
+            sh = 0;
+        d = (uint32_t)(sum >> sh);
+        t1 = (uint32_t)(p1 >> sh);
+        t2 = (uint32_t)(p2 >> sh);
+        if (d < 1)
+            d = 1;
+    }
+    /* t_k <= d < 2^16: t_k 2^15 + d / 2 < 2^32 */
+    if (recip) {
+        uint32_t r = 0xffffffffu / d;
+        m1 = (int32_t)fxli_div_recip((t1 << 15) + (d >> 1), d, r);
+        m2 = (int32_t)fxli_div_recip((t2 << 15) + (d >> 1), d, r);
+    } else {
+        m1 = (int32_t)(((t1 << 15) + (d >> 1)) / d);
+        m2 = (int32_t)(((t2 << 15) + (d >> 1)) / d);
+    }
+    /* m_k <= 2^15, |v_k - v_0| < 2^16: the products fit 32 bits */
+    out[0] = t->gc0[0] + ((m1 * t->gd1[0] + 16384) >> 15) +
+             ((m2 * t->gd2[0] + 16384) >> 15);
+    out[1] = t->gc0[1] + ((m1 * t->gd1[1] + 16384) >> 15) +
+             ((m2 * t->gd2[1] + 16384) >> 15);
+    out[2] = t->gc0[2] + ((m1 * t->gd1[2] + 16384) >> 15) +
+             ((m2 * t->gd2[2] + 16384) >> 15);
+}
 
 /* The edge values of edges e[1] and e[2] at the centre of pixel (x, py)
  * of a g32 triangle (inside: 0 <= e <= area < 2^30). */
