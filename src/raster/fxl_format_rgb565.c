@@ -131,16 +131,15 @@ static FXLI_ALWAYS_INLINE uint64_t run565(uint16_t *pix, uint16_t *dep, int x,
              B = (uint32_t)c[2] * 31u;
     uint32_t dR = (uint32_t)d[0] * 31u, dG = (uint32_t)d[1] * 63u,
              dB = (uint32_t)d[2] * 31u;
-    uint16_t *pe = pix + x + n, *de = dep + x + n;
-    int j;
+    uint16_t *q = dep + x, *qe = q + n;
 
-    for (j = -n; j < 0; j++) {
+    for (; q < qe; q++, x++) {
         uint32_t z = (uint32_t)(zq >> 32);
-        if (z < de[j]) {
-            uint32_t th = dither ? thr[(x + n + j) & 3] : 32768u;
-            de[j] = (uint16_t)z;
-            pe[j] = (uint16_t)((((R + th) >> 16) << 11) |
-                               (((G + th) >> 16) << 5) | ((B + th) >> 16));
+        if (z < *q) {
+            uint32_t th = dither ? thr[x & 3] : 32768u;
+            *q = (uint16_t)z;
+            pix[x] = (uint16_t)((((R + th) >> 16) << 11) |
+                                (((G + th) >> 16) << 5) | ((B + th) >> 16));
         }
         zq += dzq;
         /* keeps zq the loop's sum: GCC would otherwise compute the value
