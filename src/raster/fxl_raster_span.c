@@ -86,6 +86,16 @@ const uint16_t fxli_seg_recip[65] = {
 #undef R4_
 #undef R_
 
+#define S_(i) ((uint16_t)((2147483648u + (256u * (i) + 32896u) / 2u) / \
+                         (256u * (i) + 32896u)))
+#define S8_(i) S_(i), S_(i + 1), S_(i + 2), S_(i + 3), S_(i + 4), S_(i + 5), \
+               S_(i + 6), S_(i + 7)
+const uint16_t fxli_recip_seed[128] = {
+    S8_(0),  S8_(8),  S8_(16), S8_(24), S8_(32),  S8_(40),  S8_(48),  S8_(56),
+    S8_(64), S8_(72), S8_(80), S8_(88), S8_(96), S8_(104), S8_(112), S8_(120)};
+#undef S8_
+#undef S_
+
 /* d / n for n in 2..FXL_RASTER_SEG (a shift for a full segment); |d| <
  * 2^32, so the quotient fits int32. */
 static int32_t seg_step(int64_t d, int n)

@@ -62,8 +62,9 @@ void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out);
 
 /* Where the core has no divide instruction (Cortex-M0+: a divide is a
  * call of about 85 instructions) or no count-leading-zeros (M0+, RV32IMAC:
- * a call), fxli_vary_g takes its two quotients from one reciprocal and
- * its shift from a binary search; the same values either way. */
+ * a call), fxli_vary_g takes its two quotients from a reciprocal (a seed
+ * and a Newton step: no divide) and its shift from a binary search; the
+ * same values either way. */
 #if defined(__arm__) && !defined(__ARM_FEATURE_IDIV)
 #define FXLI_VARY_RECIP 1
 #else
@@ -103,18 +104,40 @@ static inline int fxli_bitlen_hi(uint32_t d)
 #endif
 }
 
-/* floor(n / d) for d in [2^15, 2^16) and n < 2^31 + 2^15, given r =
- * floor((2^32 - 1) / d) (in [2^16, 2^17)): q = ((n >> 16) r) >> 16 (below
- * 2^32 before the shift) is at most the quotient (both factors are cut
- * down) and at most 3 below it (the cut of n costs below 2^16 / d <= 2,
- * the reciprocal's below (n >> 16) / 2^16 <= 1/2, the shift below 1); the
- * remainder moves it up to the exact quotient. */
+/* round(2^31 / m) for m = 2^8 i + 2^15 + 2^7, i = 0..127: the seeds of
+ * fxli_recip31 (fxl_raster_span.c). */
+extern const uint16_t fxli_recip_seed[128];
+
+/* About 2^31 / d for d in [2^15, 2^16), no divide: the seed of d's top 8
+ * bits (relative error below 2^-8, so |e| = |2^31 - d r0| < 2^23 and the
+ * product below stays under 2^30) and one Newton step, r0 (1 + e / 2^31).
+ * At most 2 below 2^31 / d and never above it (checked for every d). */
+static inline uint32_t fxli_recip31(uint32_t d)
+{
+    int32_t r0 = fxli_recip_seed[(d >> 8) - 128];
+    uint32_t p = d * (uint32_t)r0; /* < 2^31 + 2^23 */
+    int32_t e = p <= 0x80000000u ? (int32_t)(0x80000000u - p)
+                                 : -(int32_t)(p - 0x80000000u);
+
+    return (uint32_t)(r0 + ((r0 * (e >> 9)) >> 22));
+}
+
+/* floor(n / d) for d in [2^15, 2^16) and n < 2^31 + 2^15, given r about
+ * 2^31 / d (fxli_recip31, at most 3 off): q = ((n >> 16) r) >> 15 (below
+ * 2^32 before the shift) is within a few units of the quotient (the cut
+ * of n costs below 2^16 / d <= 2, the reciprocal's below 3, the shift
+ * below 1); the remainder moves it to the exact quotient (at most 3 steps
+ * up, none down, for every d and n of fxli_vary_g: checked). */
 static inline uint32_t fxli_div_recip(uint32_t n, uint32_t d, uint32_t r)
 {
-    uint32_t q = ((n >> 16) * r) >> 16, rem = n - q * d;
+    uint32_t q = ((n >> 16) * r) >> 15, p = q * d;
 
-    while (rem >= d) {
-        rem -= d;
+    while (p > n) {
+        p -= d;
+        q--;
+    }
+    while (n - p >= d) {
+        p += d;
         q++;
     }
     return q;
@@ -159,7 +182,7 @@ static FXLI_ALWAYS_INLINE void fxli_vary_g_inline(const fxl_tri *t, int32_t e1,
     }
     /* t_k <= d < 2^16: t_k 2^15 + d / 2 < 2^32 */
     if (recip) {
-        uint32_t r = 0xffffffffu / d;
+        uint32_t r = fxli_recip31(d);
         m1 = (int32_t)fxli_div_recip((t1 << 15) + (d >> 1), d, r);
         m2 = (int32_t)fxli_div_recip((t2 << 15) + (d >> 1), d, r);
     } else {
