@@ -298,6 +298,51 @@ static void test_near_plane_clip(void **state)
     free(f.rgb);
 }
 
+
+/* The span's divide-free quotients (fxl_raster_tri.h) against C's
+ * division: fxli_seg_div (a segment's colour step) for every n in 2..64
+ * and every |v| < 2^17; fxli_div_recip with fxli_recip31 (fxli_vary_g on
+ * cores without a divide) for every denominator in [2^15, 2^16) and
+ * numerators t 2^15 + d / 2 with t at the ends, the middle and a stride
+ * of 0..d (the host renders with the divide, so only this test and the
+ * Cortex-M0+ frames check these quotients). */
+static void test_span_divides(void **state)
+{
+    int32_t v;
+    uint32_t d, t;
+    int n;
+
+    (void)state;
+    for (n = 2; n <= 64; n++)
+        for (v = -131071; v <= 131071; v++)
+            if (fxli_seg_div(v, n) != v / n)
+                fail_msg("fxli_seg_div(%d, %d) = %d, not %d", (int)v, n,
+                         (int)fxli_seg_div(v, n), (int)(v / n));
+    for (d = 32768; d < 65536; d++) {
+        uint32_t r = fxli_recip31(d);
+        uint32_t ts[6];
+        int k;
+
+        ts[0] = 0;
+        ts[1] = 1;
+        ts[2] = d / 3;
+        ts[3] = d / 2;
+        ts[4] = d - 1;
+        ts[5] = d;
+        for (k = 0; k < 6; k++) {
+            uint32_t m = (ts[k] << 15) + (d >> 1);
+            if (fxli_div_recip(m, d, r) != m / d)
+                fail_msg("fxli_div_recip(%u, %u) = %u, not %u", m, d,
+                         fxli_div_recip(m, d, r), m / d);
+        }
+        for (t = d % 211; t <= d; t += 211) {
+            uint32_t m = (t << 15) + (d >> 1);
+            if (fxli_div_recip(m, d, r) != m / d)
+                fail_msg("fxli_div_recip(%u, %u) = %u, not %u", m, d,
+                         fxli_div_recip(m, d, r), m / d);
+        }
+    }
+}
 /* ---- fill rule, culling, two sides ------------------------------------ */
 
 static void test_fill_rule(void **state)
@@ -1171,6 +1216,7 @@ int main(void)
         cmocka_unit_test(test_bands_equal_whole_frame),
         cmocka_unit_test(test_near_plane_clip),
         cmocka_unit_test(test_fill_rule),
+        cmocka_unit_test(test_span_divides),
         cmocka_unit_test(test_cull_and_back_colour),
         cmocka_unit_test(test_degenerate_huge_zero_normals),
         cmocka_unit_test(test_bad_arguments),
