@@ -17,8 +17,8 @@
 
 static void edge_setup(fxl_edge *e, const fxl_svert *a, const fxl_svert *b)
 {
-    e->dx = (int64_t)b->x - a->x;
-    e->dy = (int64_t)b->y - a->y;
+    e->dx = b->x - a->x; /* |x| < 2^19: no overflow */
+    e->dy = b->y - a->y;
     e->ax = a->x;
     e->ay = a->y;
     /* inside is E >= 0: a left edge goes up (dy < 0), a top edge is

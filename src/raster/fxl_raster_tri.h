@@ -16,10 +16,13 @@
 
 #define FXL_Q30 ((int64_t)1 << 30)
 
+/* 32-bit fields (|coordinates| < 2^19, differences < 2^20): a triangle's
+ * set-up stores and the spans load half the words; the products beyond
+ * 32 bits are taken in 64 bits where they are formed. */
 typedef struct {
-    int64_t dx, dy; /* b - a */
-    int64_t ax, ay;
-    int64_t bias;   /* 0 on a top or left edge, else 1 */
+    int32_t dx, dy; /* b - a */
+    int32_t ax, ay;
+    int32_t bias;   /* 0 on a top or left edge, else 1 */
 } fxl_edge;
 
 typedef struct fxl_tri fxl_tri;
