@@ -186,20 +186,38 @@ static FXLI_ALWAYS_INLINE void span_fast(const g565 *g, int py, int lo,
     zq = span_start(g, py, lo, &e1, &e2);
     VARY_G(t, e1, e2, cur);
     clamp3(cur);
-    while (x < hi) {
-        int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG;
-        int32_t d[3], *sw;
+    if (hi - lo <= FXL_RASTER_SEG) {
+        /* one segment (most spans): straight code, so that the
+         * triangle's values are loaded where used, not kept for a loop */
+        if (x < hi) {
+            int n = hi - x;
+            int32_t d[3], *sw;
 
-        e1 += n * g->s1;
-        e2 += n * g->s2;
-        VARY_G(t, e1, e2, end);
-        clamp3(end);
-        seg_steps(cur, end, n, d);
-        zq = run565(pix, dep, x, n, zq, dzq, cur, d, thr, dither);
-        x += n;
-        sw = cur;
-        cur = end;
-        end = sw;
+            VARY_G(t, e1 + n * g->s1, e2 + n * g->s2, end);
+            clamp3(end);
+            seg_steps(cur, end, n, d);
+            zq = run565(pix, dep, x, n, zq, dzq, cur, d, thr, dither);
+            x = hi;
+            sw = cur;
+            cur = end;
+            end = sw;
+        }
+    } else {
+        while (x < hi) {
+            int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG;
+            int32_t d[3], *sw;
+
+            e1 += n * g->s1;
+            e2 += n * g->s2;
+            fxli_vary_g(t, e1, e2, end);
+            clamp3(end);
+            seg_steps(cur, end, n, d);
+            zq = run565(pix, dep, x, n, zq, dzq, cur, d, thr, dither);
+            x += n;
+            sw = cur;
+            cur = end;
+            end = sw;
+        }
     }
     /* the last pixel (x == hi): its point's colours */
     z = (uint32_t)(zq >> 32);
