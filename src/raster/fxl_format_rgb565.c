@@ -106,12 +106,17 @@ static FXLI_ALWAYS_INLINE void seg_steps(const int32_t *cur,
                                          const int32_t *end, int n,
                                          int32_t *d)
 {
-    int k;
-
-    for (k = 0; k < 3; k++)
-        d[k] = n == FXL_RASTER_SEG ? (end[k] - cur[k]) / FXL_RASTER_SEG
-               : n >= 2           ? fxli_seg_div(end[k] - cur[k], n)
-                                  : 0;
+    if (n == FXL_RASTER_SEG) {
+        d[0] = (end[0] - cur[0]) / FXL_RASTER_SEG;
+        d[1] = (end[1] - cur[1]) / FXL_RASTER_SEG;
+        d[2] = (end[2] - cur[2]) / FXL_RASTER_SEG;
+    } else if (n >= 2) {
+        d[0] = fxli_seg_div(end[0] - cur[0], n);
+        d[1] = fxli_seg_div(end[1] - cur[1], n);
+        d[2] = fxli_seg_div(end[2] - cur[2], n);
+    } else {
+        d[0] = d[1] = d[2] = 0;
+    }
 }
 
 /* The pixels x .. x + n - 1 (n >= 1) of a segment of a span whose depth

@@ -125,7 +125,7 @@ static void span888(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
             e1 += n * s1;
             e2 += n * s2;
             fxli_vary_g(t, e1, e2, end);
-            /* n >= 2: the generic span's seg_step (|end - cur| < 2^17:
+            /* n >= 2: the generic span's seg_step (|end - cur| < 2^16 + 2^9:
              * fxli_vary_g's colours stay within a few units of 0..65535:
              * weights m_k >= 0 summing to at most 2^15 + 1); n == 1: its
              * step is 0, and the one pixel is at cur either way */

@@ -468,19 +468,20 @@ static inline int fxli_walk_line(fxli_walk *w, int *lo, int *hi)
  * of fxli_seg_div (fxl_raster_span.c). */
 extern const uint16_t fxli_seg_recip[65];
 
-/* v / n truncated toward zero (C's division) for |v| < 2^17 and n in
- * 2..64, without a divide (a segment's colour step: FXL_RASTER_SEG <= 64,
- * colour differences below 2^17). q = (|v| ceil(2^16 / n)) >> 16 is
- * floor(|v| / n) or a little more (|v| 2^15 < 2^32: no overflow); the
- * remainder's test moves it down to the exact quotient. Cortex-M0+ has no
- * divide instruction (a call of about 100 instructions). */
+/* v / n truncated toward zero (C's division) for |v| < 2^16 + 2^9 and n
+ * in 2..64, without a divide (a segment's colour step: FXL_RASTER_SEG <=
+ * 64, differences of colours within a few units of 0..2^16). q = (|v|
+ * ceil(2^16 / n)) >> 16 (|v| 2^15 < 2^32: no overflow) is floor(|v| / n)
+ * or one more: the excess |v| (n ceil(2^16 / n) - 2^16) / (n 2^16) is
+ * below 1 for |v| < 66,846 (its least bound, at n = 51); the remainder's
+ * test takes the one off. Cortex-M0+ has no divide instruction (a call of
+ * about 100 instructions). */
 static inline int32_t fxli_seg_div(int32_t v, int n)
 {
     uint32_t a = (uint32_t)(v < 0 ? -v : v);
     uint32_t q = (a * fxli_seg_recip[n]) >> 16;
 
-    while (q * (uint32_t)n > a)
-        q--;
+    q -= q * (uint32_t)n > a;
     return v < 0 ? -(int32_t)q : (int32_t)q;
 }
 

@@ -301,7 +301,7 @@ static void test_near_plane_clip(void **state)
 
 /* The span's divide-free quotients (fxl_raster_tri.h) against C's
  * division: fxli_seg_div (a segment's colour step) for every n in 2..64
- * and every |v| < 2^17; fxli_div_recip with fxli_recip31 (fxli_vary_g on
+ * and every |v| < 2^16 + 2^9; fxli_div_recip with fxli_recip31 (fxli_vary_g on
  * cores without a divide) for every denominator in [2^15, 2^16) and
  * numerators t 2^15 + d / 2 with t at the ends, the middle and a stride
  * of 0..d (the host renders with the divide, so only this test and the
@@ -314,7 +314,7 @@ static void test_span_divides(void **state)
 
     (void)state;
     for (n = 2; n <= 64; n++)
-        for (v = -131071; v <= 131071; v++)
+        for (v = -66047; v <= 66047; v++)
             if (fxli_seg_div(v, n) != v / n)
                 fail_msg("fxli_seg_div(%d, %d) = %d, not %d", (int)v, n,
                          (int)fxli_seg_div(v, n), (int)(v / n));
