@@ -147,10 +147,10 @@ static FXLI_ALWAYS_INLINE uint64_t run565(uint16_t *pix, uint16_t *dep, int x,
                                 (((G + th) >> 16) << 5) | ((B + th) >> 16));
         }
         zq += dzq;
-        /* keeps zq the loop's sum: GCC would otherwise compute the value
-         * after the loop as zq + n dzq, a 64-bit product (a call on
-         * Cortex-M0+) */
-        FXL_OPAQUE(zq);
+        /* hides the trip count, so that zq stays the loop's sum: GCC
+         * would otherwise compute its value after the loop as zq + n dzq,
+         * a 64-bit product (a call on Cortex-M0+) */
+        FXL_OPAQUE(q);
         R += dR;
         G += dG;
         B += dB;
