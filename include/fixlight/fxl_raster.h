@@ -40,7 +40,7 @@
  *   W * B * 2                                  depth band  (FXL_RASTER_DEPTH_BYTES)
  *   vertex_count * sizeof(fxl_raster_vertex)   per object (40 bytes a vertex)
  *   FXL_RASTER_BIN_BYTES(pairs, bands)         bins, optional (fxl_raster_set_bins)
- *   and 3,792 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
+ *   and 3,712 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
  *   (clip polygons, a shading batch, per-pixel lighting; `make stack`), plus
  *   the flush callback's. 240 x 240 RGB565 with B = 16: 7680 + 7680 bytes
  *   of band.
