@@ -77,6 +77,25 @@ int64_t fxli_div64(int64_t a, int64_t b)
     return a < 0 ? -(int64_t)q : (int64_t)q;
 }
 
+#define R_(n) ((65535u / (n)) + 1u)
+#define R4_(n) R_(n), R_(n + 1), R_(n + 2), R_(n + 3)
+const uint16_t fxli_seg_recip[65] = {
+    0, 0, R_(2), R_(3), R4_(4), R4_(8), R4_(12), R4_(16), R4_(20),
+    R4_(24), R4_(28), R4_(32), R4_(36), R4_(40), R4_(44), R4_(48), R4_(52),
+    R4_(56), R4_(60), R_(64)};
+#undef R4_
+#undef R_
+
+#define S_(i) ((uint16_t)((2147483648u + (256u * (i) + 32896u) / 2u) / \
+                         (256u * (i) + 32896u)))
+#define S8_(i) S_(i), S_(i + 1), S_(i + 2), S_(i + 3), S_(i + 4), S_(i + 5), \
+               S_(i + 6), S_(i + 7)
+const uint16_t fxli_recip_seed[128] = {
+    S8_(0),  S8_(8),  S8_(16), S8_(24), S8_(32),  S8_(40),  S8_(48),  S8_(56),
+    S8_(64), S8_(72), S8_(80), S8_(88), S8_(96), S8_(104), S8_(112), S8_(120)};
+#undef S8_
+#undef S_
+
 /* d / n for n in 2..FXL_RASTER_SEG (a shift for a full segment); |d| <
  * 2^32, so the quotient fits int32. */
 static int32_t seg_step(int64_t d, int n)
@@ -153,49 +172,9 @@ static void vary_at(const fxl_tri *t, const int64_t bs[2], int i, int32_t *out)
     }
 }
 
-/* Gouraud colours (0..65535) at the pixel whose edge values
- * (the weights of v[1], v[2] times the area) are e1, e2: perspective-correct
- * like the generic span's vary_at, l_k = e_k rw_k / sum(e_j rw_j), but in Q15 from two 32-bit
- * divides by the denominator cut to 16 bits (an error of a few 1/65536 of
- * the colour range) and 32-bit products. */
 void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out)
 {
-    uint32_t s0 = (uint32_t)((int32_t)t->area - e1 - e2) << t->es;
-    uint32_t s1 = (uint32_t)e1 << t->es, s2 = (uint32_t)e2 << t->es;
-    /* s_k < 2^30, rw_k <= 2^30, sum(s_k) >= 2^29 */
-    uint64_t p1 = fxli_umul_wide(s1, (uint32_t)t->rw[1]);
-    uint64_t p2 = fxli_umul_wide(s2, (uint32_t)t->rw[2]);
-    uint64_t sum = fxli_umul_wide(s0, (uint32_t)t->rw[0]) + p1 + p2;
-    uint32_t d = (uint32_t)(sum >> 30), t1 = (uint32_t)(p1 >> 30),
-             t2 = (uint32_t)(p2 >> 30);
-    int32_t m1, m2;
-
-    if (d >= 65536u) {
-        int sh = 16 - fxli_clz32(d); /* d >> sh in [2^15, 2^16), t_k <= d */
-        d >>= sh;
-        t1 >>= sh;
-        t2 >>= sh;
-    } else {
-        /* w ratio beyond 2^14: keep 16 bits of the 64-bit values */
-        int sh = fxli_bitlen64(sum) - 16;
-        if (sh < 0)
-            sh = 0;
-        d = (uint32_t)(sum >> sh);
-        t1 = (uint32_t)(p1 >> sh);
-        t2 = (uint32_t)(p2 >> sh);
-        if (d < 1)
-            d = 1;
-    }
-    /* t_k <= d < 2^16: t_k 2^15 + d / 2 < 2^32 */
-    m1 = (int32_t)(((t1 << 15) + (d >> 1)) / d);
-    m2 = (int32_t)(((t2 << 15) + (d >> 1)) / d);
-    /* m_k <= 2^15, |v_k - v_0| < 2^16: the products fit 32 bits */
-    out[0] = t->gc0[0] + ((m1 * t->gd1[0] + 16384) >> 15) +
-             ((m2 * t->gd2[0] + 16384) >> 15);
-    out[1] = t->gc0[1] + ((m1 * t->gd1[1] + 16384) >> 15) +
-             ((m2 * t->gd2[1] + 16384) >> 15);
-    out[2] = t->gc0[2] + ((m1 * t->gd1[2] + 16384) >> 15) +
-             ((m2 * t->gd2[2] + 16384) >> 15);
+    fxli_vary_g_inline(t, e1, e2, out);
 }
 
 /* The colour of a pixel whose interpolated varyings are val (flat and

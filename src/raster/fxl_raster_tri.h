@@ -16,10 +16,13 @@
 
 #define FXL_Q30 ((int64_t)1 << 30)
 
+/* 32-bit fields (|coordinates| < 2^19, differences < 2^20): a triangle's
+ * set-up stores and the spans load half the words; the products beyond
+ * 32 bits are taken in 64 bits where they are formed. */
 typedef struct {
-    int64_t dx, dy; /* b - a */
-    int64_t ax, ay;
-    int64_t bias;   /* 0 on a top or left edge, else 1 */
+    int32_t dx, dy; /* b - a */
+    int32_t ax, ay;
+    int32_t bias;   /* 0 on a top or left edge, else 1 */
 } fxl_edge;
 
 typedef struct fxl_tri fxl_tri;
@@ -56,8 +59,170 @@ struct fxl_tri {
 int64_t fxli_div64(int64_t a, int64_t b);
 
 /* g16: the Gouraud colours (0..65535) at the pixel whose edge values (the
- * weights of v[1], v[2] times the area) are e1, e2 (fxl_raster_span.c). */
+ * weights of v[1], v[2] times the area) are e1, e2: fxli_vary_g_inline
+ * below, as a function (fxl_raster_span.c) for the generic span. */
 void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out);
+
+/* Where the core has no divide instruction (Cortex-M0+: a divide is a
+ * call of about 85 instructions) or no count-leading-zeros (M0+, RV32IMAC:
+ * a call), fxli_vary_g takes its two quotients from a reciprocal (a seed
+ * and a Newton step: no divide) and its shift from a binary search; the
+ * same values either way. */
+#if defined(__arm__) && !defined(__ARM_FEATURE_IDIV)
+#define FXLI_VARY_RECIP 1
+#else
+#define FXLI_VARY_RECIP 0
+#endif
+#if defined(__arm__) && !defined(__ARM_FEATURE_CLZ)
+#define FXLI_VARY_NOCLZ 1
+#elif defined(__riscv) && !defined(__riscv_zbb)
+#define FXLI_VARY_NOCLZ 1
+#else
+#define FXLI_VARY_NOCLZ 0
+#endif
+
+/* Bits of d >= 2^16 (17..32). */
+static inline int fxli_bitlen_hi(uint32_t d)
+{
+#if FXLI_VARY_NOCLZ
+    int n = 17;
+
+    if (d >= (1u << 24)) {
+        d >>= 8;
+        n += 8;
+    }
+    if (d >= (1u << 20)) {
+        d >>= 4;
+        n += 4;
+    }
+    if (d >= (1u << 18)) {
+        d >>= 2;
+        n += 2;
+    }
+    if (d >= (1u << 17))
+        n++;
+    return n;
+#else
+    return 32 - fxli_clz32(d);
+#endif
+}
+
+/* a b exactly (fxli_umul_wide's value). Without FXL_MUL64 from four
+ * 16x16-bit products summed in 32-bit words with their carries: armv6-m
+ * has no 32x32->64 multiply, and GCC composes fxli_umul_wide's 64-bit
+ * sums and shifts from about three times the instructions. */
+static inline uint64_t fxli_umul_words(uint32_t a, uint32_t b)
+{
+#if FXL_MUL64
+    return (uint64_t)a * b;
+#else
+    uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16;
+    uint32_t lo = al * bl, hi = ah * bh, m1 = ah * bl, m = m1 + al * bh, t;
+
+    if (m < m1)
+        hi += 0x10000u; /* the middle sum's carry, 2^32 at 2^16 */
+    hi += m >> 16;
+    t = m << 16;
+    lo += t;
+    if (lo < t)
+        hi++;
+    return ((uint64_t)hi << 32) | lo;
+#endif
+}
+
+/* round(2^31 / m) for m = 2^8 i + 2^15 + 2^7, i = 0..127: the seeds of
+ * fxli_recip31 (fxl_raster_span.c). */
+extern const uint16_t fxli_recip_seed[128];
+
+/* About 2^31 / d for d in [2^15, 2^16), no divide: the seed of d's top 8
+ * bits (relative error below 2^-8, so |e| = |2^31 - d r0| < 2^23 and the
+ * product below stays under 2^30) and one Newton step, r0 (1 + e / 2^31).
+ * At most 2 below 2^31 / d and never above it (checked for every d). */
+static inline uint32_t fxli_recip31(uint32_t d)
+{
+    int32_t r0 = fxli_recip_seed[(d >> 8) - 128];
+    uint32_t p = d * (uint32_t)r0; /* < 2^31 + 2^23 */
+    int32_t e = p <= 0x80000000u ? (int32_t)(0x80000000u - p)
+                                 : -(int32_t)(p - 0x80000000u);
+
+    return (uint32_t)(r0 + ((r0 * (e >> 9)) >> 22));
+}
+
+/* floor(n / d) for d in [2^15, 2^16) and n < 2^31 + 2^15, given r about
+ * 2^31 / d (fxli_recip31, at most 3 off): q = ((n >> 16) r) >> 15 (below
+ * 2^32 before the shift) is within a few units of the quotient (the cut
+ * of n costs below 2^16 / d <= 2, the reciprocal's below 3, the shift
+ * below 1); the remainder moves it to the exact quotient (at most 3 steps
+ * up, none down, for every d and n of fxli_vary_g: checked). */
+static inline uint32_t fxli_div_recip(uint32_t n, uint32_t d, uint32_t r)
+{
+    uint32_t q = ((n >> 16) * r) >> 15, p = q * d;
+
+    while (p > n) {
+        p -= d;
+        q--;
+    }
+    while (n - p >= d) {
+        p += d;
+        q++;
+    }
+    return q;
+}
+
+/* Gouraud colours (0..65535) at the pixel whose edge values
+ * (the weights of v[1], v[2] times the area) are e1, e2: perspective-correct
+ * like the generic span's vary_at (fxl_raster_span.c), l_k = e_k rw_k /
+ * sum(e_j rw_j), but in Q15 from two 32-bit divides (or one reciprocal:
+ * FXLI_VARY_RECIP) by the denominator cut to 16 bits (an error of a few
+ * 1/65536 of the colour range) and 32-bit products. */
+static FXLI_ALWAYS_INLINE void fxli_vary_g_inline(const fxl_tri *t, int32_t e1,
+                                               int32_t e2, int32_t *out)
+{
+    uint32_t s0 = (uint32_t)((int32_t)t->area - e1 - e2) << t->es;
+    uint32_t s1 = (uint32_t)e1 << t->es, s2 = (uint32_t)e2 << t->es;
+    /* s_k < 2^30, rw_k <= 2^30, sum(s_k) >= 2^29 */
+    uint64_t p1 = fxli_umul_words(s1, (uint32_t)t->rw[1]);
+    uint64_t p2 = fxli_umul_words(s2, (uint32_t)t->rw[2]);
+    uint64_t sum = fxli_umul_words(s0, (uint32_t)t->rw[0]) + p1 + p2;
+    uint32_t d = (uint32_t)(sum >> 30), t1 = (uint32_t)(p1 >> 30),
+             t2 = (uint32_t)(p2 >> 30);
+    int32_t m1, m2;
+    int recip = 0; /* FXLI_VARY_RECIP: m1, m2 taken by the reciprocal */
+
+    if (d >= 65536u) {
+        int sh = fxli_bitlen_hi(d) - 16; /* d >> sh in [2^15, 2^16), t_k <= d */
+        d >>= sh;
+        t1 >>= sh;
+        t2 >>= sh;
+        recip = FXLI_VARY_RECIP;
+    } else {
+        /* w ratio beyond 2^14: keep 16 bits of the 64-bit values */
+        int sh = fxli_bitlen64(sum) - 16;
+        if (sh < 0)
+            sh = 0;
+        d = (uint32_t)(sum >> sh);
+        t1 = (uint32_t)(p1 >> sh);
+        t2 = (uint32_t)(p2 >> sh);
+        if (d < 1)
+            d = 1;
+    }
+    /* t_k <= d < 2^16: t_k 2^15 + d / 2 < 2^32 */
+    if (recip) {
+        uint32_t r = fxli_recip31(d);
+        m1 = (int32_t)fxli_div_recip((t1 << 15) + (d >> 1), d, r);
+        m2 = (int32_t)fxli_div_recip((t2 << 15) + (d >> 1), d, r);
+    } else {
+        m1 = (int32_t)(((t1 << 15) + (d >> 1)) / d);
+        m2 = (int32_t)(((t2 << 15) + (d >> 1)) / d);
+    }
+    /* m_k <= 2^15, |v_k - v_0| < 2^16: the products fit 32 bits */
+    out[0] = t->gc0[0] + ((m1 * t->gd1[0] + 16384) >> 15) +
+             ((m2 * t->gd2[0] + 16384) >> 15);
+    out[1] = t->gc0[1] + ((m1 * t->gd1[1] + 16384) >> 15) +
+             ((m2 * t->gd2[1] + 16384) >> 15);
+    out[2] = t->gc0[2] + ((m1 * t->gd1[2] + 16384) >> 15) +
+             ((m2 * t->gd2[2] + 16384) >> 15);
+}
 
 /* The edge values of edges e[1] and e[2] at the centre of pixel (x, py)
  * of a g32 triangle (inside: 0 <= e <= area < 2^30). */
@@ -77,7 +242,7 @@ static inline void fxli_edges_g32(const fxl_tri *t, int x, int py,
  * reciprocal's truncation costs below (e 2^es) 2 / 2^31 < 1). */
 static inline int32_t fxli_weight_g32(const fxl_tri *t, int32_t e)
 {
-    return (int32_t)(fxli_umul_wide((uint32_t)e << t->es, t->inva) >> 31);
+    return (int32_t)(fxli_umul_words((uint32_t)e << t->es, t->inva) >> 31);
 }
 
 /* a b exactly for 0 <= a < 2^31 and any int32 b (fxli_smul_wide). */
@@ -297,6 +462,27 @@ static inline int fxli_walk_line(fxli_walk *w, int *lo, int *hi)
     *lo = (int)l;
     *hi = (int)h;
     return l <= h;
+}
+
+/* ceil(2^16 / n) for n = 0..64 (entries 0 and 1 unused), the reciprocals
+ * of fxli_seg_div (fxl_raster_span.c). */
+extern const uint16_t fxli_seg_recip[65];
+
+/* v / n truncated toward zero (C's division) for |v| < 2^16 + 2^9 and n
+ * in 2..64, without a divide (a segment's colour step: FXL_RASTER_SEG <=
+ * 64, differences of colours within a few units of 0..2^16). q = (|v|
+ * ceil(2^16 / n)) >> 16 (|v| 2^15 < 2^32: no overflow) is floor(|v| / n)
+ * or one more: the excess |v| (n ceil(2^16 / n) - 2^16) / (n 2^16) is
+ * below 1 for |v| < 66,846 (its least bound, at n = 51); the remainder's
+ * test takes the one off. Cortex-M0+ has no divide instruction (a call of
+ * about 100 instructions). */
+static inline int32_t fxli_seg_div(int32_t v, int n)
+{
+    uint32_t a = (uint32_t)(v < 0 ? -v : v);
+    uint32_t q = (a * fxli_seg_recip[n]) >> 16;
+
+    q -= q * (uint32_t)n > a;
+    return v < 0 ? -(int32_t)q : (int32_t)q;
 }
 
 /* The generic span: any shading, any format (fxl_raster_span.c). */
