@@ -107,7 +107,8 @@ fuzz: fuzz-build
 # (-fork=1 -ignore_crashes=1 ...) so a finding does not end it, on a corpus
 # kept between campaigns ($(FUZZ_BUILD)/long-corpus-TARGET, seeded from the
 # seed corpus and the regressions), from a new seed each time. Reported per
-# target in $(FUZZ_BUILD)/fuzz-long.log (appended: date, commit, seconds,
+# target in $(FUZZ_BUILD)/fuzz-long.log (appended: date, the commit the
+# campaign started from (+changes: with uncommitted ones), seconds,
 # executions, libFuzzer's cov: and ft:, findings, the command) with the
 # full output in $(FUZZ_BUILD)/fuzz-long-TARGET.log. Each finding is copied
 # to tests/fuzz/regressions/TARGET/long-NAME: build/test_fuzz_TARGET (make
@@ -116,7 +117,9 @@ fuzz: fuzz-build
 FUZZ_LONG_LOG := $(FUZZ_BUILD)/fuzz-long.log
 .PHONY: fuzz-long
 fuzz-long: fuzz-build
-	@set -e; for t in $(FUZZ_TARGETS); do \
+	@set -e; rev=$$(git rev-parse --short HEAD 2>/dev/null || echo ?); \
+	git diff --quiet HEAD -- src include host_sim tests 2>/dev/null || rev="$$rev+changes"; \
+	for t in $(FUZZ_TARGETS); do \
 	    c=$(FUZZ_BUILD)/long-corpus-$$t; a=$(FUZZ_BUILD)/long-findings-$$t; \
 	    mkdir -p $$c $$a; \
 	    cp tests/fuzz/corpus/$$t/* $$c/; \
@@ -136,6 +139,6 @@ fuzz-long: fuzz-build
 	        n=$$((n + 1)); cp "$$a/$$f" tests/fuzz/regressions/$$t/long-$$f; \
 	        echo "fuzz_$$t: FINDING $$a/$$f -> tests/fuzz/regressions/$$t/long-$$f"; \
 	    done; \
-	    line="$$(date -u +%Y-%m-%dT%H:%MZ) $$(git rev-parse --short HEAD 2>/dev/null || echo ?) fuzz_$$t seconds=$(FUZZ_SECONDS) executions=$${execs:-?} cov=$${cov:-?} ft=$${ft:-?} findings=$$n command: $$cmd"; \
+	    line="$$(date -u +%Y-%m-%dT%H:%MZ) $$rev fuzz_$$t seconds=$(FUZZ_SECONDS) executions=$${execs:-?} cov=$${cov:-?} ft=$${ft:-?} findings=$$n command: $$cmd"; \
 	    echo "$$line" | tee -a $(FUZZ_LONG_LOG); \
 	done

@@ -55,7 +55,8 @@ if [ "${1:-}" = "--one" ]; then
     [ -n "$light_n" ] || light_n=$(printf '#include "fixlight/fxl_config.h"\nFXL_MAX_LIGHTS\n' | $CC -E -P -Iinclude - | tail -n 1)
     flags="-Wundef -Werror $defs"
     t0=$(date +%s)
-    if ! $MAKE -s BUILD="$out" CFLAGS="$flags" all "$out/test_fixed" "$out/test_state" \
+    # host_sim and the tests only (`all` would add the OSMesa tools)
+    if ! $MAKE -s BUILD="$out" CFLAGS="$flags" "$out/host_sim" "$out/test_fixed" "$out/test_state" \
         "$out/test_fuzz_light" "$out/test_fuzz_parse" "$out/test_accuracy" >>"$log" 2>&1; then
         echo "$name|$defs|BUILD FAILED|-|-|-|-|FAIL" >"$res"
         exit 0
