@@ -82,12 +82,26 @@ static int scale_ok(const scene *sc, int f, double ma, double md, double ms,
     return 1;
 }
 
+/* How much rounding the input of a power can cost: x^p's largest change
+ * (x clamped at 0, as the equation clamps n.h and the spot cosine) when x
+ * moves by delta either way. For p >= 1 this is at most 2 p delta; for
+ * p < 1 it is unbounded in slope at 0, about delta^p within delta of 0. */
+static double power_swing(double x, double p, double delta)
+{
+    double hi = fabs(x) + delta, lo = fabs(x) - delta;
+    if (p == 0.0)
+        return 0.0; /* x^0 = 1 everywhere the term is on */
+    return pow(hi, p) - (lo > 0.0 ? pow(lo, p) : 0.0);
+}
+
 int in_budget_domain(const scene *sc, const double pos[3],
                             const double nrm[3], const double vc[4],
                             const char **why)
 {
     double n[3] = { nrm[0], nrm[1], nrm[2] }, eye[3];
     double mag[2] = { 0.0, 0.0 };
+    double fa[2], fd[2], fs[2]; /* per face: the ambient, diffuse and
+                                   specular colour the lights multiply */
     int zero_normal = norm3(n) == 0.0;
     int i, f;
 
@@ -115,6 +129,9 @@ int in_budget_domain(const scene *sc, const double pos[3],
                                                                   : amax3(m->specular);
         double me = cm && sc->color_material == SCENE_CM_EMISSION ? vm
                                                                   : amax3(m->emission);
+        fa[f] = ma;
+        fd[f] = md;
+        fs[f] = ms;
         mag[f] = me + ma * amax3(sc->model_ambient);
         for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
             const scene_light *l = &sc->light[i];
@@ -174,7 +191,7 @@ int in_budget_domain(const scene *sc, const double pos[3],
     }
     for (i = 0; i < SCENE_MAX_LIGHTS; i++) {
         const scene_light *l = &sc->light[i];
-        double L[3], h[3];
+        double L[3], h[3], hlen, d;
         int k;
         if (!l->enabled)
             continue;
@@ -204,9 +221,60 @@ int in_budget_domain(const scene *sc, const double pos[3],
         }
         for (k = 0; k < 3; k++)
             h[k] = L[k] + eye[k];
-        if (!zero_normal && sqrt(dot3(h, h)) < BUDGET_EDGE_MARGIN) {
+        hlen = sqrt(dot3(h, h));
+        if (!zero_normal && hlen < BUDGET_EDGE_MARGIN) {
             *why = "half vector of length < 1e-6";
             return 0;
+        }
+        if (zero_normal)
+            continue;
+        /* Conditioning of the powers: the library's n.h and spot cosine
+         * are dot products of Q2.30 unit vectors, each off by up to about
+         * BUDGET_UNIT_ERR; the half vector's direction error is that
+         * divided by |L + eye| (the sum cancels as the light nears the
+         * direction opposite the eye: docs/error-bound.md H1). Where that
+         * input error alone moves a power term by more than
+         * BUDGET_SWING of a display step (x^p for p < 1 near x = 0: H2,
+         * or any p with a half vector that cancels), no rounding to the
+         * formats can meet the budget and the double reference is no
+         * yardstick. (Fuzz finding nh-cancel-shininess-0.22: |L + eye| =
+         * 4.9e-5, shininess 0.216, exact n.h -2.4e-5: library 28/255 off.) */
+        {
+            double att = 1.0, lm[2] = { 0.0, 0.0 }, sm[2] = { 0.0, 0.0 };
+            double nh = dot3(n, h) / hlen;
+            double d_nh = BUDGET_UNIT_ERR / hlen + BUDGET_UNIT_ERR;
+            if (l->position[3] != 0.0) {
+                double v[3];
+                for (k = 0; k < 3; k++)
+                    v[k] = l->position[k] / l->position[3] - pos[k];
+                d = sqrt(dot3(v, v));
+                att = 1.0 / (l->attenuation[0] + l->attenuation[1] * d +
+                             l->attenuation[2] * d * d);
+            }
+            for (f = 0; f < 2; f++) {
+                lm[f] = att * (fa[f] * amax3(l->ambient) + fd[f] * amax3(l->diffuse) +
+                               fs[f] * amax3(l->specular));
+                sm[f] = att * fs[f] * amax3(l->specular);
+            }
+            if (sm[0] < sm[1])
+                sm[0] = sm[1];
+            if (lm[0] < lm[1])
+                lm[0] = lm[1];
+            if (sm[0] * power_swing(nh, sc->material[0].shininess, d_nh) > BUDGET_SWING / 255.0 ||
+                sm[0] * power_swing(nh, sc->material[1].shininess, d_nh) > BUDGET_SWING / 255.0) {
+                *why = "n.h within its rounding of where (n.h)^shininess is ill-conditioned";
+                return 0;
+            }
+            if (l->spot_cutoff != 180.0) {
+                double s[3] = { l->spot_direction[0], l->spot_direction[1],
+                                l->spot_direction[2] };
+                norm3(s);
+                if (lm[0] * power_swing(-dot3(L, s), l->spot_exponent,
+                                        2.0 * BUDGET_UNIT_ERR) > BUDGET_SWING / 255.0) {
+                    *why = "spot cosine within its rounding of where cos^exponent is ill-conditioned";
+                    return 0;
+                }
+            }
         }
     }
     return 1;

@@ -361,6 +361,12 @@ static double hyp_worst[NCAT];
 static double ratio_worst[NCAT], bound_at_max[NCAT];
 static int per_input_fails;
 
+/* Set while a replay file marked "# expect: in-budget" is evaluated: its
+ * samples are checked against the budget although the budget domain
+ * leaves them out (a regression the library meets exactly where the
+ * domain does not promise it). */
+static int replay_past_domain;
+
 static unsigned long long n_evals;
 
 static int gl_valid(const scene *sc)
@@ -409,7 +415,8 @@ static void evaluate(const point *p, int c, result *r)
         r->why = "outside a GL range";
         return;
     }
-    if (!in_budget_domain(&p->sc, p->s.pos, p->s.normal, p->s.color, &r->why))
+    if (!replay_past_domain &&
+        !in_budget_domain(&p->sc, p->s.pos, p->s.normal, p->s.color, &r->why))
         return;
     if (c >= 0 && !cat_ok(c, p)) {
         r->why = "outside its category";
@@ -858,6 +865,8 @@ static double replay_one(const char *dir, const char *name, int verbose,
                 *expect_fail = 1;
             else if (strncmp(line, "# expect: outside-domain", 24) == 0)
                 *expect_fail = 2; /* a documented limit: must stay outside */
+            else if (strncmp(line, "# expect: in-budget", 19) == 0)
+                *expect_fail = 3; /* checked past the domain */
         }
         fclose(f);
     }
@@ -871,7 +880,9 @@ static double replay_one(const char *dir, const char *name, int verbose,
         result r;
         p.sc = sc;
         p.s = s[i];
+        replay_past_domain = *expect_fail == 3;
         evaluate(&p, -1, &r);
+        replay_past_domain = 0;
         if (r.err < 0.0) {
             if (*expect_fail != 2)
                 fprintf(stderr, "worst_search: %s sample %zu is outside the budget "
@@ -968,12 +979,12 @@ static int replay_dir(const char *dir, int verbose, double *worst_by_cat)
             verdict = "FAIL (unreadable or outside the domain)";
             fails++;
         } else if (w > BUDGET) {
-            verdict = xf ? "over budget (expected: a library finding)" : "FAIL: over budget";
-            fails += !xf;
+            verdict = xf == 1 ? "over budget (expected: a library finding)" : "FAIL: over budget";
+            fails += xf != 1;
         } else if (bound > 0.0 && hw > bound) {
             verdict = "FAIL: over the bound of docs/error-bound.md";
             fails++;
-        } else if (xf) {
+        } else if (xf == 1) {
             verdict = "FAIL: marked over-budget but within it now (remove the mark)";
             fails++;
         }
