@@ -138,15 +138,25 @@ static inline uint32_t fxli_umulhi(uint32_t a, uint32_t b)
 
 /* The exact 64-bit product of two unsigned 32-bit values. Without
  * FXL_MUL64 it is composed of four 16x16-bit products (no __aeabi_lmul
- * call on armv6-m, which has no 32x32->64 multiply): the same bits. */
+ * call on armv6-m, which has no 32x32->64 multiply), summed in 32-bit
+ * words with their carries: GCC composes 64-bit sums and shifts of the
+ * same products from about three times the instructions. The same bits. */
 static inline uint64_t fxli_umul_wide(uint32_t a, uint32_t b)
 {
 #if FXL_MUL64
     return (uint64_t)a * b;
 #else
     uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16;
-    uint64_t mid = (uint64_t)(ah * bl) + (al * bh); /* below 2^33 */
-    return ((uint64_t)(ah * bh) << 32) + (mid << 16) + al * bl;
+    uint32_t lo = al * bl, hi = ah * bh, m1 = ah * bl, m = m1 + al * bh, t;
+
+    if (m < m1)
+        hi += 0x10000u; /* the middle sum's carry, 2^32 at 2^16 */
+    hi += m >> 16;
+    t = m << 16;
+    lo += t;
+    if (lo < t)
+        hi++;
+    return ((uint64_t)hi << 32) | lo;
 #endif
 }
 

@@ -107,29 +107,6 @@ static inline int fxli_bitlen_hi(uint32_t d)
 #endif
 }
 
-/* a b exactly (fxli_umul_wide's value). Without FXL_MUL64 from four
- * 16x16-bit products summed in 32-bit words with their carries: armv6-m
- * has no 32x32->64 multiply, and GCC composes fxli_umul_wide's 64-bit
- * sums and shifts from about three times the instructions. */
-static inline uint64_t fxli_umul_words(uint32_t a, uint32_t b)
-{
-#if FXL_MUL64
-    return (uint64_t)a * b;
-#else
-    uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16;
-    uint32_t lo = al * bl, hi = ah * bh, m1 = ah * bl, m = m1 + al * bh, t;
-
-    if (m < m1)
-        hi += 0x10000u; /* the middle sum's carry, 2^32 at 2^16 */
-    hi += m >> 16;
-    t = m << 16;
-    lo += t;
-    if (lo < t)
-        hi++;
-    return ((uint64_t)hi << 32) | lo;
-#endif
-}
-
 /* round(2^31 / m) for m = 2^8 i + 2^15 + 2^7, i = 0..127: the seeds of
  * fxli_recip31 (fxl_raster_span.c). */
 extern const uint16_t fxli_recip_seed[128];
@@ -181,9 +158,9 @@ static FXLI_ALWAYS_INLINE void fxli_vary_g_inline(const fxl_tri *t, int32_t e1,
     uint32_t s0 = (uint32_t)((int32_t)t->area - e1 - e2) << t->es;
     uint32_t s1 = (uint32_t)e1 << t->es, s2 = (uint32_t)e2 << t->es;
     /* s_k < 2^30, rw_k <= 2^30, sum(s_k) >= 2^29 */
-    uint64_t p1 = fxli_umul_words(s1, (uint32_t)t->rw[1]);
-    uint64_t p2 = fxli_umul_words(s2, (uint32_t)t->rw[2]);
-    uint64_t sum = fxli_umul_words(s0, (uint32_t)t->rw[0]) + p1 + p2;
+    uint64_t p1 = fxli_umul_wide(s1, (uint32_t)t->rw[1]);
+    uint64_t p2 = fxli_umul_wide(s2, (uint32_t)t->rw[2]);
+    uint64_t sum = fxli_umul_wide(s0, (uint32_t)t->rw[0]) + p1 + p2;
     uint32_t d = (uint32_t)(sum >> 30), t1 = (uint32_t)(p1 >> 30),
              t2 = (uint32_t)(p2 >> 30);
     int32_t m1, m2;
@@ -242,7 +219,7 @@ static inline void fxli_edges_g32(const fxl_tri *t, int x, int py,
  * reciprocal's truncation costs below (e 2^es) 2 / 2^31 < 1). */
 static inline int32_t fxli_weight_g32(const fxl_tri *t, int32_t e)
 {
-    return (int32_t)(fxli_umul_words((uint32_t)e << t->es, t->inva) >> 31);
+    return (int32_t)(fxli_umul_wide((uint32_t)e << t->es, t->inva) >> 31);
 }
 
 /* a b exactly for 0 <= a < 2^31 and any int32 b (fxli_smul_wide). */
