@@ -39,6 +39,12 @@ FUZZ_CFLAGS  := $(FUZZ_CFLAGS_BASE) $(FUZZ_SAN)
 # (with the features they add to every run) was a third of fuzz_light's
 # time. Coverage ("cov:") is then the library's and the harness's own.
 FUZZ_CFLAGS_NOCOV := $(FUZZ_CFLAGS_BASE) $(FUZZ_SAN_ONLY)
+# fuzz_raster without libFuzzer's comparison tracing (-fsanitize=fuzzer's
+# trace-cmp): the renderer's per-pixel depth tests and span bounds are
+# compares of geometry, not magic values to solve, and tracing them was over
+# half of the target's time (perf: __sanitizer_cov_trace_*cmp*). Edge
+# coverage stays; 20,000 runs from seed 1 took 9 s instead of 22 s.
+FUZZ_COV_raster := -fno-sanitize-coverage=trace-cmp
 FUZZ_OPTS    ?= -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1
 
 FUZZ_COMMON := $(LIB_SRC) host_sim/scene/scene.c host_sim/scene/scene_fxl.c host_sim/scene/scene_params.c \
@@ -65,7 +71,7 @@ $(FUZZ_BUILD)/fuzz_%: $$(FUZZ_SRC_$$*) $$(FUZZ_NOCOV_$$*) $(FUZZ_COMMON) $(FUZZ_
 	    echo "$(FUZZ_CC) (no coverage) -c $$f"; \
 	    $(FUZZ_CC) $(FUZZ_CFLAGS_NOCOV) -c $$f -o $(FUZZ_BUILD)/nocov-$*/$$(basename $$f .c).o; \
 	done
-	$(FUZZ_CC) $(FUZZ_CFLAGS) $(FUZZ_SRC_$*) $(filter-out $(FUZZ_NOCOV_$*),$(FUZZ_COMMON)) \
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(FUZZ_COV_$*) $(FUZZ_SRC_$*) $(filter-out $(FUZZ_NOCOV_$*),$(FUZZ_COMMON)) \
 	    $(patsubst %.c,$(FUZZ_BUILD)/nocov-$*/%.o,$(notdir $(FUZZ_NOCOV_$*))) -lm -o $@
 
 # The replay programs: the harness + tests/fuzz/replay.c, built like every
