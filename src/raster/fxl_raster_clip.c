@@ -34,13 +34,29 @@ static int64_t plane_dist(const fxl_fixed c[4], unsigned bit)
     }
 }
 
+/* plane_dist(c, bit) < 0 for each plane, written out: every vertex of a
+ * frame takes it, and the loop over plane_dist's switch cost about three
+ * times the instructions (Cortex-M4: 110 a vertex). The same tests: sums
+ * of two Q16.16 values times at most FXL_GUARD, exact in 64 bits. */
 unsigned fxli_clip_outcode(const fxl_fixed c[4])
 {
-    unsigned bit, out = 0;
+    int64_t x = c[0], y = c[1], z = c[2], w = c[3], gw = FXL_GUARD * w;
+    unsigned out = 0;
 
-    for (bit = 1; bit < (1u << FXL_CLIP_PLANES); bit <<= 1)
-        if (plane_dist(c, bit) < 0)
-            out |= bit;
+    if (z + w < 0)
+        out |= FXL_CLIP_NEAR;
+    if (w - z < 0)
+        out |= FXL_CLIP_FAR;
+    if (w < FXL_W_MIN)
+        out |= FXL_CLIP_W;
+    if (x + gw < 0)
+        out |= FXL_CLIP_LEFT;
+    if (gw - x < 0)
+        out |= FXL_CLIP_RIGHT;
+    if (y + gw < 0)
+        out |= FXL_CLIP_BOTTOM;
+    if (gw - y < 0)
+        out |= FXL_CLIP_TOP;
     return out;
 }
 

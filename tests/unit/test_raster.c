@@ -279,6 +279,51 @@ static fxl_vec3 v3(double x, double y, double z)
     return v;
 }
 
+/* fxli_clip_outcode against the planes as fxl_raster_internal.h states
+ * them (z >= -w, z <= w, w >= 2^-10, |x|, |y| <= G w), on the planes'
+ * boundaries, one step off them and at the Q16.16 extremes. */
+static void test_clip_outcode(void **state)
+{
+    static const int32_t vals[] = { INT32_MIN, INT32_MIN + 1, -65536 * 8 - 1, -65536 * 8,
+                                    -65537, -65536, -65535, -513, -512, -511, -65, -64,
+                                    -63, -1, 0, 1, 63, 64, 65, 511, 512, 513, 65535,
+                                    65536, 65537, 65536 * 8, 65536 * 8 + 1, INT32_MAX - 1,
+                                    INT32_MAX };
+    size_t n = sizeof vals / sizeof vals[0], a, b, k;
+    unsigned long seed = 12345;
+    (void)state;
+    for (k = 0; k < 200000; k++) {
+        fxl_fixed c[4];
+        int64_t x, y, z, w;
+        unsigned want = 0;
+        int j;
+        for (j = 0; j < 4; j++) {
+            seed = seed * 6364136223846793005ul + 1442695040888963407ul;
+            /* mostly values near the planes of the chosen w */
+            c[j] = (seed >> 40) & 1 ? vals[(seed >> 8) % n] : (fxl_fixed)(int32_t)(seed >> 16);
+        }
+        if (k < n * n) { /* every pair of the edge values as (x, w) and (z, w) */
+            a = k / n;
+            b = k % n;
+            c[0] = vals[a];
+            c[2] = vals[a];
+            c[3] = vals[b];
+            c[1] = vals[b] * 8;
+        }
+        x = c[0]; y = c[1]; z = c[2]; w = c[3];
+        if (z < -w) want |= FXL_CLIP_NEAR;
+        if (z > w) want |= FXL_CLIP_FAR;
+        if (w < FXL_W_MIN) want |= FXL_CLIP_W;
+        if (x < -FXL_GUARD * w) want |= FXL_CLIP_LEFT;
+        if (x > FXL_GUARD * w) want |= FXL_CLIP_RIGHT;
+        if (y < -FXL_GUARD * w) want |= FXL_CLIP_BOTTOM;
+        if (y > FXL_GUARD * w) want |= FXL_CLIP_TOP;
+        if (fxli_clip_outcode(c) != want)
+            fail_msg("outcode of (%ld, %ld, %ld, %ld): %#x, planes say %#x", (long)x,
+                     (long)y, (long)z, (long)w, fxli_clip_outcode(c), want);
+    }
+}
+
 static void test_near_plane_clip(void **state)
 {
     /* A floor triangle at y = -1 from 3 units ahead to 2 units behind the
@@ -1359,6 +1404,7 @@ int main(void)
         cmocka_unit_test(test_matrices),
         cmocka_unit_test(test_bands_equal_whole_frame),
         cmocka_unit_test(test_near_plane_clip),
+        cmocka_unit_test(test_clip_outcode),
         cmocka_unit_test(test_fill_rule),
         cmocka_unit_test(test_span_divides),
         cmocka_unit_test(test_cull_and_back_colour),
