@@ -56,6 +56,20 @@
 #define FXL_RASTER_SEG 8
 #endif
 
+/** 1: Gouraud triangles whose perspective is provably negligible take
+ * per-triangle screen-space colour gradients (a plane): one evaluation at
+ * each span's start, then one add a pixel and channel; no perspective
+ * divide a span. "Negligible": the plane's colour differs from the
+ * perspective-correct colour by at most 1/4 of an 8-bit step (the
+ * condition and its bound: src/raster/fxl_raster_plane.c). Other
+ * triangles keep the perspective-correct spans. Pixels of such triangles
+ * may differ by one level from 0's. Formats with a plane span: RGB565 and
+ * RGB565_SWAP (others draw every triangle as with 0). 0: every Gouraud
+ * triangle perspective-correct, the pixels of before this option. */
+#ifndef FXL_RASTER_AFFINE
+#define FXL_RASTER_AFFINE 1
+#endif
+
 /** 1: products of two 32-bit values are taken in 64 bits (one instruction on
  * Cortex-M3/M4/M7 and RV32IM, where 64-bit accumulation is free too).
  * 0: they are composed of 16x16-bit multiplies, which is several times
@@ -86,6 +100,9 @@
 #endif
 #if FXL_RASTER_SEG < 1 || FXL_RASTER_SEG > 64 || (FXL_RASTER_SEG & (FXL_RASTER_SEG - 1))
 #error "FXL_RASTER_SEG must be a power of two in 1..64"
+#endif
+#if FXL_RASTER_AFFINE != 0 && FXL_RASTER_AFFINE != 1
+#error "FXL_RASTER_AFFINE must be 0 or 1"
 #endif
 #if FXL_MUL64 != 0 && FXL_MUL64 != 1
 #error "FXL_MUL64 must be 0 or 1"

@@ -42,6 +42,10 @@ typedef struct {
     /* Gouraud (not separate specular) rows of a g16 triangle, or 0 (the
      * generic fxli_draw_span on each line). */
     fxli_rows_fn rows_gouraud;
+    /* Gouraud rows of a g16 triangle whose colours are its plane
+     * (t->plane: fxli_plane_setup, FXL_RASTER_AFFINE), or 0 (the format
+     * draws every triangle by rows_gouraud or the generic span). */
+    fxli_rows_fn rows_plane;
 } fxli_format;
 
 /* Whether a Gouraud span's depth accumulator zq (Q32, two's complement
@@ -73,6 +77,10 @@ void fxli_rgb565_put(const fxl_raster *r, size_t i, int x, int y,
                      fxl_fixed cr, fxl_fixed cg, fxl_fixed cb);
 void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
                               int py0, int py1);
+void fxli_rgb565_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,
+                            int py0, int py1);
+void fxli_rgb565_swap_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,
+                                 int py0, int py1);
 
 /* Every format's ordered dither (fxl_format.c): thresholds in Q16, row 0
  * rounding (1/2), rows 1..4 the 4x4 Bayer matrix B as (B + 0.5) / 16 for

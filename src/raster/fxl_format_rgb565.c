@@ -81,23 +81,31 @@ typedef struct {
     int32_t s1, s2;       /* edge values' per-pixel steps */
     int32_t za, dz1, dz2; /* depth of v[0], v[k] - v[0] */
     uint64_t dzq;         /* depth step, Q32 */
+    uint32_t dR, dG, dB;  /* plane: the colour steps times 31, 63, 31 */
 } g565;
 
 /* The start of a Gouraud span of a g16 triangle: the edge values at its
  * first pixel and the depth accumulator there, Q32 (the generic span's Q30
  * accumulator times 4, so that its high word is the depth). */
+static FXLI_ALWAYS_INLINE uint64_t span_start_q(const g565 *g, int py, int lo,
+                                                int32_t *e1, int32_t *e2,
+                                                int32_t *q1, int32_t *q2)
+{
+    fxli_edges_g32(g->t, lo, py, e1, e2);
+    *q1 = fxli_weight_g32(g->t, *e1);
+    *q2 = fxli_weight_g32(g->t, *e2);
+    /* 0 <= zq < 2^46 (a convex combination: q1 + q2 <= 2^30) */
+    return ((uint64_t)((int64_t)g->za * FXL_Q30 + fxli_mul_us64(*q1, g->dz1) +
+                       fxli_mul_us64(*q2, g->dz2)))
+           << 2;
+}
+
 static FXLI_ALWAYS_INLINE uint64_t span_start(const g565 *g, int py, int lo,
                                               int32_t *e1, int32_t *e2)
 {
     int32_t q1, q2;
 
-    fxli_edges_g32(g->t, lo, py, e1, e2);
-    q1 = fxli_weight_g32(g->t, *e1);
-    q2 = fxli_weight_g32(g->t, *e2);
-    /* 0 <= zq < 2^46 (a convex combination: q1 + q2 <= 2^30) */
-    return ((uint64_t)((int64_t)g->za * FXL_Q30 + fxli_mul_us64(q1, g->dz1) +
-                       fxli_mul_us64(q2, g->dz2)))
-           << 2;
+    return span_start_q(g, py, lo, e1, e2, &q1, &q2);
 }
 
 /* The colour steps of a segment n pixels long between two perspective
@@ -301,6 +309,23 @@ FXLI_NOINLINE static void span_safe_round(const g565 *g, int py, int lo,
     span_fast(g, py, lo, hi, 0);
 }
 
+/* What a triangle's rows share (both span kinds). */
+static void g565_init(g565 *g, const fxl_tri_ctx *c, const fxl_tri *t)
+{
+    const fxl_raster *r = c->r;
+
+    g->t = t;
+    g->pix = (uint16_t *)r->pixels;
+    g->dep = r->depth;
+    g->width = (size_t)r->cfg.width;
+    g->y0 = c->y0;
+    g->dither = r->cfg.dither != 0;
+    g->za = t->v[0]->z;
+    g->dz1 = t->v[1]->z - g->za;
+    g->dz2 = t->v[2]->z - g->za;
+    g->dzq = (uint64_t)t->dzq << 2;
+}
+
 void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
                               int py0, int py1)
 {
@@ -309,19 +334,10 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
     g565 g;
     int py, lo, hi, kind;
 
-    g.t = t;
-    g.pix = (uint16_t *)r->pixels;
-    g.dep = r->depth;
-    g.width = (size_t)r->cfg.width;
-    g.y0 = c->y0;
-    g.dither = r->cfg.dither != 0;
+    g565_init(&g, c, t);
     g.zsafe = fxli_depth_safe(t);
     g.s1 = -16 * (int32_t)t->e[1].dy;
     g.s2 = -16 * (int32_t)t->e[2].dy;
-    g.za = t->v[0]->z;
-    g.dz1 = t->v[1]->z - g.za;
-    g.dz2 = t->v[2]->z - g.za;
-    g.dzq = (uint64_t)t->dzq << 2;
     kind = !g.zsafe ? 2 : g.dither ? 0 : 1;
     fxli_walk_init(&w, t, py0, r->cfg.width);
     for (py = py0; py <= py1; py++) {
@@ -336,3 +352,117 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
             span_clamp(&g, py, lo, hi);
     }
 }
+
+#if FXL_RASTER_AFFINE
+/* The span lo..hi of a plane triangle (t->plane: fxl_raster_plane.c): the
+ * colours of the triangle's screen-space plane, evaluated once at the
+ * span's start (fxli_plane_start, from the weights the depth's start takes
+ * too) and stepped by the triangle's per-pixel steps; no perspective
+ * point, no divide. The channels are kept times 31, 63, 31 in units of
+ * 2^-FXLI_PLANE_F of Q16.16, modulo 2^32: the value at each pixel is
+ * within 7 units (Q16.16) of the plane, which is inside the vertex colours
+ * there, so adding the threshold (times 2^10) neither wraps nor leaves
+ * 0..31 (0..63): the pixel of that colour clamped to [0, 1]. The depth as
+ * in span_fast (the triangle passed fxli_depth_safe). swap: the pixel high
+ * byte first (FXL_PIXEL_RGB565_SWAP), else native. */
+static FXLI_ALWAYS_INLINE void span_plane(const g565 *g, int py, int lo,
+                                          int hi, const int dither,
+                                          const int swap)
+{
+    size_t row = (size_t)(py - g->y0) * g->width;
+    uint16_t *pix = g->pix + row, *q = g->dep + row + lo,
+             *qe = g->dep + row + hi;
+    uint8_t *pb = (uint8_t *)pix;
+    int32_t e1, e2, q1, q2;
+    uint64_t zq = span_start_q(g, py, lo, &e1, &e2, &q1, &q2), dzq = g->dzq;
+    const uint32_t *thr = thr_row(dither, py);
+    uint32_t p[3], R, G, B;
+    int x = lo;
+
+    fxli_plane_start(g->t, q1, q2, p);
+    R = p[0] * 31u;
+    G = p[1] * 63u;
+    B = p[2] * 31u;
+    for (; q <= qe; q++, x++) {
+        uint32_t z = (uint32_t)(zq >> 32);
+        if (z < *q) {
+            uint32_t th = (dither ? thr[x & 3] : 32768u) << FXLI_PLANE_F;
+            uint32_t v = (((R + th) >> (16 + FXLI_PLANE_F)) << 11) |
+                         (((G + th) >> (16 + FXLI_PLANE_F)) << 5) |
+                         ((B + th) >> (16 + FXLI_PLANE_F));
+            *q = (uint16_t)z;
+            if (swap) {
+                pb[2 * x] = (uint8_t)(v >> 8);
+                pb[2 * x + 1] = (uint8_t)v;
+            } else {
+                pix[x] = (uint16_t)v;
+            }
+        }
+        zq += dzq;
+        FXL_OPAQUE(q); /* zq the loop's sum (as in run565) */
+        R += g->dR;
+        G += g->dG;
+        B += g->dB;
+    }
+}
+
+FXLI_NOINLINE static void span_plane_dither(const g565 *g, int py, int lo,
+                                            int hi)
+{
+    span_plane(g, py, lo, hi, 1, 0);
+}
+
+FXLI_NOINLINE static void span_plane_round(const g565 *g, int py, int lo,
+                                           int hi)
+{
+    span_plane(g, py, lo, hi, 0, 0);
+}
+
+/* The swapped format's: one function, the dither a variable. */
+FXLI_NOINLINE static void span_plane_swap(const g565 *g, int py, int lo,
+                                          int hi)
+{
+    if (g->dither)
+        span_plane(g, py, lo, hi, 1, 1);
+    else
+        span_plane(g, py, lo, hi, 0, 1);
+}
+
+static void rows_plane(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
+                       int py1, int swap)
+{
+    fxli_walk w;
+    g565 g;
+    int py, lo, hi;
+
+    g565_init(&g, c, t);
+    /* the steps times 31, 63, 31 modulo 2^32 (|pgx| < 2^29) */
+    g.dR = (uint32_t)t->pgx[0] * 31u;
+    g.dG = (uint32_t)t->pgx[1] * 63u;
+    g.dB = (uint32_t)t->pgx[2] * 31u;
+    fxli_walk_init(&w, t, py0, c->r->cfg.width);
+    for (py = py0; py <= py1; py++) {
+        if (!fxli_walk_line(&w, &lo, &hi))
+            continue;
+        /* direct calls: `make stack` follows them */
+        if (swap)
+            span_plane_swap(&g, py, lo, hi);
+        else if (g.dither)
+            span_plane_dither(&g, py, lo, hi);
+        else
+            span_plane_round(&g, py, lo, hi);
+    }
+}
+
+void fxli_rgb565_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
+                            int py1)
+{
+    rows_plane(c, t, py0, py1, 0);
+}
+
+void fxli_rgb565_swap_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,
+                                 int py0, int py1)
+{
+    rows_plane(c, t, py0, py1, 1);
+}
+#endif

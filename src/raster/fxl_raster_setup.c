@@ -264,7 +264,7 @@ void fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
 {
     fxl_tri t;
     int py0, py1;
-    fxli_rows_fn rows;
+    fxli_rows_fn rows = 0;
 
     if (!orient(c, &t, a, b, cc))
         return;
@@ -273,11 +273,23 @@ void fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
         return;
     weights_setup(&t);
     varyings_setup(c, &t);
-    perspective_setup(&t);
     /* the format's own Gouraud loop where it has one, else the generic
      * (called directly: `make stack` sees the deepest path, through
      * fxl_shade; the format's loops through the table are shallower) */
-    rows = t.g16 ? fxli_format_of(c->r->cfg.format)->rows_gouraud : 0;
+    t.plane = 0;
+    if (t.g16) {
+        const fxli_format *f = fxli_format_of(c->r->cfg.format);
+#if FXL_RASTER_AFFINE
+        /* the colour plane where the format has its rows and the
+         * triangle's perspective allows (fxl_raster_plane.c): no
+         * perspective weights needed */
+        if (f->rows_plane)
+            fxli_plane_setup(&t);
+#endif
+        rows = t.plane ? f->rows_plane : f->rows_gouraud;
+    }
+    if (!t.plane)
+        perspective_setup(&t);
     if (rows)
         rows(c, &t, py0, py1);
     else

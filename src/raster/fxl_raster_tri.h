@@ -52,7 +52,43 @@ struct fxl_tri {
     int es;
     int g16;              /* Gouraud with small varyings (fxli_vary_g) */
     int32_t gc0[3], gd1[3], gd2[3]; /* g16: colour of v[0], v[k] - v[0] */
+    /* plane (FXL_RASTER_AFFINE, fxli_plane_setup): colours from the
+     * triangle's screen-space plane, in units of 2^-FXLI_PLANE_F of a
+     * Q16.16 step: pb[k] = gc0[k] 2^F - 2^26 (mod 2^32, the start's
+     * offset: fxli_plane_start), pgx[k] the step a pixel to the right
+     * (|pgx| < 2^29) */
+    int plane;
+    uint32_t pb[3];
+    int32_t pgx[3];
 };
+
+/* Fraction bits of the plane's colours below a Q16.16 unit: colours in
+ * [0, 2^16] are below 2^26, times 63 (RGB565 green) below 2^32. */
+#define FXLI_PLANE_F 10
+
+/* Sets t->plane (and pb, pgx) when g16 triangle t may take the plane: its
+ * perspective deviation is within the bound fxl_raster_plane.c states and
+ * its depth needs no clamp (fxli_depth_safe). */
+void fxli_plane_setup(fxl_tri *t);
+
+/* The plane's colours (units of 2^-FXLI_PLANE_F of Q16.16, mod 2^32) at
+ * the pixel whose screen weights of v[1], v[2] are q1, q2 (Q2.30, from
+ * fxli_weight_g32 of a pixel inside: q1, q2 >= 0, q1 + q2 <= 2^30): Q15
+ * weights m = q >> 15, so m1 + m2 <= 2^15 and |m1 d1 + m2 d2| <= 2^15
+ * (2^16 - 1) fits int32; the floor of the sum / 2^5 is taken unsigned
+ * (offset 2^31 in, 2^26 out: pb holds the -2^26). Within 4.01 Q16.16
+ * units of the plane's value there (fxl_raster_plane.c). */
+static inline void fxli_plane_start(const fxl_tri *t, int32_t q1, int32_t q2,
+                                    uint32_t *p)
+{
+    int32_t m1 = q1 >> 15, m2 = q2 >> 15;
+    int k;
+
+    for (k = 0; k < 3; k++)
+        p[k] = t->pb[k] +
+               (((uint32_t)(m1 * t->gd1[k] + m2 * t->gd2[k]) + 0x80000000u) >>
+                (15 - FXLI_PLANE_F));
+}
 
 /* a / b (truncated like C's), b > 0, exactly; 32-bit divides when b and
  * the quotient fit 32 bits, else the 64-bit divide (fxl_raster_span.c). */
