@@ -56,16 +56,17 @@
 #define FXL_RASTER_SEG 8
 #endif
 
-/** 1: Gouraud triangles whose perspective is provably negligible take
- * per-triangle screen-space colour gradients (a plane): one evaluation at
- * each span's start, then one add a pixel and channel; no perspective
- * divide a span. "Negligible": the plane's colour differs from the
- * perspective-correct colour by at most 1/4 of an 8-bit step (the
- * condition and its bound: src/raster/fxl_raster_plane.c). Other
- * triangles keep the perspective-correct spans. Pixels of such triangles
- * may differ by one level from 0's. Formats with a plane span: RGB565 and
- * RGB565_SWAP (others draw every triangle as with 0). 0: every Gouraud
- * triangle perspective-correct, the pixels of before this option. */
+/** N = 1..4: Gouraud triangles whose perspective is provably negligible
+ * take per-triangle screen-space colour gradients (a plane): one
+ * evaluation at each span's start, then one add a pixel and channel; no
+ * perspective divide a span. "Negligible": the plane's colour differs from
+ * the perspective-correct colour by less than N/4 of an 8-bit step (the
+ * condition and its bound: src/raster/fxl_raster_plane.c). Other triangles
+ * keep the perspective-correct spans. Default 1 (1/4 step); the bench
+ * frame's pixels from the plane: 58 % with 1, 91 % with 2, all with 4.
+ * Formats with a plane span: RGB565 and RGB565_SWAP (the others draw
+ * every triangle as with 0). 0: every Gouraud triangle perspective-correct,
+ * the pixels of before this option. Outside 0..4: a `#error`. */
 #ifndef FXL_RASTER_AFFINE
 #define FXL_RASTER_AFFINE 1
 #endif
@@ -101,8 +102,8 @@
 #if FXL_RASTER_SEG < 1 || FXL_RASTER_SEG > 64 || (FXL_RASTER_SEG & (FXL_RASTER_SEG - 1))
 #error "FXL_RASTER_SEG must be a power of two in 1..64"
 #endif
-#if FXL_RASTER_AFFINE != 0 && FXL_RASTER_AFFINE != 1
-#error "FXL_RASTER_AFFINE must be 0 or 1"
+#if FXL_RASTER_AFFINE < 0 || FXL_RASTER_AFFINE > 4
+#error "FXL_RASTER_AFFINE must be in 0..4"
 #endif
 #if FXL_MUL64 != 0 && FXL_MUL64 != 1
 #error "FXL_MUL64 must be 0 or 1"

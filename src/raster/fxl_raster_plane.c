@@ -18,15 +18,17 @@
  * (Tight to first order: two vertices with colours 0 and D, w 1 and 1 + e,
  * differ by D e / 4 + O(e^2) at their midpoint.)
  *
- * The condition: D (wmax - wmin) <= 224 wmin, with D the largest range of
- * a channel over the three vertices (Q16.16 units, below 2^16) and w the
- * clip w (Q16.16, >= FXL_W_MIN): the product is below 2^47, exact in 64
- * bits. Then |c_p - c_a| <= 56 units (2^-16). The plane as stepped differs
- * from c_a by less than 7 units (below), so the colour a pixel gets is
- * within 63 units of the perspective-correct one: below 1/4 of an 8-bit
- * step (65536 / 255 / 4 = 64.25 units). (The perspective-correct spans
- * themselves interpolate linearly between points FXL_RASTER_SEG apart and
- * take Q15 weights; the two differ by their error besides.)
+ * The condition, for N = FXL_RASTER_AFFINE (1..4: the bound in quarters
+ * of an 8-bit step): D (wmax - wmin) <= 4 (64 N - 8) wmin (224 wmin for
+ * N = 1), with D the largest range of a channel over the three vertices
+ * (Q16.16 units, below 2^16) and w the clip w (Q16.16, >= FXL_W_MIN): the
+ * product is below 2^47, exact in 64 bits. Then |c_p - c_a| <= 64 N - 8
+ * units (2^-16). The plane as stepped differs from c_a by less than 7 units
+ * (below), so the colour a pixel gets is within 64 N - 1 units of the
+ * perspective-correct one: below N/4 of an 8-bit step (65536 / 255 / 4 =
+ * 64.25 units). (The perspective-correct spans themselves interpolate
+ * linearly between points FXL_RASTER_SEG apart and take Q15 weights; the
+ * two paths differ by that error besides.)
  *
  * The plane as computed, in units of 2^-F (F = FXLI_PLANE_F = 10) of a
  * Q16.16 unit:
@@ -57,6 +59,19 @@
 #include "fxl_format.h"
 
 #if FXL_RASTER_AFFINE
+/* 4 (64 N - 8), N = FXL_RASTER_AFFINE (1..4) */
+#define PLANE_K (256 * FXL_RASTER_AFFINE - 32)
+
+/* db d exactly for |db| < 2^32, |d| < 2^16: one 32 x 32-bit product where
+ * db fits int32 (nearly always; fxli_smul_wide: no 64-bit multiply call on
+ * armv6-m), else the 64-bit one. */
+static int64_t step_times(int64_t db, int32_t d)
+{
+    if (db >= -(int64_t)0x7fffffff && db <= (int64_t)0x7fffffff)
+        return fxli_smul_wide((int32_t)db, d);
+    return db * d;
+}
+
 /* max c_k - min c_k of channel k over the three vertices */
 static uint32_t channel_range(const fxl_tri *t, int k)
 {
@@ -84,13 +99,14 @@ void fxli_plane_setup(fxl_tri *t)
         dk = channel_range(t, k);
         d = dk > d ? dk : d;
     }
-    /* D (wmax - wmin) <= 224 wmin: |c_p - c_a| <= 56 / 65536 */
+    /* D (wmax - wmin) <= 4 (64 N - 8) wmin: |c_p - c_a| <= 64 N - 8 */
     if (fxli_umul_wide(d, (uint32_t)(wmax - wmin)) >
-        (uint64_t)224 * (uint32_t)wmin)
+        (uint64_t)PLANE_K * (uint32_t)wmin)
         return;
     for (k = 0; k < 3; k++) {
         /* |db| < 2^32, |d| < 2^16: each product below 2^48 */
-        int64_t s = t->db[0] * t->gd1[k] + t->db[1] * t->gd2[k];
+        int64_t s = step_times(t->db[0], t->gd1[k]) +
+                    step_times(t->db[1], t->gd2[k]);
         t->pgx[k] = (int32_t)fxli_rshift_round64(s, 30 - FXLI_PLANE_F);
         /* gc0 2^10 - 2^26, modulo 2^32 (gc0 < 2^16) */
         t->pb[k] = ((uint32_t)t->gc0[k] << FXLI_PLANE_F) - 0x4000000u;
