@@ -82,6 +82,7 @@ typedef struct {
     int32_t za, dz1, dz2; /* depth of v[0], v[k] - v[0] */
     uint64_t dzq;         /* depth step, Q32 */
     uint32_t dR, dG, dB;  /* plane: the colour steps times 31, 63, 31 */
+    uint32_t dz32;        /* plane: the depth step, Q16 (floor) */
 } g565;
 
 /* The start of a Gouraud span of a g16 triangle: the edge values at its
@@ -362,8 +363,14 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
  * 2^-FXLI_PLANE_F of Q16.16, modulo 2^32: the value at each pixel is
  * within 7 units (Q16.16) of the plane, which is inside the vertex colours
  * there, so adding the threshold (times 2^10) neither wraps nor leaves
- * 0..31 (0..63): the pixel of that colour clamped to [0, 1]. The depth as
- * in span_fast (the triangle passed fxli_depth_safe). swap: the pixel high
+ * 0..31 (0..63): the pixel of that colour clamped to [0, 1]. The depth:
+ * span_fast's Q32 accumulator at the start cut to Q16 (32 bits: two
+ * registers fewer in the loop), the step floor(dzq / 2^16): 2047 steps
+ * and the cut lose below 2048 / 2^16 = 1/32 of a depth unit against
+ * span_fast's accumulator, which fxli_depth_safe's triangles (every plane
+ * triangle) have within 0.51 of the exact depth in [1, 65534]: the Q16
+ * value stays in (0, 65535 2^16), no clamp, no wrap (a depth may be one
+ * below span_fast's where its fraction is within 1/32 of a unit). swap: the pixel high
  * byte first (FXL_PIXEL_RGB565_SWAP), else native. */
 static FXLI_ALWAYS_INLINE void span_plane(const g565 *g, int py, int lo,
                                           int hi, const int dither,
@@ -374,7 +381,9 @@ static FXLI_ALWAYS_INLINE void span_plane(const g565 *g, int py, int lo,
              *qe = g->dep + row + hi;
     uint8_t *pb = (uint8_t *)pix;
     int32_t e1, e2, q1, q2;
-    uint64_t zq = span_start_q(g, py, lo, &e1, &e2, &q1, &q2), dzq = g->dzq;
+    /* the depth in Q16: the Q32 accumulator's floor (0 <= zq < 2^48) */
+    uint32_t zq = (uint32_t)(span_start_q(g, py, lo, &e1, &e2, &q1, &q2) >> 16),
+             dzq = g->dz32;
     const uint32_t *thr = thr_row(dither, py);
     uint32_t p[3], R, G, B;
     int x = lo;
@@ -384,7 +393,7 @@ static FXLI_ALWAYS_INLINE void span_plane(const g565 *g, int py, int lo,
     G = p[1] * 63u;
     B = p[2] * 31u;
     for (; q <= qe; q++, x++) {
-        uint32_t z = (uint32_t)(zq >> 32);
+        uint32_t z = zq >> 16;
         if (z < *q) {
             uint32_t th = (dither ? thr[x & 3] : 32768u) << FXLI_PLANE_F;
             uint32_t v = (((R + th) >> (16 + FXLI_PLANE_F)) << 11) |
@@ -399,7 +408,6 @@ static FXLI_ALWAYS_INLINE void span_plane(const g565 *g, int py, int lo,
             }
         }
         zq += dzq;
-        FXL_OPAQUE(q); /* zq the loop's sum (as in run565) */
         R += g->dR;
         G += g->dG;
         B += g->dB;
@@ -440,6 +448,8 @@ static void rows_plane(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
     g.dR = (uint32_t)t->pgx[0] * 31u;
     g.dG = (uint32_t)t->pgx[1] * 63u;
     g.dB = (uint32_t)t->pgx[2] * 31u;
+    /* floor(dzq / 2^16) modulo 2^32 (dzq two's complement, |dzq| < 2^49) */
+    g.dz32 = (uint32_t)(g.dzq >> 16);
     fxli_walk_init(&w, t, py0, c->r->cfg.width);
     for (py = py0; py <= py1; py++) {
         if (!fxli_walk_line(&w, &lo, &hi))

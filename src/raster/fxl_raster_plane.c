@@ -62,16 +62,6 @@
 /* 4 (64 N - 8), N = FXL_RASTER_AFFINE (1..4) */
 #define PLANE_K (256 * FXL_RASTER_AFFINE - 32)
 
-/* db d exactly for |db| < 2^32, |d| < 2^16: one 32 x 32-bit product where
- * db fits int32 (nearly always; fxli_smul_wide: no 64-bit multiply call on
- * armv6-m), else the 64-bit one. */
-static int64_t step_times(int64_t db, int32_t d)
-{
-    if (db >= -(int64_t)0x7fffffff && db <= (int64_t)0x7fffffff)
-        return fxli_smul_wide((int32_t)db, d);
-    return db * d;
-}
-
 /* max c_k - min c_k of channel k over the three vertices */
 static uint32_t channel_range(const fxl_tri *t, int k)
 {
@@ -104,9 +94,10 @@ void fxli_plane_setup(fxl_tri *t)
         (uint64_t)PLANE_K * (uint32_t)wmin)
         return;
     for (k = 0; k < 3; k++) {
-        /* |db| < 2^32, |d| < 2^16: each product below 2^48 */
-        int64_t s = step_times(t->db[0], t->gd1[k]) +
-                    step_times(t->db[1], t->gd2[k]);
+        /* |db| < 2^32, |d| < 2^16: each product below 2^48 (on armv6-m
+         * a 64-bit multiply call: measured cheaper than composing it from
+         * 16-bit products with its signs, 6 a triangle) */
+        int64_t s = t->db[0] * t->gd1[k] + t->db[1] * t->gd2[k];
         t->pgx[k] = (int32_t)fxli_rshift_round64(s, 30 - FXLI_PLANE_F);
         /* gc0 2^10 - 2^26, modulo 2^32 (gc0 < 2^16) */
         t->pb[k] = ((uint32_t)t->gc0[k] << FXLI_PLANE_F) - 0x4000000u;

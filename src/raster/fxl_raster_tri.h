@@ -82,12 +82,17 @@ static inline void fxli_plane_start(const fxl_tri *t, int32_t q1, int32_t q2,
                                     uint32_t *p)
 {
     int32_t m1 = q1 >> 15, m2 = q2 >> 15;
-    int k;
 
-    for (k = 0; k < 3; k++)
-        p[k] = t->pb[k] +
-               (((uint32_t)(m1 * t->gd1[k] + m2 * t->gd2[k]) + 0x80000000u) >>
-                (15 - FXLI_PLANE_F));
+    /* three channels written out: a loop kept its values in memory */
+    p[0] = t->pb[0] +
+           (((uint32_t)(m1 * t->gd1[0] + m2 * t->gd2[0]) + 0x80000000u) >>
+            (15 - FXLI_PLANE_F));
+    p[1] = t->pb[1] +
+           (((uint32_t)(m1 * t->gd1[1] + m2 * t->gd2[1]) + 0x80000000u) >>
+            (15 - FXLI_PLANE_F));
+    p[2] = t->pb[2] +
+           (((uint32_t)(m1 * t->gd1[2] + m2 * t->gd2[2]) + 0x80000000u) >>
+            (15 - FXLI_PLANE_F));
 }
 
 /* a / b (truncated like C's), b > 0, exactly; 32-bit divides when b and
