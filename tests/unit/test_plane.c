@@ -1,0 +1,309 @@
+/*
+ * test_plane.c - the affine colour plane of Gouraud triangles
+ * (FXL_RASTER_AFFINE, src/raster/fxl_raster_plane.c), RGB565 and
+ * RGB565_SWAP, dithered and not. Each triangle is drawn by the library as
+ * built (plane_draw_on) and by a copy built with FXL_RASTER_AFFINE=0
+ * (plane_draw_off: the perspective-correct spans of before the option):
+ *   - triangles inside the condition (D (wmax - wmin) at most 0.9 of its
+ *     limit): every pixel's level in each channel is that of a colour
+ *     within the stated bound (64 N - 1 units of 2^-16, N =
+ *     FXL_RASTER_AFFINE) of the perspective-correct colour, computed here
+ *     in double from the same vertices; the two builds cover the same
+ *     pixels, differ by at most one level, and do differ somewhere (the
+ *     plane is taken); depth at most one unit apart; RGB565_SWAP is
+ *     RGB565's pixels high byte first;
+ *   - triangles outside it (at least 1.1 of the limit): the same bytes,
+ *     pixels and depth, as the build without the option, one at a time
+ *     and overlapping in one frame.
+ * Vertex colours include 0 and 65535 (the plane's range argument).
+ */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "fixlight/fixlight.h"
+#include "plane_draw.h"
+
+#define NPIX (PD_W * PD_H)
+#define NTRI 400
+
+/* the condition's limit, D (wmax - wmin) <= K wmin */
+#define K_LIMIT (256.0 * FXL_RASTER_AFFINE - 32.0)
+/* the stated bound, in units of 2^-16 (a little for the double's own) */
+#define BOUND (64.0 * FXL_RASTER_AFFINE - 1.0 + 0.01)
+
+static uint32_t rng = 12345u;
+
+static uint32_t next(void)
+{
+    rng = rng * 1664525u + 1013904223u;
+    return rng >> 8;
+}
+
+static double uniform(void)
+{
+    return next() / 16777216.0;
+}
+
+static int32_t colour(void)
+{
+    uint32_t k = next() % 3;
+    return k == 0 ? 0 : k == 1 ? 65535 : (int32_t)(next() % 65536);
+}
+
+/* the largest channel range over the three vertices */
+static double range_of(const pd_vert *t)
+{
+    double d = 0;
+    int j;
+
+    for (j = 0; j < 3; j++) {
+        int32_t a = t[0].c[j], b = t[1].c[j], c = t[2].c[j];
+        int32_t mn = a < b ? a : b, mx = a > b ? a : b;
+        mn = mn < c ? mn : c;
+        mx = mx > c ? mx : c;
+        d = mx - mn > d ? mx - mn : d;
+    }
+    return d;
+}
+
+static double area2(const pd_vert *t)
+{
+    return (double)(t[1].x - t[0].x) * (t[2].y - t[0].y) -
+           (double)(t[1].y - t[0].y) * (t[2].x - t[0].x);
+}
+
+/* A random triangle over the frame (a little beyond its edges) whose
+ * D (wmax - wmin) / (K wmin) is `ratio`, not a sliver: every weight step
+ * is below 2^31 (fxli_depth_safe's condition for the plane). */
+static void make_tri(pd_vert *t, double ratio)
+{
+    for (;;) {
+        double w0 = 0.5 + 7.5 * uniform(), d, rel;
+        int k, j, ok = 1;
+
+        for (k = 0; k < 3; k++) {
+            t[k].x = (int32_t)(next() % (16 * (PD_W + 8))) - 64;
+            t[k].y = (int32_t)(next() % (16 * (PD_H + 8))) - 64;
+            t[k].z = 1000 + (int32_t)(next() % 60000);
+            for (j = 0; j < 3; j++)
+                t[k].c[j] = colour();
+        }
+        d = range_of(t);
+        if (d < 256)
+            continue;
+        /* wmax / wmin - 1 = ratio K / D: vertex 0 the nearest, one of the
+         * others the farthest */
+        rel = ratio * K_LIMIT / d;
+        t[0].w = (int32_t)(w0 * 65536);
+        t[1].w = (int32_t)(w0 * (1 + rel) * 65536);
+        t[2].w = (int32_t)(w0 * (1 + rel * uniform()) * 65536);
+        {
+            double a = fabs(area2(t));
+            for (k = 0; k < 3; k++) {
+                double dy = fabs((double)t[(k + 1) % 3].y - t[k].y);
+                ok = ok && a > 16 * dy;
+            }
+            if (!ok || a < 16 * 16 * 20)
+                continue;
+        }
+        /* the integers' own ratio, as the library tests it */
+        {
+            double wmin = t[0].w, wmax = t[0].w;
+            for (k = 1; k < 3; k++) {
+                wmin = t[k].w < wmin ? t[k].w : wmin;
+                wmax = t[k].w > wmax ? t[k].w : wmax;
+            }
+            rel = d * (wmax - wmin) / (K_LIMIT * wmin);
+            if (ratio < 1 ? rel <= 0.9 : rel >= 1.1)
+                return;
+        }
+    }
+}
+
+static const int bayer[4][4] = {
+    {0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
+
+/* The level of colour c (units of 2^-16, clamped to [0, 1]) in a channel of
+ * maxv levels at pixel (x, y): floor(c maxv + th), fxl_rgb565's rule. */
+static int level(double c, int maxv, int dither, int x, int y)
+{
+    double th = dither ? bayer[y & 3][x & 3] * 4096 + 2048 : 32768;
+
+    c = c < 0 ? 0 : c > 65536 ? 65536 : c;
+    return (int)floor((c * maxv + th) / 65536);
+}
+
+/* pixel i of a band: its RGB565 value */
+static unsigned px565(const uint8_t *p, size_t i, fxl_pixel_format fmt)
+{
+    uint16_t v;
+
+    if (fmt == FXL_PIXEL_RGB565_SWAP)
+        return (unsigned)p[2 * i] << 8 | p[2 * i + 1];
+    memcpy(&v, p + 2 * i, 2);
+    return v;
+}
+
+/* The perspective-correct colour (channel j) at pixel (x, y), double. */
+static double persp(const pd_vert *t, int x, int y, int j)
+{
+    double X = 16.0 * x + 8, Y = 16.0 * y + 8, b[3], s = 0, c = 0;
+    int k;
+
+    for (k = 0; k < 3; k++) {
+        const pd_vert *p = &t[(k + 1) % 3], *q = &t[(k + 2) % 3];
+        /* the edge opposite vertex k, over the doubled area */
+        b[k] = ((double)(q->x - p->x) * (Y - p->y) -
+                (double)(q->y - p->y) * (X - p->x)) /
+               ((double)(q->x - p->x) * (t[k].y - p->y) -
+                (double)(q->y - p->y) * (t[k].x - p->x));
+    }
+    for (k = 0; k < 3; k++) {
+        s += b[k] / t[k].w;
+        c += b[k] / t[k].w * t[k].c[j];
+    }
+    return c / s;
+}
+
+static void inside_condition(void **state)
+{
+    static const fxl_pixel_format fmts[2] = {FXL_PIXEL_RGB565,
+                                             FXL_PIXEL_RGB565_SWAP};
+    static const int maxv[3] = {31, 63, 31}, shift[3] = {11, 5, 0};
+    uint8_t *on = malloc(2 * NPIX), *off = malloc(2 * NPIX),
+            *sw = malloc(2 * NPIX);
+    uint16_t *don = malloc(2 * NPIX), *doff = malloc(2 * NPIX),
+             *dsw = malloc(2 * NPIX);
+    long pixels = 0, differ = 0, bad = 0, deep = 0;
+    int n, d, f;
+
+    (void)state;
+    assert_non_null(on);
+    assert_non_null(off);
+    assert_non_null(sw);
+    assert_non_null(don);
+    assert_non_null(doff);
+    assert_non_null(dsw);
+    if (FXL_RASTER_AFFINE == 0)
+        skip(); /* nothing takes the plane */
+    rng = 12345u;
+    for (n = 0; n < NTRI; n++) {
+        pd_vert t[1][3];
+
+        make_tri(t[0], 0.9 * uniform());
+        for (d = 0; d < 2; d++) {
+            size_t i;
+
+            plane_draw_on(t, 1, FXL_PIXEL_RGB565, d, on, don);
+            plane_draw_off(t, 1, FXL_PIXEL_RGB565, d, off, doff);
+            for (i = 0; i < NPIX; i++) {
+                int x = (int)(i % PD_W), y = (int)(i / PD_W), j;
+                unsigned a = px565(on, i, FXL_PIXEL_RGB565),
+                         b = px565(off, i, FXL_PIXEL_RGB565);
+
+                /* the same pixels covered */
+                assert_int_equal(don[i] == 0xffff, doff[i] == 0xffff);
+                if (don[i] == 0xffff)
+                    continue;
+                pixels++;
+                deep += abs((int)don[i] - (int)doff[i]) > 1;
+                differ += a != b;
+                for (j = 0; j < 3; j++) {
+                    int la = (int)(a >> shift[j]) & maxv[j],
+                        lb = (int)(b >> shift[j]) & maxv[j];
+                    double c = persp(t[0], x, y, j);
+                    if (la < level(c - BOUND, maxv[j], d, x, y) ||
+                        la > level(c + BOUND, maxv[j], d, x, y) ||
+                        abs(la - lb) > 1) {
+                        if (bad < 5)
+                            printf("triangle %d pixel %d,%d channel %d: "
+                                   "level %d (exact spans %d), "
+                                   "perspective-correct %.2f\n",
+                                   n, x, y, j, la, lb, c);
+                        bad++;
+                    }
+                }
+            }
+            /* the swapped format: the same pixels, high byte first */
+            for (f = 1; f < 2; f++) {
+                plane_draw_on(t, 1, fmts[f], d, sw, dsw);
+                for (i = 0; i < NPIX; i++)
+                    assert_int_equal(px565(sw, i, fmts[f]),
+                                     px565(on, i, FXL_PIXEL_RGB565));
+                assert_memory_equal(dsw, don, 2 * NPIX);
+            }
+        }
+    }
+    printf("plane: %ld pixels, %ld differ from the exact spans, %ld off "
+           "the bound\n", pixels, differ, bad);
+    assert_true(pixels > 100000);
+    assert_int_equal(bad, 0);
+    assert_int_equal(deep, 0);
+    assert_true(differ > 0); /* the plane was taken */
+    free(on);
+    free(off);
+    free(sw);
+    free(don);
+    free(doff);
+    free(dsw);
+}
+
+static void outside_condition(void **state)
+{
+    static const fxl_pixel_format fmts[2] = {FXL_PIXEL_RGB565,
+                                             FXL_PIXEL_RGB565_SWAP};
+    static pd_vert t[NTRI][3];
+    uint8_t *on = malloc(2 * NPIX), *off = malloc(2 * NPIX);
+    uint16_t *don = malloc(2 * NPIX), *doff = malloc(2 * NPIX);
+    long pixels = 0;
+    int n, d, f;
+    size_t i;
+
+    (void)state;
+    assert_non_null(on);
+    assert_non_null(off);
+    assert_non_null(don);
+    assert_non_null(doff);
+    rng = 777u;
+    for (n = 0; n < NTRI; n++)
+        make_tri(t[n], 1.1 + 20 * uniform() * uniform());
+    for (f = 0; f < 2; f++)
+        for (d = 0; d < 2; d++) {
+            for (n = 0; n < NTRI; n++) {
+                plane_draw_on(&t[n], 1, fmts[f], d, on, don);
+                plane_draw_off(&t[n], 1, fmts[f], d, off, doff);
+                assert_memory_equal(on, off, 2 * NPIX);
+                assert_memory_equal(don, doff, 2 * NPIX);
+                for (i = 0; i < NPIX; i++)
+                    pixels += don[i] != 0xffff;
+            }
+            /* all in one frame: the depth tests between them alike */
+            plane_draw_on(t, NTRI, fmts[f], d, on, don);
+            plane_draw_off(t, NTRI, fmts[f], d, off, doff);
+            assert_memory_equal(on, off, 2 * NPIX);
+            assert_memory_equal(don, doff, 2 * NPIX);
+        }
+    printf("outside the condition: %ld pixels the same\n", pixels);
+    assert_true(pixels > 100000);
+    free(on);
+    free(off);
+    free(don);
+    free(doff);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(inside_condition),
+        cmocka_unit_test(outside_condition),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
