@@ -62,9 +62,9 @@
  * perspective divide a span. "Negligible": the plane's colour differs from
  * the perspective-correct colour by less than N/4 of an 8-bit step (the
  * condition and its bound: src/raster/fxl_raster_plane.c). Other triangles
- * keep the perspective-correct spans. Default 1 (1/4 step); the bench
- * frame's pixels from the plane: 58 % with 1, 91 % with 2, all with 4.
- * Formats with a plane span: RGB565 and RGB565_SWAP (the others draw
+ * keep the perspective-correct spans. Default 1 (1/4 step); larger N
+ * lets more triangles (nearer or larger ones) take the plane. Formats
+ * with a plane span: RGB888, RGB565 and RGB565_SWAP (GRAY4 and MONO1 draw
  * every triangle as with 0). 0: every Gouraud triangle perspective-correct,
  * the pixels of before this option. Outside 0..4: a `#error`. */
 #ifndef FXL_RASTER_AFFINE

@@ -14,7 +14,7 @@
 static const fxli_format formats[FXLI_FORMAT_COUNT] = {
     /* indexed by fxl_pixel_format */
     {FXL_PIXEL_BYTES(FXL_PIXEL_RGB888), fxli_rgb888_pack, fxli_rgb888_fill,
-     fxli_rgb888_put, fxli_rgb888_rows_gouraud, 0},
+     fxli_rgb888_put, fxli_rgb888_rows_gouraud, PLANE(fxli_rgb888_rows_plane)},
     {FXL_PIXEL_BYTES(FXL_PIXEL_RGB565), fxli_rgb565_pack, fxli_rgb565_fill,
      fxli_rgb565_put, fxli_rgb565_rows_gouraud, PLANE(fxli_rgb565_rows_plane)},
     /* the sub-byte formats and the swapped RGB565: the generic span (the

@@ -10,7 +10,10 @@
  * pixel (put), and may give Gouraud rows of its own (rows_gouraud,
  * chosen once per triangle, so that its inner loop packs inline: no call
  * per pixel; optional: 0 means the generic span with put). They must give
- * the generic span's pixels bit for bit. Adding a format: a value in
+ * the generic span's pixels bit for bit. A format may also give plane rows
+ * (rows_plane, FXL_RASTER_AFFINE): the colours of the triangle's plane
+ * within the bound fxl_raster_plane.c states, not the generic span's
+ * (RGB888, RGB565 and RGB565_SWAP; the last two share theirs). Adding a format: a value in
  * fxl_pixel_format, its bits in FXL_PIXEL_BITS and bytes in FXL_PIXEL_BYTES
  * (0 below a byte, and then its band size in FXL_RASTER_BAND_BYTES), a file
  * fxl_format_<name>.c and a row in the table (and its functions in
@@ -69,6 +72,8 @@ void fxli_rgb888_put(const fxl_raster *r, size_t i, int x, int y,
 
 void fxli_rgb888_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
                               int py0, int py1);
+void fxli_rgb888_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,
+                            int py0, int py1);
 
 void fxli_rgb565_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
                       int x, int y, uint8_t px[4]);

@@ -52,7 +52,8 @@
  * 2^32) (63 x 65542 + 63488 < 2^22), and its top bits are floor((31 c +
  * th) / 2^16) in 0..31 (0..63): the pixel of c clamped to [0, 1]
  * (fxl_format_rgb565.c steps the channels so, modulo 2^32: the sums wrap
- * back where a step is negative). |pgx| <= (2^32 2^16 2) / 2^20 = 2^29.
+ * back where a step is negative; fxl_format_rgb888.c keeps them biased by
+ * 2^27 and takes 255 floor(c 2^8) + 2^23 below 2^32 the same way). |pgx| <= (2^32 2^16 2) / 2^20 = 2^29.
  * Integer only: the divides that remain are the set-up's weight steps
  * (fxl_raster_setup.c), none a span.
  */

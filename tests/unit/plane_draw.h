@@ -23,9 +23,9 @@ typedef struct {
 } pd_vert;
 
 /* Draws triangles t[0..n-1] (3 vertices each) into a cleared PD_W x PD_H
- * frame (one band, black, Gouraud, no culling) of format fmt (RGB565 or
- * RGB565_SWAP), dithered or not: pix gets the band's bytes (2 a pixel),
- * dep its depth. */
+ * frame (one band, black, Gouraud, no culling) of format fmt (RGB888,
+ * RGB565 or RGB565_SWAP), dithered or not: pix gets the band's bytes
+ * (FXL_PIXEL_BYTES(fmt) a pixel), dep its depth. */
 void plane_draw_on(const pd_vert (*t)[3], int n, fxl_pixel_format fmt,
                    int dither, uint8_t *pix, uint16_t *dep);
 void plane_draw_off(const pd_vert (*t)[3], int n, fxl_pixel_format fmt,

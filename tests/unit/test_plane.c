@@ -1,6 +1,6 @@
 /*
  * test_plane.c - the affine colour plane of Gouraud triangles
- * (FXL_RASTER_AFFINE, src/raster/fxl_raster_plane.c), RGB565 and
+ * (FXL_RASTER_AFFINE, src/raster/fxl_raster_plane.c), RGB888, RGB565 and
  * RGB565_SWAP, dithered and not. Each triangle is drawn by the library as
  * built (plane_draw_on) and by a copy built with FXL_RASTER_AFFINE=0
  * (plane_draw_off: the perspective-correct spans of before the option):
@@ -141,11 +141,14 @@ static int level(double c, int maxv, int dither, int x, int y)
     return (int)floor((c * maxv + th) / 65536);
 }
 
-/* pixel i of a band: its RGB565 value */
+/* pixel i of a band: its RGB565 value, or RGB888's as 0xRRGGBB */
 static unsigned px565(const uint8_t *p, size_t i, fxl_pixel_format fmt)
 {
     uint16_t v;
 
+    if (fmt == FXL_PIXEL_RGB888)
+        return (unsigned)p[3 * i] << 16 | (unsigned)p[3 * i + 1] << 8 |
+               p[3 * i + 2];
     if (fmt == FXL_PIXEL_RGB565_SWAP)
         return (unsigned)p[2 * i] << 8 | p[2 * i + 1];
     memcpy(&v, p + 2 * i, 2);
@@ -177,13 +180,16 @@ static void inside_condition(void **state)
 {
     static const fxl_pixel_format fmts[2] = {FXL_PIXEL_RGB565,
                                              FXL_PIXEL_RGB565_SWAP};
-    static const int maxv[3] = {31, 63, 31}, shift[3] = {11, 5, 0};
-    uint8_t *on = malloc(2 * NPIX), *off = malloc(2 * NPIX),
-            *sw = malloc(2 * NPIX);
+    static const int maxv[2][3] = {{31, 63, 31}, {255, 255, 255}},
+                     shift[2][3] = {{11, 5, 0}, {16, 8, 0}};
+    static const fxl_pixel_format own[2] = {FXL_PIXEL_RGB565,
+                                            FXL_PIXEL_RGB888};
+    uint8_t *on = malloc(3 * NPIX), *off = malloc(3 * NPIX),
+            *sw = malloc(3 * NPIX);
     uint16_t *don = malloc(2 * NPIX), *doff = malloc(2 * NPIX),
              *dsw = malloc(2 * NPIX);
     long pixels = 0, differ = 0, bad = 0, deep = 0;
-    int n, d, f;
+    int n, d, f, o;
 
     (void)state;
     assert_non_null(on);
@@ -199,15 +205,17 @@ static void inside_condition(void **state)
         pd_vert t[1][3];
 
         make_tri(t[0], 0.9 * uniform());
+        for (o = 0; o < 2; o++)
         for (d = 0; d < 2; d++) {
+            /* RGB888 has no dither: rounding either way */
+            int dd = o == 1 ? 0 : d;
             size_t i;
 
-            plane_draw_on(t, 1, FXL_PIXEL_RGB565, d, on, don);
-            plane_draw_off(t, 1, FXL_PIXEL_RGB565, d, off, doff);
+            plane_draw_on(t, 1, own[o], d, on, don);
+            plane_draw_off(t, 1, own[o], d, off, doff);
             for (i = 0; i < NPIX; i++) {
                 int x = (int)(i % PD_W), y = (int)(i / PD_W), j;
-                unsigned a = px565(on, i, FXL_PIXEL_RGB565),
-                         b = px565(off, i, FXL_PIXEL_RGB565);
+                unsigned a = px565(on, i, own[o]), b = px565(off, i, own[o]);
 
                 /* the same pixels covered */
                 assert_int_equal(don[i] == 0xffff, doff[i] == 0xffff);
@@ -217,23 +225,24 @@ static void inside_condition(void **state)
                 deep += abs((int)don[i] - (int)doff[i]) > 1;
                 differ += a != b;
                 for (j = 0; j < 3; j++) {
-                    int la = (int)(a >> shift[j]) & maxv[j],
-                        lb = (int)(b >> shift[j]) & maxv[j];
+                    int m = maxv[o][j];
+                    int la = (int)(a >> shift[o][j]) & m,
+                        lb = (int)(b >> shift[o][j]) & m;
                     double c = persp(t[0], x, y, j);
-                    if (la < level(c - BOUND, maxv[j], d, x, y) ||
-                        la > level(c + BOUND, maxv[j], d, x, y) ||
+                    if (la < level(c - BOUND, m, dd, x, y) ||
+                        la > level(c + BOUND, m, dd, x, y) ||
                         abs(la - lb) > 1) {
                         if (bad < 5)
-                            printf("triangle %d pixel %d,%d channel %d: "
-                                   "level %d (exact spans %d), "
+                            printf("format %d triangle %d pixel %d,%d "
+                                   "channel %d: level %d (exact spans %d), "
                                    "perspective-correct %.2f\n",
-                                   n, x, y, j, la, lb, c);
+                                   (int)own[o], n, x, y, j, la, lb, c);
                         bad++;
                     }
                 }
             }
             /* the swapped format: the same pixels, high byte first */
-            for (f = 1; f < 2; f++) {
+            for (f = 1; f < 2 && o == 0; f++) {
                 plane_draw_on(t, 1, fmts[f], d, sw, dsw);
                 for (i = 0; i < NPIX; i++)
                     assert_int_equal(px565(sw, i, fmts[f]),
@@ -258,10 +267,10 @@ static void inside_condition(void **state)
 
 static void outside_condition(void **state)
 {
-    static const fxl_pixel_format fmts[2] = {FXL_PIXEL_RGB565,
-                                             FXL_PIXEL_RGB565_SWAP};
+    static const fxl_pixel_format fmts[3] = {
+        FXL_PIXEL_RGB565, FXL_PIXEL_RGB565_SWAP, FXL_PIXEL_RGB888};
     static pd_vert t[NTRI][3];
-    uint8_t *on = malloc(2 * NPIX), *off = malloc(2 * NPIX);
+    uint8_t *on = malloc(3 * NPIX), *off = malloc(3 * NPIX);
     uint16_t *don = malloc(2 * NPIX), *doff = malloc(2 * NPIX);
     long pixels = 0;
     int n, d, f;
@@ -275,12 +284,13 @@ static void outside_condition(void **state)
     rng = 777u;
     for (n = 0; n < NTRI; n++)
         make_tri(t[n], 1.1 + 20 * uniform() * uniform());
-    for (f = 0; f < 2; f++)
+    for (f = 0; f < 3; f++)
         for (d = 0; d < 2; d++) {
             for (n = 0; n < NTRI; n++) {
                 plane_draw_on(&t[n], 1, fmts[f], d, on, don);
                 plane_draw_off(&t[n], 1, fmts[f], d, off, doff);
-                assert_memory_equal(on, off, 2 * NPIX);
+                assert_memory_equal(on, off,
+                                    FXL_PIXEL_BYTES(fmts[f]) * NPIX);
                 assert_memory_equal(don, doff, 2 * NPIX);
                 for (i = 0; i < NPIX; i++)
                     pixels += don[i] != 0xffff;
@@ -288,7 +298,7 @@ static void outside_condition(void **state)
             /* all in one frame: the depth tests between them alike */
             plane_draw_on(t, NTRI, fmts[f], d, on, don);
             plane_draw_off(t, NTRI, fmts[f], d, off, doff);
-            assert_memory_equal(on, off, 2 * NPIX);
+            assert_memory_equal(on, off, FXL_PIXEL_BYTES(fmts[f]) * NPIX);
             assert_memory_equal(don, doff, 2 * NPIX);
         }
     printf("outside the condition: %ld pixels the same\n", pixels);
