@@ -10,7 +10,10 @@
  * pixel (put), and may give Gouraud rows of its own (rows_gouraud,
  * chosen once per triangle, so that its inner loop packs inline: no call
  * per pixel; optional: 0 means the generic span with put). They must give
- * the generic span's pixels bit for bit. Adding a format: a value in
+ * the generic span's pixels bit for bit. A format may also give plane rows
+ * (rows_plane, FXL_RASTER_AFFINE): the colours of the triangle's plane
+ * within the bound fxl_raster_plane.c states, not the generic span's
+ * (RGB888, RGB565 and RGB565_SWAP; the last two share theirs). Adding a format: a value in
  * fxl_pixel_format, its bits in FXL_PIXEL_BITS and bytes in FXL_PIXEL_BYTES
  * (0 below a byte, and then its band size in FXL_RASTER_BAND_BYTES), a file
  * fxl_format_<name>.c and a row in the table (and its functions in
@@ -42,6 +45,10 @@ typedef struct {
     /* Gouraud (not separate specular) rows of a g16 triangle, or 0 (the
      * generic fxli_draw_span on each line). */
     fxli_rows_fn rows_gouraud;
+    /* Gouraud rows of a g16 triangle whose colours are its plane
+     * (t->plane: fxli_plane_setup, FXL_RASTER_AFFINE), or 0 (the format
+     * draws every triangle by rows_gouraud or the generic span). */
+    fxli_rows_fn rows_plane;
 } fxli_format;
 
 /* Whether a Gouraud span's depth accumulator zq (Q32, two's complement
@@ -65,6 +72,8 @@ void fxli_rgb888_put(const fxl_raster *r, size_t i, int x, int y,
 
 void fxli_rgb888_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
                               int py0, int py1);
+void fxli_rgb888_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,
+                            int py0, int py1);
 
 void fxli_rgb565_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
                       int x, int y, uint8_t px[4]);
@@ -73,6 +82,10 @@ void fxli_rgb565_put(const fxl_raster *r, size_t i, int x, int y,
                      fxl_fixed cr, fxl_fixed cg, fxl_fixed cb);
 void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
                               int py0, int py1);
+void fxli_rgb565_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,
+                            int py0, int py1);
+void fxli_rgb565_swap_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,
+                                 int py0, int py1);
 
 /* Every format's ordered dither (fxl_format.c): thresholds in Q16, row 0
  * rounding (1/2), rows 1..4 the 4x4 Bayer matrix B as (B + 0.5) / 16 for
