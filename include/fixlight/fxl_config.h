@@ -63,8 +63,7 @@
  * the perspective-correct colour by less than N/4 of an 8-bit step (the
  * condition and its bound: src/raster/fxl_raster_plane.c). Other triangles
  * keep the perspective-correct spans. Default 2 (half a step); larger N
- * lets more triangles (nearer or larger ones) take the plane, and the
- * frame cost of each N is in docs/bench.md. Formats
+ * lets more triangles (nearer or larger ones) take the plane. Formats
  * with a plane span: RGB888, RGB565 and RGB565_SWAP (GRAY4 and MONO1 draw
  * every triangle as with 0). 0: every Gouraud triangle perspective-correct,
  * the pixels of before this option. Outside 0..4: a `#error`. */
