@@ -120,6 +120,10 @@ fuzz: fuzz-build
 # to tests/fuzz/regressions/TARGET/long-NAME: build/test_fuzz_TARGET (make
 # test) replays it, and fails until the library or the harness is fixed;
 # commit it then (docs/fuzzing.md).
+# FUZZ_FORK=N: N fuzzing processes at once (libFuzzer's -fork=N; one a
+# core). The log's seconds= is the time the run really took (a campaign
+# stopped early, with kill, records what it did), and planned= the limit.
+FUZZ_FORK     ?= 1
 FUZZ_LONG_LOG := $(FUZZ_BUILD)/fuzz-long.log
 .PHONY: fuzz-long
 fuzz-long: fuzz-build
@@ -133,9 +137,11 @@ fuzz-long: fuzz-build
 	        case $$f in */README*|*'*') ;; *) cp "$$f" $$c/ ;; esac; \
 	    done; \
 	    ls $$a > $(FUZZ_BUILD)/long-before-$$t; \
-	    cmd="$(FUZZ_BUILD)/fuzz_$$t $(FUZZ_OPTS) -max_total_time=$(FUZZ_SECONDS) -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -artifact_prefix=$$a/ $$c"; \
+	    cmd="$(FUZZ_BUILD)/fuzz_$$t $(FUZZ_OPTS) -max_total_time=$(FUZZ_SECONDS) -fork=$(FUZZ_FORK) -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -artifact_prefix=$$a/ $$c"; \
 	    echo "=== fuzz_$$t: $$cmd"; \
+	    t0=$$(date +%s); \
 	    $$cmd > $(FUZZ_BUILD)/fuzz-long-$$t.log 2>&1 || true; \
+	    secs=$$(( $$(date +%s) - t0 )); \
 	    last=$$(grep -E '^#[0-9]+: cov: ' $(FUZZ_BUILD)/fuzz-long-$$t.log | tail -n 1); \
 	    execs=$$(echo "$$last" | sed -n 's/^#\([0-9]*\):.*/\1/p'); \
 	    cov=$$(echo "$$last" | sed -n 's/.* cov: \([0-9]*\).*/\1/p'); \
@@ -145,6 +151,6 @@ fuzz-long: fuzz-build
 	        n=$$((n + 1)); cp "$$a/$$f" tests/fuzz/regressions/$$t/long-$$f; \
 	        echo "fuzz_$$t: FINDING $$a/$$f -> tests/fuzz/regressions/$$t/long-$$f"; \
 	    done; \
-	    line="$$(date -u +%Y-%m-%dT%H:%MZ) $$rev fuzz_$$t seconds=$(FUZZ_SECONDS) executions=$${execs:-?} cov=$${cov:-?} ft=$${ft:-?} findings=$$n command: $$cmd"; \
+	    line="$$(date -u +%Y-%m-%dT%H:%MZ) $$rev fuzz_$$t seconds=$$secs planned=$(FUZZ_SECONDS) executions=$${execs:-?} cov=$${cov:-?} ft=$${ft:-?} findings=$$n command: $$cmd"; \
 	    echo "$$line" | tee -a $(FUZZ_LONG_LOG); \
 	done
