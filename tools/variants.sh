@@ -16,7 +16,9 @@
 # "all-max" (every option at its minimum / maximum). Each builds into build/variant-NAME/ with
 # CFLAGS="-Wundef -Werror -DFXL_X=v ..." (the library is always built with
 # -Wundef -Werror too) and runs:
-#   unit     build/.../test_fixed, test_state, test_fuzz_light, test_fuzz_parse
+#   unit     build/.../test_fixed, test_state, test_fuzz_light, test_fuzz_parse;
+#            also test_raster and test_plane where the variant sets an
+#            FXL_RASTER_ option or FXL_MUL64 (the renderer reads those)
 #   eval     tests/cli/test_eval.sh; with FXL_MAX_LIGHTS < 8 a check may fail
 #            only with host_sim's "light N is used, but the library was built
 #            with FXL_MAX_LIGHTS=..." message (counted as "skipped")
@@ -55,15 +57,21 @@ if [ "${1:-}" = "--one" ]; then
     [ -n "$light_n" ] || light_n=$(printf '#include "fixlight/fxl_config.h"\nFXL_MAX_LIGHTS\n' | $CC -E -P -Iinclude - | tail -n 1)
     flags="-Wundef -Werror $defs"
     t0=$(date +%s)
+    # the renderer's own tests where an option reaches it (the raster
+    # options, FXL_MUL64's products, the all-min/all-max variants)
+    rtests=""
+    case "$defs" in *FXL_RASTER_*|*FXL_MUL64*) rtests="test_raster test_plane" ;; esac
+    rtargets=""
+    for t in $rtests; do rtargets="$rtargets $out/$t"; done
     # host_sim and the tests only (`all` would add the OSMesa tools)
     if ! $MAKE -s BUILD="$out" CFLAGS="$flags" "$out/host_sim" "$out/test_fixed" "$out/test_state" \
-        "$out/test_fuzz_light" "$out/test_fuzz_parse" "$out/test_accuracy" >>"$log" 2>&1; then
+        "$out/test_fuzz_light" "$out/test_fuzz_parse" "$out/test_accuracy" $rtargets >>"$log" 2>&1; then
         echo "$name|$defs|BUILD FAILED|-|-|-|-|FAIL" >"$res"
         exit 0
     fi
     unit=ok
     crashed=no
-    for t in test_fixed test_state test_fuzz_light test_fuzz_parse; do
+    for t in test_fixed test_state test_fuzz_light test_fuzz_parse $rtests; do
         "$out/$t" >>"$log" 2>&1
         trc=$?
         if [ "$trc" -ne 0 ]; then unit="FAIL ($t)"; fi

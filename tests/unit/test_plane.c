@@ -36,6 +36,10 @@
 
 /* the condition's limit, D (wmax - wmin) <= K wmin */
 #define K_LIMIT (256.0 * FXL_RASTER_AFFINE - 32.0)
+/* the limit triangles are made against: with FXL_RASTER_AFFINE 0 (no
+ * triangle takes the plane, K_LIMIT < 0) that of N = 1, so that the
+ * triangles outside it still exist to be compared with the exact copy */
+#define K_GEN (FXL_RASTER_AFFINE > 0 ? K_LIMIT : 224.0)
 /* the stated bound, in units of 2^-16 (a little for the double's own) */
 #define BOUND (64.0 * FXL_RASTER_AFFINE - 1.0 + 0.01)
 
@@ -101,7 +105,7 @@ static void make_tri(pd_vert *t, double ratio)
             continue;
         /* wmax / wmin - 1 = ratio K / D: vertex 0 the nearest, one of the
          * others the farthest */
-        rel = ratio * K_LIMIT / d;
+        rel = ratio * K_GEN / d;
         t[0].w = (int32_t)(w0 * 65536);
         t[1].w = (int32_t)(w0 * (1 + rel) * 65536);
         t[2].w = (int32_t)(w0 * (1 + rel * uniform()) * 65536);
@@ -121,7 +125,7 @@ static void make_tri(pd_vert *t, double ratio)
                 wmin = t[k].w < wmin ? t[k].w : wmin;
                 wmax = t[k].w > wmax ? t[k].w : wmax;
             }
-            rel = d * (wmax - wmin) / (K_LIMIT * wmin);
+            rel = d * (wmax - wmin) / (K_GEN * wmin);
             if (ratio < 1 ? rel <= 0.9 : rel >= 1.1)
                 return;
         }
