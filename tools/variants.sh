@@ -39,6 +39,13 @@ export LC_ALL
 cd "$(dirname "$0")/.." || exit 2
 HDR=include/fixlight/fxl_config.h
 JOBS=${VARIANT_JOBS:-$(nproc 2>/dev/null || echo 2)}
+# Variants build at -O1, except default, all-min and all-max (-O2, where
+# -Wmaybe-uninitialized once broke all-min): the build is nearly all of a
+# variant's time, and -O1 takes about 40 % less of it than -O2 (one
+# variant, 27 s -> 16 s); the default configuration is also tested at -O2
+# by `make test` and at -O0, -O2 and -Os by `make determinism`.
+VARIANT_OPT=${VARIANT_OPT:--O1}
+export VARIANT_OPT
 CC=${CC:-cc}
 MAKE=${MAKE:-make}
 filter=""
@@ -64,7 +71,9 @@ if [ "${1:-}" = "--one" ]; then
     rtargets=""
     for t in $rtests; do rtargets="$rtargets $out/$t"; done
     # host_sim and the tests only (`all` would add the OSMesa tools)
-    if ! $MAKE -s BUILD="$out" CFLAGS="$flags" "$out/host_sim" "$out/test_fixed" "$out/test_state" \
+    opt=$VARIANT_OPT
+    case $name in default|all-min|all-max) opt=-O2 ;; esac
+    if ! $MAKE -s BUILD="$out" OPT="$opt" CFLAGS="$flags" "$out/host_sim" "$out/test_fixed" "$out/test_state" \
         "$out/test_fuzz_light" "$out/test_fuzz_parse" "$out/test_accuracy" $rtargets >>"$log" 2>&1; then
         echo "$name|$defs|BUILD FAILED|-|-|-|-|FAIL" >"$res"
         exit 0
