@@ -30,7 +30,10 @@
  * the top-left fill rule applies, so triangles that share an edge neither
  * overlap nor leave a gap. Interpolation is perspective-correct at the
  * start of each span and every FXL_RASTER_SEG pixels, and linear between
- * (one pair of divides per segment, none per pixel).
+ * (one pair of divides per segment, none per pixel); a Gouraud triangle
+ * whose perspective is provably negligible (FXL_RASTER_AFFINE, fxl_config.h:
+ * within half an 8-bit step by default) takes a screen-space colour plane
+ * instead (no divide a span).
  *
  * RAM (all caller-provided), for a frame W x H with bands of B lines:
  *   sizeof(fxl_raster)                         state (168 bytes on Cortex-M)
