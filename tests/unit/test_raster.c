@@ -308,7 +308,11 @@ static void test_clip_outcode(void **state)
             c[0] = vals[a];
             c[2] = vals[a];
             c[3] = vals[b];
-            c[1] = vals[b] * 8;
+            /* y on the guard planes (8 w), saturated to Q16.16 */
+            {
+                int64_t y8 = (int64_t)vals[b] * 8;
+                c[1] = y8 > INT32_MAX ? INT32_MAX : y8 < INT32_MIN ? INT32_MIN : (fxl_fixed)y8;
+            }
         }
         x = c[0]; y = c[1]; z = c[2]; w = c[3];
         if (z < -w) want |= FXL_CLIP_NEAR;
