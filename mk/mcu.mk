@@ -272,3 +272,13 @@ endif
 
 # The no-float proof runs with the tests too (a few seconds).
 TESTS += tests/system/test_nofloat.sh
+
+# One bench frame on one core, counted (tools/mcu/frame_count.sh): `make
+# frame-count CORE=cortex-m4 FRAME=frame240 TOP=16` prints the draw's
+# instructions, its estimated cycles and the TOP functions (TOP=0: none).
+CORE ?= cortex-m4
+FRAME ?= frame240
+TOP ?= 0
+frame-count: $(MCU_OUT)/$(CORE)/frame-$(FRAME).elf
+	@sh tools/mcu/frame_count.sh $(BUILD) $(CORE) $(FRAME) $(TOP)
+.PHONY: frame-count
