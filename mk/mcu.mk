@@ -279,6 +279,6 @@ TESTS += tests/system/test_nofloat.sh
 CORE ?= cortex-m4
 FRAME ?= frame240
 TOP ?= 0
-frame-count: $(MCU_OUT)/$(CORE)/frame-$(FRAME).elf
+frame-count: $(MCU_OUT)/$(CORE)/frame-$(FRAME).elf $(PLUGIN)
 	@sh tools/mcu/frame_count.sh $(BUILD) $(CORE) $(FRAME) $(TOP)
 .PHONY: frame-count
