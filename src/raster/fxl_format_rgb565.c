@@ -81,8 +81,6 @@ typedef struct {
     int32_t s1, s2;       /* edge values' per-pixel steps */
     int32_t za, dz1, dz2; /* depth of v[0], v[k] - v[0] */
     uint64_t dzq;         /* depth step, Q32 */
-    uint32_t dR, dG, dB;  /* plane: the colour steps times 31, 63, 31 */
-    uint32_t dz32;        /* plane: the depth step, Q16 (floor) */
 } g565;
 
 /* The start of a Gouraud span of a g16 triangle: the edge values at its
@@ -355,124 +353,118 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
 }
 
 #if FXL_RASTER_AFFINE
-/* The span lo..hi of a plane triangle (t->plane: fxl_raster_plane.c): the
- * colours of the triangle's screen-space plane, evaluated once at the
- * span's start (fxli_plane_start, from the weights the depth's start takes
- * too) and stepped by the triangle's per-pixel steps; no perspective
- * point, no divide. The channels are kept times 31, 63, 31 in units of
+/* The rows py0..py1 of a plane triangle (t->plane: fxl_raster_plane.c) in
+ * one loop: each line's span from fxli_pwalk (fxli_line_span's bounds,
+ * two edge DDAs a line), its pixels the colours of the triangle's
+ * screen-space plane, P(x, y) = P0 + x gx + y gy at the span's start (two
+ * multiply-adds a channel) and stepped by gx; no perspective point, no
+ * divide, no weight. The channels are kept times 31, 63, 31 in units of
  * 2^-FXLI_PLANE_F of Q16.16, modulo 2^32: the value at each pixel is
  * within 7 units (Q16.16) of the plane, which is inside the vertex colours
  * there, so adding the threshold (times 2^10) neither wraps nor leaves
- * 0..31 (0..63): the pixel of that colour clamped to [0, 1]. The depth:
- * span_fast's Q32 accumulator at the start cut to Q16 (32 bits: two
- * registers fewer in the loop), the step floor(dzq / 2^16): 2047 steps
- * and the cut lose below 2048 / 2^16 = 1/32 of a depth unit against
- * span_fast's accumulator, which fxli_depth_safe's triangles (every plane
- * triangle) have within 0.51 of the exact depth in [1, 65534]: the Q16
- * value stays in (0, 65535 2^16), no clamp, no wrap (a depth may be one
- * below span_fast's where its fraction is within 1/32 of a unit). swap: the pixel high
- * byte first (FXL_PIXEL_RGB565_SWAP), else native. */
-static FXLI_ALWAYS_INLINE void span_plane(const g565 *g, int py, int lo,
-                                          int hi, const int dither,
+ * 0..31 (0..63): the pixel of that colour clamped to [0, 1]. The depth
+ * likewise in Q16 (32 bits), within 0.57 of the exact depth in [1, 65534]
+ * (fxl_raster_plane.c): no clamp, no wrap; at most one from span_fast's.
+ * swap: the pixel high byte first (FXL_PIXEL_RGB565_SWAP), else native. */
+static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
+                                          const fxl_tri *t, int py0,
+                                          int py1, const int dither,
                                           const int swap)
 {
-    size_t row = (size_t)(py - g->y0) * g->width;
-    uint16_t *pix = g->pix + row, *q = g->dep + row + lo,
-             *qe = g->dep + row + hi;
-    uint8_t *pb = (uint8_t *)pix;
-    int32_t e1, e2, q1, q2;
-    /* the depth in Q16: the Q32 accumulator's floor (0 <= zq < 2^48) */
-    uint32_t zq = (uint32_t)(span_start_q(g, py, lo, &e1, &e2, &q1, &q2) >> 16),
-             dzq = g->dz32;
-    const uint32_t *thr = thr_row(dither, py);
-    uint32_t p[3], R, G, B;
-    int x = lo;
+    const fxl_raster *r = c->r;
+    size_t width = (size_t)r->cfg.width;
+    int32_t wm1 = (int32_t)width - 1;
+    /* the plane times 31, 63, 31 modulo 2^32 */
+    uint32_t dR = (uint32_t)t->pgx[0] * 31u, dG = (uint32_t)t->pgx[1] * 63u,
+             dB = (uint32_t)t->pgx[2] * 31u, dz = (uint32_t)t->pzx;
+    uint16_t *prow, *drow;
+    fxli_pwalk w;
+    int py;
 
-    fxli_plane_start(g->t, q1, q2, p);
-    R = p[0] * 31u;
-    G = p[1] * 63u;
-    B = p[2] * 31u;
-    for (; q <= qe; q++, x++) {
-        uint32_t z = zq >> 16;
-        if (z < *q) {
-            uint32_t th = (dither ? thr[x & 3] : 32768u) << FXLI_PLANE_F;
-            uint32_t v = (((R + th) >> (16 + FXLI_PLANE_F)) << 11) |
-                         (((G + th) >> (16 + FXLI_PLANE_F)) << 5) |
-                         ((B + th) >> (16 + FXLI_PLANE_F));
-            *q = (uint16_t)z;
-            if (swap) {
-                pb[2 * x] = (uint8_t)(v >> 8);
-                pb[2 * x + 1] = (uint8_t)v;
-            } else {
-                pix[x] = (uint16_t)v;
-            }
-        }
-        zq += dzq;
-        R += g->dR;
-        G += g->dG;
-        B += g->dB;
-    }
-}
+    fxli_pwalk_init(&w, t, &py0, &py1);
+    if (py0 > py1)
+        return;
+    prow = (uint16_t *)r->pixels + (size_t)(py0 - c->y0) * width;
+    drow = r->depth + (size_t)(py0 - c->y0) * width;
+    for (py = py0; py <= py1; py++, prow += width, drow += width) {
+        int32_t lo, hi;
+        uint32_t ux, uy = (uint32_t)py, zq, R, G, B;
+        uint16_t *q, *qe;
+        const uint32_t *thr;
+        int x;
 
-FXLI_NOINLINE static void span_plane_dither(const g565 *g, int py, int lo,
-                                            int hi)
-{
-    span_plane(g, py, lo, hi, 1, 0);
-}
-
-FXLI_NOINLINE static void span_plane_round(const g565 *g, int py, int lo,
-                                           int hi)
-{
-    span_plane(g, py, lo, hi, 0, 0);
-}
-
-/* The swapped format's: one function, the dither a variable. */
-FXLI_NOINLINE static void span_plane_swap(const g565 *g, int py, int lo,
-                                          int hi)
-{
-    if (g->dither)
-        span_plane(g, py, lo, hi, 1, 1);
-    else
-        span_plane(g, py, lo, hi, 0, 1);
-}
-
-static void rows_plane(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
-                       int py1, int swap)
-{
-    fxli_walk w;
-    g565 g;
-    int py, lo, hi;
-
-    g565_init(&g, c, t);
-    /* the steps times 31, 63, 31 modulo 2^32 (|pgx| < 2^29) */
-    g.dR = (uint32_t)t->pgx[0] * 31u;
-    g.dG = (uint32_t)t->pgx[1] * 63u;
-    g.dB = (uint32_t)t->pgx[2] * 31u;
-    /* floor(dzq / 2^16) modulo 2^32 (dzq two's complement, |dzq| < 2^49) */
-    g.dz32 = (uint32_t)(g.dzq >> 16);
-    fxli_walk_init(&w, t, py0, c->r->cfg.width);
-    for (py = py0; py <= py1; py++) {
-        if (!fxli_walk_line(&w, &lo, &hi))
+        if (py == w.ps)
+            fxli_pwalk_switch(&w, py);
+        lo = w.l.b > 0 ? w.l.b : 0;
+        hi = w.r.b < wm1 ? w.r.b : wm1;
+        fxli_pedge_step(&w.l);
+        fxli_pedge_step(&w.r);
+        if (lo > hi)
             continue;
-        /* direct calls: `make stack` follows them */
-        if (swap)
-            span_plane_swap(&g, py, lo, hi);
-        else if (g.dither)
-            span_plane_dither(&g, py, lo, hi);
-        else
-            span_plane_round(&g, py, lo, hi);
+        ux = (uint32_t)lo;
+        /* modulo 2^32: the values at the pixel are in range */
+        zq = t->pz0 + ux * dz + uy * (uint32_t)t->pzy;
+        R = t->pb[0] * 31u + ux * dR + uy * ((uint32_t)t->pgy[0] * 31u);
+        G = t->pb[1] * 63u + ux * dG + uy * ((uint32_t)t->pgy[1] * 63u);
+        B = t->pb[2] * 31u + ux * dB + uy * ((uint32_t)t->pgy[2] * 31u);
+        thr = thr_row(dither, py);
+        q = drow + lo;
+        qe = drow + hi;
+        for (x = lo; q <= qe; q++, x++) {
+            uint32_t z = zq >> 16;
+            if (z < *q) {
+                uint32_t th = (dither ? thr[x & 3] : 32768u) << FXLI_PLANE_F;
+                uint32_t v = (((R + th) >> (16 + FXLI_PLANE_F)) << 11) |
+                             (((G + th) >> (16 + FXLI_PLANE_F)) << 5) |
+                             ((B + th) >> (16 + FXLI_PLANE_F));
+                *q = (uint16_t)z;
+                if (swap) {
+                    uint8_t *pb = (uint8_t *)prow;
+                    pb[2 * x] = (uint8_t)(v >> 8);
+                    pb[2 * x + 1] = (uint8_t)v;
+                } else {
+                    prow[x] = (uint16_t)v;
+                }
+            }
+            zq += dz;
+            R += dR;
+            G += dG;
+            B += dB;
+        }
     }
+}
+
+FXLI_NOINLINE static void rows_plane_dither(const fxl_tri_ctx *c,
+                                            const fxl_tri *t, int py0,
+                                            int py1)
+{
+    rows_plane(c, t, py0, py1, 1, 0);
+}
+
+FXLI_NOINLINE static void rows_plane_round(const fxl_tri_ctx *c,
+                                           const fxl_tri *t, int py0,
+                                           int py1)
+{
+    rows_plane(c, t, py0, py1, 0, 0);
 }
 
 void fxli_rgb565_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
                             int py1)
 {
-    rows_plane(c, t, py0, py1, 0);
+    /* direct calls: `make stack` follows them */
+    if (c->r->cfg.dither)
+        rows_plane_dither(c, t, py0, py1);
+    else
+        rows_plane_round(c, t, py0, py1);
 }
 
+/* The swapped format's: one loop, the dither a variable. */
 void fxli_rgb565_swap_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,
                                  int py0, int py1)
 {
-    rows_plane(c, t, py0, py1, 1);
+    if (c->r->cfg.dither)
+        rows_plane(c, t, py0, py1, 1, 1);
+    else
+        rows_plane(c, t, py0, py1, 0, 1);
 }
 #endif

@@ -175,90 +175,74 @@ void fxli_rgb888_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
 }
 
 #if FXL_RASTER_AFFINE
-/* What a plane triangle's spans share (fxli_rgb888_rows_plane). */
-typedef struct {
-    const fxl_tri *t;
-    uint8_t *pix;
-    uint16_t *dep;
-    size_t width;
-    int y0;
-    int32_t za, dz1, dz2; /* depth of v[0], v[k] - v[0] */
-    uint32_t dz32;        /* the depth step, Q16 (floor) */
-} g888;
-
 /* 2^23 - 255 2^25 modulo 2^32: the rounding half of the pixel and the
  * bias 2^27 (>> 2, times 255) taken back */
 #define PLANE888_ADD (0x800000u - 255u * 0x2000000u)
 
-/* The span lo..hi of a plane triangle (fxl_raster_plane.c; as
- * fxl_format_rgb565.c's span_plane): each channel's plane value P (units of
- * 2^-10 of Q16.16, modulo 2^32) is kept biased by 2^27, so that the true
- * value (-7 2^10 < P < 65542 2^10) plus the bias is in (0, 2^28): (P +
- * 2^27) >> 2 is floor(P / 4) + 2^25 exactly, and times 255 (modulo 2^32)
- * plus PLANE888_ADD is 255 floor(P / 4) + 2^23, in [0, 2^32) (-7 x 255 x
- * 2^8 + 2^23 > 0, 65542 x 255 x 2^8 + 2^23 < 2^32): its top 8 bits are
- * fxl_channel8 of P / 2^10 cut to 2^-8 of a unit and clamped to [0, 1]. The
- * depth as span_plane's: Q16 in 32 bits. */
-static void span888_plane(const g888 *g, int py, int lo, int hi)
-{
-    const fxl_tri *t = g->t;
-    size_t row = (size_t)(py - g->y0) * g->width;
-    uint8_t *p = g->pix + 3 * (row + (size_t)lo);
-    uint16_t *q = g->dep + row + lo, *qe = g->dep + row + hi;
-    int32_t e1, e2, q1, q2;
-    uint32_t z, P[3], R, G, B;
-    uint32_t dR = (uint32_t)t->pgx[0], dG = (uint32_t)t->pgx[1],
-             dB = (uint32_t)t->pgx[2], dz = g->dz32;
-
-    fxli_edges_g32(t, lo, py, &e1, &e2);
-    q1 = fxli_weight_g32(t, e1);
-    q2 = fxli_weight_g32(t, e2);
-    /* the Q32 accumulator of span888 (0 <= zq < 2^48) cut to Q16 */
-    z = (uint32_t)(((uint64_t)((int64_t)g->za * FXL_Q30 +
-                               fxli_mul_us64(q1, g->dz1) +
-                               fxli_mul_us64(q2, g->dz2))
-                    << 2) >>
-                   16);
-    fxli_plane_start(t, q1, q2, P);
-    R = P[0] + 0x8000000u;
-    G = P[1] + 0x8000000u;
-    B = P[2] + 0x8000000u;
-    for (; q <= qe; q++, p += 3) {
-        uint32_t zz = z >> 16;
-        if (zz < *q) {
-            *q = (uint16_t)zz;
-            p[0] = (uint8_t)(((R >> 2) * 255u + PLANE888_ADD) >> 24);
-            p[1] = (uint8_t)(((G >> 2) * 255u + PLANE888_ADD) >> 24);
-            p[2] = (uint8_t)(((B >> 2) * 255u + PLANE888_ADD) >> 24);
-        }
-        z += dz;
-        R += dR;
-        G += dG;
-        B += dB;
-    }
-}
-
+/* The rows py0..py1 of a plane triangle (fxl_raster_plane.c; as
+ * fxl_format_rgb565.c's rows_plane: the walk fxli_pwalk, the plane's
+ * values at each span's start): each channel's plane value P (units of
+ * 2^-10 of Q16.16, modulo 2^32, p0 + x gx + y gy) is kept biased by 2^27,
+ * so that the true value (-7 2^10 < P < 65542 2^10) plus the bias is in
+ * (0, 2^28): (P + 2^27) >> 2 is floor(P / 4) + 2^25 exactly, and times 255
+ * (modulo 2^32) plus PLANE888_ADD is 255 floor(P / 4) + 2^23, in [0, 2^32)
+ * (-7 x 255 x 2^8 + 2^23 > 0, 65542 x 255 x 2^8 + 2^23 < 2^32): its top 8
+ * bits are fxl_channel8 of P / 2^10 cut to 2^-8 of a unit and clamped to
+ * [0, 1]. The depth as rows_plane's: Q16 in 32 bits. */
 void fxli_rgb888_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
                             int py1)
 {
     const fxl_raster *r = c->r;
-    fxli_walk w;
-    g888 g;
-    int py, lo, hi;
+    size_t width = (size_t)r->cfg.width;
+    int32_t wm1 = (int32_t)width - 1;
+    uint32_t dR = (uint32_t)t->pgx[0], dG = (uint32_t)t->pgx[1],
+             dB = (uint32_t)t->pgx[2], dz = (uint32_t)t->pzx;
+    uint8_t *prow;
+    uint16_t *drow;
+    fxli_pwalk w;
+    int py;
 
-    g.t = t;
-    g.pix = (uint8_t *)r->pixels;
-    g.dep = r->depth;
-    g.width = (size_t)r->cfg.width;
-    g.y0 = c->y0;
-    g.za = t->v[0]->z;
-    g.dz1 = t->v[1]->z - g.za;
-    g.dz2 = t->v[2]->z - g.za;
-    /* floor(dzq 4 / 2^16) modulo 2^32 (two's complement, |dzq| < 2^47) */
-    g.dz32 = (uint32_t)(((uint64_t)t->dzq << 2) >> 16);
-    fxli_walk_init(&w, t, py0, r->cfg.width);
-    for (py = py0; py <= py1; py++)
-        if (fxli_walk_line(&w, &lo, &hi))
-            span888_plane(&g, py, lo, hi);
+    fxli_pwalk_init(&w, t, &py0, &py1);
+    if (py0 > py1)
+        return;
+    prow = (uint8_t *)r->pixels + 3 * (size_t)(py0 - c->y0) * width;
+    drow = r->depth + (size_t)(py0 - c->y0) * width;
+    for (py = py0; py <= py1; py++, prow += 3 * width, drow += width) {
+        int32_t lo, hi;
+        uint32_t ux, uy = (uint32_t)py, z, R, G, B;
+        uint16_t *q, *qe;
+        uint8_t *p;
+
+        if (py == w.ps)
+            fxli_pwalk_switch(&w, py);
+        lo = w.l.b > 0 ? w.l.b : 0;
+        hi = w.r.b < wm1 ? w.r.b : wm1;
+        fxli_pedge_step(&w.l);
+        fxli_pedge_step(&w.r);
+        if (lo > hi)
+            continue;
+        ux = (uint32_t)lo;
+        /* modulo 2^32: the values at the pixel are in range */
+        z = t->pz0 + ux * dz + uy * (uint32_t)t->pzy;
+        R = t->pb[0] + 0x8000000u + ux * dR + uy * (uint32_t)t->pgy[0];
+        G = t->pb[1] + 0x8000000u + ux * dG + uy * (uint32_t)t->pgy[1];
+        B = t->pb[2] + 0x8000000u + ux * dB + uy * (uint32_t)t->pgy[2];
+        p = prow + 3 * (size_t)lo;
+        q = drow + lo;
+        qe = drow + hi;
+        for (; q <= qe; q++, p += 3) {
+            uint32_t zz = z >> 16;
+            if (zz < *q) {
+                *q = (uint16_t)zz;
+                p[0] = (uint8_t)(((R >> 2) * 255u + PLANE888_ADD) >> 24);
+                p[1] = (uint8_t)(((G >> 2) * 255u + PLANE888_ADD) >> 24);
+                p[2] = (uint8_t)(((B >> 2) * 255u + PLANE888_ADD) >> 24);
+            }
+            z += dz;
+            R += dR;
+            G += dG;
+            B += dB;
+        }
+    }
 }
 #endif

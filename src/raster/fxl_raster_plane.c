@@ -30,32 +30,47 @@
  * linearly between points FXL_RASTER_SEG apart and take Q15 weights; the
  * two paths differ by that error besides.)
  *
- * The plane as computed, in units of 2^-F (F = FXLI_PLANE_F = 10) of a
- * Q16.16 unit:
- *   - a span's start (fxli_plane_start): the screen weights there, q =
- *     e 2^30 / A floor or one less (fxli_weight_g32), cut to Q15 (m = q >>
- *     15, at most 1 + 2^-14 below m's exact value), times the vertex
- *     differences |d| < 2^16: below 2.0001 units of error each, 4.01 for
- *     both, plus the floor of / 2^5 (2^-10);
- *   - the step a pixel pgx = round((db1 d1 + db2 d2) / 2^20): the weight
- *     steps db (Q2.30, |db| < 2^32: fxli_depth_safe) are truncated by less
- *     than 1 (2^-30) each, so the product's error is below 2^17 (2^-30 Q16
- *     units), 2^-3 after the shift, plus 1 of the shift's (floor, without
- *     FXL_ROUND): below 1.125 units of 2^-10. A span is at most 2048 pixels
- *     (a g32 triangle's box is below 2^15 sixteenths a side), so 2047
- *     steps drift by less than 2.25 units;
- *   - 4.01 + 0.001 + 2.25 < 7 Q16.16 units in all.
+ * The plane as computed (fxli_plane_setup, once a triangle), in units of
+ * 2^-F (F = FXLI_PLANE_F = 10) of a Q16.16 unit: P(x, y) = p0 + x gx + y
+ * gy modulo 2^32 at the centre of pixel (x, y), so that a span's start is
+ * one multiply-add a channel and each pixel after it one add:
+ *   - the steps a pixel gx = round((db1 d1 + db2 d2) / 2^20) and a line gy
+ *     the same of the weights' steps a line (dby = 16 dx 2^30 / A
+ *     truncated, exact: the area's reciprocal and its remainder, no
+ *     divide; below 2^32, else no plane): the weight steps are truncated
+ *     by less than 1 (2^-30) each, times the vertex differences |d| <
+ *     2^16, so below 2^17 (2^-30 Q16 units), 2^-3 after the shift, plus
+ *     the shift's 1/2 (1 with FXL_ROUND 0, a floor): below 1.125 units;
+ *   - p0 = c0 2^10 - round((ox gx + oy gy) / 16), (ox, oy) vertex 0's
+ *     place from pixel (0, 0)'s centre (1/16 pixel), so that P(x, y) =
+ *     c0 2^10 + ((X - x0) gx + (Y - y0) gy) / 16 (X, Y the pixel centre,
+ *     x0, y0 vertex 0) within 1/2 unit: the steps' errors count only by
+ *     the distance from vertex 0, below 2^15 sixteenths (2048 pixels) each
+ *     way for a pixel inside (the g32 box), so below 2 x 2048 x 1.125 +
+ *     1/2 units = 4.51 Q16.16 units in all, inside the 7 units below;
+ *   - gx, gy are below (2^32 2^16 2) / 2^20 = 2^29.
+ * The depth the same in Q16 (fxl_format_rgb565.c's and rgb888.c's spans):
+ * zx = round(dzq / 2^14) (dzq: the Q30 step of fxl_raster_setup.c, its
+ * weight steps truncated, below |dz1| + |dz2| < 2^17 of 2^30 off: 8.5 Q16
+ * units, 9 with the floor), zy likewise from dby, z0 as p0: below 2 x 2048
+ * x 9 / 2^16 + 2^-17 < 0.57 of a depth unit from the exact depth at a
+ * pixel inside, which fxli_depth_safe's triangles (every plane triangle)
+ * have in [1, 65534]: the Q16 value stays in (0, 65535 2^16), no clamp,
+ * no wrap. The exact spans' depth (fxl_format_rgb565.c's span_fast) is
+ * within 0.26 of it (its start within 2^-12, 2047 steps of 2^-13), so
+ * the two differ by at most one unit. zx and zy must be below 2^31 (else
+ * no plane: steps of 32768 depth units a pixel).
  * Ranges: the plane at a pixel centre inside the triangle (the spans'
  * pixels) is a convex combination of the vertex colours, in [0, 65535], so
- * the stepped value c is in (-7, 65542) units: c 2^10 times 31 or 63 plus
+ * the computed value c is in (-7, 65542) units: c 2^10 times 31 or 63 plus
  * a dither threshold (2048 .. 63488, or 32768) times 2^10 stays in [0,
  * 2^32) (63 x 65542 + 63488 < 2^22), and its top bits are floor((31 c +
  * th) / 2^16) in 0..31 (0..63): the pixel of c clamped to [0, 1]
- * (fxl_format_rgb565.c steps the channels so, modulo 2^32: the sums wrap
+ * (fxl_format_rgb565.c takes the channels so, modulo 2^32: the sums wrap
  * back where a step is negative; fxl_format_rgb888.c keeps them biased by
- * 2^27 and takes 255 floor(c 2^8) + 2^23 below 2^32 the same way). |pgx| <= (2^32 2^16 2) / 2^20 = 2^29.
- * Integer only: the divides that remain are the set-up's weight steps
- * (fxl_raster_setup.c), none a span.
+ * 2^27 and takes 255 floor(c 2^8) + 2^23 below 2^32 the same way).
+ * Integer only: the divides that remain are the set-up's (the area's
+ * reciprocal, fxl_raster_setup.c), none a span.
  */
 #include "fxl_format.h"
 
@@ -74,12 +89,56 @@ static uint32_t channel_range(const fxl_tri *t, int k)
     return (uint32_t)(mx - mn); /* colours in 0..65535 (g16) */
 }
 
+/* The weight's step a line of edge e, 16 dx 2^30 / A truncated, as
+ * fxl_raster_setup.c's weight_step takes the step a pixel (16 |dx| < 2^19:
+ * the area's reciprocal inva gives the quotient at most 3 below, the
+ * remainder corrects it, no divide); 0 with *ok cleared when it is 2^32 or
+ * more (16 |dx| >= 4 A). */
+static int64_t line_step(const fxl_tri *t, const fxl_edge *e, int *ok)
+{
+    int32_t n = 16 * (int32_t)e->dx;
+    uint32_t m = (uint32_t)(n < 0 ? -n : n), A = (uint32_t)t->area, q;
+    uint64_t r;
+
+    if ((m >> 2) >= A) {
+        *ok = 0;
+        return 0;
+    }
+    q = (uint32_t)(fxli_umul_wide(m, t->inva) >> (31 - t->es));
+    r = ((uint64_t)m << 30) - fxli_umul_wide(q, A);
+    while (r >= A) {
+        r -= A;
+        q++;
+    }
+    return n < 0 ? -(int64_t)q : (int64_t)q;
+}
+
+/* v0 - round((ox g + oy h) / 16) modulo 2^32 (half up), 32-bit only: with
+ * ox = 16 x0 + fx and g = 16 a + b (fx, b in 0..15: arithmetic shifts),
+ * ox g / 16 = x0 g + fx a + fx b / 16, the first two exact modulo 2^32,
+ * the fractions' sum below 2 x 15 x 15 + 8 before the rounding shift. */
+static uint32_t plane_base(uint32_t v0, int32_t ox, int32_t oy, int32_t g,
+                           int32_t h)
+{
+    uint32_t x0 = (uint32_t)(ox >> 4), fx = (uint32_t)ox & 15u,
+             y0 = (uint32_t)(oy >> 4), fy = (uint32_t)oy & 15u;
+    uint32_t ga = (uint32_t)(g >> 4), gb = (uint32_t)g & 15u,
+             ha = (uint32_t)(h >> 4), hb = (uint32_t)h & 15u;
+
+    return v0 - (x0 * (uint32_t)g + y0 * (uint32_t)h + fx * ga + fy * ha +
+                 ((fx * gb + fy * hb + 8u) >> 4));
+}
+
 void fxli_plane_setup(fxl_tri *t)
 {
-    fxl_fixed w0 = t->v[0]->w, w1 = t->v[1]->w, w2 = t->v[2]->w;
+    const fxl_svert *v0 = t->v[0];
+    fxl_fixed w0 = v0->w, w1 = t->v[1]->w, w2 = t->v[2]->w;
     fxl_fixed wmin = w0 < w1 ? w0 : w1, wmax = w0 > w1 ? w0 : w1;
     uint32_t d = channel_range(t, 0), dk;
-    int k;
+    int32_t ox = v0->x - 8, oy = v0->y - 8;
+    int32_t dz1 = t->v[1]->z - v0->z, dz2 = t->v[2]->z - v0->z;
+    int64_t dby[2], zx, zy;
+    int k, ok = 1;
 
     t->plane = 0;
     wmin = wmin < w2 ? wmin : w2;
@@ -94,14 +153,31 @@ void fxli_plane_setup(fxl_tri *t)
     if (fxli_umul_wide(d, (uint32_t)(wmax - wmin)) >
         (uint64_t)PLANE_K * (uint32_t)wmin)
         return;
+    dby[0] = line_step(t, &t->e[1], &ok);
+    dby[1] = line_step(t, &t->e[2], &ok);
+    if (!ok)
+        return;
+    /* the depth's steps, Q16: |dzq| < 2^49, |dby dz| < 2^48 */
+    zx = fxli_rshift_round64(t->dzq, 14);
+    zy = fxli_rshift_round64(dby[0] * dz1 + dby[1] * dz2, 14);
+    if (zx >= ((int64_t)1 << 31) || zx < -((int64_t)1 << 31) ||
+        zy >= ((int64_t)1 << 31) || zy < -((int64_t)1 << 31))
+        return;
+    t->pzx = (int32_t)zx;
+    t->pzy = (int32_t)zy;
+    /* z0 < 2^16: z0 2^16 fits 32 bits */
+    t->pz0 = plane_base((uint32_t)v0->z << 16, ox, oy, t->pzx, t->pzy);
     for (k = 0; k < 3; k++) {
-        /* |db| < 2^32, |d| < 2^16: each product below 2^48 (on armv6-m
-         * a 64-bit multiply call: measured cheaper than composing it from
-         * 16-bit products with its signs, 6 a triangle) */
+        /* |db|, |dby| < 2^32, |d| < 2^16: each product below 2^48 (on
+         * armv6-m a 64-bit multiply call: measured cheaper than composing
+         * it from 16-bit products with its signs) */
         int64_t s = t->db[0] * t->gd1[k] + t->db[1] * t->gd2[k];
+        int64_t u = dby[0] * t->gd1[k] + dby[1] * t->gd2[k];
         t->pgx[k] = (int32_t)fxli_rshift_round64(s, 30 - FXLI_PLANE_F);
-        /* gc0 2^10 - 2^26, modulo 2^32 (gc0 < 2^16) */
-        t->pb[k] = ((uint32_t)t->gc0[k] << FXLI_PLANE_F) - 0x4000000u;
+        t->pgy[k] = (int32_t)fxli_rshift_round64(u, 30 - FXLI_PLANE_F);
+        /* gc0 < 2^16: gc0 2^10 fits */
+        t->pb[k] = plane_base((uint32_t)t->gc0[k] << FXLI_PLANE_F, ox, oy,
+                              t->pgx[k], t->pgy[k]);
     }
     t->plane = 1;
 }

@@ -52,48 +52,27 @@ struct fxl_tri {
     int es;
     int g16;              /* Gouraud with small varyings (fxli_vary_g) */
     int32_t gc0[3], gd1[3], gd2[3]; /* g16: colour of v[0], v[k] - v[0] */
-    /* plane (FXL_RASTER_AFFINE, fxli_plane_setup): colours from the
-     * triangle's screen-space plane, in units of 2^-FXLI_PLANE_F of a
-     * Q16.16 step: pb[k] = gc0[k] 2^F - 2^26 (mod 2^32, the start's
-     * offset: fxli_plane_start), pgx[k] the step a pixel to the right
-     * (|pgx| < 2^29) */
+    /* plane (FXL_RASTER_AFFINE, fxli_plane_setup): the colours and the
+     * depth as integer linear functions of the pixel, P(x, y) = p0 + x gx
+     * + y gy modulo 2^32 at the centre of screen pixel (x, y): colours in
+     * units of 2^-FXLI_PLANE_F of a Q16.16 unit (|pgx|, |pgy| < 2^29),
+     * the depth in Q16 (|pzx|, |pzy| < 2^31). Within the bounds
+     * fxl_raster_plane.c states at the pixel centres inside the triangle
+     * (there the value itself is in range: modulo 2^32 loses nothing). */
     int plane;
-    uint32_t pb[3];
-    int32_t pgx[3];
+    uint32_t pb[3], pz0;
+    int32_t pgx[3], pgy[3], pzx, pzy;
 };
 
 /* Fraction bits of the plane's colours below a Q16.16 unit: colours in
  * [0, 2^16] are below 2^26, times 63 (RGB565 green) below 2^32. */
 #define FXLI_PLANE_F 10
 
-/* Sets t->plane (and pb, pgx) when g16 triangle t may take the plane: its
- * perspective deviation is within the bound fxl_raster_plane.c states and
- * its depth needs no clamp (fxli_depth_safe). */
+/* Sets t->plane (and pb, pgx, pgy, pz0, pzx, pzy) when g16 triangle t may
+ * take the plane: its perspective deviation is within the bound
+ * fxl_raster_plane.c states, its depth needs no clamp (fxli_depth_safe)
+ * and its steps a line are below 2^32 (Q2.30 weights). */
 void fxli_plane_setup(fxl_tri *t);
-
-/* The plane's colours (units of 2^-FXLI_PLANE_F of Q16.16, mod 2^32) at
- * the pixel whose screen weights of v[1], v[2] are q1, q2 (Q2.30, from
- * fxli_weight_g32 of a pixel inside: q1, q2 >= 0, q1 + q2 <= 2^30): Q15
- * weights m = q >> 15, so m1 + m2 <= 2^15 and |m1 d1 + m2 d2| <= 2^15
- * (2^16 - 1) fits int32; the floor of the sum / 2^5 is taken unsigned
- * (offset 2^31 in, 2^26 out: pb holds the -2^26). Within 4.01 Q16.16
- * units of the plane's value there (fxl_raster_plane.c). */
-static inline void fxli_plane_start(const fxl_tri *t, int32_t q1, int32_t q2,
-                                    uint32_t *p)
-{
-    int32_t m1 = q1 >> 15, m2 = q2 >> 15;
-
-    /* three channels written out: a loop kept its values in memory */
-    p[0] = t->pb[0] +
-           (((uint32_t)(m1 * t->gd1[0] + m2 * t->gd2[0]) + 0x80000000u) >>
-            (15 - FXLI_PLANE_F));
-    p[1] = t->pb[1] +
-           (((uint32_t)(m1 * t->gd1[1] + m2 * t->gd2[1]) + 0x80000000u) >>
-            (15 - FXLI_PLANE_F));
-    p[2] = t->pb[2] +
-           (((uint32_t)(m1 * t->gd1[2] + m2 * t->gd2[2]) + 0x80000000u) >>
-            (15 - FXLI_PLANE_F));
-}
 
 /* a / b (truncated like C's), b > 0, exactly; 32-bit divides when b and
  * the quotient fit 32 bits, else the 64-bit divide (fxl_raster_span.c). */
@@ -480,6 +459,145 @@ static inline int fxli_walk_line(fxli_walk *w, int *lo, int *hi)
     *lo = (int)l;
     *hi = (int)h;
     return l <= h;
+}
+
+/* The plane triangles' walk (fxl_format_rgb565.c, fxl_format_rgb888.c):
+ * the bounds of fxli_line_span bit for bit, from two edges a line. A
+ * sloped edge's bound is a DDA on the pixel itself: with N = dx (Y - ay) -
+ * bias, D = |dy| and ax - 8 = 16 k + f (f in 0..15), a right edge's (dy >
+ * 0) hi = floor((ax + floor(N / D) - 8) / 16) = k + floor((N + f D) / (16
+ * D)) and a left edge's (dy < 0) lo = ceil((ax - floor(N / D) - 8) / 16)
+ * = k - floor((N - f D) / (16 D)) (nested floors: floor(floor(m / D) / 16)
+ * = floor(m / (16 D))); N grows by 16 dx a line, so the quotient steps by
+ * floor(16 dx / (16 D)) and carries one when its remainder reaches 16 D.
+ * |N + f D| < 2^31 (|N| < 2^30 + 2^21 over a g32 box's lines, f D <
+ * 2^19). A horizontal edge only cuts lines off: a top one (dx > 0) those
+ * above it, Y < ay, a bottom one (dx < 0) those on or below it, Y >= ay.
+ * Of the three sloped or two with a horizontal one, each line takes one
+ * left and one right edge: where one side has two, the upper one above the
+ * middle vertex's line y_m and the lower one from there: on a line Y <
+ * y_m the pixel centres inside the left edge and the upper right one (the
+ * triangle's cross-section there, closed) have the lower right edge's E >
+ * 0, so E >= 1 >= its bias (E is 0 on it only at the middle vertex), and
+ * likewise below; on Y = y_m either edge gives the same bound (the two
+ * meet there with the same bias: both left or both right). */
+typedef struct {
+    int32_t b;     /* this line's bound: lo (a left edge) or hi (right) */
+    int32_t r, e;  /* the quotient's remainder, in [0, e); e = 16 D */
+    int32_t s, sr; /* the bound's step a line; the remainder's, in [0, e) */
+    int32_t c;     /* the carry's step: 1 (right), -1 (left) */
+} fxli_pedge;
+
+typedef struct {
+    fxli_pedge l, r;      /* this line's left and right edges */
+    const fxl_edge *next; /* the lower edge of the side with two, or 0 */
+    int ps;               /* the first line it takes (> the first line) */
+} fxli_pwalk;
+
+/* Edge e's DDA (dy != 0) from line py. */
+static inline void fxli_pedge_init(fxli_pedge *p, const fxl_edge *e, int py)
+{
+    int32_t dx = (int32_t)e->dx, dy = (int32_t)e->dy;
+    int32_t D = dy < 0 ? -dy : dy, E = 16 * D, a8 = (int32_t)e->ax - 8;
+    int32_t k = a8 >> 4, f = a8 - 16 * k; /* f in 0..15 */
+    int32_t N = dx * (16 * (int32_t)py + 8 - (int32_t)e->ay) -
+                (int32_t)e->bias;
+    int32_t sq = fxli_floor_div32(16 * dx, E, &p->sr);
+
+    p->e = E;
+    if (dy > 0) {
+        p->b = k + fxli_floor_div32(N + f * D, E, &p->r);
+        p->s = sq;
+        p->c = 1;
+    } else {
+        p->b = k - fxli_floor_div32(N - f * D, E, &p->r);
+        p->s = -sq;
+        p->c = -1;
+    }
+}
+
+/* The edge's bound on the next line. */
+static FXLI_ALWAYS_INLINE void fxli_pedge_step(fxli_pedge *p)
+{
+    p->b += p->s;
+    p->r += p->sr;
+    if (p->r >= p->e) {
+        p->r -= p->e;
+        p->b += p->c;
+    }
+}
+
+/* The walk of g32 triangle t from line *py0 on; narrows *py0..*py1 by
+ * its horizontal edges (none left: *py0 > *py1). */
+static inline void fxli_pwalk_init(fxli_pwalk *w, const fxl_tri *t,
+                                   int *py0, int *py1)
+{
+    const fxl_edge *L[3], *R[3];
+    int nl = 0, nr = 0, k;
+
+    w->next = 0;
+    w->ps = *py1 + 1;
+    for (k = 0; k < 3; k++) {
+        const fxl_edge *e = &t->e[k];
+        int32_t ay = (int32_t)e->ay;
+        if (e->dy < 0) {
+            L[nl++] = e;
+        } else if (e->dy > 0) {
+            R[nr++] = e;
+        } else if (e->dx > 0) {
+            /* a top edge: lines Y >= ay, py >= ceil((ay - 8) / 16) */
+            if (((ay - 8 + 15) >> 4) > *py0)
+                *py0 = (ay - 8 + 15) >> 4;
+        } else {
+            /* a bottom edge: Y <= ay - 1, py <= floor((ay - 9) / 16) (a
+             * point, dx == 0, only in a degenerate triangle: never) */
+            if (((ay - 9) >> 4) < *py1)
+                *py1 = (ay - 9) >> 4;
+        }
+    }
+    if (nl == 0 || nr == 0) {
+        *py1 = *py0 - 1; /* degenerate: no line (never for area > 0) */
+        return;
+    }
+    if (nl + nr == 3) {
+        /* the side with two edges: the upper one ends at the top vertex
+         * (a right edge starts there, a left one ends there), the lower
+         * one at the middle vertex, y_m */
+        const fxl_edge **two = nl == 2 ? L : R, *up, *low;
+        int ym, ps;
+
+        if (nl == 2) {
+            int u = two[0]->ay + two[0]->dy < two[1]->ay + two[1]->dy;
+            up = two[u ? 0 : 1];
+            low = two[u ? 1 : 0];
+            ym = low->ay + low->dy;
+        } else {
+            int u = two[0]->ay < two[1]->ay;
+            up = two[u ? 0 : 1];
+            low = two[u ? 1 : 0];
+            ym = low->ay;
+        }
+        ps = (ym - 8 + 15) >> 4; /* the first line with Y >= y_m */
+        if (ps <= *py0) {
+            two[0] = low; /* below y_m from the start */
+        } else {
+            two[0] = up;
+            if (ps <= *py1) {
+                w->next = low;
+                w->ps = ps;
+            }
+        }
+    }
+    if (*py0 > *py1)
+        return;
+    fxli_pedge_init(&w->l, L[0], *py0);
+    fxli_pedge_init(&w->r, R[0], *py0);
+}
+
+/* At line ps: the side with two edges takes its lower one. */
+static inline void fxli_pwalk_switch(fxli_pwalk *w, int py)
+{
+    fxli_pedge_init(w->next->dy < 0 ? &w->l : &w->r, w->next, py);
 }
 
 /* ceil(2^16 / n) for n = 0..64 (entries 0 and 1 unused), the reciprocals
