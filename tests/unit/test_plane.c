@@ -14,7 +14,11 @@
  *     RGB565's pixels high byte first;
  *   - triangles outside it (at least 1.1 of the limit): the same bytes,
  *     pixels and depth, as the build without the option, one at a time
- *     and overlapping in one frame.
+ *     and overlapping in one frame;
+ *   - the plane rows' walk (fxli_pwalk) gives fxli_line_span's spans on
+ *     every line from any first line on (a band's), for random g32
+ *     triangles with vertices on pixel centres' lines, horizontal and
+ *     vertical edges.
  * Vertex colours include 0 and 65535 (the plane's range argument).
  */
 #include <math.h>
@@ -30,6 +34,7 @@
 
 #include "fixlight/fixlight.h"
 #include "plane_draw.h"
+#include "../../src/raster/fxl_raster_tri.h" /* fxli_pwalk, fxli_line_span */
 
 #define NPIX (PD_W * PD_H)
 #define NTRI 400
@@ -313,11 +318,122 @@ static void outside_condition(void **state)
     free(doff);
 }
 
+/* A coordinate in 1/16 pixel within +-span / 2, on a pixel centre's line
+ * (8 mod 16) one time in three, so that vertices (the middle one too) and
+ * horizontal edges lie on the lines the walk steps. */
+static int32_t walk_coord(int32_t span)
+{
+    int32_t v = (int32_t)(next() % (uint32_t)span) - span / 2;
+
+    return next() % 3 == 0 ? (v & ~15) + 8 : v;
+}
+
+/* fxli_pwalk against fxli_line_span: the same lo, hi (or none) on every
+ * line of random g32 triangles (edges oriented as fxl_raster_setup.c
+ * does), walked from the box's first line or a later one, in frames 1 to
+ * 400 wide (spans cut at 0 and width - 1). */
+static void plane_walk(void **state)
+{
+    long lines = 0, spans = 0, switched = 0;
+    int n;
+
+    (void)state;
+    rng = 4242u;
+    for (n = 0; n < 20000; n++) {
+        static const int32_t spans16[4] = {16 * 2000, 16 * 300, 16 * 20,
+                                           16 * 3};
+        int32_t span = spans16[n % 4], x[3], y[3], ymin, ymax;
+        int64_t area;
+        fxl_svert sv[3];
+        fxl_tri t;
+        fxli_pwalk w;
+        int k, py, py0, py1, a0, a1, b0, width, lo, hi, i1 = 1, i2 = 2;
+
+        for (k = 0; k < 3; k++) {
+            x[k] = walk_coord(span);
+            y[k] = walk_coord(span);
+        }
+        if (n % 5 == 0)
+            y[1] = y[n % 2 == 0 ? 0 : 2]; /* a horizontal edge */
+        if (n % 7 == 0)
+            x[2] = x[0]; /* a vertical one */
+        area = ((int64_t)x[1] - x[0]) * ((int64_t)y[2] - y[0]) -
+               ((int64_t)y[1] - y[0]) * ((int64_t)x[2] - x[0]);
+        if (area == 0)
+            continue;
+        if (area < 0) {
+            i1 = 2;
+            i2 = 1;
+        }
+        memset(&t, 0, sizeof t);
+        memset(sv, 0, sizeof sv);
+        sv[0].x = x[0];
+        sv[0].y = y[0];
+        sv[1].x = x[i1];
+        sv[1].y = y[i1];
+        sv[2].x = x[i2];
+        sv[2].y = y[i2];
+        for (k = 0; k < 3; k++) {
+            const fxl_svert *a = &sv[(k + 1) % 3], *b = &sv[(k + 2) % 3];
+            fxl_edge *e = &t.e[k];
+            t.v[k] = &sv[k];
+            e->dx = b->x - a->x;
+            e->dy = b->y - a->y;
+            e->ax = a->x;
+            e->ay = a->y;
+            e->bias = (e->dy < 0 || (e->dy == 0 && e->dx > 0)) ? 0 : 1;
+        }
+        t.g32 = 1; /* the box is below 2^15 each way */
+        ymin = y[0] < y[1] ? y[0] : y[1];
+        ymin = ymin < y[2] ? ymin : y[2];
+        ymax = y[0] > y[1] ? y[0] : y[1];
+        ymax = ymax > y[2] ? ymax : y[2];
+        a0 = (ymin - 8 + 15) >> 4;
+        a1 = (ymax - 8) >> 4;
+        if (a0 > a1)
+            continue;
+        /* a band's lines: from the box's first or a later one */
+        b0 = a0 + (n % 3 == 0 ? (int)(next() % (uint32_t)(a1 - a0 + 1)) : 0);
+        py0 = b0;
+        py1 = a1;
+        width = 1 + (int)(next() % 400u);
+        fxli_pwalk_init(&w, &t, &py0, &py1);
+        switched += w.next != 0;
+        for (py = b0; py <= a1; py++) {
+            int in = fxli_line_span(&t, py, width, &lo, &hi);
+            int32_t l, h;
+
+            if (py < py0 || py > py1) {
+                /* cut off by a horizontal edge: no pixel there */
+                assert_false(in);
+                continue;
+            }
+            if (py == w.ps)
+                fxli_pwalk_switch(&w, py);
+            l = w.l.b > 0 ? w.l.b : 0;
+            h = w.r.b < width - 1 ? w.r.b : width - 1;
+            fxli_pedge_step(&w.l);
+            fxli_pedge_step(&w.r);
+            assert_int_equal(in, l <= h);
+            if (in) {
+                assert_int_equal(lo, l);
+                assert_int_equal(hi, h);
+                spans++;
+            }
+            lines++;
+        }
+    }
+    printf("plane walk: %ld lines, %ld spans, %ld walks switched edges\n",
+           lines, spans, switched);
+    assert_true(lines > 1000000 && spans > 500000 && switched > 5000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(inside_condition),
         cmocka_unit_test(outside_condition),
+        cmocka_unit_test(plane_walk),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
