@@ -397,8 +397,8 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
             fxli_pwalk_switch(&w, py);
         lo = w.l.b > 0 ? w.l.b : 0;
         hi = w.r.b < wm1 ? w.r.b : wm1;
-        fxli_pedge_step(&w.l);
-        fxli_pedge_step(&w.r);
+        fxli_pedge_step(&w.l, -1);
+        fxli_pedge_step(&w.r, 1);
         if (lo > hi)
             continue;
         ux = (uint32_t)lo;

@@ -91,34 +91,36 @@ static uint32_t channel_range(const fxl_tri *t, int k)
 
 /* The weight's step a line of edge e, 16 dx 2^30 / A truncated, as
  * fxl_raster_setup.c's weight_step takes the step a pixel (16 |dx| < 2^19:
- * the area's reciprocal inva gives the quotient at most 3 below, the
- * remainder corrects it, no divide); 0 with *ok cleared when it is 2^32 or
- * more (16 |dx| >= 4 A). */
-static int64_t line_step(const fxl_tri *t, const fxl_edge *e, int *ok)
+ * the area's reciprocal inva gives the quotient q at most 3 below, the
+ * remainder corrects it, no divide; the remainder 16 |dx| 2^30 - q A is
+ * below 4 A < 2^32, so its low word is all of it); 0 with *ok cleared when
+ * it is 2^31 or more (16 |dx| >= 2 A: a weight changing by 2 a line). */
+static FXLI_ALWAYS_INLINE int32_t line_step(const fxl_tri *t,
+                                            const fxl_edge *e, int *ok)
 {
     int32_t n = 16 * (int32_t)e->dx;
-    uint32_t m = (uint32_t)(n < 0 ? -n : n), A = (uint32_t)t->area, q;
-    uint64_t r;
+    uint32_t m = (uint32_t)(n < 0 ? -n : n), A = (uint32_t)t->area, q, r;
 
-    if ((m >> 2) >= A) {
+    if ((m >> 1) >= A) {
         *ok = 0;
         return 0;
     }
     q = (uint32_t)(fxli_umul_wide(m, t->inva) >> (31 - t->es));
-    r = ((uint64_t)m << 30) - fxli_umul_wide(q, A);
+    r = ((m & 3u) << 30) - q * A;
     while (r >= A) {
         r -= A;
         q++;
     }
-    return n < 0 ? -(int64_t)q : (int64_t)q;
+    return n < 0 ? -(int32_t)q : (int32_t)q; /* q < 2^31 */
 }
 
 /* v0 - round((ox g + oy h) / 16) modulo 2^32 (half up), 32-bit only: with
  * ox = 16 x0 + fx and g = 16 a + b (fx, b in 0..15: arithmetic shifts),
  * ox g / 16 = x0 g + fx a + fx b / 16, the first two exact modulo 2^32,
  * the fractions' sum below 2 x 15 x 15 + 8 before the rounding shift. */
-static uint32_t plane_base(uint32_t v0, int32_t ox, int32_t oy, int32_t g,
-                           int32_t h)
+static FXLI_ALWAYS_INLINE uint32_t plane_base(uint32_t v0, int32_t ox,
+                                              int32_t oy, int32_t g,
+                                              int32_t h)
 {
     uint32_t x0 = (uint32_t)(ox >> 4), fx = (uint32_t)ox & 15u,
              y0 = (uint32_t)(oy >> 4), fy = (uint32_t)oy & 15u;
@@ -129,6 +131,15 @@ static uint32_t plane_base(uint32_t v0, int32_t ox, int32_t oy, int32_t g,
                  ((fx * gb + fy * hb + 8u) >> 4));
 }
 
+/* round((a1 b1 + a2 b2) / 2^s), |a| < 2^31, |b| < 2^16 (products below
+ * 2^47, one SMULL each with FXL_MUL64) */
+static FXLI_ALWAYS_INLINE int64_t dot2(int32_t a1, int32_t b1, int32_t a2,
+                                       int32_t b2, int s)
+{
+    return fxli_rshift_round64(fxli_smul_wide(a1, b1) + fxli_smul_wide(a2, b2),
+                               s);
+}
+
 void fxli_plane_setup(fxl_tri *t)
 {
     const fxl_svert *v0 = t->v[0];
@@ -137,7 +148,8 @@ void fxli_plane_setup(fxl_tri *t)
     uint32_t d = channel_range(t, 0), dk;
     int32_t ox = v0->x - 8, oy = v0->y - 8;
     int32_t dz1 = t->v[1]->z - v0->z, dz2 = t->v[2]->z - v0->z;
-    int64_t dby[2], zx, zy;
+    int32_t dbx0, dbx1, dby0, dby1;
+    int64_t zx, zy;
     int k, ok = 1;
 
     t->plane = 0;
@@ -153,13 +165,20 @@ void fxli_plane_setup(fxl_tri *t)
     if (fxli_umul_wide(d, (uint32_t)(wmax - wmin)) >
         (uint64_t)PLANE_K * (uint32_t)wmin)
         return;
-    dby[0] = line_step(t, &t->e[1], &ok);
-    dby[1] = line_step(t, &t->e[2], &ok);
+    /* the weights' steps a pixel and a line below 2^31 (else no plane: a
+     * weight changing by 2 a pixel or a line, a sliver) */
+    if (t->db[0] >= ((int64_t)1 << 31) || t->db[0] < -((int64_t)1 << 31) ||
+        t->db[1] >= ((int64_t)1 << 31) || t->db[1] < -((int64_t)1 << 31))
+        return;
+    dbx0 = (int32_t)t->db[0];
+    dbx1 = (int32_t)t->db[1];
+    dby0 = line_step(t, &t->e[1], &ok);
+    dby1 = line_step(t, &t->e[2], &ok);
     if (!ok)
         return;
-    /* the depth's steps, Q16: |dzq| < 2^49, |dby dz| < 2^48 */
+    /* the depth's steps, Q16 (|dz| < 2^16: below 2^33, the test below) */
     zx = fxli_rshift_round64(t->dzq, 14);
-    zy = fxli_rshift_round64(dby[0] * dz1 + dby[1] * dz2, 14);
+    zy = dot2(dby0, dz1, dby1, dz2, 14);
     if (zx >= ((int64_t)1 << 31) || zx < -((int64_t)1 << 31) ||
         zy >= ((int64_t)1 << 31) || zy < -((int64_t)1 << 31))
         return;
@@ -168,13 +187,11 @@ void fxli_plane_setup(fxl_tri *t)
     /* z0 < 2^16: z0 2^16 fits 32 bits */
     t->pz0 = plane_base((uint32_t)v0->z << 16, ox, oy, t->pzx, t->pzy);
     for (k = 0; k < 3; k++) {
-        /* |db|, |dby| < 2^32, |d| < 2^16: each product below 2^48 (on
-         * armv6-m a 64-bit multiply call: measured cheaper than composing
-         * it from 16-bit products with its signs) */
-        int64_t s = t->db[0] * t->gd1[k] + t->db[1] * t->gd2[k];
-        int64_t u = dby[0] * t->gd1[k] + dby[1] * t->gd2[k];
-        t->pgx[k] = (int32_t)fxli_rshift_round64(s, 30 - FXLI_PLANE_F);
-        t->pgy[k] = (int32_t)fxli_rshift_round64(u, 30 - FXLI_PLANE_F);
+        /* |db|, |dby| < 2^31, |d| < 2^16: |gx|, |gy| < 2^28 */
+        t->pgx[k] = (int32_t)dot2(dbx0, t->gd1[k], dbx1, t->gd2[k],
+                                  30 - FXLI_PLANE_F);
+        t->pgy[k] = (int32_t)dot2(dby0, t->gd1[k], dby1, t->gd2[k],
+                                  30 - FXLI_PLANE_F);
         /* gc0 < 2^16: gc0 2^10 fits */
         t->pb[k] = plane_base((uint32_t)t->gc0[k] << FXLI_PLANE_F, ox, oy,
                               t->pgx[k], t->pgy[k]);

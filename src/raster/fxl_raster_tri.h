@@ -485,7 +485,6 @@ typedef struct {
     int32_t b;     /* this line's bound: lo (a left edge) or hi (right) */
     int32_t r, e;  /* the quotient's remainder, in [0, e); e = 16 D */
     int32_t s, sr; /* the bound's step a line; the remainder's, in [0, e) */
-    int32_t c;     /* the carry's step: 1 (right), -1 (left) */
 } fxli_pedge;
 
 typedef struct {
@@ -508,22 +507,22 @@ static inline void fxli_pedge_init(fxli_pedge *p, const fxl_edge *e, int py)
     if (dy > 0) {
         p->b = k + fxli_floor_div32(N + f * D, E, &p->r);
         p->s = sq;
-        p->c = 1;
     } else {
         p->b = k - fxli_floor_div32(N - f * D, E, &p->r);
         p->s = -sq;
-        p->c = -1;
     }
 }
 
-/* The edge's bound on the next line. */
-static FXLI_ALWAYS_INLINE void fxli_pedge_step(fxli_pedge *p)
+/* The edge's bound on the next line: the carry adds one to a right
+ * edge's quotient (c = 1), so one to its bound, and one to a left edge's,
+ * so one off its bound (c = -1). */
+static FXLI_ALWAYS_INLINE void fxli_pedge_step(fxli_pedge *p, const int c)
 {
     p->b += p->s;
     p->r += p->sr;
     if (p->r >= p->e) {
         p->r -= p->e;
-        p->b += p->c;
+        p->b += c;
     }
 }
 

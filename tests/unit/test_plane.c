@@ -412,8 +412,8 @@ static void plane_walk(void **state)
                 fxli_pwalk_switch(&w, py);
             l = w.l.b > 0 ? w.l.b : 0;
             h = w.r.b < width - 1 ? w.r.b : width - 1;
-            fxli_pedge_step(&w.l);
-            fxli_pedge_step(&w.r);
+            fxli_pedge_step(&w.l, -1);
+            fxli_pedge_step(&w.r, 1);
             assert_int_equal(in, l <= h);
             if (in) {
                 assert_int_equal(lo, l);
