@@ -131,13 +131,29 @@ static FXLI_ALWAYS_INLINE uint32_t plane_base(uint32_t v0, int32_t ox,
                  ((fx * gb + fy * hb + 8u) >> 4));
 }
 
+/* a b exactly for |a| < 2^31, |b| < 2^16: one SMULL with FXL_MUL64, else
+ * (armv6-m: no 64-bit product) from two 32-bit products, a's high half
+ * times b (|a >> 16| <= 2^15: below 2^31) and its low half (below 2^16)
+ * times |b| (below 2^32, unsigned), cheaper than the 32 x 32 composition */
+static FXLI_ALWAYS_INLINE int64_t mul_32x16(int32_t a, int32_t b)
+{
+#if FXL_MUL64
+    return (int64_t)a * b;
+#else
+    uint32_t ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
+    uint32_t lo = ((uint32_t)a & 0xffffu) * ub;
+    int64_t hi = (int64_t)((a >> 16) * b) * 65536;
+
+    return b < 0 ? hi - (int64_t)lo : hi + (int64_t)lo;
+#endif
+}
+
 /* round((a1 b1 + a2 b2) / 2^s), |a| < 2^31, |b| < 2^16 (products below
- * 2^47, one SMULL each with FXL_MUL64) */
+ * 2^47) */
 static FXLI_ALWAYS_INLINE int64_t dot2(int32_t a1, int32_t b1, int32_t a2,
                                        int32_t b2, int s)
 {
-    return fxli_rshift_round64(fxli_smul_wide(a1, b1) + fxli_smul_wide(a2, b2),
-                               s);
+    return fxli_rshift_round64(mul_32x16(a1, b1) + mul_32x16(a2, b2), s);
 }
 
 void fxli_plane_setup(fxl_tri *t)
