@@ -1,7 +1,8 @@
 /*
  * fxl_raster_plane.c - the affine colour plane of a Gouraud triangle
  * (FXL_RASTER_AFFINE): when it may replace the perspective-correct colours,
- * and its per-pixel steps.
+ * and its values: the plane's colours and depth as integer linear
+ * functions of the pixel.
  *
  * The perspective-correct colour at a pixel with screen weights b_k (sum 1)
  * is c_p = sum(l_k c_k), l_k = b_k r_k / sum(b_j r_j), r_k = 1 / w_k (clip
@@ -33,11 +34,12 @@
  * The plane as computed (fxli_plane_setup, once a triangle), in units of
  * 2^-F (F = FXLI_PLANE_F = 10) of a Q16.16 unit: P(x, y) = p0 + x gx + y
  * gy modulo 2^32 at the centre of pixel (x, y), so that a span's start is
- * one multiply-add a channel and each pixel after it one add:
+ * two multiply-adds a channel and each pixel after it one add:
  *   - the steps a pixel gx = round((db1 d1 + db2 d2) / 2^20) and a line gy
  *     the same of the weights' steps a line (dby = 16 dx 2^30 / A
  *     truncated, exact: the area's reciprocal and its remainder, no
- *     divide; below 2^32, else no plane): the weight steps are truncated
+ *     divide; both steps below 2^31, else no plane: a sliver whose weight
+ *     changes by 2 a pixel or a line): the weight steps are truncated
  *     by less than 1 (2^-30) each, times the vertex differences |d| <
  *     2^16, so below 2^17 (2^-30 Q16 units), 2^-3 after the shift, plus
  *     the shift's 1/2 (1 with FXL_ROUND 0, a floor): below 1.125 units;
@@ -48,7 +50,7 @@
  *     the distance from vertex 0, below 2^15 sixteenths (2048 pixels) each
  *     way for a pixel inside (the g32 box), so below 2 x 2048 x 1.125 +
  *     1/2 units = 4.51 Q16.16 units in all, inside the 7 units below;
- *   - gx, gy are below (2^32 2^16 2) / 2^20 = 2^29.
+ *   - gx, gy are below (2^31 2^16 2) / 2^20 = 2^28.
  * The depth the same in Q16 (fxl_format_rgb565.c's and rgb888.c's spans):
  * zx = round(dzq / 2^14) (dzq: the Q30 step of fxl_raster_setup.c, its
  * weight steps truncated, below |dz1| + |dz2| < 2^17 of 2^30 off: 8.5 Q16

@@ -55,7 +55,7 @@ struct fxl_tri {
     /* plane (FXL_RASTER_AFFINE, fxli_plane_setup): the colours and the
      * depth as integer linear functions of the pixel, P(x, y) = p0 + x gx
      * + y gy modulo 2^32 at the centre of screen pixel (x, y): colours in
-     * units of 2^-FXLI_PLANE_F of a Q16.16 unit (|pgx|, |pgy| < 2^29),
+     * units of 2^-FXLI_PLANE_F of a Q16.16 unit (|pgx|, |pgy| < 2^28),
      * the depth in Q16 (|pzx|, |pzy| < 2^31). Within the bounds
      * fxl_raster_plane.c states at the pixel centres inside the triangle
      * (there the value itself is in range: modulo 2^32 loses nothing). */
@@ -71,7 +71,7 @@ struct fxl_tri {
 /* Sets t->plane (and pb, pgx, pgy, pz0, pzx, pzy) when g16 triangle t may
  * take the plane: its perspective deviation is within the bound
  * fxl_raster_plane.c states, its depth needs no clamp (fxli_depth_safe)
- * and its steps a line are below 2^32 (Q2.30 weights). */
+ * and its weights' steps a pixel and a line are below 2^31 (Q2.30). */
 void fxli_plane_setup(fxl_tri *t);
 
 /* a / b (truncated like C's), b > 0, exactly; 32-bit divides when b and
