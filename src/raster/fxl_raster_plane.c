@@ -168,12 +168,19 @@ void fxli_plane_setup(fxl_tri *t)
     int32_t dz1 = t->v[1]->z - v0->z, dz2 = t->v[2]->z - v0->z;
     int32_t dbx0, dbx1, dby0, dby1;
     int64_t zx, zy;
+    int32_t zmin = v0->z, zmax = v0->z;
     int k, ok = 1;
 
     t->plane = 0;
     wmin = wmin < w2 ? wmin : w2;
     wmax = wmax > w2 ? wmax : w2;
-    if (wmin <= 0 || !fxli_depth_safe(t))
+    for (k = 1; k < 3; k++) {
+        zmin = t->v[k]->z < zmin ? t->v[k]->z : zmin;
+        zmax = t->v[k]->z > zmax ? t->v[k]->z : zmax;
+    }
+    /* fxli_depth_safe (fxl_format.c): depths in [1, 65534], the weight
+     * steps a pixel below 2^32 (taken below: below 2^31) */
+    if (wmin <= 0 || zmin < 1 || zmax > 65534)
         return;
     for (k = 1; k < 3; k++) {
         dk = channel_range(t, k);
