@@ -120,9 +120,8 @@ static FXLI_ALWAYS_INLINE int32_t line_step(const fxl_tri *t,
  * ox = 16 x0 + fx and g = 16 a + b (fx, b in 0..15: arithmetic shifts),
  * ox g / 16 = x0 g + fx a + fx b / 16, the first two exact modulo 2^32,
  * the fractions' sum below 2 x 15 x 15 + 8 before the rounding shift. */
-static FXLI_ALWAYS_INLINE uint32_t plane_base(uint32_t v0, int32_t ox,
-                                              int32_t oy, int32_t g,
-                                              int32_t h)
+static inline uint32_t plane_base(uint32_t v0, int32_t ox, int32_t oy,
+                                  int32_t g, int32_t h)
 {
     uint32_t x0 = (uint32_t)(ox >> 4), fx = (uint32_t)ox & 15u,
              y0 = (uint32_t)(oy >> 4), fy = (uint32_t)oy & 15u;
@@ -152,8 +151,8 @@ static FXLI_ALWAYS_INLINE int64_t mul_32x16(int32_t a, int32_t b)
 
 /* round((a1 b1 + a2 b2) / 2^s), |a| < 2^31, |b| < 2^16 (products below
  * 2^47) */
-static FXLI_ALWAYS_INLINE int64_t dot2(int32_t a1, int32_t b1, int32_t a2,
-                                       int32_t b2, int s)
+static inline int64_t dot2(int32_t a1, int32_t b1, int32_t a2, int32_t b2,
+                           int s)
 {
     return fxli_rshift_round64(mul_32x16(a1, b1) + mul_32x16(a2, b2), s);
 }
