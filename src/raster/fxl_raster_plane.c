@@ -196,6 +196,10 @@ void fxli_plane_setup(fxl_tri *t)
         return;
     dbx0 = (int32_t)t->db[0];
     dbx1 = (int32_t)t->db[1];
+    /* int32 to the compiler too: one SMULL a product, not the 64-bit
+     * value's three multiplies */
+    FXL_OPAQUE(dbx0);
+    FXL_OPAQUE(dbx1);
     dby0 = line_step(t, &t->e[1], &ok);
     dby1 = line_step(t, &t->e[2], &ok);
     if (!ok)
