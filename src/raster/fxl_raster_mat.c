@@ -7,11 +7,7 @@
  * 64 bits (each < 2^46), and the sum saturates to the Q16.16 range.
  */
 #include "fxl_raster_internal.h"
-
-static int64_t mul_q16(fxl_fixed a, fxl_fixed b)
-{
-    return fxli_rshift_round64((int64_t)a * b, 16);
-}
+#include "fxl_raster_xform.h"
 
 void fxl_mat4_identity(fxl_mat4 *out)
 {
@@ -31,26 +27,22 @@ void fxl_mat4_mul(fxl_mat4 *out, const fxl_mat4 *a, const fxl_mat4 *b)
         for (j = 0; j < 4; j++) {
             int64_t s = 0;
             for (k = 0; k < 4; k++)
-                s += mul_q16(a->m[i][k], b->m[k][j]);
-            t.m[i][j] = fxli_sat32(s);
+                s += fxli_qmul_round(a->m[i][k], b->m[k][j]);
+            t.m[i][j] = fxli_sat32_fast(s);
         }
     *out = t;
 }
 
 void fxl_mat4_apply(const fxl_mat4 *m, const fxl_vec4 *v, fxl_vec4 *out)
 {
-    fxl_fixed in[4], res[4];
+    fxl_fixed x = v->x, y = v->y, z = v->z, w = v->w, res[4];
     int i;
 
-    in[0] = v->x;
-    in[1] = v->y;
-    in[2] = v->z;
-    in[3] = v->w;
     for (i = 0; i < 4; i++)
-        res[i] = fxli_sat32(mul_q16(m->m[i][0], in[0]) +
-                           mul_q16(m->m[i][1], in[1]) +
-                           mul_q16(m->m[i][2], in[2]) +
-                           mul_q16(m->m[i][3], in[3]));
+        res[i] = fxli_sat32_fast(fxli_qmul_round(m->m[i][0], x) +
+                                 fxli_qmul_round(m->m[i][1], y) +
+                                 fxli_qmul_round(m->m[i][2], z) +
+                                 fxli_qmul_round(m->m[i][3], w));
     out->x = res[0];
     out->y = res[1];
     out->z = res[2];
@@ -60,16 +52,7 @@ void fxl_mat4_apply(const fxl_mat4 *m, const fxl_vec4 *v, fxl_vec4 *out)
 void fxl_mat4_apply_point(const fxl_mat4 *m, const fxl_vec3 *p,
                           fxl_vec3 *out)
 {
-    fxl_fixed res[3];
-    int i;
-
-    for (i = 0; i < 3; i++)
-        res[i] = fxli_sat32(mul_q16(m->m[i][0], p->x) +
-                           mul_q16(m->m[i][1], p->y) +
-                           mul_q16(m->m[i][2], p->z) + m->m[i][3]);
-    out->x = res[0];
-    out->y = res[1];
-    out->z = res[2];
+    fxli_apply_point(m, p, out); /* fxl_raster_xform.h */
 }
 
 void fxl_mat4_normal_matrix(const fxl_mat4 *m, fxl_mat4 *out)

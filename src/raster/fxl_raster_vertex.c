@@ -8,6 +8,7 @@
  * three records of its own.
  */
 #include "fxl_raster_internal.h"
+#include "fxl_raster_xform.h"
 
 /* Vertices lit per fxl_shade_batch call in the Gouraud vertex pass (stack:
  * 72 bytes a vertex). */
@@ -29,21 +30,25 @@ static uint16_t col16(fxl_fixed c)
     return (uint16_t)(c < 0 ? 0 : c > 65535 ? 65535 : c);
 }
 
+/* Eye and clip position of mesh vertex i: fxl_mat4_apply_point() with the
+ * modelview, then fxl_mat4_apply() with the projection at w = 1
+ * (fxl_raster_xform.h: the same bits); frustum: the projection is
+ * fxli_is_frustum() (six products instead of twelve). */
+static FXLI_ALWAYS_INLINE void eye_clip_as(const fxl_raster *r, const fxl_raster_object *o,
+                                           uint32_t i, fxl_vec3 *eye, fxl_fixed clip[4],
+                                           int frustum)
+{
+    fxli_apply_point(&o->modelview, &o->mesh->positions[i], eye);
+    if (frustum)
+        fxli_clip_frustum(&r->cfg.projection, eye, clip);
+    else
+        fxli_clip_any(&r->cfg.projection, eye, clip);
+}
+
 void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
                    uint32_t i, fxl_vec3 *eye, fxl_fixed clip[4])
 {
-    fxl_vec4 e4, c4;
-
-    fxl_mat4_apply_point(&o->modelview, &o->mesh->positions[i], eye);
-    e4.x = eye->x;
-    e4.y = eye->y;
-    e4.z = eye->z;
-    e4.w = FXL_ONE;
-    fxl_mat4_apply(&r->cfg.projection, &e4, &c4);
-    clip[0] = c4.x;
-    clip[1] = c4.y;
-    clip[2] = c4.z;
-    clip[3] = c4.w;
+    eye_clip_as(r, o, i, eye, clip, fxli_is_frustum(&r->cfg.projection));
 }
 
 /* Gouraud with separate specular: each vertex's primary and secondary
@@ -118,14 +123,16 @@ static void shade_gouraud(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
 }
 
 /* Clip position, outcode and (inside every plane) screen position of mesh
- * vertex i into v; its eye position into eye. */
-static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
-                         uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
+ * vertex i into v; its eye position into eye (frustum: as eye_clip_as). */
+static FXLI_ALWAYS_INLINE void place_vertex_as(const fxl_raster *r,
+                                               const fxl_raster_object *o, uint32_t i,
+                                               fxl_raster_vertex *v, fxl_vec3 *eye,
+                                               int frustum)
 {
     int32_t x, y, z;
     fxl_fixed clip[4];
 
-    fxli_eye_clip(r, o, i, eye, clip);
+    eye_clip_as(r, o, i, eye, clip, frustum);
     v->out = (uint8_t)fxli_clip_outcode(clip);
     v->pad = 0;
     v->sx = v->sy = 0;
@@ -137,6 +144,12 @@ static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
         v->sy = y;
         v->sz = (uint16_t)z;
     }
+}
+
+static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
+                         uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
+{
+    place_vertex_as(r, o, i, v, eye, fxli_is_frustum(&r->cfg.projection));
 }
 
 /* The vertex cache entry of key `key` (index ix of object number on),
@@ -203,8 +216,8 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
         if (e != 0 && e->key == (on << 16 | ix[k]))
             eye[n] = e->eye;
         else
-            fxl_mat4_apply_point(&o->modelview, &m->positions[ix[k]], &eye[n]);
-        fxl_mat4_apply_point(&c->normal, &m->normals[ix[k]], &nrm[n]);
+            fxli_apply_point(&o->modelview, &m->positions[ix[k]], &eye[n]);
+        fxli_apply_point(&c->normal, &m->normals[ix[k]], &nrm[n]);
         if (m->colors)
             vc[n] = m->colors[ix[k]];
         n++;
@@ -239,6 +252,7 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     const fxl_mesh *m = o->mesh;
     fxl_raster_vertex *wk = o->work;
     int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
+    int frustum = fxli_is_frustum(&r->cfg.projection);
     fxl_mat4 normal;
     uint32_t i, j;
 
@@ -253,8 +267,8 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
         uint32_t n = m->vertex_count - i < SHADE_BATCH ? m->vertex_count - i
                                                        : SHADE_BATCH;
         for (j = 0; j < n; j++) {
-            place_vertex(r, o, i + j, &wk[i + j], &pos[j]);
-            fxl_mat4_apply_point(&normal, &m->normals[i + j], &nrm[j]);
+            place_vertex_as(r, o, i + j, &wk[i + j], &pos[j], frustum);
+            fxli_apply_point(&normal, &m->normals[i + j], &nrm[j]);
             if (!gouraud)
                 fxli_work_set_normal(&wk[i + j], &nrm[j]);
         }
