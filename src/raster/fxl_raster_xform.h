@@ -98,22 +98,35 @@ static inline int fxli_is_frustum(const fxl_mat4 *p)
 static FXLI_ALWAYS_INLINE void fxli_clip_frustum(const fxl_mat4 *p, const fxl_vec3 *e,
                                                  fxl_fixed clip[4])
 {
-    int64_t rz0 = fxli_qmul_round(p->m[0][2], e->z), rz1 = fxli_qmul_round(p->m[1][2], e->z);
+    fxl_fixed x = e->x, y = e->y, z = e->z;
+    int64_t rz0, rz1;
 
-    clip[0] = fxli_sat32_fast(fxli_qmul_round(p->m[0][0], e->x) + rz0 + p->m[0][3]);
-    clip[1] = fxli_sat32_fast(fxli_qmul_round(p->m[1][1], e->y) + rz1 + p->m[1][3]);
-    clip[2] = fxli_sat32_fast(fxli_qmul_round(p->m[2][2], e->z) + p->m[2][3]);
-    clip[3] = fxli_sat32_fast(fxli_qmul_round(p->m[3][2], e->z) + p->m[3][3]);
+    /* plain 32-bit values: GCC, having just saturated them, would reuse
+     * the sums' high words as their sign words and multiply 64 x 32 */
+    FXL_OPAQUE(x);
+    FXL_OPAQUE(y);
+    FXL_OPAQUE(z);
+    rz0 = fxli_qmul_round(p->m[0][2], z);
+    rz1 = fxli_qmul_round(p->m[1][2], z);
+    clip[0] = fxli_sat32_fast(fxli_qmul_round(p->m[0][0], x) + rz0 + p->m[0][3]);
+    clip[1] = fxli_sat32_fast(fxli_qmul_round(p->m[1][1], y) + rz1 + p->m[1][3]);
+    clip[2] = fxli_sat32_fast(fxli_qmul_round(p->m[2][2], z) + p->m[2][3]);
+    clip[3] = fxli_sat32_fast(fxli_qmul_round(p->m[3][2], z) + p->m[3][3]);
 }
 
 /* fxl_mat4_apply(p, (e, 1)) for any p: four rows of fxli_row_point(). */
 static FXLI_ALWAYS_INLINE void fxli_clip_any(const fxl_mat4 *p, const fxl_vec3 *e,
                                              fxl_fixed clip[4])
 {
-    clip[0] = fxli_row_point(p->m[0], e->x, e->y, e->z);
-    clip[1] = fxli_row_point(p->m[1], e->x, e->y, e->z);
-    clip[2] = fxli_row_point(p->m[2], e->x, e->y, e->z);
-    clip[3] = fxli_row_point(p->m[3], e->x, e->y, e->z);
+    fxl_fixed x = e->x, y = e->y, z = e->z;
+
+    FXL_OPAQUE(x); /* as in fxli_clip_frustum */
+    FXL_OPAQUE(y);
+    FXL_OPAQUE(z);
+    clip[0] = fxli_row_point(p->m[0], x, y, z);
+    clip[1] = fxli_row_point(p->m[1], x, y, z);
+    clip[2] = fxli_row_point(p->m[2], x, y, z);
+    clip[3] = fxli_row_point(p->m[3], x, y, z);
 }
 
 #endif
