@@ -164,6 +164,10 @@ static inline uint64_t fxli_umul_wide(uint32_t a, uint32_t b)
 static inline int32_t fxli_mul_q30(int32_t a, int32_t b)
 {
 #if FXL_MUL64
+    /* FXL_OPAQUE: a factor GCC knows is non-negative (a power, the
+     * callers' second factor) would make the product three multiplies
+     * instead of one SMULL */
+    FXL_OPAQUE(b);
     return (int32_t)fxli_rshift_round64((int64_t)a * b, 30);
 #else
     return fxli_mulhi(a, b) * 4; /* |a b| <= 2^60: the high word fits 29 bits */

@@ -35,9 +35,13 @@ static inline int32_t fxli_pow_pos_inline(int32_t x, fxl_fixed s)
     /* H by linear interpolation (signed 32x32 products throughout: one SMULL
      * each on Cortex-M) */
 #if FXL_MUL64
-    h = fxli_log_table[i] +
-        (uint32_t)(int32_t)(((int64_t)(int32_t)(fxli_log_table[i + 1] - fxli_log_table[i]) *
-                             (int32_t)f) >> FXLI_POW_LOG_FB);
+    {
+        int32_t fs = (int32_t)f;
+        FXL_OPAQUE(fs); /* one SMULL (fxli_interp_q31: GCC widens f unsigned) */
+        h = fxli_log_table[i] +
+            (uint32_t)(int32_t)(((int64_t)(int32_t)(fxli_log_table[i + 1] - fxli_log_table[i]) *
+                                 fs) >> FXLI_POW_LOG_FB);
+    }
     /* -log2 x = k + d * H in Q5.26 (k <= 29: below 2^31) */
     nlog = (int32_t)((uint32_t)k << 26) + (int32_t)(((uint64_t)d * h) >> 35);
     /* -s log2 x in Q22.42 (s <= 2^23 in Q16.16: the product stays below 2^54) */

@@ -16,7 +16,11 @@ static inline uint32_t fxli_interp_q31(const uint32_t *tab, uint32_t i, uint32_t
      * f < 2^fb <= 2^26 */
     int32_t d = (int32_t)(tab[i + 1] - tab[i]);
 #if FXL_MUL64
-    return tab[i] + (uint32_t)(int32_t)(((int64_t)d * (int32_t)f) >> fb);
+    int32_t fs = (int32_t)f;
+    /* GCC, knowing f >= 0, would widen it as unsigned and multiply with
+     * three instructions (UMULL, MLA and the sign word) instead of SMULL */
+    FXL_OPAQUE(fs);
+    return tab[i] + (uint32_t)(int32_t)(((int64_t)d * fs) >> fb);
 #else
     /* d*32 and f*32 fit 31 bits (fb <= 26): the product's high word is
      * d*f >> 22 */
@@ -46,7 +50,19 @@ static inline uint32_t fxli_rsqrt_inline(uint32_t t)
 static inline int32_t fxli_dot_unit(const int32_t a[3], const int32_t b[3])
 {
 #if FXL_MUL64
-    int64_t s = (int64_t)a[0] * b[0] + (int64_t)a[1] * b[1] + (int64_t)a[2] * b[2];
+    int32_t a0 = a[0], a1 = a[1], a2 = a[2], b0 = b[0], b1 = b[1], b2 = b[2];
+    int64_t s;
+    /* plain 32-bit values: where a vector comes straight from a
+     * normalisation (a phi of its zero case and its 64-bit products), GCC
+     * keeps sign words and multiplies 64 x 64 (five instructions a product
+     * instead of one SMLAL) */
+    FXL_OPAQUE(a0);
+    FXL_OPAQUE(a1);
+    FXL_OPAQUE(a2);
+    FXL_OPAQUE(b0);
+    FXL_OPAQUE(b1);
+    FXL_OPAQUE(b2);
+    s = (int64_t)a0 * b0 + (int64_t)a1 * b1 + (int64_t)a2 * b2;
     return (int32_t)(s >> 30);
 #else
     /* three Q2.28 high words, below 2^28 sqrt(3) together */

@@ -597,6 +597,9 @@ static inline void light_vertex(const fxl_program *p, const fxl_vec3 *pos,
 /* s += k * col (Q2.30 times three mantissas: high words, as shade_simple) */
 static FXLI_ALWAYS_INLINE void mac3(int32_t s[3], int32_t k, const int32_t col[3])
 {
+    /* a plain 32-bit k: GCC would keep the sign word of the rounded 64-bit
+     * product k often is (fxli_mul_q30) and multiply 64 x 32 */
+    FXL_OPAQUE(k);
     s[0] += fxli_mulhi(k, col[0]);
     s[1] += fxli_mulhi(k, col[1]);
     s[2] += fxli_mulhi(k, col[2]);
