@@ -1,0 +1,181 @@
+/*
+ * test_xform.c - the vertex pass's matrix rows (src/raster/fxl_raster_xform.h)
+ * give fxl_mat4_apply()'s bits: each Q16.16 product rounded on its own
+ * ((a b + 2^15) >> 16, FXL_ROUND 1), the rounded products summed exactly,
+ * the sum saturated to 32 bits. The reference is that arithmetic written
+ * out here in plain 64-bit C (the host's 64-bit product), so the FXL_MUL64=0
+ * build checks the 16-bit-piece products against it, and every build the
+ * w = 1 and frustum shortcuts and the two-word saturation test. Random
+ * values of every magnitude, the extremes (INT32_MIN, INT32_MAX, 0, +-1.0)
+ * and sums that saturate either way.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <cmocka.h>
+
+#include "raster/fxl_raster_xform.h"
+
+#define N 200000
+
+static uint64_t rng = 0x2545f4914f6cdd1dull;
+static uint64_t next(void)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return rng;
+}
+
+/* a 32-bit value: one in eight an extreme, else random sign and bit length */
+static int32_t any32(void)
+{
+    static const int32_t edge[8] = {INT32_MIN, INT32_MAX, 0, 1, -1, 65536, -65536, 32768};
+    int bits;
+    int64_t v;
+
+    if ((next() & 7) == 0)
+        return edge[next() & 7];
+    bits = 1 + (int)(next() % 31);
+    v = (int64_t)(next() & (((uint64_t)1 << bits) - 1));
+    return (int32_t)((next() & 1) ? -v : v);
+}
+
+static int64_t ref_qmul(int32_t a, int32_t b)
+{
+    int64_t p = (int64_t)a * b;
+#if FXL_ROUND
+    p += 32768;
+#endif
+    return p >> 16; /* arithmetic: FXL_ASSERT_ARITH_SHIFT */
+}
+
+static int32_t ref_sat(int64_t s)
+{
+    return s > INT32_MAX ? INT32_MAX : s < INT32_MIN ? INT32_MIN : (int32_t)s;
+}
+
+/* out = m (v, w), the reference */
+static void ref_apply(const fxl_mat4 *m, const int32_t v[4], int32_t out[4])
+{
+    int i, j;
+
+    for (i = 0; i < 4; i++) {
+        int64_t s = 0;
+        for (j = 0; j < 4; j++)
+            s += ref_qmul(m->m[i][j], v[j]);
+        out[i] = ref_sat(s);
+    }
+}
+
+static void random_matrix(fxl_mat4 *m, int frustum)
+{
+    int i, j;
+
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++)
+            m->m[i][j] = any32();
+    if (frustum)
+        m->m[0][1] = m->m[1][0] = m->m[2][0] = m->m[2][1] = m->m[3][0] = m->m[3][1] = 0;
+}
+
+static void test_qmul_sat(void **state)
+{
+    long i;
+
+    (void)state;
+    for (i = 0; i < N; i++) {
+        int32_t a = any32(), b = any32();
+        int64_t s = (int64_t)any32() * (int64_t)(next() % 5) + ref_qmul(a, b);
+        if (fxli_qmul_round(a, b) != ref_qmul(a, b))
+            fail_msg("fxli_qmul_round(%ld, %ld) = %lld, want %lld", (long)a, (long)b,
+                     (long long)fxli_qmul_round(a, b), (long long)ref_qmul(a, b));
+        if (fxli_sat32_fast(s) != ref_sat(s))
+            fail_msg("fxli_sat32_fast(%lld) = %ld, want %ld", (long long)s,
+                     (long)fxli_sat32_fast(s), (long)ref_sat(s));
+    }
+}
+
+/* fxli_apply_point, fxli_clip_any (w = 1) and fxl_mat4_apply_point,
+ * fxl_mat4_apply (the library's, any w) against the reference */
+static void test_rows(void **state)
+{
+    long i;
+    int k;
+
+    (void)state;
+    for (i = 0; i < N / 4; i++) {
+        fxl_mat4 m;
+        fxl_vec3 p, o3, l3;
+        fxl_vec4 v4, o4;
+        int32_t v[4], want[4], clip[4];
+        random_matrix(&m, 0);
+        v[0] = p.x = v4.x = any32();
+        v[1] = p.y = v4.y = any32();
+        v[2] = p.z = v4.z = any32();
+        v[3] = FXL_ONE;
+        ref_apply(&m, v, want);
+        fxli_apply_point(&m, &p, &o3);
+        fxl_mat4_apply_point(&m, &p, &l3);
+        fxli_clip_any(&m, &p, clip);
+        for (k = 0; k < 4; k++)
+            if (clip[k] != want[k])
+                fail_msg("fxli_clip_any row %d: %ld, want %ld", k, (long)clip[k], (long)want[k]);
+        if (o3.x != want[0] || o3.y != want[1] || o3.z != want[2] || l3.x != want[0] ||
+            l3.y != want[1] || l3.z != want[2])
+            fail_msg("apply_point: (%ld %ld %ld) / (%ld %ld %ld), want (%ld %ld %ld)",
+                     (long)o3.x, (long)o3.y, (long)o3.z, (long)l3.x, (long)l3.y, (long)l3.z,
+                     (long)want[0], (long)want[1], (long)want[2]);
+        v[3] = v4.w = any32();
+        ref_apply(&m, v, want);
+        fxl_mat4_apply(&m, &v4, &o4);
+        if (o4.x != want[0] || o4.y != want[1] || o4.z != want[2] || o4.w != want[3])
+            fail_msg("fxl_mat4_apply: (%ld %ld %ld %ld), want (%ld %ld %ld %ld)", (long)o4.x,
+                     (long)o4.y, (long)o4.z, (long)o4.w, (long)want[0], (long)want[1],
+                     (long)want[2], (long)want[3]);
+    }
+}
+
+/* fxli_is_frustum and fxli_clip_frustum: the projection's six products */
+static void test_frustum(void **state)
+{
+    static const int zero[6][2] = {{0, 1}, {1, 0}, {2, 0}, {2, 1}, {3, 0}, {3, 1}};
+    long i;
+    int k;
+
+    (void)state;
+    for (i = 0; i < N / 4; i++) {
+        fxl_mat4 m;
+        fxl_vec3 e;
+        int32_t v[4], want[4], clip[4];
+        random_matrix(&m, 1);
+        assert_true(fxli_is_frustum(&m));
+        v[0] = e.x = any32();
+        v[1] = e.y = any32();
+        v[2] = e.z = any32();
+        v[3] = FXL_ONE;
+        ref_apply(&m, v, want);
+        fxli_clip_frustum(&m, &e, clip);
+        for (k = 0; k < 4; k++)
+            if (clip[k] != want[k])
+                fail_msg("fxli_clip_frustum row %d: %ld, want %ld", k, (long)clip[k],
+                         (long)want[k]);
+        /* any one of the six entries nonzero: not a frustum */
+        k = (int)(next() % 6);
+        m.m[zero[k][0]][zero[k][1]] = 1 + (int32_t)(next() & 0xffff);
+        assert_false(fxli_is_frustum(&m));
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_qmul_sat),
+        cmocka_unit_test(test_rows),
+        cmocka_unit_test(test_frustum),
+    };
+    printf("test_xform: FXL_MUL64 %d, FXL_ROUND %d\n", FXL_MUL64, FXL_ROUND);
+    return cmocka_run_group_tests(tests, 0, 0);
+}
