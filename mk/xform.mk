@@ -1,6 +1,7 @@
 # tests/unit/test_xform.c: the vertex pass's inline matrix rows
 # (src/raster/fxl_raster_xform.h) against fxl_mat4_apply()'s arithmetic
-# written out in the test, built for each FXL_MUL64 setting (FXL_MUL64=0
+# written out in the test, and fxli_project against plain divisions, built
+# for each FXL_MUL64 setting (FXL_MUL64=0
 # composes the 64-bit products of 16-bit pieces, as on the Cortex-M0+).
 $(BUILD)/test_xform: tests/unit/test_xform.c src/raster/fxl_raster_xform.h $(LIB) $(LIB_HDR)
 	$(CC) $(HOST_CFLAGS) -Isrc $< $(LIB) -lcmocka -lm -o $@

@@ -10,6 +10,7 @@
  * functions, it is invisible (it lies outside the screen).
  */
 #include "fxl_raster_internal.h"
+#include "../common/fxl_vec.h"
 
 /* Signed distance of clip position c to plane `bit` (>= 0: inside). */
 static int64_t plane_dist(const fxl_fixed c[4], unsigned bit)
@@ -135,17 +136,65 @@ static int64_t floor_div_q(int64_t a, int64_t b)
     return -(int64_t)q - (u - (uint64_t)q * b32 != 0 ? 1 : 0);
 }
 
+/* floor(n / w) for w in [1, 2^31), with w's reciprocal y (Q1.31, about
+ * 2^62 / (w 2^sh), w 2^sh in [2^31, 2^32)): an estimate from a 32-bit
+ * mantissa of |n| times y, made exact by the remainder n - q w, which must
+ * lie in [0, w) (corrected a step at a time otherwise: the estimate is
+ * within a few steps of the quotient, as the table reciprocal is good to
+ * 2^-26 and the two truncations lose less than 2^-4 of a step). Where the
+ * estimate's scale is too coarse (|n / w| of 2^26 or more, or |n| beyond
+ * 32 bits over a w below 2^7) floor_div_q divides. The same quotient
+ * either way. */
+static FXLI_ALWAYS_INLINE int64_t floor_div_recip(int64_t n, int32_t w, uint32_t y, int sh)
+{
+    uint64_t un = n < 0 ? (uint64_t)0 - (uint64_t)n : (uint64_t)n;
+    uint32_t hi = (uint32_t)(un >> 32), n32 = (uint32_t)un, qa;
+    int t = 0, e;
+    int32_t q;
+    int64_t rem;
+
+    /* |n| ~ n32 2^t with n32 < 2^32 (|n| < 2^63: t <= 31) */
+    if (hi) {
+        t = 32 - fxli_clz32(hi);
+        n32 = (n32 >> t) | (hi << (32 - t));
+    }
+    /* |n| / w ~ n32 y 2^(t + sh - 62) = umulhi(n32, y) 2^e */
+    e = t + sh - 30;
+    if (e > -4)
+        return floor_div_q(n, w);
+    qa = fxli_umulhi(n32, y) >> -e; /* below 2^(30 + e) <= 2^26 */
+    q = n < 0 ? -(int32_t)qa : (int32_t)qa;
+    rem = n - fxli_smul_wide(q, w); /* exact: |q w| < 2^57 */
+    if ((uint64_t)rem >= (uint32_t)w) { /* rem < 0 or rem >= w: rare */
+        while (rem < 0) {
+            q--;
+            rem += w;
+        }
+        while (rem >= w) {
+            q++;
+            rem -= w;
+        }
+    }
+    return q;
+}
+
 void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
                  int32_t *y, int32_t *z)
 {
-    int64_t w = c[3] > 0 ? c[3] : 1;
-    int64_t hw = (int64_t)r->cfg.width * 8, hh = (int64_t)r->cfg.height * 8;
-    int64_t d;
+    int32_t w = c[3] > 0 ? c[3] : 1;
+    int32_t hw = r->cfg.width * 8, hh = r->cfg.height * 8;
+    int sh = fxli_clz32((uint32_t)w); /* 1..31: w 2^sh in [2^31, 2^32) */
+    uint32_t rw = fxli_recip_inline((uint32_t)w << sh);
+    int64_t d, half = w >> 1, zw = (int64_t)c[2] + w;
 
-    /* x/w in [-G, G] after clipping: |result| < 2^19 */
-    *x = (int32_t)(hw + floor_div_q(2 * (int64_t)c[0] * hw + w, 2 * w));
-    *y = (int32_t)(hh - floor_div_q(2 * (int64_t)c[1] * hh + w, 2 * w));
-    /* window depth (z/w + 1) / 2 in 0..65535 */
-    d = floor_div_q(((int64_t)c[2] + w) * 65535 + w, 2 * w);
+    FXL_OPAQUE(rw); /* a 32-bit value (GCC kept the clamp's 64 bits) */
+    /* floor((2 c hw + w) / 2w) = floor((c hw + floor(w / 2)) / w), as
+     * floor(floor(a / 2) / w) = floor(a / 2w); likewise the depth. x/w in
+     * [-G, G] after clipping: |result| < 2^19 */
+    *x = (int32_t)(hw + floor_div_recip(fxli_smul_wide(c[0], hw) + half, w, rw, sh));
+    *y = (int32_t)(hh - floor_div_recip(fxli_smul_wide(c[1], hh) + half, w, rw, sh));
+    /* window depth (z/w + 1) / 2 in 0..65535: floor(((z + w) 65535 + w) /
+     * 2w), (z + w) 65535 = (z + w) 2^16 - (z + w) with |z + w| < 2^32 */
+    d = floor_div_recip((zw * 65536 - zw + w) >> 1, w, rw, sh);
     *z = (int32_t)(d < 0 ? 0 : d > 65535 ? 65535 : d);
 }

@@ -13,40 +13,18 @@
 #ifndef FXL_RASTER_XFORM_H
 #define FXL_RASTER_XFORM_H
 
-#include "../common/fxl_internal.h"
+#include "fxl_raster_internal.h"
 
 /* Half of a Q16.16 step when the narrowing shifts round (FXL_ROUND, as
  * fxli_rshift_round64), else 0 (they truncate). */
 #define FXLI_QROUND ((uint32_t)FXL_ROUND << 15)
 
 /* round(a b / 2^16) = (a b + 2^15) >> 16, exact (FXL_ROUND 0: a b >> 16,
- * as fxli_rshift_round64). Without FXL_MUL64
- * (armv6-m, where a 64-bit product is a library call for the full 64x64
- * product) the 32x32 -> 64 product is composed of 16-bit pieces
- * (fxli_umul_wide) and made signed by subtracting b 2^32 when a < 0 and a
- * 2^32 when b < 0 (mod 2^64: the two's complement product), then rounded
- * in 32-bit words: the same bits. */
+ * as fxli_rshift_round64); |result| <= 2^46. The product is
+ * fxli_smul_wide's: no 64-bit multiply call on armv6-m. */
 static FXLI_ALWAYS_INLINE int64_t fxli_qmul_round(fxl_fixed a, fxl_fixed b)
 {
-#if FXL_MUL64
-    return ((int64_t)a * b + (int64_t)FXLI_QROUND) >> 16;
-#else
-    uint64_t u = fxli_umul_wide((uint32_t)a, (uint32_t)b);
-    uint32_t lo = (uint32_t)u, hi = (uint32_t)(u >> 32);
-    uint32_t rl;
-
-    if (a < 0)
-        hi -= (uint32_t)b;
-    if (b < 0)
-        hi -= (uint32_t)a;
-    /* (hi:lo + FXLI_QROUND) >> 16 as a signed 64-bit value */
-    rl = lo + FXLI_QROUND;
-    if (rl < lo)
-        hi++;
-    rl = (rl >> 16) | (hi << 16);
-    /* the high word hi >> 16 (arithmetic; |result| <= 2^46) */
-    return (int64_t)((int32_t)hi >> 16) * 4294967296 + rl;
-#endif
+    return (fxli_smul_wide(a, b) + (int64_t)FXLI_QROUND) >> 16;
 }
 
 /* fxli_sat32 with the test as two 32-bit words (the high word must be the

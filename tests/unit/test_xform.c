@@ -7,13 +7,16 @@
  * build checks the 16-bit-piece products against it, and every build the
  * w = 1 and frustum shortcuts and the two-word saturation test. Random
  * values of every magnitude, the extremes (INT32_MIN, INT32_MAX, 0, +-1.0)
- * and sums that saturate either way.
+ * and sums that saturate either way. And fxli_project (the viewport
+ * transform's three floor divisions by a reciprocal estimate and an exact
+ * remainder correction) against the divisions done plainly here.
  */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <string.h>
 #include <cmocka.h>
 
 #include "raster/fxl_raster_xform.h"
@@ -169,12 +172,81 @@ static void test_frustum(void **state)
     }
 }
 
+/* floor(a / b), b > 0, plain C */
+static int64_t ref_floor_div(int64_t a, int64_t b)
+{
+    int64_t q = a / b;
+
+    return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+/* w of every size: tiny (the fallback division), around powers of two
+ * (the reciprocal's table ends), typical, the largest */
+static int32_t any_w(void)
+{
+    switch (next() & 3) {
+    case 0:
+        return 1 + (int32_t)(next() % 300);
+    case 1: {
+        int k = (int)(next() % 31);
+        int32_t v = (int32_t)((uint32_t)1 << k) + (int32_t)(next() % 5) - 2;
+        return v < 1 ? 1 : v;
+    }
+    case 2:
+        return 1 + (int32_t)(next() % 0x7fffffffu);
+    default:
+        return any32();
+    }
+}
+
+static void test_project(void **state)
+{
+    static const int dims[][2] = {{240, 240}, {1, 1}, {4096, 4096}, {320, 17}};
+    long i;
+
+    (void)state;
+    for (i = 0; i < N; i++) {
+        fxl_raster r;
+        fxl_fixed c[4];
+        int32_t x, y, z, wx, wy, wz;
+        int64_t w, hw, hh, d;
+        int k = (int)(next() % 4);
+        memset(&r, 0, sizeof r);
+        r.cfg.width = dims[k][0];
+        r.cfg.height = dims[k][1];
+        c[3] = any_w();
+        w = c[3] > 0 ? c[3] : 1;
+        /* mostly inside the guard band (|x|, |y| <= 8 w, |z| <= w), else any */
+        if (next() & 1) {
+            c[0] = (fxl_fixed)((int64_t)(next() % (uint64_t)(16 * w + 1)) - 8 * w);
+            c[1] = (fxl_fixed)((int64_t)(next() % (uint64_t)(16 * w + 1)) - 8 * w);
+            c[2] = (fxl_fixed)((int64_t)(next() % (uint64_t)(2 * w + 1)) - w);
+        } else {
+            c[0] = any32();
+            c[1] = any32();
+            c[2] = any32();
+        }
+        hw = (int64_t)r.cfg.width * 8;
+        hh = (int64_t)r.cfg.height * 8;
+        wx = (int32_t)(hw + ref_floor_div(2 * (int64_t)c[0] * hw + w, 2 * w));
+        wy = (int32_t)(hh - ref_floor_div(2 * (int64_t)c[1] * hh + w, 2 * w));
+        d = ref_floor_div(((int64_t)c[2] + w) * 65535 + w, 2 * w);
+        wz = (int32_t)(d < 0 ? 0 : d > 65535 ? 65535 : d);
+        fxli_project(&r, c, &x, &y, &z);
+        if (x != wx || y != wy || z != wz)
+            fail_msg("fxli_project(%ld %ld %ld %ld) on %dx%d = (%ld %ld %ld), want (%ld %ld %ld)",
+                     (long)c[0], (long)c[1], (long)c[2], (long)c[3], r.cfg.width, r.cfg.height,
+                     (long)x, (long)y, (long)z, (long)wx, (long)wy, (long)wz);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_qmul_sat),
         cmocka_unit_test(test_rows),
         cmocka_unit_test(test_frustum),
+        cmocka_unit_test(test_project),
     };
     printf("test_xform: FXL_MUL64 %d, FXL_ROUND %d\n", FXL_MUL64, FXL_ROUND);
     return cmocka_run_group_tests(tests, 0, 0);
