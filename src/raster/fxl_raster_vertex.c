@@ -146,6 +146,34 @@ static FXLI_ALWAYS_INLINE void place_vertex_as(const fxl_raster *r,
     }
 }
 
+/* place_vertex_as for a frame whose matrices pass fxli_small3x3 and
+ * fxli_small_frustum (the vertex pass checks once), with the normal:
+ * fxl_raster_xform.h's rows of small entries, the same bits. */
+static FXLI_ALWAYS_INLINE void place_vertex_small(const fxl_raster *r,
+                                                  const fxl_raster_object *o,
+                                                  const fxl_mat4 *normal, uint32_t i,
+                                                  fxl_raster_vertex *v, fxl_vec3 *eye,
+                                                  fxl_vec3 *nrm)
+{
+    int32_t x, y, z;
+    fxl_fixed clip[4];
+
+    fxli_apply_point_small(&o->modelview, &o->mesh->positions[i], eye);
+    fxli_clip_frustum_small(&r->cfg.projection, eye, clip);
+    fxli_apply_point_small(normal, &o->mesh->normals[i], nrm);
+    v->out = (uint8_t)fxli_clip_outcode(clip);
+    v->pad = 0;
+    v->sx = v->sy = 0;
+    v->w = clip[3];
+    v->sz = 0;
+    if (v->out == 0) {
+        fxli_project(r, clip, &x, &y, &z);
+        v->sx = x;
+        v->sy = y;
+        v->sz = (uint16_t)z;
+    }
+}
+
 static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
                          uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
 {
@@ -252,13 +280,17 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     const fxl_mesh *m = o->mesh;
     fxl_raster_vertex *wk = o->work;
     int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
-    int frustum = fxli_is_frustum(&r->cfg.projection);
+    int frustum = fxli_is_frustum(&r->cfg.projection), small;
     fxl_mat4 normal;
     uint32_t i, j;
 
     /* once per object and frame: the band loop reads the normals it
      * carries from the work array */
     fxl_mat4_normal_matrix(&o->modelview, &normal);
+    /* entries within +-16384.0 (the normal matrix's are within 1.0): the
+     * rows of small entries apply */
+    small = frustum && fxli_small_frustum(&r->cfg.projection) &&
+            fxli_small3x3(&o->modelview) && fxli_small3x3(&normal);
     /* a batch at a time: every vertex transformed, classified and
      * projected, and with Gouraud lit (fxl_shade_batch) from the same eye
      * positions */
@@ -267,8 +299,12 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
         uint32_t n = m->vertex_count - i < SHADE_BATCH ? m->vertex_count - i
                                                        : SHADE_BATCH;
         for (j = 0; j < n; j++) {
-            place_vertex_as(r, o, i + j, &wk[i + j], &pos[j], frustum);
-            fxli_apply_point(&normal, &m->normals[i + j], &nrm[j]);
+            if (small) {
+                place_vertex_small(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);
+            } else {
+                place_vertex(r, o, i + j, &wk[i + j], &pos[j]);
+                fxl_mat4_apply_point(&normal, &m->normals[i + j], &nrm[j]);
+            }
             if (!gouraud)
                 fxli_work_set_normal(&wk[i + j], &nrm[j]);
         }

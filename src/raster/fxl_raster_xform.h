@@ -107,4 +107,113 @@ static FXLI_ALWAYS_INLINE void fxli_clip_any(const fxl_mat4 *p, const fxl_vec3 *
     clip[3] = fxli_row_point(p->m[3], x, y, z);
 }
 
+/* ---- rows of small entries (the vertex pass) ------------------------------
+ * With every entry a row multiplies within +-2^30 (+-16384.0), a row's
+ * three products sum below 3 2^61 < 2^63: then the sum of the rounded
+ * products is taken from one 64-bit sum of the exact ones (SMLAL on
+ * Cortex-M4) and the products' low halves (32-bit products). For p =
+ * 2^16 Q + R (R the low 16 bits, 0 <= R < 2^16), (p + 2^15) >> 16 is Q when
+ * R < 2^15 and Q + 1 otherwise: in both cases (p - R') / 2^16 with R' = R
+ * taken as a signed 16-bit value (R - 2^16 when R >= 2^15). So
+ * sum((p_i + 2^15) >> 16) = (sum p_i - sum R'_i) / 2^16, an exact
+ * division (FXL_ROUND 0: R' = R, the floor). The same bits as
+ * fxli_row_point; three instructions a product instead of seven. Without
+ * FXL_MUL64 (no cheap 64-bit multiply-accumulate) these are
+ * fxli_row_point. */
+
+/* Whether rows 0..2, columns 0..2 of m are all within +-2^30. */
+static inline int fxli_small3x3(const fxl_mat4 *m)
+{
+    int i, j;
+
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            if ((uint32_t)m->m[i][j] + ((uint32_t)1 << 30) > ((uint32_t)1 << 31))
+                return 0;
+    return 1;
+}
+
+/* Whether the six entries fxli_clip_frustum multiplies are within +-2^30. */
+static inline int fxli_small_frustum(const fxl_mat4 *p)
+{
+    static const unsigned char at[6][2] = {{0, 0}, {0, 2}, {1, 1}, {1, 2}, {2, 2}, {3, 2}};
+    int k;
+
+    for (k = 0; k < 6; k++)
+        if ((uint32_t)p->m[at[k][0]][at[k][1]] + ((uint32_t)1 << 30) > ((uint32_t)1 << 31))
+            return 0;
+    return 1;
+}
+
+#if FXL_MUL64
+/* R' of the product a b: its low 16 bits, signed when the shifts round */
+static FXLI_ALWAYS_INLINE int32_t fxli_low16(fxl_fixed a, fxl_fixed b)
+{
+    uint32_t lo = (uint32_t)a * (uint32_t)b;
+#if FXL_ROUND
+    return (int32_t)(lo << 16) >> 16;
+#else
+    return (int32_t)(lo & 0xffffu);
+#endif
+}
+
+/* sat((sum - low) / 2^16) with sum = c 2^16 + the exact products (below
+ * 2^63 in magnitude) and low the sum of their R' */
+static FXLI_ALWAYS_INLINE fxl_fixed fxli_row_finish(int64_t sum, int32_t low)
+{
+    return fxli_sat32_fast((sum - low) >> 16);
+}
+#endif
+
+/* fxli_row_point for |m0|, |m1|, |m2| <= 2^30 */
+static FXLI_ALWAYS_INLINE fxl_fixed fxli_row_small(const fxl_fixed m[4], fxl_fixed x,
+                                                   fxl_fixed y, fxl_fixed z)
+{
+#if FXL_MUL64
+    int64_t sum = (int64_t)m[3] * 65536 + (int64_t)m[0] * x + (int64_t)m[1] * y +
+                  (int64_t)m[2] * z;
+    int32_t low = fxli_low16(m[0], x) + fxli_low16(m[1], y) + fxli_low16(m[2], z);
+
+    return fxli_row_finish(sum, low);
+#else
+    return fxli_row_point(m, x, y, z);
+#endif
+}
+
+/* fxli_apply_point for a matrix of fxli_small3x3 */
+static FXLI_ALWAYS_INLINE void fxli_apply_point_small(const fxl_mat4 *m, const fxl_vec3 *p,
+                                                      fxl_vec3 *out)
+{
+    fxl_fixed x = p->x, y = p->y, z = p->z;
+
+    out->x = fxli_row_small(m->m[0], x, y, z);
+    out->y = fxli_row_small(m->m[1], x, y, z);
+    out->z = fxli_row_small(m->m[2], x, y, z);
+}
+
+/* fxli_clip_frustum for a matrix of fxli_small_frustum */
+static FXLI_ALWAYS_INLINE void fxli_clip_frustum_small(const fxl_mat4 *p, const fxl_vec3 *e,
+                                                       fxl_fixed clip[4])
+{
+#if FXL_MUL64
+    fxl_fixed x = e->x, y = e->y, z = e->z;
+
+    FXL_OPAQUE(x); /* as in fxli_clip_frustum */
+    FXL_OPAQUE(y);
+    FXL_OPAQUE(z);
+    clip[0] = fxli_row_finish((int64_t)p->m[0][3] * 65536 + (int64_t)p->m[0][0] * x +
+                                  (int64_t)p->m[0][2] * z,
+                              fxli_low16(p->m[0][0], x) + fxli_low16(p->m[0][2], z));
+    clip[1] = fxli_row_finish((int64_t)p->m[1][3] * 65536 + (int64_t)p->m[1][1] * y +
+                                  (int64_t)p->m[1][2] * z,
+                              fxli_low16(p->m[1][1], y) + fxli_low16(p->m[1][2], z));
+    clip[2] = fxli_row_finish((int64_t)p->m[2][3] * 65536 + (int64_t)p->m[2][2] * z,
+                              fxli_low16(p->m[2][2], z));
+    clip[3] = fxli_row_finish((int64_t)p->m[3][3] * 65536 + (int64_t)p->m[3][2] * z,
+                              fxli_low16(p->m[3][2], z));
+#else
+    fxli_clip_frustum(p, e, clip);
+#endif
+}
+
 #endif

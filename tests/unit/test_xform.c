@@ -172,6 +172,68 @@ static void test_frustum(void **state)
     }
 }
 
+/* a value within +-2^30, often at the bounds */
+static int32_t small30(void)
+{
+    int32_t v = any32();
+
+    if ((next() & 7) == 0)
+        return (next() & 1) ? (int32_t)1 << 30 : -((int32_t)1 << 30);
+    return v / 2; /* |v| <= 2^30 */
+}
+
+/* The rows of small entries (all within +-2^30): fxli_apply_point_small and
+ * fxli_clip_frustum_small against the reference; fxli_small3x3 and
+ * fxli_small_frustum accept them and refuse one entry beyond. */
+static void test_small(void **state)
+{
+    static const int fr[6][2] = {{0, 0}, {0, 2}, {1, 1}, {1, 2}, {2, 2}, {3, 2}};
+    long i;
+    int k, j;
+
+    (void)state;
+    for (i = 0; i < N / 4; i++) {
+        fxl_mat4 m;
+        fxl_vec3 p, o3;
+        int32_t v[4], want[4], clip[4];
+        random_matrix(&m, 1);
+        for (k = 0; k < 3; k++)
+            for (j = 0; j < 3; j++)
+                m.m[k][j] = small30();
+        m.m[3][2] = small30();
+        m.m[0][1] = m.m[1][0] = m.m[2][0] = m.m[2][1] = 0; /* a frustum again */
+        assert_true(fxli_is_frustum(&m));
+        assert_true(fxli_small3x3(&m));
+        assert_true(fxli_small_frustum(&m));
+        v[0] = p.x = any32();
+        v[1] = p.y = any32();
+        v[2] = p.z = any32();
+        v[3] = FXL_ONE;
+        ref_apply(&m, v, want);
+        fxli_clip_frustum_small(&m, &p, clip);
+        for (k = 0; k < 4; k++)
+            if (clip[k] != want[k])
+                fail_msg("fxli_clip_frustum_small row %d: %ld, want %ld", k, (long)clip[k],
+                         (long)want[k]);
+        for (k = 0; k < 3; k++)
+            for (j = 0; j < 3; j++)
+                m.m[k][j] = small30();
+        ref_apply(&m, v, want);
+        fxli_apply_point_small(&m, &p, &o3);
+        if (o3.x != want[0] || o3.y != want[1] || o3.z != want[2])
+            fail_msg("fxli_apply_point_small: (%ld %ld %ld), want (%ld %ld %ld)", (long)o3.x,
+                     (long)o3.y, (long)o3.z, (long)want[0], (long)want[1], (long)want[2]);
+        /* one entry just beyond */
+        k = (int)(next() % 6);
+        j = (next() & 1) ? ((int32_t)1 << 30) + 1 + (int32_t)(next() % 1000)
+                         : -((int32_t)1 << 30) - 1 - (int32_t)(next() % 1000);
+        m.m[fr[k][0]][fr[k][1]] = j;
+        assert_false(fxli_small_frustum(&m));
+        if (fr[k][0] < 3)
+            assert_false(fxli_small3x3(&m));
+    }
+}
+
 /* floor(a / b), b > 0, plain C */
 static int64_t ref_floor_div(int64_t a, int64_t b)
 {
@@ -246,6 +308,7 @@ int main(void)
         cmocka_unit_test(test_qmul_sat),
         cmocka_unit_test(test_rows),
         cmocka_unit_test(test_frustum),
+        cmocka_unit_test(test_small),
         cmocka_unit_test(test_project),
     };
     printf("test_xform: FXL_MUL64 %d, FXL_ROUND %d\n", FXL_MUL64, FXL_ROUND);
