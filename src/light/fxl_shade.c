@@ -597,9 +597,12 @@ static inline void light_vertex(const fxl_program *p, const fxl_vec3 *pos,
 /* s += k * col (Q2.30 times three mantissas: high words, as shade_simple) */
 static FXLI_ALWAYS_INLINE void mac3(int32_t s[3], int32_t k, const int32_t col[3])
 {
+#if FXL_MUL64
     /* a plain 32-bit k: GCC would keep the sign word of the rounded 64-bit
-     * product k often is (fxli_mul_q30) and multiply 64 x 32 */
+     * product k often is (fxli_mul_q30) and multiply 64 x 32 (without
+     * FXL_MUL64 it only costs moves) */
     FXL_OPAQUE(k);
+#endif
     s[0] += fxli_mulhi(k, col[0]);
     s[1] += fxli_mulhi(k, col[1]);
     s[2] += fxli_mulhi(k, col[2]);
