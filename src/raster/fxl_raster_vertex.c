@@ -25,9 +25,16 @@ static void copy_back(uint16_t dst[2][3], uint16_t src[2][3])
     }
 }
 
+/* A colour channel (Q16.16, 1.0 = 65536) to 0..65535. Written as two
+ * assignments, which GCC makes one USAT on Cortex-M3/M4/M7 (the nested
+ * conditional stayed two compares and branches). */
 static uint16_t col16(fxl_fixed c)
 {
-    return (uint16_t)(c < 0 ? 0 : c > 65535 ? 65535 : c);
+    if (c < 0)
+        c = 0;
+    if (c > 65535)
+        c = 65535;
+    return (uint16_t)c;
 }
 
 /* Eye and clip position of mesh vertex i: fxl_mat4_apply_point() with the
