@@ -10,6 +10,7 @@
  * functions, it is invisible (it lies outside the screen).
  */
 #include "fxl_raster_internal.h"
+#include "fxl_raster_xform.h" /* FXLI_XF_INLINE */
 #include "../common/fxl_vec.h"
 
 /* Signed distance of clip position c to plane `bit` (>= 0: inside). */
@@ -176,7 +177,7 @@ static int64_t floor_div_q(int64_t a, int64_t b)
  * estimate's scale is too coarse (|n / w| of 2^26 or more, or |n| beyond
  * 32 bits over a w below 2^7) floor_div_q divides. The same quotient
  * either way. */
-static FXLI_ALWAYS_INLINE int64_t floor_div_recip(int64_t n, int32_t w, uint32_t y, int sh)
+static FXLI_XF_INLINE int64_t floor_div_recip(int64_t n, int32_t w, uint32_t y, int sh)
 {
     uint64_t un = n < 0 ? (uint64_t)0 - (uint64_t)n : (uint64_t)n;
     uint32_t hi = (uint32_t)(un >> 32), n32 = (uint32_t)un, qa;

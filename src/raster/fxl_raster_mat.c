@@ -52,7 +52,14 @@ void fxl_mat4_apply(const fxl_mat4 *m, const fxl_vec4 *v, fxl_vec4 *out)
 void fxl_mat4_apply_point(const fxl_mat4 *m, const fxl_vec3 *p,
                           fxl_vec3 *out)
 {
-    fxli_apply_point(m, p, out); /* fxl_raster_xform.h */
+    fxl_fixed x = p->x, y = p->y, z = p->z, res[3];
+    int i;
+
+    for (i = 0; i < 3; i++)
+        res[i] = fxli_row_point(m->m[i], x, y, z); /* fxl_raster_xform.h */
+    out->x = res[0];
+    out->y = res[1];
+    out->z = res[2];
 }
 
 void fxl_mat4_normal_matrix(const fxl_mat4 *m, fxl_mat4 *out)

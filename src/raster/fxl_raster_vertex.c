@@ -39,23 +39,32 @@ static uint16_t col16(fxl_fixed c)
 
 /* Eye and clip position of mesh vertex i: fxl_mat4_apply_point() with the
  * modelview, then fxl_mat4_apply() with the projection at w = 1
- * (fxl_raster_xform.h: the same bits); frustum: the projection is
- * fxli_is_frustum() (six products instead of twelve). */
-static FXLI_ALWAYS_INLINE void eye_clip_as(const fxl_raster *r, const fxl_raster_object *o,
-                                           uint32_t i, fxl_vec3 *eye, fxl_fixed clip[4],
-                                           int frustum)
-{
-    fxli_apply_point(&o->modelview, &o->mesh->positions[i], eye);
-    if (frustum)
-        fxli_clip_frustum(&r->cfg.projection, eye, clip);
-    else
-        fxli_clip_any(&r->cfg.projection, eye, clip);
-}
-
+ * (fxl_raster_xform.h: the same bits, the rows inline, and for a projection
+ * of fxli_is_frustum() six products instead of twelve). At -Os the two
+ * calls, as small as it gets. */
 void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
                    uint32_t i, fxl_vec3 *eye, fxl_fixed clip[4])
 {
-    eye_clip_as(r, o, i, eye, clip, fxli_is_frustum(&r->cfg.projection));
+#ifdef __OPTIMIZE_SIZE__
+    fxl_vec4 e4, c4;
+
+    fxl_mat4_apply_point(&o->modelview, &o->mesh->positions[i], eye);
+    e4.x = eye->x;
+    e4.y = eye->y;
+    e4.z = eye->z;
+    e4.w = FXL_ONE;
+    fxl_mat4_apply(&r->cfg.projection, &e4, &c4);
+    clip[0] = c4.x;
+    clip[1] = c4.y;
+    clip[2] = c4.z;
+    clip[3] = c4.w;
+#else
+    fxli_apply_point(&o->modelview, &o->mesh->positions[i], eye);
+    if (fxli_is_frustum(&r->cfg.projection))
+        fxli_clip_frustum(&r->cfg.projection, eye, clip);
+    else
+        fxli_clip_any(&r->cfg.projection, eye, clip);
+#endif
 }
 
 /* Gouraud with separate specular: each vertex's primary and secondary
@@ -129,17 +138,13 @@ static void shade_gouraud(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
     }
 }
 
-/* Clip position, outcode and (inside every plane) screen position of mesh
- * vertex i into v; its eye position into eye (frustum: as eye_clip_as). */
-static FXLI_ALWAYS_INLINE void place_vertex_as(const fxl_raster *r,
-                                               const fxl_raster_object *o, uint32_t i,
-                                               fxl_raster_vertex *v, fxl_vec3 *eye,
-                                               int frustum)
+/* Outcode and (inside every plane) screen position into v from the clip
+ * position. */
+static FXLI_XF_INLINE void classify_vertex(const fxl_raster *r, const fxl_fixed clip[4],
+                                           fxl_raster_vertex *v)
 {
     int32_t x, y, z;
-    fxl_fixed clip[4];
 
-    eye_clip_as(r, o, i, eye, clip, frustum);
     v->out = (uint8_t)fxli_clip_outcode(clip);
     v->pad = 0;
     v->sx = v->sy = 0;
@@ -153,38 +158,32 @@ static FXLI_ALWAYS_INLINE void place_vertex_as(const fxl_raster *r,
     }
 }
 
-/* place_vertex_as for a frame whose matrices pass fxli_small3x3 and
- * fxli_small_frustum (the vertex pass checks once), with the normal:
- * fxl_raster_xform.h's rows of small entries, the same bits. */
-static FXLI_ALWAYS_INLINE void place_vertex_small(const fxl_raster *r,
-                                                  const fxl_raster_object *o,
-                                                  const fxl_mat4 *normal, uint32_t i,
-                                                  fxl_raster_vertex *v, fxl_vec3 *eye,
-                                                  fxl_vec3 *nrm)
+/* Clip position, outcode and (inside every plane) screen position of mesh
+ * vertex i into v; its eye position into eye. */
+static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
+                         uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
 {
-    int32_t x, y, z;
+    fxl_fixed clip[4];
+
+    fxli_eye_clip(r, o, i, eye, clip);
+    classify_vertex(r, clip, v);
+}
+
+/* place_vertex for a frame whose matrices pass fxli_small3x3 and
+ * fxli_small_frustum (the vertex pass checks once), with the normal:
+ * fxl_raster_xform.h's rows of small entries, inline, the same bits. */
+static FXLI_XF_INLINE void place_vertex_small(const fxl_raster *r,
+                                              const fxl_raster_object *o,
+                                              const fxl_mat4 *normal, uint32_t i,
+                                              fxl_raster_vertex *v, fxl_vec3 *eye,
+                                              fxl_vec3 *nrm)
+{
     fxl_fixed clip[4];
 
     fxli_apply_point_small(&o->modelview, &o->mesh->positions[i], eye);
     fxli_clip_frustum_small(&r->cfg.projection, eye, clip);
     fxli_apply_point_small(normal, &o->mesh->normals[i], nrm);
-    v->out = (uint8_t)fxli_clip_outcode(clip);
-    v->pad = 0;
-    v->sx = v->sy = 0;
-    v->w = clip[3];
-    v->sz = 0;
-    if (v->out == 0) {
-        fxli_project(r, clip, &x, &y, &z);
-        v->sx = x;
-        v->sy = y;
-        v->sz = (uint16_t)z;
-    }
-}
-
-static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
-                         uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
-{
-    place_vertex_as(r, o, i, v, eye, fxli_is_frustum(&r->cfg.projection));
+    classify_vertex(r, clip, v);
 }
 
 /* The vertex cache entry of key `key` (index ix of object number on),
@@ -251,8 +250,8 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
         if (e != 0 && e->key == (on << 16 | ix[k]))
             eye[n] = e->eye;
         else
-            fxli_apply_point(&o->modelview, &m->positions[ix[k]], &eye[n]);
-        fxli_apply_point(&c->normal, &m->normals[ix[k]], &nrm[n]);
+            fxl_mat4_apply_point(&o->modelview, &m->positions[ix[k]], &eye[n]);
+        fxl_mat4_apply_point(&c->normal, &m->normals[ix[k]], &nrm[n]);
         if (m->colors)
             vc[n] = m->colors[ix[k]];
         n++;
@@ -296,8 +295,15 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     fxl_mat4_normal_matrix(&o->modelview, &normal);
     /* entries within +-16384.0 (the normal matrix's are within 1.0): the
      * rows of small entries apply */
+#if defined(__OPTIMIZE_SIZE__) || !FXL_MUL64
+    /* -Os: the calls only (one copy of the arithmetic); without FXL_MUL64
+     * the rows of small entries are the general rows (no gain) */
+    small = 0;
+    (void)frustum;
+#else
     small = frustum && fxli_small_frustum(&r->cfg.projection) &&
             fxli_small3x3(&o->modelview) && fxli_small3x3(&normal);
+#endif
     /* a batch at a time: every vertex transformed, classified and
      * projected, and with Gouraud lit (fxl_shade_batch) from the same eye
      * positions */

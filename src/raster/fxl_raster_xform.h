@@ -15,6 +15,14 @@
 
 #include "fxl_raster_internal.h"
 
+/* Inline where speed counts; at -Os left to the compiler (which keeps one
+ * copy where inlining would grow the image). */
+#ifdef __OPTIMIZE_SIZE__
+#define FXLI_XF_INLINE inline
+#else
+#define FXLI_XF_INLINE FXLI_ALWAYS_INLINE
+#endif
+
 /* Half of a Q16.16 step when the narrowing shifts round (FXL_ROUND, as
  * fxli_rshift_round64), else 0 (they truncate). */
 #define FXLI_QROUND ((uint32_t)FXL_ROUND << 15)
@@ -22,7 +30,7 @@
 /* round(a b / 2^16) = (a b + 2^15) >> 16, exact (FXL_ROUND 0: a b >> 16,
  * as fxli_rshift_round64); |result| <= 2^46. The product is
  * fxli_smul_wide's: no 64-bit multiply call on armv6-m. */
-static FXLI_ALWAYS_INLINE int64_t fxli_qmul_round(fxl_fixed a, fxl_fixed b)
+static FXLI_XF_INLINE int64_t fxli_qmul_round(fxl_fixed a, fxl_fixed b)
 {
     return (fxli_smul_wide(a, b) + (int64_t)FXLI_QROUND) >> 16;
 }
@@ -30,7 +38,7 @@ static FXLI_ALWAYS_INLINE int64_t fxli_qmul_round(fxl_fixed a, fxl_fixed b)
 /* fxli_sat32 with the test as two 32-bit words (the high word must be the
  * low word's sign): two instructions on Cortex-M4 instead of two 64-bit
  * compares. The same result. */
-static FXLI_ALWAYS_INLINE int32_t fxli_sat32_fast(int64_t s)
+static FXLI_XF_INLINE int32_t fxli_sat32_fast(int64_t s)
 {
     int32_t lo = (int32_t)(uint32_t)s, hi = (int32_t)(s >> 32);
 
@@ -43,7 +51,7 @@ static FXLI_ALWAYS_INLINE int32_t fxli_sat32_fast(int64_t s)
  * round(m2 z) + m3). (w = 1 makes fxl_mat4_apply()'s fourth product
  * round(m3 2^16) = m3 exactly, so this is also a row of fxl_mat4_apply()
  * for w = FXL_ONE.) */
-static FXLI_ALWAYS_INLINE fxl_fixed fxli_row_point(const fxl_fixed m[4], fxl_fixed x,
+static FXLI_XF_INLINE fxl_fixed fxli_row_point(const fxl_fixed m[4], fxl_fixed x,
                                                    fxl_fixed y, fxl_fixed z)
 {
     return fxli_sat32_fast(fxli_qmul_round(m[0], x) + fxli_qmul_round(m[1], y) +
@@ -51,7 +59,7 @@ static FXLI_ALWAYS_INLINE fxl_fixed fxli_row_point(const fxl_fixed m[4], fxl_fix
 }
 
 /* fxl_mat4_apply_point(), inline. */
-static FXLI_ALWAYS_INLINE void fxli_apply_point(const fxl_mat4 *m, const fxl_vec3 *p,
+static FXLI_XF_INLINE void fxli_apply_point(const fxl_mat4 *m, const fxl_vec3 *p,
                                                 fxl_vec3 *out)
 {
     fxl_fixed x = p->x, y = p->y, z = p->z;
@@ -73,7 +81,7 @@ static inline int fxli_is_frustum(const fxl_mat4 *p)
 }
 
 /* fxl_mat4_apply(p, (e, 1)) for a matrix of fxli_is_frustum(). */
-static FXLI_ALWAYS_INLINE void fxli_clip_frustum(const fxl_mat4 *p, const fxl_vec3 *e,
+static FXLI_XF_INLINE void fxli_clip_frustum(const fxl_mat4 *p, const fxl_vec3 *e,
                                                  fxl_fixed clip[4])
 {
     fxl_fixed x = e->x, y = e->y, z = e->z;
@@ -92,8 +100,9 @@ static FXLI_ALWAYS_INLINE void fxli_clip_frustum(const fxl_mat4 *p, const fxl_ve
     clip[3] = fxli_sat32_fast(fxli_qmul_round(p->m[3][2], z) + p->m[3][3]);
 }
 
-/* fxl_mat4_apply(p, (e, 1)) for any p: four rows of fxli_row_point(). */
-static FXLI_ALWAYS_INLINE void fxli_clip_any(const fxl_mat4 *p, const fxl_vec3 *e,
+/* fxl_mat4_apply(p, (e, 1)) for any p: four rows of fxli_row_point()
+ * (left to the compiler to inline: projections are frustums). */
+static inline void fxli_clip_any(const fxl_mat4 *p, const fxl_vec3 *e,
                                              fxl_fixed clip[4])
 {
     fxl_fixed x = e->x, y = e->y, z = e->z;
@@ -147,7 +156,7 @@ static inline int fxli_small_frustum(const fxl_mat4 *p)
 
 #if FXL_MUL64
 /* R' of the product a b: its low 16 bits, signed when the shifts round */
-static FXLI_ALWAYS_INLINE int32_t fxli_low16(fxl_fixed a, fxl_fixed b)
+static FXLI_XF_INLINE int32_t fxli_low16(fxl_fixed a, fxl_fixed b)
 {
     uint32_t lo = (uint32_t)a * (uint32_t)b;
 #if FXL_ROUND
@@ -159,14 +168,14 @@ static FXLI_ALWAYS_INLINE int32_t fxli_low16(fxl_fixed a, fxl_fixed b)
 
 /* sat((sum - low) / 2^16) with sum = c 2^16 + the exact products (below
  * 2^63 in magnitude) and low the sum of their R' */
-static FXLI_ALWAYS_INLINE fxl_fixed fxli_row_finish(int64_t sum, int32_t low)
+static FXLI_XF_INLINE fxl_fixed fxli_row_finish(int64_t sum, int32_t low)
 {
     return fxli_sat32_fast((sum - low) >> 16);
 }
 #endif
 
 /* fxli_row_point for |m0|, |m1|, |m2| <= 2^30 */
-static FXLI_ALWAYS_INLINE fxl_fixed fxli_row_small(const fxl_fixed m[4], fxl_fixed x,
+static FXLI_XF_INLINE fxl_fixed fxli_row_small(const fxl_fixed m[4], fxl_fixed x,
                                                    fxl_fixed y, fxl_fixed z)
 {
 #if FXL_MUL64
@@ -181,7 +190,7 @@ static FXLI_ALWAYS_INLINE fxl_fixed fxli_row_small(const fxl_fixed m[4], fxl_fix
 }
 
 /* fxli_apply_point for a matrix of fxli_small3x3 */
-static FXLI_ALWAYS_INLINE void fxli_apply_point_small(const fxl_mat4 *m, const fxl_vec3 *p,
+static FXLI_XF_INLINE void fxli_apply_point_small(const fxl_mat4 *m, const fxl_vec3 *p,
                                                       fxl_vec3 *out)
 {
     fxl_fixed x = p->x, y = p->y, z = p->z;
@@ -192,7 +201,7 @@ static FXLI_ALWAYS_INLINE void fxli_apply_point_small(const fxl_mat4 *m, const f
 }
 
 /* fxli_clip_frustum for a matrix of fxli_small_frustum */
-static FXLI_ALWAYS_INLINE void fxli_clip_frustum_small(const fxl_mat4 *p, const fxl_vec3 *e,
+static FXLI_XF_INLINE void fxli_clip_frustum_small(const fxl_mat4 *p, const fxl_vec3 *e,
                                                        fxl_fixed clip[4])
 {
 #if FXL_MUL64
