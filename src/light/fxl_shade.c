@@ -242,7 +242,13 @@ __attribute__((noinline))
 #endif
 static void eye_vector(const fxl_vec3 *v, int32_t e[3])
 {
+#if FXL_MUL64
+    /* fxli_normalize_q16's body here (its bits), not a second call (on
+     * armv6-m the call is the cheaper: fewer registers to save) */
+    fxli_normalize_inline(v->x, v->y, v->z, e, 0);
+#else
     fxli_normalize_q16(v->x, v->y, v->z, e);
+#endif
     e[0] = -e[0];
     e[1] = -e[1];
     e[2] = -e[2];
