@@ -242,7 +242,13 @@ __attribute__((noinline))
 #endif
 static void eye_vector(const fxl_vec3 *v, int32_t e[3])
 {
+#if FXL_MUL64
+    /* fxli_normalize_q16's body here (its bits), not a second call (on
+     * armv6-m the call is the cheaper: fewer registers to save) */
+    fxli_normalize_inline(v->x, v->y, v->z, e, 0);
+#else
     fxli_normalize_q16(v->x, v->y, v->z, e);
+#endif
     e[0] = -e[0];
     e[1] = -e[1];
     e[2] = -e[2];
@@ -597,6 +603,12 @@ static inline void light_vertex(const fxl_program *p, const fxl_vec3 *pos,
 /* s += k * col (Q2.30 times three mantissas: high words, as shade_simple) */
 static FXLI_ALWAYS_INLINE void mac3(int32_t s[3], int32_t k, const int32_t col[3])
 {
+#if FXL_MUL64
+    /* a plain 32-bit k: GCC would keep the sign word of the rounded 64-bit
+     * product k often is (fxli_mul_q30) and multiply 64 x 32 (without
+     * FXL_MUL64 it only costs moves) */
+    FXL_OPAQUE(k);
+#endif
     s[0] += fxli_mulhi(k, col[0]);
     s[1] += fxli_mulhi(k, col[1]);
     s[2] += fxli_mulhi(k, col[2]);

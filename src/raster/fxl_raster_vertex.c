@@ -8,6 +8,7 @@
  * three records of its own.
  */
 #include "fxl_raster_internal.h"
+#include "fxl_raster_xform.h"
 
 /* Vertices lit per fxl_shade_batch call in the Gouraud vertex pass (stack:
  * 72 bytes a vertex). */
@@ -24,14 +25,27 @@ static void copy_back(uint16_t dst[2][3], uint16_t src[2][3])
     }
 }
 
+/* A colour channel (Q16.16, 1.0 = 65536) to 0..65535. Written as two
+ * assignments, which GCC makes one USAT on Cortex-M3/M4/M7 (the nested
+ * conditional stayed two compares and branches). */
 static uint16_t col16(fxl_fixed c)
 {
-    return (uint16_t)(c < 0 ? 0 : c > 65535 ? 65535 : c);
+    if (c < 0)
+        c = 0;
+    if (c > 65535)
+        c = 65535;
+    return (uint16_t)c;
 }
 
+/* Eye and clip position of mesh vertex i: fxl_mat4_apply_point() with the
+ * modelview, then fxl_mat4_apply() with the projection at w = 1
+ * (fxl_raster_xform.h: the same bits, the rows inline, and for a projection
+ * of fxli_is_frustum() six products instead of twelve). At -Os the two
+ * calls, as small as it gets. */
 void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
                    uint32_t i, fxl_vec3 *eye, fxl_fixed clip[4])
 {
+#ifdef __OPTIMIZE_SIZE__
     fxl_vec4 e4, c4;
 
     fxl_mat4_apply_point(&o->modelview, &o->mesh->positions[i], eye);
@@ -44,6 +58,13 @@ void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
     clip[1] = c4.y;
     clip[2] = c4.z;
     clip[3] = c4.w;
+#else
+    fxli_apply_point(&o->modelview, &o->mesh->positions[i], eye);
+    if (fxli_is_frustum(&r->cfg.projection))
+        fxli_clip_frustum(&r->cfg.projection, eye, clip);
+    else
+        fxli_clip_any(&r->cfg.projection, eye, clip);
+#endif
 }
 
 /* Gouraud with separate specular: each vertex's primary and secondary
@@ -117,15 +138,13 @@ static void shade_gouraud(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
     }
 }
 
-/* Clip position, outcode and (inside every plane) screen position of mesh
- * vertex i into v; its eye position into eye. */
-static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
-                         uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
+/* Outcode and (inside every plane) screen position into v from the clip
+ * position. */
+static FXLI_XF_INLINE void classify_vertex(const fxl_raster *r, const fxl_fixed clip[4],
+                                           fxl_raster_vertex *v)
 {
     int32_t x, y, z;
-    fxl_fixed clip[4];
 
-    fxli_eye_clip(r, o, i, eye, clip);
     v->out = (uint8_t)fxli_clip_outcode(clip);
     v->pad = 0;
     v->sx = v->sy = 0;
@@ -137,6 +156,34 @@ static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
         v->sy = y;
         v->sz = (uint16_t)z;
     }
+}
+
+/* Clip position, outcode and (inside every plane) screen position of mesh
+ * vertex i into v; its eye position into eye. */
+static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
+                         uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
+{
+    fxl_fixed clip[4];
+
+    fxli_eye_clip(r, o, i, eye, clip);
+    classify_vertex(r, clip, v);
+}
+
+/* place_vertex for a frame whose matrices pass fxli_small3x3 and
+ * fxli_small_frustum (the vertex pass checks once), with the normal:
+ * fxl_raster_xform.h's rows of small entries, inline, the same bits. */
+static FXLI_XF_INLINE void place_vertex_small(const fxl_raster *r,
+                                              const fxl_raster_object *o,
+                                              const fxl_mat4 *normal, uint32_t i,
+                                              fxl_raster_vertex *v, fxl_vec3 *eye,
+                                              fxl_vec3 *nrm)
+{
+    fxl_fixed clip[4];
+
+    fxli_apply_point_small(&o->modelview, &o->mesh->positions[i], eye);
+    fxli_clip_frustum_small(&r->cfg.projection, eye, clip);
+    fxli_apply_point_small(normal, &o->mesh->normals[i], nrm);
+    classify_vertex(r, clip, v);
 }
 
 /* The vertex cache entry of key `key` (index ix of object number on),
@@ -239,12 +286,24 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     const fxl_mesh *m = o->mesh;
     fxl_raster_vertex *wk = o->work;
     int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
+    int frustum = fxli_is_frustum(&r->cfg.projection), small;
     fxl_mat4 normal;
     uint32_t i, j;
 
     /* once per object and frame: the band loop reads the normals it
      * carries from the work array */
     fxl_mat4_normal_matrix(&o->modelview, &normal);
+    /* entries within +-16384.0 (the normal matrix's are within 1.0): the
+     * rows of small entries apply */
+#if defined(__OPTIMIZE_SIZE__) || !FXL_MUL64
+    /* -Os: the calls only (one copy of the arithmetic); without FXL_MUL64
+     * the rows of small entries are the general rows (no gain) */
+    small = 0;
+    (void)frustum;
+#else
+    small = frustum && fxli_small_frustum(&r->cfg.projection) &&
+            fxli_small3x3(&o->modelview) && fxli_small3x3(&normal);
+#endif
     /* a batch at a time: every vertex transformed, classified and
      * projected, and with Gouraud lit (fxl_shade_batch) from the same eye
      * positions */
@@ -253,8 +312,12 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
         uint32_t n = m->vertex_count - i < SHADE_BATCH ? m->vertex_count - i
                                                        : SHADE_BATCH;
         for (j = 0; j < n; j++) {
-            place_vertex(r, o, i + j, &wk[i + j], &pos[j]);
-            fxl_mat4_apply_point(&normal, &m->normals[i + j], &nrm[j]);
+            if (small) {
+                place_vertex_small(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);
+            } else {
+                place_vertex(r, o, i + j, &wk[i + j], &pos[j]);
+                fxl_mat4_apply_point(&normal, &m->normals[i + j], &nrm[j]);
+            }
             if (!gouraud)
                 fxli_work_set_normal(&wk[i + j], &nrm[j]);
         }
