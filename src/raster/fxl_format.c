@@ -67,11 +67,13 @@ void fxli_bytes_fill(void *pixels, size_t n, const uint8_t px[4])
 
 void fxli_clear_band(const fxl_raster *r, int y0, int y1)
 {
-    size_t n = (size_t)(y1 - y0 + 1) * (size_t)r->cfg.width, i;
+    static const uint8_t far[4] = {0xffu, 0xffu, 0, 0};
+    size_t n = (size_t)(y1 - y0 + 1) * (size_t)r->cfg.width;
     const fxli_format *f = &formats[r->cfg.format];
 
-    for (i = 0; i < n; i++)
-        r->depth[i] = 0xffffu;
+    /* the far depth 0xffff: 16-bit words as RGB565's pixels, the same
+     * (word-store) fill */
+    fxli_rgb565_fill(r->depth, n, far);
     /* sub-byte formats: the band's bytes (padding nibbles and the last
      * page's lines past y1 included) */
     f->fill(r->pixels,

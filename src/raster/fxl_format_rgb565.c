@@ -43,15 +43,68 @@ void fxli_rgb565_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
     px[2] = px[3] = 0;
 }
 
+/* A uint32_t that may alias the band's uint16_t pixels (GCC, clang: the
+ * fill below stores two pixels a word). */
+#if defined(__GNUC__) || defined(__clang__)
+typedef uint32_t __attribute__((may_alias)) fill_word;
+#define FILL_WORDS 1
+#else
+#define FILL_WORDS 0
+#endif
+
+/* n 16-bit words of the value px[0], px[1] (native byte order), from
+ * pixels (2-byte aligned): the RGB565 band's background, and the depth
+ * band's far value (fxli_clear_band). Two words a 32-bit store where the
+ * compiler lets a word alias them, eight a loop trip: the clear of a
+ * 240 x 16 band was three instructions a pixel in 16-bit stores. */
 void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4])
 {
     uint16_t *p = (uint16_t *)pixels, v;
     unsigned char *d = (unsigned char *)&v;
-    size_t i;
+    size_t i = 0;
 
     d[0] = px[0];
     d[1] = px[1];
-    for (i = 0; i < n; i++)
+#if FILL_WORDS
+    if (n >= 2 && ((uintptr_t)p & 2u) != 0) {
+        p[0] = v; /* to a 4-byte boundary */
+        p++;
+        n--;
+    }
+    if (n >= 2 && ((uintptr_t)p & 2u) == 0) {
+        /* both halves v: the same two pixels in either byte order */
+        fill_word w = (uint32_t)v * 0x10001u, *q = (fill_word *)(void *)p;
+        size_t m = n / 2; /* words */
+
+        fill_word *qe = q + m, *q8 = q + (m & ~(size_t)7);
+
+        /* FXL_OPAQUE between the stores keeps them single STRs (GCC
+         * pairs neighbours into STRD, 3 cycles for two words on
+         * Cortex-M4 against 1 a STR) */
+        while (q < q8) {
+            q[0] = w;
+            FXL_OPAQUE(q);
+            q[1] = w;
+            FXL_OPAQUE(q);
+            q[2] = w;
+            FXL_OPAQUE(q);
+            q[3] = w;
+            FXL_OPAQUE(q);
+            q[4] = w;
+            FXL_OPAQUE(q);
+            q[5] = w;
+            FXL_OPAQUE(q);
+            q[6] = w;
+            FXL_OPAQUE(q);
+            q[7] = w;
+            q += 8;
+        }
+        while (q < qe)
+            *q++ = w;
+        i = 2 * m;
+    }
+#endif
+    for (; i < n; i++)
         p[i] = v;
 }
 
