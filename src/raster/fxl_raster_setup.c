@@ -51,18 +51,19 @@ static int orient(const fxl_tri_ctx *c, fxl_tri *t, const fxl_svert *a,
 }
 
 /* The band rows *py0..*py1 whose pixel centres the triangle's box covers
- * (none: *py0 > *py1), and t->g32. */
+ * (none: *py0 > *py1), and t->g32. In 32 bits: |coordinates| < 2^19
+ * (fxl_raster_clip.c), so the box's sides are below 2^20. */
 static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
 {
-    int64_t ymin = t->v[0]->y, ymax = ymin, xmin = t->v[0]->x, xmax = xmin;
-    int k;
+    int32_t x0 = t->v[0]->x, x1 = t->v[1]->x, x2 = t->v[2]->x;
+    int32_t y0 = t->v[0]->y, y1 = t->v[1]->y, y2 = t->v[2]->y;
+    int32_t xmin = x0 < x1 ? x0 : x1, xmax = x0 < x1 ? x1 : x0;
+    int32_t ymin = y0 < y1 ? y0 : y1, ymax = y0 < y1 ? y1 : y0;
 
-    for (k = 1; k < 3; k++) {
-        ymin = t->v[k]->y < ymin ? t->v[k]->y : ymin;
-        ymax = t->v[k]->y > ymax ? t->v[k]->y : ymax;
-        xmin = t->v[k]->x < xmin ? t->v[k]->x : xmin;
-        xmax = t->v[k]->x > xmax ? t->v[k]->x : xmax;
-    }
+    xmin = x2 < xmin ? x2 : xmin;
+    xmax = x2 > xmax ? x2 : xmax;
+    ymin = y2 < ymin ? y2 : ymin;
+    ymax = y2 > ymax ? y2 : ymax;
     t->g32 = xmax - xmin < 32768 && ymax - ymin < 32768;
     /* ceil((ymin - 8) / 16), floor((ymax - 8) / 16) (arithmetic shifts) */
     *py0 = (int)((ymin - 8 + 15) >> 4);
@@ -88,15 +89,16 @@ static int64_t weight_step(const fxl_tri *t, const fxl_edge *e)
          * 2^(es - 31) < 4 A 2^es / 2^31 < 2 when q < 2^32 (the capped
          * steps are taken apart, as above), so q' is at most 3 below and
          * the remainder's correction makes it exact */
-        int64_t n = -16 * e->dy;
-        uint32_t m = (uint32_t)(n < 0 ? -n : n), A = (uint32_t)t->area, q;
-        uint64_t u = (uint64_t)m << 30, r;
+        int32_t n = -16 * e->dy;
+        uint32_t m = (uint32_t)(n < 0 ? -n : n), A = (uint32_t)t->area, q, r;
 
         if ((m >> 2) >= A) {
             d = (int64_t)1 << 32; /* (u >> 32) >= A: the cap */
         } else {
+            /* the remainder u - q' A of u = m 2^30 is in [0, 4 A), below
+             * 2^32 (A < 2^30): its low word, 32-bit products */
             q = (uint32_t)(fxli_umul_wide(m, t->inva) >> (31 - t->es));
-            r = u - fxli_umul_wide(q, A);
+            r = (m << 30) - q * A;
             while (r >= A) {
                 r -= A;
                 q++;
@@ -146,17 +148,21 @@ static void weights_setup(fxl_tri *t)
     edge_setup(&t->e[0], t->v[1], t->v[2]);
     edge_setup(&t->e[1], t->v[2], t->v[0]);
     edge_setup(&t->e[2], t->v[0], t->v[1]);
-    t->rs = fxli_bitlen64((uint64_t)t->area) - 32;
-    if (t->rs < 0)
-        t->rs = 0;
-    t->area_s = t->area >> t->rs;
     t->inva = 0;
     t->es = 0;
     if (t->g32) {
-        /* area < 2^30 (the box is below 2^15 each way) */
+        /* area < 2^30 (the doubled area is at most the box's, below 2^15
+         * each way): no shift to 32 bits */
+        t->rs = 0;
+        t->area_s = t->area;
         t->es = fxli_clz32((uint32_t)t->area) - 2;
         t->inva = fxli_divlu(0x1fffffffu, 0xffffffffu,
                              (uint32_t)t->area << t->es);
+    } else {
+        t->rs = fxli_bitlen64((uint64_t)t->area) - 32;
+        if (t->rs < 0)
+            t->rs = 0;
+        t->area_s = t->area >> t->rs;
     }
     for (k = 0; k < 2; k++)
         t->db[k] = weight_step(t, &t->e[k + 1]);
@@ -169,41 +175,62 @@ static void weights_setup(fxl_tri *t)
 static void varyings_setup(const fxl_tri_ctx *c, fxl_tri *t)
 {
     int nonneg = 1, k, j;
+    const int32_t *v0, *v1, *v2;
 
     t->off = 0;
     t->n = c->nv;
     t->small = 0;
-    if (c->r->cfg.shading == FXL_SHADE_GOURAUD) {
-        /* the face's colour, or with separate specular the face's primary
-         * and secondary colours (fxl_raster_prim.c chose the face) */
-        t->off = c->separate ? 0 : t->back ? 3 : 0;
-        t->n = c->separate ? 6 : 3;
-        uint32_t any = 0;
-        /* nearly always every colour is 0..65535 (the work array's): one
-         * test of their bits, else each one */
-        for (k = 0; k < 3; k++)
-            for (j = 0; j < t->n; j++)
-                any |= (uint32_t)t->v[k]->v[t->off + j];
-        t->small = 1;
-        if ((any >> 16) != 0)
-            for (k = 0; k < 3; k++)
-                for (j = 0; j < t->n; j++) {
-                    int32_t q = t->v[k]->v[t->off + j];
-                    t->small = t->small && q > -65536 && q < 65536;
-                    nonneg = nonneg && q >= 0;
-                }
-    }
-    /* fxli_vary_g: colours in 0..65535 (differences below 2^16) */
-    t->g16 = t->small && t->g32 && nonneg &&
-             c->r->cfg.shading == FXL_SHADE_GOURAUD && !c->separate;
-    if (!t->g16)
+    t->g16 = 0;
+    if (c->r->cfg.shading != FXL_SHADE_GOURAUD)
         return;
-    for (k = 0; k < 3; k++) {
-        int32_t a0 = t->v[0]->v[t->off + k];
-        t->gc0[k] = a0;
-        t->gd1[k] = t->v[1]->v[t->off + k] - a0;
-        t->gd2[k] = t->v[2]->v[t->off + k] - a0;
+    /* the face's colour, or with separate specular the face's primary and
+     * secondary colours (fxl_raster_prim.c chose the face) */
+    t->off = c->separate ? 0 : t->back ? 3 : 0;
+    t->n = c->separate ? 6 : 3;
+    v0 = t->v[0]->v + t->off;
+    v1 = t->v[1]->v + t->off;
+    v2 = t->v[2]->v + t->off;
+    t->small = 1;
+    if (!c->separate) {
+        /* three colours (the common case, written out): nearly always
+         * each one 0..65535 (the work array's), one test of their bits */
+        int32_t a0 = v0[0], a1 = v0[1], a2 = v0[2];
+        int32_t b0 = v1[0], b1 = v1[1], b2 = v1[2];
+        int32_t c0 = v2[0], c1 = v2[1], c2 = v2[2];
+
+        if ((((uint32_t)a0 | (uint32_t)a1 | (uint32_t)a2 | (uint32_t)b0 |
+              (uint32_t)b1 | (uint32_t)b2 | (uint32_t)c0 | (uint32_t)c1 |
+              (uint32_t)c2) >> 16) != 0) {
+            for (j = 0; j < 3; j++) {
+                int32_t p = v0[j], q = v1[j], r = v2[j];
+                t->small = t->small && p > -65536 && p < 65536 &&
+                           q > -65536 && q < 65536 && r > -65536 &&
+                           r < 65536;
+                nonneg = nonneg && p >= 0 && q >= 0 && r >= 0;
+            }
+        }
+        /* fxli_vary_g: colours in 0..65535 (differences below 2^16) */
+        t->g16 = t->small && t->g32 && nonneg;
+        if (!t->g16)
+            return;
+        t->gc0[0] = a0;
+        t->gc0[1] = a1;
+        t->gc0[2] = a2;
+        t->gd1[0] = b0 - a0;
+        t->gd1[1] = b1 - a1;
+        t->gd1[2] = b2 - a2;
+        t->gd2[0] = c0 - a0;
+        t->gd2[1] = c1 - a1;
+        t->gd2[2] = c2 - a2;
+        return;
     }
+    /* separate specular: six, small when each is below 2^16 in
+     * magnitude; never g16 */
+    for (k = 0; k < 3; k++)
+        for (j = 0; j < 6; j++) {
+            int32_t q = t->v[k]->v[j];
+            t->small = t->small && q > -65536 && q < 65536;
+        }
 }
 
 /* The perspective weights rw (t->affine: all 1). */
