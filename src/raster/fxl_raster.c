@@ -288,13 +288,23 @@ static int32_t floor_div(int32_t a, int32_t b)
     return (a % b != 0 && a < 0) ? q - 1 : q;
 }
 
+/* floor(a / (16 band_height)) for |a| < 2^20: a shift when the band
+ * height is a power of two (sh >= 0: 16 band_height = 2^sh; an
+ * arithmetic shift is the floor), else floor_div. Cortex-M0+ has no
+ * divide instruction: two calls a triangle in each of the bins' passes. */
+static int32_t band_div(int32_t a, int32_t B16, int sh)
+{
+    return sh >= 0 ? a >> sh : floor_div(a, B16);
+}
+
 /* The bands *b0..*b1 (of nb, band_height lines each) in which band_may_draw
  * draws the triangle a b c; returns 0 for none. A band's pixel-centre rows
  * are top = 16 y0 + 8 .. bot = 16 y1 + 8 (1/16 pixel); an unclipped
- * triangle is in it unless all its y are above top or below bot. */
+ * triangle is in it unless all its y are above top or below bot. sh: as
+ * band_div. */
 static int tri_bands(const fxl_raster *r, const fxl_raster_vertex *va,
                      const fxl_raster_vertex *vb, const fxl_raster_vertex *vc,
-                     int nb, int *b0, int *b1)
+                     int nb, int sh, int *b0, int *b1)
 {
     unsigned o0 = va->out, o1 = vb->out, o2 = vc->out;
     int32_t ya = va->sy, yb = vb->sy, yc = vc->sy, mn, mx, B16, lo, hi;
@@ -316,8 +326,9 @@ static int tri_bands(const fxl_raster *r, const fxl_raster_vertex *va,
     B16 = 16 * (int32_t)r->cfg.band_height;
     /* the last band with top <= mx, the first with bot >= mn (the last
      * band's bot is the frame's last line) */
-    hi = floor_div(mx - 8, B16);
-    lo = -floor_div(-(mn - 8 - 16 * ((int32_t)r->cfg.band_height - 1)), B16);
+    hi = band_div(mx - 8, B16, sh);
+    lo = -band_div(-(mn - 8 - 16 * ((int32_t)r->cfg.band_height - 1)), B16,
+                   sh);
     if (hi > nb - 1)
         hi = nb - 1;
     if (lo < 0)
@@ -344,9 +355,13 @@ static int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
     const fxl_raster *r = c->r;
     uint16_t *start = r->bins, *entry;
     size_t o, total = 0, pairs = 0;
-    int b, b0, b1;
+    int b, b0, b1, sh = -1;
 
     *needed = 0;
+    /* 16 band_height a power of two: band_div's shift */
+    if ((r->cfg.band_height & (r->cfg.band_height - 1)) == 0)
+        for (sh = 4; (1 << sh) < 16 * r->cfg.band_height; sh++)
+            ;
     if (start == 0 || r->bin_bytes / 2 < (size_t)nb + 1)
         return 0;
     for (o = 0; o < count; o++)
@@ -365,7 +380,7 @@ static int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
         for (t = 0; t < m->triangle_count; t++, ix += 3) {
             fxl_tri_work tw;
             fxli_tri_place(c, &objects[o], bs, ix, &tw);
-            if (tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, &b0, &b1))
+            if (tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, sh, &b0, &b1))
                 for (b = b0; b <= b1; b++)
                     start[b]++;
         }
@@ -391,7 +406,7 @@ static int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
             const uint16_t *ix = m->indices + 3 * (size_t)t;
             fxl_tri_work tw;
             fxli_tri_place(c, &objects[o], bs, ix, &tw);
-            if (tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, &b0, &b1))
+            if (tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, sh, &b0, &b1))
                 for (b = b0; b <= b1; b++)
                     entry[--start[b]] = (uint16_t)(total + t);
         }

@@ -192,13 +192,32 @@ static int polygon_back(const fxl_svert *s, int n)
 
 /* A triangle inside every clip plane: the cached screen positions; the
  * varyings straight from the work array (Gouraud) or pixel_varyings. */
-static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
+FXLI_NOINLINE static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
                            const uint32_t idx[3],
                            const fxl_raster_vertex *const wv[3])
 {
     fxl_svert s[3];
     int k, j;
 
+    if (!c->separate4 && c->r->cfg.shading == FXL_SHADE_GOURAUD) {
+        /* the common case written out: position, front and back colour
+         * (fxli_raster_triangle takes the face's) */
+        for (k = 0; k < 3; k++) {
+            const fxl_raster_vertex *v = wv[k];
+            s[k].x = v->sx;
+            s[k].y = v->sy;
+            s[k].z = v->sz;
+            s[k].w = v->w;
+            s[k].v[0] = v->col[0][0];
+            s[k].v[1] = v->col[0][1];
+            s[k].v[2] = v->col[0][2];
+            s[k].v[3] = v->col[1][0];
+            s[k].v[4] = v->col[1][1];
+            s[k].v[5] = v->col[1][2];
+        }
+        fxli_raster_triangle(c, &s[0], &s[1], &s[2]);
+        return;
+    }
     for (k = 0; k < 3; k++) {
         const fxl_raster_vertex *v = wv[k];
         s[k].x = v->sx;
