@@ -301,8 +301,9 @@ static int32_t band_div(int32_t a, int32_t B16, int sh)
  * draws the triangle a b c; returns 0 for none. A band's pixel-centre rows
  * are top = 16 y0 + 8 .. bot = 16 y1 + 8 (1/16 pixel); an unclipped
  * triangle is in it unless all its y are above top or below bot. sh: as
- * band_div. */
-static int tri_bands(const fxl_raster *r, const fxl_raster_vertex *va,
+ * band_div. Inline in both passes of bins_build (a call with its
+ * arguments on the stack cost a sixth of it). */
+static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_vertex *va,
                      const fxl_raster_vertex *vb, const fxl_raster_vertex *vc,
                      int nb, int sh, int *b0, int *b1)
 {

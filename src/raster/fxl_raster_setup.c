@@ -74,40 +74,42 @@ static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
         *py1 = c->y1;
 }
 
-/* The per-pixel step of the weight of edge e: -16 dy / A, |16 dy| < 2^24.
- * A step beyond 2^32 (a needle) means no two pixels of a line are inside,
- * so it is never applied; it is capped to keep products in range. */
+/* The per-pixel step of the weight of an edge whose dy is given: -16 dy /
+ * A (Q2.30, truncated). A step beyond 2^32 (a needle) means no two pixels
+ * of a line are inside, so it is never applied; it is capped to keep
+ * products in range.
+ *
+ * A g32 triangle (area A < 2^30, |16 dy| < 2^20): the quotient q = |16
+ * dy| 2^30 / A from the reciprocal, q' = (|16 dy| inva) >> (31 - es), no
+ * divide. inva <= 2^61 / (A 2^es) and the shift truncates, so q' <=
+ * floor(q); the reciprocal's error (below 1) costs below |16 dy| 2^(es -
+ * 31) < 4 A 2^es / 2^31 < 2 when q < 2^32 (the capped steps are taken
+ * apart), so q' is at most 3 below and the remainder's correction makes it
+ * exact. The remainder u - q' A of u = |16 dy| 2^30 is then in [0, 4 A),
+ * below 2^32: its low word, from 32-bit products. The result is within
+ * [-2^32, 2^32] as it stands. */
+static int64_t weight_step_g32(const fxl_tri *t, int32_t dy)
+{
+    uint32_t m = 16u * (uint32_t)(dy < 0 ? -dy : dy), A = (uint32_t)t->area;
+    uint32_t q, r;
+
+    if ((m >> 2) >= A) /* (u >> 32) >= A: the cap */
+        return dy > 0 ? -((int64_t)1 << 32) : ((int64_t)1 << 32);
+    q = (uint32_t)(fxli_umul_wide(m, t->inva) >> (31 - t->es));
+    r = (m << 30) - q * A;
+    while (r >= A) {
+        r -= A;
+        q++;
+    }
+    return dy > 0 ? -(int64_t)q : (int64_t)q;
+}
+
+/* The same for any other triangle (area below 2^41). */
 static int64_t weight_step(const fxl_tri *t, const fxl_edge *e)
 {
     int64_t d;
 
-    if (t->g32) {
-        /* area < 2^30, |16 dy| < 2^20: the quotient q = |16 dy| 2^30 / A
-         * from the reciprocal, q' = (|16 dy| inva) >> (31 - es), no divide.
-         * inva <= 2^61 / (A 2^es) and the shift truncates, so q' <=
-         * floor(q); the reciprocal's error (below 1) costs below |16 dy|
-         * 2^(es - 31) < 4 A 2^es / 2^31 < 2 when q < 2^32 (the capped
-         * steps are taken apart, as above), so q' is at most 3 below and
-         * the remainder's correction makes it exact */
-        int32_t n = -16 * e->dy;
-        uint32_t m = (uint32_t)(n < 0 ? -n : n), A = (uint32_t)t->area, q, r;
-
-        if ((m >> 2) >= A) {
-            d = (int64_t)1 << 32; /* (u >> 32) >= A: the cap */
-        } else {
-            /* the remainder u - q' A of u = m 2^30 is in [0, 4 A), below
-             * 2^32 (A < 2^30): its low word, 32-bit products */
-            q = (uint32_t)(fxli_umul_wide(m, t->inva) >> (31 - t->es));
-            r = (m << 30) - q * A;
-            while (r >= A) {
-                r -= A;
-                q++;
-            }
-            d = (int64_t)q;
-        }
-        if (n < 0)
-            d = -d;
-    } else if (t->area <= (int64_t)0xffffffff) {
+    if (t->area <= (int64_t)0xffffffff) {
         /* |16 dy| 2^30 / A by one divlu, or capped when the quotient is
          * 2^32 or more (the same values as fxli_div64 and the cap) */
         int64_t n = -16 * e->dy;
@@ -164,8 +166,13 @@ static void weights_setup(fxl_tri *t)
             t->rs = 0;
         t->area_s = t->area >> t->rs;
     }
-    for (k = 0; k < 2; k++)
-        t->db[k] = weight_step(t, &t->e[k + 1]);
+    if (t->g32) {
+        t->db[0] = weight_step_g32(t, t->e[1].dy);
+        t->db[1] = weight_step_g32(t, t->e[2].dy);
+    } else {
+        for (k = 0; k < 2; k++)
+            t->db[k] = weight_step(t, &t->e[k + 1]);
+    }
     t->dzq = step_times(t->db[0], t->v[1]->z - (int32_t)za) +
              step_times(t->db[1], t->v[2]->z - (int32_t)za);
 }
