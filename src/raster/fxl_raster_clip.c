@@ -135,17 +135,48 @@ static int64_t floor_div_q(int64_t a, int64_t b)
     return -(int64_t)q - (u - (uint64_t)q * b32 != 0 ? 1 : 0);
 }
 
+/* floor(a / d) for d in [2, 2^32): the 32-bit divide when |a| < 2^32,
+ * else floor_div_q. The viewport's numerators nearly always fit: a
+ * vertex's x, y and w of a few units in Q16.16. */
+static FXLI_ALWAYS_INLINE int64_t floor_div_d(int64_t a, uint32_t d)
+{
+    uint32_t u, q;
+
+    if (a >= 0 && a <= (int64_t)0xffffffff)
+        return (uint32_t)a / d;
+    if (a < 0 && a >= -(int64_t)0xffffffff) {
+        /* floor(-u / d) = -ceil(u / d) */
+        u = (uint32_t)(-a);
+        q = u / d;
+        return -(int64_t)q - (u - q * d != 0 ? 1 : 0);
+    }
+    return floor_div_q(a, d);
+}
+
 void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
                  int32_t *y, int32_t *z)
 {
-    int64_t w = c[3] > 0 ? c[3] : 1;
-    int64_t hw = (int64_t)r->cfg.width * 8, hh = (int64_t)r->cfg.height * 8;
-    int64_t d;
+    int32_t w = c[3] > 0 ? c[3] : 1;
+    /* 2 w < 2^32; width, height <= 2^12: 2 hw, 2 hh <= 2^16 */
+    uint32_t d = 2u * (uint32_t)w;
+    int32_t hw = r->cfg.width * 8, hh = r->cfg.height * 8;
+    int64_t n = (int64_t)c[2] + w, q;
 
     /* x/w in [-G, G] after clipping: |result| < 2^19 */
-    *x = (int32_t)(hw + floor_div_q(2 * (int64_t)c[0] * hw + w, 2 * w));
-    *y = (int32_t)(hh - floor_div_q(2 * (int64_t)c[1] * hh + w, 2 * w));
-    /* window depth (z/w + 1) / 2 in 0..65535 */
-    d = floor_div_q(((int64_t)c[2] + w) * 65535 + w, 2 * w);
-    *z = (int32_t)(d < 0 ? 0 : d > 65535 ? 65535 : d);
+    *x = (int32_t)(hw + floor_div_d(fxli_smul_wide(c[0], 2 * hw) + w, d));
+    *y = (int32_t)(hh - floor_div_d(fxli_smul_wide(c[1], 2 * hh) + w, d));
+    /* window depth (z/w + 1) / 2 in 0..65535: between the near and far
+     * planes (0 <= z + w <= 2 w, every vertex drawn unclipped)
+     * floor((65535 n + w) / 2w) is in 0..65535 and n < 2^32, so the
+     * numerator is below 2^48 and its high word below d: one divlu (or
+     * the 32-bit divide), no clamp; else the exact 64-bit floor, clamped */
+    if (n >= 0 && n <= (int64_t)d) {
+        uint64_t u = fxli_umul_wide((uint32_t)n, 65535u) + (uint32_t)w;
+        *z = (int32_t)((u >> 32) == 0
+                           ? (uint32_t)u / d
+                           : fxli_divlu((uint32_t)(u >> 32), (uint32_t)u, d));
+        return;
+    }
+    q = floor_div_q(n * 65535 + w, 2 * (int64_t)w);
+    *z = (int32_t)(q < 0 ? 0 : q > 65535 ? 65535 : q);
 }

@@ -88,14 +88,16 @@ static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
  * exact. The remainder u - q' A of u = |16 dy| 2^30 is then in [0, 4 A),
  * below 2^32: its low word, from 32-bit products. The result is within
  * [-2^32, 2^32] as it stands. */
-static int64_t weight_step_g32(const fxl_tri *t, int32_t dy)
+static FXLI_ALWAYS_INLINE int64_t weight_step_g32(const fxl_tri *t, int32_t dy)
 {
     uint32_t m = 16u * (uint32_t)(dy < 0 ? -dy : dy), A = (uint32_t)t->area;
     uint32_t q, r;
 
     if ((m >> 2) >= A) /* (u >> 32) >= A: the cap */
         return dy > 0 ? -((int64_t)1 << 32) : ((int64_t)1 << 32);
-    q = (uint32_t)(fxli_umul_wide(m, t->inva) >> (31 - t->es));
+    /* m < 4 A, so m 2^es < 2^32: fxli_weight_g32's product, the same
+     * bits as (m inva) >> (31 - es) with a constant shift */
+    q = (uint32_t)(fxli_umul_wide(m << t->es, t->inva) >> 31);
     r = (m << 30) - q * A;
     while (r >= A) {
         r -= A;
