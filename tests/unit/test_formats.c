@@ -444,6 +444,77 @@ static void background_fill(void **state)
     }
 }
 
+/* Counts the flushes (the fill test reads the buffers themselves). */
+static int count_flush(void *user, int x0, int y0, int x1, int y1,
+                       const void *px)
+{
+    (void)x0;
+    (void)y0;
+    (void)x1;
+    (void)y1;
+    (void)px;
+    ++*(int *)user;
+    return 0;
+}
+
+/* The band clear (fxli_rgb565_fill, two pixels a 32-bit store, and the
+ * depth band's through it) at both 2-byte alignments of the colour and
+ * depth bands and every length parity: each of the band's w * h words is
+ * the background (depth 0xFFFF), and the words either side are untouched. */
+static void rgb565_fill_alignment(void **state)
+{
+    enum { FG = 4, MAXN = 9 * 3 };
+    static uint32_t pix_mem[(2 * FG + MAXN + 2) / 2 + 1];
+    static uint32_t dep_mem[(2 * FG + MAXN + 2) / 2 + 1];
+    uint16_t *pbase = (uint16_t *)(void *)pix_mem,
+             *dbase = (uint16_t *)(void *)dep_mem;
+    fxl_state st;
+    fxl_program pg;
+    fxl_raster r;
+    fxl_raster_config c;
+    int w, h, po, dof, k, flushes;
+
+    (void)state;
+    assert_int_equal(fxl_state_init(&st), FXL_OK);
+    assert_int_equal(fxl_compile(&st, &pg), FXL_OK);
+    memset(&c, 0, sizeof c);
+    c.shading = FXL_SHADE_GOURAUD;
+    c.format = FXL_PIXEL_RGB565;
+    c.background.r = FXL_C(0.8);
+    c.background.g = FXL_C(0.3);
+    c.background.b = FXL_C(0.6);
+    fxl_mat4_identity(&c.projection);
+    for (w = 1; w <= 9; w++)
+        for (h = 1; h <= 3; h++)
+            for (po = 0; po < 2; po++)
+                for (dof = 0; dof < 2; dof++) {
+                    uint16_t *p = pbase + FG + po, *d = dbase + FG + dof;
+                    uint16_t bg = fxl_rgb565(c.background.r, c.background.g,
+                                             c.background.b, 0, 0, 0);
+                    int n = w * h;
+
+                    for (k = 0; k < 2 * FG + MAXN + 2; k++)
+                        pbase[k] = dbase[k] = 0xA55Au;
+                    c.width = w;
+                    c.height = h;
+                    c.band_height = h;
+                    flushes = 0;
+                    assert_int_equal(fxl_raster_init(&r, &c, p, d), FXL_OK);
+                    assert_int_equal(fxl_raster_draw(&r, &pg, NULL, 0,
+                                                     count_flush, &flushes),
+                                     0);
+                    assert_int_equal(flushes, 1);
+                    for (k = -FG - po; k < n + FG; k++) {
+                        int in = k >= 0 && k < n;
+                        assert_int_equal(p[k], in ? bg : 0xA55Au);
+                    }
+                    for (k = -FG - dof; k < n + FG; k++) {
+                        int in = k >= 0 && k < n;
+                        assert_int_equal(d[k], in ? 0xFFFFu : 0xA55Au);
+                    }
+                }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -454,6 +525,7 @@ int main(void)
         cmocka_unit_test(gray4_and_mono1_frames),
         cmocka_unit_test(rgb565_swap_frames),
         cmocka_unit_test(background_fill),
+        cmocka_unit_test(rgb565_fill_alignment),
     };
 
     return cmocka_run_group_tests(tests, NULL, NULL);
