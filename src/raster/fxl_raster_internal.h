@@ -257,6 +257,43 @@ static inline void fxli_work_normal(const fxl_raster_vertex *w, fxl_vec3 *n)
  * (fxl_raster_span.c). */
 uint32_t fxli_divlu(uint32_t u1, uint32_t u0, uint32_t v);
 
+/* A g32 triangle's (fxl_raster_tri.h) area A, 1 <= A < 2^30 (the doubled
+ * area is at most its box's, below 2^15 each way), scaled by 2^es into
+ * [2^29, 2^30), and its reciprocal floor((2^61 - 1) / (A 2^es)): the
+ * triangle's inva. */
+static inline uint32_t fxli_inva_g32(uint32_t A, int *es)
+{
+    *es = fxli_clz32(A) - 2;
+    return fxli_divlu(0x1fffffffu, 0xffffffffu, A << *es);
+}
+
+/* The per-pixel step of the weight of an edge of a g32 triangle (area A,
+ * inva and es from fxli_inva_g32) whose dy is given (|dy| < 2^15):
+ * trunc(-16 dy 2^30 / A), capped to [-2^32, 2^32] (a needle's). No
+ * divide: the quotient q = |16 dy| 2^30 / A from the reciprocal, q' =
+ * (|16 dy| 2^es inva) >> 31 (|16 dy| < 4 A when not capped, so |16 dy|
+ * 2^es < 2^32). inva <= 2^61 / (A 2^es) and the shift truncates, so q' <=
+ * floor(q); the reciprocal's error (below 1) costs below |16 dy| 2^(es -
+ * 31) < 4 A 2^es / 2^31 < 2, so q' is at most 3 below, and the
+ * remainder's correction makes it exact. The remainder u - q' A of u =
+ * |16 dy| 2^30 is in [0, 4 A), below 2^32: its low word, from 32-bit
+ * products. */
+static inline int64_t fxli_step_g32(uint32_t A, uint32_t inva, int es,
+                                    int32_t dy)
+{
+    uint32_t m = 16u * (uint32_t)(dy < 0 ? -dy : dy), q, r;
+
+    if ((m >> 2) >= A) /* the quotient is 2^32 or more: the cap */
+        return dy > 0 ? -((int64_t)1 << 32) : ((int64_t)1 << 32);
+    q = (uint32_t)(fxli_umul_wide(m << es, inva) >> 31);
+    r = (m << 30) - q * A;
+    while (r >= A) {
+        r -= A;
+        q++;
+    }
+    return dy > 0 ? -(int64_t)q : (int64_t)q;
+}
+
 /* floor(a / b) and ceil(a / b), b > 0. */
 static inline int64_t fxli_floor_div(int64_t a, int64_t b)
 {

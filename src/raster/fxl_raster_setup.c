@@ -74,39 +74,10 @@ static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
         *py1 = c->y1;
 }
 
-/* The per-pixel step of the weight of an edge whose dy is given: -16 dy /
- * A (Q2.30, truncated). A step beyond 2^32 (a needle) means no two pixels
- * of a line are inside, so it is never applied; it is capped to keep
- * products in range.
- *
- * A g32 triangle (area A < 2^30, |16 dy| < 2^20): the quotient q = |16
- * dy| 2^30 / A from the reciprocal, q' = (|16 dy| inva) >> (31 - es), no
- * divide. inva <= 2^61 / (A 2^es) and the shift truncates, so q' <=
- * floor(q); the reciprocal's error (below 1) costs below |16 dy| 2^(es -
- * 31) < 4 A 2^es / 2^31 < 2 when q < 2^32 (the capped steps are taken
- * apart), so q' is at most 3 below and the remainder's correction makes it
- * exact. The remainder u - q' A of u = |16 dy| 2^30 is then in [0, 4 A),
- * below 2^32: its low word, from 32-bit products. The result is within
- * [-2^32, 2^32] as it stands. */
-static FXLI_ALWAYS_INLINE int64_t weight_step_g32(const fxl_tri *t, int32_t dy)
-{
-    uint32_t m = 16u * (uint32_t)(dy < 0 ? -dy : dy), A = (uint32_t)t->area;
-    uint32_t q, r;
-
-    if ((m >> 2) >= A) /* (u >> 32) >= A: the cap */
-        return dy > 0 ? -((int64_t)1 << 32) : ((int64_t)1 << 32);
-    /* m < 4 A, so m 2^es < 2^32: fxli_weight_g32's product, the same
-     * bits as (m inva) >> (31 - es) with a constant shift */
-    q = (uint32_t)(fxli_umul_wide(m << t->es, t->inva) >> 31);
-    r = (m << 30) - q * A;
-    while (r >= A) {
-        r -= A;
-        q++;
-    }
-    return dy > 0 ? -(int64_t)q : (int64_t)q;
-}
-
-/* The same for any other triangle (area below 2^41). */
+/* The per-pixel step of the weight of an edge: -16 dy / A (Q2.30,
+ * truncated), fxli_step_g32 for a g32 triangle (fxl_raster_internal.h).
+ * A step beyond 2^32 (a needle) means no two pixels of a line are inside,
+ * so it is never applied; it is capped to keep products in range. */
 static int64_t weight_step(const fxl_tri *t, const fxl_edge *e)
 {
     int64_t d;
@@ -159,9 +130,7 @@ static void weights_setup(fxl_tri *t)
          * each way): no shift to 32 bits */
         t->rs = 0;
         t->area_s = t->area;
-        t->es = fxli_clz32((uint32_t)t->area) - 2;
-        t->inva = fxli_divlu(0x1fffffffu, 0xffffffffu,
-                             (uint32_t)t->area << t->es);
+        t->inva = fxli_inva_g32((uint32_t)t->area, &t->es);
     } else {
         t->rs = fxli_bitlen64((uint64_t)t->area) - 32;
         if (t->rs < 0)
@@ -169,8 +138,9 @@ static void weights_setup(fxl_tri *t)
         t->area_s = t->area >> t->rs;
     }
     if (t->g32) {
-        t->db[0] = weight_step_g32(t, t->e[1].dy);
-        t->db[1] = weight_step_g32(t, t->e[2].dy);
+        uint32_t A = (uint32_t)t->area;
+        t->db[0] = fxli_step_g32(A, t->inva, t->es, t->e[1].dy);
+        t->db[1] = fxli_step_g32(A, t->inva, t->es, t->e[2].dy);
     } else {
         for (k = 0; k < 2; k++)
             t->db[k] = weight_step(t, &t->e[k + 1]);

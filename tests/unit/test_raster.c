@@ -429,6 +429,118 @@ static void test_span_divides(void **state)
         }
     }
 }
+/* A deterministic 32-bit sequence for the quotient tests below. */
+static uint32_t lcg_next(uint32_t *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return *s ^ (*s >> 15);
+}
+
+static int64_t floor_div_ref(int64_t a, int64_t b)
+{
+    int64_t q = a / b;
+    return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+/* The set-up's divide-free quotients (fxl_raster_internal.h) against 64-bit
+ * division: a g32 triangle's reciprocal (fxli_inva_g32) and weight steps
+ * trunc(-16 dy 2^30 / A) capped at 2^32 (fxli_step_g32) for areas at the
+ * ends, near powers of two and spread over [1, 2^30), every |dy| < 2^15
+ * on a stride and at the cap's edge; and the viewport transform
+ * (fxli_project, 32-bit divides where the numerators fit) against its
+ * 64-bit floor formula, inside and outside the near and far planes. The
+ * host renders with the same code, so only this test checks them
+ * against the exact values. */
+static void test_setup_quotients(void **state)
+{
+    uint32_t seed = 12345u;
+    int i;
+
+    (void)state;
+    for (i = 0; i < 60000; i++) {
+        uint32_t A, inva, V;
+        int es, k;
+        int32_t dys[12];
+
+        A = i < 30 ? 1u << i
+            : i < 90 ? (1u << (i % 30)) + (uint32_t)(i / 30 % 2 ? 1 : -1)
+            : i % 3 == 0 ? 1u + lcg_next(&seed) % 4096u
+                         : 1u + lcg_next(&seed) % ((1u << 30) - 1u);
+        if (A < 1 || A >= (1u << 30))
+            continue;
+        inva = fxli_inva_g32(A, &es);
+        V = A << es;
+        assert_true(V >= (1u << 29) && V < (1u << 30));
+        assert_int_equal(inva, (((uint64_t)1 << 61) - 1) / V);
+        dys[0] = 0;
+        dys[1] = 1;
+        dys[2] = -1;
+        dys[3] = 32767;
+        dys[4] = -32767;
+        /* about the cap: |16 dy| 2^30 / A near 2^32 */
+        dys[5] = (int32_t)(A / 4u < 32767u ? A / 4u : 32767u);
+        dys[6] = -dys[5];
+        dys[7] = dys[5] > 0 ? dys[5] - 1 : 0;
+        dys[8] = (int32_t)(lcg_next(&seed) % 65535u) - 32767;
+        dys[9] = (int32_t)(lcg_next(&seed) % 65535u) - 32767;
+        dys[10] = (int32_t)(lcg_next(&seed) % 256u) - 128;
+        dys[11] = (int32_t)(lcg_next(&seed) % (A / 4u + 2u < 32767u ? A / 4u + 2u : 32767u));
+        for (k = 0; k < 12; k++) {
+            int64_t want = (-16 * (int64_t)dys[k] * ((int64_t)1 << 30)) / (int64_t)A;
+            int64_t got = fxli_step_g32(A, inva, es, dys[k]);
+            if (want > ((int64_t)1 << 32))
+                want = (int64_t)1 << 32;
+            if (want < -((int64_t)1 << 32))
+                want = -((int64_t)1 << 32);
+            if (got != want)
+                fail_msg("fxli_step_g32(A %u, dy %d) = %lld, not %lld", A,
+                         (int)dys[k], (long long)got, (long long)want);
+        }
+    }
+    {
+        fxl_raster r;
+        static const int dims[3][2] = {{240, 240}, {1, 4096}, {4096, 3}};
+        int d;
+
+        memset(&r, 0, sizeof r);
+        for (d = 0; d < 3; d++) {
+            r.cfg.width = dims[d][0];
+            r.cfg.height = dims[d][1];
+            for (i = 0; i < 200000; i++) {
+                fxl_fixed c[4];
+                int64_t w, hw = (int64_t)r.cfg.width * 8,
+                           hh = (int64_t)r.cfg.height * 8, zq;
+                int32_t x, y, z, wx, wy, wz;
+                int scale = (int)(lcg_next(&seed) % 31u);
+                int k;
+
+                c[3] = (fxl_fixed)(lcg_next(&seed) >> (1 + scale));
+                if (i % 97 == 0)
+                    c[3] = -(fxl_fixed)(lcg_next(&seed) >> 2);
+                w = c[3] > 0 ? c[3] : 1;
+                for (k = 0; k < 3; k++) {
+                    /* mostly inside (|c| <= w, the guard's 8 w for x, y),
+                     * sometimes anything */
+                    uint32_t u = lcg_next(&seed);
+                    if (i % 5 == 0)
+                        c[k] = (fxl_fixed)(int32_t)(u ^ 0x80000000u) ;
+                    else
+                        c[k] = (fxl_fixed)((int64_t)(u % (2u * (uint32_t)(w < 0x3fffffff ? w : 0x3fffffff) + 1u)) -
+                                           (w < 0x3fffffff ? w : 0x3fffffff));
+                }
+                fxli_project(&r, c, &x, &y, &z);
+                wx = (int32_t)(hw + floor_div_ref(2 * (int64_t)c[0] * hw + w, 2 * w));
+                wy = (int32_t)(hh - floor_div_ref(2 * (int64_t)c[1] * hh + w, 2 * w));
+                zq = floor_div_ref(((int64_t)c[2] + w) * 65535 + w, 2 * w);
+                wz = (int32_t)(zq < 0 ? 0 : zq > 65535 ? 65535 : zq);
+                if (x != wx || y != wy || z != wz)
+                    fail_msg("fxli_project(%ld %ld %ld %ld) = %ld %ld %ld, not %ld %ld %ld",
+                             (long)c[0], (long)c[1], (long)c[2], (long)c[3], (long)x,
+                             (long)y, (long)z, (long)wx, (long)wy, (long)wz);
+            }
+        }
+    }
+}
 /* ---- fill rule, culling, two sides ------------------------------------ */
 
 static void test_fill_rule(void **state)
@@ -1423,6 +1535,7 @@ int main(void)
         cmocka_unit_test(test_bins_same_pixels),
         cmocka_unit_test(test_band_vertices),
         cmocka_unit_test(test_span_walk),
+        cmocka_unit_test(test_setup_quotients),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
