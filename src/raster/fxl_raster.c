@@ -107,7 +107,7 @@ static fxl_status check_objects(const fxl_raster *r, const fxl_program *prog,
 
     for (o = 0; o < count; o++) {
         const fxl_mesh *m = objects[o].mesh;
-        uint32_t i;
+        uint32_t i, n, mx = 0;
         if (m == 0 || m->positions == 0 ||
             (objects[o].work == 0 && r->cfg.vertices != FXL_VERTICES_BAND &&
              !fxli_separate4(r, objects[o].program ? objects[o].program : prog)) ||
@@ -115,9 +115,21 @@ static fxl_status check_objects(const fxl_raster *r, const fxl_program *prog,
             return FXL_ERR_NULL;
         if (m->vertex_count < 1 || m->vertex_count > 65536u)
             return FXL_ERR_RANGE;
-        for (i = 0; i < 3 * m->triangle_count; i++)
-            if (m->indices[i] >= m->vertex_count)
-                return FXL_ERR_RANGE;
+        /* the largest index (branch-free, four a trip: every frame
+         * checks every index) */
+        n = 3 * m->triangle_count;
+        for (i = 0; i + 4 <= n; i += 4) {
+            uint32_t a = m->indices[i], b = m->indices[i + 1],
+                     c = m->indices[i + 2], d = m->indices[i + 3];
+            a = a > b ? a : b;
+            c = c > d ? c : d;
+            a = a > c ? a : c;
+            mx = a > mx ? a : mx;
+        }
+        for (; i < n; i++)
+            mx = m->indices[i] > mx ? m->indices[i] : mx;
+        if (n > 0 && mx >= m->vertex_count)
+            return FXL_ERR_RANGE;
     }
     return FXL_OK;
 }
