@@ -201,15 +201,29 @@ static inline int64_t fxli_smul_wide(int32_t a, int32_t b)
 
 /* Whether the projected (unclipped) triangle a b c faces the viewer with a
  * nonzero area: the test fxli_raster_triangle culls with. */
+/* The doubled signed area p q - r s of a projected triangle from its
+ * coordinate differences (each below 2^20: |coordinates| < 2^19), exactly.
+ * Without FXL_MUL64 (Cortex-M0+: fxli_smul_wide is four 16 x 16-bit
+ * products with the signs fixed up), differences in [-2^14, 2^14) (a
+ * triangle below 1024 pixels a side: nearly all) take two 32-bit
+ * multiplies: each product at most 2^28, their difference below 2^29. */
+static inline int64_t fxli_area2(int32_t p, int32_t q, int32_t r, int32_t s)
+{
+#if !FXL_MUL64
+    if ((((uint32_t)p + 16384u) | ((uint32_t)q + 16384u) |
+         ((uint32_t)r + 16384u) | ((uint32_t)s + 16384u)) < 32768u)
+        return p * q - r * s;
+#endif
+    return fxli_smul_wide(p, q) - fxli_smul_wide(r, s);
+}
+
 static inline int fxli_front(const fxl_raster_vertex *a,
                              const fxl_raster_vertex *b,
                              const fxl_raster_vertex *c)
 {
     /* unclipped: |coordinates| < 2^19, the differences fit int32 */
-    int64_t area = fxli_smul_wide(b->sx - a->sx, c->sy - a->sy) -
-                   fxli_smul_wide(b->sy - a->sy, c->sx - a->sx);
-
-    return area < 0;
+    return fxli_area2(b->sx - a->sx, c->sy - a->sy, b->sy - a->sy,
+                      c->sx - a->sx) < 0;
 }
 
 /* Triangle idx of object o, with its work records wv (fxli_tri_place,

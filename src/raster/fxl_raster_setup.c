@@ -32,9 +32,9 @@ static int orient(const fxl_tri_ctx *c, fxl_tri *t, const fxl_svert *a,
                   const fxl_svert *b, const fxl_svert *cc)
 {
     /* |coordinates| < 2^19 (fxl_raster_clip.c): the differences fit
-     * int32, so fxli_smul_wide (no 64-bit multiply call on armv6-m) */
-    t->area = fxli_smul_wide(b->x - a->x, cc->y - a->y) -
-              fxli_smul_wide(b->y - a->y, cc->x - a->x);
+     * int32, so fxli_area2 (no 64-bit multiply call on armv6-m) */
+    t->area = fxli_area2(b->x - a->x, cc->y - a->y, b->y - a->y,
+                         cc->x - a->x);
     if (t->area == 0)
         return 0; /* degenerate: no pixel centre is strictly inside */
     /* y grows downwards on screen, so GL's counter-clockwise front face
