@@ -273,13 +273,9 @@ uint32_t fxli_divlu(uint32_t u1, uint32_t u0, uint32_t v);
 
 /* A g32 triangle's (fxl_raster_tri.h) area A, 1 <= A < 2^30 (the doubled
  * area is at most its box's, below 2^15 each way), scaled by 2^es into
- * [2^29, 2^30), and its reciprocal floor((2^61 - 1) / (A 2^es)): the
- * triangle's inva. */
-static inline uint32_t fxli_inva_g32(uint32_t A, int *es)
-{
-    *es = fxli_clz32(A) - 2;
-    return fxli_divlu(0x1fffffffu, 0xffffffffu, A << *es);
-}
+ * [2^29, 2^30) (*es), and its reciprocal floor((2^61 - 1) / (A 2^es)): the
+ * triangle's inva, exactly, without a divide (fxl_raster_setup.c). */
+uint32_t fxli_inva_g32(uint32_t A, int *es);
 
 /* The per-pixel step of the weight of an edge of a g32 triangle (area A,
  * inva and es from fxli_inva_g32) whose dy is given (|dy| < 2^15):

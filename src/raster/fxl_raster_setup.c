@@ -74,6 +74,89 @@ static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
         *py1 = c->y1;
 }
 
+/* fxli_inva_g32 (fxl_raster_internal.h). With V = A 2^es in [2^29, 2^30)
+ * and N = 2^61 - 1, X = floor(N / V) is in (2^31, 2^32). It replaces
+ * fxli_divlu's two 32-bit divides (calls on Cortex-M0+, 12 cycles each on
+ * the M4's model) by the span's 16-bit reciprocal and two Newton steps:
+ *   - r = fxli_recip31(V >> 14) (2^31 / h for h = V >> 14 in [2^15,
+ *     2^16), at most 2 below; kept below 2^16), x0 = r 2^16: within a
+ *     relative 2^-14 of N / V, so e0 = N - x0 V is below 2^47 in
+ *     magnitude;
+ *   - x1 = x0 + e0 r / 2^45 (r / 2^45 is 1 / V within a relative 2^-14;
+ *     |e0| cut to 2^17 units, below 2^31): the error squared, within a
+ *     few tens of X; e1 = N - x1 V below 2^36 in magnitude;
+ *   - x2 = x1 + e1 r / 2^45 (|e1| cut to 2^13 units): within 2 of X;
+ *   - the remainder N - x2 V moves it to X: over every V in [2^29,
+ *     2^30) (an exhaustive run of this code on the host) at most 2 steps
+ *     down and 1 up, |e0| >> 17 below 2^30 and |e1| >> 13 below 2^19;
+ *     tests/unit/test_raster.c checks V on a stride and at the ends.
+ * Each x is capped at 2^32 - 1 (X is below it; the cap only comes nearer),
+ * so each product x V is below 2^62: exact in 64 bits, fxli_umul_wide. */
+#define INVA_N ((((int64_t)1) << 61) - 1)
+
+/* x + e r / 2^45 (truncated toward 0) from |e| >> cut, capped to 32 bits */
+static uint32_t inva_step(uint32_t x, int64_t e, uint32_t r, int cut)
+{
+    uint64_t m = (uint64_t)(e < 0 ? -e : e) >> cut;
+    uint64_t t = fxli_umul_wide((uint32_t)m, r) >> (45 - cut);
+    uint64_t y = e < 0 ? (uint64_t)x - t : (uint64_t)x + t;
+
+    return y > 0xffffffffu ? 0xffffffffu : (uint32_t)y;
+}
+
+uint32_t fxli_inva_g32(uint32_t A, int *es)
+{
+    uint32_t V = A, r, x;
+    int64_t e;
+    int s = 0;
+
+#if FXLI_VARY_NOCLZ
+    /* no count-leading-zeros instruction (a call): a binary search */
+    if (V < (1u << 14)) {
+        V <<= 16;
+        s += 16;
+    }
+    if (V < (1u << 22)) {
+        V <<= 8;
+        s += 8;
+    }
+    if (V < (1u << 26)) {
+        V <<= 4;
+        s += 4;
+    }
+    if (V < (1u << 28)) {
+        V <<= 2;
+        s += 2;
+    }
+    if (V < (1u << 29)) {
+        V <<= 1;
+        s += 1;
+    }
+#else
+    s = fxli_clz32(A) - 2;
+    V = A << s;
+#endif
+    *es = s;
+    r = fxli_recip31(V >> 14);
+    if (r > 0xffffu)
+        r = 0xffffu;
+    x = r << 16;
+    e = INVA_N - (int64_t)fxli_umul_wide(x, V);
+    x = inva_step(x, e, r, 17);
+    e = INVA_N - (int64_t)fxli_umul_wide(x, V);
+    x = inva_step(x, e, r, 13);
+    e = INVA_N - (int64_t)fxli_umul_wide(x, V);
+    while (e < 0) {
+        e += V;
+        x--;
+    }
+    while (e >= (int64_t)V) {
+        e -= V;
+        x++;
+    }
+    return x;
+}
+
 /* The per-pixel step of the weight of an edge: -16 dy / A (Q2.30,
  * truncated), fxli_step_g32 for a g32 triangle (fxl_raster_internal.h).
  * A step beyond 2^32 (a needle) means no two pixels of a line are inside,

@@ -443,7 +443,8 @@ static int64_t floor_div_ref(int64_t a, int64_t b)
 }
 
 /* The set-up's divide-free quotients (fxl_raster_internal.h) against 64-bit
- * division: a g32 triangle's reciprocal (fxli_inva_g32) and weight steps
+ * division: a g32 triangle's reciprocal (fxli_inva_g32: Newton steps, no
+ * divide) and weight steps
  * trunc(-16 dy 2^30 / A) capped at 2^32 (fxli_step_g32) for areas at the
  * ends, near powers of two and spread over [1, 2^30), every |dy| < 2^15
  * on a stride and at the cap's edge; and the viewport transform
@@ -457,6 +458,18 @@ static void test_setup_quotients(void **state)
     int i;
 
     (void)state;
+    {
+        /* the reciprocal of every V = A 2^es on a stride (A = V, es = 0),
+         * and the ends */
+        uint32_t V;
+        int es;
+        for (V = 1u << 29; V < (1u << 30) && V >= (1u << 29); V += 4093u)
+            if (fxli_inva_g32(V, &es) != (((uint64_t)1 << 61) - 1) / V || es != 0)
+                fail_msg("fxli_inva_g32(%u) = %u, not %u", V, fxli_inva_g32(V, &es),
+                         (uint32_t)((((uint64_t)1 << 61) - 1) / V));
+        V = (1u << 30) - 1u;
+        assert_int_equal(fxli_inva_g32(V, &es), (((uint64_t)1 << 61) - 1) / V);
+    }
     for (i = 0; i < 60000; i++) {
         uint32_t A, inva, V;
         int es, k;
