@@ -192,7 +192,7 @@ static int polygon_back(const fxl_svert *s, int n)
 
 /* A triangle inside every clip plane: the cached screen positions; the
  * varyings straight from the work array (Gouraud) or pixel_varyings. */
-FXLI_NOINLINE static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
+static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
                            const uint32_t idx[3],
                            const fxl_raster_vertex *const wv[3])
 {
