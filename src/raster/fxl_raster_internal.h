@@ -201,15 +201,29 @@ static inline int64_t fxli_smul_wide(int32_t a, int32_t b)
 
 /* Whether the projected (unclipped) triangle a b c faces the viewer with a
  * nonzero area: the test fxli_raster_triangle culls with. */
+/* The doubled signed area p q - r s of a projected triangle from its
+ * coordinate differences (each below 2^20: |coordinates| < 2^19), exactly.
+ * Without FXL_MUL64 (Cortex-M0+: fxli_smul_wide is four 16 x 16-bit
+ * products with the signs fixed up), differences in [-2^14, 2^14) (a
+ * triangle below 1024 pixels a side: nearly all) take two 32-bit
+ * multiplies: each product at most 2^28, their difference below 2^29. */
+static inline int64_t fxli_area2(int32_t p, int32_t q, int32_t r, int32_t s)
+{
+#if !FXL_MUL64
+    if ((((uint32_t)p + 16384u) | ((uint32_t)q + 16384u) |
+         ((uint32_t)r + 16384u) | ((uint32_t)s + 16384u)) < 32768u)
+        return p * q - r * s;
+#endif
+    return fxli_smul_wide(p, q) - fxli_smul_wide(r, s);
+}
+
 static inline int fxli_front(const fxl_raster_vertex *a,
                              const fxl_raster_vertex *b,
                              const fxl_raster_vertex *c)
 {
     /* unclipped: |coordinates| < 2^19, the differences fit int32 */
-    int64_t area = fxli_smul_wide(b->sx - a->sx, c->sy - a->sy) -
-                   fxli_smul_wide(b->sy - a->sy, c->sx - a->sx);
-
-    return area < 0;
+    return fxli_area2(b->sx - a->sx, c->sy - a->sy, b->sy - a->sy,
+                      c->sx - a->sx) < 0;
 }
 
 /* Triangle idx of object o, with its work records wv (fxli_tri_place,
@@ -256,6 +270,39 @@ static inline void fxli_work_normal(const fxl_raster_vertex *w, fxl_vec3 *n)
 /* (u1 2^32 + u0) / v for u1 < v, exactly, with 32-bit divides
  * (fxl_raster_span.c). */
 uint32_t fxli_divlu(uint32_t u1, uint32_t u0, uint32_t v);
+
+/* A g32 triangle's (fxl_raster_tri.h) area A, 1 <= A < 2^30 (the doubled
+ * area is at most its box's, below 2^15 each way), scaled by 2^es into
+ * [2^29, 2^30) (*es), and its reciprocal floor((2^61 - 1) / (A 2^es)): the
+ * triangle's inva, exactly, without a divide (fxl_raster_setup.c). */
+uint32_t fxli_inva_g32(uint32_t A, int *es);
+
+/* The per-pixel step of the weight of an edge of a g32 triangle (area A,
+ * inva and es from fxli_inva_g32) whose dy is given (|dy| < 2^15):
+ * trunc(-16 dy 2^30 / A), capped to [-2^32, 2^32] (a needle's). No
+ * divide: the quotient q = |16 dy| 2^30 / A from the reciprocal, q' =
+ * (|16 dy| 2^es inva) >> 31 (|16 dy| < 4 A when not capped, so |16 dy|
+ * 2^es < 2^32). inva <= 2^61 / (A 2^es) and the shift truncates, so q' <=
+ * floor(q); the reciprocal's error (below 1) costs below |16 dy| 2^(es -
+ * 31) < 4 A 2^es / 2^31 < 2, so q' is at most 3 below, and the
+ * remainder's correction makes it exact. The remainder u - q' A of u =
+ * |16 dy| 2^30 is in [0, 4 A), below 2^32: its low word, from 32-bit
+ * products. */
+static inline int64_t fxli_step_g32(uint32_t A, uint32_t inva, int es,
+                                    int32_t dy)
+{
+    uint32_t m = 16u * (uint32_t)(dy < 0 ? -dy : dy), q, r;
+
+    if ((m >> 2) >= A) /* the quotient is 2^32 or more: the cap */
+        return dy > 0 ? -((int64_t)1 << 32) : ((int64_t)1 << 32);
+    q = (uint32_t)(fxli_umul_wide(m << es, inva) >> 31);
+    r = (m << 30) - q * A;
+    while (r >= A) {
+        r -= A;
+        q++;
+    }
+    return dy > 0 ? -(int64_t)q : (int64_t)q;
+}
 
 /* floor(a / b) and ceil(a / b), b > 0. */
 static inline int64_t fxli_floor_div(int64_t a, int64_t b)

@@ -32,9 +32,9 @@ static int orient(const fxl_tri_ctx *c, fxl_tri *t, const fxl_svert *a,
                   const fxl_svert *b, const fxl_svert *cc)
 {
     /* |coordinates| < 2^19 (fxl_raster_clip.c): the differences fit
-     * int32, so fxli_smul_wide (no 64-bit multiply call on armv6-m) */
-    t->area = fxli_smul_wide(b->x - a->x, cc->y - a->y) -
-              fxli_smul_wide(b->y - a->y, cc->x - a->x);
+     * int32, so fxli_area2 (no 64-bit multiply call on armv6-m) */
+    t->area = fxli_area2(b->x - a->x, cc->y - a->y, b->y - a->y,
+                         cc->x - a->x);
     if (t->area == 0)
         return 0; /* degenerate: no pixel centre is strictly inside */
     /* y grows downwards on screen, so GL's counter-clockwise front face
@@ -51,18 +51,19 @@ static int orient(const fxl_tri_ctx *c, fxl_tri *t, const fxl_svert *a,
 }
 
 /* The band rows *py0..*py1 whose pixel centres the triangle's box covers
- * (none: *py0 > *py1), and t->g32. */
+ * (none: *py0 > *py1), and t->g32. In 32 bits: |coordinates| < 2^19
+ * (fxl_raster_clip.c), so the box's sides are below 2^20. */
 static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
 {
-    int64_t ymin = t->v[0]->y, ymax = ymin, xmin = t->v[0]->x, xmax = xmin;
-    int k;
+    int32_t x0 = t->v[0]->x, x1 = t->v[1]->x, x2 = t->v[2]->x;
+    int32_t y0 = t->v[0]->y, y1 = t->v[1]->y, y2 = t->v[2]->y;
+    int32_t xmin = x0 < x1 ? x0 : x1, xmax = x0 < x1 ? x1 : x0;
+    int32_t ymin = y0 < y1 ? y0 : y1, ymax = y0 < y1 ? y1 : y0;
 
-    for (k = 1; k < 3; k++) {
-        ymin = t->v[k]->y < ymin ? t->v[k]->y : ymin;
-        ymax = t->v[k]->y > ymax ? t->v[k]->y : ymax;
-        xmin = t->v[k]->x < xmin ? t->v[k]->x : xmin;
-        xmax = t->v[k]->x > xmax ? t->v[k]->x : xmax;
-    }
+    xmin = x2 < xmin ? x2 : xmin;
+    xmax = x2 > xmax ? x2 : xmax;
+    ymin = y2 < ymin ? y2 : ymin;
+    ymax = y2 > ymax ? y2 : ymax;
     t->g32 = xmax - xmin < 32768 && ymax - ymin < 32768;
     /* ceil((ymin - 8) / 16), floor((ymax - 8) / 16) (arithmetic shifts) */
     *py0 = (int)((ymin - 8 + 15) >> 4);
@@ -73,39 +74,98 @@ static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
         *py1 = c->y1;
 }
 
-/* The per-pixel step of the weight of edge e: -16 dy / A, |16 dy| < 2^24.
+/* fxli_inva_g32 (fxl_raster_internal.h). With V = A 2^es in [2^29, 2^30)
+ * and N = 2^61 - 1, X = floor(N / V) is in (2^31, 2^32). It replaces
+ * fxli_divlu's two 32-bit divides (calls on Cortex-M0+, 12 cycles each on
+ * the M4's model) by the span's 16-bit reciprocal and two Newton steps:
+ *   - r = fxli_recip31(V >> 14) (2^31 / h for h = V >> 14 in [2^15,
+ *     2^16), at most 2 below; kept below 2^16), x0 = r 2^16: within a
+ *     relative 2^-14 of N / V, so e0 = N - x0 V is below 2^47 in
+ *     magnitude;
+ *   - x1 = x0 + e0 r / 2^45 (r / 2^45 is 1 / V within a relative 2^-14;
+ *     |e0| cut to 2^17 units, below 2^31): the error squared, within a
+ *     few tens of X; e1 = N - x1 V below 2^36 in magnitude;
+ *   - x2 = x1 + e1 r / 2^45 (|e1| cut to 2^13 units): within 2 of X;
+ *   - the remainder N - x2 V moves it to X: over every V in [2^29,
+ *     2^30) (an exhaustive run of this code on the host) at most 2 steps
+ *     down and 1 up, |e0| >> 17 below 2^30 and |e1| >> 13 below 2^19;
+ *     tests/unit/test_raster.c checks V on a stride and at the ends.
+ * Each x is capped at 2^32 - 1 (X is below it; the cap only comes nearer),
+ * so each product x V is below 2^62: exact in 64 bits, fxli_umul_wide. */
+#define INVA_N ((((int64_t)1) << 61) - 1)
+
+/* x + e r / 2^45 (truncated toward 0) from |e| >> cut, capped to 32 bits */
+static uint32_t inva_step(uint32_t x, int64_t e, uint32_t r, int cut)
+{
+    uint64_t m = (uint64_t)(e < 0 ? -e : e) >> cut;
+    uint64_t t = fxli_umul_wide((uint32_t)m, r) >> (45 - cut);
+    uint64_t y = e < 0 ? (uint64_t)x - t : (uint64_t)x + t;
+
+    return y > 0xffffffffu ? 0xffffffffu : (uint32_t)y;
+}
+
+uint32_t fxli_inva_g32(uint32_t A, int *es)
+{
+    uint32_t V = A, r, x;
+    int64_t e;
+    int s = 0;
+
+#if FXLI_VARY_NOCLZ
+    /* no count-leading-zeros instruction (a call): a binary search */
+    if (V < (1u << 14)) {
+        V <<= 16;
+        s += 16;
+    }
+    if (V < (1u << 22)) {
+        V <<= 8;
+        s += 8;
+    }
+    if (V < (1u << 26)) {
+        V <<= 4;
+        s += 4;
+    }
+    if (V < (1u << 28)) {
+        V <<= 2;
+        s += 2;
+    }
+    if (V < (1u << 29)) {
+        V <<= 1;
+        s += 1;
+    }
+#else
+    s = fxli_clz32(A) - 2;
+    V = A << s;
+#endif
+    *es = s;
+    r = fxli_recip31(V >> 14);
+    if (r > 0xffffu)
+        r = 0xffffu;
+    x = r << 16;
+    e = INVA_N - (int64_t)fxli_umul_wide(x, V);
+    x = inva_step(x, e, r, 17);
+    e = INVA_N - (int64_t)fxli_umul_wide(x, V);
+    x = inva_step(x, e, r, 13);
+    e = INVA_N - (int64_t)fxli_umul_wide(x, V);
+    while (e < 0) {
+        e += V;
+        x--;
+    }
+    while (e >= (int64_t)V) {
+        e -= V;
+        x++;
+    }
+    return x;
+}
+
+/* The per-pixel step of the weight of an edge: -16 dy / A (Q2.30,
+ * truncated), fxli_step_g32 for a g32 triangle (fxl_raster_internal.h).
  * A step beyond 2^32 (a needle) means no two pixels of a line are inside,
  * so it is never applied; it is capped to keep products in range. */
 static int64_t weight_step(const fxl_tri *t, const fxl_edge *e)
 {
     int64_t d;
 
-    if (t->g32) {
-        /* area < 2^30, |16 dy| < 2^20: the quotient q = |16 dy| 2^30 / A
-         * from the reciprocal, q' = (|16 dy| inva) >> (31 - es), no divide.
-         * inva <= 2^61 / (A 2^es) and the shift truncates, so q' <=
-         * floor(q); the reciprocal's error (below 1) costs below |16 dy|
-         * 2^(es - 31) < 4 A 2^es / 2^31 < 2 when q < 2^32 (the capped
-         * steps are taken apart, as above), so q' is at most 3 below and
-         * the remainder's correction makes it exact */
-        int64_t n = -16 * e->dy;
-        uint32_t m = (uint32_t)(n < 0 ? -n : n), A = (uint32_t)t->area, q;
-        uint64_t u = (uint64_t)m << 30, r;
-
-        if ((m >> 2) >= A) {
-            d = (int64_t)1 << 32; /* (u >> 32) >= A: the cap */
-        } else {
-            q = (uint32_t)(fxli_umul_wide(m, t->inva) >> (31 - t->es));
-            r = u - fxli_umul_wide(q, A);
-            while (r >= A) {
-                r -= A;
-                q++;
-            }
-            d = (int64_t)q;
-        }
-        if (n < 0)
-            d = -d;
-    } else if (t->area <= (int64_t)0xffffffff) {
+    if (t->area <= (int64_t)0xffffffff) {
         /* |16 dy| 2^30 / A by one divlu, or capped when the quotient is
          * 2^32 or more (the same values as fxli_div64 and the cap) */
         int64_t n = -16 * e->dy;
@@ -146,20 +206,28 @@ static void weights_setup(fxl_tri *t)
     edge_setup(&t->e[0], t->v[1], t->v[2]);
     edge_setup(&t->e[1], t->v[2], t->v[0]);
     edge_setup(&t->e[2], t->v[0], t->v[1]);
-    t->rs = fxli_bitlen64((uint64_t)t->area) - 32;
-    if (t->rs < 0)
-        t->rs = 0;
-    t->area_s = t->area >> t->rs;
     t->inva = 0;
     t->es = 0;
     if (t->g32) {
-        /* area < 2^30 (the box is below 2^15 each way) */
-        t->es = fxli_clz32((uint32_t)t->area) - 2;
-        t->inva = fxli_divlu(0x1fffffffu, 0xffffffffu,
-                             (uint32_t)t->area << t->es);
+        /* area < 2^30 (the doubled area is at most the box's, below 2^15
+         * each way): no shift to 32 bits */
+        t->rs = 0;
+        t->area_s = t->area;
+        t->inva = fxli_inva_g32((uint32_t)t->area, &t->es);
+    } else {
+        t->rs = fxli_bitlen64((uint64_t)t->area) - 32;
+        if (t->rs < 0)
+            t->rs = 0;
+        t->area_s = t->area >> t->rs;
     }
-    for (k = 0; k < 2; k++)
-        t->db[k] = weight_step(t, &t->e[k + 1]);
+    if (t->g32) {
+        uint32_t A = (uint32_t)t->area;
+        t->db[0] = fxli_step_g32(A, t->inva, t->es, t->e[1].dy);
+        t->db[1] = fxli_step_g32(A, t->inva, t->es, t->e[2].dy);
+    } else {
+        for (k = 0; k < 2; k++)
+            t->db[k] = weight_step(t, &t->e[k + 1]);
+    }
     t->dzq = step_times(t->db[0], t->v[1]->z - (int32_t)za) +
              step_times(t->db[1], t->v[2]->z - (int32_t)za);
 }
@@ -169,41 +237,62 @@ static void weights_setup(fxl_tri *t)
 static void varyings_setup(const fxl_tri_ctx *c, fxl_tri *t)
 {
     int nonneg = 1, k, j;
+    const int32_t *v0, *v1, *v2;
 
     t->off = 0;
     t->n = c->nv;
     t->small = 0;
-    if (c->r->cfg.shading == FXL_SHADE_GOURAUD) {
-        /* the face's colour, or with separate specular the face's primary
-         * and secondary colours (fxl_raster_prim.c chose the face) */
-        t->off = c->separate ? 0 : t->back ? 3 : 0;
-        t->n = c->separate ? 6 : 3;
-        uint32_t any = 0;
-        /* nearly always every colour is 0..65535 (the work array's): one
-         * test of their bits, else each one */
-        for (k = 0; k < 3; k++)
-            for (j = 0; j < t->n; j++)
-                any |= (uint32_t)t->v[k]->v[t->off + j];
-        t->small = 1;
-        if ((any >> 16) != 0)
-            for (k = 0; k < 3; k++)
-                for (j = 0; j < t->n; j++) {
-                    int32_t q = t->v[k]->v[t->off + j];
-                    t->small = t->small && q > -65536 && q < 65536;
-                    nonneg = nonneg && q >= 0;
-                }
-    }
-    /* fxli_vary_g: colours in 0..65535 (differences below 2^16) */
-    t->g16 = t->small && t->g32 && nonneg &&
-             c->r->cfg.shading == FXL_SHADE_GOURAUD && !c->separate;
-    if (!t->g16)
+    t->g16 = 0;
+    if (c->r->cfg.shading != FXL_SHADE_GOURAUD)
         return;
-    for (k = 0; k < 3; k++) {
-        int32_t a0 = t->v[0]->v[t->off + k];
-        t->gc0[k] = a0;
-        t->gd1[k] = t->v[1]->v[t->off + k] - a0;
-        t->gd2[k] = t->v[2]->v[t->off + k] - a0;
+    /* the face's colour, or with separate specular the face's primary and
+     * secondary colours (fxl_raster_prim.c chose the face) */
+    t->off = c->separate ? 0 : t->back ? 3 : 0;
+    t->n = c->separate ? 6 : 3;
+    v0 = t->v[0]->v + t->off;
+    v1 = t->v[1]->v + t->off;
+    v2 = t->v[2]->v + t->off;
+    t->small = 1;
+    if (!c->separate) {
+        /* three colours (the common case, written out): nearly always
+         * each one 0..65535 (the work array's), one test of their bits */
+        int32_t a0 = v0[0], a1 = v0[1], a2 = v0[2];
+        int32_t b0 = v1[0], b1 = v1[1], b2 = v1[2];
+        int32_t c0 = v2[0], c1 = v2[1], c2 = v2[2];
+
+        if ((((uint32_t)a0 | (uint32_t)a1 | (uint32_t)a2 | (uint32_t)b0 |
+              (uint32_t)b1 | (uint32_t)b2 | (uint32_t)c0 | (uint32_t)c1 |
+              (uint32_t)c2) >> 16) != 0) {
+            for (j = 0; j < 3; j++) {
+                int32_t p = v0[j], q = v1[j], r = v2[j];
+                t->small = t->small && p > -65536 && p < 65536 &&
+                           q > -65536 && q < 65536 && r > -65536 &&
+                           r < 65536;
+                nonneg = nonneg && p >= 0 && q >= 0 && r >= 0;
+            }
+        }
+        /* fxli_vary_g: colours in 0..65535 (differences below 2^16) */
+        t->g16 = t->small && t->g32 && nonneg;
+        if (!t->g16)
+            return;
+        t->gc0[0] = a0;
+        t->gc0[1] = a1;
+        t->gc0[2] = a2;
+        t->gd1[0] = b0 - a0;
+        t->gd1[1] = b1 - a1;
+        t->gd1[2] = b2 - a2;
+        t->gd2[0] = c0 - a0;
+        t->gd2[1] = c1 - a1;
+        t->gd2[2] = c2 - a2;
+        return;
     }
+    /* separate specular: six, small when each is below 2^16 in
+     * magnitude; never g16 */
+    for (k = 0; k < 3; k++)
+        for (j = 0; j < 6; j++) {
+            int32_t q = t->v[k]->v[j];
+            t->small = t->small && q > -65536 && q < 65536;
+        }
 }
 
 /* The perspective weights rw (t->affine: all 1). */

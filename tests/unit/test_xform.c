@@ -8,8 +8,9 @@
  * w = 1 and frustum shortcuts and the two-word saturation test. Random
  * values of every magnitude, the extremes (INT32_MIN, INT32_MAX, 0, +-1.0)
  * and sums that saturate either way. And fxli_project (the viewport
- * transform's three floor divisions by a reciprocal estimate and an exact
- * remainder correction) against the divisions done plainly here.
+ * transform's three floor divisions: 32-bit divides when the numerators
+ * fit, one divlu for a depth between the planes, else the 64-bit floor)
+ * against the divisions done plainly here.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -242,8 +243,8 @@ static int64_t ref_floor_div(int64_t a, int64_t b)
     return (a % b != 0 && a < 0) ? q - 1 : q;
 }
 
-/* w of every size: tiny (the fallback division), around powers of two
- * (the reciprocal's table ends), typical, the largest */
+/* w of every size: tiny, around powers of two (where the numerators
+ * cross 32 bits), typical, the largest */
 static int32_t any_w(void)
 {
     switch (next() & 3) {
