@@ -186,6 +186,44 @@ static FXLI_XF_INLINE void place_vertex_small(const fxl_raster *r,
     classify_vertex(r, clip, v);
 }
 
+#if !FXL_MUL64
+/* fxli_clip_frustum, a call (the rare vertex outside fxli_narrow_vec) */
+static FXLI_NOINLINE void clip_frustum_call(const fxl_mat4 *p, const fxl_vec3 *e,
+                                            fxl_fixed clip[4])
+{
+    fxli_clip_frustum(p, e, clip);
+}
+
+/* place_vertex_small without FXL_MUL64 (armv6-m), for a frame whose
+ * matrices pass fxli_narrow3x3 and fxli_narrow_frustum (the vertex pass
+ * checks once): fxl_raster_xform.h's rows in 32-bit words for each input
+ * vector within fxli_narrow_vec, the general rows (a call) for the others.
+ * The same bits. */
+static FXLI_XF_INLINE void place_vertex_narrow(const fxl_raster *r,
+                                               const fxl_raster_object *o,
+                                               const fxl_mat4 *normal, uint32_t i,
+                                               fxl_raster_vertex *v, fxl_vec3 *eye,
+                                               fxl_vec3 *nrm)
+{
+    fxl_fixed clip[4];
+    const fxl_vec3 *p = &o->mesh->positions[i], *n = &o->mesh->normals[i];
+
+    if (fxli_narrow_vec(p))
+        fxli_apply_point_narrow(&o->modelview, p, eye);
+    else
+        fxl_mat4_apply_point(&o->modelview, p, eye);
+    if (fxli_narrow_vec(eye))
+        fxli_clip_frustum_narrow(&r->cfg.projection, eye, clip);
+    else
+        clip_frustum_call(&r->cfg.projection, eye, clip);
+    if (fxli_narrow_vec(n))
+        fxli_apply_point_narrow(normal, n, nrm);
+    else
+        fxl_mat4_apply_point(normal, n, nrm);
+    classify_vertex(r, clip, v);
+}
+#endif
+
 /* The vertex cache entry of key `key` (index ix of object number on),
  * direct-mapped: consecutive indices to consecutive entries, each object
  * at its own offset. */
@@ -295,11 +333,15 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     fxl_mat4_normal_matrix(&o->modelview, &normal);
     /* entries within +-16384.0 (the normal matrix's are within 1.0): the
      * rows of small entries apply */
-#if defined(__OPTIMIZE_SIZE__) || !FXL_MUL64
-    /* -Os: the calls only (one copy of the arithmetic); without FXL_MUL64
-     * the rows of small entries are the general rows (no gain) */
+#if defined(__OPTIMIZE_SIZE__)
+    /* -Os: the calls only (one copy of the arithmetic) */
     small = 0;
     (void)frustum;
+#elif !FXL_MUL64
+    /* without FXL_MUL64 the rows of small entries are the general rows (no
+     * gain); the rows in 32-bit words are (place_vertex_narrow) */
+    small = frustum && fxli_narrow_frustum(&r->cfg.projection) &&
+            fxli_narrow3x3(&o->modelview) && fxli_narrow3x3(&normal);
 #else
     small = frustum && fxli_small_frustum(&r->cfg.projection) &&
             fxli_small3x3(&o->modelview) && fxli_small3x3(&normal);
@@ -313,7 +355,11 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
                                                        : SHADE_BATCH;
         for (j = 0; j < n; j++) {
             if (small) {
+#if FXL_MUL64
                 place_vertex_small(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);
+#else
+                place_vertex_narrow(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);
+#endif
             } else {
                 place_vertex(r, o, i + j, &wk[i + j], &pos[j]);
                 fxl_mat4_apply_point(&normal, &m->normals[i + j], &nrm[j]);

@@ -225,4 +225,117 @@ static FXLI_XF_INLINE void fxli_clip_frustum_small(const fxl_mat4 *p, const fxl_
 #endif
 }
 
+/* ---- rows in 32-bit words (armv6-m) --------------------------------------
+ * Without FXL_MUL64 a 64-bit product is four 16x16-bit products and a sign
+ * fix-up (fxli_smul_wide), ~50 instructions on Cortex-M0+. For entries and
+ * inputs of the vertex pass's usual size a row needs no 64-bit value: with
+ * m = 2^16 mh + ml and x = 2^16 xh + xl (mh = m >> 16 and xh = x >> 16
+ * signed, ml and xl the low 16 bits, 0..65535),
+ *   m x = 2^16 (mh x + ml xh) + ml xl,
+ * so round(m x / 2^16) = (m x + 2^15) >> 16 = mh x + ml xh +
+ * ((ml xl + 2^15) >> 16) exactly (FXL_ROUND 0: no 2^15 -- the floor, as
+ * fxli_qmul_round), where ml xl + 2^15 <= (2^16 - 1)^2 + 2^15 < 2^32 is
+ * one unsigned 32-bit product. Three 32-bit multiplies a product.
+ * In range: each input within [-2^24, 2^24) (+-256.0: |xh| <= 2^8,
+ * |ml xh| < 2^24, |mh x| <= 2^24 |mh|) and each row with sum |mh| <= 60
+ * (entries within about +-60.0 together) and |m3| < 2^30 (the constant).
+ * Then every partial sum of a row is below 2^24 (sum |mh| + 3) + 3 2^16 +
+ * |m3| < 2^30 + 2^30 = 2^31 in magnitude: no int32 overflow, and the
+ * exact sum is in range, so the saturation of fxli_row_point changes
+ * nothing. The same bits as fxli_row_point / fxli_clip_frustum. */
+
+/* round(m x / 2^16) for |x| <= 2^24 and |m >> 16| <= 60 (above) */
+static FXLI_XF_INLINE int32_t fxli_qmul_narrow(fxl_fixed m, int32_t xh, uint32_t xl, fxl_fixed x)
+{
+    uint32_t ml = (uint32_t)m & 0xffffu;
+
+    return (m >> 16) * x + (int32_t)ml * xh + (int32_t)((ml * xl + FXLI_QROUND) >> 16);
+}
+
+/* Whether the entries e[0..n-1] have sum |e >> 16| <= 60 and c is within
+ * (-2^30, 2^30): a row of the 32-bit words. */
+static inline int fxli_narrow_row(const fxl_fixed *const e[3], int n, fxl_fixed c)
+{
+    int32_t s = 0;
+    int k;
+
+    for (k = 0; k < n; k++) {
+        int32_t h = *e[k] >> 16; /* -32768..32767 */
+        s += h < 0 ? -h : h;
+    }
+    return s <= 60 && c > -((int32_t)1 << 30) && c < ((int32_t)1 << 30);
+}
+
+/* Whether rows 0..2 of m are rows of the 32-bit words (fxli_apply_point_narrow). */
+static inline int fxli_narrow3x3(const fxl_mat4 *m)
+{
+    int i;
+
+    for (i = 0; i < 3; i++) {
+        const fxl_fixed *const e[3] = {&m->m[i][0], &m->m[i][1], &m->m[i][2]};
+        if (!fxli_narrow_row(e, 3, m->m[i][3]))
+            return 0;
+    }
+    return 1;
+}
+
+/* Whether the four rows of a frustum p (fxli_is_frustum) are rows of the
+ * 32-bit words (fxli_clip_frustum_narrow). */
+static inline int fxli_narrow_frustum(const fxl_mat4 *p)
+{
+    const fxl_fixed *const r0[3] = {&p->m[0][0], &p->m[0][2], 0};
+    const fxl_fixed *const r1[3] = {&p->m[1][1], &p->m[1][2], 0};
+    const fxl_fixed *const r2[3] = {&p->m[2][2], 0, 0};
+    const fxl_fixed *const r3[3] = {&p->m[3][2], 0, 0};
+
+    return fxli_narrow_row(r0, 2, p->m[0][3]) && fxli_narrow_row(r1, 2, p->m[1][3]) &&
+           fxli_narrow_row(r2, 1, p->m[2][3]) && fxli_narrow_row(r3, 1, p->m[3][3]);
+}
+
+/* Whether x, y and z are all within [-2^24, 2^24): inputs of the 32-bit
+ * words (a test a vertex, three adds and an OR). */
+static FXLI_XF_INLINE int fxli_narrow_vec(const fxl_vec3 *p)
+{
+    return (((uint32_t)p->x + ((uint32_t)1 << 24)) | ((uint32_t)p->y + ((uint32_t)1 << 24)) |
+            ((uint32_t)p->z + ((uint32_t)1 << 24))) < ((uint32_t)1 << 25);
+}
+
+/* fxli_apply_point for m of fxli_narrow3x3 and p of fxli_narrow_vec */
+static FXLI_XF_INLINE void fxli_apply_point_narrow(const fxl_mat4 *m, const fxl_vec3 *p,
+                                                       fxl_vec3 *out)
+{
+    int32_t x = p->x, y = p->y, z = p->z;
+    int32_t xh = x >> 16, yh = y >> 16, zh = z >> 16;
+    uint32_t xl = (uint32_t)x & 0xffffu, yl = (uint32_t)y & 0xffffu, zl = (uint32_t)z & 0xffffu;
+    int i;
+
+    for (i = 0; i < 3; i++) {
+        const fxl_fixed *row = m->m[i];
+        int32_t v = row[3] + fxli_qmul_narrow(row[0], xh, xl, x) +
+                    fxli_qmul_narrow(row[1], yh, yl, y) + fxli_qmul_narrow(row[2], zh, zl, z);
+        if (i == 0)
+            out->x = v;
+        else if (i == 1)
+            out->y = v;
+        else
+            out->z = v;
+    }
+}
+
+/* fxli_clip_frustum for p of fxli_narrow_frustum and e of fxli_narrow_vec */
+static FXLI_XF_INLINE void fxli_clip_frustum_narrow(const fxl_mat4 *p, const fxl_vec3 *e,
+                                                        fxl_fixed clip[4])
+{
+    int32_t x = e->x, y = e->y, z = e->z;
+    int32_t xh = x >> 16, yh = y >> 16, zh = z >> 16;
+    uint32_t xl = (uint32_t)x & 0xffffu, yl = (uint32_t)y & 0xffffu, zl = (uint32_t)z & 0xffffu;
+
+    clip[0] = p->m[0][3] + fxli_qmul_narrow(p->m[0][0], xh, xl, x) +
+              fxli_qmul_narrow(p->m[0][2], zh, zl, z);
+    clip[1] = p->m[1][3] + fxli_qmul_narrow(p->m[1][1], yh, yl, y) +
+              fxli_qmul_narrow(p->m[1][2], zh, zl, z);
+    clip[2] = p->m[2][3] + fxli_qmul_narrow(p->m[2][2], zh, zl, z);
+    clip[3] = p->m[3][3] + fxli_qmul_narrow(p->m[3][2], zh, zl, z);
+}
+
 #endif

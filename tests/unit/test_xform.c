@@ -235,6 +235,131 @@ static void test_small(void **state)
     }
 }
 
+/* an entry of a row of the 32-bit words: |e >> 16| = h, the low half any */
+static int32_t narrow_entry(int32_t h, int neg)
+{
+    int32_t lo = (int32_t)(next() & 0xffffu);
+
+    /* (-h 2^16 + lo) >> 16 = -h: lo adds within one step */
+    if (neg && h > 0)
+        return (-h) * 65536 + lo;
+    return h * 65536 + lo;
+}
+
+/* the three |e >> 16| of a row, summing to at most 60 (often exactly) */
+static void narrow_budget(int32_t h[3], int n)
+{
+    int32_t left = (next() & 1) ? 60 : (int32_t)(next() % 61);
+    int k;
+
+    for (k = 0; k < n; k++) {
+        h[k] = k == n - 1 ? left : (int32_t)(next() % (uint64_t)(left + 1));
+        left -= h[k];
+    }
+}
+
+/* an input within [-2^24, 2^24), often an end */
+static int32_t narrow_in(void)
+{
+    switch (next() & 7) {
+    case 0: return -((int32_t)1 << 24);
+    case 1: return ((int32_t)1 << 24) - 1;
+    default: return (int32_t)(next() % ((uint64_t)1 << 25)) - ((int32_t)1 << 24);
+    }
+}
+
+/* a constant within (-2^30, 2^30), often an end */
+static int32_t narrow_const(void)
+{
+    switch (next() & 7) {
+    case 0: return -((int32_t)1 << 30) + 1;
+    case 1: return ((int32_t)1 << 30) - 1;
+    default: return (int32_t)(next() % ((uint64_t)1 << 31)) - ((int32_t)1 << 30) + 1;
+    }
+}
+
+/* The rows in 32-bit words (armv6-m's vertex pass): fxli_apply_point_narrow
+ * and fxli_clip_frustum_narrow against the reference at the edges of their
+ * range (rows with sum |e >> 16| = 60, constants near +-2^30, inputs at
+ * -2^24 and 2^24 - 1); fxli_narrow3x3, fxli_narrow_frustum and
+ * fxli_narrow_vec accept those and refuse one step beyond. */
+static void test_narrow(void **state)
+{
+    /* the columns fxli_clip_frustum multiplies in each row */
+    static const int fr[4][2] = {{0, 2}, {1, 2}, {2, -1}, {2, -1}};
+    long i;
+    int k, j;
+
+    (void)state;
+    for (i = 0; i < N / 2; i++) {
+        fxl_mat4 m;
+        fxl_vec3 p, o3;
+        int32_t v[4], want[4], clip[4], h[3];
+        random_matrix(&m, 1);
+        for (k = 0; k < 4; k++) {
+            int n = k < 2 ? 2 : 1;
+            narrow_budget(h, n);
+            for (j = 0; j < n; j++)
+                m.m[k][fr[k][j]] = narrow_entry(h[j], (int)(next() & 1));
+            m.m[k][3] = narrow_const();
+        }
+        assert_true(fxli_is_frustum(&m));
+        assert_true(fxli_narrow_frustum(&m));
+        v[0] = p.x = narrow_in();
+        v[1] = p.y = narrow_in();
+        v[2] = p.z = narrow_in();
+        v[3] = FXL_ONE;
+        assert_true(fxli_narrow_vec(&p));
+        ref_apply(&m, v, want);
+        fxli_clip_frustum_narrow(&m, &p, clip);
+        for (k = 0; k < 4; k++)
+            if (clip[k] != want[k])
+                fail_msg("fxli_clip_frustum_narrow row %d: %ld, want %ld", k, (long)clip[k],
+                         (long)want[k]);
+        for (k = 0; k < 3; k++) {
+            narrow_budget(h, 3);
+            for (j = 0; j < 3; j++)
+                m.m[k][j] = narrow_entry(h[j], (int)(next() & 1));
+            m.m[k][3] = narrow_const();
+        }
+        assert_true(fxli_narrow3x3(&m));
+        ref_apply(&m, v, want);
+        fxli_apply_point_narrow(&m, &p, &o3);
+        if (o3.x != want[0] || o3.y != want[1] || o3.z != want[2])
+            fail_msg("fxli_apply_point_narrow: (%ld %ld %ld), want (%ld %ld %ld)", (long)o3.x,
+                     (long)o3.y, (long)o3.z, (long)want[0], (long)want[1], (long)want[2]);
+        /* one step beyond: an entry's |e >> 16| one more, a constant at
+         * +-2^30, an input at 2^24 or below -2^24 */
+        k = (int)(next() % 3);
+        switch (next() % 3) {
+        case 0:
+            j = (int)(next() % 3);
+            m.m[k][j] = m.m[k][j] < 0 ? m.m[k][j] - 65536 : m.m[k][j] + 65536;
+            {
+                int32_t s = 0;
+                for (j = 0; j < 3; j++)
+                    s += m.m[k][j] >> 16 < 0 ? -(m.m[k][j] >> 16) : m.m[k][j] >> 16;
+                if (s > 60)
+                    assert_false(fxli_narrow3x3(&m));
+                else
+                    assert_true(fxli_narrow3x3(&m));
+            }
+            break;
+        case 1:
+            m.m[k][3] = (next() & 1) ? (int32_t)1 << 30 : -((int32_t)1 << 30);
+            assert_false(fxli_narrow3x3(&m));
+            break;
+        default:
+            if (next() & 1)
+                p.y = (int32_t)1 << 24;
+            else
+                p.z = -((int32_t)1 << 24) - 1 - (int32_t)(next() % 1000);
+            assert_false(fxli_narrow_vec(&p));
+            break;
+        }
+    }
+}
+
 /* floor(a / b), b > 0, plain C */
 static int64_t ref_floor_div(int64_t a, int64_t b)
 {
@@ -310,6 +435,7 @@ int main(void)
         cmocka_unit_test(test_rows),
         cmocka_unit_test(test_frustum),
         cmocka_unit_test(test_small),
+        cmocka_unit_test(test_narrow),
         cmocka_unit_test(test_project),
     };
     printf("test_xform: FXL_MUL64 %d, FXL_ROUND %d\n", FXL_MUL64, FXL_ROUND);
