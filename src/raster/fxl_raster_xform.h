@@ -300,26 +300,34 @@ static FXLI_XF_INLINE int fxli_narrow_vec(const fxl_vec3 *p)
             ((uint32_t)p->z + ((uint32_t)1 << 24))) < ((uint32_t)1 << 25);
 }
 
+/* A row of fxli_apply_point_narrow: c + the three products */
+static FXLI_XF_INLINE int32_t fxli_row_narrow(const fxl_fixed row[4], const int32_t h[3],
+                                              const uint32_t l[3], const int32_t v[3])
+{
+    return row[3] + fxli_qmul_narrow(row[0], h[0], l[0], v[0]) +
+           fxli_qmul_narrow(row[1], h[1], l[1], v[1]) +
+           fxli_qmul_narrow(row[2], h[2], l[2], v[2]);
+}
+
 /* fxli_apply_point for m of fxli_narrow3x3 and p of fxli_narrow_vec */
 static FXLI_XF_INLINE void fxli_apply_point_narrow(const fxl_mat4 *m, const fxl_vec3 *p,
                                                        fxl_vec3 *out)
 {
-    int32_t x = p->x, y = p->y, z = p->z;
-    int32_t xh = x >> 16, yh = y >> 16, zh = z >> 16;
-    uint32_t xl = (uint32_t)x & 0xffffu, yl = (uint32_t)y & 0xffffu, zl = (uint32_t)z & 0xffffu;
-    int i;
+    int32_t v[3], h[3];
+    uint32_t l[3];
 
-    for (i = 0; i < 3; i++) {
-        const fxl_fixed *row = m->m[i];
-        int32_t v = row[3] + fxli_qmul_narrow(row[0], xh, xl, x) +
-                    fxli_qmul_narrow(row[1], yh, yl, y) + fxli_qmul_narrow(row[2], zh, zl, z);
-        if (i == 0)
-            out->x = v;
-        else if (i == 1)
-            out->y = v;
-        else
-            out->z = v;
-    }
+    v[0] = p->x;
+    v[1] = p->y;
+    v[2] = p->z;
+    h[0] = v[0] >> 16;
+    h[1] = v[1] >> 16;
+    h[2] = v[2] >> 16;
+    l[0] = (uint32_t)v[0] & 0xffffu;
+    l[1] = (uint32_t)v[1] & 0xffffu;
+    l[2] = (uint32_t)v[2] & 0xffffu;
+    out->x = fxli_row_narrow(m->m[0], h, l, v);
+    out->y = fxli_row_narrow(m->m[1], h, l, v);
+    out->z = fxli_row_narrow(m->m[2], h, l, v);
 }
 
 /* fxli_clip_frustum for p of fxli_narrow_frustum and e of fxli_narrow_vec */
