@@ -41,6 +41,21 @@ static void test_clz(void **state)
         assert_int_equal(fxli_clz64((uint64_t)1 << i), 63 - i);
     assert_int_equal(fxli_clz32(0xffffffffu), 0);
     assert_int_equal(fxli_clz64(3), 62);
+    /* fxli_clz32_soft (armv6-m's): every bit length, at both ends of its
+     * range and in between, against a plain count */
+    for (i = 0; i < 32; i++) {
+        uint32_t lo = 1u << i, span = lo - 1u; /* [2^i, 2^(i+1)) */
+        int k;
+        for (k = 0; k < 200; k++) {
+            uint32_t x = k == 0 ? lo : k == 1 ? lo + span : lo + (uint32_t)(next() & span);
+            int want = 0;
+            while (!(x & (0x80000000u >> want)))
+                want++;
+            if (fxli_clz32_soft(x) != want)
+                fail_msg("fxli_clz32_soft(0x%08lx) = %d, want %d", (unsigned long)x,
+                         fxli_clz32_soft(x), want);
+        }
+    }
 }
 
 static void test_mul_dot(void **state)
