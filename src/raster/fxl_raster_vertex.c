@@ -194,30 +194,37 @@ static FXLI_NOINLINE void clip_frustum_call(const fxl_mat4 *p, const fxl_vec3 *e
     fxli_clip_frustum(p, e, clip);
 }
 
+/* The frame's matrices split into halves (fxli_split3x3, fxli_split_frustum):
+ * modelview, normal matrix, projection */
+typedef struct {
+    fxli_split3x3 mv, nm;
+    fxli_split_frustum pr;
+} narrow_mats;
+
 /* place_vertex_small without FXL_MUL64 (armv6-m), for a frame whose
  * matrices pass fxli_narrow3x3 and fxli_narrow_frustum (the vertex pass
- * checks once): fxl_raster_xform.h's rows in 32-bit words for each input
- * vector within fxli_narrow_vec, the general rows (a call) for the others.
- * The same bits. */
+ * checks and splits them once, into s): fxl_raster_xform.h's rows in
+ * 32-bit words for each input vector within fxli_narrow_vec, the general
+ * rows (a call) for the others. The same bits. */
 static FXLI_XF_INLINE void place_vertex_narrow(const fxl_raster *r,
                                                const fxl_raster_object *o,
-                                               const fxl_mat4 *normal, uint32_t i,
-                                               fxl_raster_vertex *v, fxl_vec3 *eye,
-                                               fxl_vec3 *nrm)
+                                               const fxl_mat4 *normal, const narrow_mats *s,
+                                               uint32_t i, fxl_raster_vertex *v,
+                                               fxl_vec3 *eye, fxl_vec3 *nrm)
 {
     fxl_fixed clip[4];
     const fxl_vec3 *p = &o->mesh->positions[i], *n = &o->mesh->normals[i];
 
     if (fxli_narrow_vec(p))
-        fxli_apply_point_narrow(&o->modelview, p, eye);
+        fxli_apply_point_split(&s->mv, p, eye);
     else
         fxl_mat4_apply_point(&o->modelview, p, eye);
     if (fxli_narrow_vec(eye))
-        fxli_clip_frustum_narrow(&r->cfg.projection, eye, clip);
+        fxli_clip_frustum_split(&s->pr, eye, clip);
     else
         clip_frustum_call(&r->cfg.projection, eye, clip);
     if (fxli_narrow_vec(n))
-        fxli_apply_point_narrow(normal, n, nrm);
+        fxli_apply_point_split(&s->nm, n, nrm);
     else
         fxl_mat4_apply_point(normal, n, nrm);
     classify_vertex(r, clip, v);
@@ -326,6 +333,9 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
     int frustum = fxli_is_frustum(&r->cfg.projection), small;
     fxl_mat4 normal;
+#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+    narrow_mats nm;
+#endif
     uint32_t i, j;
 
     /* once per object and frame: the band loop reads the normals it
@@ -342,6 +352,11 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
      * gain); the rows in 32-bit words are (place_vertex_narrow) */
     small = frustum && fxli_narrow_frustum(&r->cfg.projection) &&
             fxli_narrow3x3(&o->modelview) && fxli_narrow3x3(&normal);
+    if (small) {
+        fxli_split_3x3(&o->modelview, &nm.mv);
+        fxli_split_3x3(&normal, &nm.nm);
+        fxli_split_frustum_of(&r->cfg.projection, &nm.pr);
+    }
 #else
     small = frustum && fxli_small_frustum(&r->cfg.projection) &&
             fxli_small3x3(&o->modelview) && fxli_small3x3(&normal);
@@ -358,7 +373,8 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
 #if FXL_MUL64
                 place_vertex_small(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);
 #else
-                place_vertex_narrow(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);
+                place_vertex_narrow(r, o, &normal, &nm, i + j, &wk[i + j], &pos[j],
+                                    &nrm[j]);
 #endif
             } else {
                 place_vertex(r, o, i + j, &wk[i + j], &pos[j]);

@@ -244,12 +244,56 @@ static FXLI_XF_INLINE void fxli_clip_frustum_small(const fxl_mat4 *p, const fxl_
  * exact sum is in range, so the saturation of fxli_row_point changes
  * nothing. The same bits as fxli_row_point / fxli_clip_frustum. */
 
-/* round(m x / 2^16) for |x| <= 2^24 and |m >> 16| <= 60 (above) */
-static FXLI_XF_INLINE int32_t fxli_qmul_narrow(fxl_fixed m, int32_t xh, uint32_t xl, fxl_fixed x)
+/* round(m x / 2^16) for |x| <= 2^24 and |m >> 16| <= 60 (above), from
+ * m's halves mh = m >> 16, ml = m & 0xffff and x's, xh = x >> 16,
+ * xl = x & 0xffff */
+static FXLI_XF_INLINE int32_t fxli_qmul_halves(int32_t mh, int32_t ml, int32_t x, int32_t xh,
+                                               uint32_t xl)
 {
-    uint32_t ml = (uint32_t)m & 0xffffu;
+    return mh * x + ml * xh + (int32_t)(((uint32_t)ml * xl + FXLI_QROUND) >> 16);
+}
 
-    return (m >> 16) * x + (int32_t)ml * xh + (int32_t)((ml * xl + FXLI_QROUND) >> 16);
+/* A matrix's entries split once a frame (the vertex pass): on armv6-m, with
+ * eight low registers, splitting every entry for every vertex cost three
+ * instructions a product and the spills of the halves. */
+typedef struct {
+    int32_t h[3][3], l[3][3]; /* rows 0..2, columns 0..2: m >> 16, m & 0xffff */
+    int32_t c[3];             /* column 3 */
+} fxli_split3x3;
+
+typedef struct {
+    /* the six entries fxli_clip_frustum multiplies: [0][0], [0][2],
+     * [1][1], [1][2], [2][2], [3][2] */
+    int32_t h[6], l[6];
+    int32_t c[4]; /* column 3 */
+} fxli_split_frustum;
+
+static inline void fxli_split_entry(fxl_fixed m, int32_t *h, int32_t *l)
+{
+    *h = m >> 16;
+    *l = (int32_t)((uint32_t)m & 0xffffu);
+}
+
+static inline void fxli_split_3x3(const fxl_mat4 *m, fxli_split3x3 *s)
+{
+    int i, j;
+
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++)
+            fxli_split_entry(m->m[i][j], &s->h[i][j], &s->l[i][j]);
+        s->c[i] = m->m[i][3];
+    }
+}
+
+static inline void fxli_split_frustum_of(const fxl_mat4 *p, fxli_split_frustum *s)
+{
+    static const unsigned char at[6][2] = {{0, 0}, {0, 2}, {1, 1}, {1, 2}, {2, 2}, {3, 2}};
+    int k;
+
+    for (k = 0; k < 6; k++)
+        fxli_split_entry(p->m[at[k][0]][at[k][1]], &s->h[k], &s->l[k]);
+    for (k = 0; k < 4; k++)
+        s->c[k] = p->m[k][3];
 }
 
 /* Whether the entries e[0..n-1] have sum |e >> 16| <= 60 and c is within
@@ -300,50 +344,59 @@ static FXLI_XF_INLINE int fxli_narrow_vec(const fxl_vec3 *p)
             ((uint32_t)p->z + ((uint32_t)1 << 24))) < ((uint32_t)1 << 25);
 }
 
-/* A row of fxli_apply_point_narrow: c + the three products */
-static FXLI_XF_INLINE int32_t fxli_row_narrow(const fxl_fixed row[4], const int32_t h[3],
-                                              const uint32_t l[3], const int32_t v[3])
+/* fxli_apply_point for m of fxli_narrow3x3 (split by fxli_split_3x3) and
+ * p of fxli_narrow_vec */
+static FXLI_XF_INLINE void fxli_apply_point_split(const fxli_split3x3 *s, const fxl_vec3 *p,
+                                                      fxl_vec3 *out)
 {
-    return row[3] + fxli_qmul_narrow(row[0], h[0], l[0], v[0]) +
-           fxli_qmul_narrow(row[1], h[1], l[1], v[1]) +
-           fxli_qmul_narrow(row[2], h[2], l[2], v[2]);
+    int32_t x = p->x, y = p->y, z = p->z;
+    int32_t xh = x >> 16, yh = y >> 16, zh = z >> 16;
+    uint32_t xl = (uint32_t)x & 0xffffu, yl = (uint32_t)y & 0xffffu, zl = (uint32_t)z & 0xffffu;
+
+    out->x = s->c[0] + fxli_qmul_halves(s->h[0][0], s->l[0][0], x, xh, xl) +
+             fxli_qmul_halves(s->h[0][1], s->l[0][1], y, yh, yl) +
+             fxli_qmul_halves(s->h[0][2], s->l[0][2], z, zh, zl);
+    out->y = s->c[1] + fxli_qmul_halves(s->h[1][0], s->l[1][0], x, xh, xl) +
+             fxli_qmul_halves(s->h[1][1], s->l[1][1], y, yh, yl) +
+             fxli_qmul_halves(s->h[1][2], s->l[1][2], z, zh, zl);
+    out->z = s->c[2] + fxli_qmul_halves(s->h[2][0], s->l[2][0], x, xh, xl) +
+             fxli_qmul_halves(s->h[2][1], s->l[2][1], y, yh, yl) +
+             fxli_qmul_halves(s->h[2][2], s->l[2][2], z, zh, zl);
 }
 
-/* fxli_apply_point for m of fxli_narrow3x3 and p of fxli_narrow_vec */
-static FXLI_XF_INLINE void fxli_apply_point_narrow(const fxl_mat4 *m, const fxl_vec3 *p,
-                                                       fxl_vec3 *out)
-{
-    int32_t v[3], h[3];
-    uint32_t l[3];
-
-    v[0] = p->x;
-    v[1] = p->y;
-    v[2] = p->z;
-    h[0] = v[0] >> 16;
-    h[1] = v[1] >> 16;
-    h[2] = v[2] >> 16;
-    l[0] = (uint32_t)v[0] & 0xffffu;
-    l[1] = (uint32_t)v[1] & 0xffffu;
-    l[2] = (uint32_t)v[2] & 0xffffu;
-    out->x = fxli_row_narrow(m->m[0], h, l, v);
-    out->y = fxli_row_narrow(m->m[1], h, l, v);
-    out->z = fxli_row_narrow(m->m[2], h, l, v);
-}
-
-/* fxli_clip_frustum for p of fxli_narrow_frustum and e of fxli_narrow_vec */
-static FXLI_XF_INLINE void fxli_clip_frustum_narrow(const fxl_mat4 *p, const fxl_vec3 *e,
-                                                        fxl_fixed clip[4])
+/* fxli_clip_frustum for p of fxli_narrow_frustum (split by
+ * fxli_split_frustum_of) and e of fxli_narrow_vec */
+static FXLI_XF_INLINE void fxli_clip_frustum_split(const fxli_split_frustum *s,
+                                                       const fxl_vec3 *e, fxl_fixed clip[4])
 {
     int32_t x = e->x, y = e->y, z = e->z;
     int32_t xh = x >> 16, yh = y >> 16, zh = z >> 16;
     uint32_t xl = (uint32_t)x & 0xffffu, yl = (uint32_t)y & 0xffffu, zl = (uint32_t)z & 0xffffu;
 
-    clip[0] = p->m[0][3] + fxli_qmul_narrow(p->m[0][0], xh, xl, x) +
-              fxli_qmul_narrow(p->m[0][2], zh, zl, z);
-    clip[1] = p->m[1][3] + fxli_qmul_narrow(p->m[1][1], yh, yl, y) +
-              fxli_qmul_narrow(p->m[1][2], zh, zl, z);
-    clip[2] = p->m[2][3] + fxli_qmul_narrow(p->m[2][2], zh, zl, z);
-    clip[3] = p->m[3][3] + fxli_qmul_narrow(p->m[3][2], zh, zl, z);
+    clip[0] = s->c[0] + fxli_qmul_halves(s->h[0], s->l[0], x, xh, xl) +
+              fxli_qmul_halves(s->h[1], s->l[1], z, zh, zl);
+    clip[1] = s->c[1] + fxli_qmul_halves(s->h[2], s->l[2], y, yh, yl) +
+              fxli_qmul_halves(s->h[3], s->l[3], z, zh, zl);
+    clip[2] = s->c[2] + fxli_qmul_halves(s->h[4], s->l[4], z, zh, zl);
+    clip[3] = s->c[3] + fxli_qmul_halves(s->h[5], s->l[5], z, zh, zl);
+}
+
+/* The two above from the matrices themselves (split here) */
+static inline void fxli_apply_point_narrow(const fxl_mat4 *m, const fxl_vec3 *p, fxl_vec3 *out)
+{
+    fxli_split3x3 s;
+
+    fxli_split_3x3(m, &s);
+    fxli_apply_point_split(&s, p, out);
+}
+
+static inline void fxli_clip_frustum_narrow(const fxl_mat4 *p, const fxl_vec3 *e,
+                                            fxl_fixed clip[4])
+{
+    fxli_split_frustum s;
+
+    fxli_split_frustum_of(p, &s);
+    fxli_clip_frustum_split(&s, e, clip);
 }
 
 #endif
