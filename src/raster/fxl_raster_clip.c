@@ -186,6 +186,23 @@ static FXLI_ALWAYS_INLINE int64_t floor_div_d(int64_t a, uint32_t d)
     return floor_div_q(a, d);
 }
 
+/* a b exactly for any int32 a and 0 <= b <= 2^16 (the viewport's 2 hw,
+ * 2 hh). Without FXL_MUL64, two 32-bit multiplies instead of
+ * fxli_smul_wide's four and its sign fix-up: with a = 2^16 ah + al (ah =
+ * a >> 16 in [-2^15, 2^15), al = a & 0xffff), ah b is within [-2^31, 2^31)
+ * and al b below 2^32. */
+static FXLI_ALWAYS_INLINE int64_t smul_u16(int32_t a, int32_t b)
+{
+#if FXL_MUL64
+    return fxli_smul_wide(a, b);
+#else
+    int32_t hi = (a >> 16) * b;
+    uint32_t lo = ((uint32_t)a & 0xffffu) * (uint32_t)b;
+
+    return (int64_t)hi * 65536 + (int64_t)lo;
+#endif
+}
+
 void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
                  int32_t *y, int32_t *z)
 {
@@ -196,8 +213,8 @@ void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
     int64_t n = (int64_t)c[2] + w, q;
 
     /* x/w in [-G, G] after clipping: |result| < 2^19 */
-    *x = (int32_t)(hw + floor_div_d(fxli_smul_wide(c[0], 2 * hw) + w, d));
-    *y = (int32_t)(hh - floor_div_d(fxli_smul_wide(c[1], 2 * hh) + w, d));
+    *x = (int32_t)(hw + floor_div_d(smul_u16(c[0], 2 * hw) + w, d));
+    *y = (int32_t)(hh - floor_div_d(smul_u16(c[1], 2 * hh) + w, d));
     /* window depth (z/w + 1) / 2 in 0..65535: between the near and far
      * planes (0 <= z + w <= 2 w, every vertex drawn unclipped)
      * floor((65535 n + w) / 2w) is in 0..65535 and n < 2^32, so the
