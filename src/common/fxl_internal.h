@@ -52,13 +52,15 @@ static inline int fxli_clz32_soft(uint32_t x)
     return n + (int)((FXLI_CLZ4 >> ((x >> 28) * 2)) & 3u);
 }
 
-/* Leading zero bits; x != 0. On armv6-m (Cortex-M0/M0+, no CLZ)
- * __builtin_clz is a call of libgcc's __clzsi2 (about 17 instructions,
- * and r0-r3 lost to the call): there fxli_clz32_soft, inline. */
+/* Leading zero bits; x != 0. On armv6-m (Cortex-M0/M0+, no CLZ) and
+ * RISC-V without Zbb __builtin_clz is a call of libgcc's __clzsi2 (about
+ * 17 instructions, and the argument registers lost to the call): there
+ * fxli_clz32_soft, inline. */
 static inline int fxli_clz32(uint32_t x)
 {
 #if (defined(__GNUC__) || defined(__clang__)) && \
-    (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__))
+    (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__) || \
+     (defined(__riscv) && !defined(__riscv_zbb)))
     return fxli_clz32_soft(x);
 #elif defined(__GNUC__) || defined(__clang__)
     return __builtin_clz(x);
