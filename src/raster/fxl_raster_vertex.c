@@ -169,6 +169,7 @@ static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
     classify_vertex(r, clip, v);
 }
 
+#if FXL_MUL64 || defined(__OPTIMIZE_SIZE__)
 /* place_vertex for a frame whose matrices pass fxli_small3x3 and
  * fxli_small_frustum (the vertex pass checks once), with the normal:
  * fxl_raster_xform.h's rows of small entries, inline, the same bits. */
@@ -185,8 +186,9 @@ static FXLI_XF_INLINE void place_vertex_small(const fxl_raster *r,
     fxli_apply_point_small(normal, &o->mesh->normals[i], nrm);
     classify_vertex(r, clip, v);
 }
+#endif
 
-#if !FXL_MUL64
+#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
 /* fxli_clip_frustum, a call (the rare vertex outside fxli_narrow_vec) */
 static FXLI_NOINLINE void clip_frustum_call(const fxl_mat4 *p, const fxl_vec3 *e,
                                             fxl_fixed clip[4])
@@ -342,7 +344,8 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
      * carries from the work array */
     fxl_mat4_normal_matrix(&o->modelview, &normal);
     /* entries within +-16384.0 (the normal matrix's are within 1.0): the
-     * rows of small entries apply */
+     * rows of small entries apply (FXL_MUL64); without FXL_MUL64 entries
+     * within about +-60.0 (fxli_narrow3x3): the rows in 32-bit words */
 #if defined(__OPTIMIZE_SIZE__)
     /* -Os: the calls only (one copy of the arithmetic) */
     small = 0;
@@ -369,8 +372,8 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
         uint32_t n = m->vertex_count - i < SHADE_BATCH ? m->vertex_count - i
                                                        : SHADE_BATCH;
         for (j = 0; j < n; j++) {
-            if (small) {
-#if FXL_MUL64
+            if (small) { /* never at -Os */
+#if FXL_MUL64 || defined(__OPTIMIZE_SIZE__)
                 place_vertex_small(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);
 #else
                 place_vertex_narrow(r, o, &normal, &nm, i + j, &wk[i + j], &pos[j],
