@@ -419,6 +419,21 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
  * likewise in Q16 (32 bits), within 0.57 of the exact depth in [1, 65534]
  * (fxl_raster_plane.c): no clamp, no wrap; at most one from span_fast's.
  * swap: the pixel high byte first (FXL_PIXEL_RGB565_SWAP), else native. */
+/* fxli_dither_thr (fxl_format.c) for the plane's pixels: a row's four
+ * thresholds (2 m + 1) 2^11 (m the Bayer level) as 2 m + 1 in the bytes
+ * of one word, byte j that of x & 3 = j, so that th 2^FXLI_PLANE_F is the
+ * byte times 2^(11 + F); row 0 the rounding, 32768 = 16 2^11. A pixel takes its
+ * byte and rotates the word by one (no table load, no x). test_plane.c
+ * checks the dithered pixels against its own Bayer matrix. */
+#define PLANE_W(a, b, c, d)                                                  \
+    ((2u * (a) + 1u) | (2u * (b) + 1u) << 8 | (2u * (c) + 1u) << 16 |      \
+     (2u * (d) + 1u) << 24)
+static const uint32_t plane_thr[5] = {
+    0x10101010u,          PLANE_W(0, 8, 2, 10), PLANE_W(12, 4, 14, 6),
+    PLANE_W(3, 11, 1, 9), PLANE_W(15, 7, 13, 5),
+};
+#undef PLANE_W
+
 static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
                                           const fxl_tri *t, int py0,
                                           int py1, const int dither,
@@ -442,9 +457,9 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
     for (py = py0; py <= py1; py++, prow += width, drow += width) {
         int32_t lo, hi;
         uint32_t ux, uy = (uint32_t)py, zq, R, G, B;
-        uint16_t *q, *qe;
-        const uint32_t *thr;
-        int x;
+        uint32_t tw, s;
+        uint16_t *dq, *pq;
+        int32_t i;
 
         if (py == w.ps)
             fxli_pwalk_switch(&w, py);
@@ -460,25 +475,33 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         R = t->pb[0] * 31u + ux * dR + uy * ((uint32_t)t->pgy[0] * 31u);
         G = t->pb[1] * 63u + ux * dG + uy * ((uint32_t)t->pgy[1] * 63u);
         B = t->pb[2] * 31u + ux * dB + uy * ((uint32_t)t->pgy[2] * 31u);
-        thr = thr_row(dither, py);
-        q = drow + lo;
-        qe = drow + hi;
-        for (x = lo; q <= qe; q++, x++) {
+        /* byte j of tw: the threshold of pixel lo + j (its x & 3) */
+        tw = plane_thr[dither ? 1 + (py & 3) : 0];
+        s = 8u * ((uint32_t)lo & 3u);
+        tw = (tw >> s) | (tw << ((32u - s) & 31u));
+        /* i from lo - hi - 1 up to -1: the pixel hi + 1 + i, one count
+         * for both rows (fewer live values: one register less) */
+        dq = drow + hi + 1;
+        pq = prow + hi + 1;
+        for (i = lo - hi - 1; i != 0; i++) {
             uint32_t z = zq >> 16;
-            if (z < *q) {
-                uint32_t th = (dither ? thr[x & 3] : 32768u) << FXLI_PLANE_F;
+            if (z < dq[i]) {
+                uint32_t th = dither ? (tw & 255u) << (11 + FXLI_PLANE_F)
+                                    : 1u << (15 + FXLI_PLANE_F);
                 uint32_t v = (((R + th) >> (16 + FXLI_PLANE_F)) << 11) |
                              (((G + th) >> (16 + FXLI_PLANE_F)) << 5) |
                              ((B + th) >> (16 + FXLI_PLANE_F));
-                *q = (uint16_t)z;
+                dq[i] = (uint16_t)z;
                 if (swap) {
-                    uint8_t *pb = (uint8_t *)prow;
-                    pb[2 * x] = (uint8_t)(v >> 8);
-                    pb[2 * x + 1] = (uint8_t)v;
+                    uint8_t *pb = (uint8_t *)pq;
+                    pb[2 * i] = (uint8_t)(v >> 8);
+                    pb[2 * i + 1] = (uint8_t)v;
                 } else {
-                    prow[x] = (uint16_t)v;
+                    pq[i] = (uint16_t)v;
                 }
             }
+            if (dither)
+                tw = (tw >> 8) | (tw << 24);
             zq += dz;
             R += dR;
             G += dG;
