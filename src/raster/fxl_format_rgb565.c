@@ -486,8 +486,10 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         for (i = lo - hi - 1; i != 0; i++) {
             uint32_t z = zq >> 16;
             if (z < dq[i]) {
-                uint32_t th = dither ? (tw & 255u) << (11 + FXLI_PLANE_F)
-                                    : 1u << (15 + FXLI_PLANE_F);
+                /* the low byte times 2^(11 + F), as two shifts (no
+                 * mask: armv6-m builds one from two instructions) */
+                uint32_t th = dither ? (tw << 24) >> (13 - FXLI_PLANE_F)
+                                     : 1u << (15 + FXLI_PLANE_F);
                 uint32_t v = (((R + th) >> (16 + FXLI_PLANE_F)) << 11) |
                              (((G + th) >> (16 + FXLI_PLANE_F)) << 5) |
                              ((B + th) >> (16 + FXLI_PLANE_F));
