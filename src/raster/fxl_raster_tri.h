@@ -383,6 +383,33 @@ static inline int32_t fxli_floor_div32(int32_t a, int32_t b, int32_t *rem)
     return q;
 }
 
+/* fxli_floor_div32 for b > 0 where the core has no divide instruction
+ * (FXLI_VARY_RECIP, Cortex-M0+: a divide is a call of about 85
+ * instructions): a quotient of 0 or -1 (-b <= a < b) without it, the
+ * same quotient and remainder. Frequent in the plane walk's edges
+ * (fxli_pedge_init): a step of less than a pixel a line (|dx| < |dy|), a
+ * first bound within a pixel of k. (A wider range, -2..1 by two
+ * compare-and-subtract steps, measured slower on the frame: the walk's
+ * set-up is then inlined into its callers.) */
+#ifndef FXLI_DIV_SMALLQ /* tests/unit/test_plane.c sets it on the host */
+#define FXLI_DIV_SMALLQ FXLI_VARY_RECIP
+#endif
+static inline int32_t fxli_floor_div32_small(int32_t a, int32_t b,
+                                             int32_t *rem)
+{
+#if FXLI_DIV_SMALLQ
+    if (a >= 0 && a < b) {
+        *rem = a;
+        return 0;
+    }
+    if (a < 0 && a >= -b) {
+        *rem = a + b; /* in [0, b) */
+        return -1;
+    }
+#endif
+    return fxli_floor_div32(a, b, rem);
+}
+
 /* The walk of triangle t from line py on, in a frame `width` wide. */
 static inline void fxli_walk_init(fxli_walk *w, const fxl_tri *t, int py,
                                   int width)
@@ -501,14 +528,14 @@ static inline void fxli_pedge_init(fxli_pedge *p, const fxl_edge *e, int py)
     int32_t k = a8 >> 4, f = a8 - 16 * k; /* f in 0..15 */
     int32_t N = dx * (16 * (int32_t)py + 8 - (int32_t)e->ay) -
                 (int32_t)e->bias;
-    int32_t sq = fxli_floor_div32(16 * dx, E, &p->sr);
+    int32_t sq = fxli_floor_div32_small(16 * dx, E, &p->sr);
 
     p->e = E;
     if (dy > 0) {
-        p->b = k + fxli_floor_div32(N + f * D, E, &p->r);
+        p->b = k + fxli_floor_div32_small(N + f * D, E, &p->r);
         p->s = sq;
     } else {
-        p->b = k - fxli_floor_div32(N - f * D, E, &p->r);
+        p->b = k - fxli_floor_div32_small(N - f * D, E, &p->r);
         p->s = -sq;
     }
 }

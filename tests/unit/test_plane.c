@@ -34,6 +34,9 @@
 
 #include "fixlight/fixlight.h"
 #include "plane_draw.h"
+/* the walk's divide shortcut of cores without a divide, here too (the
+ * walk below and small_quotient) */
+#define FXLI_DIV_SMALLQ 1
 #include "../../src/raster/fxl_raster_tri.h" /* fxli_pwalk, fxli_line_span */
 
 #define NPIX (PD_W * PD_H)
@@ -428,12 +431,50 @@ static void plane_walk(void **state)
     assert_true(lines > 1000000 && spans > 500000 && switched > 5000);
 }
 
+/* fxli_floor_div32_small (the walk's divides with FXLI_DIV_SMALLQ: its
+ * quotients 0 and -1 without a divide) against floor(a / b) in double
+ * (exact: |a|, b < 2^31), around the shortcut's ends -b and b and
+ * beyond, for divisors of the walk's edges (16 |dy|, up to 2^21). */
+static void small_quotient(void **state)
+{
+    long n, fast = 0;
+
+    (void)state;
+    for (n = 0; n < 400000; n++) {
+        int32_t b = (int32_t)(1 + next() % (n & 1 ? 64u : (1u << 21)));
+        int32_t a, q, r;
+        double fq;
+
+        switch (n % 4) {
+        case 0: /* -3b .. 3b */
+            a = (int32_t)((int64_t)(next() % (6u * (uint32_t)b + 1u)) -
+                          3 * (int64_t)b);
+            break;
+        case 1: /* the ends of the shortcut: -b - 1 .. -b + 1, b - 1 .. b + 1 */
+            a = (int32_t)(next() & 1 ? -b : b) + (int32_t)(next() % 3u) - 1;
+            break;
+        default: /* anything below 2^30 in magnitude */
+            a = (int32_t)(next() % (1u << 24)) * 64 - (1 << 29);
+            break;
+        }
+        q = fxli_floor_div32_small(a, b, &r);
+        fq = floor((double)a / (double)b);
+        if ((double)q != fq || r != (int32_t)((int64_t)a - (int64_t)fq * b))
+            fail_msg("floor(%ld / %ld): %ld rem %ld", (long)a, (long)b,
+                     (long)q, (long)r);
+        fast += a >= -b && a < b;
+    }
+    printf("small quotients: %ld of 400000 in the shortcut's range\n", fast);
+    assert_true(fast > 60000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(inside_condition),
         cmocka_unit_test(outside_condition),
         cmocka_unit_test(plane_walk),
+        cmocka_unit_test(small_quotient),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
