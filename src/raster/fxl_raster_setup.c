@@ -106,36 +106,14 @@ static uint32_t inva_step(uint32_t x, int64_t e, uint32_t r, int cut)
 
 uint32_t fxli_inva_g32(uint32_t A, int *es)
 {
-    uint32_t V = A, r, x;
+    uint32_t V, r, x;
     int64_t e;
-    int s = 0;
+    /* A in [1, 2^30): clz in 2..31, so s in 0..29 and V in [2^29, 2^30)
+     * (fxli_clz32: the inline fxli_clz32_soft on armv6-m and RV32 without
+     * Zbb, no call) */
+    int s = fxli_clz32(A) - 2;
 
-#if FXLI_VARY_NOCLZ
-    /* no count-leading-zeros instruction (a call): a binary search */
-    if (V < (1u << 14)) {
-        V <<= 16;
-        s += 16;
-    }
-    if (V < (1u << 22)) {
-        V <<= 8;
-        s += 8;
-    }
-    if (V < (1u << 26)) {
-        V <<= 4;
-        s += 4;
-    }
-    if (V < (1u << 28)) {
-        V <<= 2;
-        s += 2;
-    }
-    if (V < (1u << 29)) {
-        V <<= 1;
-        s += 1;
-    }
-#else
-    s = fxli_clz32(A) - 2;
     V = A << s;
-#endif
     *es = s;
     r = fxli_recip31(V >> 14);
     if (r > 0xffffu)
