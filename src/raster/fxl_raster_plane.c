@@ -71,8 +71,12 @@
  * (fxl_format_rgb565.c takes the channels so, modulo 2^32: the sums wrap
  * back where a step is negative; fxl_format_rgb888.c keeps them biased by
  * 2^27 and takes 255 floor(c 2^8) + 2^23 below 2^32 the same way).
- * Integer only: the divides that remain are the set-up's (the area's
- * reciprocal, fxl_raster_setup.c), none a span.
+ * Integer only, and no divide: a plane triangle is g32, whose area's
+ * reciprocal (fxli_inva_g32, fxl_raster_setup.c) is a seed and Newton
+ * steps, and every quotient of the set-up (the weights' steps, a pixel
+ * and a line) comes from that reciprocal and its remainder. (The walk's
+ * edges, fxli_pedge_init in fxl_raster_tri.h, divide at their first
+ * line; no pixel divides.)
  */
 #include "fxl_format.h"
 
