@@ -50,9 +50,15 @@
  *     the distance from vertex 0, below 2^15 sixteenths (2048 pixels) each
  *     way for a pixel inside (the g32 box), so below 2 x 2048 x 1.125 +
  *     1/2 units = 4.51 Q16.16 units in all, inside the 7 units below;
- *   - gx, gy are below (2^31 2^16 2) / 2^20 = 2^28.
+ *   - gx, gy are below (2^31 2^16 2) / 2^20 = 2^28;
+ *   - the sums of two products, below 2^48, are 64-bit (one SMULL and
+ *     SMLAL each with FXL_MUL64), or without FXL_MUL64 (armv6-m: a
+ *     64-bit product is a composition or a call) in 32-bit words when
+ *     every step is below 2^29 (the sums below 2^46: dot2_15), which
+ *     all but slivers are; the same values either way.
  * The depth the same in Q16 (fxl_format_rgb565.c's and rgb888.c's spans):
- * zx = round(dzq / 2^14) (dzq: the Q30 step of fxl_raster_setup.c, its
+ * zx = round((db1 dz1 + db2 dz2) / 2^14) (the Q30 step dzq of the other
+ * spans, fxl_raster_setup.c, which a plane triangle does not set; its
  * weight steps truncated, below |dz1| + |dz2| < 2^17 of 2^30 off: 8.5 Q16
  * units, 9 with the floor), zy likewise from dby, z0 as p0: below 2 x 2048
  * x 9 / 2^16 + 2^-17 < 0.57 of a depth unit from the exact depth at a
@@ -161,6 +167,68 @@ static inline int64_t dot2(int32_t a1, int32_t b1, int32_t a2, int32_t b2,
     return fxli_rshift_round64(mul_32x16(a1, b1) + mul_32x16(a2, b2), s);
 }
 
+/* Where a 64-bit product is a call or a composition (FXL_MUL64 0,
+ * armv6-m), the plane's seven sums of two products are taken in 32-bit
+ * words when every weight step is below 2^29 (dot2_15 below); the same
+ * values as dot2. tests/unit/test_setup.c sets it on the host. */
+#ifndef FXLI_PLANE_MUL32
+#define FXLI_PLANE_MUL32 (!FXL_MUL64)
+#endif
+
+#if FXLI_PLANE_MUL32
+/* floor((a1 b1 + a2 b2) / 2^15), and the sum modulo 2^15 (*lo), for |a| <
+ * 2^29 and |b| < 2^16, from 32-bit products only: with a = h 2^15 + l
+ * (h = a >> 15 in [-2^14, 2^14), l in [0, 2^15)), floor(a b / 2^15) = h b
+ * + floor(l b / 2^15), both exact in int32 (|h b| <= 2^30 - 2^14, |l b| <
+ * 2^31), and the two floors' fractions carry at most one. Each term's
+ * floor is below 2^30 in magnitude, the result below 2^31 - 2^15
+ * (|sum| < 2 2^29 2^16 = 2^46). */
+static FXLI_ALWAYS_INLINE int32_t dot2_15(int32_t a1, int32_t b1,
+                                          int32_t a2, int32_t b2,
+                                          uint32_t *lo)
+{
+    int32_t p1 = (int32_t)((uint32_t)a1 & 0x7fffu) * b1;
+    int32_t p2 = (int32_t)((uint32_t)a2 & 0x7fffu) * b2;
+    uint32_t f = ((uint32_t)p1 & 0x7fffu) + ((uint32_t)p2 & 0x7fffu);
+
+    *lo = f & 0x7fffu;
+    return ((a1 >> 15) * b1 + (p1 >> 15)) + ((a2 >> 15) * b2 + (p2 >> 15)) +
+           (int32_t)(f >> 15);
+}
+
+/* round(x / 2^20) for x = a1 b1 + a2 b2 (a colour's step) from dot2_15:
+ * floor((x + 2^19) / 2^20) = floor((floor(x / 2^15) + 2^4) / 2^5) */
+static FXLI_ALWAYS_INLINE int32_t colour_step15(int32_t a1, int32_t b1,
+                                                int32_t a2, int32_t b2)
+{
+    uint32_t lo;
+    int32_t f = dot2_15(a1, b1, a2, b2, &lo);
+
+    return (f + (FXL_ROUND ? 16 : 0)) >> (30 - FXLI_PLANE_F - 15);
+}
+
+/* round(x / 2^14) (a depth step): floor((x + 2^13) / 2^14) = 2 floor(x /
+ * 2^15) + floor((lo + 2^13) / 2^14) (0..2), in 64 bits: it may reach
+ * 2^31 (the caller's test) */
+static FXLI_ALWAYS_INLINE int64_t depth_step15(int32_t a1, int32_t b1,
+                                               int32_t a2, int32_t b2)
+{
+    uint32_t lo;
+    int32_t f = dot2_15(a1, b1, a2, b2, &lo);
+
+    return (int64_t)f * 2 + (int32_t)((lo + (FXL_ROUND ? 8192u : 0u)) >> 14);
+}
+
+/* |a| < 2^29 for each of the four steps */
+static FXLI_ALWAYS_INLINE int steps_below_2p29(int32_t a, int32_t b,
+                                               int32_t c, int32_t d)
+{
+    return (((uint32_t)a + (1u << 29)) | ((uint32_t)b + (1u << 29)) |
+            ((uint32_t)c + (1u << 29)) | ((uint32_t)d + (1u << 29))) <
+           (1u << 30);
+}
+#endif
+
 void fxli_plane_setup(fxl_tri *t)
 {
     const fxl_svert *v0 = t->v[0];
@@ -173,6 +241,9 @@ void fxli_plane_setup(fxl_tri *t)
     int64_t zx, zy;
     int32_t zmin = v0->z, zmax = v0->z;
     int k, ok = 1;
+#if FXLI_PLANE_MUL32
+    int narrow;
+#endif
 
     t->plane = 0;
     wmin = wmin < w2 ? wmin : w2;
@@ -181,8 +252,9 @@ void fxli_plane_setup(fxl_tri *t)
         zmin = t->v[k]->z < zmin ? t->v[k]->z : zmin;
         zmax = t->v[k]->z > zmax ? t->v[k]->z : zmax;
     }
-    /* fxli_depth_safe (fxl_format.c): depths in [1, 65534], the weight
-     * steps a pixel below 2^32 (taken below: below 2^31) */
+    /* fxli_depth_safe (fxl_format.c): depths in [1, 65534] (so |dz| <
+     * 2^16), the weight steps a pixel below 2^32 (taken below: below
+     * 2^31) */
     if (wmin <= 0 || zmin < 1 || zmax > 65534)
         return;
     for (k = 1; k < 3; k++) {
@@ -208,9 +280,25 @@ void fxli_plane_setup(fxl_tri *t)
     dby1 = line_step(t, &t->e[2], &ok);
     if (!ok)
         return;
-    /* the depth's steps, Q16 (|dz| < 2^16: below 2^33, the test below) */
-    zx = fxli_rshift_round64(t->dzq, 14);
-    zy = dot2(dby0, dz1, dby1, dz2, 14);
+    /* every step below 2^29 (all but slivers: a weight changing by 1/2 a
+     * pixel or a line): the 32-bit sums where they pay */
+#if FXLI_PLANE_MUL32
+    narrow = steps_below_2p29(dbx0, dbx1, dby0, dby1);
+#endif
+    /* the depth's steps, Q16: round((db1 dz1 + db2 dz2) / 2^14), zx the
+     * same value as round(dzq / 2^14) of fxl_raster_setup.c's Q30 step
+     * (dzq = db1 dz1 + db2 dz2 exactly; the plane needs no dzq of its
+     * own); |db| < 2^31, |dz| < 2^16: below 2^33, the test below */
+#if FXLI_PLANE_MUL32
+    if (narrow) {
+        zx = depth_step15(dbx0, dz1, dbx1, dz2);
+        zy = depth_step15(dby0, dz1, dby1, dz2);
+    } else
+#endif
+    {
+        zx = dot2(dbx0, dz1, dbx1, dz2, 14);
+        zy = dot2(dby0, dz1, dby1, dz2, 14);
+    }
     if (zx >= ((int64_t)1 << 31) || zx < -((int64_t)1 << 31) ||
         zy >= ((int64_t)1 << 31) || zy < -((int64_t)1 << 31))
         return;
@@ -220,10 +308,18 @@ void fxli_plane_setup(fxl_tri *t)
     t->pz0 = plane_base((uint32_t)v0->z << 16, ox, oy, t->pzx, t->pzy);
     for (k = 0; k < 3; k++) {
         /* |db|, |dby| < 2^31, |d| < 2^16: |gx|, |gy| < 2^28 */
-        t->pgx[k] = (int32_t)dot2(dbx0, t->gd1[k], dbx1, t->gd2[k],
-                                  30 - FXLI_PLANE_F);
-        t->pgy[k] = (int32_t)dot2(dby0, t->gd1[k], dby1, t->gd2[k],
-                                  30 - FXLI_PLANE_F);
+#if FXLI_PLANE_MUL32
+        if (narrow) {
+            t->pgx[k] = colour_step15(dbx0, t->gd1[k], dbx1, t->gd2[k]);
+            t->pgy[k] = colour_step15(dby0, t->gd1[k], dby1, t->gd2[k]);
+        } else
+#endif
+        {
+            t->pgx[k] = (int32_t)dot2(dbx0, t->gd1[k], dbx1, t->gd2[k],
+                                      30 - FXLI_PLANE_F);
+            t->pgy[k] = (int32_t)dot2(dby0, t->gd1[k], dby1, t->gd2[k],
+                                      30 - FXLI_PLANE_F);
+        }
         /* gc0 < 2^16: gc0 2^10 fits */
         t->pb[k] = plane_base((uint32_t)t->gc0[k] << FXLI_PLANE_F, ox, oy,
                               t->pgx[k], t->pgy[k]);

@@ -175,10 +175,9 @@ static int64_t step_times(int64_t db, int32_t dz)
     return db * dz;
 }
 
-/* Edges, the area's scalings, the weights' and the depth's steps. */
+/* Edges, the area's scalings, the weights' steps. */
 static void weights_setup(fxl_tri *t)
 {
-    int64_t za = t->v[0]->z;
     int k;
 
     edge_setup(&t->e[0], t->v[1], t->v[2]);
@@ -206,8 +205,16 @@ static void weights_setup(fxl_tri *t)
         for (k = 0; k < 2; k++)
             t->db[k] = weight_step(t, &t->e[k + 1]);
     }
-    t->dzq = step_times(t->db[0], t->v[1]->z - (int32_t)za) +
-             step_times(t->db[1], t->v[2]->z - (int32_t)za);
+}
+
+/* The depth's step a pixel, Q30 (the spans but the plane's: a plane
+ * triangle takes its own steps from db, fxl_raster_plane.c) */
+static void depth_step(fxl_tri *t)
+{
+    int32_t za = t->v[0]->z;
+
+    t->dzq = step_times(t->db[0], t->v[1]->z - za) +
+             step_times(t->db[1], t->v[2]->z - za);
 }
 
 /* Which varyings the spans interpolate (t->off, t->n), whether they are
@@ -355,8 +362,10 @@ void fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
 #endif
         rows = t.plane ? f->rows_plane : f->rows_gouraud;
     }
-    if (!t.plane)
+    if (!t.plane) {
+        depth_step(&t);
         perspective_setup(&t);
+    }
     if (rows)
         rows(c, &t, py0, py1);
     else

@@ -43,7 +43,8 @@ struct fxl_tri {
     int small;            /* every varying's magnitude is below 2^16 */
     int g32;              /* bounding box below 2^15 (1/16 pixel) each way:
                              edge functions inside it fit 32 bits */
-    int64_t dzq;          /* per-pixel step of the depth, Q30 */
+    int64_t dzq;          /* per-pixel step of the depth, Q30 (not set for a
+                             plane triangle: its spans take pzx) */
     int off, n;           /* varyings interpolated: v[off .. off + n - 1] */
     /* g32: edge values e (0 <= e <= area < 2^30) are scaled by 2^es so
      * that the area is in [2^29, 2^30); e 2^30 / area is then
