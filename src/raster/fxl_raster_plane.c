@@ -117,7 +117,9 @@ static FXLI_ALWAYS_INLINE int32_t line_step(const fxl_tri *t,
         *ok = 0;
         return 0;
     }
-    q = (uint32_t)(fxli_umul_wide(m, t->inva) >> (31 - t->es));
+    /* m < 2 A and A 2^es < 2^30: m 2^es < 2^31, and the product's floor
+     * by 2^31 is (m inva) >> (31 - es) without a variable 64-bit shift */
+    q = (uint32_t)(fxli_umul_wide(m << t->es, t->inva) >> 31);
     r = ((m & 3u) << 30) - q * A;
     while (r >= A) {
         r -= A;
