@@ -91,23 +91,33 @@ static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
  *     down and 1 up, |e0| >> 17 below 2^30 and |e1| >> 13 below 2^19;
  *     tests/unit/test_raster.c checks V on a stride and at the ends.
  * Each x is capped at 2^32 - 1 (X is below it; the cap only comes nearer),
- * so each product x V is below 2^62: exact in 64 bits, fxli_umul_wide. */
+ * so each product x V is below 2^62: exact in 64 bits, fxli_umul_wide.
+ * In 32-bit words where the ranges allow (no 64-bit product on armv6-m):
+ * each step's |e| r / 2^45 from |e| >> cut (below 2^30) times r (below
+ * 2^16) in two 16 x 16-bit halves, and the last remainder, in [-2V, 2V)
+ * (x2 is X - 1 .. X + 2), below 2^31 in magnitude: the low word of N - x2
+ * V, a 32-bit product. (The same values as the 64-bit steps, for every
+ * V: checked exhaustively on the host.) */
 #define INVA_N ((((int64_t)1) << 61) - 1)
 
-/* x + e r / 2^45 (truncated toward 0) from |e| >> cut, capped to 32 bits */
+/* x + e r / 2^45 (truncated toward 0) from |e| >> cut, capped to 32 bits:
+ * with m = |e| >> cut < 2^30, m r >> (45 - cut) = (mh r + ((ml r) >>
+ * 16)) >> (29 - cut) (m = mh 2^16 + ml: nested floors; mh r < 2^30) */
 static uint32_t inva_step(uint32_t x, int64_t e, uint32_t r, int cut)
 {
-    uint64_t m = (uint64_t)(e < 0 ? -e : e) >> cut;
-    uint64_t t = fxli_umul_wide((uint32_t)m, r) >> (45 - cut);
-    uint64_t y = e < 0 ? (uint64_t)x - t : (uint64_t)x + t;
+    uint32_t m = (uint32_t)((uint64_t)(e < 0 ? -e : e) >> cut);
+    uint32_t t = ((m >> 16) * r + (((m & 0xffffu) * r) >> 16)) >> (29 - cut);
+    uint32_t y = e < 0 ? x - t : x + t;
 
-    return y > 0xffffffffu ? 0xffffffffu : (uint32_t)y;
+    /* x - t never wraps (x >= 2^31 > t); x + t may pass 2^32 - 1 */
+    return e < 0 ? (t > x ? 0xffffffffu : y) : (y < x ? 0xffffffffu : y);
 }
 
 uint32_t fxli_inva_g32(uint32_t A, int *es)
 {
-    uint32_t V, r, x;
+    uint32_t V, r, x, el;
     int64_t e;
+    int32_t e2;
     /* A in [1, 2^30): clz in 2..31, so s in 0..29 and V in [2^29, 2^30)
      * (fxli_clz32: the inline fxli_clz32_soft on armv6-m and RV32 without
      * Zbb, no call) */
@@ -123,13 +133,16 @@ uint32_t fxli_inva_g32(uint32_t A, int *es)
     x = inva_step(x, e, r, 17);
     e = INVA_N - (int64_t)fxli_umul_wide(x, V);
     x = inva_step(x, e, r, 13);
-    e = INVA_N - (int64_t)fxli_umul_wide(x, V);
-    while (e < 0) {
-        e += V;
+    /* N - x V in [-2V, 2V): from its low word, (2^32 - 1) - x V modulo
+     * 2^32, as a signed value (no implementation-defined conversion) */
+    el = 0xffffffffu - x * V;
+    e2 = el < 0x80000000u ? (int32_t)el : -(int32_t)(~el) - 1;
+    while (e2 < 0) {
+        e2 += (int32_t)V;
         x--;
     }
-    while (e >= (int64_t)V) {
-        e -= V;
+    while (e2 >= (int32_t)V) {
+        e2 -= (int32_t)V;
         x++;
     }
     return x;
