@@ -263,7 +263,17 @@ void fxli_plane_setup(fxl_tri *t)
         dk = channel_range(t, k);
         d = dk > d ? dk : d;
     }
-    /* D (wmax - wmin) <= 4 (64 N - 8) wmin: |c_p - c_a| <= 64 N - 8 */
+    /* D (wmax - wmin) <= 4 (64 N - 8) wmin: |c_p - c_a| <= 64 N - 8.
+     * FXLI_PLANE_MUL32: in 32 bits when wmax - wmin < 2^15 and wmin <
+     * 2^22 (nearly always: the w of a triangle's vertices differ by far
+     * less than 2^15 / 2^16 = 1/2): D < 2^16, so the product is below
+     * 2^31, and PLANE_K wmin (PLANE_K < 2^10) below 2^32 */
+#if FXLI_PLANE_MUL32
+    if ((uint32_t)(wmax - wmin) < (1u << 15) && (uint32_t)wmin < (1u << 22)) {
+        if (d * (uint32_t)(wmax - wmin) > (uint32_t)PLANE_K * (uint32_t)wmin)
+            return;
+    } else
+#endif
     if (fxli_umul_wide(d, (uint32_t)(wmax - wmin)) >
         (uint64_t)PLANE_K * (uint32_t)wmin)
         return;

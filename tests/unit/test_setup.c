@@ -131,6 +131,7 @@ static void reference(const fxl_tri *t, ref_out *o)
         wmin = w[k] < wmin ? w[k] : wmin;
         wmax = w[k] > wmax ? w[k] : wmax;
     }
+    assert_true(wmin > 0); /* clip w >= FXL_W_MIN */
     for (k = 0; k < 3; k++)
         if (z[k] < 1 || z[k] > 65534) {
             o->why = 1;
@@ -315,12 +316,21 @@ static void set_w(fxl_svert *s, int edge_case, int32_t edge)
         mx = r > mx ? r : mx;
         D = mx - mn > D ? mx - mn : D;
     }
-    wmin = FXL_W_MIN + below(8 << 16);
+    /* mostly w below 8, sometimes about 2^22 (the 32-bit condition's
+     * limit on wmin, fxl_raster_plane.c) or far beyond */
+    j = below(8);
+    wmin = j == 0   ? (1 << 22) - 64 + below(128)
+           : j == 1 ? (1 << 21) + below(1 << 28)
+                    : FXL_W_MIN + below(8 << 16);
+    if (edge_case && D > 0 && edge == 0 && below(2) == 0)
+        wmin = D * (wmin / D > 0 ? wmin / D : 1); /* D (wmax - wmin) = K wmin */
     s[0].w = (fxl_fixed)wmin;
     if (edge_case && D > 0) {
         /* the largest wmax - wmin with D (wmax - wmin) <= K wmin + edge */
         int64_t lim = K * wmin + edge;
         int64_t dw = lim >= 0 ? lim / D : -((-lim + D - 1) / D);
+        /* w below 2^31 */
+        dw = dw > INT32_MAX - 1 - wmin ? INT32_MAX - 1 - wmin : dw;
         s[1].w = (fxl_fixed)(wmin + (dw > 0 ? dw : 0));
         if (edge > 0 && D * (s[1].w - wmin) <= K * wmin)
             s[1].w++; /* one past the limit */
