@@ -90,6 +90,15 @@
 /* 4 (64 N - 8), N = FXL_RASTER_AFFINE (1..4) */
 #define PLANE_K (256 * FXL_RASTER_AFFINE - 32)
 
+/* Where a 64-bit product is a call or a composition (FXL_MUL64 0,
+ * armv6-m): the plane's seven sums of two products in 32-bit words when
+ * every weight step is below 2^29 (dot2_15 below), its bases (plane_base)
+ * and mostly its condition too; the same values as the 64-bit forms.
+ * tests/unit/test_setup.c sets it on the host. */
+#ifndef FXLI_PLANE_MUL32
+#define FXLI_PLANE_MUL32 (!FXL_MUL64)
+#endif
+
 /* max c_k - min c_k of channel k over the three vertices */
 static uint32_t channel_range(const fxl_tri *t, int k)
 {
@@ -128,13 +137,21 @@ static FXLI_ALWAYS_INLINE int32_t line_step(const fxl_tri *t,
     return n < 0 ? -(int32_t)q : (int32_t)q; /* q < 2^31 */
 }
 
-/* v0 - round((ox g + oy h) / 16) modulo 2^32 (half up), 32-bit only: with
+/* v0 - round((ox g + oy h) / 16) modulo 2^32 (half up). In 64 bits (one
+ * SMULL and one SMLAL), or with FXLI_PLANE_MUL32 in 32-bit words: with
  * ox = 16 x0 + fx and g = 16 a + b (fx, b in 0..15: arithmetic shifts),
  * ox g / 16 = x0 g + fx a + fx b / 16, the first two exact modulo 2^32,
  * the fractions' sum below 2 x 15 x 15 + 8 before the rounding shift. */
 static inline uint32_t plane_base(uint32_t v0, int32_t ox, int32_t oy,
                                   int32_t g, int32_t h)
 {
+#if !FXLI_PLANE_MUL32
+    /* |ox|, |oy| < 2^20, |g|, |h| < 2^31: the sum below 2^52; its floor
+     * by 16 modulo 2^32 */
+    int64_t s = (int64_t)ox * g + (int64_t)oy * h + 8;
+
+    return v0 - (uint32_t)(s >> 4);
+#else
     uint32_t x0 = (uint32_t)(ox >> 4), fx = (uint32_t)ox & 15u,
              y0 = (uint32_t)(oy >> 4), fy = (uint32_t)oy & 15u;
     uint32_t ga = (uint32_t)(g >> 4), gb = (uint32_t)g & 15u,
@@ -142,6 +159,7 @@ static inline uint32_t plane_base(uint32_t v0, int32_t ox, int32_t oy,
 
     return v0 - (x0 * (uint32_t)g + y0 * (uint32_t)h + fx * ga + fy * ha +
                  ((fx * gb + fy * hb + 8u) >> 4));
+#endif
 }
 
 /* a b exactly for |a| < 2^31, |b| < 2^16: one SMULL with FXL_MUL64, else
@@ -168,14 +186,6 @@ static inline int64_t dot2(int32_t a1, int32_t b1, int32_t a2, int32_t b2,
 {
     return fxli_rshift_round64(mul_32x16(a1, b1) + mul_32x16(a2, b2), s);
 }
-
-/* Where a 64-bit product is a call or a composition (FXL_MUL64 0,
- * armv6-m), the plane's seven sums of two products are taken in 32-bit
- * words when every weight step is below 2^29 (dot2_15 below); the same
- * values as dot2. tests/unit/test_setup.c sets it on the host. */
-#ifndef FXLI_PLANE_MUL32
-#define FXLI_PLANE_MUL32 (!FXL_MUL64)
-#endif
 
 #if FXLI_PLANE_MUL32
 /* floor((a1 b1 + a2 b2) / 2^15), and the sum modulo 2^15 (*lo), for |a| <
