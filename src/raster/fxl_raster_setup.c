@@ -113,7 +113,8 @@ static uint32_t inva_step(uint32_t x, int64_t e, uint32_t r, int cut)
     return e < 0 ? (t > x ? 0xffffffffu : y) : (y < x ? 0xffffffffu : y);
 }
 
-uint32_t fxli_inva_g32(uint32_t A, int *es)
+/* fxli_inva_g32, inlined into the set-up (no call a triangle) */
+static FXLI_ALWAYS_INLINE uint32_t inva_g32(uint32_t A, int *es)
 {
     uint32_t V, r, x, el;
     int64_t e;
@@ -146,6 +147,11 @@ uint32_t fxli_inva_g32(uint32_t A, int *es)
         x++;
     }
     return x;
+}
+
+uint32_t fxli_inva_g32(uint32_t A, int *es)
+{
+    return inva_g32(A, es);
 }
 
 /* The per-pixel step of the weight of an edge: -16 dy / A (Q2.30,
@@ -203,7 +209,7 @@ static void weights_setup(fxl_tri *t)
          * each way): no shift to 32 bits */
         t->rs = 0;
         t->area_s = t->area;
-        t->inva = fxli_inva_g32((uint32_t)t->area, &t->es);
+        t->inva = inva_g32((uint32_t)t->area, &t->es);
     } else {
         t->rs = fxli_bitlen64((uint64_t)t->area) - 32;
         if (t->rs < 0)
