@@ -91,51 +91,40 @@ static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
  *     down and 1 up, |e0| >> 17 below 2^30 and |e1| >> 13 below 2^19;
  *     tests/unit/test_raster.c checks V on a stride and at the ends.
  * Each x is capped at 2^32 - 1 (X is below it; the cap only comes nearer),
- * so each product x V is below 2^62: exact in 64 bits, fxli_umul_wide. */
+ * so each product x V is below 2^62: exact in 64 bits, fxli_umul_wide.
+ * In 32-bit words where the ranges allow (no 64-bit product on armv6-m):
+ * each step's |e| r / 2^45 from |e| >> cut (below 2^30) times r (below
+ * 2^16) in two 16 x 16-bit halves, and the last remainder, in [-2V, 2V)
+ * (x2 is X - 1 .. X + 2), below 2^31 in magnitude: the low word of N - x2
+ * V, a 32-bit product. (The same values as the 64-bit steps, for every
+ * V: checked exhaustively on the host.) */
 #define INVA_N ((((int64_t)1) << 61) - 1)
 
-/* x + e r / 2^45 (truncated toward 0) from |e| >> cut, capped to 32 bits */
+/* x + e r / 2^45 (truncated toward 0) from |e| >> cut, capped to 32 bits:
+ * with m = |e| >> cut < 2^30, m r >> (45 - cut) = (mh r + ((ml r) >>
+ * 16)) >> (29 - cut) (m = mh 2^16 + ml: nested floors; mh r < 2^30) */
 static uint32_t inva_step(uint32_t x, int64_t e, uint32_t r, int cut)
 {
-    uint64_t m = (uint64_t)(e < 0 ? -e : e) >> cut;
-    uint64_t t = fxli_umul_wide((uint32_t)m, r) >> (45 - cut);
-    uint64_t y = e < 0 ? (uint64_t)x - t : (uint64_t)x + t;
+    uint32_t m = (uint32_t)((uint64_t)(e < 0 ? -e : e) >> cut);
+    uint32_t t = ((m >> 16) * r + (((m & 0xffffu) * r) >> 16)) >> (29 - cut);
+    uint32_t y = e < 0 ? x - t : x + t;
 
-    return y > 0xffffffffu ? 0xffffffffu : (uint32_t)y;
+    /* x - t never wraps (x >= 2^31 > t); x + t may pass 2^32 - 1 */
+    return e < 0 ? (t > x ? 0xffffffffu : y) : (y < x ? 0xffffffffu : y);
 }
 
-uint32_t fxli_inva_g32(uint32_t A, int *es)
+/* fxli_inva_g32, inlined into the set-up (no call a triangle) */
+static FXLI_ALWAYS_INLINE uint32_t inva_g32(uint32_t A, int *es)
 {
-    uint32_t V = A, r, x;
+    uint32_t V, r, x, el;
     int64_t e;
-    int s = 0;
+    int32_t e2;
+    /* A in [1, 2^30): clz in 2..31, so s in 0..29 and V in [2^29, 2^30)
+     * (fxli_clz32: the inline fxli_clz32_soft on armv6-m and RV32 without
+     * Zbb, no call) */
+    int s = fxli_clz32(A) - 2;
 
-#if FXLI_VARY_NOCLZ
-    /* no count-leading-zeros instruction (a call): a binary search */
-    if (V < (1u << 14)) {
-        V <<= 16;
-        s += 16;
-    }
-    if (V < (1u << 22)) {
-        V <<= 8;
-        s += 8;
-    }
-    if (V < (1u << 26)) {
-        V <<= 4;
-        s += 4;
-    }
-    if (V < (1u << 28)) {
-        V <<= 2;
-        s += 2;
-    }
-    if (V < (1u << 29)) {
-        V <<= 1;
-        s += 1;
-    }
-#else
-    s = fxli_clz32(A) - 2;
     V = A << s;
-#endif
     *es = s;
     r = fxli_recip31(V >> 14);
     if (r > 0xffffu)
@@ -145,16 +134,24 @@ uint32_t fxli_inva_g32(uint32_t A, int *es)
     x = inva_step(x, e, r, 17);
     e = INVA_N - (int64_t)fxli_umul_wide(x, V);
     x = inva_step(x, e, r, 13);
-    e = INVA_N - (int64_t)fxli_umul_wide(x, V);
-    while (e < 0) {
-        e += V;
+    /* N - x V in [-2V, 2V): from its low word, (2^32 - 1) - x V modulo
+     * 2^32, as a signed value (no implementation-defined conversion) */
+    el = 0xffffffffu - x * V;
+    e2 = el < 0x80000000u ? (int32_t)el : -(int32_t)(~el) - 1;
+    while (e2 < 0) {
+        e2 += (int32_t)V;
         x--;
     }
-    while (e >= (int64_t)V) {
-        e -= V;
+    while (e2 >= (int32_t)V) {
+        e2 -= (int32_t)V;
         x++;
     }
     return x;
+}
+
+uint32_t fxli_inva_g32(uint32_t A, int *es)
+{
+    return inva_g32(A, es);
 }
 
 /* The per-pixel step of the weight of an edge: -16 dy / A (Q2.30,
@@ -197,10 +194,9 @@ static int64_t step_times(int64_t db, int32_t dz)
     return db * dz;
 }
 
-/* Edges, the area's scalings, the weights' and the depth's steps. */
+/* Edges, the area's scalings, the weights' steps. */
 static void weights_setup(fxl_tri *t)
 {
-    int64_t za = t->v[0]->z;
     int k;
 
     edge_setup(&t->e[0], t->v[1], t->v[2]);
@@ -213,7 +209,7 @@ static void weights_setup(fxl_tri *t)
          * each way): no shift to 32 bits */
         t->rs = 0;
         t->area_s = t->area;
-        t->inva = fxli_inva_g32((uint32_t)t->area, &t->es);
+        t->inva = inva_g32((uint32_t)t->area, &t->es);
     } else {
         t->rs = fxli_bitlen64((uint64_t)t->area) - 32;
         if (t->rs < 0)
@@ -228,8 +224,16 @@ static void weights_setup(fxl_tri *t)
         for (k = 0; k < 2; k++)
             t->db[k] = weight_step(t, &t->e[k + 1]);
     }
-    t->dzq = step_times(t->db[0], t->v[1]->z - (int32_t)za) +
-             step_times(t->db[1], t->v[2]->z - (int32_t)za);
+}
+
+/* The depth's step a pixel, Q30 (the spans but the plane's: a plane
+ * triangle takes its own steps from db, fxl_raster_plane.c) */
+static void depth_step(fxl_tri *t)
+{
+    int32_t za = t->v[0]->z;
+
+    t->dzq = step_times(t->db[0], t->v[1]->z - za) +
+             step_times(t->db[1], t->v[2]->z - za);
 }
 
 /* Which varyings the spans interpolate (t->off, t->n), whether they are
@@ -377,8 +381,10 @@ void fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
 #endif
         rows = t.plane ? f->rows_plane : f->rows_gouraud;
     }
-    if (!t.plane)
+    if (!t.plane) {
+        depth_step(&t);
         perspective_setup(&t);
+    }
     if (rows)
         rows(c, &t, py0, py1);
     else
