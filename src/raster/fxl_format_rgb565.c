@@ -461,13 +461,7 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         uint16_t *dq, *pq;
         int32_t i;
 
-        if (py == w.ps)
-            fxli_pwalk_switch(&w, py);
-        lo = w.l.b > 0 ? w.l.b : 0;
-        hi = w.r.b < wm1 ? w.r.b : wm1;
-        fxli_pedge_step(&w.l, -1);
-        fxli_pedge_step(&w.r, 1);
-        if (lo > hi)
+        if (!fxli_pwalk_line(&w, py, wm1, &lo, &hi))
             continue;
         ux = (uint32_t)lo;
         /* modulo 2^32: the values at the pixel are in range */

@@ -213,13 +213,7 @@ void fxli_rgb888_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
         uint16_t *q, *qe;
         uint8_t *p;
 
-        if (py == w.ps)
-            fxli_pwalk_switch(&w, py);
-        lo = w.l.b > 0 ? w.l.b : 0;
-        hi = w.r.b < wm1 ? w.r.b : wm1;
-        fxli_pedge_step(&w.l, -1);
-        fxli_pedge_step(&w.r, 1);
-        if (lo > hi)
+        if (!fxli_pwalk_line(&w, py, wm1, &lo, &hi))
             continue;
         ux = (uint32_t)lo;
         /* modulo 2^32: the values at the pixel are in range */

@@ -626,6 +626,25 @@ static inline void fxli_pwalk_switch(fxli_pwalk *w, int py)
     fxli_pedge_init(w->next->dy < 0 ? &w->l : &w->r, w->next, py);
 }
 
+/* Line py of the walk (the line after the last one taken, from the
+ * first line fxli_pwalk_init left in *py0 on): its bounds clamped to the
+ * frame's columns 0..wm1 in *lo..*hi, and whether it has pixels (lo <=
+ * hi); then both edges step to the next line. At line ps the side with
+ * two edges first takes its lower one. The one line step of the plane
+ * rows of every format (fxl_format_rgb565.c, fxl_format_rgb888.c). */
+static FXLI_ALWAYS_INLINE int fxli_pwalk_line(fxli_pwalk *w, int py,
+                                              int32_t wm1, int32_t *lo,
+                                              int32_t *hi)
+{
+    if (py == w->ps)
+        fxli_pwalk_switch(w, py);
+    *lo = w->l.b > 0 ? w->l.b : 0;
+    *hi = w->r.b < wm1 ? w->r.b : wm1;
+    fxli_pedge_step(&w->l, -1);
+    fxli_pedge_step(&w->r, 1);
+    return *lo <= *hi;
+}
+
 /* ceil(2^16 / n) for n = 0..64 (entries 0 and 1 unused), the reciprocals
  * of fxli_seg_div (fxl_raster_span.c). */
 extern const uint16_t fxli_seg_recip[65];

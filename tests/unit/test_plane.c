@@ -411,13 +411,8 @@ static void plane_walk(void **state)
                 assert_false(in);
                 continue;
             }
-            if (py == w.ps)
-                fxli_pwalk_switch(&w, py);
-            l = w.l.b > 0 ? w.l.b : 0;
-            h = w.r.b < width - 1 ? w.r.b : width - 1;
-            fxli_pedge_step(&w.l, -1);
-            fxli_pedge_step(&w.r, 1);
-            assert_int_equal(in, l <= h);
+            /* the rows' own line step */
+            assert_int_equal(in, fxli_pwalk_line(&w, py, width - 1, &l, &h));
             if (in) {
                 assert_int_equal(lo, l);
                 assert_int_equal(hi, h);
