@@ -29,14 +29,9 @@ static const fxli_format formats[FXLI_FORMAT_COUNT] = {
      fxli_mono1_put, 0, 0},
 };
 
-#define T_(m) ((uint32_t)(m) * 4096u + 2048u)
-const uint32_t fxli_dither_thr[5][4] = {
-    {32768u, 32768u, 32768u, 32768u},
-    {T_(0), T_(8), T_(2), T_(10)},
-    {T_(12), T_(4), T_(14), T_(6)},
-    {T_(3), T_(11), T_(1), T_(9)},
-    {T_(15), T_(7), T_(13), T_(5)},
-};
+/* q 2^11 (q <= 31: below 2^16) */
+#define T_(a, b, c, d) {(a) << 11, (b) << 11, (c) << 11, (d) << 11}
+const uint32_t fxli_dither_thr[5][4] = {FXLI_DITHER_ROWS(T_)};
 #undef T_
 
 /* The table's rows are in the enum's order. */

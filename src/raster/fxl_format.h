@@ -87,9 +87,27 @@ void fxli_rgb565_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,
 void fxli_rgb565_swap_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,
                                  int py0, int py1);
 
-/* Every format's ordered dither (fxl_format.c): thresholds in Q16, row 0
- * rounding (1/2), rows 1..4 the 4x4 Bayer matrix B as (B + 0.5) / 16 for
- * screen line y & 3, so all formats share one pattern. */
+/* The ordered dither's thresholds in units of 2^11 (a threshold in Q16 is
+ * q 2^11): row 0 rounds (q = 16: 1/2), rows 1..4 are the 4x4 Bayer matrix
+ * B of screen line y & 3, q = 2 B + 1 ((B + 0.5) / 16). ROW(q0, q1, q2,
+ * q3) for each of the five rows, q_j that of x & 3 = j: the one definition
+ * of fxli_dither_thr (fxl_format.c) and of the RGB565 plane rows' packed
+ * words (fxl_format_rgb565.c), so that the two cannot disagree. */
+#define FXLI_DITHER_Q(b) (2u * (b) + 1u)
+#define FXLI_DITHER_ROWS(ROW)                                                \
+    ROW(16u, 16u, 16u, 16u),                                                 \
+        ROW(FXLI_DITHER_Q(0), FXLI_DITHER_Q(8), FXLI_DITHER_Q(2),            \
+            FXLI_DITHER_Q(10)),                                              \
+        ROW(FXLI_DITHER_Q(12), FXLI_DITHER_Q(4), FXLI_DITHER_Q(14),          \
+            FXLI_DITHER_Q(6)),                                               \
+        ROW(FXLI_DITHER_Q(3), FXLI_DITHER_Q(11), FXLI_DITHER_Q(1),           \
+            FXLI_DITHER_Q(9)),                                               \
+        ROW(FXLI_DITHER_Q(15), FXLI_DITHER_Q(7), FXLI_DITHER_Q(13),          \
+            FXLI_DITHER_Q(5))
+
+/* Every format's ordered dither (fxl_format.c): thresholds in Q16 from
+ * FXLI_DITHER_ROWS, row 0 rounding (1/2), rows 1..4 the 4x4 Bayer matrix
+ * for screen line y & 3, so all formats share one pattern. */
 extern const uint32_t fxli_dither_thr[5][4];
 
 static inline uint32_t fxli_dither_at(int dither, int x, int y)

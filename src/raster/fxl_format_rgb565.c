@@ -419,19 +419,14 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
  * likewise in Q16 (32 bits), within 0.57 of the exact depth in [1, 65534]
  * (fxl_raster_plane.c): no clamp, no wrap; at most one from span_fast's.
  * swap: the pixel high byte first (FXL_PIXEL_RGB565_SWAP), else native. */
-/* fxli_dither_thr (fxl_format.c) for the plane's pixels: a row's four
- * thresholds (2 m + 1) 2^11 (m the Bayer level) as 2 m + 1 in the bytes
- * of one word, byte j that of x & 3 = j, so that th 2^FXLI_PLANE_F is the
- * byte times 2^(11 + F); row 0 the rounding, 32768 = 16 2^11. A pixel takes its
- * byte and rotates the word by one (no table load, no x). test_plane.c
- * checks the dithered pixels against its own Bayer matrix. */
-#define PLANE_W(a, b, c, d)                                                  \
-    ((2u * (a) + 1u) | (2u * (b) + 1u) << 8 | (2u * (c) + 1u) << 16 |      \
-     (2u * (d) + 1u) << 24)
-static const uint32_t plane_thr[5] = {
-    0x10101010u,          PLANE_W(0, 8, 2, 10), PLANE_W(12, 4, 14, 6),
-    PLANE_W(3, 11, 1, 9), PLANE_W(15, 7, 13, 5),
-};
+/* fxli_dither_thr (fxl_format.c) for the plane's pixels, from the same
+ * FXLI_DITHER_ROWS: a row's four thresholds q 2^11 as q (1..31) in the
+ * bytes of one word, byte j that of x & 3 = j, so that th 2^FXLI_PLANE_F
+ * is the byte times 2^(11 + F); row 0 the rounding, 32768 = 16 2^11. A
+ * pixel takes its byte and rotates the word by one (no table load, no x).
+ * test_plane.c checks the dithered pixels against its own Bayer matrix. */
+#define PLANE_W(a, b, c, d) ((a) | (b) << 8 | (c) << 16 | (d) << 24)
+static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
 #undef PLANE_W
 
 static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
