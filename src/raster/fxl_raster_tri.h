@@ -101,30 +101,11 @@ void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out);
 #define FXLI_VARY_NOCLZ 0
 #endif
 
-/* Bits of d >= 2^16 (17..32). */
+/* Bits of d >= 2^16 (17..32): fxli_clz32 (fxl_internal.h), which is
+ * inline where the core has no count-leading-zeros (FXLI_VARY_NOCLZ). */
 static inline int fxli_bitlen_hi(uint32_t d)
 {
-#if FXLI_VARY_NOCLZ
-    int n = 17;
-
-    if (d >= (1u << 24)) {
-        d >>= 8;
-        n += 8;
-    }
-    if (d >= (1u << 20)) {
-        d >>= 4;
-        n += 4;
-    }
-    if (d >= (1u << 18)) {
-        d >>= 2;
-        n += 2;
-    }
-    if (d >= (1u << 17))
-        n++;
-    return n;
-#else
     return 32 - fxli_clz32(d);
-#endif
 }
 
 /* round(2^31 / m) for m = 2^8 i + 2^15 + 2^7, i = 0..127: the seeds of
