@@ -490,9 +490,11 @@ static inline int fxli_walk_line(fxli_walk *w, int *lo, int *hi)
  * likewise below; on Y = y_m either edge gives the same bound (the two
  * meet there with the same bias: both left or both right). */
 typedef struct {
+    /* b, r; s, sr: in pairs, as the line step loads and stores them */
     int32_t b;     /* this line's bound: lo (a left edge) or hi (right) */
-    int32_t r, e;  /* the quotient's remainder, in [0, e); e = 16 D */
+    int32_t r;     /* the quotient's remainder, in [0, e) */
     int32_t s, sr; /* the bound's step a line; the remainder's, in [0, e) */
+    int32_t e;     /* 16 D */
 } fxli_pedge;
 
 typedef struct {
@@ -526,12 +528,28 @@ static inline void fxli_pedge_init(fxli_pedge *p, const fxl_edge *e, int py)
  * so one off its bound (c = -1). */
 static FXLI_ALWAYS_INLINE void fxli_pedge_step(fxli_pedge *p, const int c)
 {
+#if defined(__ARM_ARCH_6M__)
+    /* armv6-m (8 low registers): in locals, each field loaded once and
+     * b, r stored once (M0+ frame: 16 k instructions fewer) */
+    int32_t b = p->b + p->s, r = p->r + p->sr, e = p->e;
+
+    if (r >= e) {
+        r -= e;
+        b += c;
+    }
+    p->b = b;
+    p->r = r;
+#else
+    /* elsewhere in place: GCC then branches around the carry instead of
+     * an IT block, which the Cortex-M4 frame measured faster (7.65 M
+     * against 7.68 M cycles) */
     p->b += p->s;
     p->r += p->sr;
     if (p->r >= p->e) {
         p->r -= p->e;
         p->b += c;
     }
+#endif
 }
 
 /* The walk of g32 triangle t from line *py0 on; narrows *py0..*py1 by
