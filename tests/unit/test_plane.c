@@ -18,7 +18,9 @@
  *   - the plane rows' walk (fxli_pwalk) gives fxli_line_span's spans on
  *     every line from any first line on (a band's), for random g32
  *     triangles with vertices on pixel centres' lines, horizontal and
- *     vertical edges.
+ *     vertical edges, through the rows' own line step (fxli_pwalk_line);
+ *   - fxli_bitlen_hi (fxli_vary_g's shift) and the soft count-leading-
+ *     zeros it takes on cores without one against a bit count.
  * Vertex colours include 0 and 65535 (the plane's range argument).
  */
 #include <math.h>
@@ -463,6 +465,51 @@ static void small_quotient(void **state)
     assert_true(fast > 60000);
 }
 
+/* fxli_bitlen_hi (fxl_vary_g's shift) against a bit count, for every
+ * power of two from 2^16 up and its neighbours and random d >= 2^16;
+ * and the soft count-leading-zeros it takes on armv6-m and RV32 without
+ * Zbb (fxli_clz32_soft, here on the host), so that both paths are
+ * checked. */
+static int bits_ref(uint32_t d)
+{
+    int n = 0;
+
+    while (d != 0) {
+        d >>= 1;
+        n++;
+    }
+    return n;
+}
+
+static void bitlen_hi(void **state)
+{
+    long n;
+    int k;
+
+    (void)state;
+    for (k = 16; k < 32; k++) {
+        uint32_t p = (uint32_t)1 << k;
+        uint32_t v[3] = {p, p + 1u, p + (p - 1u)};
+        int j;
+        for (j = 0; j < 3; j++) {
+            assert_int_equal(fxli_bitlen_hi(v[j]), bits_ref(v[j]));
+            assert_int_equal(32 - fxli_clz32_soft(v[j]), bits_ref(v[j]));
+        }
+        if (k > 16) {
+            assert_int_equal(fxli_bitlen_hi(p - 1u), k);
+            assert_int_equal(32 - fxli_clz32_soft(p - 1u), k);
+        }
+    }
+    for (n = 0; n < 200000; n++) {
+        uint32_t d = (next() << 16) | (next() & 0xffffu);
+        d >>= next() % 16u;
+        if (d < 65536u)
+            d += 65536u;
+        assert_int_equal(fxli_bitlen_hi(d), bits_ref(d));
+        assert_int_equal(32 - fxli_clz32_soft(d), bits_ref(d));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -470,6 +517,7 @@ int main(void)
         cmocka_unit_test(outside_condition),
         cmocka_unit_test(plane_walk),
         cmocka_unit_test(small_quotient),
+        cmocka_unit_test(bitlen_hi),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
