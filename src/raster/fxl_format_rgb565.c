@@ -423,80 +423,70 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
  * FXLI_DITHER_ROWS: a row's four thresholds q 2^11 as q (1..31) in the
  * bytes of one word, byte j that of x & 3 = j, so that th 2^FXLI_PLANE_F
  * is the byte times 2^(11 + F); row 0 the rounding, 32768 = 16 2^11. A
- * pixel takes its byte and rotates the word by one (no table load, no x).
- * test_plane.c checks the dithered pixels against its own Bayer matrix. */
+ * pixel takes its byte and rotates the word by one (no table load, no x);
+ * the dithered native-order rows take the bytes as constants instead
+ * where PLANE_RUN4. test_plane.c checks the dithered pixels
+ * against its own Bayer matrix. */
 #define PLANE_W(a, b, c, d) ((a) | (b) << 8 | (c) << 16 | (d) << 24)
 static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
 #undef PLANE_W
 
-/* plane_run4 where a threshold is an immediate operand (Thumb-2: q 2^21
- * is an 8-bit value shifted; RV32: one lui); not on armv6-m, whose 8
- * low registers and 8-bit immediates made the M0+ frame 0.29 M
- * instructions slower with it, nor at -Os (its four copies of the pixel
- * in four rows: 1.3 KB more code on Cortex-M4): there the rotating
- * word. */
+/* PLANE_RUN4: the dithered native-order spans of rows_plane with the
+ * thresholds as constants. One switch on the line's row (py & 3) and the
+ * span's first column (lo & 3) enters one of four loops, one a row, each
+ * four copies of the pixel, one a column x & 3, at the first pixel's
+ * copy: each copy adds its threshold (the byte q of plane_thr, times
+ * 2^(11 + F)) as an immediate operand (Thumb-2: q 2^21 is an 8-bit value
+ * shifted; RV32: one lui). No threshold word to rotate or keep: a
+ * register fewer and two instructions a pixel (Cortex-M4 frame: 7.65 ->
+ * 7.45 M cycles). Not on armv6-m, whose 8 low registers and 8-bit
+ * immediates made the Cortex-M0+ frame 0.29 M instructions slower with
+ * it, nor at -Os (its sixteen copies of the pixel: about 1.3 KB more
+ * code on Cortex-M4): there the rotating word. */
 #if defined(__ARM_ARCH_6M__) || defined(__OPTIMIZE_SIZE__)
 #define PLANE_RUN4 0
 #else
 #define PLANE_RUN4 1
 #endif
 
-/* One pixel of plane_run4, threshold TH (a constant, the byte q of
- * plane_thr: times 2^(11 + F)); then the next pixel, or the span's end
- * (dq reaches de). */
-#define PLANE_PIX(TH)                                                        \
+/* One pixel of a PLANE_RUN4 loop (rows_plane's values and pixel), the
+ * threshold byte q = (TW >> 8 J) & 255 a constant; then the next pixel,
+ * or the span's end (dq reaches de). */
+#define PLANE_PIX(TW, J)                                                     \
     do {                                                                     \
         uint32_t z_ = zq >> 16;                                              \
         if (z_ < *dq) {                                                      \
-            uint32_t th_ = (uint32_t)(TH) << (11 + FXLI_PLANE_F);            \
+            uint32_t th_ = (((TW) >> (8 * (J))) & 0xffu)                     \
+                           << (11 + FXLI_PLANE_F);                           \
             *dq = (uint16_t)z_;                                              \
             *pq = (uint16_t)((((R + th_) >> (16 + FXLI_PLANE_F)) << 11) |  \
-                               (((G + th_) >> (16 + FXLI_PLANE_F)) << 5) |   \
-                               ((B + th_) >> (16 + FXLI_PLANE_F)));          \
+                             (((G + th_) >> (16 + FXLI_PLANE_F)) << 5) |   \
+                             ((B + th_) >> (16 + FXLI_PLANE_F)));          \
         }                                                                    \
         pq++;                                                                \
         if (++dq == de)                                                      \
-            return;                                                          \
+            goto span_done;                                                  \
         zq += dz;                                                            \
         R += dR;                                                             \
         G += dG;                                                             \
         B += dB;                                                             \
     } while (0)
 
-/* The dithered native-order pixels of one span of rows_plane, the same
- * values and pixels: dq, pq the depth and colour of its first pixel, x0
- * that pixel's column, de one past its last depth (de > dq); zq, R, G, B
- * the values there, stepped by dz, dR, dG, dB. The row's thresholds tw
- * are a constant (the caller's switch on the line folds plane_thr[1 +
- * (py & 3)]): four copies of the pixel, one for each x & 3, entered at
- * the first pixel's (x0 & 3), so that each adds its threshold as an
- * immediate; no threshold word to rotate or keep (a register fewer and
- * two instructions a pixel: Cortex-M4 frame 7.65 -> 7.53 M cycles). */
-static FXLI_ALWAYS_INLINE void plane_run4(uint16_t *dq, uint16_t *pq,
-                                          const uint16_t *de, int32_t x0,
-                                          uint32_t zq,
-                                          uint32_t dz, uint32_t R,
-                                          uint32_t dR, uint32_t G,
-                                          uint32_t dG, uint32_t B,
-                                          uint32_t dB, const uint32_t tw)
-{
-    switch (x0 & 3) {
-    case 0:
-        for (;;) {
-            PLANE_PIX(tw & 0xffu);
-            /* fall through */
-    case 1:
-            PLANE_PIX((tw >> 8) & 0xffu);
-            /* fall through */
-    case 2:
-            PLANE_PIX((tw >> 16) & 0xffu);
-            /* fall through */
-    default:
-            PLANE_PIX(tw >> 24);
+/* Row K's loop (thresholds TW): the cases 4 K + (x & 3) of the switch. */
+#define PLANE_ROW(K, TW)                                                     \
+    case 4 * (K):                                                            \
+        for (;;) {                                                           \
+            PLANE_PIX(TW, 0);                                                \
+            /* fall through */                                               \
+    case 4 * (K) + 1:                                                        \
+            PLANE_PIX(TW, 1);                                                \
+            /* fall through */                                               \
+    case 4 * (K) + 2:                                                        \
+            PLANE_PIX(TW, 2);                                                \
+            /* fall through */                                               \
+    case 4 * (K) + 3:                                                        \
+            PLANE_PIX(TW, 3);                                                \
         }
-    }
-}
-#undef PLANE_PIX
 
 static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
                                           const fxl_tri *t, int py0,
@@ -523,7 +513,6 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         uint32_t ux, uy = (uint32_t)py, zq, R, G, B;
         uint32_t tw, s;
         uint16_t *dq, *pq;
-        const uint16_t *de;
         int32_t i;
 
         if (!fxli_pwalk_line(&w, py, wm1, &lo, &hi))
@@ -535,28 +524,19 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         G = t->pb[1] * 63u + ux * dG + uy * ((uint32_t)t->pgy[1] * 63u);
         B = t->pb[2] * 31u + ux * dB + uy * ((uint32_t)t->pgy[2] * 31u);
         if (PLANE_RUN4 && dither && !swap) {
-            /* the row's thresholds as constants (plane_run4) */
+            /* the row's thresholds as constants (PLANE_RUN4) */
+            const uint16_t *de = drow + hi + 1;
+
             dq = drow + lo;
             pq = prow + lo;
-            de = drow + hi + 1;
-            switch (py & 3) {
-            case 0:
-                plane_run4(dq, pq, de, lo, zq, dz, R, dR, G, dG, B, dB,
-                           plane_thr[1]);
-                break;
-            case 1:
-                plane_run4(dq, pq, de, lo, zq, dz, R, dR, G, dG, B, dB,
-                           plane_thr[2]);
-                break;
-            case 2:
-                plane_run4(dq, pq, de, lo, zq, dz, R, dR, G, dG, B, dB,
-                           plane_thr[3]);
-                break;
+            switch (((uint32_t)py & 3u) << 2 | ((uint32_t)lo & 3u)) {
+                PLANE_ROW(0, plane_thr[1])
+                PLANE_ROW(1, plane_thr[2])
+                PLANE_ROW(2, plane_thr[3])
             default:
-                plane_run4(dq, pq, de, lo, zq, dz, R, dR, G, dG, B, dB,
-                           plane_thr[4]);
-                break;
+                PLANE_ROW(3, plane_thr[4])
             }
+        span_done:
             continue;
         }
         /* byte j of tw: the threshold of pixel lo + j (its x & 3) */
@@ -595,6 +575,9 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         }
     }
 }
+
+#undef PLANE_ROW
+#undef PLANE_PIX
 
 FXLI_NOINLINE static void rows_plane_dither(const fxl_tri_ctx *c,
                                             const fxl_tri *t, int py0,
