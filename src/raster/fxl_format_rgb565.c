@@ -419,20 +419,74 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
  * likewise in Q16 (32 bits), within 0.57 of the exact depth in [1, 65534]
  * (fxl_raster_plane.c): no clamp, no wrap; at most one from span_fast's.
  * swap: the pixel high byte first (FXL_PIXEL_RGB565_SWAP), else native. */
-/* fxli_dither_thr (fxl_format.c) for the plane's pixels: a row's four
- * thresholds (2 m + 1) 2^11 (m the Bayer level) as 2 m + 1 in the bytes
- * of one word, byte j that of x & 3 = j, so that th 2^FXLI_PLANE_F is the
- * byte times 2^(11 + F); row 0 the rounding, 32768 = 16 2^11. A pixel takes its
- * byte and rotates the word by one (no table load, no x). test_plane.c
- * checks the dithered pixels against its own Bayer matrix. */
-#define PLANE_W(a, b, c, d)                                                  \
-    ((2u * (a) + 1u) | (2u * (b) + 1u) << 8 | (2u * (c) + 1u) << 16 |      \
-     (2u * (d) + 1u) << 24)
-static const uint32_t plane_thr[5] = {
-    0x10101010u,          PLANE_W(0, 8, 2, 10), PLANE_W(12, 4, 14, 6),
-    PLANE_W(3, 11, 1, 9), PLANE_W(15, 7, 13, 5),
-};
+/* fxli_dither_thr (fxl_format.c) for the plane's pixels, from the same
+ * FXLI_DITHER_ROWS: a row's four thresholds q 2^11 as q (1..31) in the
+ * bytes of one word, byte j that of x & 3 = j, so that th 2^FXLI_PLANE_F
+ * is the byte times 2^(11 + F); row 0 the rounding, 32768 = 16 2^11. A
+ * pixel takes its byte and rotates the word by one (no table load, no x);
+ * the dithered native-order rows take the bytes as constants instead
+ * where PLANE_RUN4. test_plane.c checks the dithered pixels
+ * against its own Bayer matrix. */
+#define PLANE_W(a, b, c, d) ((a) | (b) << 8 | (c) << 16 | (d) << 24)
+static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
 #undef PLANE_W
+
+/* PLANE_RUN4: the dithered native-order spans of rows_plane with the
+ * thresholds as constants. One switch on the line's row (py & 3) and the
+ * span's first column (lo & 3) enters one of four loops, one a row, each
+ * four copies of the pixel, one a column x & 3, at the first pixel's
+ * copy: each copy adds its threshold (the byte q of plane_thr, times
+ * 2^(11 + F)) as an immediate operand (Thumb-2: q 2^21 is an 8-bit value
+ * shifted; RV32: one lui). No threshold word to rotate or keep: a
+ * register fewer and two instructions a pixel (Cortex-M4 frame: 7.65 ->
+ * 7.45 M cycles). Not on armv6-m, whose 8 low registers and 8-bit
+ * immediates made the Cortex-M0+ frame 0.29 M instructions slower with
+ * it, nor at -Os (its sixteen copies of the pixel: about 1.3 KB more
+ * code on Cortex-M4): there the rotating word. */
+#if defined(__ARM_ARCH_6M__) || defined(__OPTIMIZE_SIZE__)
+#define PLANE_RUN4 0
+#else
+#define PLANE_RUN4 1
+#endif
+
+/* One pixel of a PLANE_RUN4 loop (rows_plane's values and pixel), the
+ * threshold byte q = (TW >> 8 J) & 255 a constant; then the next pixel,
+ * or the span's end (dq reaches de). */
+#define PLANE_PIX(TW, J)                                                     \
+    do {                                                                     \
+        uint32_t z_ = zq >> 16;                                              \
+        if (z_ < *dq) {                                                      \
+            uint32_t th_ = (((TW) >> (8 * (J))) & 0xffu)                     \
+                           << (11 + FXLI_PLANE_F);                           \
+            *dq = (uint16_t)z_;                                              \
+            *pq = (uint16_t)((((R + th_) >> (16 + FXLI_PLANE_F)) << 11) |  \
+                             (((G + th_) >> (16 + FXLI_PLANE_F)) << 5) |   \
+                             ((B + th_) >> (16 + FXLI_PLANE_F)));          \
+        }                                                                    \
+        pq++;                                                                \
+        if (++dq == de)                                                      \
+            goto span_done;                                                  \
+        zq += dz;                                                            \
+        R += dR;                                                             \
+        G += dG;                                                             \
+        B += dB;                                                             \
+    } while (0)
+
+/* Row K's loop (thresholds TW): the cases 4 K + (x & 3) of the switch. */
+#define PLANE_ROW(K, TW)                                                     \
+    case 4 * (K):                                                            \
+        for (;;) {                                                           \
+            PLANE_PIX(TW, 0);                                                \
+            /* fall through */                                               \
+    case 4 * (K) + 1:                                                        \
+            PLANE_PIX(TW, 1);                                                \
+            /* fall through */                                               \
+    case 4 * (K) + 2:                                                        \
+            PLANE_PIX(TW, 2);                                                \
+            /* fall through */                                               \
+    case 4 * (K) + 3:                                                        \
+            PLANE_PIX(TW, 3);                                                \
+        }
 
 static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
                                           const fxl_tri *t, int py0,
@@ -461,13 +515,7 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         uint16_t *dq, *pq;
         int32_t i;
 
-        if (py == w.ps)
-            fxli_pwalk_switch(&w, py);
-        lo = w.l.b > 0 ? w.l.b : 0;
-        hi = w.r.b < wm1 ? w.r.b : wm1;
-        fxli_pedge_step(&w.l, -1);
-        fxli_pedge_step(&w.r, 1);
-        if (lo > hi)
+        if (!fxli_pwalk_line(&w, py, wm1, &lo, &hi))
             continue;
         ux = (uint32_t)lo;
         /* modulo 2^32: the values at the pixel are in range */
@@ -475,6 +523,22 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         R = t->pb[0] * 31u + ux * dR + uy * ((uint32_t)t->pgy[0] * 31u);
         G = t->pb[1] * 63u + ux * dG + uy * ((uint32_t)t->pgy[1] * 63u);
         B = t->pb[2] * 31u + ux * dB + uy * ((uint32_t)t->pgy[2] * 31u);
+        if (PLANE_RUN4 && dither && !swap) {
+            /* the row's thresholds as constants (PLANE_RUN4) */
+            const uint16_t *de = drow + hi + 1;
+
+            dq = drow + lo;
+            pq = prow + lo;
+            switch (((uint32_t)py & 3u) << 2 | ((uint32_t)lo & 3u)) {
+                PLANE_ROW(0, plane_thr[1])
+                PLANE_ROW(1, plane_thr[2])
+                PLANE_ROW(2, plane_thr[3])
+            default:
+                PLANE_ROW(3, plane_thr[4])
+            }
+        span_done:
+            continue;
+        }
         /* byte j of tw: the threshold of pixel lo + j (its x & 3) */
         tw = plane_thr[dither ? 1 + (py & 3) : 0];
         s = 8u * ((uint32_t)lo & 3u);
@@ -511,6 +575,9 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         }
     }
 }
+
+#undef PLANE_ROW
+#undef PLANE_PIX
 
 FXLI_NOINLINE static void rows_plane_dither(const fxl_tri_ctx *c,
                                             const fxl_tri *t, int py0,

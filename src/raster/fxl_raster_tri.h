@@ -102,30 +102,11 @@ void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out);
 #define FXLI_VARY_NOCLZ 0
 #endif
 
-/* Bits of d >= 2^16 (17..32). */
+/* Bits of d >= 2^16 (17..32): fxli_clz32 (fxl_internal.h), which is
+ * inline where the core has no count-leading-zeros (FXLI_VARY_NOCLZ). */
 static inline int fxli_bitlen_hi(uint32_t d)
 {
-#if FXLI_VARY_NOCLZ
-    int n = 17;
-
-    if (d >= (1u << 24)) {
-        d >>= 8;
-        n += 8;
-    }
-    if (d >= (1u << 20)) {
-        d >>= 4;
-        n += 4;
-    }
-    if (d >= (1u << 18)) {
-        d >>= 2;
-        n += 2;
-    }
-    if (d >= (1u << 17))
-        n++;
-    return n;
-#else
     return 32 - fxli_clz32(d);
-#endif
 }
 
 /* round(2^31 / m) for m = 2^8 i + 2^15 + 2^7, i = 0..127: the seeds of
@@ -510,9 +491,11 @@ static inline int fxli_walk_line(fxli_walk *w, int *lo, int *hi)
  * likewise below; on Y = y_m either edge gives the same bound (the two
  * meet there with the same bias: both left or both right). */
 typedef struct {
+    /* b, r; s, sr: in pairs, as the line step loads and stores them */
     int32_t b;     /* this line's bound: lo (a left edge) or hi (right) */
-    int32_t r, e;  /* the quotient's remainder, in [0, e); e = 16 D */
+    int32_t r;     /* the quotient's remainder, in [0, e) */
     int32_t s, sr; /* the bound's step a line; the remainder's, in [0, e) */
+    int32_t e;     /* 16 D */
 } fxli_pedge;
 
 typedef struct {
@@ -546,12 +529,28 @@ static inline void fxli_pedge_init(fxli_pedge *p, const fxl_edge *e, int py)
  * so one off its bound (c = -1). */
 static FXLI_ALWAYS_INLINE void fxli_pedge_step(fxli_pedge *p, const int c)
 {
+#if defined(__ARM_ARCH_6M__)
+    /* armv6-m (8 low registers): in locals, each field loaded once and
+     * b, r stored once (M0+ frame: 16 k instructions fewer) */
+    int32_t b = p->b + p->s, r = p->r + p->sr, e = p->e;
+
+    if (r >= e) {
+        r -= e;
+        b += c;
+    }
+    p->b = b;
+    p->r = r;
+#else
+    /* elsewhere in place: GCC then branches around the carry instead of
+     * an IT block, which the Cortex-M4 frame measured faster (7.65 M
+     * against 7.68 M cycles) */
     p->b += p->s;
     p->r += p->sr;
     if (p->r >= p->e) {
         p->r -= p->e;
         p->b += c;
     }
+#endif
 }
 
 /* The walk of g32 triangle t from line *py0 on; narrows *py0..*py1 by
@@ -625,6 +624,25 @@ static inline void fxli_pwalk_init(fxli_pwalk *w, const fxl_tri *t,
 static inline void fxli_pwalk_switch(fxli_pwalk *w, int py)
 {
     fxli_pedge_init(w->next->dy < 0 ? &w->l : &w->r, w->next, py);
+}
+
+/* Line py of the walk (the line after the last one taken, from the
+ * first line fxli_pwalk_init left in *py0 on): its bounds clamped to the
+ * frame's columns 0..wm1 in *lo..*hi, and whether it has pixels (lo <=
+ * hi); then both edges step to the next line. At line ps the side with
+ * two edges first takes its lower one. The one line step of the plane
+ * rows of every format (fxl_format_rgb565.c, fxl_format_rgb888.c). */
+static FXLI_ALWAYS_INLINE int fxli_pwalk_line(fxli_pwalk *w, int py,
+                                              int32_t wm1, int32_t *lo,
+                                              int32_t *hi)
+{
+    if (py == w->ps)
+        fxli_pwalk_switch(w, py);
+    *lo = w->l.b > 0 ? w->l.b : 0;
+    *hi = w->r.b < wm1 ? w->r.b : wm1;
+    fxli_pedge_step(&w->l, -1);
+    fxli_pedge_step(&w->r, 1);
+    return *lo <= *hi;
 }
 
 /* ceil(2^16 / n) for n = 0..64 (entries 0 and 1 unused), the reciprocals
