@@ -199,8 +199,6 @@ static inline int64_t fxli_smul_wide(int32_t a, int32_t b)
 #endif
 }
 
-/* Whether the projected (unclipped) triangle a b c faces the viewer with a
- * nonzero area: the test fxli_raster_triangle culls with. */
 /* The doubled signed area p q - r s of a projected triangle from its
  * coordinate differences (each below 2^20: |coordinates| < 2^19), exactly.
  * Without FXL_MUL64 (Cortex-M0+: fxli_smul_wide is four 16 x 16-bit
@@ -217,13 +215,32 @@ static inline int64_t fxli_area2(int32_t p, int32_t q, int32_t r, int32_t s)
     return fxli_smul_wide(p, q) - fxli_smul_wide(r, s);
 }
 
-static inline int fxli_front(const fxl_raster_vertex *a,
-                             const fxl_raster_vertex *b,
-                             const fxl_raster_vertex *c)
+/* fxli_area2(p, q, r, s) < 0, a call (fxl_raster_prim.c): fxli_front's
+ * rare case beyond the 32-bit products, kept out of the loops it is
+ * inlined into. */
+int fxli_front_wide(int32_t p, int32_t q, int32_t r, int32_t s);
+
+/* Whether the projected (unclipped) triangle a b c faces the viewer with a
+ * nonzero area: the test fxli_raster_triangle culls with. Inline: the bins' two passes test every triangle of the frame (on
+ * Cortex-M0+ the call, with its arguments on the stack, cost half the
+ * test). Without FXL_MUL64 the 32-bit case of fxli_area2 inline, as
+ * p q < r s (each product at most 2^28: exact), the rest a call. */
+static FXLI_ALWAYS_INLINE int fxli_front(const fxl_raster_vertex *a,
+                                         const fxl_raster_vertex *b,
+                                         const fxl_raster_vertex *c)
 {
     /* unclipped: |coordinates| < 2^19, the differences fit int32 */
-    return fxli_area2(b->sx - a->sx, c->sy - a->sy, b->sy - a->sy,
-                      c->sx - a->sx) < 0;
+    int32_t p = b->sx - a->sx, q = c->sy - a->sy, r = b->sy - a->sy,
+            s = c->sx - a->sx;
+
+#if !FXL_MUL64
+    if ((((uint32_t)p + 16384u) | ((uint32_t)q + 16384u) |
+         ((uint32_t)r + 16384u) | ((uint32_t)s + 16384u)) < 32768u)
+        return p * q < r * s;
+    return fxli_front_wide(p, q, r, s);
+#else
+    return fxli_area2(p, q, r, s) < 0;
+#endif
 }
 
 /* Triangle idx of object o, with its work records wv (fxli_tri_place,

@@ -5,6 +5,11 @@
  */
 #include "fxl_raster_internal.h"
 
+int fxli_front_wide(int32_t p, int32_t q, int32_t r, int32_t s)
+{
+    return fxli_area2(p, q, r, s) < 0;
+}
+
 /* Shifts the three int64 values right until each is below 2^lim. */
 static void fit3(int64_t v[3], int lim)
 {
