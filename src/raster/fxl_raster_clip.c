@@ -203,6 +203,94 @@ static FXLI_ALWAYS_INLINE int64_t smul_u16(int32_t a, int32_t b)
 #endif
 }
 
+/* Without a divide instruction (Cortex-M0+: a divide is a call of about 80
+ * instructions, and the depth's 48-bit numerator took fxli_divlu's two)
+ * the viewport transform takes its quotients from one reciprocal of 2w a
+ * vertex, for w in [0.5, 128.0] (d = 2w in [2^16, 2^24]: nearly every
+ * vertex); the same values as the divisions (test_xform_mul32 compares
+ * with plain ones). FXL_MUL64 0 builds take it on every core, so that the
+ * host's FXL_MUL64 = 0 build and tests run it. */
+#ifndef FXLI_PROJECT_RECIP
+#if !FXL_MUL64 || (defined(__arm__) && !defined(__ARM_FEATURE_IDIV))
+#define FXLI_PROJECT_RECIP 1
+#else
+#define FXLI_PROJECT_RECIP 0
+#endif
+#endif
+
+#if FXLI_PROJECT_RECIP
+/* floor(a / d) and its remainder (*rem) for a < 2^32, d in [2^16, 2^31)
+ * and R = floor((2^32 - 1) / d) (< 2^16). The estimate e = floor(a R /
+ * 2^32), from a = 2^16 ah + al as floor((ah R + floor(al R / 2^16)) /
+ * 2^16) (nested floors: exact; ah R + al R / 2^16 < 2^32), is at most the
+ * quotient q (R < 2^32 / d) and at least q - 1: 2^32 / d - R =
+ * ((2^32 - 1) mod d + 1) / d <= 1, so a / d - a R / 2^32 <= a / 2^32 < 1.
+ * The remainder a - e d is then in [0, 2d), below 2^32, exact in 32 bits;
+ * one step corrects it. Two multiplies, no divide. */
+static FXLI_ALWAYS_INLINE uint32_t udiv_recip(uint32_t a, uint32_t d, uint32_t R,
+                                              uint32_t *rem)
+{
+    uint32_t e = ((a >> 16) * R + (((a & 0xffffu) * R) >> 16)) >> 16;
+    uint32_t m = a - e * d;
+
+    if (m >= d) {
+        m -= d;
+        e++;
+    }
+    *rem = m;
+    return e;
+}
+
+/* floor_div_d for d in [2^16, 2^24] with R of udiv_recip */
+static FXLI_ALWAYS_INLINE int64_t floor_div_r(int64_t a, uint32_t d, uint32_t R)
+{
+    uint32_t q, m;
+
+    if (a >= 0 && a <= (int64_t)0xffffffff)
+        return udiv_recip((uint32_t)a, d, R, &m);
+    if (a < 0 && a >= -(int64_t)0xffffffff) {
+        /* floor(-u / d) = -ceil(u / d) */
+        q = udiv_recip((uint32_t)(-a), d, R, &m);
+        return -(int64_t)q - (m != 0 ? 1 : 0);
+    }
+    return floor_div_q(a, d);
+}
+
+/* fxli_project for w in [2^15, 2^23] (d = 2w in [2^16, 2^24]) */
+static void project_recip(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
+                          int32_t *y, int32_t *z)
+{
+    int32_t w = c[3];
+    uint32_t d = 2u * (uint32_t)w, R = 0xffffffffu / d, q1, q2, m;
+    int32_t hw = r->cfg.width * 8, hh = r->cfg.height * 8, s;
+    int64_t n = (int64_t)c[2] + w;
+
+    *x = (int32_t)(hw + floor_div_r(smul_u16(c[0], 2 * hw) + w, d, R));
+    *y = (int32_t)(hh - floor_div_r(smul_u16(c[1], 2 * hh) + w, d, R));
+    /* the depth floor((65535 n + w) / d), n = z + w: for 0 <= n < d,
+     * floor(2^16 n / d) = 2^8 q1 + q2 by two steps of long division in
+     * base 2^8 (n 2^8 < d 2^8 <= 2^32, and so the remainder's), leaving
+     * the remainder m; then 65535 n + w = (2^8 q1 + q2) d + s with
+     * s = m + w - n in (-d, 2d) (0 <= m < d, -w <= w - n <= w): one step
+     * either way. n = d: 65535 + floor(w / 2w) = 65535 */
+    if (n >= 0 && n < (int64_t)d) {
+        q1 = udiv_recip((uint32_t)n << 8, d, R, &m);
+        q2 = udiv_recip(m << 8, d, R, &m);
+        s = (int32_t)m + w - (int32_t)n;
+        *z = (int32_t)(q1 * 256u + q2) + (s < 0 ? -1 : s >= (int32_t)d ? 1 : 0);
+        return;
+    }
+    if (n == (int64_t)d) {
+        *z = 65535;
+        return;
+    }
+    /* outside the near and far planes (a clipped polygon's vertex never
+     * is): as fxli_project */
+    n = floor_div_q(n * 65535 + w, 2 * (int64_t)w);
+    *z = (int32_t)(n < 0 ? 0 : n > 65535 ? 65535 : n);
+}
+#endif
+
 void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
                  int32_t *y, int32_t *z)
 {
@@ -211,6 +299,13 @@ void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
     uint32_t d = 2u * (uint32_t)w;
     int32_t hw = r->cfg.width * 8, hh = r->cfg.height * 8;
     int64_t n = (int64_t)c[2] + w, q;
+
+#if FXLI_PROJECT_RECIP
+    if (w >= ((int32_t)1 << 15) && w <= ((int32_t)1 << 23)) {
+        project_recip(r, c, x, y, z);
+        return;
+    }
+#endif
 
     /* x/w in [-G, G] after clipping: |result| < 2^19 */
     *x = (int32_t)(hw + floor_div_d(smul_u16(c[0], 2 * hw) + w, d));

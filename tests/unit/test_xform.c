@@ -428,6 +428,76 @@ static void test_project(void **state)
     }
 }
 
+/* The range fxli_project takes from one reciprocal without FXL_MUL64
+ * (fxl_raster_clip.c: w in [2^15, 2^23]): w there and just outside, x
+ * and y across the guard band and beyond (numerators past 32 bits), z at
+ * the near and far planes and one step inside them. */
+static void test_project_recip(void **state)
+{
+    static const int dims[][2] = {{240, 240}, {1, 1}, {4096, 4096}, {320, 17}};
+    long i;
+
+    (void)state;
+    for (i = 0; i < N; i++) {
+        fxl_raster r;
+        fxl_fixed c[4];
+        int32_t x, y, z, wx, wy, wz;
+        int64_t w, hw, hh, d;
+        int k = (int)(next() % 4), j;
+        memset(&r, 0, sizeof r);
+        r.cfg.width = dims[k][0];
+        r.cfg.height = dims[k][1];
+        switch (next() % 4) {
+        case 0: /* the ends of the range */
+            c[3] = (next() & 1 ? (int32_t)1 << 15 : (int32_t)1 << 23) +
+                   (int32_t)(next() % 9) - 4;
+            break;
+        case 1: /* powers of two and their neighbours inside it */
+            c[3] = ((int32_t)1 << (15 + next() % 9)) + (int32_t)(next() % 5) - 2;
+            break;
+        default:
+            c[3] = ((int32_t)1 << 15) + (int32_t)(next() % (((uint32_t)1 << 23) - ((uint32_t)1 << 15) + 1));
+            break;
+        }
+        w = c[3];
+        for (j = 0; j < 2; j++) {
+            switch (next() % 4) {
+            case 0: /* the guard band's edges */
+                c[j] = (fxl_fixed)((next() & 1 ? 8 : -8) * w + (int64_t)(next() % 5) - 2);
+                break;
+            case 1:
+                c[j] = any32();
+                break;
+            default:
+                c[j] = (fxl_fixed)((int64_t)(next() % (uint64_t)(16 * w + 1)) - 8 * w);
+                break;
+            }
+        }
+        switch (next() % 4) {
+        case 0: /* z + w in {0, 1, 2w - 1, 2w} and just outside */
+            c[2] = (fxl_fixed)((next() & 1 ? -w : w) + (int64_t)(next() % 5) - 2);
+            break;
+        case 1:
+            c[2] = any32();
+            break;
+        default:
+            c[2] = (fxl_fixed)((int64_t)(next() % (uint64_t)(2 * w + 1)) - w);
+            break;
+        }
+        hw = (int64_t)r.cfg.width * 8;
+        hh = (int64_t)r.cfg.height * 8;
+        wx = (int32_t)(hw + ref_floor_div(2 * (int64_t)c[0] * hw + w, 2 * w));
+        wy = (int32_t)(hh - ref_floor_div(2 * (int64_t)c[1] * hh + w, 2 * w));
+        d = ref_floor_div(((int64_t)c[2] + w) * 65535 + w, 2 * w);
+        wz = (int32_t)(d < 0 ? 0 : d > 65535 ? 65535 : d);
+        fxli_project(&r, c, &x, &y, &z);
+        if (x != wx || y != wy || z != wz)
+            fail_msg("fxli_project(%ld %ld %ld %ld) on %dx%d = (%ld %ld %ld), want (%ld %ld %ld)",
+                     (long)c[0], (long)c[1], (long)c[2], (long)c[3], r.cfg.width, r.cfg.height,
+                     (long)x, (long)y, (long)z, (long)wx, (long)wy, (long)wz);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -437,6 +507,7 @@ int main(void)
         cmocka_unit_test(test_small),
         cmocka_unit_test(test_narrow),
         cmocka_unit_test(test_project),
+        cmocka_unit_test(test_project_recip),
     };
     printf("test_xform: FXL_MUL64 %d, FXL_ROUND %d\n", FXL_MUL64, FXL_ROUND);
     return cmocka_run_group_tests(tests, 0, 0);
