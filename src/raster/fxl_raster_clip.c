@@ -208,10 +208,14 @@ static FXLI_ALWAYS_INLINE int64_t smul_u16(int32_t a, int32_t b)
  * the viewport transform takes its quotients from one reciprocal of 2w a
  * vertex, for w in [0.5, 128.0] (d = 2w in [2^16, 2^24]: nearly every
  * vertex); the same values as the divisions (test_xform_mul32 compares
- * with plain ones). FXL_MUL64 0 builds take it on every core, so that the
- * host's FXL_MUL64 = 0 build and tests run it. */
+ * with plain ones). Also on the Arm cores with a divide (Cortex-M3/M4/M7:
+ * 2 to 12 cycles a divide, four a vertex with fxli_divlu's, against two
+ * single-cycle multiplies a quotient; measured on the M4 frame: 15 k more
+ * instructions, 46 k fewer cycles of the cycle model), and in FXL_MUL64 0
+ * builds on every core, so that the host's FXL_MUL64 = 0 build and tests
+ * run it. */
 #ifndef FXLI_PROJECT_RECIP
-#if !FXL_MUL64 || (defined(__arm__) && !defined(__ARM_FEATURE_IDIV))
+#if !FXL_MUL64 || defined(__arm__)
 #define FXLI_PROJECT_RECIP 1
 #else
 #define FXLI_PROJECT_RECIP 0
