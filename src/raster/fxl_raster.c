@@ -98,8 +98,11 @@ typedef struct {
 } tri_runs;
 
 /* FXL_OK, or why the objects cannot be drawn by r (prog: the program of
- * those whose own is NULL). */
-static fxl_status check_objects(const fxl_raster *r, const fxl_program *prog,
+ * those whose own is NULL). Not inline (nor bins_build, band_bin): inlined
+ * into fxl_raster_draw the three shared its registers and spilled in the
+ * binning loops (Cortex-M0+ frame: 11.7 k instructions, 27 k cycles more;
+ * M4: 5 k, 11 k). */
+static FXLI_NOINLINE fxl_status check_objects(const fxl_raster *r, const fxl_program *prog,
                                 const fxl_raster_object *objects,
                                 size_t count)
 {
@@ -362,7 +365,7 @@ static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_ve
  * unused) when they do not fit. *needed gets the bytes the frame's bins
  * take (FXL_RASTER_BIN_BYTES of its pairs) once pass 1 has counted them,
  * else 0. */
-static int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
+static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
                       size_t count, int nb, size_t *needed)
 {
     const fxl_raster *r = c->r;
@@ -429,7 +432,7 @@ static int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
 
 /* Band c->y0..c->y1 (number b) from its bin; each object's triangles
  * with its program (object_program), as band_object. */
-static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
+static FXLI_NOINLINE void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
                      const fxl_program *prog, int nb, int b)
 {
     const uint16_t *start = c->r->bins, *entry = start + nb + 1;
