@@ -98,10 +98,11 @@ typedef struct {
 } tri_runs;
 
 /* FXL_OK, or why the objects cannot be drawn by r (prog: the program of
- * those whose own is NULL). Not inline (nor bins_build, band_bin): inlined
- * into fxl_raster_draw the three shared its registers and spilled in the
- * binning loops (Cortex-M0+ frame: 11.7 k instructions, 27 k cycles more;
- * M4: 5 k, 11 k). */
+ * those whose own is NULL). Not inline (nor bins_build): inlined into
+ * fxl_raster_draw they shared its registers and spilled in the binning
+ * loops (Cortex-M0+ frame: 10 k instructions, 23 k cycles more; M4: 7 k,
+ * 12 k). band_bin stays inline: its own frame would sit on the deepest
+ * stack path (+200 bytes, `make stack`) for no gain. */
 static FXLI_NOINLINE fxl_status check_objects(const fxl_raster *r, const fxl_program *prog,
                                 const fxl_raster_object *objects,
                                 size_t count)
@@ -432,7 +433,7 @@ static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_objec
 
 /* Band c->y0..c->y1 (number b) from its bin; each object's triangles
  * with its program (object_program), as band_object. */
-static FXLI_NOINLINE void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
+static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
                      const fxl_program *prog, int nb, int b)
 {
     const uint16_t *start = c->r->bins, *entry = start + nb + 1;
