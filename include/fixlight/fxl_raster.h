@@ -46,7 +46,8 @@
  *   vertex_count * sizeof(fxl_raster_vertex)   per object (28 bytes a vertex),
  *                                              none with FXL_VERTICES_BAND
  *                                              (more time: docs/bench.md)
- *   FXL_RASTER_BIN_BYTES(pairs, bands)         bins, optional (fxl_raster_set_bins)
+ *   FXL_RASTER_BIN_BYTES(pairs, bands)         bins, optional (fxl_raster_set_bins);
+ *                                              a byte a triangle more sorts faster
  *   FXL_RASTER_VCACHE_BYTES(entries)           FXL_VERTICES_BAND's vertex cache,
  *                                              optional (fxl_raster_set_vertex_cache)
  *   and 3,992 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
@@ -272,7 +273,12 @@ fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
  * nothing. `pairs` = triangles * bands always suffices. The bins are used
  * when the frame's pairs fit, at most 65,535 of them, and the frame has at
  * most 65,535 triangles; otherwise the frame is drawn without them (the
- * same pixels, more time).
+ * same pixels, more time). In a frame of at most 127 bands, room for a
+ * byte a triangle more, FXL_RASTER_BIN_BYTES(pairs + (triangles + 1) / 2,
+ * bands) (what fxl_raster_bins_needed() reports), lets the sort keep each
+ * triangle's bands from its first pass for its second instead of finding
+ * them again (Cortex-M0+ bench frame: 1.8% fewer cycles); the same bins
+ * either way.
  * @param pairs (triangle, band) pairs the bins must hold
  * @param bands bands of the frame (FXL_RASTER_BANDS())
  * @return the size as a size_t */
@@ -295,8 +301,11 @@ fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
 fxl_status fxl_raster_set_bins(fxl_raster *r, uint16_t *bins, size_t bytes);
 
 /** The bin memory the last frame drawn needed, in bytes:
- * FXL_RASTER_BIN_BYTES() of its (triangle, band) pairs, whether or not the
- * renderer's bins were large enough to use. Counted when the renderer had
+ * FXL_RASTER_BIN_BYTES() of its (triangle, band) pairs, with at most 127
+ * bands plus a byte a triangle rounded up to pairs (the faster sort,
+ * FXL_RASTER_BIN_BYTES(pairs + (triangles + 1) / 2, bands)), whether or
+ * not the renderer's bins were large enough to use (the pairs alone are
+ * enough to use them). Counted when the renderer had
  * bin memory for at least the band starts (FXL_RASTER_BIN_BYTES(0, bands))
  * and the frame had at most 65,535 triangles; else (and before the first
  * frame) 0. Draw a frame once with generous bins, on the host (`host_sim

@@ -295,7 +295,31 @@ static void band_object(fxl_tri_ctx *c, const fxl_raster_object *o,
  * triangles the walk over all of them (band_may_draw) would, in its
  * order. Built by a counting sort in two passes over the triangles; a
  * frame of more than 65,535 pairs or triangles, or bins too small, is drawn
- * without them. */
+ * without them. With room for a byte a triangle more (frames of at most
+ * 127 bands: FXL_RASTER_BIN_BYTES(pairs + ceil(triangles / 2), nb), what
+ * fxl_raster_bins_needed reports), the last `triangles` bytes of the
+ * memory keep each triangle's bands from the first pass for the second
+ * (tri_code), which then neither reads its vertices nor tests its facing
+ * again; the bytes lie past the entries, so the second pass's writes
+ * never reach them. */
+
+/* A triangle's bands as one byte: none 0xff; b0 .. b1 with b1 - b0 <= 1
+ * (nearly every triangle of a frame of bands taller than its triangles)
+ * 2 b0 + (b1 - b0), at most 2 * 126 = 0xfc for 127 bands; every band
+ * (a clipped triangle) 0xfd; any other range 0xfe: found again. */
+#define TRI_NONE 0xffu
+#define TRI_ALL 0xfdu
+#define TRI_OTHER 0xfeu
+#define TRI_CODE_BANDS 127
+
+static unsigned tri_code(int has, int b0, int b1, int nb)
+{
+    if (!has)
+        return TRI_NONE;
+    if (b1 - b0 <= 1)
+        return 2u * (unsigned)b0 + (unsigned)(b1 - b0);
+    return b0 == 0 && b1 == nb - 1 ? TRI_ALL : TRI_OTHER;
+}
 
 /* floor(a / b), b > 0 */
 static int32_t floor_div(int32_t a, int32_t b)
@@ -364,15 +388,17 @@ static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_ve
 
 /* Sorts the frame's triangles into r's bins (nb bands); returns 0 (bins
  * unused) when they do not fit. *needed gets the bytes the frame's bins
- * take (FXL_RASTER_BIN_BYTES of its pairs) once pass 1 has counted them,
- * else 0. */
+ * take (FXL_RASTER_BIN_BYTES of its pairs, and with at most 127 bands a
+ * byte a triangle, rounded up to pairs: the faster second pass) once pass
+ * 1 has counted them, else 0. */
 static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
                       size_t count, int nb, size_t *needed)
 {
     const fxl_raster *r = c->r;
     uint16_t *start = r->bins, *entry;
-    size_t o, total = 0, pairs = 0;
-    int b, b0, b1, sh = -1;
+    unsigned char *code = 0; /* the triangles' tri_code, or none kept */
+    size_t o, total = 0, pairs = 0, g;
+    int b, b0 = 0, b1 = 0, sh = -1;
 
     *needed = 0;
     /* 16 band_height a power of two: band_div's shift */
@@ -385,28 +411,39 @@ static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_objec
         total += objects[o].mesh->triangle_count;
     if (total > 65535u)
         return 0;
+    /* the codes in the memory's last `total` bytes, past the starts */
+    if (nb <= TRI_CODE_BANDS && r->bin_bytes - 2 * ((size_t)nb + 1) >= total)
+        code = (unsigned char *)(void *)start + (r->bin_bytes - total);
     /* pass 1: each band's count (at most 65,535: fits) */
     for (b = 0; b <= nb; b++)
         start[b] = 0;
-    for (o = 0; o < count; o++) {
+    for (o = 0, g = 0; o < count; o++) {
         const fxl_mesh *m = objects[o].mesh;
         const uint16_t *ix = m->indices;
         int bs = fxli_band_style(c, &objects[o]);
         uint32_t t;
 
-        for (t = 0; t < m->triangle_count; t++, ix += 3) {
+        for (t = 0; t < m->triangle_count; t++, ix += 3, g++) {
             fxl_tri_work tw;
+            int has;
             fxli_tri_place(c, &objects[o], bs, ix, &tw);
-            if (tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, sh, &b0, &b1))
+            has = tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, sh, &b0, &b1);
+            if (has)
                 for (b = b0; b <= b1; b++)
                     start[b]++;
+            if (code != 0)
+                code[g] = (unsigned char)tri_code(has, b0, b1, nb);
         }
     }
     for (b = 0; b < nb; b++)
         pairs += start[b];
-    *needed = FXL_RASTER_BIN_BYTES(pairs, nb);
+    *needed = FXL_RASTER_BIN_BYTES(
+        pairs + (nb <= TRI_CODE_BANDS ? (total + 1) / 2 : 0), nb);
     if (pairs > 65535u || r->bin_bytes / 2 - ((size_t)nb + 1) < pairs)
         return 0;
+    /* the codes only where the entries end before them */
+    if (code != 0 && r->bin_bytes - 2 * ((size_t)nb + 1 + pairs) < total)
+        code = 0;
     /* each band's end; pass 2, the triangles backwards, moves each end down
      * to the band's start and leaves each bin ascending */
     for (b = 1; b < nb; b++)
@@ -420,12 +457,24 @@ static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_objec
 
         total -= m->triangle_count; /* the object's first frame number */
         for (t = m->triangle_count; t-- > 0;) {
-            const uint16_t *ix = m->indices + 3 * (size_t)t;
-            fxl_tri_work tw;
-            fxli_tri_place(c, &objects[o], bs, ix, &tw);
-            if (tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, sh, &b0, &b1))
-                for (b = b0; b <= b1; b++)
-                    entry[--start[b]] = (uint16_t)(total + t);
+            unsigned k = code != 0 ? code[total + t] : TRI_OTHER;
+            if (k == TRI_NONE)
+                continue;
+            if (k < TRI_ALL) {
+                b0 = (int)(k >> 1);
+                b1 = b0 + (int)(k & 1u);
+            } else if (k == TRI_ALL) {
+                b0 = 0;
+                b1 = nb - 1;
+            } else {
+                const uint16_t *ix = m->indices + 3 * (size_t)t;
+                fxl_tri_work tw;
+                fxli_tri_place(c, &objects[o], bs, ix, &tw);
+                if (!tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, sh, &b0, &b1))
+                    continue;
+            }
+            for (b = b0; b <= b1; b++)
+                entry[--start[b]] = (uint16_t)(total + t);
         }
     }
     return 1;

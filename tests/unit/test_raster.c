@@ -1088,10 +1088,12 @@ static void test_separate_specular(void **state)
 
 /* Bins change nothing: two tori (one crossing the near plane and the
  * frame's edges, so that some triangles are clipped and land in every
- * band) drawn with no bins, with bins for every pair, with exactly the
- * pairs the frame needs, and with one pair too few (drawn without them),
- * in each shading mode, format, culling and band height. With enough bins
- * their memory holds the sorted frame: each band's triangles ascending. */
+ * band) drawn with no bins, with bins for every pair, with exactly what
+ * fxl_raster_bins_needed says (the pairs and a byte a triangle: the sort's
+ * second pass from the first's codes), a byte less (the codes do not fit),
+ * exactly the pairs, and one pair too few (drawn without them), in each
+ * shading mode, format, culling and band height. With enough bins their
+ * memory holds the sorted frame: each band's triangles ascending. */
 static void test_bins_same_pixels(void **state)
 {
     static const int bh[] = {1, 7, 16, H};
@@ -1112,7 +1114,7 @@ static void test_bins_same_pixels(void **state)
             for (b = 0; b < 4; b++) {
                 frame ref, f;
                 fxl_raster_config c;
-                size_t bands = FXL_RASTER_BANDS(H, bh[b]), all, pairs, q;
+                size_t bands = FXL_RASTER_BANDS(H, bh[b]), all, pairs, q, need;
                 uint16_t *bins;
                 int v;
 
@@ -1120,7 +1122,8 @@ static void test_bins_same_pixels(void **state)
                 render_bins = NULL;
                 render_bin_bytes = 0;
                 assert_int_equal(render(&c, &pg, o, 2, &ref), 0);
-                all = FXL_RASTER_BIN_BYTES(2 * (size_t)hm.nt * bands, bands);
+                /* every pair and a byte a triangle */
+                all = FXL_RASTER_BIN_BYTES(2 * (size_t)hm.nt * bands + (size_t)hm.nt, bands);
                 bins = malloc(all);
                 assert_non_null(bins);
                 render_bins = bins;
@@ -1138,23 +1141,40 @@ static void test_bins_same_pixels(void **state)
                     for (e = bins[q] + 1; e < bins[q + 1]; e++)
                         assert_true(bins[bands + 1 + e - 1] < bins[bands + 1 + e]);
                 }
-                /* exactly enough, then one pair short: the bytes needed
-                 * are counted either way */
-                for (v = 0; v < 2; v++) {
-                    render_bin_bytes = FXL_RASTER_BIN_BYTES(pairs - (size_t)v, bands);
+                /* what the frame needs: the pairs and a byte a triangle
+                 * (at most 127 bands: all of these), in whole pairs */
+                need = FXL_RASTER_BIN_BYTES(pairs + (2 * (size_t)hm.nt + 1) / 2, bands);
+                /* exactly that (the second pass from the first's codes:
+                 * the memory's last bytes, each a band pair, every band,
+                 * another range or none), one byte short (the codes do
+                 * not fit: found again), then exactly the pairs and one
+                 * pair short: the bytes needed are counted every time */
+                for (v = 0; v < 4; v++) {
+                    render_bin_bytes = v == 0   ? need
+                                       : v == 1 ? need - 1
+                                                : FXL_RASTER_BIN_BYTES(pairs - (size_t)(v - 2), bands);
                     memset(bins, 0xa5, all);
                     assert_int_equal(render(&c, &pg, o, 2, &f), 0);
                     assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
-                    if (v == 0)
+                    if (v != 3)
                         assert_int_equal(bins[bands], pairs);
-                    assert_int_equal(render_bins_needed, FXL_RASTER_BIN_BYTES(pairs, bands));
+                    if (v == 0) {
+                        const unsigned char *cb = (const unsigned char *)bins + need - 2 * (size_t)hm.nt;
+                        size_t t, drawn = 0;
+                        for (t = 0; t < 2 * (size_t)hm.nt; t++) {
+                            assert_true(cb[t] >= 0xfd || cb[t] < 2 * bands);
+                            drawn += cb[t] != 0xff;
+                        }
+                        assert_true(drawn > 0);
+                    }
+                    assert_int_equal(render_bins_needed, need);
                     free(f.rgb);
                 }
                 /* room for the starts only (counted), one word less (not
                  * counted); and set_bins NULL */
                 render_bin_bytes = FXL_RASTER_BIN_BYTES(0, bands);
                 assert_int_equal(render(&c, &pg, o, 2, &f), 0);
-                assert_int_equal(render_bins_needed, FXL_RASTER_BIN_BYTES(pairs, bands));
+                assert_int_equal(render_bins_needed, need);
                 free(f.rgb);
                 render_bin_bytes = FXL_RASTER_BIN_BYTES(0, bands) - 2;
                 assert_int_equal(render(&c, &pg, o, 2, &f), 0);
