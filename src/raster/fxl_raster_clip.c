@@ -203,26 +203,16 @@ static FXLI_ALWAYS_INLINE int64_t smul_u16(int32_t a, int32_t b)
 #endif
 }
 
-/* Without a divide instruction (Cortex-M0+: a divide is a call of about 80
- * instructions, and the depth's 48-bit numerator took fxli_divlu's two)
- * the viewport transform takes its quotients from one reciprocal of 2w a
- * vertex, for w in [0.5, 128.0] (d = 2w in [2^16, 2^24]: nearly every
- * vertex); the same values as the divisions (test_xform_mul32 compares
- * with plain ones). Also on the Arm cores with a divide (Cortex-M3/M4/M7:
- * 2 to 12 cycles a divide, four a vertex with fxli_divlu's, against two
- * single-cycle multiplies a quotient; measured on the M4 frame: 15 k more
- * instructions, 46 k fewer cycles of the cycle model), and in FXL_MUL64 0
- * builds on every core, so that the host's FXL_MUL64 = 0 build and tests
- * run it. */
-#ifndef FXLI_PROJECT_RECIP
-#if !FXL_MUL64 || defined(__arm__)
-#define FXLI_PROJECT_RECIP 1
-#else
-#define FXLI_PROJECT_RECIP 0
-#endif
-#endif
+/* The viewport transform's quotients for w in [0.5, 128.0] (d = 2w in
+ * [2^16, 2^24]: nearly every vertex) come from one reciprocal of 2w a
+ * vertex and a multiply a quotient, corrected by the remainder: the same
+ * values as the divisions (test_xform, test_xform_mul32 compare with plain
+ * ones), cheaper on every core measured. Cortex-M0+ has no divide (a call
+ * of about 80 instructions, and the depth's 48-bit numerator took
+ * fxli_divlu's two); on Cortex-M4 a divide takes 2 to 12 cycles, four a
+ * vertex with fxli_divlu's (the M4 frame: about 60 k fewer cycles of the
+ * cycle model); RV32IMAC: 244 k fewer. Other w take the divisions. */
 
-#if FXLI_PROJECT_RECIP
 /* floor(a / d) and its remainder (*rem) for a < 2^32, d in [2^16, 2^31)
  * and R = floor((2^32 - 1) / d) (< 2^16). The estimate e = floor(a R /
  * 2^32), from a = 2^16 ah + al as floor((ah R + floor(al R / 2^16)) /
@@ -230,11 +220,16 @@ static FXLI_ALWAYS_INLINE int64_t smul_u16(int32_t a, int32_t b)
  * quotient q (R < 2^32 / d) and at least q - 1: 2^32 / d - R =
  * ((2^32 - 1) mod d + 1) / d <= 1, so a / d - a R / 2^32 <= a / 2^32 < 1.
  * The remainder a - e d is then in [0, 2d), below 2^32, exact in 32 bits;
- * one step corrects it. Two multiplies, no divide. */
+ * one step corrects it. Two multiplies (with FXL_MUL64 one 32 x 32 -> 64,
+ * the same e), no divide. */
 static FXLI_ALWAYS_INLINE uint32_t udiv_recip(uint32_t a, uint32_t d, uint32_t R,
                                               uint32_t *rem)
 {
+#if FXL_MUL64
+    uint32_t e = (uint32_t)(((uint64_t)a * R) >> 32); /* one UMULL */
+#else
     uint32_t e = ((a >> 16) * R + (((a & 0xffffu) * R) >> 16)) >> 16;
+#endif
     uint32_t m = a - e * d;
 
     if (m >= d) {
@@ -293,7 +288,6 @@ static void project_recip(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
     n = floor_div_q(n * 65535 + w, 2 * (int64_t)w);
     *z = (int32_t)(n < 0 ? 0 : n > 65535 ? 65535 : n);
 }
-#endif
 
 void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
                  int32_t *y, int32_t *z)
@@ -304,12 +298,10 @@ void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
     int32_t hw = r->cfg.width * 8, hh = r->cfg.height * 8;
     int64_t n = (int64_t)c[2] + w, q;
 
-#if FXLI_PROJECT_RECIP
     if (w >= ((int32_t)1 << 15) && w <= ((int32_t)1 << 23)) {
         project_recip(r, c, x, y, z);
         return;
     }
-#endif
 
     /* x/w in [-G, G] after clipping: |result| < 2^19 */
     *x = (int32_t)(hw + floor_div_d(smul_u16(c[0], 2 * hw) + w, d));
