@@ -10,7 +10,10 @@
  * and sums that saturate either way. And fxli_project (the viewport
  * transform's three floor divisions: 32-bit divides when the numerators
  * fit, one divlu for a depth between the planes, else the 64-bit floor)
- * against the divisions done plainly here.
+ * against the divisions done plainly here (and its reciprocal for w in
+ * [0.5, 128.0]). And fxli_front, the facing test the bins and the cull use
+ * (the FXL_MUL64=0 build: its 32-bit products and fxli_front_wide beyond
+ * them), against the doubled area in plain 64-bit C.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -498,6 +501,55 @@ static void test_project_recip(void **state)
     }
 }
 
+/* A coordinate difference: below 2^14 (fxli_front's 32-bit products)
+ * mostly, at the edges of that range, or any up to 2^19 */
+static int32_t any_diff(void)
+{
+    switch (next() % 4) {
+    case 0:
+        return (int32_t)(next() % 32768u) - 16384;
+    case 1:
+        return (next() & 1 ? 16384 : -16384) + (int32_t)(next() % 3) - 1;
+    case 2:
+        return (int32_t)(next() % ((uint32_t)1 << 20)) - ((int32_t)1 << 19);
+    default:
+        return (int32_t)(next() % 64u) - 32;
+    }
+}
+
+static void test_front(void **state)
+{
+    long i;
+
+    (void)state;
+    for (i = 0; i < N; i++) {
+        fxl_raster_vertex v[3];
+        int64_t p, q, r, s;
+        int want;
+        memset(v, 0, sizeof v);
+        v[0].sx = (int32_t)(next() % 4096u) - 2048;
+        v[0].sy = (int32_t)(next() % 4096u) - 2048;
+        v[1].sx = v[0].sx + any_diff();
+        v[1].sy = v[0].sy + any_diff();
+        if (next() % 8 == 0) { /* degenerate: zero area, not front */
+            v[2].sx = v[0].sx + 2 * (v[1].sx - v[0].sx);
+            v[2].sy = v[0].sy + 2 * (v[1].sy - v[0].sy);
+        } else {
+            v[2].sx = v[0].sx + any_diff();
+            v[2].sy = v[0].sy + any_diff();
+        }
+        p = (int64_t)v[1].sx - v[0].sx;
+        q = (int64_t)v[2].sy - v[0].sy;
+        r = (int64_t)v[1].sy - v[0].sy;
+        s = (int64_t)v[2].sx - v[0].sx;
+        want = p * q - r * s < 0;
+        if (fxli_front(&v[0], &v[1], &v[2]) != want)
+            fail_msg("fxli_front (%ld %ld) (%ld %ld) (%ld %ld) = %d, want %d", (long)v[0].sx,
+                     (long)v[0].sy, (long)v[1].sx, (long)v[1].sy, (long)v[2].sx, (long)v[2].sy,
+                     !want, want);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -508,6 +560,7 @@ int main(void)
         cmocka_unit_test(test_narrow),
         cmocka_unit_test(test_project),
         cmocka_unit_test(test_project_recip),
+        cmocka_unit_test(test_front),
     };
     printf("test_xform: FXL_MUL64 %d, FXL_ROUND %d\n", FXL_MUL64, FXL_ROUND);
     return cmocka_run_group_tests(tests, 0, 0);
