@@ -40,7 +40,7 @@ static int64_t plane_dist(const fxl_fixed c[4], unsigned bit)
  * frame takes it, and the loop over plane_dist's switch cost about three
  * times the instructions (Cortex-M4: 110 a vertex). The same tests: sums
  * of two Q16.16 values times at most FXL_GUARD, exact in 64 bits (for a
- * large |w|; fxli_clip_outcode does the rest in 32 bits). */
+ * large |w|; fxli_outcode32 does the rest in 32 bits). */
 static unsigned outcode64(const fxl_fixed c[4])
 {
     int64_t x = c[0], y = c[1], z = c[2], w = c[3], gw = FXL_GUARD * w;
@@ -65,31 +65,11 @@ static unsigned outcode64(const fxl_fixed c[4])
 
 unsigned fxli_clip_outcode(const fxl_fixed c[4])
 {
-    int32_t w32 = c[3];
+    unsigned o;
 
-    /* |w| < INT32_MAX / FXL_GUARD (below 4096.0 for FXL_GUARD 8: nearly
-     * every vertex): G w and -G w fit 32 bits, and each test is the same
-     * comparison in 32 bits (z + w < 0 as z < -w, G w - x < 0 as x > G w,
-     * and so on); Cortex-M4: 35 instructions a vertex instead of 40 */
-    if (w32 < INT32_MAX / FXL_GUARD && w32 > -(INT32_MAX / FXL_GUARD)) {
-        int32_t x = c[0], y = c[1], z = c[2], gw = FXL_GUARD * w32;
-        unsigned o = 0;
-        if (z < -w32)
-            o |= FXL_CLIP_NEAR;
-        if (z > w32)
-            o |= FXL_CLIP_FAR;
-        if (w32 < FXL_W_MIN)
-            o |= FXL_CLIP_W;
-        if (x < -gw)
-            o |= FXL_CLIP_LEFT;
-        if (x > gw)
-            o |= FXL_CLIP_RIGHT;
-        if (y < -gw)
-            o |= FXL_CLIP_BOTTOM;
-        if (y > gw)
-            o |= FXL_CLIP_TOP;
+    /* |w| < INT32_MAX / FXL_GUARD (nearly every vertex): fxli_outcode32 */
+    if (fxli_outcode32(c, &o))
         return o;
-    }
     return outcode64(c);
 }
 

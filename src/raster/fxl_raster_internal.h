@@ -98,6 +98,38 @@ typedef struct {
 /* Outcode of a clip-space position. */
 unsigned fxli_clip_outcode(const fxl_fixed c[4]);
 
+/* fxli_clip_outcode's common case, inline (the vertex pass's, every
+ * vertex): for |w| < INT32_MAX / FXL_GUARD (below 4096.0 for FXL_GUARD 8)
+ * G w and -G w fit 32 bits, and each plane's test is the same comparison
+ * in 32 bits (z + w < 0 as z < -w, G w - x < 0 as x > G w, and so on);
+ * *out gets the outcode and 1 is returned. Else 0 (fxli_clip_outcode's
+ * 64-bit tests). */
+static FXLI_ALWAYS_INLINE int fxli_outcode32(const fxl_fixed c[4], unsigned *out)
+{
+    int32_t w = c[3], x = c[0], y = c[1], z = c[2], gw;
+    unsigned o = 0;
+
+    if (w >= INT32_MAX / FXL_GUARD || w <= -(INT32_MAX / FXL_GUARD))
+        return 0;
+    gw = FXL_GUARD * w;
+    if (z < -w)
+        o |= FXL_CLIP_NEAR;
+    if (z > w)
+        o |= FXL_CLIP_FAR;
+    if (w < FXL_W_MIN)
+        o |= FXL_CLIP_W;
+    if (x < -gw)
+        o |= FXL_CLIP_LEFT;
+    if (x > gw)
+        o |= FXL_CLIP_RIGHT;
+    if (y < -gw)
+        o |= FXL_CLIP_BOTTOM;
+    if (y > gw)
+        o |= FXL_CLIP_TOP;
+    *out = o;
+    return 1;
+}
+
 /* Clips the convex polygon poly[0..n-1] against the planes in `planes`
  * (in place; poly needs room for n + FXL_CLIP_PLANES vertices, tmp as
  * many). New vertices are interpolated from the inside vertex towards the

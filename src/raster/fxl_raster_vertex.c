@@ -144,8 +144,11 @@ static FXLI_XF_INLINE void classify_vertex(const fxl_raster *r, const fxl_fixed 
                                            fxl_raster_vertex *v)
 {
     int32_t x, y, z;
+    unsigned o;
 
-    v->out = (uint8_t)fxli_clip_outcode(clip);
+    if (!fxli_outcode32(clip, &o)) /* inline; the call for a huge |w| */
+        o = fxli_clip_outcode(clip);
+    v->out = (uint8_t)o;
     v->pad = 0;
     v->sx = v->sy = 0;
     v->w = clip[3];
