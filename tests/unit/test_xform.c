@@ -10,7 +10,10 @@
  * and sums that saturate either way. And fxli_project (the viewport
  * transform's three floor divisions: 32-bit divides when the numerators
  * fit, one divlu for a depth between the planes, else the 64-bit floor)
- * against the divisions done plainly here.
+ * against the divisions done plainly here (and its reciprocal for w in
+ * [0.5, 128.0]). And fxli_front, the facing test the bins and the cull use
+ * (the FXL_MUL64=0 build: its 32-bit products and fxli_front_wide beyond
+ * them), against the doubled area in plain 64-bit C.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -428,6 +431,125 @@ static void test_project(void **state)
     }
 }
 
+/* The range fxli_project takes from one reciprocal without FXL_MUL64
+ * (fxl_raster_clip.c: w in [2^15, 2^23]): w there and just outside, x
+ * and y across the guard band and beyond (numerators past 32 bits), z at
+ * the near and far planes and one step inside them. */
+static void test_project_recip(void **state)
+{
+    static const int dims[][2] = {{240, 240}, {1, 1}, {4096, 4096}, {320, 17}};
+    long i;
+
+    (void)state;
+    for (i = 0; i < N; i++) {
+        fxl_raster r;
+        fxl_fixed c[4];
+        int32_t x, y, z, wx, wy, wz;
+        int64_t w, hw, hh, d;
+        int k = (int)(next() % 4), j;
+        memset(&r, 0, sizeof r);
+        r.cfg.width = dims[k][0];
+        r.cfg.height = dims[k][1];
+        switch (next() % 4) {
+        case 0: /* the ends of the range */
+            c[3] = (next() & 1 ? (int32_t)1 << 15 : (int32_t)1 << 23) +
+                   (int32_t)(next() % 9) - 4;
+            break;
+        case 1: /* powers of two and their neighbours inside it */
+            c[3] = ((int32_t)1 << (15 + next() % 9)) + (int32_t)(next() % 5) - 2;
+            break;
+        default:
+            c[3] = ((int32_t)1 << 15) + (int32_t)(next() % (((uint32_t)1 << 23) - ((uint32_t)1 << 15) + 1));
+            break;
+        }
+        w = c[3];
+        for (j = 0; j < 2; j++) {
+            switch (next() % 4) {
+            case 0: /* the guard band's edges */
+                c[j] = (fxl_fixed)((next() & 1 ? 8 : -8) * w + (int64_t)(next() % 5) - 2);
+                break;
+            case 1:
+                c[j] = any32();
+                break;
+            default:
+                c[j] = (fxl_fixed)((int64_t)(next() % (uint64_t)(16 * w + 1)) - 8 * w);
+                break;
+            }
+        }
+        switch (next() % 4) {
+        case 0: /* z + w in {0, 1, 2w - 1, 2w} and just outside */
+            c[2] = (fxl_fixed)((next() & 1 ? -w : w) + (int64_t)(next() % 5) - 2);
+            break;
+        case 1:
+            c[2] = any32();
+            break;
+        default:
+            c[2] = (fxl_fixed)((int64_t)(next() % (uint64_t)(2 * w + 1)) - w);
+            break;
+        }
+        hw = (int64_t)r.cfg.width * 8;
+        hh = (int64_t)r.cfg.height * 8;
+        wx = (int32_t)(hw + ref_floor_div(2 * (int64_t)c[0] * hw + w, 2 * w));
+        wy = (int32_t)(hh - ref_floor_div(2 * (int64_t)c[1] * hh + w, 2 * w));
+        d = ref_floor_div(((int64_t)c[2] + w) * 65535 + w, 2 * w);
+        wz = (int32_t)(d < 0 ? 0 : d > 65535 ? 65535 : d);
+        fxli_project(&r, c, &x, &y, &z);
+        if (x != wx || y != wy || z != wz)
+            fail_msg("fxli_project(%ld %ld %ld %ld) on %dx%d = (%ld %ld %ld), want (%ld %ld %ld)",
+                     (long)c[0], (long)c[1], (long)c[2], (long)c[3], r.cfg.width, r.cfg.height,
+                     (long)x, (long)y, (long)z, (long)wx, (long)wy, (long)wz);
+    }
+}
+
+/* A coordinate difference: below 2^14 (fxli_front's 32-bit products)
+ * mostly, at the edges of that range, or any up to 2^19 */
+static int32_t any_diff(void)
+{
+    switch (next() % 4) {
+    case 0:
+        return (int32_t)(next() % 32768u) - 16384;
+    case 1:
+        return (next() & 1 ? 16384 : -16384) + (int32_t)(next() % 3) - 1;
+    case 2:
+        return (int32_t)(next() % ((uint32_t)1 << 20)) - ((int32_t)1 << 19);
+    default:
+        return (int32_t)(next() % 64u) - 32;
+    }
+}
+
+static void test_front(void **state)
+{
+    long i;
+
+    (void)state;
+    for (i = 0; i < N; i++) {
+        fxl_raster_vertex v[3];
+        int64_t p, q, r, s;
+        int want;
+        memset(v, 0, sizeof v);
+        v[0].sx = (int32_t)(next() % 4096u) - 2048;
+        v[0].sy = (int32_t)(next() % 4096u) - 2048;
+        v[1].sx = v[0].sx + any_diff();
+        v[1].sy = v[0].sy + any_diff();
+        if (next() % 8 == 0) { /* degenerate: zero area, not front */
+            v[2].sx = v[0].sx + 2 * (v[1].sx - v[0].sx);
+            v[2].sy = v[0].sy + 2 * (v[1].sy - v[0].sy);
+        } else {
+            v[2].sx = v[0].sx + any_diff();
+            v[2].sy = v[0].sy + any_diff();
+        }
+        p = (int64_t)v[1].sx - v[0].sx;
+        q = (int64_t)v[2].sy - v[0].sy;
+        r = (int64_t)v[1].sy - v[0].sy;
+        s = (int64_t)v[2].sx - v[0].sx;
+        want = p * q - r * s < 0;
+        if (fxli_front(&v[0], &v[1], &v[2]) != want)
+            fail_msg("fxli_front (%ld %ld) (%ld %ld) (%ld %ld) = %d, want %d", (long)v[0].sx,
+                     (long)v[0].sy, (long)v[1].sx, (long)v[1].sy, (long)v[2].sx, (long)v[2].sy,
+                     !want, want);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -437,6 +559,8 @@ int main(void)
         cmocka_unit_test(test_small),
         cmocka_unit_test(test_narrow),
         cmocka_unit_test(test_project),
+        cmocka_unit_test(test_project_recip),
+        cmocka_unit_test(test_front),
     };
     printf("test_xform: FXL_MUL64 %d, FXL_ROUND %d\n", FXL_MUL64, FXL_ROUND);
     return cmocka_run_group_tests(tests, 0, 0);
