@@ -85,7 +85,7 @@ test: all $(TESTS)
 # The inner loop (under 30 s on 2 cores): the library's unit tests, the eval
 # contract, the accuracy budget, the bad-input table and the fuzz replays;
 # no cross builds, QEMU, OSMesa or VM.
-CHECK_TESTS = $(filter $(BUILD)/test_fixed $(BUILD)/test_state $(BUILD)/test_mat $(BUILD)/test_raster $(BUILD)/test_plane $(BUILD)/test_flush2 \
+CHECK_TESTS = $(filter $(BUILD)/test_fixed $(BUILD)/test_state $(BUILD)/test_mat $(BUILD)/test_raster $(BUILD)/test_plane $(BUILD)/test_setup $(BUILD)/test_flush2 \
                 $(BUILD)/test_ref $(BUILD)/test_accuracy $(BUILD)/test_bad_input \
                 tests/cli/test_bad_input.sh tests/cli/test_eval.sh tests/system/test_symbols.sh $(BUILD)/test_worst \
                 $(BUILD)/test_fuzz_%,$(TESTS))
