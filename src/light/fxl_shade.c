@@ -210,6 +210,21 @@ lit:
     return ka;
 }
 
+/* The normalisation in the shading functions. FXL_MUL64 0 (Cortex-M0+):
+ * its body written into each function that normalises (the normal, the
+ * eye and half vectors), not calls of the out-of-line copy of
+ * fxli_normalize_inline that GCC makes there (a call, and its registers
+ * saved, each time: about 25 instructions). FXL_MUL64 1 and -Os:
+ * fxli_normalize_inline, as ever (its body there too, but GCC's inlining
+ * of the rest of the file is best left as it was). The same bits. */
+#if defined(__OPTIMIZE_SIZE__) || FXL_MUL64
+#define NORMALIZE_HERE fxli_normalize_inline
+#define NORMAL_INLINE inline
+#else
+#define NORMALIZE_HERE fxli_normalize_body
+#define NORMAL_INLINE FXLI_ALWAYS_INLINE /* normal_q30_as: not a call either */
+#endif
+
 /* Q16.16 to Q2.30, limited to +-1 (a unit normal's components are): then
  * a dot product with a unit vector stays below sqrt(3), inside 32 bits,
  * whatever a caller passes. */
@@ -220,14 +235,14 @@ static inline int32_t q16_to_q30(fxl_fixed v)
 
 /* The vertex normal as a Q2.30 unit vector: normalised, or (normalisation
  * off) taken as given. */
-static inline void normal_q30_as(int unit, const fxl_vec3 *nrm, int32_t n[3])
+static NORMAL_INLINE void normal_q30_as(int unit, const fxl_vec3 *nrm, int32_t n[3])
 {
     if (unit) {
         n[0] = q16_to_q30(nrm->x);
         n[1] = q16_to_q30(nrm->y);
         n[2] = q16_to_q30(nrm->z);
     } else {
-        fxli_normalize_inline(nrm->x, nrm->y, nrm->z, n, 0);
+        NORMALIZE_HERE(nrm->x, nrm->y, nrm->z, n, 0);
     }
 }
 
@@ -242,13 +257,8 @@ __attribute__((noinline))
 #endif
 static void eye_vector(const fxl_vec3 *v, int32_t e[3])
 {
-#if FXL_MUL64
-    /* fxli_normalize_q16's body here (its bits), not a second call (on
-     * armv6-m the call is the cheaper: fewer registers to save) */
-    fxli_normalize_inline(v->x, v->y, v->z, e, 0);
-#else
-    fxli_normalize_q16(v->x, v->y, v->z, e);
-#endif
+    /* fxli_normalize_q16's body here (its bits), not a second call */
+    NORMALIZE_HERE(v->x, v->y, v->z, e, 0);
     e[0] = -e[0];
     e[1] = -e[1];
     e[2] = -e[2];
@@ -262,13 +272,18 @@ __attribute__((noinline))
 #endif
 static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *eye)
 {
-    int32_t hu[3];
+    int32_t hu[3], x, y, z;
     /* halves of unit vectors: |l/2 + eye/2| <= 1, no overflow */
-    if (eye)
-        fxli_normalize_inline((l[0] >> 1) + (eye[0] >> 1), (l[1] >> 1) + (eye[1] >> 1),
-                             (l[2] >> 1) + (eye[2] >> 1), hu, 0);
-    else
-        fxli_normalize_inline(l[0] >> 1, l[1] >> 1, (l[2] >> 1) + (FXL_Q30_ONE >> 1), hu, 0);
+    if (eye) {
+        x = (l[0] >> 1) + (eye[0] >> 1);
+        y = (l[1] >> 1) + (eye[1] >> 1);
+        z = (l[2] >> 1) + (eye[2] >> 1);
+    } else {
+        x = l[0] >> 1;
+        y = l[1] >> 1;
+        z = (l[2] >> 1) + (FXL_Q30_ONE >> 1);
+    }
+    NORMALIZE_HERE(x, y, z, hu, 0);
     return fxli_dot_unit(n, hu);
 }
 
