@@ -226,6 +226,20 @@ int fxli_unit_round_q30(const int64_t v[3], int32_t out[3]);
  * 0^0 = 1. Exponent-independent log2/exp2 tables: no set-up, no RAM. */
 int32_t fxli_pow_q30(int32_t x, fxl_fixed s);
 
+/* A cut-off for x^s: fxli_pow_q30(x, s) (and fxli_pow_pos_inline) is 0 for
+ * every x <= fxli_pow_zero_cut(s), so that a kernel can skip a power and
+ * its products there. INT32_MIN for s <= 0 (x^0 = 1), else at least 0
+ * (x <= 0 gives 0). Why: the power is 0 once its -s log2 x reaches 31
+ * (2^-31), which its tables (relative error far below 1/32) reach when
+ * the exact -s log2 x >= 32, i.e. -s ln x >= 22.18; and as
+ * -ln x >= 2 (1 - x) / (1 + x) on (0, 1] (equal at 1, and the
+ * difference's derivative -(1 - x)^2 / (x (1 + x)^2) <= 0), that holds
+ * for x <= X0(si) = (2 si - 23) / (2 si + 23), si <= s (2 si (1 - x) /
+ * (1 + x) >= 23 > 22.18). The cut-off is X0 of si = 8 floor(s / 8)
+ * (s >= 128: 128), rounded down: for s = 40, 0.553 (x^40 < 2^-31 below
+ * 0.584). */
+int32_t fxli_pow_zero_cut(fxl_fixed s);
+
 /* cos(deg) for deg in Q16.16 degrees, 0..90, as Q2.30 (rounded; deg <= 0
  * gives 1, deg >= 90 gives 0). */
 int32_t fxli_cos_deg_q30(fxl_fixed deg);

@@ -70,3 +70,22 @@ int fxli_normalize3(const int64_t v[3], int32_t out[3], fxl_ufloat *len)
         len->e -= sh; /* |v| = |w| 2^-sh */
     return 1;
 }
+
+/* X0(8 i) = (16 i - 23) / (16 i + 23) in Q2.30 rounded down (0 where that
+ * is not positive), i = 0..16: fxli_pow_zero_cut's cut-offs, for the
+ * exponents s in [8 i, 8 i + 8) (X0 grows with s: the bucket's lowest
+ * exponent gives the smallest, valid for all of it). */
+static const int32_t pow_zero_cut[17] = {
+    0,         0,         175703207, 378078107, 506016261, 594206640,
+    658681959, 707874239, 746641665, 777980603, 803839507, 825540196,
+    844011015, 859923105, 873773711, 885939071, 896709121,
+};
+
+int32_t fxli_pow_zero_cut(fxl_fixed s)
+{
+    int32_t i;
+    if (s <= 0)
+        return INT32_MIN; /* x^0 = 1: no x gives 0 */
+    i = (s >> 16) >> 3;
+    return pow_zero_cut[i < 16 ? i : 16];
+}

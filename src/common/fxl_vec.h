@@ -162,7 +162,8 @@ static inline uint32_t fxli_abs32(int32_t v)
 static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t z,
                                                 int32_t out[3], fxl_ufloat *len)
 {
-    uint32_t m = fxli_abs32(x) | fxli_abs32(y) | fxli_abs32(z), s, t, r, ax, ay, az;
+    uint32_t ax = fxli_abs32(x), ay = fxli_abs32(y), az = fxli_abs32(z), m = ax | ay | az;
+    uint32_t s, t, r;
     int j, sh;
     if (m == 0) {
         out[0] = out[1] = out[2] = 0;
@@ -171,9 +172,16 @@ static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t 
     }
     j = fxli_clz32(m) - 2; /* -2 .. 29 */
     fxli_scale3(&x, &y, &z, j);
-    ax = fxli_abs32(x);
-    ay = fxli_abs32(y);
-    az = fxli_abs32(z);
+    if (j >= 0) {
+        /* |v 2^j| = |v| 2^j (below 2^30): no second absolute value */
+        ax <<= j;
+        ay <<= j;
+        az <<= j;
+    } else {
+        ax = fxli_abs32(x); /* the shift rounded down, not |v| >> -j */
+        ay = fxli_abs32(y);
+        az = fxli_abs32(z);
+    }
     /* the largest component is in [2^29, 2^30): s = |v|^2 / 2^32 is in
      * [2^26, 3 * 2^28) */
     s = fxli_umulhi(ax, ax) + fxli_umulhi(ay, ay) + fxli_umulhi(az, az);

@@ -676,6 +676,7 @@ typedef struct {
     int sh;
     int unit, local;    /* FXL_PG_UNIT_NORMALS, FXL_PG_LOCAL_VIEWER */
     fxl_fixed shin, alpha;
+    int32_t pow_cut;    /* fxli_pow_zero_cut(shin): x^shin = 0 at or below */
 } batch_setup;
 
 static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
@@ -686,6 +687,7 @@ static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
     b->local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
     b->shin = p->shininess[0];
     b->alpha = p->alpha[0];
+    b->pow_cut = fxli_pow_zero_cut(b->shin);
 }
 
 /* A vertex's start: the sums from s0, the unit normal, and the unit eye
@@ -712,7 +714,7 @@ static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
 static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light *pl,
                                            const int32_t n[3], const int32_t *lp,
                                            const int32_t *eye, int32_t ka,
-                                           fxl_fixed shin, int pow_inline)
+                                           fxl_fixed shin, int32_t pow_cut, int pow_inline)
 {
     unsigned fl = pl->flags;
     int32_t ndl = fxli_dot_unit(n, lp), k;
@@ -723,6 +725,8 @@ static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light
     if (fl & FXL_PL_TERM(0, 2)) {
         int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
                                               : half_dot(n, lp, eye);
+        if (nh <= pow_cut)
+            return; /* x^s = 0: k = 0 would add nothing (mac3 of 0) */
         if (pow_inline)
             k = shin > 0 ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE;
         else
@@ -757,6 +761,8 @@ static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
             mac3(s, ndl, pl->col[0][1]);
             if (spec && (pl->flags & FXL_PL_TERM(0, 2))) {
                 int32_t nh = fxli_dot_unit(n, pl->half);
+                if (nh <= b.pow_cut)
+                    continue; /* x^s = 0: its terms add nothing */
 #ifdef __OPTIMIZE_SIZE__
                 mac3(s, fxli_pow_q30(nh, b.shin), pl->col[0][2]); /* -Os: one copy */
 #else
@@ -907,7 +913,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                     (void)positional(pl, &pos[v], l, &ae, 0);
                     lp = l;
                 }
-                light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, b.shin, 0);
+                light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, b.shin, b.pow_cut, 0);
                 continue;
             }
 #ifdef __OPTIMIZE_SIZE__
@@ -924,7 +930,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
             }
-            light_terms(s, pl, n, lp, eye, ka, b.shin, 0);
+            light_terms(s, pl, n, lp, eye, ka, b.shin, b.pow_cut, 0);
 #else
             if (fl & FXL_PL_POSITIONAL) {
                 fxl_ufloat len;
@@ -963,7 +969,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
             }
-            light_terms(s, pl, n, lp, eye, ka, b.shin, 1);
+            light_terms(s, pl, n, lp, eye, ka, b.shin, b.pow_cut, 1);
 #endif
         }
         store_simple(s, b.sh, b.rnd, b.alpha, front, back, v);

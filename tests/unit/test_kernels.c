@@ -18,6 +18,7 @@
 
 #include "fixlight/fixlight.h"
 #include "light/fxl_program.h" /* FXL_PG_KERNEL (tests are built with -Isrc) */
+#include "common/fxl_internal.h" /* fxli_pow_zero_cut, fxli_pow_q30 */
 
 #define NV 48
 #define SCENES 400
@@ -354,6 +355,40 @@ static void test_entries(void **state)
     assert_null(fxl_program_kernel_name(NULL));
 }
 
+/* The kernels skip a specular term where n.h <= fxli_pow_zero_cut(s): the
+ * power must be 0 there for every exponent (a dense sweep of s, and of x
+ * up to the cut-off, in this build's arithmetic); and the cut-off is the
+ * documented X0 = (2 si - 23) / (2 si + 23) of si = 8 floor(s / 8) (worked
+ * out here, not read from the library), close to where x^s reaches 2^-31. */
+static void test_pow_zero_cut(void **state)
+{
+    fxl_fixed s;
+    unsigned checked = 0;
+    (void)state;
+    assert_int_equal(fxli_pow_zero_cut(0), INT32_MIN);
+    assert_int_equal(fxli_pow_zero_cut(-FXL_ONE), INT32_MIN);
+    for (s = 1; s <= FXL_INT(140); s += s < 64 ? 1 : 4093) {
+        int32_t cut = fxli_pow_zero_cut(s), x;
+        int32_t si = (s >> 16) < 128 ? ((s >> 16) & ~7) : 128;
+        int32_t want = 2 * si - 23 <= 0
+                           ? 0
+                           : (int32_t)(((int64_t)(2 * si - 23) << 30) / (2 * si + 23));
+        int i;
+        assert_int_equal(cut, want);
+        /* x from the cut-off down: densely near it, then spread to 0 */
+        for (i = 0; i < 400; i++) {
+            x = i < 200 ? cut - i : (int32_t)((int64_t)cut * (400 - i) / 200);
+            if (fxli_pow_q30(x, s) != 0)
+                fail_msg("x^s = %d for x = %d <= cut %d, s = %d", fxli_pow_q30(x, s), x,
+                         cut, s);
+            checked++;
+        }
+    }
+    /* not far below the true bound: x^40 < 2^-31 for x < 0.584 */
+    assert_true(fxli_pow_zero_cut(FXL_INT(40)) > (int32_t)(0.55 * 1073741824.0));
+    printf("pow zero cut-off: %u powers checked\n", checked);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -363,6 +398,7 @@ int main(void)
         cmocka_unit_test(test_att_spot),
         cmocka_unit_test(test_entries),
         cmocka_unit_test(test_general_choice),
+        cmocka_unit_test(test_pow_zero_cut),
     };
     printf("FXL_MUL64=%d\n", FXL_MUL64);
     return cmocka_run_group_tests(tests, NULL, NULL);
