@@ -131,6 +131,21 @@ static inline int64_t fxli_rshift_round64(int64_t v, int s)
 #define FXL_OPAQUE(x) ((void)0)
 #endif
 
+/* The low 16 bits of x (the 16x16-bit pieces of the products below). On
+ * armv6-m GCC (12) makes x & 0xffff two shifts (LSLS, LSRS); UXTH is one
+ * instruction and leaves x intact. The same value. */
+static inline uint32_t fxli_lo16(uint32_t x)
+{
+#if defined(__GNUC__) && !defined(__clang__) && \
+    (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__))
+    uint32_t r;
+    __asm__("uxth %0, %1" : "=l"(r) : "l"(x));
+    return r;
+#else
+    return x & 0xffffu;
+#endif
+}
+
 /* (a * b) >> 32 for two signed 32-bit values: the high word of the product
  * (one SMMUL on Cortex-M4/M7, MULH on RV32M). Without FXL_MUL64 it is
  * composed of 16x16-bit products, dropping the low halves' product: at most
@@ -141,7 +156,7 @@ static inline int32_t fxli_mulhi(int32_t a, int32_t b)
     return (int32_t)(((int64_t)a * b) >> 32);
 #else
     int32_t ah = a >> 16, bh = b >> 16;
-    int32_t al = (int32_t)((uint32_t)a & 0xffffu), bl = (int32_t)((uint32_t)b & 0xffffu);
+    int32_t al = (int32_t)fxli_lo16((uint32_t)a), bl = (int32_t)fxli_lo16((uint32_t)b);
     return ah * bh + ((ah * bl) >> 16) + ((al * bh) >> 16);
 #endif
 }
@@ -152,7 +167,7 @@ static inline uint32_t fxli_umulhi(uint32_t a, uint32_t b)
 #if FXL_MUL64
     return (uint32_t)(((uint64_t)a * b) >> 32);
 #else
-    uint32_t ah = a >> 16, bh = b >> 16, al = a & 0xffffu, bl = b & 0xffffu;
+    uint32_t ah = a >> 16, bh = b >> 16, al = fxli_lo16(a), bl = fxli_lo16(b);
     return ah * bh + ((ah * bl) >> 16) + ((al * bh) >> 16);
 #endif
 }

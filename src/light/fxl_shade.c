@@ -655,9 +655,17 @@ static void simple_start(const fxl_program *p, int32_t s[3])
     unsigned i, c;
     for (c = 0; c < 3; c++)
         s[c] = p->base32[c];
+    /* fxli_mulhi(2^30, c) = c >> 2 exactly (both FXL_MUL64 settings: the
+     * low half of 2^30 is 0, and 2^14 (c_hi 2^16 + c_lo) / 2^16 rounds down
+     * to c >> 2), written so: the product is not folded on armv6-m, whose
+     * low halves come from UXTH (fxli_lo16) */
     for (i = 0; i < p->nlights; i++)
-        if (!(p->light[i].flags & FXL_PL_VARIES))
-            mac3(s, FXL_Q30_ONE, p->light[i].col[0][0]);
+        if (!(p->light[i].flags & FXL_PL_VARIES)) {
+            const int32_t *a = p->light[i].col[0][0];
+            s[0] += a[0] >> 2;
+            s[1] += a[1] >> 2;
+            s[2] += a[2] >> 2;
+        }
 }
 
 /* shade_simple()'s final shift: sh = mant_bits - 18 (> 0 for every

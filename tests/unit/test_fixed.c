@@ -58,6 +58,45 @@ static void test_clz(void **state)
     }
 }
 
+/* fxli_lo16 (UXTH on armv6-m, a mask elsewhere: the Cortex-M0+ code is
+ * checked bit for bit by tests/system/test_mcu.sh) and the high-word
+ * products built from it: the low half at both ends and in between, and
+ * fxli_mulhi / fxli_umulhi within their documented 2 below the exact
+ * floor (exactly the floor with FXL_MUL64) on a sweep of signs and sizes */
+static void test_lo16_mulhi(void **state)
+{
+    int i;
+    (void)state;
+    assert_int_equal(fxli_lo16(0), 0);
+    assert_int_equal(fxli_lo16(0xffffffffu), 0xffffu);
+    assert_int_equal(fxli_lo16(0x12340000u), 0);
+    assert_int_equal(fxli_lo16(0x0001ffffu), 0xffffu);
+    for (i = 0; i < 200000; i++) {
+        uint32_t ua = (uint32_t)next(), ub = (uint32_t)next();
+        int32_t a, b;
+        int64_t want, got;
+        if (i & 1) { /* small values too: one or both halves zero */
+            ua >>= next() % 32;
+            ub >>= next() % 32;
+        }
+        a = (int32_t)ua;
+        b = (int32_t)ub;
+        if (fxli_lo16(ua) != (ua & 0xffffu))
+            fail_msg("fxli_lo16(0x%08lx) = 0x%lx", (unsigned long)ua,
+                     (unsigned long)fxli_lo16(ua));
+        want = ((int64_t)a * b) >> 32;
+        got = fxli_mulhi(a, b);
+        if (got > want || got < want - (FXL_MUL64 ? 0 : 2))
+            fail_msg("fxli_mulhi(%ld, %ld) = %ld, exact floor %ld", (long)a, (long)b,
+                     (long)got, (long)want);
+        want = (int64_t)(((uint64_t)ua * ub) >> 32);
+        got = fxli_umulhi(ua, ub);
+        if (got > want || got < want - (FXL_MUL64 ? 0 : 2))
+            fail_msg("fxli_umulhi(%lu, %lu) = %ld, exact floor %ld", (unsigned long)ua,
+                     (unsigned long)ub, (long)got, (long)want);
+    }
+}
+
 static void test_mul_dot(void **state)
 {
     int32_t a[3] = {1 << 30, 0, 0}, b[3] = {-(1 << 29), 7, 9};
@@ -266,7 +305,8 @@ static void test_unit_round(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_clz),     cmocka_unit_test(test_mul_dot),
+        cmocka_unit_test(test_clz),     cmocka_unit_test(test_lo16_mulhi),
+        cmocka_unit_test(test_mul_dot),
         cmocka_unit_test(test_rsqrt),   cmocka_unit_test(test_recip),
         cmocka_unit_test(test_normalize), cmocka_unit_test(test_pow),
         cmocka_unit_test(test_unit_round),
