@@ -695,7 +695,7 @@ static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
     b->local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
     b->shin = p->shininess[0];
     b->alpha = p->alpha[0];
-    b->pow_cut = fxli_pow_zero_cut(b->shin);
+    b->pow_cut = INT32_MIN; /* set by the kernels with specular terms */
 }
 
 /* A vertex's start: the sums from s0, the unit normal, and the unit eye
@@ -758,6 +758,8 @@ static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
 
     batch_begin(p, &b);
     b.local = 0; /* so it is (the kernel's condition), known to the compiler */
+    if (spec)
+        b.pow_cut = fxli_pow_zero_cut(b.shin);
     for (v = 0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], s[3];
@@ -904,6 +906,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
     size_t v;
 
     batch_begin(p, &b);
+    b.pow_cut = fxli_pow_zero_cut(b.shin);
     for (v = v0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], eyev[3], s[3];
