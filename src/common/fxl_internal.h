@@ -131,6 +131,21 @@ static inline int64_t fxli_rshift_round64(int64_t v, int s)
 #define FXL_OPAQUE(x) ((void)0)
 #endif
 
+/* The low 16 bits of x (the 16x16-bit pieces of the products below). On
+ * armv6-m GCC (12) makes x & 0xffff two shifts (LSLS, LSRS); UXTH is one
+ * instruction and leaves x intact. The same value. */
+static inline uint32_t fxli_lo16(uint32_t x)
+{
+#if defined(__GNUC__) && !defined(__clang__) && \
+    (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__))
+    uint32_t r;
+    __asm__("uxth %0, %1" : "=l"(r) : "l"(x));
+    return r;
+#else
+    return x & 0xffffu;
+#endif
+}
+
 /* (a * b) >> 32 for two signed 32-bit values: the high word of the product
  * (one SMMUL on Cortex-M4/M7, MULH on RV32M). Without FXL_MUL64 it is
  * composed of 16x16-bit products, dropping the low halves' product: at most
@@ -141,7 +156,7 @@ static inline int32_t fxli_mulhi(int32_t a, int32_t b)
     return (int32_t)(((int64_t)a * b) >> 32);
 #else
     int32_t ah = a >> 16, bh = b >> 16;
-    int32_t al = (int32_t)((uint32_t)a & 0xffffu), bl = (int32_t)((uint32_t)b & 0xffffu);
+    int32_t al = (int32_t)fxli_lo16((uint32_t)a), bl = (int32_t)fxli_lo16((uint32_t)b);
     return ah * bh + ((ah * bl) >> 16) + ((al * bh) >> 16);
 #endif
 }
@@ -152,7 +167,7 @@ static inline uint32_t fxli_umulhi(uint32_t a, uint32_t b)
 #if FXL_MUL64
     return (uint32_t)(((uint64_t)a * b) >> 32);
 #else
-    uint32_t ah = a >> 16, bh = b >> 16, al = a & 0xffffu, bl = b & 0xffffu;
+    uint32_t ah = a >> 16, bh = b >> 16, al = fxli_lo16(a), bl = fxli_lo16(b);
     return ah * bh + ((ah * bl) >> 16) + ((al * bh) >> 16);
 #endif
 }
@@ -225,6 +240,20 @@ int fxli_unit_round_q30(const int64_t v[3], int32_t out[3]);
 /* x^s for x in Q2.30 (clamped to [0, 1]) and s in Q16.16 (0..128), Q2.30.
  * 0^0 = 1. Exponent-independent log2/exp2 tables: no set-up, no RAM. */
 int32_t fxli_pow_q30(int32_t x, fxl_fixed s);
+
+/* A cut-off for x^s: fxli_pow_q30(x, s) (and fxli_pow_pos_inline) is 0 for
+ * every x <= fxli_pow_zero_cut(s), so that a kernel can skip a power and
+ * its products there. INT32_MIN for s <= 0 (x^0 = 1), else at least 0
+ * (x <= 0 gives 0). Why: the power is 0 once its -s log2 x reaches 31
+ * (2^-31), which its tables (relative error far below 1/32) reach when
+ * the exact -s log2 x >= 32, i.e. -s ln x >= 22.18; and as
+ * -ln x >= 2 (1 - x) / (1 + x) on (0, 1] (equal at 1, and the
+ * difference's derivative -(1 - x)^2 / (x (1 + x)^2) <= 0), that holds
+ * for x <= X0(si) = (2 si - 23) / (2 si + 23), si <= s (2 si (1 - x) /
+ * (1 + x) >= 23 > 22.18). The cut-off is X0 of si = 8 floor(s / 8)
+ * (s >= 128: 128), rounded down: for s = 40, 0.553 (x^40 < 2^-31 below
+ * 0.584). */
+int32_t fxli_pow_zero_cut(fxl_fixed s);
 
 /* cos(deg) for deg in Q16.16 degrees, 0..90, as Q2.30 (rounded; deg <= 0
  * gives 1, deg >= 90 gives 0). */

@@ -210,6 +210,21 @@ lit:
     return ka;
 }
 
+/* The normalisation in the shading functions. FXL_MUL64 0 (Cortex-M0+):
+ * its body written into each function that normalises (the normal, the
+ * eye and half vectors), not calls of the out-of-line copy of
+ * fxli_normalize_inline that GCC makes there (a call, and its registers
+ * saved, each time: about 25 instructions). FXL_MUL64 1 and -Os:
+ * fxli_normalize_inline, as ever (its body there too, but GCC's inlining
+ * of the rest of the file is best left as it was). The same bits. */
+#if defined(__OPTIMIZE_SIZE__) || FXL_MUL64
+#define NORMALIZE_HERE fxli_normalize_inline
+#define NORMAL_INLINE inline
+#else
+#define NORMALIZE_HERE fxli_normalize_body
+#define NORMAL_INLINE FXLI_ALWAYS_INLINE /* normal_q30_as: not a call either */
+#endif
+
 /* Q16.16 to Q2.30, limited to +-1 (a unit normal's components are): then
  * a dot product with a unit vector stays below sqrt(3), inside 32 bits,
  * whatever a caller passes. */
@@ -220,14 +235,14 @@ static inline int32_t q16_to_q30(fxl_fixed v)
 
 /* The vertex normal as a Q2.30 unit vector: normalised, or (normalisation
  * off) taken as given. */
-static inline void normal_q30_as(int unit, const fxl_vec3 *nrm, int32_t n[3])
+static NORMAL_INLINE void normal_q30_as(int unit, const fxl_vec3 *nrm, int32_t n[3])
 {
     if (unit) {
         n[0] = q16_to_q30(nrm->x);
         n[1] = q16_to_q30(nrm->y);
         n[2] = q16_to_q30(nrm->z);
     } else {
-        fxli_normalize_inline(nrm->x, nrm->y, nrm->z, n, 0);
+        NORMALIZE_HERE(nrm->x, nrm->y, nrm->z, n, 0);
     }
 }
 
@@ -242,13 +257,8 @@ __attribute__((noinline))
 #endif
 static void eye_vector(const fxl_vec3 *v, int32_t e[3])
 {
-#if FXL_MUL64
-    /* fxli_normalize_q16's body here (its bits), not a second call (on
-     * armv6-m the call is the cheaper: fewer registers to save) */
-    fxli_normalize_inline(v->x, v->y, v->z, e, 0);
-#else
-    fxli_normalize_q16(v->x, v->y, v->z, e);
-#endif
+    /* fxli_normalize_q16's body here (its bits), not a second call */
+    NORMALIZE_HERE(v->x, v->y, v->z, e, 0);
     e[0] = -e[0];
     e[1] = -e[1];
     e[2] = -e[2];
@@ -262,13 +272,18 @@ __attribute__((noinline))
 #endif
 static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *eye)
 {
-    int32_t hu[3];
+    int32_t hu[3], x, y, z;
     /* halves of unit vectors: |l/2 + eye/2| <= 1, no overflow */
-    if (eye)
-        fxli_normalize_inline((l[0] >> 1) + (eye[0] >> 1), (l[1] >> 1) + (eye[1] >> 1),
-                             (l[2] >> 1) + (eye[2] >> 1), hu, 0);
-    else
-        fxli_normalize_inline(l[0] >> 1, l[1] >> 1, (l[2] >> 1) + (FXL_Q30_ONE >> 1), hu, 0);
+    if (eye) {
+        x = (l[0] >> 1) + (eye[0] >> 1);
+        y = (l[1] >> 1) + (eye[1] >> 1);
+        z = (l[2] >> 1) + (eye[2] >> 1);
+    } else {
+        x = l[0] >> 1;
+        y = l[1] >> 1;
+        z = (l[2] >> 1) + (FXL_Q30_ONE >> 1);
+    }
+    NORMALIZE_HERE(x, y, z, hu, 0);
     return fxli_dot_unit(n, hu);
 }
 
@@ -640,9 +655,17 @@ static void simple_start(const fxl_program *p, int32_t s[3])
     unsigned i, c;
     for (c = 0; c < 3; c++)
         s[c] = p->base32[c];
+    /* fxli_mulhi(2^30, c) = c >> 2 exactly (both FXL_MUL64 settings: the
+     * low half of 2^30 is 0, and 2^14 (c_hi 2^16 + c_lo) / 2^16 rounds down
+     * to c >> 2), written so: the product is not folded on armv6-m, whose
+     * low halves come from UXTH (fxli_lo16) */
     for (i = 0; i < p->nlights; i++)
-        if (!(p->light[i].flags & FXL_PL_VARIES))
-            mac3(s, FXL_Q30_ONE, p->light[i].col[0][0]);
+        if (!(p->light[i].flags & FXL_PL_VARIES)) {
+            const int32_t *a = p->light[i].col[0][0];
+            s[0] += a[0] >> 2;
+            s[1] += a[1] >> 2;
+            s[2] += a[2] >> 2;
+        }
 }
 
 /* shade_simple()'s final shift: sh = mant_bits - 18 (> 0 for every
@@ -661,6 +684,7 @@ typedef struct {
     int sh;
     int unit, local;    /* FXL_PG_UNIT_NORMALS, FXL_PG_LOCAL_VIEWER */
     fxl_fixed shin, alpha;
+    int32_t pow_cut;    /* fxli_pow_zero_cut(shin): x^shin = 0 at or below */
 } batch_setup;
 
 static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
@@ -671,6 +695,7 @@ static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
     b->local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
     b->shin = p->shininess[0];
     b->alpha = p->alpha[0];
+    b->pow_cut = INT32_MIN; /* set by the kernels with specular terms */
 }
 
 /* A vertex's start: the sums from s0, the unit normal, and the unit eye
@@ -697,7 +722,7 @@ static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
 static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light *pl,
                                            const int32_t n[3], const int32_t *lp,
                                            const int32_t *eye, int32_t ka,
-                                           fxl_fixed shin, int pow_inline)
+                                           fxl_fixed shin, int32_t pow_cut, int pow_inline)
 {
     unsigned fl = pl->flags;
     int32_t ndl = fxli_dot_unit(n, lp), k;
@@ -708,6 +733,8 @@ static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light
     if (fl & FXL_PL_TERM(0, 2)) {
         int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
                                               : half_dot(n, lp, eye);
+        if (nh <= pow_cut)
+            return; /* x^s = 0: k = 0 would add nothing (mac3 of 0) */
         if (pow_inline)
             k = shin > 0 ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE;
         else
@@ -731,6 +758,8 @@ static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
 
     batch_begin(p, &b);
     b.local = 0; /* so it is (the kernel's condition), known to the compiler */
+    if (spec)
+        b.pow_cut = fxli_pow_zero_cut(b.shin);
     for (v = 0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], s[3];
@@ -742,6 +771,8 @@ static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
             mac3(s, ndl, pl->col[0][1]);
             if (spec && (pl->flags & FXL_PL_TERM(0, 2))) {
                 int32_t nh = fxli_dot_unit(n, pl->half);
+                if (nh <= b.pow_cut)
+                    continue; /* x^s = 0: its terms add nothing */
 #ifdef __OPTIMIZE_SIZE__
                 mac3(s, fxli_pow_q30(nh, b.shin), pl->col[0][2]); /* -Os: one copy */
 #else
@@ -875,6 +906,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
     size_t v;
 
     batch_begin(p, &b);
+    b.pow_cut = fxli_pow_zero_cut(b.shin);
     for (v = v0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], eyev[3], s[3];
@@ -892,7 +924,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                     (void)positional(pl, &pos[v], l, &ae, 0);
                     lp = l;
                 }
-                light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, b.shin, 0);
+                light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, b.shin, b.pow_cut, 0);
                 continue;
             }
 #ifdef __OPTIMIZE_SIZE__
@@ -909,7 +941,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
             }
-            light_terms(s, pl, n, lp, eye, ka, b.shin, 0);
+            light_terms(s, pl, n, lp, eye, ka, b.shin, b.pow_cut, 0);
 #else
             if (fl & FXL_PL_POSITIONAL) {
                 fxl_ufloat len;
@@ -948,7 +980,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
             }
-            light_terms(s, pl, n, lp, eye, ka, b.shin, 1);
+            light_terms(s, pl, n, lp, eye, ka, b.shin, b.pow_cut, 1);
 #endif
         }
         store_simple(s, b.sh, b.rnd, b.alpha, front, back, v);
