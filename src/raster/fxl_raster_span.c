@@ -23,6 +23,16 @@
 
 #define Q30 FXL_Q30
 
+/* Complete unrolling of the loops over a per-pixel span's varyings (their
+ * count a constant there: lit_span6, lit_span9), where the compiler has
+ * the pragma and does not optimise for size. */
+#if (defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)) && \
+    !defined(__OPTIMIZE_SIZE__)
+#define UNROLL_NV _Pragma("GCC unroll 9")
+#else
+#define UNROLL_NV
+#endif
+
 static int64_t clamp_q30(int64_t v)
 {
     return v < 0 ? 0 : v > Q30 ? Q30 : v;
@@ -120,56 +130,115 @@ static int64_t quot_q30(uint64_t p, uint32_t d)
     return q > (uint32_t)Q30 ? Q30 : (int64_t)q;
 }
 
-/* Varyings at span pixel i (perspective-correct); bs: the weights of v[1],
- * v[2] at the span start. */
-static void vary_at(const fxl_tri *t, const int64_t bs[2], int i, int32_t *out)
+/* i db for a span offset 0 <= i < 2^13 (FXL_RASTER_MAX_DIM) and a weight
+ * step |db| <= 2^32 (fxl_raster_setup.c caps it): |i db| < 2^45. Without
+ * FXL_MUL64 (no 32 x 32 -> 64-bit multiply: the 64-bit product is a
+ * call) fxli_smul_wide when the step fits int32 (all but the capped
+ * ones). The same value either way. */
+static FXLI_ALWAYS_INLINE int64_t step_by(int64_t db, int i)
 {
-    int64_t b1 = clamp_q30(bs[0] + (int64_t)i * t->db[0]);
-    int64_t b2 = clamp_q30(bs[1] + (int64_t)i * t->db[1]);
+#if !FXL_MUL64
+    if (db >= -(int64_t)0x7fffffff && db <= (int64_t)0x7fffffff)
+        return fxli_smul_wide((int32_t)db, i);
+#endif
+    return (int64_t)i * db;
+}
+
+/* The perspective-correct weights l1, l2 of v[1], v[2] (Q2.30, each in
+ * [0, 2^30]) at span pixel i; bs: their screen weights at the span
+ * start. */
+static FXLI_ALWAYS_INLINE void persp_at(const fxl_tri *t, const int64_t bs[2],
+                                        int i, int32_t *l1, int32_t *l2)
+{
+    int64_t b1 = clamp_q30(bs[0] + step_by(t->db[0], i));
+    int64_t b2 = clamp_q30(bs[1] + step_by(t->db[1], i));
     int64_t b0 = Q30 - b1 - b2;
-    int64_t l1, l2;
-    int k;
+    uint64_t p0, p1, p2, d;
 
     if (b0 >= 0 && t->affine) {
         /* p_k = b_k 2^30, d = 2^30: the quotients are b1, b2 */
-        l1 = b1;
-        l2 = b2;
-    } else {
-        uint64_t p0, p1, p2, d;
-
-        if (b0 < 0)
-            b0 = 0;
-        /* b_k <= 2^31, rw_k <= 2^30: unsigned 32 x 32 products; the sum
-         * is below 2^62, so d < 2^32 */
-        p0 = (uint64_t)(uint32_t)b0 * (uint32_t)t->rw[0];
-        p1 = (uint64_t)(uint32_t)b1 * (uint32_t)t->rw[1];
-        p2 = (uint64_t)(uint32_t)b2 * (uint32_t)t->rw[2];
-        d = (p0 + p1 + p2) >> 30;
-        if (d < 1)
-            d = 1;
-        l1 = quot_q30(p1, (uint32_t)d);
-        l2 = quot_q30(p2, (uint32_t)d);
+        *l1 = (int32_t)b1;
+        *l2 = (int32_t)b2;
+        return;
     }
-    if (t->small) {
-        /* varyings below 2^16 in magnitude: 32-bit differences, 32 x 32
-         * products */
-        const int32_t *v0 = t->v[0]->v, *v1 = t->v[1]->v, *v2 = t->v[2]->v;
-        int32_t m1 = (int32_t)l1, m2 = (int32_t)l2;
+    if (b0 < 0)
+        b0 = 0;
+    /* b_k <= 2^30, rw_k <= 2^30: unsigned 32 x 32 products; the sum is
+     * below 2^62, so d < 2^32 */
+    p0 = fxli_umul_wide((uint32_t)b0, (uint32_t)t->rw[0]);
+    p1 = fxli_umul_wide((uint32_t)b1, (uint32_t)t->rw[1]);
+    p2 = fxli_umul_wide((uint32_t)b2, (uint32_t)t->rw[2]);
+    d = (p0 + p1 + p2) >> 30;
+    if (d < 1)
+        d = 1;
+    *l1 = (int32_t)quot_q30(p1, (uint32_t)d);
+    *l2 = (int32_t)quot_q30(p2, (uint32_t)d);
+}
 
-        for (k = t->off; k < t->off + t->n; k++) {
+/* l d exactly for l in [0, 2^30] and |d| < 2^32 (a difference of two
+ * int32): |l d| < 2^62. Without FXL_MUL64 as l |d| by fxli_umul_wide (|d|
+ * fits uint32), no 64-bit multiply call. */
+static FXLI_ALWAYS_INLINE int64_t mul_l(int32_t l, int64_t d)
+{
+#if FXL_MUL64
+    return (int64_t)l * d;
+#else
+    uint64_t p = fxli_umul_wide((uint32_t)l,
+                                (uint32_t)(d < 0 ? -d : d));
+    return d < 0 ? -(int64_t)p : (int64_t)p;
+#endif
+}
+
+/* Varyings v[off .. off + n - 1] at perspective weights l1, l2 (Q2.30 in
+ * [0, 2^30]): v0 + round(l1 (v1 - v0) / 2^30) + round(l2 (v2 - v0) / 2^30),
+ * saturated to int32.
+ * narrow: every one of them is below 2^29 in magnitude at the three
+ * vertices. Then the differences fit int32 (32 x 32-bit products) and
+ * the sum needs no saturation: with lambda_k = l_k / 2^30 in [0, 1] it is
+ * (1 - lambda1 - lambda2) v0 + lambda1 v1 + lambda2 v2 within 1 (the two
+ * roundings), at most 3 (2^29 - 1) + 1 < 2^31 in magnitude (lambda1 +
+ * lambda2 may exceed 1: the quotients are clamped apart, and both are 1
+ * when the denominator is clamped to 1). The same values either way. */
+static FXLI_ALWAYS_INLINE void vary_mix(const fxl_tri *t, int32_t l1,
+                                        int32_t l2, int off, int n,
+                                        int narrow, int32_t *out)
+{
+    const int32_t *v0 = t->v[0]->v + off, *v1 = t->v[1]->v + off,
+                  *v2 = t->v[2]->v + off;
+    int k;
+
+    if (narrow) {
+        /* FXL_OPAQUE: GCC, knowing l1, l2 >= 0, would make each product
+         * three multiplies instead of one SMULL */
+        FXL_OPAQUE(l1);
+        FXL_OPAQUE(l2);
+        UNROLL_NV
+        for (k = 0; k < n; k++) {
             int32_t a0 = v0[k];
-            int64_t v = a0 + fxli_rshift_round64((int64_t)m1 * (v1[k] - a0), 30) +
-                        fxli_rshift_round64((int64_t)m2 * (v2[k] - a0), 30);
-            out[k - t->off] = (int32_t)v;
+            int64_t v = a0 +
+                        fxli_rshift_round64(fxli_smul_wide(l1, v1[k] - a0), 30) +
+                        fxli_rshift_round64(fxli_smul_wide(l2, v2[k] - a0), 30);
+            out[k] = (int32_t)v;
         }
         return;
     }
-    for (k = t->off; k < t->off + t->n; k++) {
-        int64_t a0 = t->v[0]->v[k];
-        int64_t v = a0 + fxli_rshift_round64(l1 * (t->v[1]->v[k] - a0), 30) +
-                    fxli_rshift_round64(l2 * (t->v[2]->v[k] - a0), 30);
-        out[k - t->off] = fxli_sat32(v);
+    UNROLL_NV
+    for (k = 0; k < n; k++) {
+        int64_t a0 = v0[k];
+        int64_t v = a0 + fxli_rshift_round64(mul_l(l1, v1[k] - a0), 30) +
+                    fxli_rshift_round64(mul_l(l2, v2[k] - a0), 30);
+        out[k] = fxli_sat32(v);
     }
+}
+
+/* Varyings at span pixel i (perspective-correct); bs: the weights of v[1],
+ * v[2] at the span start. t->small: below 2^16 (vary_mix's narrow). */
+static void vary_at(const fxl_tri *t, const int64_t bs[2], int i, int32_t *out)
+{
+    int32_t l1, l2;
+
+    persp_at(t, bs, i, &l1, &l2);
+    vary_mix(t, l1, l2, t->off, t->n, t->small, out);
 }
 
 void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out)
@@ -264,71 +333,177 @@ typedef struct {
     int count;
 } pixel_batch;
 
-/* Lights the batch's pixels and stores them (screen line py, band row
- * element `row`). */
-FXLI_NOINLINE static void batch_flush(const fxl_tri_ctx *c, const fxl_tri *t, int py,
-                        size_t row, pixel_batch *pb)
+/* What a per-pixel span's batches share. */
+typedef struct {
+    const fxl_tri_ctx *c;
+    const fxl_tri *t;
+    const fxli_format *f;
+    size_t row;    /* band element of the span line's column 0 */
+    uint16_t *dep; /* its depth */
+    int py;        /* screen line */
+} lit_line;
+
+/* Lights the batch's pixels and stores them. */
+FXLI_NOINLINE static void batch_flush(const lit_line *ls, pixel_batch *pb)
 {
+    const fxl_tri_ctx *c = ls->c;
     const fxl_raster *r = c->r;
-    const fxli_format *f = fxli_format_of(r->cfg.format);
-    const fxl_color *col = t->back ? pb->b : pb->f;
+    int back = ls->t->back;
+    const fxl_color *col = back ? pb->b : pb->f;
+    void (*put)(const fxl_raster *, size_t, int, int, fxl_fixed, fxl_fixed,
+                fxl_fixed) = ls->f->put;
     int j;
 
-    if (pb->count == 0)
-        return;
     (void)fxl_shade_batch(c->prog, (size_t)pb->count, pb->p, pb->n,
                           c->has_vcolor ? pb->vc : 0, pb->f,
-                          t->back ? pb->b : 0);
+                          back ? pb->b : 0);
     for (j = 0; j < pb->count; j++)
-        f->put(r, row + (size_t)pb->x[j], pb->x[j], py, col[j].r, col[j].g,
-               col[j].b);
+        put(r, ls->row + (size_t)pb->x[j], pb->x[j], ls->py, col[j].r,
+            col[j].g, col[j].b);
     pb->count = 0;
 }
 
-/* Per-pixel shading's span_pixels: the depth test and update as there, the
- * visible pixels' varyings gathered into the batch. A visible pixel j of
- * the segment takes cur + j step, what j steps give (the sums stay in
- * int32: between the segment's two points), so hidden pixels cost no
- * varying work; cur itself is left as it was (the span replaces it by the
- * next point). */
-static void span_pixels_lit(const fxl_tri_ctx *c, const fxl_tri *t, int py,
-                            size_t row, int x, int cnt, int64_t *zq,
-                            const int32_t *cur, const int32_t *step,
-                            pixel_batch *pb)
+/* Per-pixel shading's pixels x .. x + cnt - 1 of the span: the depth test
+ * and update as span_pixels, each visible pixel's NV varyings (6, or 9
+ * with vertex colours) in the batch. The varyings of pixel j are pt + j
+ * step (pt: the segment's first point; step given when cnt >= 2): between
+ * the segment's two points, so int32 throughout (see fxli_draw_span).
+ * They are formed in the batch's next free entry, each pixel's from the
+ * one before it (the entry just filled, or the same entry when the pixel
+ * was hidden; the last entry of a batch just lit, which fxl_shade_batch
+ * leaves as it was): no copy of a visible pixel's values. */
+static FXLI_ALWAYS_INLINE void lit_pixels(const lit_line *ls, int x, int cnt,
+                                          int64_t *zq, const int32_t *pt,
+                                          const int32_t *step, const int NV,
+                                          pixel_batch *pb)
 {
-    const fxl_raster *r = c->r;
-    int64_t zl = *zq;
-    int j;
+    uint16_t *dep = ls->dep;
+    int64_t zl = *zq, dzq = ls->t->dzq;
+    int j = 0, q = pb->count, sq;
 
-    for (j = 0; j < cnt; j++, x++) {
-        size_t i = row + (size_t)x;
+    pb->p[q].x = pt[0];
+    pb->p[q].y = pt[1];
+    pb->p[q].z = pt[2];
+    pb->n[q].x = pt[3];
+    pb->n[q].y = pt[4];
+    pb->n[q].z = pt[5];
+    if (NV > 6) {
+        pb->vc[q].r = pt[6];
+        pb->vc[q].g = pt[7];
+        pb->vc[q].b = pt[8];
+    }
+    for (;;) {
         int64_t zz = zl >> 30;
         uint16_t z = (uint16_t)(zz < 0 ? 0 : zz > 65535 ? 65535 : zz);
 
-        if (z < r->depth[i]) {
-            int q = pb->count++;
-            int32_t v[FXL_RV_MAX];
-            int k;
-            for (k = 0; k < FXL_RV_MAX; k++)
-                v[k] = (int32_t)((int64_t)cur[k] + (int64_t)j * step[k]);
-            r->depth[i] = z;
+        sq = q;
+        if (z < dep[x]) {
+            dep[x] = z;
             pb->x[q] = x;
-            pb->p[q].x = v[0];
-            pb->p[q].y = v[1];
-            pb->p[q].z = v[2];
-            pb->n[q].x = v[3];
-            pb->n[q].y = v[4];
-            pb->n[q].z = v[5];
-            pb->vc[q].r = v[6];
-            pb->vc[q].g = v[7];
-            pb->vc[q].b = v[8];
-            pb->vc[q].a = FXL_ONE;
-            if (pb->count == PIXEL_BATCH)
-                batch_flush(c, t, py, row, pb);
+            if (++q == PIXEL_BATCH) {
+                pb->count = q;
+                batch_flush(ls, pb);
+                q = 0;
+            }
         }
-        zl += t->dzq;
+        zl += dzq;
+        x++;
+        if (++j == cnt)
+            break;
+        pb->p[q].x = pb->p[sq].x + step[0];
+        pb->p[q].y = pb->p[sq].y + step[1];
+        pb->p[q].z = pb->p[sq].z + step[2];
+        pb->n[q].x = pb->n[sq].x + step[3];
+        pb->n[q].y = pb->n[sq].y + step[4];
+        pb->n[q].z = pb->n[sq].z + step[5];
+        if (NV > 6) {
+            pb->vc[q].r = pb->vc[sq].r + step[6];
+            pb->vc[q].g = pb->vc[sq].g + step[7];
+            pb->vc[q].b = pb->vc[sq].b + step[8];
+        }
     }
+    pb->count = q;
     *zq = zl;
+}
+
+/* Whether the nv varyings of t's vertices are all below 2^29 in
+ * magnitude (vary_mix's narrow). */
+static int lit_narrow(const fxl_tri *t, int nv)
+{
+    uint32_t m = 0;
+    int j, k;
+
+    for (j = 0; j < 3; j++) {
+        const int32_t *v = t->v[j]->v;
+        for (k = 0; k < nv; k++)
+            m |= (uint32_t)v[k] + 0x20000000u;
+    }
+    return (m >> 30) == 0;
+}
+
+/* fxli_draw_span for per-pixel shading with NV varyings: the same
+ * perspective points and steps (the same varyings at every pixel), the
+ * vertex colours only when the mesh has them (NV 9; without, they are 0
+ * and not read: NV 6), the products in 32 bits when lit_narrow allows. */
+static FXLI_ALWAYS_INLINE void lit_span(const fxl_tri_ctx *c,
+                                        const fxl_tri *t, int py, int lo,
+                                        int hi, const int NV)
+{
+    int32_t va[FXL_RV_MAX], vb[FXL_RV_MAX], step[FXL_RV_MAX];
+    int32_t *cur = va, *end = vb; /* the segment's points */
+    int narrow = lit_narrow(t, NV), x = lo, k;
+    span_start s;
+    pixel_batch pb;
+    lit_line ls;
+    int32_t l1, l2;
+
+    ls.c = c;
+    ls.t = t;
+    ls.f = fxli_format_of(c->r->cfg.format);
+    ls.row = (size_t)(py - c->y0) * (size_t)c->r->cfg.width;
+    ls.dep = c->r->depth + ls.row;
+    ls.py = py;
+    pb.count = 0;
+    if (NV > 6)
+        for (k = 0; k < PIXEL_BATCH; k++)
+            pb.vc[k].a = FXL_ONE;
+    start_span(t, py, lo, &s);
+    persp_at(t, s.bs, 0, &l1, &l2);
+    vary_mix(t, l1, l2, 0, NV, narrow, cur);
+    for (;;) {
+        int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG;
+        int32_t *tmp;
+
+        if (n == 0)
+            break;
+        persp_at(t, s.bs, x + n - lo, &l1, &l2);
+        vary_mix(t, l1, l2, 0, NV, narrow, end);
+        /* the step of fxli_draw_span's invariant (n = 1: not used) */
+        UNROLL_NV
+        for (k = 0; k < NV; k++)
+            step[k] = n >= 2 ? seg_step((int64_t)end[k] - cur[k], n) : 0;
+        lit_pixels(&ls, x, n, &s.zq, cur, step, NV, &pb);
+        x += n;
+        tmp = cur;
+        cur = end;
+        end = tmp;
+    }
+    /* the span's last pixel: at its point */
+    lit_pixels(&ls, x, 1, &s.zq, cur, 0, NV, &pb);
+    if (pb.count > 0)
+        batch_flush(&ls, &pb);
+}
+
+FXLI_NOINLINE static void lit_span6(const fxl_tri_ctx *c, const fxl_tri *t,
+                                    int py, int lo, int hi)
+{
+    lit_span(c, t, py, lo, hi, 6);
+}
+
+FXLI_NOINLINE static void lit_span9(const fxl_tri_ctx *c, const fxl_tri *t,
+                                    int py, int lo, int hi)
+{
+    lit_span(c, t, py, lo, hi, 9);
 }
 
 /* cnt pixels from x of band element row + x on: depth test against and
@@ -366,10 +541,15 @@ void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
     size_t row = (size_t)(py - c->y0) * (size_t)c->r->cfg.width;
     int32_t cur[FXL_RV_MAX], end[FXL_RV_MAX], step[FXL_RV_MAX];
     span_start s;
-    pixel_batch pb;
     int x = lo, k, nv = t->n;
 
-    pb.count = 0;
+    if (c->r->cfg.shading == FXL_SHADE_PIXEL) {
+        if (c->has_vcolor)
+            lit_span9(c, t, py, lo, hi);
+        else
+            lit_span6(c, t, py, lo, hi);
+        return;
+    }
     start_span(t, py, lo, &s);
     if (nv > 0)
         vary_span(t, &s, 0, cur);
@@ -389,17 +569,11 @@ void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
          * coordinates.) */
         for (k = 0; k < nv; k++)
             step[k] = n >= 2 ? seg_step((int64_t)end[k] - cur[k], n) : 0;
-        if (c->r->cfg.shading == FXL_SHADE_PIXEL)
-            span_pixels_lit(c, t, py, row, x, n > 0 ? n : 1, &s.zq, cur,
-                            step, &pb);
-        else
-            span_pixels(c, t, py, row, x, n > 0 ? n : 1, &s.zq, cur, step);
+        span_pixels(c, t, py, row, x, n > 0 ? n : 1, &s.zq, cur, step);
         if (n == 0)
             break;
         x += n;
         for (k = 0; k < nv; k++)
             cur[k] = end[k];
     }
-    if (c->r->cfg.shading == FXL_SHADE_PIXEL)
-        batch_flush(c, t, py, row, &pb);
 }
