@@ -20,6 +20,7 @@
  * Q15 weights from two 32-bit divides.
  */
 #include "fxl_format.h"
+#include "fxl_raster_div.h"
 
 #define Q30 FXL_Q30
 
@@ -38,39 +39,11 @@ static int64_t clamp_q30(int64_t v)
     return v < 0 ? 0 : v > Q30 ? Q30 : v;
 }
 
-/* (u1 2^32 + u0) / v for u1 < v (the quotient fits 32 bits): two 32-bit
- * divides by the normalised divisor's high half with correction (Knuth's
- * algorithm D, base 2^16; Hacker's Delight divlu). Exact. */
+/* fxl_raster_div.h's fxli_divlu_body (with FXLI_DIVLU_RECIP its divides
+ * by a reciprocal). */
 uint32_t fxli_divlu(uint32_t u1, uint32_t u0, uint32_t v)
 {
-    const uint32_t b = 65536u;
-    uint32_t vn1, vn0, un32, un21, un10, un1, un0, q1, q0, rhat;
-    int s = fxli_clz32(v);
-    v <<= s;
-    vn1 = v >> 16;
-    vn0 = v & 0xffffu;
-    un32 = s ? (u1 << s) | (u0 >> (32 - s)) : u1;
-    un10 = u0 << s;
-    un1 = un10 >> 16;
-    un0 = un10 & 0xffffu;
-    q1 = un32 / vn1;
-    rhat = un32 - q1 * vn1;
-    while (q1 >= b || q1 * vn0 > b * rhat + un1) {
-        q1--;
-        rhat += vn1;
-        if (rhat >= b)
-            break;
-    }
-    un21 = un32 * b + un1 - q1 * v;
-    q0 = un21 / vn1;
-    rhat = un21 - q0 * vn1;
-    while (q0 >= b || q0 * vn0 > b * rhat + un0) {
-        q0--;
-        rhat += vn1;
-        if (rhat >= b)
-            break;
-    }
-    return q1 * b + q0;
+    return fxli_divlu_body(u1, u0, v);
 }
 
 int64_t fxli_div64(int64_t a, int64_t b)
@@ -117,19 +90,6 @@ static int32_t seg_step(int64_t d, int n)
     return (int32_t)(n == FXL_RASTER_SEG ? d / FXL_RASTER_SEG : d / n);
 }
 
-/* p / d clamped to [0, 2^30] (Q2.30), p >= 0, d >= 1: exact (a quotient
- * of 2^32 or more is clamped without dividing). */
-static int64_t quot_q30(uint64_t p, uint32_t d)
-{
-    uint32_t q;
-
-    if ((p >> 32) >= d)
-        return Q30;
-    q = (p >> 32) == 0 ? (uint32_t)p / d
-                       : fxli_divlu((uint32_t)(p >> 32), (uint32_t)p, d);
-    return q > (uint32_t)Q30 ? Q30 : (int64_t)q;
-}
-
 /* i db for a span offset 0 <= i < 2^13 (FXL_RASTER_MAX_DIM) and a weight
  * step |db| <= 2^32 (fxl_raster_setup.c caps it): |i db| < 2^45. Without
  * FXL_MUL64 (no 32 x 32 -> 64-bit multiply: the 64-bit product is a
@@ -171,8 +131,7 @@ static FXLI_ALWAYS_INLINE void persp_at(const fxl_tri *t, const int64_t bs[2],
     d = (p0 + p1 + p2) >> 30;
     if (d < 1)
         d = 1;
-    *l1 = (int32_t)quot_q30(p1, (uint32_t)d);
-    *l2 = (int32_t)quot_q30(p2, (uint32_t)d);
+    fxli_quot2_q30(p1, p2, (uint32_t)d, l1, l2);
 }
 
 /* l d exactly for l in [0, 2^30] and |d| < 2^32 (a difference of two
@@ -426,19 +385,31 @@ static FXLI_ALWAYS_INLINE void lit_pixels(const lit_line *ls, int x, int cnt,
     *zq = zl;
 }
 
-/* Whether the nv varyings of t's vertices are all below 2^29 in
- * magnitude (vary_mix's narrow). */
-static int lit_narrow(const fxl_tri *t, int nv)
+/* Whether the NV varyings of t's vertices are all below 2^29 in
+ * magnitude (vary_mix's narrow): v + 2^29 in [0, 2^30) as uint32. */
+static FXLI_ALWAYS_INLINE int lit_narrow(const fxl_tri *t, const int NV)
 {
+    const int32_t *a = t->v[0]->v, *b = t->v[1]->v, *c = t->v[2]->v;
+    const uint32_t h = 0x20000000u;
     uint32_t m = 0;
-    int j, k;
+    int k;
 
-    for (j = 0; j < 3; j++) {
-        const int32_t *v = t->v[j]->v;
-        for (k = 0; k < nv; k++)
-            m |= (uint32_t)v[k] + 0x20000000u;
-    }
+    UNROLL_NV
+    for (k = 0; k < NV; k++)
+        m |= ((uint32_t)a[k] + h) | ((uint32_t)b[k] + h) | ((uint32_t)c[k] + h);
     return (m >> 30) == 0;
+}
+
+/* The NV varyings at span pixel i (vary_at's values). A function of its
+ * own: inlined into the span loop it cost more (register spills). */
+FXLI_NOINLINE static void lit_point(const fxl_tri *t, const int64_t bs[2],
+                                    int i, int narrow, const int NV,
+                                    int32_t *out)
+{
+    int32_t l1, l2;
+
+    persp_at(t, bs, i, &l1, &l2);
+    vary_mix(t, l1, l2, 0, NV, narrow, out);
 }
 
 /* fxli_draw_span for per-pixel shading with NV varyings: the same
@@ -455,7 +426,6 @@ static FXLI_ALWAYS_INLINE void lit_span(const fxl_tri_ctx *c,
     span_start s;
     pixel_batch pb;
     lit_line ls;
-    int32_t l1, l2;
 
     ls.c = c;
     ls.t = t;
@@ -468,16 +438,14 @@ static FXLI_ALWAYS_INLINE void lit_span(const fxl_tri_ctx *c,
         for (k = 0; k < PIXEL_BATCH; k++)
             pb.vc[k].a = FXL_ONE;
     start_span(t, py, lo, &s);
-    persp_at(t, s.bs, 0, &l1, &l2);
-    vary_mix(t, l1, l2, 0, NV, narrow, cur);
+    lit_point(t, s.bs, 0, narrow, NV, cur);
     for (;;) {
         int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG;
         int32_t *tmp;
 
         if (n == 0)
             break;
-        persp_at(t, s.bs, x + n - lo, &l1, &l2);
-        vary_mix(t, l1, l2, 0, NV, narrow, end);
+        lit_point(t, s.bs, x + n - lo, narrow, NV, end);
         /* the step of fxli_draw_span's invariant (n = 1: not used) */
         UNROLL_NV
         for (k = 0; k < NV; k++)

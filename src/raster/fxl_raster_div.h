@@ -1,0 +1,153 @@
+/*
+ * fxl_raster_div.h - exact unsigned divisions of the spans
+ * (fxl_raster_span.c): fxli_divlu's body, and two quotients by one
+ * divisor from one reciprocal (the perspective points of per-pixel
+ * shading). Every function here gives the exact quotient; they differ from
+ * a plain `/` only in cost. tests/unit/test_div.c checks them against the
+ * 64-bit `/`, with and without the reciprocal digits (FXLI_DIVLU_RECIP).
+ */
+#ifndef FXL_RASTER_DIV_H
+#define FXL_RASTER_DIV_H
+
+#include "fxl_raster_tri.h"
+
+/* fxli_divlu's two 32-bit divides by a reciprocal where the core has no
+ * divide instruction (FXLI_VARY_RECIP: Cortex-M0+, where each was a call
+ * of about 100 instructions); tests/unit/test_div.c sets it on the host. */
+#ifndef FXLI_DIVLU_RECIP
+#define FXLI_DIVLU_RECIP FXLI_VARY_RECIP
+#endif
+
+/* floor(n / d) and its remainder, for any n and d in [2^15, 2^16), given
+ * r = fxli_recip31(d) (r <= 2^31 / d, at most 2 below). The estimate q =
+ * ((n >> 16) r) >> 15 ((n >> 16) r < 2^16 2^16: no overflow) is never
+ * above n / d, since (n >> 16) r <= n 2^15 / d, and at most 7 below
+ * (the cut of n costs below r / 2^15 <= 2, the reciprocal's 2 units below
+ * n 2 / 2^31 < 4, the floors below 1): q d <= n, and at most 7 steps up
+ * give the exact quotient. */
+static FXLI_ALWAYS_INLINE uint32_t fxli_div32_16(uint32_t n, uint32_t d,
+                                                uint32_t r, uint32_t *rem)
+{
+    uint32_t q = ((n >> 16) * r) >> 15, m = n - q * d;
+
+    while (m >= d) {
+        m -= d;
+        q++;
+    }
+    *rem = m;
+    return q;
+}
+
+/* (u1 2^32 + u0) / v for u1 < v (the quotient fits 32 bits): two 32-bit
+ * divides by the normalised divisor's high half with correction (Knuth's
+ * algorithm D, base 2^16; Hacker's Delight divlu). Exact. With
+ * FXLI_DIVLU_RECIP the divides are fxli_div32_16 by one reciprocal of that
+ * half (the same quotients and remainders). */
+static FXLI_ALWAYS_INLINE uint32_t fxli_divlu_body(uint32_t u1, uint32_t u0,
+                                                  uint32_t v)
+{
+    const uint32_t b = 65536u;
+    uint32_t vn1, vn0, un32, un21, un10, un1, un0, q1, q0, rhat;
+    int s = fxli_clz32(v);
+#if FXLI_DIVLU_RECIP
+    uint32_t rv;
+#endif
+    v <<= s;
+    vn1 = v >> 16;
+    vn0 = v & 0xffffu;
+    un32 = s ? (u1 << s) | (u0 >> (32 - s)) : u1;
+    un10 = u0 << s;
+    un1 = un10 >> 16;
+    un0 = un10 & 0xffffu;
+#if FXLI_DIVLU_RECIP
+    rv = fxli_recip31(vn1); /* vn1 in [2^15, 2^16): v is normalised */
+    q1 = fxli_div32_16(un32, vn1, rv, &rhat);
+#else
+    q1 = un32 / vn1;
+    rhat = un32 - q1 * vn1;
+#endif
+    while (q1 >= b || q1 * vn0 > b * rhat + un1) {
+        q1--;
+        rhat += vn1;
+        if (rhat >= b)
+            break;
+    }
+    un21 = un32 * b + un1 - q1 * v;
+#if FXLI_DIVLU_RECIP
+    q0 = fxli_div32_16(un21, vn1, rv, &rhat);
+#else
+    q0 = un21 / vn1;
+    rhat = un21 - q0 * vn1;
+#endif
+    while (q0 >= b || q0 * vn0 > b * rhat + un0) {
+        q0--;
+        rhat += vn1;
+        if (rhat >= b)
+            break;
+    }
+    return q1 * b + q0;
+}
+
+/* The reciprocal of a normalised d (d >= 2^31) for fxli_div_preinv:
+ * floor((2^64 - 1) / d) - 2^32, in [0, 2^32) ((2^32 - 1 - d) 2^32 +
+ * 2^32 - 1 over d: its high word ~d is below d). */
+static FXLI_ALWAYS_INLINE uint32_t fxli_recip64(uint32_t d)
+{
+    return fxli_divlu_body(~d, 0xffffffffu, d);
+}
+
+/* floor((u1 2^32 + u0) / d) for a normalised d (d >= 2^31), u1 < d, and
+ * v = fxli_recip64(d): Moller and Granlund, "Improved division by
+ * invariant integers" (IEEE Trans. Computers 60, 2011), algorithm 4 (the
+ * quotient estimate from one product with the reciprocal, at most two
+ * corrections: their theorem 2). Exact; all in arithmetic modulo 2^32 and
+ * 2^64 as the algorithm states. */
+static FXLI_ALWAYS_INLINE uint32_t fxli_div_preinv(uint32_t u1, uint32_t u0,
+                                                  uint32_t d, uint32_t v)
+{
+    uint64_t q = fxli_umul_wide(v, u1) + ((uint64_t)(u1 + 1u) << 32) + u0;
+    uint32_t q1 = (uint32_t)(q >> 32), q0 = (uint32_t)q;
+    uint32_t r = u0 - q1 * d;
+
+    if (r > q0) {
+        q1--;
+        r += d;
+    }
+    if (r >= d)
+        q1++;
+    return q1;
+}
+
+/* min(floor(p1 / d), 2^30) and min(floor(p2 / d), 2^30) for p_k < 2^62
+ * and d >= 1 (the perspective weights of a per-pixel point, Q2.30): a
+ * quotient of 2^30 or more is seen as p >> 30 >= d (p >> 30 < 2^32);
+ * below, p < d 2^30, so with d normalised to dn = d 2^s (dn >= 2^31) the
+ * numerator p 2^s < dn 2^30 has a high word below dn / 4, as
+ * fxli_div_preinv needs. One reciprocal (fxli_divlu_body) for both. */
+static FXLI_ALWAYS_INLINE void fxli_quot2_q30(uint64_t p1, uint64_t p2,
+                                              uint32_t d, int32_t *l1,
+                                              int32_t *l2)
+{
+    const int32_t one = (int32_t)1 << 30;
+    int c1 = (uint32_t)(p1 >> 30) >= d, c2 = (uint32_t)(p2 >> 30) >= d;
+    int s;
+    uint32_t dn, v;
+
+    if (c1 && c2) {
+        *l1 = *l2 = one;
+        return;
+    }
+    s = fxli_clz32(d);
+    dn = d << s;
+    v = fxli_recip64(dn);
+    p1 <<= s;
+    p2 <<= s;
+    *l1 = c1 ? one
+             : (int32_t)fxli_div_preinv((uint32_t)(p1 >> 32), (uint32_t)p1,
+                                        dn, v);
+    *l2 = c2 ? one
+             : (int32_t)fxli_div_preinv((uint32_t)(p2 >> 32), (uint32_t)p2,
+                                        dn, v);
+}
+
+#endif
