@@ -1,0 +1,250 @@
+/*
+ * test_div.c - the exact divisions of src/raster/fxl_raster_div.h against
+ * C's 64-bit `/` and `%`, with the reciprocal digits of cores without a
+ * divide (FXLI_DIVLU_RECIP, set here on the host) and, through the
+ * library's fxli_divlu, without them:
+ *   - fxli_div32_16: every divisor d in [2^15, 2^16) with numerators at
+ *     the ends of the range, next to multiples of d and at random;
+ *   - fxli_divlu_body and fxli_divlu: divisors of every bit length,
+ *     numerators with the high word 0, just below the divisor and random;
+ *   - fxli_recip64: floor((2^64 - 1) / d) - 2^32 for normalised d;
+ *   - fxli_div_preinv: random and extreme u1 < d, u0;
+ *   - fxli_quot2_q30: min(floor(p / d), 2^30) for both quotients, around
+ *     the clamp (p = d 2^30 - 1, d 2^30), d = 1, d near 2^32, p near 2^62.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include <cmocka.h>
+
+#define FXLI_DIVLU_RECIP 1
+#include "../../src/raster/fxl_raster_div.h"
+
+static uint64_t rng = 0x9e3779b97f4a7c15u;
+
+static uint32_t next32(void)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return (uint32_t)(rng >> 16);
+}
+
+static uint64_t next64(void)
+{
+    return ((uint64_t)next32() << 32) | next32();
+}
+
+/* A divisor of random bit length (1..32 bits). */
+static uint32_t rand_divisor(void)
+{
+    int bits = 1 + (int)(next32() % 32);
+    uint32_t d = next32() >> (32 - bits);
+    return d | (1u << (bits - 1));
+}
+
+static int fails;
+
+static void check32_16(uint32_t n, uint32_t d, uint32_t r)
+{
+    uint32_t rem, q = fxli_div32_16(n, d, r, &rem);
+    if (q != n / d || rem != n % d) {
+        if (fails++ < 10)
+            printf("fxli_div32_16(%u, %u) = %u rem %u, want %u rem %u\n",
+                   (unsigned)n, (unsigned)d, (unsigned)q, (unsigned)rem,
+                   (unsigned)(n / d), (unsigned)(n % d));
+    }
+}
+
+static void div32_16(void **state)
+{
+    uint32_t d;
+    int k;
+
+    (void)state;
+    fails = 0;
+    for (d = 32768u; d < 65536u; d++) {
+        uint32_t r = fxli_recip31(d), m;
+        check32_16(0, d, r);
+        check32_16(d - 1, d, r);
+        check32_16(d, d, r);
+        check32_16(0xffffffffu, d, r);
+        check32_16(0xffffffffu - d, d, r);
+        m = (0xffffffffu / d) * d; /* the largest multiple */
+        check32_16(m, d, r);
+        check32_16(m - 1, d, r);
+        for (k = 0; k < 8; k++) {
+            uint32_t n = next32();
+            check32_16(n, d, r);
+            m = (n / d) * d;
+            check32_16(m, d, r);
+            if (m > 0)
+                check32_16(m - 1, d, r);
+        }
+    }
+    assert_int_equal(fails, 0);
+}
+
+static void check_divlu(uint32_t u1, uint32_t u0, uint32_t v)
+{
+    uint64_t u = ((uint64_t)u1 << 32) | u0;
+    uint32_t want = (uint32_t)(u / v), a = fxli_divlu_body(u1, u0, v),
+             b = fxli_divlu(u1, u0, v);
+    if (a != want || b != want) {
+        if (fails++ < 10)
+            printf("divlu(%u, %u, %u): recip %u, library %u, want %u\n",
+                   (unsigned)u1, (unsigned)u0, (unsigned)v, (unsigned)a,
+                   (unsigned)b, (unsigned)want);
+    }
+}
+
+static void divlu(void **state)
+{
+    int k;
+
+    (void)state;
+    fails = 0;
+    for (k = 0; k < 200000; k++) {
+        uint32_t v = rand_divisor(), u1, u0 = next32();
+        check_divlu(0, u0, v);
+        check_divlu(v - 1, u0, v);
+        check_divlu(v - 1, 0xffffffffu, v);
+        u1 = next32() % v;
+        check_divlu(u1, u0, v);
+        check_divlu(u1, 0, v);
+    }
+    /* the extremes */
+    check_divlu(0, 0, 1);
+    check_divlu(0, 0xffffffffu, 1);
+    check_divlu(0xfffffffeu, 0xffffffffu, 0xffffffffu);
+    check_divlu(0x7fffffffu, 0xffffffffu, 0x80000000u);
+    check_divlu(0x7fffffffu, 0, 0x80000000u);
+    check_divlu(0x8000u, 0, 0x8001u);
+    assert_int_equal(fails, 0);
+}
+
+static void check_recip64(uint32_t d)
+{
+    uint32_t want = (uint32_t)(UINT64_MAX / d - ((uint64_t)1 << 32));
+    uint32_t got = fxli_recip64(d);
+    if (got != want && fails++ < 10)
+        printf("fxli_recip64(%u) = %u, want %u\n", (unsigned)d,
+               (unsigned)got, (unsigned)want);
+}
+
+static void recip64(void **state)
+{
+    uint32_t d;
+    int k;
+
+    (void)state;
+    fails = 0;
+    for (d = 0x80000000u; d < 0x80010000u; d++)
+        check_recip64(d);
+    for (d = 0xffffffffu; d > 0xfffeffffu; d--)
+        check_recip64(d);
+    for (k = 0; k < 200000; k++)
+        check_recip64(next32() | 0x80000000u);
+    assert_int_equal(fails, 0);
+}
+
+static void check_preinv(uint32_t u1, uint32_t u0, uint32_t d, uint32_t v)
+{
+    uint64_t u = ((uint64_t)u1 << 32) | u0;
+    uint32_t got = fxli_div_preinv(u1, u0, d, v);
+    if (got != (uint32_t)(u / d) && fails++ < 10)
+        printf("fxli_div_preinv(%u, %u, %u) = %u, want %u\n", (unsigned)u1,
+               (unsigned)u0, (unsigned)d, (unsigned)got,
+               (unsigned)(u / d));
+}
+
+static void div_preinv(void **state)
+{
+    int k;
+
+    (void)state;
+    fails = 0;
+    for (k = 0; k < 100000; k++) {
+        uint32_t d = next32() | 0x80000000u, v = fxli_recip64(d);
+        uint32_t u1 = next32() % d, u0 = next32();
+        uint64_t m;
+        check_preinv(u1, u0, d, v);
+        check_preinv(0, u0, d, v);
+        check_preinv(d - 1, u0, d, v);
+        check_preinv(d - 1, 0xffffffffu, d, v);
+        check_preinv(u1, 0, d, v);
+        /* next to a multiple of d */
+        m = ((((uint64_t)u1 << 32) | u0) / d) * d;
+        check_preinv((uint32_t)(m >> 32), (uint32_t)m, d, v);
+        if (m > 0) {
+            m--;
+            check_preinv((uint32_t)(m >> 32), (uint32_t)m, d, v);
+        }
+    }
+    check_preinv(0x7fffffffu, 0xffffffffu, 0x80000000u, fxli_recip64(0x80000000u));
+    check_preinv(0xfffffffeu, 0xffffffffu, 0xffffffffu, fxli_recip64(0xffffffffu));
+    assert_int_equal(fails, 0);
+}
+
+static int32_t want_q30(uint64_t p, uint32_t d)
+{
+    uint64_t q = p / d;
+    return q >= ((uint64_t)1 << 30) ? (int32_t)1 << 30 : (int32_t)q;
+}
+
+static void check_quot2(uint64_t p1, uint64_t p2, uint32_t d)
+{
+    int32_t l1, l2;
+    fxli_quot2_q30(p1, p2, d, &l1, &l2);
+    if ((l1 != want_q30(p1, d) || l2 != want_q30(p2, d)) && fails++ < 10)
+        printf("fxli_quot2_q30(%llu, %llu, %u) = %d, %d, want %d, %d\n",
+               (unsigned long long)p1, (unsigned long long)p2, (unsigned)d,
+               (int)l1, (int)l2, (int)want_q30(p1, d), (int)want_q30(p2, d));
+}
+
+static void quot2_q30(void **state)
+{
+    const uint64_t lim = (uint64_t)1 << 62;
+    int k;
+
+    (void)state;
+    fails = 0;
+    for (k = 0; k < 200000; k++) {
+        uint32_t d = rand_divisor();
+        uint64_t e = (uint64_t)d << 30; /* the clamp's edge */
+        uint64_t p1 = next64() % lim, p2 = next64() % (e < lim ? e : lim);
+        check_quot2(p1, p2, d);
+        check_quot2(p2, p1, d);
+        if (e < lim) {
+            /* p >> 30 = d - 1 and d: below the clamp and at it (there
+             * the quotient is 2^30 + (p - e) / d, clamped) */
+            check_quot2(e - 1, e, d);
+            check_quot2(e, e - 1, d);
+            check_quot2(e + ((uint64_t)1 << 30) - 1, e - d, d);
+        }
+        check_quot2(0, p2, d);
+        check_quot2(p2 / 2, p2 - p2 / 3, d);
+        check_quot2(((p2 / d) * d), ((p2 / d) * d) - (p2 >= d ? 1 : 0), d);
+    }
+    check_quot2(lim - 1, lim - 1, 1);
+    check_quot2(((uint64_t)1 << 31) - 1, ((uint64_t)1 << 30) + 1, 1);
+    check_quot2(((uint64_t)1 << 30) - 1, 0, 1);
+    check_quot2(lim - 1, lim - 1, 0xffffffffu);
+    check_quot2(((uint64_t)0xffffffffu << 30) - 1, 12345, 0xffffffffu);
+    assert_int_equal(fails, 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(div32_16),
+        cmocka_unit_test(divlu),
+        cmocka_unit_test(recip64),
+        cmocka_unit_test(div_preinv),
+        cmocka_unit_test(quot2_q30),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
