@@ -1,10 +1,12 @@
 /*
- * fxl_raster_div.h - exact unsigned divisions of the spans
- * (fxl_raster_span.c): fxli_divlu's body, and two quotients by one
- * divisor from one reciprocal (the perspective points of per-pixel
- * shading). Every function here gives the exact quotient; they differ from
- * a plain `/` only in cost. tests/unit/test_div.c checks them against the
- * 64-bit `/`, with and without the reciprocal digits (FXLI_DIVLU_RECIP).
+ * fxl_raster_div.h - exact arithmetic of the spans (fxl_raster_span.c):
+ * fxli_divlu's body, two quotients by one divisor from one reciprocal
+ * (the perspective points of per-pixel shading), and a Q30 product of
+ * 32-bit multiplies for cores without a 64-bit one. Every function here
+ * gives the exact result; they differ from plain 64-bit `/` and `*` only
+ * in cost. tests/unit/test_div.c checks them against those, with and
+ * without the reciprocal digits (FXLI_DIVLU_RECIP) and the split product
+ * (FXLI_MUL_SPLIT).
  */
 #ifndef FXL_RASTER_DIV_H
 #define FXL_RASTER_DIV_H
@@ -17,6 +19,39 @@
 #ifndef FXLI_DIVLU_RECIP
 #define FXLI_DIVLU_RECIP FXLI_VARY_RECIP
 #endif
+
+/* fxli_weigh_q30's 16-bit pieces where the core has no 32 x 32 -> 64-bit
+ * multiply (FXL_MUL64 0: Cortex-M0+, where the 64-bit product is a call
+ * or fxli_smul_wide's four products with their signs fixed up);
+ * tests/unit/test_div.c sets it on the host. */
+#ifndef FXLI_MUL_SPLIT
+#define FXLI_MUL_SPLIT (!FXL_MUL64)
+#endif
+
+/* fxli_rshift_round64(l d, 30) (round half up, or floor without
+ * FXL_ROUND) for l in [0, 2^30] and |d| < 2^30: the Q2.30 weight l of a
+ * varying's difference d (vary_mix's narrow products), exactly. Split:
+ * with l = 2^15 lh + ll, d = 2^15 dh + dl (dh = d >> 15, ll, dl in
+ * [0, 2^15)), l d = 2^30 lh dh + 2^15 m + ll dl with m = lh dl + ll dh;
+ * with m = 2^15 mh + ml (ml in [0, 2^15)) the result is lh dh + mh +
+ * (2^15 ml + ll dl + R) >> 30 (R the rounding's 2^29). Every product is
+ * below 2^30 in magnitude (lh <= 2^15, |dh| <= 2^15, and lh = 2^15 only
+ * with ll = 0), m in (-2^30, 2^31), the last sum in [0, 2^31 + 2^29):
+ * four 32-bit multiplies, no overflow. */
+static FXLI_ALWAYS_INLINE int32_t fxli_weigh_q30(int32_t l, int32_t d)
+{
+#if FXLI_MUL_SPLIT
+    const uint32_t r = FXL_ROUND ? 0x20000000u : 0u;
+    int32_t lh = l >> 15, ll = (int32_t)((uint32_t)l & 0x7fffu);
+    int32_t dh = d >> 15, dl = (int32_t)((uint32_t)d & 0x7fffu);
+    int32_t m = lh * dl + ll * dh;
+    uint32_t lo = (((uint32_t)m & 0x7fffu) << 15) + (uint32_t)(ll * dl) + r;
+
+    return lh * dh + (m >> 15) + (int32_t)(lo >> 30);
+#else
+    return (int32_t)fxli_rshift_round64((int64_t)l * d, 30);
+#endif
+}
 
 /* floor(n / d) and its remainder, for any n and d in [2^15, 2^16), given
  * r = fxli_recip31(d) (r <= 2^31 / d, at most 2 below). The estimate q =

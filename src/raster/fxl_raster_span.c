@@ -174,9 +174,8 @@ static FXLI_ALWAYS_INLINE void vary_mix(const fxl_tri *t, int32_t l1,
         UNROLL_NV
         for (k = 0; k < n; k++) {
             int32_t a0 = v0[k];
-            int64_t v = a0 +
-                        fxli_rshift_round64(fxli_smul_wide(l1, v1[k] - a0), 30) +
-                        fxli_rshift_round64(fxli_smul_wide(l2, v2[k] - a0), 30);
+            int64_t v = (int64_t)a0 + fxli_weigh_q30(l1, v1[k] - a0) +
+                        fxli_weigh_q30(l2, v2[k] - a0);
             out[k] = (int32_t)v;
         }
         return;

@@ -10,7 +10,10 @@
  *   - fxli_recip64: floor((2^64 - 1) / d) - 2^32 for normalised d;
  *   - fxli_div_preinv: random and extreme u1 < d, u0;
  *   - fxli_quot2_q30: min(floor(p / d), 2^30) for both quotients, around
- *     the clamp (p = d 2^30 - 1, d 2^30), d = 1, d near 2^32, p near 2^62.
+ *     the clamp (p = d 2^30 - 1, d 2^30), d = 1, d near 2^32, p near 2^62;
+ *   - fxli_weigh_q30 split into 16-bit pieces (FXLI_MUL_SPLIT, set here)
+ *     against the 64-bit product's fxli_rshift_round64: the ends of its
+ *     range (l 0 and 2^30, d +-(2^30 - 1)), half-way cases, random.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -21,6 +24,7 @@
 #include <cmocka.h>
 
 #define FXLI_DIVLU_RECIP 1
+#define FXLI_MUL_SPLIT 1
 #include "../../src/raster/fxl_raster_div.h"
 
 static uint64_t rng = 0x9e3779b97f4a7c15u;
@@ -237,6 +241,41 @@ static void quot2_q30(void **state)
     assert_int_equal(fails, 0);
 }
 
+static void check_weigh(int32_t l, int32_t d)
+{
+    int32_t want = (int32_t)fxli_rshift_round64((int64_t)l * d, 30);
+    int32_t got = fxli_weigh_q30(l, d);
+    if (got != want && fails++ < 10)
+        printf("fxli_weigh_q30(%d, %d) = %d, want %d\n", (int)l, (int)d,
+               (int)got, (int)want);
+}
+
+static void weigh_q30(void **state)
+{
+    static const int32_t ls[] = {0, 1, 2, 32767, 32768, 32769, (1 << 29) - 1,
+                                 1 << 29, (1 << 30) - 1, 1 << 30};
+    static const int32_t ds[] = {0, 1, -1, 2, -2, 32767, -32768, 32768,
+                                 -32769, (1 << 29), -(1 << 29),
+                                 (1 << 30) - 1, -(1 << 30) + 1};
+    size_t i, j;
+    int k;
+
+    (void)state;
+    fails = 0;
+    for (i = 0; i < sizeof ls / sizeof ls[0]; i++)
+        for (j = 0; j < sizeof ds / sizeof ds[0]; j++)
+            check_weigh(ls[i], ds[j]);
+    for (k = 0; k < 1000000; k++) {
+        int32_t l = (int32_t)(next32() % ((1u << 30) + 1));
+        int32_t d = (int32_t)(next32() % ((1u << 31) - 1)) - ((1 << 30) - 1);
+        check_weigh(l, d);
+        /* l d an odd multiple of 2^29: the rounding's half-way case */
+        check_weigh(1 << 29, (d | 1) % ((1 << 30) - 1));
+        check_weigh(l, d >> (next32() % 30));
+    }
+    assert_int_equal(fails, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -245,6 +284,7 @@ int main(void)
         cmocka_unit_test(recip64),
         cmocka_unit_test(div_preinv),
         cmocka_unit_test(quot2_q30),
+        cmocka_unit_test(weigh_q30),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
