@@ -53,6 +53,28 @@ static FXLI_ALWAYS_INLINE int32_t fxli_weigh_q30(int32_t l, int32_t d)
 #endif
 }
 
+/* For n = 0..64 (entries 0 and 1 unused): m_n = ceil(2^(31 + e) / n)
+ * with e = ceil(log2 n), so that floor(u / n) = (u m_n) >> (31 + e) for
+ * every u < 2^31 (Granlund and Montgomery, "Division by invariant
+ * integers using multiplication", PLDI 1994, theorem 4.2: m_n n -
+ * 2^(31 + e) < n <= 2^e); m_n < 2^32 (2^31 for a power of two), so u m_n
+ * < 2^63. fxli_seg_shift[n] = e - 1 (the shift beyond the high word; -1
+ * for n = 1, unused). fxl_raster_span.c. */
+extern const uint32_t fxli_seg_magic[65];
+extern const int8_t fxli_seg_shift[65];
+
+/* v / n truncated toward zero (C's division) for |v| < 2^31 and n in
+ * 2..64: one 32 x 32 -> 64-bit product instead of a divide (12 cycles on
+ * Cortex-M4, a call of about 60 instructions on M0+). Exact. */
+static FXLI_ALWAYS_INLINE int32_t fxli_div_small(int32_t v, int n)
+{
+    uint32_t u = v < 0 ? 0u - (uint32_t)v : (uint32_t)v;
+    uint32_t q = (uint32_t)(fxli_umul_wide(u, fxli_seg_magic[n]) >> 32) >>
+                 fxli_seg_shift[n];
+
+    return v < 0 ? -(int32_t)q : (int32_t)q;
+}
+
 /* floor(n / d) and its remainder, for any n and d in [2^15, 2^16), given
  * r = fxli_recip31(d) (r <= 2^31 / d, at most 2 below). The estimate q =
  * ((n >> 16) r) >> 15 ((n >> 16) r < 2^16 2^16: no overflow) is never

@@ -79,13 +79,40 @@ const uint16_t fxli_recip_seed[128] = {
 #undef S8_
 #undef S_
 
-/* d / n for n in 2..FXL_RASTER_SEG (a shift for a full segment); |d| <
- * 2^32, so the quotient fits int32. */
-static int32_t seg_step(int64_t d, int n)
+/* fxl_raster_div.h's fxli_seg_magic and fxli_seg_shift: e = ceil(log2 n)
+ * (n >= 2), m_n = ceil(2^(31 + e) / n). */
+#define E_(n) ((n) <= 2 ? 1 : (n) <= 4 ? 2 : (n) <= 8 ? 3 : (n) <= 16 ? 4 : \
+               (n) <= 32 ? 5 : 6)
+#define M_(n) ((uint32_t)((((uint64_t)1 << (31 + E_(n))) + (n) - 1) / (n)))
+#define M4_(n) M_(n), M_(n + 1), M_(n + 2), M_(n + 3)
+#define H4_(n) E_(n) - 1, E_(n + 1) - 1, E_(n + 2) - 1, E_(n + 3) - 1
+const uint32_t fxli_seg_magic[65] = {
+    0, 0, M_(2), M_(3), M4_(4), M4_(8), M4_(12), M4_(16), M4_(20),
+    M4_(24), M4_(28), M4_(32), M4_(36), M4_(40), M4_(44), M4_(48), M4_(52),
+    M4_(56), M4_(60), M_(64)};
+const int8_t fxli_seg_shift[65] = {
+    0, -1, E_(2) - 1, E_(3) - 1, H4_(4), H4_(8), H4_(12), H4_(16), H4_(20),
+    H4_(24), H4_(28), H4_(32), H4_(36), H4_(40), H4_(44), H4_(48), H4_(52),
+    H4_(56), H4_(60), E_(64) - 1};
+#undef H4_
+#undef M4_
+#undef M_
+#undef E_
+
+/* d / n for n in 2..FXL_RASTER_SEG (a shift for a full segment; where
+ * the core has no divide, FXLI_VARY_RECIP, fxli_div_small: on Cortex-M4
+ * its product measured no cheaper than the divide); |d| < 2^32, so the
+ * quotient fits int32. */
+static FXLI_ALWAYS_INLINE int32_t seg_step(int64_t d, int n)
 {
     if (d >= -(int64_t)0x7fffffff && d <= (int64_t)0x7fffffff) {
         int32_t d32 = (int32_t)d;
+#if FXLI_VARY_RECIP
+        return n == FXL_RASTER_SEG ? d32 / FXL_RASTER_SEG
+                                   : fxli_div_small(d32, n);
+#else
         return n == FXL_RASTER_SEG ? d32 / FXL_RASTER_SEG : d32 / n;
+#endif
     }
     return (int32_t)(n == FXL_RASTER_SEG ? d / FXL_RASTER_SEG : d / n);
 }

@@ -11,6 +11,9 @@
  *   - fxli_div_preinv: random and extreme u1 < d, u0;
  *   - fxli_quot2_q30: min(floor(p / d), 2^30) for both quotients, around
  *     the clamp (p = d 2^30 - 1, d 2^30), d = 1, d near 2^32, p near 2^62;
+ *   - fxli_div_small: every n in 2..64 with numerators of both signs at
+ *     the ends of the range (|v| = 2^31 - 1), next to multiples of n and
+ *     at random;
  *   - fxli_weigh_q30 split into 16-bit pieces (FXLI_MUL_SPLIT, set here)
  *     against the 64-bit product's fxli_rshift_round64: the ends of its
  *     range (l 0 and 2^30, d +-(2^30 - 1)), half-way cases, random.
@@ -241,6 +244,41 @@ static void quot2_q30(void **state)
     assert_int_equal(fails, 0);
 }
 
+static void check_small(int32_t v, int n)
+{
+    int32_t got = fxli_div_small(v, n);
+    if (got != v / n && fails++ < 10)
+        printf("fxli_div_small(%d, %d) = %d, want %d\n", (int)v, n, (int)got,
+               (int)(v / n));
+}
+
+static void div_small(void **state)
+{
+    int n, k, neg;
+
+    (void)state;
+    fails = 0;
+    for (n = 2; n <= 64; n++)
+        for (neg = 0; neg < 2; neg++) {
+            int32_t top = 0x7fffffff - 0x7fffffff % n; /* largest multiple */
+            check_small(0, n);
+            check_small((neg ? -(n - 1) : (n - 1)), n);
+            check_small((neg ? -n : n), n);
+            check_small((neg ? -0x7fffffff : 0x7fffffff), n);
+            check_small((neg ? -top : top), n);
+            check_small((neg ? -(top - 1) : (top - 1)), n);
+            for (k = 0; k < 20000; k++) {
+                int32_t v = (int32_t)(next32() & 0x7fffffffu) >> (next32() % 31);
+                int32_t m = v - v % n;
+                check_small((neg ? -v : v), n);
+                check_small((neg ? -m : m), n);
+                if (m > 0)
+                    check_small((neg ? -(m - 1) : (m - 1)), n);
+            }
+        }
+    assert_int_equal(fails, 0);
+}
+
 static void check_weigh(int32_t l, int32_t d)
 {
     int32_t want = (int32_t)fxli_rshift_round64((int64_t)l * d, 30);
@@ -284,6 +322,7 @@ int main(void)
         cmocka_unit_test(recip64),
         cmocka_unit_test(div_preinv),
         cmocka_unit_test(quot2_q30),
+        cmocka_unit_test(div_small),
         cmocka_unit_test(weigh_q30),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
