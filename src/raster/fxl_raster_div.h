@@ -150,7 +150,7 @@ static FXLI_ALWAYS_INLINE uint32_t fxli_divlu_body(uint32_t u1, uint32_t u0,
  * 2^32 - 1 over d: its high word ~d is below d). */
 static FXLI_ALWAYS_INLINE uint32_t fxli_recip64(uint32_t d)
 {
-    return fxli_divlu_body(~d, 0xffffffffu, d);
+    return fxli_divlu(~d, 0xffffffffu, d);
 }
 
 /* floor((u1 2^32 + u0) / d) for a normalised d (d >= 2^31), u1 < d, and

@@ -11,9 +11,17 @@
  * r_k = w_min / w_k (Q2.30), evaluated at the span start and every
  * FXL_RASTER_SEG pixels, and stepped linearly between those points. The
  * 64-bit divides of these (quotients of at most 32 bits) are done exactly
- * with two 32-bit hardware divides (fxli_div64); when the three w are
+ * (fxl_raster_div.h): a point's two weights share one reciprocal of their
+ * denominator (Moller and Granlund's division by a precomputed inverse),
+ * and fxli_divlu's two 32-bit divides are the core's, or reciprocal
+ * digits where it has none (FXLI_DIVLU_RECIP); when the three w are
  * equal the perspective weights are the screen weights and no divide is
- * needed. In a small bounding box (g32) the span start's weights come from
+ * needed. Per-pixel shading has a span loop of its own (lit_span): the
+ * generic span's points and steps, so the same varyings at every pixel
+ * (tests/unit/test_lit.c checks them against the spans of before), with
+ * the vertex colours only when the mesh has them, 32-bit products when
+ * every varying is below 2^29, and each visible pixel's varyings formed
+ * in its batch entry. In a small bounding box (g32) the span start's weights come from
  * the edge values times a per-triangle reciprocal of the area (floor or
  * one less of the exact quotient), and Gouraud there (fxli_vary_g) weighs
  * the vertices by edge value times w_j w_k (proportional to 1 / w_i) with
@@ -25,7 +33,7 @@
 #define Q30 FXL_Q30
 
 /* Complete unrolling of the loops over a per-pixel span's varyings (their
- * count a constant there: lit_span6, lit_span9), where the compiler has
+ * count a constant in vary_mix's callers), where the compiler has
  * the pragma and does not optimise for size. */
 #if (defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)) && \
     !defined(__OPTIMIZE_SIZE__)
@@ -207,7 +215,6 @@ static FXLI_ALWAYS_INLINE void vary_mix(const fxl_tri *t, int32_t l1,
         }
         return;
     }
-    UNROLL_NV
     for (k = 0; k < n; k++) {
         int64_t a0 = v0[k];
         int64_t v = a0 + fxli_rshift_round64(mul_l(l1, v1[k] - a0), 30) +
@@ -308,7 +315,10 @@ static void vary_span(const fxl_tri *t, const span_start *s, int i,
  * depth test does not depend on the colours, so lighting after it changes
  * nothing). A batch of 4 positions, normals, vertex colours and two colours
  * takes 304 bytes of stack; 8 took 288 bytes more for 1.4 % fewer
- * instructions in the per-pixel bench frame (Cortex-M4: 55.6 M, not 56.4 M). */
+ * instructions in the per-pixel bench frame (Cortex-M4: 55.6 M, not 56.4 M;
+ * measured before lit_span). A batch does not cross spans: in that frame
+ * they are short (34,026 pixels in 8,410 spans), a batch holds 2.8 pixels
+ * on average, and a larger one would change little. */
 #define PIXEL_BATCH 4
 
 typedef struct {
@@ -460,6 +470,7 @@ static FXLI_ALWAYS_INLINE void lit_span(const fxl_tri_ctx *c,
     ls.dep = c->r->depth + ls.row;
     ls.py = py;
     pb.count = 0;
+    step[6] = step[7] = step[8] = 0; /* NV 6: not used */
     if (NV > 6)
         for (k = 0; k < PIXEL_BATCH; k++)
             pb.vc[k].a = FXL_ONE;
@@ -488,16 +499,13 @@ static FXLI_ALWAYS_INLINE void lit_span(const fxl_tri_ctx *c,
         batch_flush(&ls, &pb);
 }
 
-FXLI_NOINLINE static void lit_span6(const fxl_tri_ctx *c, const fxl_tri *t,
-                                    int py, int lo, int hi)
+/* One copy for 6 and 9 varyings: two measured 0.5 % faster on Cortex-M4
+ * (the per-pixel bench frame: 63.12 M cycles, not 63.46 M) for 5 KB more
+ * code. */
+FXLI_NOINLINE static void lit_span_n(const fxl_tri_ctx *c, const fxl_tri *t,
+                                     int py, int lo, int hi, int nv)
 {
-    lit_span(c, t, py, lo, hi, 6);
-}
-
-FXLI_NOINLINE static void lit_span9(const fxl_tri_ctx *c, const fxl_tri *t,
-                                    int py, int lo, int hi)
-{
-    lit_span(c, t, py, lo, hi, 9);
+    lit_span(c, t, py, lo, hi, nv);
 }
 
 /* cnt pixels from x of band element row + x on: depth test against and
@@ -538,10 +546,7 @@ void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
     int x = lo, k, nv = t->n;
 
     if (c->r->cfg.shading == FXL_SHADE_PIXEL) {
-        if (c->has_vcolor)
-            lit_span9(c, t, py, lo, hi);
-        else
-            lit_span6(c, t, py, lo, hi);
+        lit_span_n(c, t, py, lo, hi, c->has_vcolor ? 9 : 6);
         return;
     }
     start_span(t, py, lo, &s);
