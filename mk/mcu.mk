@@ -131,12 +131,16 @@ $(MCU_OUT)/host/bench_accuracy $(MCU_OUT)/host-mul32/bench_accuracy: $(MCU_OUT)/
 	      $(if $(filter host-mul32,$*),$(HOSTREF_LIB_mul32),$(LIB)) $(HOST_LIBS) -o $@
 
 # ---- core images ------------------------------------------------------------
+# Each image of a core writes the core's variant (its FXL_MUL64 build) by a
+# rename, never truncating the file in place: under -j another image's rule
+# may rewrite it while tools/bench/bench.sh reads it (an empty read made
+# bench.sh compare against build/mcu/host-/).
 define core_rules
 $(MCU_OUT)/$(1)/selftest.elf: $(call SELFTEST_SRC,$(call variant,$(1))) $(IMG_DEPS) $(BUILD)/$(1)/libfixlight.a
 	@mkdir -p $$(@D)
 	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) $(call SELFTEST_SRC,$(call variant,$(1))) $(MCU_DIR)/common/semihost.c \
 	    $(call IMG_START,$(1)) $(IMG_LDFLAGS_$(1)) $(BUILD)/$(1)/libfixlight.a -lc -lgcc -Wl,-Map=$$@.map -o $$@
-	@echo $(call variant,$(1)) > $$(@D)/variant
+	@echo $(call variant,$(1)) > $$@.variant && mv -f $$@.variant $$(@D)/variant
 $(MCU_OUT)/$(1)/bench.elf: $(BENCH_PROG_SRC) tools/bench/float_light.c tools/bench/float_tuned.c $(IMG_DEPS) $(BUILD)/$(1)/libfixlight.a
 	@mkdir -p $$(@D)
 	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) -ffreestanding -c tools/bench/float_light.c -o $$(@D)/float_light.o
@@ -218,7 +222,7 @@ $(MCU_OUT)/$(1)/frame-$(2).elf: $(MCU_DIR)/frame.c $(MCU_DIR)/fake_dma.c $(MCU_D
 	$(call IMG_CC,$(1)) $(call IMG_CFLAGS,$(1)) -Ihost_sim -DFRAME_OUT='"$(MCU_OUT)/$(1)/frame-$(2).ppm"' \
 	    $(MCU_DIR)/frame.c $(MCU_DIR)/fake_dma.c $(call FRAME_SRC_GEN,$(2)) $(MCU_DIR)/common/ppm_out.c $(MCU_DIR)/common/semihost.c \
 	    $(call IMG_START,$(1)) $(3) $(BUILD)/$(1)/libfixlight.a -lc -lgcc -Wl,-Map=$$@.map -o $$@
-	@echo $(call variant,$(1)) > $$(@D)/variant
+	@echo $(call variant,$(1)) > $$@.variant && mv -f $$@.variant $$(@D)/variant
 endef
 $(foreach c,$(MCU_LIST),$(foreach n,$(FRAME_TEST_NAMES),$(eval $(call frame_core_rules,$(c),$(n),$(FRAME_LD_$(c))))))
 $(foreach c,$(FRAME_BENCH_CORES),$(foreach n,$(FRAME_BENCH_NAMES),$(eval $(call frame_core_rules,$(c),$(n),$(or $(FRAME_BENCH_LD_$(c)),$(FRAME_LD_$(c)))))))
