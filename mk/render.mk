@@ -14,26 +14,14 @@ $(BUILD)/test_raster: tests/unit/test_raster.c $(HOST_HDR) $(HOST_LIB) $(LIB) $(
 
 # build/test_plane: the affine colour plane (FXL_RASTER_AFFINE) against a
 # copy of the library built with FXL_RASTER_AFFINE=0 (the host's other
-# options), its external symbols renamed by a forced-include header
-# (fxli_raster_triangle -> affine0_fxli_raster_triangle, as
-# mk/compile_targets.mk's copies), so one binary draws both ways
-# (tests/unit/plane_draw.c compiled once for each).
+# options), its external symbols renamed affine0_* (mk/libcopy.mk), so one
+# binary draws both ways (tests/unit/tri_draw.c compiled for each).
+include mk/libcopy.mk
 PLANE0 := $(BUILD)/affine0
-$(PLANE0)/rename.h: $(LIB)
-	@mkdir -p $(@D)
-	nm -g --defined-only $(LIB) | awk 'NF == 3 && $$3 ~ /^fxli?_[A-Za-z0-9_]*$$/ { print "#define " $$3 " affine0_" $$3 }' | sort -u >$@.tmp
-	mv $@.tmp $@
-$(PLANE0)/%.o: src/%.c $(PLANE0)/rename.h $(LIB_HDR)
-	@mkdir -p $(@D)
-	$(CC) $(LIB_CFLAGS) -UFXL_RASTER_AFFINE -DFXL_RASTER_AFFINE=0 -include $(PLANE0)/rename.h -c $< -o $@
-$(PLANE0)/libfixlight.a: $(patsubst src/%.c,$(PLANE0)/%.o,$(LIB_SRC))
-	rm -f $@
-	$(AR) rcs $@ $^
-$(BUILD)/test_plane: tests/unit/test_plane.c tests/unit/plane_draw.c tests/unit/plane_draw.h $(LIB) $(PLANE0)/libfixlight.a $(LIB_HDR) | $(BUILD)/lib
-	$(CC) $(HOST_CFLAGS) -DPD_NAME=plane_draw_on -c tests/unit/plane_draw.c -o $(BUILD)/plane_draw_on.o
-	$(CC) $(HOST_CFLAGS) -UFXL_RASTER_AFFINE -DFXL_RASTER_AFFINE=0 -include $(PLANE0)/rename.h -DPD_NAME=plane_draw_off \
-	    -c tests/unit/plane_draw.c -o $(BUILD)/plane_draw_off.o
-	$(CC) $(HOST_CFLAGS) tests/unit/test_plane.c $(BUILD)/plane_draw_on.o $(BUILD)/plane_draw_off.o $(LIB) \
+$(eval $(call libcopy_rules,$(PLANE0),affine0_,-UFXL_RASTER_AFFINE -DFXL_RASTER_AFFINE=0,$(LIB_SRC),))
+$(BUILD)/test_plane: tests/unit/test_plane.c $(BUILD)/tri_draw_lib.o \
+                     $(PLANE0)/tri_draw_copy.o $(LIB) $(PLANE0)/libfixlight.a $(LIB_HDR) | $(BUILD)/lib
+	$(CC) $(HOST_CFLAGS) tests/unit/test_plane.c $(BUILD)/tri_draw_lib.o $(PLANE0)/tri_draw_copy.o $(LIB) \
 	    $(PLANE0)/libfixlight.a -lcmocka -lm -o $@
 
 TESTS += $(BUILD)/test_plane

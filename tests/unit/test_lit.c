@@ -2,8 +2,8 @@
  * test_lit.c - per-pixel shading's spans (src/raster/fxl_raster_span.c:
  * lit_span6, lit_span9) against the spans they replaced
  * (tests/unit/lit_ref_span.c, a copy of the library built with them:
- * mk/lit.mk). The same triangles are drawn both ways (lit_draw.c, through
- * fxli_raster_triangle) and fxl_shade_batch is wrapped (the link's
+ * mk/lit.mk). The same triangles are drawn both ways (tests/unit/tri_draw.h:
+ * tri_draw_lib and tri_draw_copy, through fxli_raster_triangle) and fxl_shade_batch is wrapped (the link's
  * --wrap) to record the position, normal and vertex colour every lit pixel
  * gets: the two records, the pixels and the depth must be the same, bit
  * for bit. Triangles small and large (edge functions beyond 32 bits),
@@ -23,7 +23,10 @@
 #include <cmocka.h>
 
 #include "fixlight/fixlight.h"
-#include "lit_draw.h"
+#include "tri_draw.h"
+
+#define LD_W 80
+#define LD_H 48
 
 #define NTRI 60
 #define MAXREC (LD_W * LD_H * NTRI)
@@ -138,7 +141,7 @@ static int32_t varying(int kind)
     }
 }
 
-static void make_tris(ld_vert (*t)[3], int n, int kind)
+static void make_tris(fxl_svert (*t)[3], int n, int kind)
 {
     int i, k, j;
 
@@ -147,7 +150,7 @@ static void make_tris(ld_vert (*t)[3], int n, int kind)
         int32_t cx = span_rand(0, LD_W * 16), cy = span_rand(0, LD_H * 16);
         int32_t r = big ? 1 << 18 : span_rand(8, 16 * 24);
         for (k = 0; k < 3; k++) {
-            ld_vert *v = &t[i][k];
+            fxl_svert *v = &t[i][k];
             v->x = cx + span_rand(-r, r);
             v->y = cy + span_rand(-r, r);
             v->z = span_rand(0, 65535);
@@ -178,7 +181,7 @@ static fxl_program program(void)
 
 static void same_varyings(void **state)
 {
-    static ld_vert t[NTRI][3];
+    static fxl_svert t[NTRI][3];
     static uint8_t pon[LD_W * LD_H * 3], poff[LD_W * LD_H * 3];
     static uint16_t don[LD_W * LD_H], doff[LD_W * LD_H];
     fxl_program pg = program();
@@ -194,10 +197,19 @@ static void same_varyings(void **state)
         for (kind = 0; kind <= 4; kind++)
             for (vcolor = 0; vcolor < 2; vcolor++) {
                 int n = 1 + (int)(next() % NTRI);
+                /* one band of LD_W x LD_H RGB888, lit per pixel by pg,
+                 * vertex colours (v[6..8]) read when vcolor */
+                const tri_frame f = {LD_W, LD_H, FXL_PIXEL_RGB888, FXL_SHADE_PIXEL,
+                                     0, &pg, 9, vcolor};
+                int m, k;
+
                 make_tris(t, n, kind);
+                for (m = 0; m < n && !vcolor; m++)
+                    for (k = 0; k < 3; k++)
+                        t[m][k].v[6] = t[m][k].v[7] = t[m][k].v[8] = 0;
                 rec_on.n = rec_off.n = 0;
-                lit_draw_on((const ld_vert(*)[3])t, n, vcolor, &pg, pon, don);
-                lit_draw_off((const ld_vert(*)[3])t, n, vcolor, &pg, poff, doff);
+                tri_draw_lib(&f, (const fxl_svert(*)[3])t, n, pon, don);
+                tri_draw_copy(&f, (const fxl_svert(*)[3])t, n, poff, doff);
                 assert_true(rec_on.n < MAXREC);
                 assert_int_equal(rec_on.n, rec_off.n);
                 if (memcmp(rec_on.v, rec_off.v, sizeof(int32_t) * 9 * rec_on.n) != 0) {

@@ -2,8 +2,9 @@
  * test_plane.c - the affine colour plane of Gouraud triangles
  * (FXL_RASTER_AFFINE, src/raster/fxl_raster_plane.c), RGB888, RGB565 and
  * RGB565_SWAP, dithered and not. Each triangle is drawn by the library as
- * built (plane_draw_on) and by a copy built with FXL_RASTER_AFFINE=0
- * (plane_draw_off: the perspective-correct spans of before the option):
+ * built (tri_draw_lib) and by a copy built with FXL_RASTER_AFFINE=0
+ * (tri_draw_copy: the perspective-correct spans of before the option;
+ * tests/unit/tri_draw.h, mk/render.mk):
  *   - triangles inside the condition (D (wmax - wmin) at most 0.9 of its
  *     limit): every pixel's level in each channel is that of a colour
  *     within the stated bound (64 N - 1 units of 2^-16, N =
@@ -35,12 +36,14 @@
 #include <cmocka.h>
 
 #include "fixlight/fixlight.h"
-#include "plane_draw.h"
+#include "tri_draw.h"
 /* the walk's divide shortcut of cores without a divide, here too (the
  * walk below and small_quotient) */
 #define FXLI_DIV_SMALLQ 1
 #include "../../src/raster/fxl_raster_tri.h" /* fxli_pwalk, fxli_line_span */
 
+#define PD_W 96
+#define PD_H 64
 #define NPIX (PD_W * PD_H)
 #define NTRI 400
 
@@ -72,14 +75,28 @@ static int32_t colour(void)
     return k == 0 ? 0 : k == 1 ? 65535 : (int32_t)(next() % 65536);
 }
 
+/* Draws triangles t[0..n-1] with `draw` (the library or its copy) into a
+ * cleared PD_W x PD_H frame (one band, black, Gouraud: the colours v[0..2],
+ * the back face's v[3..5] the same) of format fmt (RGB888, RGB565 or
+ * RGB565_SWAP), dithered or not: pix gets the band's bytes, dep its
+ * depth. */
+static void plane_draw(tri_draw_fn *draw, const fxl_svert (*t)[3], int n,
+                       fxl_pixel_format fmt, int dither, uint8_t *pix,
+                       uint16_t *dep)
+{
+    const tri_frame f = {PD_W, PD_H, fmt, FXL_SHADE_GOURAUD, dither, NULL, 6, 0};
+
+    draw(&f, t, n, pix, dep);
+}
+
 /* the largest channel range over the three vertices */
-static double range_of(const pd_vert *t)
+static double range_of(const fxl_svert *t)
 {
     double d = 0;
     int j;
 
     for (j = 0; j < 3; j++) {
-        int32_t a = t[0].c[j], b = t[1].c[j], c = t[2].c[j];
+        int32_t a = t[0].v[j], b = t[1].v[j], c = t[2].v[j];
         int32_t mn = a < b ? a : b, mx = a > b ? a : b;
         mn = mn < c ? mn : c;
         mx = mx > c ? mx : c;
@@ -88,7 +105,7 @@ static double range_of(const pd_vert *t)
     return d;
 }
 
-static double area2(const pd_vert *t)
+static double area2(const fxl_svert *t)
 {
     return (double)(t[1].x - t[0].x) * (t[2].y - t[0].y) -
            (double)(t[1].y - t[0].y) * (t[2].x - t[0].x);
@@ -96,9 +113,11 @@ static double area2(const pd_vert *t)
 
 /* A random triangle over the frame (a little beyond its edges) whose
  * D (wmax - wmin) / (K wmin) is `ratio`, not a sliver: every weight step
- * is below 2^31 (fxli_depth_safe's condition for the plane). */
-static void make_tri(pd_vert *t, double ratio)
+ * is below 2^31 (fxli_depth_safe's condition for the plane). Colours in
+ * v[0..2], the same in v[3..5] (either facing), the other varyings 0. */
+static void make_tri(fxl_svert *t, double ratio)
 {
+    memset(t, 0, 3 * sizeof *t);
     for (;;) {
         double w0 = 0.5 + 7.5 * uniform(), d, rel;
         int k, j, ok = 1;
@@ -108,7 +127,7 @@ static void make_tri(pd_vert *t, double ratio)
             t[k].y = (int32_t)(next() % (16 * (PD_H + 8))) - 64;
             t[k].z = 1000 + (int32_t)(next() % 60000);
             for (j = 0; j < 3; j++)
-                t[k].c[j] = colour();
+                t[k].v[j] = t[k].v[3 + j] = colour();
         }
         d = range_of(t);
         if (d < 256)
@@ -170,13 +189,13 @@ static unsigned px565(const uint8_t *p, size_t i, fxl_pixel_format fmt)
 }
 
 /* The perspective-correct colour (channel j) at pixel (x, y), double. */
-static double persp(const pd_vert *t, int x, int y, int j)
+static double persp(const fxl_svert *t, int x, int y, int j)
 {
     double X = 16.0 * x + 8, Y = 16.0 * y + 8, b[3], s = 0, c = 0;
     int k;
 
     for (k = 0; k < 3; k++) {
-        const pd_vert *p = &t[(k + 1) % 3], *q = &t[(k + 2) % 3];
+        const fxl_svert *p = &t[(k + 1) % 3], *q = &t[(k + 2) % 3];
         /* the edge opposite vertex k, over the doubled area */
         b[k] = ((double)(q->x - p->x) * (Y - p->y) -
                 (double)(q->y - p->y) * (X - p->x)) /
@@ -185,7 +204,7 @@ static double persp(const pd_vert *t, int x, int y, int j)
     }
     for (k = 0; k < 3; k++) {
         s += b[k] / t[k].w;
-        c += b[k] / t[k].w * t[k].c[j];
+        c += b[k] / t[k].w * t[k].v[j];
     }
     return c / s;
 }
@@ -216,7 +235,7 @@ static void inside_condition(void **state)
         skip(); /* nothing takes the plane */
     rng = 12345u;
     for (n = 0; n < NTRI; n++) {
-        pd_vert t[1][3];
+        fxl_svert t[1][3];
 
         make_tri(t[0], 0.9 * uniform());
         for (o = 0; o < 2; o++)
@@ -225,8 +244,8 @@ static void inside_condition(void **state)
             int dd = o == 1 ? 0 : d;
             size_t i;
 
-            plane_draw_on(t, 1, own[o], d, on, don);
-            plane_draw_off(t, 1, own[o], d, off, doff);
+            plane_draw(tri_draw_lib, t, 1, own[o], d, on, don);
+            plane_draw(tri_draw_copy, t, 1, own[o], d, off, doff);
             for (i = 0; i < NPIX; i++) {
                 int x = (int)(i % PD_W), y = (int)(i / PD_W), j;
                 unsigned a = px565(on, i, own[o]), b = px565(off, i, own[o]);
@@ -257,7 +276,7 @@ static void inside_condition(void **state)
             }
             /* the swapped format: the same pixels, high byte first */
             for (f = 1; f < 2 && o == 0; f++) {
-                plane_draw_on(t, 1, fmts[f], d, sw, dsw);
+                plane_draw(tri_draw_lib, t, 1, fmts[f], d, sw, dsw);
                 for (i = 0; i < NPIX; i++)
                     assert_int_equal(px565(sw, i, fmts[f]),
                                      px565(on, i, FXL_PIXEL_RGB565));
@@ -283,7 +302,7 @@ static void outside_condition(void **state)
 {
     static const fxl_pixel_format fmts[3] = {
         FXL_PIXEL_RGB565, FXL_PIXEL_RGB565_SWAP, FXL_PIXEL_RGB888};
-    static pd_vert t[NTRI][3];
+    static fxl_svert t[NTRI][3];
     uint8_t *on = malloc(3 * NPIX), *off = malloc(3 * NPIX);
     uint16_t *don = malloc(2 * NPIX), *doff = malloc(2 * NPIX);
     long pixels = 0;
@@ -301,8 +320,8 @@ static void outside_condition(void **state)
     for (f = 0; f < 3; f++)
         for (d = 0; d < 2; d++) {
             for (n = 0; n < NTRI; n++) {
-                plane_draw_on(&t[n], 1, fmts[f], d, on, don);
-                plane_draw_off(&t[n], 1, fmts[f], d, off, doff);
+                plane_draw(tri_draw_lib, &t[n], 1, fmts[f], d, on, don);
+                plane_draw(tri_draw_copy, &t[n], 1, fmts[f], d, off, doff);
                 assert_memory_equal(on, off,
                                     FXL_PIXEL_BYTES(fmts[f]) * NPIX);
                 assert_memory_equal(don, doff, 2 * NPIX);
@@ -310,8 +329,8 @@ static void outside_condition(void **state)
                     pixels += don[i] != 0xffff;
             }
             /* all in one frame: the depth tests between them alike */
-            plane_draw_on(t, NTRI, fmts[f], d, on, don);
-            plane_draw_off(t, NTRI, fmts[f], d, off, doff);
+            plane_draw(tri_draw_lib, t, NTRI, fmts[f], d, on, don);
+            plane_draw(tri_draw_copy, t, NTRI, fmts[f], d, off, doff);
             assert_memory_equal(on, off, FXL_PIXEL_BYTES(fmts[f]) * NPIX);
             assert_memory_equal(don, doff, 2 * NPIX);
         }
