@@ -3,7 +3,7 @@
 #   build/test_div   the divisions against C's 64-bit `/`, with the
 #                    reciprocal digits of cores without a divide too
 
-$(BUILD)/test_div: tests/unit/test_div.c $(LIB) $(LIB_HDR) | $(BUILD)/lib
+$(BUILD)/test_div: tests/unit/test_div.c tests/unit/test_rng.h $(LIB) $(LIB_HDR) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/unit/test_div.c $(LIB) -lcmocka -lm -o $@
 
 TESTS += $(BUILD)/test_div
@@ -20,7 +20,7 @@ $(eval $(call libcopy_rules,$(LITREF),litref_,,$(filter-out src/raster/fxl_raste
 $(LITREF)/lit_ref_span.o: tests/unit/lit_ref_span.c $(LITREF)/rename.h $(LIB_HDR)
 	@mkdir -p $(@D)
 	$(CC) $(LIB_CFLAGS) -Isrc/raster -include $(LITREF)/rename.h -c $< -o $@
-$(BUILD)/test_lit: tests/unit/test_lit.c $(BUILD)/tri_draw_lib.o $(LITREF)/tri_draw_copy.o \
+$(BUILD)/test_lit: tests/unit/test_lit.c tests/unit/test_rng.h $(BUILD)/tri_draw_lib.o $(LITREF)/tri_draw_copy.o \
                    $(LIB) $(LITREF)/libfixlight.a $(LIB_HDR) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/unit/test_lit.c $(BUILD)/tri_draw_lib.o $(LITREF)/tri_draw_copy.o $(LIB) \
 	    $(LITREF)/libfixlight.a -Wl,--wrap=fxl_shade_batch,--wrap=litref_fxl_shade_batch -lcmocka -lm -o $@

@@ -29,15 +29,13 @@
 #define FXLI_DIVLU_RECIP 1
 #define FXLI_MUL_SPLIT 1
 #include "../../src/raster/fxl_raster_div.h"
+#include "test_rng.h"
 
 static uint64_t rng = 0x9e3779b97f4a7c15u;
 
 static uint32_t next32(void)
 {
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return (uint32_t)(rng >> 16);
+    return (uint32_t)(rng_xs64(&rng) >> 16);
 }
 
 static uint64_t next64(void)

@@ -17,18 +17,13 @@
 #include <cmocka.h>
 
 #include "../../src/common/fxl_internal.h"
+#include "test_rng.h"
 
 #define Q30 1073741824.0
 #define Q31 2147483648.0
 
 static uint64_t rng = 88172645463325252ull;
-static uint64_t next(void)
-{
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return rng;
-}
+static uint64_t next(void) { return rng_xs64(&rng); }
 static double uniform(void) { return (double)(next() >> 11) / 9007199254740992.0; }
 
 static void test_clz(void **state)

@@ -19,17 +19,14 @@
 #include "fixlight/fixlight.h"
 #include "light/fxl_program.h" /* FXL_PG_KERNEL (tests are built with -Isrc) */
 #include "common/fxl_internal.h" /* fxli_pow_zero_cut, fxli_pow_q30 */
+#include "test_rng.h"
 
 #define NV 48
 #define SCENES 400
 
 static uint32_t rng = 12345u;
 
-static uint32_t next(void)
-{
-    rng = rng * 1664525u + 1013904223u;
-    return rng >> 8; /* 24 bits */
-}
+static uint32_t next(void) { return rng_lcg(&rng) >> 8; /* 24 bits */ }
 
 /* uniform in [lo, hi] (Q16.16) */
 static fxl_fixed rnd(double lo, double hi)

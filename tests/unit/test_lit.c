@@ -23,6 +23,7 @@
 #include <cmocka.h>
 
 #include "fixlight/fixlight.h"
+#include "test_rng.h"
 #include "tri_draw.h"
 
 #define LD_W 80
@@ -106,13 +107,7 @@ fxl_status __wrap_litref_fxl_shade_batch(const fxl_program *prog,
 
 static uint32_t rng = 2463534242u;
 
-static uint32_t next(void)
-{
-    rng ^= rng << 13;
-    rng ^= rng >> 17;
-    rng ^= rng << 5;
-    return rng;
-}
+static uint32_t next(void) { return rng_xs32(&rng); }
 
 static int32_t span_rand(int32_t lo, int32_t hi)
 {

@@ -14,6 +14,7 @@
 #include <cmocka.h>
 
 #include "fixlight/fixlight.h"
+#include "test_rng.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -22,13 +23,7 @@
 #define N 20000 /* random cases per builder */
 
 static uint64_t rng = 0x9e3779b97f4a7c15ull;
-static uint64_t next(void)
-{
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return rng;
-}
+static uint64_t next(void) { return rng_xs64(&rng); }
 
 /* a Q16.16 value of random sign and magnitude 2^-16 .. 2^(maxbits-16) */
 static fxl_fixed any_q16(int maxbits)

@@ -36,6 +36,7 @@
 #include <cmocka.h>
 
 #include "fixlight/fixlight.h"
+#include "test_rng.h"
 #include "tri_draw.h"
 /* the walk's divide shortcut of cores without a divide, here too (the
  * walk below and small_quotient) */
@@ -58,11 +59,7 @@
 
 static uint32_t rng = 12345u;
 
-static uint32_t next(void)
-{
-    rng = rng * 1664525u + 1013904223u;
-    return rng >> 8;
-}
+static uint32_t next(void) { return rng_lcg(&rng) >> 8; /* 24 bits */ }
 
 static double uniform(void)
 {

@@ -24,6 +24,7 @@
 #include "../../src/raster/fxl_raster_tri.h" /* fxli_walk, fxli_line_span */
 #include "scene/render_setup.h"
 #include "scene/scene_fxl.h"
+#include "test_rng.h"
 
 #define W 64
 #define H 48
@@ -290,7 +291,7 @@ static void test_clip_outcode(void **state)
                                     65536, 65537, 65536 * 8, 65536 * 8 + 1, INT32_MAX - 1,
                                     INT32_MAX };
     size_t n = sizeof vals / sizeof vals[0], a, b, k;
-    unsigned long seed = 12345;
+    uint64_t seed = 12345;
     (void)state;
     for (k = 0; k < 200000; k++) {
         fxl_fixed c[4];
@@ -298,9 +299,9 @@ static void test_clip_outcode(void **state)
         unsigned want = 0;
         int j;
         for (j = 0; j < 4; j++) {
-            seed = seed * 6364136223846793005ul + 1442695040888963407ul;
+            uint64_t u = rng_lcg64(&seed);
             /* mostly values near the planes of the chosen w */
-            c[j] = (seed >> 40) & 1 ? vals[(seed >> 8) % n] : (fxl_fixed)(int32_t)(seed >> 16);
+            c[j] = (u >> 40) & 1 ? vals[(u >> 8) % n] : (fxl_fixed)(int32_t)(u >> 16);
         }
         if (k < n * n) { /* every pair of the edge values as (x, w) and (z, w) */
             a = k / n;
@@ -432,8 +433,8 @@ static void test_span_divides(void **state)
 /* A deterministic 32-bit sequence for the quotient tests below. */
 static uint32_t lcg_next(uint32_t *s)
 {
-    *s = *s * 1664525u + 1013904223u;
-    return *s ^ (*s >> 15);
+    uint32_t v = rng_lcg(s);
+    return v ^ (v >> 15);
 }
 
 static int64_t floor_div_ref(int64_t a, int64_t b)
@@ -1375,10 +1376,8 @@ static void test_span_walk(void **state)
         int32_t span = n % 4 == 0 ? 16 * 4096 : n % 4 == 1 ? 16 * 300 : n % 4 == 2 ? 16 * 20 : 16 * 3;
 
         for (k = 0; k < 3; k++) {
-            seed = seed * 1103515245u + 12345u;
-            x[k] = (int32_t)((seed >> 8) % (uint32_t)(2 * span)) - span / 2;
-            seed = seed * 1103515245u + 12345u;
-            y[k] = (int32_t)((seed >> 8) % (uint32_t)(2 * span)) - span / 2;
+            x[k] = (int32_t)((rng_ansi(&seed) >> 8) % (uint32_t)(2 * span)) - span / 2;
+            y[k] = (int32_t)((rng_ansi(&seed) >> 8) % (uint32_t)(2 * span)) - span / 2;
         }
         if (n % 7 == 0)
             y[1] = y[0]; /* a horizontal edge */
@@ -1386,8 +1385,7 @@ static void test_span_walk(void **state)
             x[2] = x[0]; /* a vertical one */
         if (!walk_tri(&t, sv, x, y))
             continue;
-        seed = seed * 1103515245u + 12345u;
-        width = 1 + (int)((seed >> 8) % 4096u);
+        width = 1 + (int)((rng_ansi(&seed) >> 8) % 4096u);
         ymin = y[0] < y[1] ? y[0] : y[1];
         ymin = ymin < y[2] ? ymin : y[2];
         ymax = y[0] > y[1] ? y[0] : y[1];

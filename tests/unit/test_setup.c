@@ -36,6 +36,7 @@
 
 #include "fixlight/fixlight.h"
 #include "../../src/raster/fxl_raster_tri.h"
+#include "test_rng.h"
 
 /* fxl_raster_plane.c again, its 32-bit sums forced on (its one external
  * symbol renamed: the library's is linked too) */
@@ -50,11 +51,7 @@ void plane_setup_mul32(fxl_tri *t);
 
 static uint32_t rng = 20261217u;
 
-static uint32_t next(void)
-{
-    rng = rng * 1664525u + 1013904223u;
-    return rng >> 8; /* 24 bits */
-}
+static uint32_t next(void) { return rng_lcg(&rng) >> 8; /* 24 bits */ }
 
 /* 0 .. n - 1 */
 static int32_t below(int32_t n)

@@ -15,6 +15,7 @@
 #include "fixlight/fxl_params.h"
 #include "fixlight/fxl_raster.h"
 #include "light/fxl_program.h" /* FXL_PROGRAM_MAGIC (tests are built with -Isrc) */
+#include "test_rng.h"
 
 static fxl_state st, before;
 
@@ -268,14 +269,6 @@ static void test_shade_args(void **state)
  * call: count 0 too) and fxl_raster_draw, with nothing written; a compiled
  * program still lights. Before the mark a zeroed program gave FXL_OK and
  * black, and garbage read past light[]. */
-static uint32_t xorshift(uint32_t *s)
-{
-    *s ^= *s << 13;
-    *s ^= *s >> 17;
-    *s ^= *s << 5;
-    return *s;
-}
-
 static int flush_count;
 static int count_flush(void *user, int x0, int y0, int x1, int y1, const void *px)
 {
@@ -354,7 +347,7 @@ static void test_program_mark(void **state)
     for (i = 0; i < 200; i++) {
         unsigned char *b = (unsigned char *)&p;
         for (j = 0; j < sizeof p; j++)
-            b[j] = (unsigned char)xorshift(&seed);
+            b[j] = (unsigned char)rng_xs32(&seed);
         refused(&p);
     }
 

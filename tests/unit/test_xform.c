@@ -24,17 +24,12 @@
 #include <cmocka.h>
 
 #include "raster/fxl_raster_xform.h"
+#include "test_rng.h"
 
 #define N 200000
 
 static uint64_t rng = 0x2545f4914f6cdd1dull;
-static uint64_t next(void)
-{
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return rng;
-}
+static uint64_t next(void) { return rng_xs64(&rng); }
 
 /* a 32-bit value: one in eight an extreme, else random sign and bit length */
 static int32_t any32(void)
