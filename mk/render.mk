@@ -9,7 +9,7 @@
 #   make render-examples     scenes/*.scene -> build/scenes/*.ppm
 #   sh tools/render_bench.sh render times and memory (docs/render.md)
 
-$(BUILD)/test_raster: tests/unit/test_raster.c tests/unit/test_rng.h $(HOST_HDR) $(HOST_LIB) $(LIB) $(LIB_HDR) | $(BUILD)/lib
+$(BUILD)/test_raster: tests/unit/test_raster.c tests/unit/test_rng.h tests/unit/test_tri.h $(HOST_HDR) $(HOST_LIB) $(LIB) $(LIB_HDR) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/unit/test_raster.c $(HOST_LIB) $(LIB) -lcmocka -lm -o $@
 
 # build/test_plane: the affine colour plane (FXL_RASTER_AFFINE) against a
@@ -19,7 +19,7 @@ $(BUILD)/test_raster: tests/unit/test_raster.c tests/unit/test_rng.h $(HOST_HDR)
 include mk/libcopy.mk
 PLANE0 := $(BUILD)/affine0
 $(eval $(call libcopy_rules,$(PLANE0),affine0_,-UFXL_RASTER_AFFINE -DFXL_RASTER_AFFINE=0,$(LIB_SRC),))
-$(BUILD)/test_plane: tests/unit/test_plane.c tests/unit/test_rng.h $(BUILD)/tri_draw_lib.o \
+$(BUILD)/test_plane: tests/unit/test_plane.c tests/unit/test_rng.h tests/unit/test_tri.h $(BUILD)/tri_draw_lib.o \
                      $(PLANE0)/tri_draw_copy.o $(LIB) $(PLANE0)/libfixlight.a $(LIB_HDR) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/unit/test_plane.c $(BUILD)/tri_draw_lib.o $(PLANE0)/tri_draw_copy.o $(LIB) \
 	    $(PLANE0)/libfixlight.a -lcmocka -lm -o $@

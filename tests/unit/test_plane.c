@@ -42,6 +42,7 @@
  * walk below and small_quotient) */
 #define FXLI_DIV_SMALLQ 1
 #include "../../src/raster/fxl_raster_tri.h" /* fxli_pwalk, fxli_line_span */
+#include "test_tri.h" /* walk_tri, test_tri_range */
 
 #define PD_W 96
 #define PD_H 64
@@ -86,22 +87,6 @@ static void plane_draw(tri_draw_fn *draw, const fxl_svert (*t)[3], int n,
     draw(&f, t, n, pix, dep);
 }
 
-/* the largest channel range over the three vertices */
-static double range_of(const fxl_svert *t)
-{
-    double d = 0;
-    int j;
-
-    for (j = 0; j < 3; j++) {
-        int32_t a = t[0].v[j], b = t[1].v[j], c = t[2].v[j];
-        int32_t mn = a < b ? a : b, mx = a > b ? a : b;
-        mn = mn < c ? mn : c;
-        mx = mx > c ? mx : c;
-        d = mx - mn > d ? mx - mn : d;
-    }
-    return d;
-}
-
 static double area2(const fxl_svert *t)
 {
     return (double)(t[1].x - t[0].x) * (t[2].y - t[0].y) -
@@ -126,7 +111,7 @@ static void make_tri(fxl_svert *t, double ratio)
             for (j = 0; j < 3; j++)
                 t[k].v[j] = t[k].v[3 + j] = colour();
         }
-        d = range_of(t);
+        d = (double)test_tri_range(&t[0], &t[1], &t[2]);
         if (d < 256)
             continue;
         /* wmax / wmin - 1 = ratio K / D: vertex 0 the nearest, one of the
@@ -364,11 +349,10 @@ static void plane_walk(void **state)
         static const int32_t spans16[4] = {16 * 2000, 16 * 300, 16 * 20,
                                            16 * 3};
         int32_t span = spans16[n % 4], x[3], y[3], ymin, ymax;
-        int64_t area;
         fxl_svert sv[3];
         fxl_tri t;
         fxli_pwalk w;
-        int k, py, py0, py1, a0, a1, b0, width, lo, hi, i1 = 1, i2 = 2;
+        int k, py, py0, py1, a0, a1, b0, width, lo, hi;
 
         for (k = 0; k < 3; k++) {
             x[k] = walk_coord(span);
@@ -378,33 +362,9 @@ static void plane_walk(void **state)
             y[1] = y[n % 2 == 0 ? 0 : 2]; /* a horizontal edge */
         if (n % 7 == 0)
             x[2] = x[0]; /* a vertical one */
-        area = ((int64_t)x[1] - x[0]) * ((int64_t)y[2] - y[0]) -
-               ((int64_t)y[1] - y[0]) * ((int64_t)x[2] - x[0]);
-        if (area == 0)
+        /* g32: the box is below 2^15 each way (spans16, walk_coord) */
+        if (!walk_tri(&t, sv, x, y))
             continue;
-        if (area < 0) {
-            i1 = 2;
-            i2 = 1;
-        }
-        memset(&t, 0, sizeof t);
-        memset(sv, 0, sizeof sv);
-        sv[0].x = x[0];
-        sv[0].y = y[0];
-        sv[1].x = x[i1];
-        sv[1].y = y[i1];
-        sv[2].x = x[i2];
-        sv[2].y = y[i2];
-        for (k = 0; k < 3; k++) {
-            const fxl_svert *a = &sv[(k + 1) % 3], *b = &sv[(k + 2) % 3];
-            fxl_edge *e = &t.e[k];
-            t.v[k] = &sv[k];
-            e->dx = b->x - a->x;
-            e->dy = b->y - a->y;
-            e->ax = a->x;
-            e->ay = a->y;
-            e->bias = (e->dy < 0 || (e->dy == 0 && e->dx > 0)) ? 0 : 1;
-        }
-        t.g32 = 1; /* the box is below 2^15 each way */
         ymin = y[0] < y[1] ? y[0] : y[1];
         ymin = ymin < y[2] ? ymin : y[2];
         ymax = y[0] > y[1] ? y[0] : y[1];

@@ -25,6 +25,7 @@
 #include "scene/render_setup.h"
 #include "scene/scene_fxl.h"
 #include "test_rng.h"
+#include "test_tri.h" /* walk_tri */
 
 #define W 64
 #define H 48
@@ -1313,48 +1314,6 @@ static void test_band_vertices(void **state)
     }
     free(cols);
     mesh_free(&hm);
-}
-
-/* The edges of the triangle a b c (1/16 pixel) as fxl_raster_setup.c sets
- * them up, oriented to a positive area; returns 0 for a degenerate one. */
-static int walk_tri(fxl_tri *t, fxl_svert sv[3], const int32_t x[3],
-                    const int32_t y[3])
-{
-    int k, i1 = 1, i2 = 2;
-    int64_t area = ((int64_t)x[1] - x[0]) * ((int64_t)y[2] - y[0]) -
-                   ((int64_t)y[1] - y[0]) * ((int64_t)x[2] - x[0]);
-    int64_t xmin = x[0], xmax = x[0], ymin = y[0], ymax = y[0];
-
-    if (area == 0)
-        return 0;
-    if (area < 0) {
-        i1 = 2;
-        i2 = 1;
-    }
-    memset(t, 0, sizeof *t);
-    memset(sv, 0, 3 * sizeof *sv);
-    sv[0].x = x[0];
-    sv[0].y = y[0];
-    sv[1].x = x[i1];
-    sv[1].y = y[i1];
-    sv[2].x = x[i2];
-    sv[2].y = y[i2];
-    for (k = 0; k < 3; k++) {
-        const fxl_svert *a = &sv[(k + 1) % 3], *b = &sv[(k + 2) % 3];
-        fxl_edge *e = &t->e[k];
-        t->v[k] = &sv[k];
-        e->dx = (int64_t)b->x - a->x;
-        e->dy = (int64_t)b->y - a->y;
-        e->ax = a->x;
-        e->ay = a->y;
-        e->bias = (e->dy < 0 || (e->dy == 0 && e->dx > 0)) ? 0 : 1;
-        xmin = x[k] < xmin ? x[k] : xmin;
-        xmax = x[k] > xmax ? x[k] : xmax;
-        ymin = y[k] < ymin ? y[k] : ymin;
-        ymax = y[k] > ymax ? y[k] : ymax;
-    }
-    t->g32 = xmax - xmin < 32768 && ymax - ymin < 32768;
-    return 1;
 }
 
 /* The walk gives fxli_line_span's spans on every line of the box, for

@@ -37,6 +37,7 @@
 #include "fixlight/fixlight.h"
 #include "../../src/raster/fxl_raster_tri.h"
 #include "test_rng.h"
+#include "test_tri.h" /* test_tri_orient, test_tri_range */
 
 /* fxl_raster_plane.c again, its 32-bit sums forced on (its one external
  * symbol renamed: the library's is linked too) */
@@ -134,13 +135,7 @@ static void reference(const fxl_tri *t, ref_out *o)
             o->why = 1;
             return;
         }
-    for (j = 0; j < 3; j++) {
-        int64_t p = a->v[j], q = b->v[j], r = c->v[j];
-        int64_t mn = p < q ? p : q, mx = p > q ? p : q;
-        mn = r < mn ? r : mn;
-        mx = r > mx ? r : mx;
-        D = mx - mn > D ? mx - mn : D;
-    }
+    D = test_tri_range(a, b, c);
     if (D * (wmax - wmin) > K * wmin) {
         o->why = 2;
         return;
@@ -188,22 +183,12 @@ static void reference(const fxl_tri *t, ref_out *o)
     }
 }
 
-static void edge(fxl_edge *e, const fxl_svert *a, const fxl_svert *b)
-{
-    e->dx = b->x - a->x;
-    e->dy = b->y - a->y;
-    e->ax = a->x;
-    e->ay = a->y;
-    e->bias = (e->dy < 0 || (e->dy == 0 && e->dx > 0)) ? 0 : 1;
-}
-
 /* t set up from s[0..2] as fxli_raster_triangle sets up a g16 triangle
  * for fxli_plane_setup; 0 when degenerate or beyond the g32 box */
 static int set_up(fxl_tri *t, const fxl_svert *s)
 {
-    int64_t A = (int64_t)(s[1].x - s[0].x) * (s[2].y - s[0].y) -
-                (int64_t)(s[1].y - s[0].y) * (s[2].x - s[0].x);
     int32_t xmin = s[0].x, xmax = s[0].x, ymin = s[0].y, ymax = s[0].y;
+    int64_t A;
     int k, j;
 
     for (k = 1; k < 3; k++) {
@@ -212,20 +197,16 @@ static int set_up(fxl_tri *t, const fxl_svert *s)
         ymin = s[k].y < ymin ? s[k].y : ymin;
         ymax = s[k].y > ymax ? s[k].y : ymax;
     }
-    if (A == 0 || xmax - xmin >= 32768 || ymax - ymin >= 32768)
+    if (xmax - xmin >= 32768 || ymax - ymin >= 32768)
         return 0;
-    memset(t, 0, sizeof *t);
+    A = test_tri_orient(t, s);
+    if (A == 0)
+        return 0;
     t->back = A > 0;
-    t->v[0] = &s[0];
-    t->v[1] = t->back ? &s[1] : &s[2];
-    t->v[2] = t->back ? &s[2] : &s[1];
     t->area = A > 0 ? A : -A;
     t->g32 = 1;
     t->g16 = 1;
     t->n = 3;
-    edge(&t->e[0], t->v[1], t->v[2]);
-    edge(&t->e[1], t->v[2], t->v[0]);
-    edge(&t->e[2], t->v[0], t->v[1]);
     t->area_s = t->area;
     t->inva = fxli_inva_g32((uint32_t)t->area, &t->es);
     t->db[0] = fxli_step_g32((uint32_t)t->area, t->inva, t->es, t->e[1].dy);
@@ -303,16 +284,10 @@ static void vert(fxl_svert *v, int32_t x, int32_t y, fxl_fixed w)
  * or random near 1 */
 static void set_w(fxl_svert *s, int edge_case, int32_t edge)
 {
-    int64_t D = 0, K = 256 * FXL_RASTER_AFFINE - 32, wmin;
+    int64_t D, K = 256 * FXL_RASTER_AFFINE - 32, wmin;
     int j;
 
-    for (j = 0; j < 3; j++) {
-        int32_t p = s[0].v[j], q = s[1].v[j], r = s[2].v[j];
-        int32_t mn = p < q ? p : q, mx = p > q ? p : q;
-        mn = r < mn ? r : mn;
-        mx = r > mx ? r : mx;
-        D = mx - mn > D ? mx - mn : D;
-    }
+    D = test_tri_range(&s[0], &s[1], &s[2]);
     /* mostly w below 8, sometimes about 2^22 (the 32-bit condition's
      * limit on wmin, fxl_raster_plane.c) or far beyond */
     j = below(8);

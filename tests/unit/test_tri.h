@@ -1,0 +1,93 @@
+/*
+ * test_tri.h - triangles set up as fxli_raster_triangle
+ * (src/raster/fxl_raster_setup.c) sets them up, for the tests that drive
+ * the set-up's and the walks' functions with triangles of their own
+ * (test_setup, test_plane, test_raster). A test that sets
+ * FXLI_DIV_SMALLQ includes fxl_raster_tri.h (with it) before this.
+ */
+#ifndef TEST_TRI_H
+#define TEST_TRI_H
+
+#include <stdint.h>
+#include <string.h>
+
+#include "../../src/raster/fxl_raster_tri.h"
+
+/* The edge from a to b, its bias by the top-left rule: 0 on a top or left
+ * edge (dy < 0, or dy = 0 and dx > 0 in the positive orientation), else
+ * 1. Coordinates below 2^19 in magnitude (fxl_edge's 32-bit fields). */
+static inline void test_edge(fxl_edge *e, const fxl_svert *a,
+                             const fxl_svert *b)
+{
+    e->dx = b->x - a->x;
+    e->dy = b->y - a->y;
+    e->ax = a->x;
+    e->ay = a->y;
+    e->bias = (e->dy < 0 || (e->dy == 0 && e->dx > 0)) ? 0 : 1;
+}
+
+/* t zeroed, then its vertices from s[0..2] oriented to a positive area
+ * (v[0] = s[0]; v[1], v[2] = s[1], s[2], swapped when s's own area is
+ * negative) and its edges e[k] from v[k + 1] to v[k + 2] (indices mod 3).
+ * Returns s's doubled signed area (1/256 pixel^2); 0: degenerate, t not
+ * touched. Every other field of t is 0: the caller sets what it needs. */
+static inline int64_t test_tri_orient(fxl_tri *t, const fxl_svert *s)
+{
+    int64_t A = ((int64_t)s[1].x - s[0].x) * ((int64_t)s[2].y - s[0].y) -
+                ((int64_t)s[1].y - s[0].y) * ((int64_t)s[2].x - s[0].x);
+    int k;
+
+    if (A == 0)
+        return 0;
+    memset(t, 0, sizeof *t);
+    t->v[0] = &s[0];
+    t->v[1] = A > 0 ? &s[1] : &s[2];
+    t->v[2] = A > 0 ? &s[2] : &s[1];
+    for (k = 0; k < 3; k++)
+        test_edge(&t->e[k], t->v[(k + 1) % 3], t->v[(k + 2) % 3]);
+    return A;
+}
+
+/* The edges of the triangle (x[k], y[k]) (1/16 pixel, depth, w and
+ * varyings 0 in sv) as test_tri_orient sets them, g32 when its box is
+ * below 2^15 each way; returns 0 for a degenerate one. */
+static inline int walk_tri(fxl_tri *t, fxl_svert sv[3], const int32_t x[3],
+                           const int32_t y[3])
+{
+    int64_t xmin = x[0], xmax = x[0], ymin = y[0], ymax = y[0];
+    int k;
+
+    memset(sv, 0, 3 * sizeof *sv);
+    for (k = 0; k < 3; k++) {
+        sv[k].x = x[k];
+        sv[k].y = y[k];
+        xmin = x[k] < xmin ? x[k] : xmin;
+        xmax = x[k] > xmax ? x[k] : xmax;
+        ymin = y[k] < ymin ? y[k] : ymin;
+        ymax = y[k] > ymax ? y[k] : ymax;
+    }
+    if (test_tri_orient(t, sv) == 0)
+        return 0;
+    t->g32 = xmax - xmin < 32768 && ymax - ymin < 32768;
+    return 1;
+}
+
+/* The largest range of a colour channel (varyings 0..2) over a, b, c:
+ * D of the plane's condition D (wmax - wmin) <= K wmin. */
+static inline int64_t test_tri_range(const fxl_svert *a, const fxl_svert *b,
+                                     const fxl_svert *c)
+{
+    int64_t D = 0;
+    int j;
+
+    for (j = 0; j < 3; j++) {
+        int64_t p = a->v[j], q = b->v[j], r = c->v[j];
+        int64_t mn = p < q ? p : q, mx = p > q ? p : q;
+        mn = r < mn ? r : mn;
+        mx = r > mx ? r : mx;
+        D = mx - mn > D ? mx - mn : D;
+    }
+    return D;
+}
+
+#endif
