@@ -26,9 +26,9 @@ DRIVERS_SRC := $(wildcard drivers/*/*.c)
 DRIVERS_HDR := drivers/panel_io.h $(wildcard drivers/*/*.h)
 $(HOST_LIB_OBJ): drivers/panel_io.h
 # test_panel links the library too: RGB565_SWAP frames on the wire
-$(BUILD)/test_panel: tests/unit/test_panel.c $(PANEL_SRC) $(DRIVERS_HDR) $(LIB) $(LIB_HDR) | $(BUILD)/lib
+$(BUILD)/test_panel: tests/unit/test_panel.c tests/unit/test_rec.h $(PANEL_SRC) $(DRIVERS_HDR) $(LIB) $(LIB_HDR) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/unit/test_panel.c $(PANEL_SRC) $(LIB) -lcmocka -o $@
-$(BUILD)/test_oled: tests/unit/test_oled.c drivers/ssd0323/ssd0323.c drivers/ssd1306/ssd1306.c $(DRIVERS_HDR) | $(BUILD)/lib
+$(BUILD)/test_oled: tests/unit/test_oled.c tests/unit/test_rec.h drivers/ssd0323/ssd0323.c drivers/ssd1306/ssd1306.c $(DRIVERS_HDR) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/unit/test_oled.c drivers/ssd0323/ssd0323.c drivers/ssd1306/ssd1306.c -lcmocka -o $@
 # drivers/ must build as the library does (C99, pedantic, -Werror), for the
 # host and for the Cortex-M cores a firmware would use (compile only: the

@@ -23,24 +23,9 @@
 #include "ssd0323/ssd0323.h"
 #include "ssd1306/ssd1306.h"
 
-typedef struct {
-    char log[65536];
-    size_t len;
-    int calls, fail_at; /* fail the fail_at-th transport call (1-based) */
-} rec;
-
-static void add(rec *r, const char *fmt, unsigned long v)
-{
-    int n = snprintf(r->log + r->len, sizeof r->log - r->len, fmt, v);
-
-    assert_true(n > 0 && (size_t)n < sizeof r->log - r->len);
-    r->len += (size_t)n;
-}
-
-static int step(rec *r)
-{
-    return ++r->calls == r->fail_at ? -7 : 0;
-}
+/* what a failed transport call returns (test_rec.h) */
+#define REC_FAIL (-7)
+#include "test_rec.h"
 
 static void bytes(rec *r, char kind, const uint8_t *b, size_t n)
 {
@@ -62,47 +47,6 @@ static int rec_data(void *ctx, const uint8_t *b, size_t n)
 {
     bytes(ctx, 'D', b, n);
     return step(ctx);
-}
-
-static int rec_reset(void *ctx, int level)
-{
-    add(ctx, "R%lu ", (unsigned long)level);
-    return step(ctx);
-}
-
-static int rec_bl(void *ctx, int on)
-{
-    add(ctx, "B%lu ", (unsigned long)on);
-    return step(ctx);
-}
-
-static void rec_delay(void *ctx, unsigned long us)
-{
-    add(ctx, "W%lu ", us);
-}
-
-static panel_io io_for(rec *r, int with_lines)
-{
-    panel_io io;
-
-    memset(r, 0, sizeof *r);
-    io.ctx = r;
-    io.cmd = rec_cmd;
-    io.data = rec_data;
-    io.reset = with_lines ? rec_reset : NULL;
-    io.backlight = with_lines ? rec_bl : NULL;
-    io.delay_us = rec_delay;
-    return io;
-}
-
-static void expect_log(rec *r, const char *want)
-{
-    if (r->len > 0 && r->log[r->len - 1] == ' ')
-        r->log[--r->len] = '\0';
-    if (strcmp(r->log, want) != 0) {
-        print_error("got:  %s\nwant: %s\n", r->log, want);
-        fail();
-    }
 }
 
 /* ---------------------------------------------------------------- SSD0323 */

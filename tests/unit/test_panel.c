@@ -19,27 +19,9 @@
 #include "fixlight/fixlight.h"
 #include "fixlight/fxl_raster.h"
 
-typedef struct {
-    char log[65536];
-    size_t len;
-    int calls, fail_at; /* fail the fail_at-th call (1-based), 0 = never */
-    size_t max_data;    /* largest single data call */
-    size_t data_calls;
-    int dc;             /* the DC level the transport would have set */
-} rec;
-
-static void add(rec *r, const char *fmt, unsigned long v)
-{
-    int n = snprintf(r->log + r->len, sizeof r->log - r->len, fmt, v);
-
-    assert_true(n > 0 && (size_t)n < sizeof r->log - r->len);
-    r->len += (size_t)n;
-}
-
-static int step(rec *r)
-{
-    return ++r->calls == r->fail_at ? -5 : 0;
-}
+/* what a failed transport call returns (test_rec.h) */
+#define REC_FAIL (-5)
+#include "test_rec.h"
 
 static int rec_cmd(void *ctx, const uint8_t *b, size_t n)
 {
@@ -64,52 +46,6 @@ static int rec_data(void *ctx, const uint8_t *b, size_t n)
     for (i = 0; i < n; i++)
         add(r, "D%02lX ", b[i]);
     return step(r);
-}
-
-static int rec_reset(void *ctx, int level)
-{
-    rec *r = ctx;
-
-    add(r, "R%lu ", (unsigned long)level);
-    return step(r);
-}
-
-static int rec_bl(void *ctx, int on)
-{
-    rec *r = ctx;
-
-    add(r, "B%lu ", (unsigned long)on);
-    return step(r);
-}
-
-static void rec_delay(void *ctx, unsigned long us)
-{
-    add(ctx, "W%lu ", us);
-}
-
-static panel_io io_for(rec *r, int with_lines)
-{
-    panel_io io;
-
-    memset(r, 0, sizeof *r);
-    r->dc = -1;
-    io.ctx = r;
-    io.cmd = rec_cmd;
-    io.data = rec_data;
-    io.reset = with_lines ? rec_reset : NULL;
-    io.backlight = with_lines ? rec_bl : NULL;
-    io.delay_us = rec_delay;
-    return io;
-}
-
-static void expect_log(rec *r, const char *want)
-{
-    if (r->len > 0 && r->log[r->len - 1] == ' ')
-        r->log[--r->len] = '\0';
-    if (strcmp(r->log, want) != 0) {
-        print_error("got:  %s\nwant: %s\n", r->log, want);
-        fail();
-    }
 }
 
 #define RESET_PULSE "R1 W1000 R0 W20 R1 W120000 "
