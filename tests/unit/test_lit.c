@@ -59,46 +59,25 @@ static void rec_add(record *r, size_t count, const fxl_vec3 *p,
     }
 }
 
-fxl_status __real_fxl_shade_batch(const fxl_program *prog, size_t count,
-                                  const fxl_vec3 *positions,
-                                  const fxl_vec3 *normals,
-                                  const fxl_color *vcolors, fxl_color *front,
-                                  fxl_color *back);
-fxl_status __real_litref_fxl_shade_batch(const fxl_program *prog,
-                                         size_t count,
-                                         const fxl_vec3 *positions,
-                                         const fxl_vec3 *normals,
-                                         const fxl_color *vcolors,
-                                         fxl_color *front, fxl_color *back);
-fxl_status __wrap_fxl_shade_batch(const fxl_program *prog, size_t count,
-                                  const fxl_vec3 *positions,
-                                  const fxl_vec3 *normals,
-                                  const fxl_color *vcolors, fxl_color *front,
-                                  fxl_color *back);
-fxl_status __wrap_litref_fxl_shade_batch(const fxl_program *prog,
-                                         size_t count,
-                                         const fxl_vec3 *positions,
-                                         const fxl_vec3 *normals,
-                                         const fxl_color *vcolors,
-                                         fxl_color *front, fxl_color *back);
+/* fxl_shade_batch's parameters, for the two wraps (the link's --wrap:
+ * __real_* is the function wrapped) */
+#define SHADE_BATCH_PARAMS                                                 \
+    const fxl_program *prog, size_t count, const fxl_vec3 *positions,      \
+        const fxl_vec3 *normals, const fxl_color *vcolors, fxl_color *front, \
+        fxl_color *back
+fxl_status __real_fxl_shade_batch(SHADE_BATCH_PARAMS);
+fxl_status __real_litref_fxl_shade_batch(SHADE_BATCH_PARAMS);
+fxl_status __wrap_fxl_shade_batch(SHADE_BATCH_PARAMS);
+fxl_status __wrap_litref_fxl_shade_batch(SHADE_BATCH_PARAMS);
 
-fxl_status __wrap_fxl_shade_batch(const fxl_program *prog, size_t count,
-                                  const fxl_vec3 *positions,
-                                  const fxl_vec3 *normals,
-                                  const fxl_color *vcolors, fxl_color *front,
-                                  fxl_color *back)
+fxl_status __wrap_fxl_shade_batch(SHADE_BATCH_PARAMS)
 {
     rec_add(&rec_on, count, positions, normals, vcolors);
     return __real_fxl_shade_batch(prog, count, positions, normals, vcolors,
                                   front, back);
 }
 
-fxl_status __wrap_litref_fxl_shade_batch(const fxl_program *prog,
-                                         size_t count,
-                                         const fxl_vec3 *positions,
-                                         const fxl_vec3 *normals,
-                                         const fxl_color *vcolors,
-                                         fxl_color *front, fxl_color *back)
+fxl_status __wrap_litref_fxl_shade_batch(SHADE_BATCH_PARAMS)
 {
     rec_add(&rec_off, count, positions, normals, vcolors);
     return __real_litref_fxl_shade_batch(prog, count, positions, normals,

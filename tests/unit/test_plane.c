@@ -42,7 +42,7 @@
  * walk below and small_quotient) */
 #define FXLI_DIV_SMALLQ 1
 #include "../../src/raster/fxl_raster_tri.h" /* fxli_pwalk, fxli_line_span */
-#include "test_tri.h" /* walk_tri, test_tri_range */
+#include "test_tri.h" /* walk_tri, box_lines, test_tri_range */
 
 #define PD_W 96
 #define PD_H 64
@@ -348,7 +348,7 @@ static void plane_walk(void **state)
     for (n = 0; n < 20000; n++) {
         static const int32_t spans16[4] = {16 * 2000, 16 * 300, 16 * 20,
                                            16 * 3};
-        int32_t span = spans16[n % 4], x[3], y[3], ymin, ymax;
+        int32_t span = spans16[n % 4], x[3], y[3];
         fxl_svert sv[3];
         fxl_tri t;
         fxli_pwalk w;
@@ -365,12 +365,7 @@ static void plane_walk(void **state)
         /* g32: the box is below 2^15 each way (spans16, walk_coord) */
         if (!walk_tri(&t, sv, x, y))
             continue;
-        ymin = y[0] < y[1] ? y[0] : y[1];
-        ymin = ymin < y[2] ? ymin : y[2];
-        ymax = y[0] > y[1] ? y[0] : y[1];
-        ymax = ymax > y[2] ? ymax : y[2];
-        a0 = (ymin - 8 + 15) >> 4;
-        a1 = (ymax - 8) >> 4;
+        box_lines(y, &a0, &a1);
         if (a0 > a1)
             continue;
         /* a band's lines: from the box's first or a later one */

@@ -25,7 +25,7 @@
 #include "scene/render_setup.h"
 #include "scene/scene_fxl.h"
 #include "test_rng.h"
-#include "test_tri.h" /* walk_tri */
+#include "test_tri.h" /* walk_tri, box_lines */
 
 #define W 64
 #define H 48
@@ -1330,7 +1330,7 @@ static void test_span_walk(void **state)
         fxl_tri t;
         fxl_svert sv[3];
         fxli_walk w;
-        int32_t x[3], y[3], ymin, ymax;
+        int32_t x[3], y[3];
         int k, py, py0, py1, width, lo, hi, lo2, hi2, r1, r2;
         int32_t span = n % 4 == 0 ? 16 * 4096 : n % 4 == 1 ? 16 * 300 : n % 4 == 2 ? 16 * 20 : 16 * 3;
 
@@ -1345,12 +1345,7 @@ static void test_span_walk(void **state)
         if (!walk_tri(&t, sv, x, y))
             continue;
         width = 1 + (int)((rng_ansi(&seed) >> 8) % 4096u);
-        ymin = y[0] < y[1] ? y[0] : y[1];
-        ymin = ymin < y[2] ? ymin : y[2];
-        ymax = y[0] > y[1] ? y[0] : y[1];
-        ymax = ymax > y[2] ? ymax : y[2];
-        py0 = (ymin - 8 + 15) >> 4;
-        py1 = (ymax - 8) >> 4;
+        box_lines(y, &py0, &py1);
         fxli_walk_init(&w, &t, py0, width);
         dda += t.g32;
         for (py = py0; py <= py1; py++) {

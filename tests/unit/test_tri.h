@@ -72,6 +72,20 @@ static inline int walk_tri(fxl_tri *t, fxl_svert sv[3], const int32_t x[3],
     return 1;
 }
 
+/* The first and last lines whose pixel centres (16 py + 8, 1/16 pixel)
+ * lie in the box of y[0..2]: first > last when none does. (>> of a
+ * negative value: an arithmetic shift on the hosts the tests run on.) */
+static inline void box_lines(const int32_t y[3], int *first, int *last)
+{
+    int32_t ymin = y[0] < y[1] ? y[0] : y[1];
+    int32_t ymax = y[0] > y[1] ? y[0] : y[1];
+
+    ymin = ymin < y[2] ? ymin : y[2];
+    ymax = ymax > y[2] ? ymax : y[2];
+    *first = (int)((ymin - 8 + 15) >> 4);
+    *last = (int)((ymax - 8) >> 4);
+}
+
 /* The largest range of a colour channel (varyings 0..2) over a, b, c:
  * D of the plane's condition D (wmax - wmin) <= K wmin. */
 static inline int64_t test_tri_range(const fxl_svert *a, const fxl_svert *b,
