@@ -406,13 +406,18 @@ static void background_fill(void **state)
     fxl_state st;
     raw_frame f;
     size_t i;
-    int k;
+    int k, m;
 
     (void)state;
     assert_int_equal(fxl_state_init(&st), FXL_OK);
     assert_int_equal(fxl_compile(&st, &pg), FXL_OK);
     for (k = 0; k < 3; k++) {
         fxl_fixed v = k == 0 ? FXL_C(0.4) : k == 1 ? FXL_C(0.6) : FXL_ONE;
+        /* GRAY4: the level (0.4 -> 6, 0.6 -> 9, 1 -> 15) in both nibbles;
+         * MONO1: the luma's side of 1/2 */
+        const fxl_pixel_format fmt[2] = {FXL_PIXEL_GRAY4, FXL_PIXEL_MONO1};
+        const unsigned want[2] = {(k == 0 ? 6u : k == 1 ? 9u : 15u) * 0x11u,
+                                  k == 0 ? 0x00u : 0xFFu};
 
         memset(&c, 0, sizeof c);
         c.width = FW;
@@ -421,26 +426,18 @@ static void background_fill(void **state)
         c.shading = FXL_SHADE_GOURAUD;
         c.background.r = c.background.g = c.background.b = v;
         fxl_mat4_identity(&c.projection);
-        c.format = FXL_PIXEL_GRAY4;
-        memset(&f, 0, sizeof f);
-        f.fmt = c.format;
-        f.frame = malloc(FXL_RASTER_BAND_BYTES(FW, FH, c.format));
-        assert_int_equal(fxl_raster_init(&r, &c, band, depth), FXL_OK);
-        assert_int_equal(fxl_raster_draw(&r, &pg, NULL, 0, collect_raw, &f), 0);
-        assert_int_equal(f.len, FXL_RASTER_BAND_BYTES(FW, FH, c.format));
-        for (i = 0; i < f.len; i++)
-            assert_int_equal(f.frame[i], (k == 0 ? 6 : k == 1 ? 9 : 15) * 0x11);
-        free(f.frame);
-        c.format = FXL_PIXEL_MONO1;
-        memset(&f, 0, sizeof f);
-        f.fmt = c.format;
-        f.frame = malloc(FXL_RASTER_BAND_BYTES(FW, FH, c.format));
-        assert_int_equal(fxl_raster_init(&r, &c, band, depth), FXL_OK);
-        assert_int_equal(fxl_raster_draw(&r, &pg, NULL, 0, collect_raw, &f), 0);
-        assert_int_equal(f.len, FXL_RASTER_BAND_BYTES(FW, FH, c.format));
-        for (i = 0; i < f.len; i++)
-            assert_int_equal(f.frame[i], k == 0 ? 0x00 : 0xFF);
-        free(f.frame);
+        for (m = 0; m < 2; m++) {
+            c.format = fmt[m];
+            memset(&f, 0, sizeof f);
+            f.fmt = c.format;
+            f.frame = malloc(FXL_RASTER_BAND_BYTES(FW, FH, c.format));
+            assert_int_equal(fxl_raster_init(&r, &c, band, depth), FXL_OK);
+            assert_int_equal(fxl_raster_draw(&r, &pg, NULL, 0, collect_raw, &f), 0);
+            assert_int_equal(f.len, FXL_RASTER_BAND_BYTES(FW, FH, c.format));
+            for (i = 0; i < f.len; i++)
+                assert_int_equal(f.frame[i], want[m]);
+            free(f.frame);
+        }
     }
 }
 
