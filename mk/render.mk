@@ -9,7 +9,7 @@
 #   make render-examples     scenes/*.scene -> build/scenes/*.ppm
 #   sh tools/render_bench.sh render times and memory (docs/render.md)
 
-$(BUILD)/test_raster: tests/unit/test_raster.c tests/unit/test_rng.h tests/unit/test_tri.h $(HOST_HDR) $(HOST_LIB) $(LIB) $(LIB_HDR) | $(BUILD)/lib
+$(BUILD)/test_raster: tests/unit/test_raster.c tests/unit/test_rng.h tests/unit/test_tri.h tests/unit/test_view.h $(HOST_HDR) $(HOST_LIB) $(LIB) $(LIB_HDR) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/unit/test_raster.c $(HOST_LIB) $(LIB) -lcmocka -lm -o $@
 
 # build/test_plane: the affine colour plane (FXL_RASTER_AFFINE) against a
@@ -36,6 +36,6 @@ $(BUILD)/scenes/%.ppm: scenes/%.scene $(BUILD)/host_sim
 
 # the two-buffer flush (fxl_raster_set_second_buffer): a late-completing
 # fake DMA (cmocka)
-$(BUILD)/test_flush2: tests/unit/test_flush2.c $(HOST_HDR) $(HOST_LIB) $(LIB) $(LIB_HDR) | $(BUILD)/lib
+$(BUILD)/test_flush2: tests/unit/test_flush2.c tests/unit/test_view.h $(HOST_HDR) $(HOST_LIB) $(LIB) $(LIB_HDR) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/unit/test_flush2.c $(HOST_LIB) $(LIB) -lcmocka -lm -o $@
 TESTS += $(BUILD)/test_flush2

@@ -23,6 +23,7 @@
 #include "fixlight/fxl_raster.h"
 #include "mesh/mesh.h"
 #include "scene/render_setup.h"
+#include "test_view.h" /* perspective */
 
 #define W 64
 #define H 48
@@ -133,6 +134,10 @@ static void scene_setup(scene_t *s)
     s->obj.mesh = &s->fm;
     s->obj.work = malloc(s->hm.nv * sizeof *s->obj.work);
     assert_non_null(s->obj.work);
+    /* the eye at (0, 1.5, 3) looking at the origin: sr zeroed first (the
+     * view reads target and every eye and up component; they were left
+     * unset, indeterminate, before) */
+    memset(&sr, 0, sizeof sr);
     sr.eye[1] = 1.5;
     sr.eye[2] = 3.0;
     sr.up[1] = 1.0;
@@ -140,13 +145,7 @@ static void scene_setup(scene_t *s)
            sizeof sr.model);
     render_modelview_matrix(&sr, 0, 1, m);
     render_mat_fxl(m, &s->obj.modelview);
-    sr.width = W;
-    sr.height = H;
-    sr.fovy = 45;
-    sr.znear = 0.5;
-    sr.zfar = 20;
-    render_projection_matrix(&sr, m);
-    render_mat_fxl(m, &s->cfg.projection);
+    perspective(&s->cfg.projection, W, H, 45, 0.5, 20);
     s->cfg.width = W;
     s->cfg.height = H;
     s->cfg.band_height = BH;

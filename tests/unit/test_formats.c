@@ -27,6 +27,7 @@
 #include "fixlight/fxl_raster.h"
 #include "mesh/mesh.h"
 #include "scene/render_setup.h"
+#include "test_view.h" /* perspective */
 
 /* ---- packing against doubles ----------------------------------------- */
 
@@ -244,8 +245,6 @@ static void draw(scene_t *s, fxl_pixel_format fmt, int bh, fxl_shading sh,
     uint16_t *depth = malloc(FXL_RASTER_DEPTH_BYTES(FW, bh));
     fxl_raster r;
     fxl_raster_config c;
-    scene_render sr;
-    double p[16];
 
     assert_non_null(band);
     assert_non_null(depth);
@@ -261,14 +260,7 @@ static void draw(scene_t *s, fxl_pixel_format fmt, int bh, fxl_shading sh,
     c.background.r = FXL_C(0.2);
     c.background.g = FXL_C(0.25);
     c.background.b = FXL_C(0.3);
-    memset(&sr, 0, sizeof sr);
-    sr.width = FW;
-    sr.height = FH;
-    sr.fovy = 40;
-    sr.znear = 0.5;
-    sr.zfar = 50;
-    render_projection_matrix(&sr, p);
-    render_mat_fxl(p, &c.projection);
+    perspective(&c.projection, FW, FH, 40, 0.5, 50);
     memset(f, 0, sizeof *f);
     f->fmt = fmt;
     f->frame = calloc(FXL_RASTER_BAND_BYTES(FW, FH + 8, fmt) + 16, 1);

@@ -26,6 +26,7 @@
 #include "scene/scene_fxl.h"
 #include "test_rng.h"
 #include "test_tri.h" /* walk_tri, box_lines */
+#include "test_view.h" /* perspective */
 
 #define W 64
 #define H 48
@@ -100,22 +101,6 @@ static fxl_program lit_program(int two_side, int local_viewer)
     assert_int_equal(fxl_light_modeli(&st, FXL_LIGHT_MODEL_LOCAL_VIEWER, local_viewer), FXL_OK);
     assert_int_equal(fxl_compile(&st, &pg), FXL_OK);
     return pg;
-}
-
-static void perspective(fxl_mat4 *p, int w, int h, double fovy, double n,
-                        double fa)
-{
-    scene_render r;
-    double m[16];
-
-    memset(&r, 0, sizeof r);
-    r.width = w;
-    r.height = h;
-    r.fovy = fovy;
-    r.znear = n;
-    r.zfar = fa;
-    render_projection_matrix(&r, m);
-    render_mat_fxl(m, p);
 }
 
 static void base_config(fxl_raster_config *c, int w, int h, int bh)
