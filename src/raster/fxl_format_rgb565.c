@@ -488,6 +488,116 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
             PLANE_PIX(TW, 3);                                                \
         }
 
+/* PLANE_M0 (armv6-m, GCC optimising for speed): the dithered
+ * native-order spans of rows_plane in one loop of four copies of the
+ * pixel, in assembly. GCC's armv6-m code for the C loop keeps a few of
+ * its 13 values in registers and reloads the rest every pixel (the
+ * Cortex-M0+ frame's biggest item: 18 instructions of step a pixel,
+ * where 6 do); here every value has its register for the span: the byte
+ * index i (from -2 n up to 0, both rows addressed from their ends, the
+ * loop's only count), the two row ends, zq, R, G, B and their steps, and
+ * three temporaries. Copy k of the loop takes the threshold of pixel lo +
+ * k (mod 4) from the stack, where the span's start pushes four words of
+ * its row of plane_thq (a row's four thresholds times 2^(11 + F), then its
+ * first three again, so that any four in a row start at column lo & 3):
+ * no threshold word to rotate, one load where the pixel is written. The
+ * depth test is z < d as d 2^16 > zq (zq < 2^32, d < 2^16: the same
+ * test without the shift of zq). The pixels and the depth of the C loop
+ * below, bit for bit (the M0+ frame against host_sim, tests/system/
+ * test_mcu.sh). r7 is one of its registers: GCC keeps the frame pointer
+ * there only without optimisation, where this is off. */
+#if defined(__ARM_ARCH_6M__) && defined(__GNUC__) && !defined(__clang__) && \
+    defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__)
+#define PLANE_M0 1
+#define PLANE_Q(a, b, c, d)                                                  \
+    {(a) << (11 + FXLI_PLANE_F), (b) << (11 + FXLI_PLANE_F),                 \
+     (c) << (11 + FXLI_PLANE_F), (d) << (11 + FXLI_PLANE_F),                 \
+     (a) << (11 + FXLI_PLANE_F), (b) << (11 + FXLI_PLANE_F),                 \
+     (c) << (11 + FXLI_PLANE_F)}
+static const uint32_t plane_thq_all[5][7] = {FXLI_DITHER_ROWS(PLANE_Q)};
+#undef PLANE_Q
+/* rows 1..4 of the table: the dithered rows y & 3 */
+static const uint32_t (*const plane_thq)[7] = plane_thq_all + 1;
+
+/* One pixel of the loop: the depth test, the pixel with the threshold at
+ * [sp, #OFF], the steps; then the next copy or, at i == 0, the end. */
+#define PLANE_M0_PIX(OFF, NEXT)                                              \
+    "ldrh r6, [r1, r0]\n\t" /* d, the depth there */                         \
+    "lsls r6, r6, #16\n\t"                                                   \
+    "cmp r6, r8\n\t"                                                         \
+    "bls 2f\n\t"            /* d 2^16 <= zq: not nearer */                   \
+    "mov r6, r8\n\t"                                                         \
+    "lsrs r6, r6, #16\n\t"                                                   \
+    "strh r6, [r1, r0]\n\t" /* z = zq >> 16 */                               \
+    "ldr r5, [sp, #" OFF "]\n\t" /* th */                                    \
+    "adds r6, r5, r3\n\t"                                                    \
+    "lsrs r6, r6, #26\n\t"                                                   \
+    "lsls r6, r6, #11\n\t"  /* (R + th) >> (16 + F) << 11 */                 \
+    "adds r7, r5, r4\n\t"                                                    \
+    "lsrs r7, r7, #26\n\t"                                                   \
+    "lsls r7, r7, #5\n\t"   /* (G + th) >> (16 + F) << 5 */                  \
+    "orrs r6, r7\n\t"                                                        \
+    "add r5, r9\n\t"                                                         \
+    "lsrs r5, r5, #26\n\t"  /* (B + th) >> (16 + F) */                       \
+    "orrs r6, r5\n\t"                                                        \
+    "strh r6, [r2, r0]\n"                                                    \
+    "2:\n\t"                                                                 \
+    "add r8, r10\n\t"                                                        \
+    "add r3, r11\n\t"                                                        \
+    "add r4, r12\n\t"                                                        \
+    "add r9, lr\n\t"                                                         \
+    "adds r0, #2\n\t" NEXT "\n\t"
+
+/* The span whose depth and pixel rows end (one past its last pixel) at
+ * de, pe, n = -i / 2 >= 1 pixels, thresholds tq[0..3] for its pixels lo,
+ * lo + 1, ... (mod 4); zq, R, G, B at pixel lo (rows_plane's values),
+ * stepped by dz, dR, dG, dB. */
+static FXLI_ALWAYS_INLINE void plane_span_m0(uint16_t *de, uint16_t *pe,
+                                             int32_t i, const uint32_t *tq,
+                                             uint32_t zq, uint32_t R,
+                                             uint32_t G, uint32_t B,
+                                             uint32_t dz, uint32_t dR,
+                                             uint32_t dG, uint32_t dB)
+{
+    register int32_t r0 __asm__("r0") = i;
+    register uint16_t *r1 __asm__("r1") = de;
+    register uint16_t *r2 __asm__("r2") = pe;
+    register uint32_t r3 __asm__("r3") = R;
+    register uint32_t r4 __asm__("r4") = G;
+    register const uint32_t *r5 __asm__("r5") = tq;
+    register uint32_t r6 __asm__("r6") = dB;
+    register uint32_t r8 __asm__("r8") = zq;
+    register uint32_t r9 __asm__("r9") = B;
+    register uint32_t r10 __asm__("r10") = dz;
+    register uint32_t r11 __asm__("r11") = dR;
+    register uint32_t r12 __asm__("r12") = dG;
+
+    __asm__ volatile(
+        /* GCC passes armv6-m inline assembly in divided syntax */
+        ".syntax unified\n\t"
+        "mov lr, r6\n\t"        /* dB */
+        "ldr r6, [r5, #12]\n\t"
+        "push {r6}\n\t"         /* th of pixel lo + 3 at [sp, #12] */
+        "ldm r5, {r5, r6, r7}\n\t"
+        "push {r5, r6, r7}\n"   /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
+        "1:\n\t"
+        PLANE_M0_PIX("0", "beq 3f")
+        PLANE_M0_PIX("4", "beq 3f")
+        PLANE_M0_PIX("8", "beq 3f")
+        PLANE_M0_PIX("12", "bne 1b")
+        "3:\n\t"
+        "add sp, #16\n\t"
+        ".syntax divided"
+        : "+l"(r0), "+l"(r3), "+l"(r4), "+l"(r5), "+l"(r6), "+r"(r8),
+          "+r"(r9)
+        : "l"(r1), "l"(r2), "r"(r10), "r"(r11), "r"(r12)
+        : "r7", "lr", "cc", "memory");
+}
+#undef PLANE_M0_PIX
+#else
+#define PLANE_M0 0
+#endif
+
 static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
                                           const fxl_tri *t, int py0,
                                           int py1, const int dither,
@@ -539,6 +649,14 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         span_done:
             continue;
         }
+#if PLANE_M0
+        if (dither && !swap) {
+            plane_span_m0(drow + hi + 1, prow + hi + 1, 2 * (lo - hi - 1),
+                          plane_thq[py & 3] + (lo & 3), zq, R, G, B, dz, dR,
+                          dG, dB);
+            continue;
+        }
+#endif
         /* byte j of tw: the threshold of pixel lo + j (its x & 3) */
         tw = plane_thr[dither ? 1 + (py & 3) : 0];
         s = 8u * ((uint32_t)lo & 3u);
