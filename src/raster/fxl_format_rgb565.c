@@ -548,38 +548,55 @@ static const uint32_t (*const plane_thq)[7] = plane_thq_all + 1;
     "add r9, lr\n\t"                                                         \
     "adds r0, #2\n\t" NEXT "\n\t"
 
-/* The span whose depth and pixel rows end (one past its last pixel) at
- * de, pe, n = -i / 2 >= 1 pixels, thresholds tq[0..3] for its pixels lo,
- * lo + 1, ... (mod 4); zq, R, G, B at pixel lo (rows_plane's values),
- * stepped by dz, dR, dG, dB. */
-static FXLI_ALWAYS_INLINE void plane_span_m0(uint16_t *de, uint16_t *pe,
+/* Line py's span of pixels lo..hi (n = hi - lo + 1 >= 1) whose depth
+ * and pixel rows end (one past pixel hi) at de, pe: i = -2 n, tq[0..3]
+ * the thresholds of pixels lo, lo + 1, ... (mod 4). v: zq, R, G, B at
+ * column 0 of line py (rows_plane's values, modulo 2^32), their steps a
+ * pixel, their steps a line; the span takes zq, R, G, B at lo as v[k] +
+ * lo v[4 + k] (MULS: one cycle) and then steps v[0..3] to the next line.
+ * One block: GCC loads its seven operands and keeps nothing else in
+ * registers across it. */
+static FXLI_ALWAYS_INLINE void plane_line_m0(uint16_t *de, uint16_t *pe,
                                              int32_t i, const uint32_t *tq,
-                                             uint32_t zq, uint32_t R,
-                                             uint32_t G, uint32_t B,
-                                             uint32_t dz, uint32_t dR,
-                                             uint32_t dG, uint32_t dB)
+                                             int32_t lo, uint32_t v[12])
 {
     register int32_t r0 __asm__("r0") = i;
     register uint16_t *r1 __asm__("r1") = de;
     register uint16_t *r2 __asm__("r2") = pe;
-    register uint32_t r3 __asm__("r3") = R;
-    register uint32_t r4 __asm__("r4") = G;
     register const uint32_t *r5 __asm__("r5") = tq;
-    register uint32_t r6 __asm__("r6") = dB;
-    register uint32_t r8 __asm__("r8") = zq;
-    register uint32_t r9 __asm__("r9") = B;
-    register uint32_t r10 __asm__("r10") = dz;
-    register uint32_t r11 __asm__("r11") = dR;
-    register uint32_t r12 __asm__("r12") = dG;
+    register uint32_t *r6 __asm__("r6") = v;
+    register uint32_t r7 __asm__("r7") = (uint32_t)lo;
 
     __asm__ volatile(
         /* GCC passes armv6-m inline assembly in divided syntax */
         ".syntax unified\n\t"
-        "mov lr, r6\n\t"        /* dB */
-        "ldr r6, [r5, #12]\n\t"
-        "push {r6}\n\t"         /* th of pixel lo + 3 at [sp, #12] */
-        "ldm r5, {r5, r6, r7}\n\t"
-        "push {r5, r6, r7}\n"   /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
+        "push {r6}\n\t"          /* v, at [sp, #16] in the loop */
+        "ldr r3, [r5, #12]\n\t"
+        "push {r3}\n\t"          /* th of pixel lo + 3 at [sp, #12] */
+        "ldm r5, {r3, r4, r5}\n\t"
+        "push {r3, r4, r5}\n\t"  /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
+        "ldr r3, [r6, #16]\n\t"
+        "mov r10, r3\n\t"        /* dz */
+        "muls r3, r7\n\t"
+        "ldr r4, [r6, #0]\n\t"
+        "adds r3, r4\n\t"
+        "mov r8, r3\n\t"         /* zq */
+        "ldr r3, [r6, #28]\n\t"
+        "mov lr, r3\n\t"         /* dB */
+        "muls r3, r7\n\t"
+        "ldr r4, [r6, #12]\n\t"
+        "adds r3, r4\n\t"
+        "mov r9, r3\n\t"         /* B */
+        "ldr r4, [r6, #24]\n\t"
+        "mov r12, r4\n\t"        /* dG */
+        "muls r4, r7\n\t"
+        "ldr r5, [r6, #8]\n\t"
+        "adds r4, r5\n\t"        /* G */
+        "ldr r3, [r6, #20]\n\t"
+        "mov r11, r3\n\t"        /* dR */
+        "muls r3, r7\n\t"
+        "ldr r5, [r6, #4]\n\t"
+        "adds r3, r5\n"          /* R */
         "1:\n\t"
         PLANE_M0_PIX("0", "beq 3f")
         PLANE_M0_PIX("4", "beq 3f")
@@ -587,11 +604,22 @@ static FXLI_ALWAYS_INLINE void plane_span_m0(uint16_t *de, uint16_t *pe,
         PLANE_M0_PIX("12", "bne 1b")
         "3:\n\t"
         "add sp, #16\n\t"
+        "pop {r6}\n\t"
+        "ldm r6!, {r0, r1, r2, r3}\n\t" /* v[0..3] */
+        "adds r6, #16\n\t"
+        "ldm r6!, {r4, r5, r7}\n\t"     /* v[8..10] */
+        "adds r0, r4\n\t"
+        "adds r1, r5\n\t"
+        "adds r2, r7\n\t"
+        "ldr r4, [r6, #0]\n\t"          /* v[11] */
+        "adds r3, r4\n\t"
+        "subs r6, #44\n\t"
+        "stm r6!, {r0, r1, r2, r3}\n\t" /* the next line's */
         ".syntax divided"
-        : "+l"(r0), "+l"(r3), "+l"(r4), "+l"(r5), "+l"(r6), "+r"(r8),
-          "+r"(r9)
-        : "l"(r1), "l"(r2), "r"(r10), "r"(r11), "r"(r12)
-        : "r7", "lr", "cc", "memory");
+        : "+l"(r0), "+l"(r1), "+l"(r2), "+l"(r5), "+l"(r6), "+l"(r7)
+        :
+        : "r3", "r4", "r8", "r9", "r10", "r11", "r12", "lr", "cc",
+          "memory");
 }
 #undef PLANE_M0_PIX
 #else
@@ -618,6 +646,41 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         return;
     prow = (uint16_t *)r->pixels + (size_t)(py0 - c->y0) * width;
     drow = r->depth + (size_t)(py0 - c->y0) * width;
+#if PLANE_M0
+    if (dither && !swap) {
+        /* zq, R, G, B at column 0 of line py (modulo 2^32: the values at
+         * the span's pixels are in range), their steps a pixel, a line */
+        uint32_t v[12], uy = (uint32_t)py0;
+
+        v[8] = (uint32_t)t->pzy;
+        v[9] = (uint32_t)t->pgy[0] * 31u;
+        v[10] = (uint32_t)t->pgy[1] * 63u;
+        v[11] = (uint32_t)t->pgy[2] * 31u;
+        v[0] = t->pz0 + uy * v[8];
+        v[1] = t->pb[0] * 31u + uy * v[9];
+        v[2] = t->pb[1] * 63u + uy * v[10];
+        v[3] = t->pb[2] * 31u + uy * v[11];
+        v[4] = dz;
+        v[5] = dR;
+        v[6] = dG;
+        v[7] = dB;
+        for (py = py0; py <= py1; py++, prow += width, drow += width) {
+            int32_t lo, hi;
+
+            if (fxli_pwalk_line(&w, py, wm1, &lo, &hi)) {
+                plane_line_m0(drow + hi + 1, prow + hi + 1,
+                              2 * (lo - hi - 1), plane_thq[py & 3] + (lo & 3),
+                              lo, v);
+            } else {
+                v[0] += v[8];
+                v[1] += v[9];
+                v[2] += v[10];
+                v[3] += v[11];
+            }
+        }
+        return;
+    }
+#endif
     for (py = py0; py <= py1; py++, prow += width, drow += width) {
         int32_t lo, hi;
         uint32_t ux, uy = (uint32_t)py, zq, R, G, B;
@@ -649,14 +712,7 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         span_done:
             continue;
         }
-#if PLANE_M0
-        if (dither && !swap) {
-            plane_span_m0(drow + hi + 1, prow + hi + 1, 2 * (lo - hi - 1),
-                          plane_thq[py & 3] + (lo & 3), zq, R, G, B, dz, dR,
-                          dG, dB);
-            continue;
-        }
-#endif
+
         /* byte j of tw: the threshold of pixel lo + j (its x & 3) */
         tw = plane_thr[dither ? 1 + (py & 3) : 0];
         s = 8u * ((uint32_t)lo & 3u);
