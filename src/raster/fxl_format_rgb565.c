@@ -425,7 +425,8 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
  * is the byte times 2^(11 + F); row 0 the rounding, 32768 = 16 2^11. A
  * pixel takes its byte and rotates the word by one (no table load, no x);
  * the dithered native-order rows take the bytes as constants instead
- * where PLANE_RUN4. test_plane.c checks the dithered pixels
+ * where PLANE_RUN4, and from plane_thq_all where PLANE_M0 (armv6-m).
+ * test_plane.c checks the dithered pixels
  * against its own Bayer matrix. */
 #define PLANE_W(a, b, c, d) ((a) | (b) << 8 | (c) << 16 | (d) << 24)
 static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
@@ -442,7 +443,8 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
  * 7.45 M cycles). Not on armv6-m, whose 8 low registers and 8-bit
  * immediates made the Cortex-M0+ frame 0.29 M instructions slower with
  * it, nor at -Os (its sixteen copies of the pixel: about 1.3 KB more
- * code on Cortex-M4): there the rotating word. */
+ * code on Cortex-M4): there the rotating word, or on armv6-m with GCC at
+ * -O2 PLANE_M0's assembly (below). */
 #if defined(__ARM_ARCH_6M__) || defined(__OPTIMIZE_SIZE__)
 #define PLANE_RUN4 0
 #else
@@ -489,35 +491,65 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
         }
 
 /* PLANE_M0 (armv6-m, GCC optimising for speed): the dithered
- * native-order spans of rows_plane in one loop of four copies of the
- * pixel, in assembly. GCC's armv6-m code for the C loop keeps a few of
- * its 13 values in registers and reloads the rest every pixel (the
- * Cortex-M0+ frame's biggest item: 18 instructions of step a pixel,
- * where 6 do); here every value has its register for the span: the byte
- * index i (from -2 n up to 0, both rows addressed from their ends, the
- * loop's only count), the two row ends, zq, R, G, B and their steps, and
- * three temporaries. Copy k of the loop takes the threshold of pixel lo +
- * k (mod 4) from the stack, where the span's start pushes four words of
- * its row of plane_thq (a row's four thresholds times 2^(11 + F), then its
- * first three again, so that any four in a row start at column lo & 3):
- * no threshold word to rotate, one load where the pixel is written. The
- * depth test is z < d as d 2^16 > zq (zq < 2^32, d < 2^16: the same
- * test without the shift of zq). The pixels and the depth of the C loop
- * below, bit for bit (the M0+ frame against host_sim, tests/system/
- * test_mcu.sh). r7 is one of its registers: GCC keeps the frame pointer
- * there only without optimisation, where this is off. */
+ * native-order rows of rows_plane in assembly, the lines of the walk and
+ * their pixels, the values and the pixels of the C loop below bit for bit
+ * (the M0+ frames against host_sim: tests/system/test_mcu.sh). GCC's
+ * armv6-m code for the C keeps a few of its values in the 8 low registers
+ * and reloads the rest every pixel and every line (the Cortex-M0+ frame's
+ * biggest item: 18 instructions of step a pixel where 6 do, about 130 a
+ * line for spans of 4 pixels on average). Here the pixel loop has every
+ * value in a register for the span: the byte index i (from -2 n up to 0,
+ * both rows addressed from their ends, the loop's only count), the two row
+ * ends, zq, R, G, B and their steps, and three temporaries. It is four
+ * copies of the pixel; copy k takes the threshold of pixel lo + k (mod 4)
+ * from the stack, where the span's start pushes four words of its row of
+ * plane_thq (a row's four thresholds times 2^(11 + F), then its first three
+ * again, so that any four in a row start at column lo & 3): no threshold
+ * word to rotate, one load where the pixel is written. The depth test is
+ * z < d as d 2^16 > zq (zq < 2^32, d < 2^16: the same test without the
+ * shift of zq). A line takes zq, R, G, B at lo as v[k] + lo v[4 + k]
+ * (MULS: one cycle) from their values at column 0, v[0..3], stepped a line
+ * by v[8..11]. The block pushes at most 5 words (the rows' state and the
+ * thresholds): fewer than the frame of fxli_pwalk_init, which its
+ * function calls outside the block, so the deepest stack path (make
+ * stack) is unchanged. r7 is one of its registers: GCC keeps the frame
+ * pointer there only without optimisation, where this is off. */
 #if defined(__ARM_ARCH_6M__) && defined(__GNUC__) && !defined(__clang__) && \
     defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__)
 #define PLANE_M0 1
+#include <stddef.h>
 #define PLANE_Q(a, b, c, d)                                                  \
     {(a) << (11 + FXLI_PLANE_F), (b) << (11 + FXLI_PLANE_F),                 \
      (c) << (11 + FXLI_PLANE_F), (d) << (11 + FXLI_PLANE_F),                 \
      (a) << (11 + FXLI_PLANE_F), (b) << (11 + FXLI_PLANE_F),                 \
-     (c) << (11 + FXLI_PLANE_F)}
-static const uint32_t plane_thq_all[5][7] = {FXLI_DITHER_ROWS(PLANE_Q)};
+     (c) << (11 + FXLI_PLANE_F), 0u}
+/* rows of 8 words (the last unused): row y & 3 at 32 (y & 3) bytes */
+static const uint32_t plane_thq_all[5][8] = {FXLI_DITHER_ROWS(PLANE_Q)};
 #undef PLANE_Q
-/* rows 1..4 of the table: the dithered rows y & 3 */
-static const uint32_t (*const plane_thq)[7] = plane_thq_all + 1;
+
+/* What the assembly reads and steps, at the offsets it names (checked
+ * below): the walk (its two edges' b, r, s, sr, e at 0 and 20), v, the
+ * depth and pixel rows of line py (bytes), the rows' stride in bytes, the
+ * last column, the line and the segment's last line, the thresholds. */
+typedef struct {
+    fxli_pwalk w;          /* 0 */
+    uint32_t v[12];        /* 48 */
+    uint8_t *drow, *prow;  /* 96, 100 */
+    int32_t stride, wm1;   /* 104, 108 */
+    int32_t py, pyend;     /* 112, 116 */
+    const uint32_t *thq;   /* 120: plane_thq_all[1] */
+} m0rows;
+
+#define M0_AT(f, off) (offsetof(m0rows, f) == (off))
+typedef char m0rows_layout[M0_AT(w.l, 0) && M0_AT(w.r, 20) &&
+                                   M0_AT(v, 48) && M0_AT(drow, 96) &&
+                                   M0_AT(prow, 100) && M0_AT(stride, 104) &&
+                                   M0_AT(wm1, 108) && M0_AT(py, 112) &&
+                                   M0_AT(pyend, 116) && M0_AT(thq, 120) &&
+                                   sizeof(fxli_pedge) == 20
+                               ? 1
+                               : -1];
+#undef M0_AT
 
 /* One pixel of the loop: the depth test, the pixel with the threshold at
  * [sp, #OFF], the steps; then the next copy or, at i == 0, the end. */
@@ -548,80 +580,189 @@ static const uint32_t (*const plane_thq)[7] = plane_thq_all + 1;
     "add r9, lr\n\t"                                                         \
     "adds r0, #2\n\t" NEXT "\n\t"
 
-/* Line py's span of pixels lo..hi (n = hi - lo + 1 >= 1) whose depth
- * and pixel rows end (one past pixel hi) at de, pe: i = -2 n, tq[0..3]
- * the thresholds of pixels lo, lo + 1, ... (mod 4). v: zq, R, G, B at
- * column 0 of line py (rows_plane's values, modulo 2^32), their steps a
- * pixel, their steps a line; the span takes zq, R, G, B at lo as v[k] +
- * lo v[4 + k] (MULS: one cycle) and then steps v[0..3] to the next line.
- * One block: GCC loads its seven operands and keeps nothing else in
- * registers across it. */
-static FXLI_ALWAYS_INLINE void plane_line_m0(uint16_t *de, uint16_t *pe,
-                                             int32_t i, const uint32_t *tq,
-                                             int32_t lo, uint32_t v[12])
+/* The lines L->py .. L->pyend (at least one; no switch of the walk's
+ * edges among them): each line's span as fxli_pwalk_line (the bounds
+ * clamped to 0..wm1, then both edges stepped), its pixels, then v[0..3],
+ * the rows and py stepped to the next line. */
+static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
 {
-    register int32_t r0 __asm__("r0") = i;
-    register uint16_t *r1 __asm__("r1") = de;
-    register uint16_t *r2 __asm__("r2") = pe;
-    register const uint32_t *r5 __asm__("r5") = tq;
-    register uint32_t *r6 __asm__("r6") = v;
-    register uint32_t r7 __asm__("r7") = (uint32_t)lo;
+    register m0rows *r0 __asm__("r0") = L;
 
     __asm__ volatile(
         /* GCC passes armv6-m inline assembly in divided syntax */
         ".syntax unified\n\t"
-        "push {r6}\n\t"          /* v, at [sp, #16] in the loop */
-        "ldr r3, [r5, #12]\n\t"
-        "push {r3}\n\t"          /* th of pixel lo + 3 at [sp, #12] */
-        "ldm r5, {r3, r4, r5}\n\t"
-        "push {r3, r4, r5}\n\t"  /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
-        "ldr r3, [r6, #16]\n\t"
-        "mov r10, r3\n\t"        /* dz */
-        "muls r3, r7\n\t"
-        "ldr r4, [r6, #0]\n\t"
+        "push {r0}\n"              /* L, at [sp, #16] in the pixel loop */
+        "6:\n\t"                   /* line py */
+        "ldr r7, [sp]\n\t"
+        "ldm r7!, {r0, r1, r2, r3, r4}\n\t" /* left edge: b, r, s, sr, e */
+        "movs r5, r0\n\t"
+        "bpl 2f\n\t"
+        "movs r5, #0\n"            /* lo = max(b, 0) */
+        "2:\n\t"
+        "adds r0, r2\n\t"
+        "adds r1, r3\n\t"
+        "cmp r1, r4\n\t"
+        "blt 2f\n\t"
+        "subs r1, r4\n\t"
+        "subs r0, #1\n"            /* the carry: one off a left bound */
+        "2:\n\t"
+        "subs r7, #20\n\t"
+        "stm r7!, {r0, r1}\n\t"
+        "adds r7, #12\n\t"
+        "ldm r7!, {r0, r1, r2, r3, r4}\n\t" /* right edge */
+        "ldr r6, [r7, #68]\n\t"    /* wm1 */
+        "cmp r0, r6\n\t"
+        "bge 2f\n\t"
+        "movs r6, r0\n"            /* hi = min(b, wm1) */
+        "2:\n\t"
+        "adds r0, r2\n\t"
+        "adds r1, r3\n\t"
+        "cmp r1, r4\n\t"
+        "blt 2f\n\t"
+        "subs r1, r4\n\t"
+        "adds r0, #1\n"            /* one onto a right bound */
+        "2:\n\t"
+        "subs r7, #20\n\t"
+        "stm r7!, {r0, r1}\n\t"
+        "cmp r5, r6\n\t"
+        "ble 7f\n\t"
+        "b 8f\n"                   /* no pixel on the line */
+        "7:\n\t"
+        "subs r7, #28\n\t"         /* L */
+        "subs r0, r5, r6\n\t"
+        "subs r0, #1\n\t"
+        "lsls r0, r0, #1\n\t"      /* i = 2 (lo - hi - 1) */
+        "adds r6, #1\n\t"
+        "lsls r6, r6, #1\n\t"
+        "ldr r1, [r7, #96]\n\t"
+        "adds r1, r6\n\t"          /* de: the depth row past hi */
+        "ldr r2, [r7, #100]\n\t"
+        "adds r2, r6\n\t"          /* pe: the pixel row past hi */
+        "ldr r3, [r7, #112]\n\t"
+        "lsls r3, r3, #30\n\t"
+        "lsrs r3, r3, #25\n\t"     /* 32 (py & 3) */
+        "lsls r4, r5, #30\n\t"
+        "lsrs r4, r4, #28\n\t"     /* 4 (lo & 3) */
         "adds r3, r4\n\t"
-        "mov r8, r3\n\t"         /* zq */
-        "ldr r3, [r6, #28]\n\t"
-        "mov lr, r3\n\t"         /* dB */
-        "muls r3, r7\n\t"
-        "ldr r4, [r6, #12]\n\t"
+        "ldr r4, [r7, #120]\n\t"
+        "adds r3, r4\n\t"          /* the thresholds of lo, lo + 1, ... */
+        "ldr r4, [r3, #12]\n\t"
+        "push {r4}\n\t"            /* th of pixel lo + 3 at [sp, #12] */
+        "ldm r3, {r3, r4, r6}\n\t"
+        "push {r3, r4, r6}\n\t"    /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
+        "ldr r3, [r7, #64]\n\t"
+        "mov r10, r3\n\t"          /* dz */
+        "muls r3, r5\n\t"
+        "ldr r4, [r7, #48]\n\t"
         "adds r3, r4\n\t"
-        "mov r9, r3\n\t"         /* B */
-        "ldr r4, [r6, #24]\n\t"
-        "mov r12, r4\n\t"        /* dG */
-        "muls r4, r7\n\t"
-        "ldr r5, [r6, #8]\n\t"
-        "adds r4, r5\n\t"        /* G */
-        "ldr r3, [r6, #20]\n\t"
-        "mov r11, r3\n\t"        /* dR */
-        "muls r3, r7\n\t"
-        "ldr r5, [r6, #4]\n\t"
-        "adds r3, r5\n"          /* R */
+        "mov r8, r3\n\t"           /* zq */
+        "ldr r3, [r7, #76]\n\t"
+        "mov lr, r3\n\t"           /* dB */
+        "muls r3, r5\n\t"
+        "ldr r4, [r7, #60]\n\t"
+        "adds r3, r4\n\t"
+        "mov r9, r3\n\t"           /* B */
+        "ldr r4, [r7, #72]\n\t"
+        "mov r12, r4\n\t"          /* dG */
+        "muls r4, r5\n\t"
+        "ldr r6, [r7, #56]\n\t"
+        "adds r4, r6\n\t"          /* G */
+        "ldr r3, [r7, #68]\n\t"
+        "mov r11, r3\n\t"          /* dR */
+        "muls r3, r5\n\t"
+        "ldr r6, [r7, #52]\n\t"
+        "adds r3, r6\n"            /* R */
         "1:\n\t"
         PLANE_M0_PIX("0", "beq 3f")
         PLANE_M0_PIX("4", "beq 3f")
         PLANE_M0_PIX("8", "beq 3f")
         PLANE_M0_PIX("12", "bne 1b")
         "3:\n\t"
-        "add sp, #16\n\t"
-        "pop {r6}\n\t"
-        "ldm r6!, {r0, r1, r2, r3}\n\t" /* v[0..3] */
-        "adds r6, #16\n\t"
-        "ldm r6!, {r4, r5, r7}\n\t"     /* v[8..10] */
+        "add sp, #16\n"
+        "8:\n\t"                   /* the next line */
+        "ldr r7, [sp]\n\t"
+        "adds r7, #48\n\t"
+        "ldm r7!, {r0, r1, r2, r3}\n\t" /* v[0..3] */
+        "adds r7, #16\n\t"
+        "ldm r7!, {r4, r5, r6}\n\t"     /* v[8..10] */
         "adds r0, r4\n\t"
         "adds r1, r5\n\t"
-        "adds r2, r7\n\t"
-        "ldr r4, [r6, #0]\n\t"          /* v[11] */
+        "adds r2, r6\n\t"
+        "ldr r4, [r7, #0]\n\t"          /* v[11] */
         "adds r3, r4\n\t"
-        "subs r6, #44\n\t"
-        "stm r6!, {r0, r1, r2, r3}\n\t" /* the next line's */
+        "mov r4, r7\n\t"
+        "subs r4, #44\n\t"
+        "stm r4!, {r0, r1, r2, r3}\n\t"
+        "adds r7, #4\n\t"
+        "ldm r7!, {r0, r1, r2}\n\t"     /* drow, prow, stride */
+        "adds r0, r2\n\t"
+        "adds r1, r2\n\t"
+        "ldr r3, [r7, #4]\n\t"          /* py */
+        "ldr r4, [r7, #8]\n\t"          /* pyend */
+        "adds r3, #1\n\t"
+        "str r3, [r7, #4]\n\t"
+        "subs r7, #12\n\t"
+        "stm r7!, {r0, r1}\n\t"
+        "cmp r3, r4\n\t"
+        "bgt 9f\n\t"
+        "b 6b\n"
+        "9:\n\t"
+        "add sp, #4\n\t"
         ".syntax divided"
-        : "+l"(r0), "+l"(r1), "+l"(r2), "+l"(r5), "+l"(r6), "+l"(r7)
+        : "+l"(r0)
         :
-        : "r3", "r4", "r8", "r9", "r10", "r11", "r12", "lr", "cc",
-          "memory");
+        : "r1", "r2", "r3", "r4", "r5", "r6", "r7", "r8", "r9", "r10",
+          "r11", "r12", "lr", "cc", "memory");
 }
 #undef PLANE_M0_PIX
+
+/* rows_plane's dithered native-order rows by plane_rows_m0: the walk's
+ * lines up to its switch (fxli_pwalk_switch, in C), then the rest. */
+static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
+                                             const fxl_tri *t, int py0,
+                                             int py1)
+{
+    const fxl_raster *r = c->r;
+    size_t width = (size_t)r->cfg.width;
+    m0rows L;
+    uint32_t uy;
+    size_t row;
+
+    fxli_pwalk_init(&L.w, t, &py0, &py1);
+    if (py0 > py1)
+        return;
+    uy = (uint32_t)py0;
+    row = (size_t)(py0 - c->y0) * width;
+    /* the plane times 31, 63, 31 modulo 2^32 (rows_plane) */
+    L.v[4] = (uint32_t)t->pzx;
+    L.v[5] = (uint32_t)t->pgx[0] * 31u;
+    L.v[6] = (uint32_t)t->pgx[1] * 63u;
+    L.v[7] = (uint32_t)t->pgx[2] * 31u;
+    L.v[8] = (uint32_t)t->pzy;
+    L.v[9] = (uint32_t)t->pgy[0] * 31u;
+    L.v[10] = (uint32_t)t->pgy[1] * 63u;
+    L.v[11] = (uint32_t)t->pgy[2] * 31u;
+    L.v[0] = t->pz0 + uy * L.v[8];
+    L.v[1] = t->pb[0] * 31u + uy * L.v[9];
+    L.v[2] = t->pb[1] * 63u + uy * L.v[10];
+    L.v[3] = t->pb[2] * 31u + uy * L.v[11];
+    L.drow = (uint8_t *)(r->depth + row);
+    L.prow = (uint8_t *)((uint16_t *)r->pixels + row);
+    L.stride = (int32_t)(2 * width);
+    L.wm1 = (int32_t)width - 1;
+    L.py = py0;
+    L.thq = plane_thq_all[1];
+    /* w.ps > py0: the lines above the switch first (one copy of the
+     * block) */
+    L.pyend = L.w.ps <= py1 ? L.w.ps - 1 : py1;
+    for (;;) {
+        plane_rows_m0(&L);
+        if (L.py > py1)
+            break;
+        fxli_pwalk_switch(&L.w, L.py);
+        L.pyend = py1;
+    }
+}
 #else
 #define PLANE_M0 0
 #endif
@@ -641,46 +782,17 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
     fxli_pwalk w;
     int py;
 
+#if PLANE_M0
+    if (dither && !swap) {
+        rows_plane_m0(c, t, py0, py1);
+        return;
+    }
+#endif
     fxli_pwalk_init(&w, t, &py0, &py1);
     if (py0 > py1)
         return;
     prow = (uint16_t *)r->pixels + (size_t)(py0 - c->y0) * width;
     drow = r->depth + (size_t)(py0 - c->y0) * width;
-#if PLANE_M0
-    if (dither && !swap) {
-        /* zq, R, G, B at column 0 of line py (modulo 2^32: the values at
-         * the span's pixels are in range), their steps a pixel, a line */
-        uint32_t v[12], uy = (uint32_t)py0;
-
-        v[8] = (uint32_t)t->pzy;
-        v[9] = (uint32_t)t->pgy[0] * 31u;
-        v[10] = (uint32_t)t->pgy[1] * 63u;
-        v[11] = (uint32_t)t->pgy[2] * 31u;
-        v[0] = t->pz0 + uy * v[8];
-        v[1] = t->pb[0] * 31u + uy * v[9];
-        v[2] = t->pb[1] * 63u + uy * v[10];
-        v[3] = t->pb[2] * 31u + uy * v[11];
-        v[4] = dz;
-        v[5] = dR;
-        v[6] = dG;
-        v[7] = dB;
-        for (py = py0; py <= py1; py++, prow += width, drow += width) {
-            int32_t lo, hi;
-
-            if (fxli_pwalk_line(&w, py, wm1, &lo, &hi)) {
-                plane_line_m0(drow + hi + 1, prow + hi + 1,
-                              2 * (lo - hi - 1), plane_thq[py & 3] + (lo & 3),
-                              lo, v);
-            } else {
-                v[0] += v[8];
-                v[1] += v[9];
-                v[2] += v[10];
-                v[3] += v[11];
-            }
-        }
-        return;
-    }
-#endif
     for (py = py0; py <= py1; py++, prow += width, drow += width) {
         int32_t lo, hi;
         uint32_t ux, uy = (uint32_t)py, zq, R, G, B;
