@@ -591,9 +591,18 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
     __asm__ volatile(
         /* GCC passes armv6-m inline assembly in divided syntax */
         ".syntax unified\n\t"
-        "push {r0}\n"              /* L, at [sp, #16] in the pixel loop */
+        "push {r0}\n\t"            /* L, at [sp, #16] in the pixel loop */
+        "ldr r1, [r0, #64]\n\t"
+        "mov r10, r1\n\t"          /* dz */
+        "ldr r1, [r0, #68]\n\t"
+        "mov r11, r1\n\t"          /* dR */
+        "ldr r1, [r0, #72]\n\t"
+        "mov r12, r1\n\t"          /* dG */
+        "ldr r1, [r0, #76]\n\t"
+        "mov lr, r1\n"             /* dB: the four for all the lines */
         "6:\n\t"                   /* line py */
-        "ldr r7, [sp]\n\t"
+        "ldr r6, [sp]\n\t"         /* L */
+        "movs r7, r6\n\t"
         "ldm r7!, {r0, r1, r2, r3, r4}\n\t" /* left edge: b, r, s, sr, e */
         "movs r5, r0\n\t"
         "bpl 2f\n\t"
@@ -606,14 +615,13 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "subs r1, r4\n\t"
         "subs r0, #1\n"            /* the carry: one off a left bound */
         "2:\n\t"
-        "subs r7, #20\n\t"
-        "stm r7!, {r0, r1}\n\t"
-        "adds r7, #12\n\t"
+        "str r0, [r6, #0]\n\t"
+        "str r1, [r6, #4]\n\t"
         "ldm r7!, {r0, r1, r2, r3, r4}\n\t" /* right edge */
-        "ldr r6, [r7, #68]\n\t"    /* wm1 */
-        "cmp r0, r6\n\t"
+        "ldr r7, [r6, #108]\n\t"   /* wm1 */
+        "cmp r0, r7\n\t"
         "bge 2f\n\t"
-        "movs r6, r0\n"            /* hi = min(b, wm1) */
+        "movs r7, r0\n"            /* hi = min(b, wm1) */
         "2:\n\t"
         "adds r0, r2\n\t"
         "adds r1, r3\n\t"
@@ -622,56 +630,51 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "subs r1, r4\n\t"
         "adds r0, #1\n"            /* one onto a right bound */
         "2:\n\t"
-        "subs r7, #20\n\t"
-        "stm r7!, {r0, r1}\n\t"
-        "cmp r5, r6\n\t"
+        "str r0, [r6, #20]\n\t"
+        "str r1, [r6, #24]\n\t"
+        "cmp r5, r7\n\t"
         "ble 7f\n\t"
         "b 8f\n"                   /* no pixel on the line */
         "7:\n\t"
-        "subs r7, #28\n\t"         /* L */
-        "subs r0, r5, r6\n\t"
+        "subs r0, r5, r7\n\t"
         "subs r0, #1\n\t"
         "lsls r0, r0, #1\n\t"      /* i = 2 (lo - hi - 1) */
-        "adds r6, #1\n\t"
-        "lsls r6, r6, #1\n\t"
-        "ldr r1, [r7, #96]\n\t"
-        "adds r1, r6\n\t"          /* de: the depth row past hi */
-        "ldr r2, [r7, #100]\n\t"
-        "adds r2, r6\n\t"          /* pe: the pixel row past hi */
-        "ldr r3, [r7, #112]\n\t"
+        "adds r7, #1\n\t"
+        "lsls r7, r7, #1\n\t"
+        "ldr r1, [r6, #96]\n\t"
+        "adds r1, r7\n\t"          /* de: the depth row past hi */
+        "ldr r2, [r6, #100]\n\t"
+        "adds r2, r7\n\t"          /* pe: the pixel row past hi */
+        "ldr r3, [r6, #112]\n\t"
         "lsls r3, r3, #30\n\t"
         "lsrs r3, r3, #25\n\t"     /* 32 (py & 3) */
         "lsls r4, r5, #30\n\t"
         "lsrs r4, r4, #28\n\t"     /* 4 (lo & 3) */
         "adds r3, r4\n\t"
-        "ldr r4, [r7, #120]\n\t"
+        "ldr r4, [r6, #120]\n\t"
         "adds r3, r4\n\t"          /* the thresholds of lo, lo + 1, ... */
         "ldr r4, [r3, #12]\n\t"
         "push {r4}\n\t"            /* th of pixel lo + 3 at [sp, #12] */
-        "ldm r3, {r3, r4, r6}\n\t"
-        "push {r3, r4, r6}\n\t"    /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
-        "ldr r3, [r7, #64]\n\t"
-        "mov r10, r3\n\t"          /* dz */
+        "ldm r3, {r3, r4, r7}\n\t"
+        "push {r3, r4, r7}\n\t"    /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
+        "mov r3, r10\n\t"
         "muls r3, r5\n\t"
-        "ldr r4, [r7, #48]\n\t"
+        "ldr r4, [r6, #48]\n\t"
         "adds r3, r4\n\t"
         "mov r8, r3\n\t"           /* zq */
-        "ldr r3, [r7, #76]\n\t"
-        "mov lr, r3\n\t"           /* dB */
+        "mov r3, lr\n\t"
         "muls r3, r5\n\t"
-        "ldr r4, [r7, #60]\n\t"
+        "ldr r4, [r6, #60]\n\t"
         "adds r3, r4\n\t"
         "mov r9, r3\n\t"           /* B */
-        "ldr r4, [r7, #72]\n\t"
-        "mov r12, r4\n\t"          /* dG */
+        "mov r4, r12\n\t"
         "muls r4, r5\n\t"
-        "ldr r6, [r7, #56]\n\t"
-        "adds r4, r6\n\t"          /* G */
-        "ldr r3, [r7, #68]\n\t"
-        "mov r11, r3\n\t"          /* dR */
+        "ldr r7, [r6, #56]\n\t"
+        "adds r4, r7\n\t"          /* G */
+        "mov r3, r11\n\t"
         "muls r3, r5\n\t"
-        "ldr r6, [r7, #52]\n\t"
-        "adds r3, r6\n"            /* R */
+        "ldr r7, [r6, #52]\n\t"
+        "adds r3, r7\n"            /* R */
         "1:\n\t"
         PLANE_M0_PIX("0", "beq 3f")
         PLANE_M0_PIX("4", "beq 3f")
