@@ -507,9 +507,10 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
  * again, so that any four in a row start at column lo & 3): no threshold
  * word to rotate, one load where the pixel is written. The depth test is
  * z < d as d 2^16 > zq (zq < 2^32, d < 2^16: the same test without the
- * shift of zq). A line takes zq, R, G, B at lo as v[k] + lo v[4 + k]
+ * shift of zq). A line takes zq, R, G, B at lo as v[k] + lo v[8 + k]
  * (MULS: one cycle) from their values at column 0, v[0..3], stepped a line
- * by v[8..11]. The block pushes at most 5 words (the rows' state and the
+ * by v[4..7]; the pixel steps v[8..11] stay in r10-r12, lr for all the
+ * lines of the block. The block pushes at most 5 words (the rows' state and the
  * thresholds): fewer than the frame of fxli_pwalk_init, which its
  * function calls outside the block, so the deepest stack path (make
  * stack) is unchanged. r7 is one of its registers: GCC keeps the frame
@@ -533,7 +534,8 @@ static const uint32_t plane_thq_all[5][8] = {FXLI_DITHER_ROWS(PLANE_Q)};
  * last column, the line and the segment's last line, the thresholds. */
 typedef struct {
     fxli_pwalk w;          /* 0 */
-    uint32_t v[12];        /* 48 */
+    uint32_t v[12];        /* 48: zq, R, G, B at column 0 of line py,
+                              their steps a line, their steps a pixel */
     uint8_t *drow, *prow;  /* 96, 100 */
     int32_t stride, wm1;   /* 104, 108 */
     int32_t py, pyend;     /* 112, 116 */
@@ -592,13 +594,13 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         /* GCC passes armv6-m inline assembly in divided syntax */
         ".syntax unified\n\t"
         "push {r0}\n\t"            /* L, at [sp, #16] in the pixel loop */
-        "ldr r1, [r0, #64]\n\t"
+        "ldr r1, [r0, #80]\n\t"
         "mov r10, r1\n\t"          /* dz */
-        "ldr r1, [r0, #68]\n\t"
+        "ldr r1, [r0, #84]\n\t"
         "mov r11, r1\n\t"          /* dR */
-        "ldr r1, [r0, #72]\n\t"
+        "ldr r1, [r0, #88]\n\t"
         "mov r12, r1\n\t"          /* dG */
-        "ldr r1, [r0, #76]\n\t"
+        "ldr r1, [r0, #92]\n\t"
         "mov lr, r1\n"             /* dB: the four for all the lines */
         "6:\n\t"                   /* line py */
         "ldr r6, [sp]\n\t"         /* L */
@@ -683,29 +685,28 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "3:\n\t"
         "add sp, #16\n"
         "8:\n\t"                   /* the next line */
-        "ldr r7, [sp]\n\t"
-        "adds r7, #48\n\t"
+        "ldr r6, [sp]\n\t"
+        "adds r6, #48\n\t"
+        "movs r7, r6\n\t"
         "ldm r7!, {r0, r1, r2, r3}\n\t" /* v[0..3] */
-        "adds r7, #16\n\t"
-        "ldm r7!, {r4, r5, r6}\n\t"     /* v[8..10] */
+        "ldm r7!, {r4, r5}\n\t"
         "adds r0, r4\n\t"
         "adds r1, r5\n\t"
-        "adds r2, r6\n\t"
-        "ldr r4, [r7, #0]\n\t"          /* v[11] */
-        "adds r3, r4\n\t"
-        "mov r4, r7\n\t"
-        "subs r4, #44\n\t"
-        "stm r4!, {r0, r1, r2, r3}\n\t"
-        "adds r7, #4\n\t"
-        "ldm r7!, {r0, r1, r2}\n\t"     /* drow, prow, stride */
+        "ldm r7!, {r4, r5}\n\t"
+        "adds r2, r4\n\t"
+        "adds r3, r5\n\t"          /* + v[4..7] */
+        "stm r6!, {r0, r1, r2, r3}\n\t" /* r6: L + 64 */
+        "ldr r0, [r6, #32]\n\t"
+        "ldr r1, [r6, #36]\n\t"
+        "ldr r2, [r6, #40]\n\t"    /* drow, prow, stride */
         "adds r0, r2\n\t"
         "adds r1, r2\n\t"
-        "ldr r3, [r7, #4]\n\t"          /* py */
-        "ldr r4, [r7, #8]\n\t"          /* pyend */
+        "str r0, [r6, #32]\n\t"
+        "str r1, [r6, #36]\n\t"
+        "ldr r3, [r6, #48]\n\t"    /* py */
+        "ldr r4, [r6, #52]\n\t"    /* pyend */
         "adds r3, #1\n\t"
-        "str r3, [r7, #4]\n\t"
-        "subs r7, #12\n\t"
-        "stm r7!, {r0, r1}\n\t"
+        "str r3, [r6, #48]\n\t"
         "cmp r3, r4\n\t"
         "bgt 9f\n\t"
         "b 6b\n"
@@ -737,18 +738,18 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
     uy = (uint32_t)py0;
     row = (size_t)(py0 - c->y0) * width;
     /* the plane times 31, 63, 31 modulo 2^32 (rows_plane) */
-    L.v[4] = (uint32_t)t->pzx;
-    L.v[5] = (uint32_t)t->pgx[0] * 31u;
-    L.v[6] = (uint32_t)t->pgx[1] * 63u;
-    L.v[7] = (uint32_t)t->pgx[2] * 31u;
-    L.v[8] = (uint32_t)t->pzy;
-    L.v[9] = (uint32_t)t->pgy[0] * 31u;
-    L.v[10] = (uint32_t)t->pgy[1] * 63u;
-    L.v[11] = (uint32_t)t->pgy[2] * 31u;
-    L.v[0] = t->pz0 + uy * L.v[8];
-    L.v[1] = t->pb[0] * 31u + uy * L.v[9];
-    L.v[2] = t->pb[1] * 63u + uy * L.v[10];
-    L.v[3] = t->pb[2] * 31u + uy * L.v[11];
+    L.v[8] = (uint32_t)t->pzx;
+    L.v[9] = (uint32_t)t->pgx[0] * 31u;
+    L.v[10] = (uint32_t)t->pgx[1] * 63u;
+    L.v[11] = (uint32_t)t->pgx[2] * 31u;
+    L.v[4] = (uint32_t)t->pzy;
+    L.v[5] = (uint32_t)t->pgy[0] * 31u;
+    L.v[6] = (uint32_t)t->pgy[1] * 63u;
+    L.v[7] = (uint32_t)t->pgy[2] * 31u;
+    L.v[0] = t->pz0 + uy * L.v[4];
+    L.v[1] = t->pb[0] * 31u + uy * L.v[5];
+    L.v[2] = t->pb[1] * 63u + uy * L.v[6];
+    L.v[3] = t->pb[2] * 31u + uy * L.v[7];
     L.drow = (uint8_t *)(r->depth + row);
     L.prow = (uint8_t *)((uint16_t *)r->pixels + row);
     L.stride = (int32_t)(2 * width);
