@@ -391,6 +391,27 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
     g.s1 = -16 * (int32_t)t->e[1].dy;
     g.s2 = -16 * (int32_t)t->e[2].dy;
     kind = !g.zsafe ? 2 : g.dither ? 0 : 1;
+    if (t->g32) {
+        /* the plane rows' walk (every g16 triangle is g32): the bounds of
+         * fxli_walk, fxli_line_span's, from two edges a line, not three,
+         * and from fewer divides at the start (fxli_floor_div32_small):
+         * Cortex-M0+ frame 9.84 -> 9.75 M instructions, M4 5.04 -> 4.99 M */
+        int32_t l32, h32, wm1 = (int32_t)r->cfg.width - 1;
+        fxli_pwalk pw;
+
+        fxli_pwalk_init(&pw, t, &py0, &py1);
+        for (py = py0; py <= py1; py++) {
+            if (!fxli_pwalk_line(&pw, py, wm1, &l32, &h32))
+                continue;
+            if (kind == 0)
+                span_safe_dither(&g, py, (int)l32, (int)h32);
+            else if (kind == 1)
+                span_safe_round(&g, py, (int)l32, (int)h32);
+            else
+                span_clamp(&g, py, (int)l32, (int)h32);
+        }
+        return;
+    }
     fxli_walk_init(&w, t, py0, r->cfg.width);
     for (py = py0; py <= py1; py++) {
         if (!fxli_walk_line(&w, &lo, &hi))

@@ -631,7 +631,8 @@ static inline void fxli_pwalk_switch(fxli_pwalk *w, int py)
  * frame's columns 0..wm1 in *lo..*hi, and whether it has pixels (lo <=
  * hi); then both edges step to the next line. At line ps the side with
  * two edges first takes its lower one. The one line step of the plane
- * rows of every format (fxl_format_rgb565.c, fxl_format_rgb888.c). */
+ * rows of every format (fxl_format_rgb565.c, fxl_format_rgb888.c) and of
+ * the RGB565 Gouraud rows (fxli_rgb565_rows_gouraud). */
 static FXLI_ALWAYS_INLINE int fxli_pwalk_line(fxli_pwalk *w, int py,
                                               int32_t wm1, int32_t *lo,
                                               int32_t *hi)
