@@ -612,7 +612,8 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
     register m0rows *r0 __asm__("r0") = L;
 
     __asm__ volatile(
-        /* GCC passes armv6-m inline assembly in divided syntax */
+        /* GCC (12) passes armv6-m inline assembly in divided syntax and
+         * switches back to unified after it */
         ".syntax unified\n\t"
         "push {r0}\n\t"            /* L, at [sp, #16] in the pixel loop */
         "ldr r1, [r0, #80]\n\t"
@@ -732,8 +733,7 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "bgt 9f\n\t"
         "b 6b\n"
         "9:\n\t"
-        "add sp, #4\n\t"
-        ".syntax divided"
+        "add sp, #4"
         : "+l"(r0)
         :
         : "r1", "r2", "r3", "r4", "r5", "r6", "r7", "r8", "r9", "r10",
