@@ -521,12 +521,12 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
  * line for spans of 4 pixels on average). Here the pixel loop has every
  * value in a register for the span: the byte index i (from -2 n up to 0,
  * both rows addressed from their ends, the loop's only count), the two row
- * ends, zq, R, G, B and their steps, and three temporaries. It is four
+ * ends, zq, R, G, B and their steps, and two temporaries. It is four
  * copies of the pixel; copy k takes the threshold of pixel lo + k (mod 4)
  * from the stack, where the span's start pushes four words of its row of
  * plane_thq (a row's four thresholds times 2^(11 + F), then its first three
  * again, so that any four in a row start at column lo & 3): no threshold
- * word to rotate, one load where the pixel is written. The depth test is
+ * word to rotate, two loads where the pixel is written. The depth test is
  * z < d as d 2^16 > zq (zq < 2^32, d < 2^16: the same test without the
  * shift of zq). A line takes zq, R, G, B at lo as v[k] + lo v[8 + k]
  * (MULS: one cycle) from their values at column 0, v[0..3], stepped a line
@@ -534,10 +534,26 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
  * lines of the block. The block pushes at most 5 words (the rows' state and the
  * thresholds): fewer than the frame of fxli_pwalk_init, which its
  * function calls outside the block, so the deepest stack path (make
- * stack) is unchanged. r7 is one of its registers: GCC keeps the frame
- * pointer there only without optimisation, where this is off. */
+ * stack) is unchanged; sp stays 4-byte aligned (nothing is called inside;
+ * an exception entry aligns its own frame on armv6-m), and an interrupt
+ * stacks below sp, under the words the block keeps there.
+ * The block does not use r7: it is GCC's Thumb frame pointer under
+ * -fno-omit-frame-pointer (a common firmware setting for debugging and
+ * profiling; GCC defines no macro for it, so the block cannot be left out
+ * there), where a clobber of r7 is refused ("r7 cannot be used in asm
+ * here") and a saved and restored r7 would leave a profiler's frame walk
+ * a wrong pointer while the block runs. Without r7 a written pixel loads
+ * its threshold twice (M0+ frame: 9,747,822 -> 9,746,496 instructions,
+ * 12,864,510 -> 12,891,363 cycles, against the block with r7). `make test`
+ * builds the M0+ library that way and draws the M0+ frames with it
+ * (tests/system/test_mcu.sh, cortex-m0plus-fp). r8-r12 and lr are its
+ * too: not in position-independent code (__PIC__), where -msingle-pic-base
+ * keeps GCC's PIC base in r9 (GCC refuses the clobber; no macro tells that
+ * option apart, so every PIC build takes the C). Not guarded: a firmware
+ * that reserves one of them by -ffixed-<reg> (r9 as a platform register):
+ * GCC defines no macro for it and does not refuse the clobber. */
 #if defined(__ARM_ARCH_6M__) && defined(__GNUC__) && !defined(__clang__) && \
-    defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__)
+    defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__) && !defined(__PIC__)
 #define PLANE_M0 1
 #include <stddef.h>
 #define PLANE_Q(a, b, c, d)                                                  \
@@ -575,38 +591,45 @@ typedef char m0rows_layout[M0_AT(w.l, 0) && M0_AT(w.r, 20) &&
 #undef M0_AT
 
 /* One pixel of the loop: the depth test, the pixel with the threshold at
- * [sp, #OFF], the steps; then the next copy or, at i == 0, the end. */
+ * [sp, #OFF], the steps; then the next copy or, at i == 0, the end. Two
+ * temporaries (r5, r6; r7 is not the block's, see above): the pixel is
+ * built as ((R5 << 6 | G6) << 5) | B5, the threshold consumed by G's sum
+ * (G in a high register: ADD's two-operand form) and loaded again for
+ * B's. zq in a low register stores its depth in one shift. */
 #define PLANE_M0_PIX(OFF, NEXT)                                              \
     "ldrh r6, [r1, r0]\n\t" /* d, the depth there */                         \
     "lsls r6, r6, #16\n\t"                                                   \
-    "cmp r6, r8\n\t"                                                         \
+    "cmp r6, r4\n\t"                                                         \
     "bls 2f\n\t"            /* d 2^16 <= zq: not nearer */                   \
-    "mov r6, r8\n\t"                                                         \
-    "lsrs r6, r6, #16\n\t"                                                   \
+    "lsrs r6, r4, #16\n\t"                                                   \
     "strh r6, [r1, r0]\n\t" /* z = zq >> 16 */                               \
     "ldr r5, [sp, #" OFF "]\n\t" /* th */                                    \
     "adds r6, r5, r3\n\t"                                                    \
     "lsrs r6, r6, #26\n\t"                                                   \
-    "lsls r6, r6, #11\n\t"  /* (R + th) >> (16 + F) << 11 */                 \
-    "adds r7, r5, r4\n\t"                                                    \
-    "lsrs r7, r7, #26\n\t"                                                   \
-    "lsls r7, r7, #5\n\t"   /* (G + th) >> (16 + F) << 5 */                  \
-    "orrs r6, r7\n\t"                                                        \
+    "lsls r6, r6, #6\n\t"   /* (R + th) >> (16 + F) << 6 */                  \
+    "add r5, r8\n\t"                                                         \
+    "lsrs r5, r5, #26\n\t"  /* (G + th) >> (16 + F) */                       \
+    "orrs r6, r5\n\t"                                                        \
+    "lsls r6, r6, #5\n\t"                                                    \
+    "ldr r5, [sp, #" OFF "]\n\t" /* th again */                              \
     "add r5, r9\n\t"                                                         \
     "lsrs r5, r5, #26\n\t"  /* (B + th) >> (16 + F) */                       \
     "orrs r6, r5\n\t"                                                        \
     "strh r6, [r2, r0]\n"                                                    \
     "2:\n\t"                                                                 \
-    "add r8, r10\n\t"                                                        \
+    "add r4, r10\n\t"                                                        \
     "add r3, r11\n\t"                                                        \
-    "add r4, r12\n\t"                                                        \
+    "add r8, r12\n\t"                                                        \
     "add r9, lr\n\t"                                                         \
     "adds r0, #2\n\t" NEXT "\n\t"
 
 /* The lines L->py .. L->pyend (at least one; no switch of the walk's
  * edges among them): each line's span as fxli_pwalk_line (the bounds
  * clamped to 0..wm1, then both edges stepped), its pixels, then v[0..3],
- * the rows and py stepped to the next line. */
+ * the rows and py stepped to the next line. Registers: r0-r6 and r8-r12,
+ * lr, never r7. The span's code is placed after the line step, so that a
+ * line without a pixel takes two branches (both within a conditional
+ * branch's 256 bytes) and a line with pixels three. */
 static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
 {
     register m0rows *r0 __asm__("r0") = L;
@@ -624,16 +647,16 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "mov r12, r1\n\t"          /* dG */
         "ldr r1, [r0, #92]\n\t"
         "mov lr, r1\n"             /* dB: the four for all the lines */
-        "6:\n\t"                   /* line py */
-        "ldr r6, [sp]\n\t"         /* L */
-        "movs r7, r6\n\t"
-        "ldm r7!, {r0, r1, r2, r3, r4}\n\t" /* left edge: b, r, s, sr, e */
-        "movs r5, r0\n\t"
+        "ldr r6, [sp]\n"           /* L */
+        "6:\n\t"                   /* line py, r6 = L */
+        "movs r5, r6\n\t"
+        "ldm r5!, {r0, r1, r2, r3, r4}\n\t" /* left edge: b, r, s, sr, e */
+        "adds r1, r3\n\t"
+        "movs r3, r0\n\t"
         "bpl 2f\n\t"
-        "movs r5, #0\n"            /* lo = max(b, 0) */
+        "movs r3, #0\n"            /* lo = max(b, 0) */
         "2:\n\t"
         "adds r0, r2\n\t"
-        "adds r1, r3\n\t"
         "cmp r1, r4\n\t"
         "blt 2f\n\t"
         "subs r1, r4\n\t"
@@ -641,82 +664,35 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "2:\n\t"
         "str r0, [r6, #0]\n\t"
         "str r1, [r6, #4]\n\t"
-        "ldm r7!, {r0, r1, r2, r3, r4}\n\t" /* right edge */
-        "ldr r7, [r6, #108]\n\t"   /* wm1 */
-        "cmp r0, r7\n\t"
+        /* the base in the list: no write-back, r5 = e */
+        "ldm r5, {r0, r1, r2, r4, r5}\n\t" /* right edge: b, r, s, sr, e */
+        "adds r1, r4\n\t"
+        "ldr r4, [r6, #108]\n\t"   /* wm1 */
+        "cmp r0, r4\n\t"
         "bge 2f\n\t"
-        "movs r7, r0\n"            /* hi = min(b, wm1) */
+        "movs r4, r0\n"            /* hi = min(b, wm1) */
         "2:\n\t"
         "adds r0, r2\n\t"
-        "adds r1, r3\n\t"
-        "cmp r1, r4\n\t"
+        "cmp r1, r5\n\t"
         "blt 2f\n\t"
-        "subs r1, r4\n\t"
+        "subs r1, r5\n\t"
         "adds r0, #1\n"            /* one onto a right bound */
         "2:\n\t"
         "str r0, [r6, #20]\n\t"
         "str r1, [r6, #24]\n\t"
-        "cmp r5, r7\n\t"
-        "ble 7f\n\t"
-        "b 8f\n"                   /* no pixel on the line */
-        "7:\n\t"
-        "subs r0, r5, r7\n\t"
-        "subs r0, #1\n\t"
-        "lsls r0, r0, #1\n\t"      /* i = 2 (lo - hi - 1) */
-        "adds r7, #1\n\t"
-        "lsls r7, r7, #1\n\t"
-        "ldr r1, [r6, #96]\n\t"
-        "adds r1, r7\n\t"          /* de: the depth row past hi */
-        "ldr r2, [r6, #100]\n\t"
-        "adds r2, r7\n\t"          /* pe: the pixel row past hi */
-        "ldr r3, [r6, #112]\n\t"
-        "lsls r3, r3, #30\n\t"
-        "lsrs r3, r3, #25\n\t"     /* 32 (py & 3) */
-        "lsls r4, r5, #30\n\t"
-        "lsrs r4, r4, #28\n\t"     /* 4 (lo & 3) */
-        "adds r3, r4\n\t"
-        "ldr r4, [r6, #120]\n\t"
-        "adds r3, r4\n\t"          /* the thresholds of lo, lo + 1, ... */
-        "ldr r4, [r3, #12]\n\t"
-        "push {r4}\n\t"            /* th of pixel lo + 3 at [sp, #12] */
-        "ldm r3, {r3, r4, r7}\n\t"
-        "push {r3, r4, r7}\n\t"    /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
-        "mov r3, r10\n\t"
-        "muls r3, r5\n\t"
-        "ldr r4, [r6, #48]\n\t"
-        "adds r3, r4\n\t"
-        "mov r8, r3\n\t"           /* zq */
-        "mov r3, lr\n\t"
-        "muls r3, r5\n\t"
-        "ldr r4, [r6, #60]\n\t"
-        "adds r3, r4\n\t"
-        "mov r9, r3\n\t"           /* B */
-        "mov r4, r12\n\t"
-        "muls r4, r5\n\t"
-        "ldr r7, [r6, #56]\n\t"
-        "adds r4, r7\n\t"          /* G */
-        "mov r3, r11\n\t"
-        "muls r3, r5\n\t"
-        "ldr r7, [r6, #52]\n\t"
-        "adds r3, r7\n"            /* R */
-        "1:\n\t"
-        PLANE_M0_PIX("0", "beq 3f")
-        PLANE_M0_PIX("4", "beq 3f")
-        PLANE_M0_PIX("8", "beq 3f")
-        PLANE_M0_PIX("12", "bne 1b")
-        "3:\n\t"
-        "add sp, #16\n"
+        "cmp r3, r4\n\t"
+        "ble 7f\n"                 /* lo <= hi: the span, after the step */
         "8:\n\t"                   /* the next line */
         "ldr r6, [sp]\n\t"
         "adds r6, #48\n\t"
-        "movs r7, r6\n\t"
-        "ldm r7!, {r0, r1, r2, r3}\n\t" /* v[0..3] */
-        "ldm r7!, {r4, r5}\n\t"
+        "ldm r6!, {r0, r1, r2, r3}\n\t" /* v[0..3] */
+        "ldm r6!, {r4, r5}\n\t"
         "adds r0, r4\n\t"
         "adds r1, r5\n\t"
-        "ldm r7!, {r4, r5}\n\t"
+        "ldm r6!, {r4, r5}\n\t"
         "adds r2, r4\n\t"
         "adds r3, r5\n\t"          /* + v[4..7] */
+        "subs r6, #32\n\t"
         "stm r6!, {r0, r1, r2, r3}\n\t" /* r6: L + 64 */
         "ldr r0, [r6, #32]\n\t"
         "ldr r1, [r6, #36]\n\t"
@@ -729,15 +705,64 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "ldr r4, [r6, #52]\n\t"    /* pyend */
         "adds r3, #1\n\t"
         "str r3, [r6, #48]\n\t"
+        "subs r6, #64\n\t"         /* L, for line py */
         "cmp r3, r4\n\t"
-        "bgt 9f\n\t"
-        "b 6b\n"
+        "ble 6b\n\t"
+        "b 9f\n"
+        "7:\n\t"                   /* the span lo..hi (r3, r4) of line py */
+        "ldr r5, [r6, #112]\n\t"
+        "lsls r5, r5, #30\n\t"
+        "lsrs r5, r5, #25\n\t"     /* 32 (py & 3) */
+        "lsls r0, r3, #30\n\t"
+        "lsrs r0, r0, #28\n\t"     /* 4 (lo & 3) */
+        "adds r5, r0\n\t"
+        "ldr r0, [r6, #120]\n\t"
+        "adds r5, r0\n\t"          /* the thresholds of lo, lo + 1, ... */
+        "ldr r0, [r5, #12]\n\t"
+        "push {r0}\n\t"            /* th of pixel lo + 3 at [sp, #12] */
+        "ldm r5!, {r0, r1, r2}\n\t"
+        "push {r0, r1, r2}\n\t"    /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
+        "subs r0, r3, r4\n\t"
+        "subs r0, #1\n\t"
+        "lsls r0, r0, #1\n\t"      /* i = 2 (lo - hi - 1) */
+        "adds r4, #1\n\t"
+        "lsls r4, r4, #1\n\t"
+        "ldr r1, [r6, #96]\n\t"
+        "adds r1, r4\n\t"          /* de: the depth row past hi */
+        "ldr r2, [r6, #100]\n\t"
+        "adds r2, r4\n\t"          /* pe: the pixel row past hi */
+        "mov r5, lr\n\t"
+        "muls r5, r3\n\t"
+        "ldr r4, [r6, #60]\n\t"
+        "adds r5, r4\n\t"
+        "mov r9, r5\n\t"           /* B */
+        "mov r5, r12\n\t"
+        "muls r5, r3\n\t"
+        "ldr r4, [r6, #56]\n\t"
+        "adds r5, r4\n\t"
+        "mov r8, r5\n\t"           /* G */
+        "mov r5, r10\n\t"
+        "muls r5, r3\n\t"
+        "ldr r4, [r6, #48]\n\t"
+        "adds r4, r5\n\t"          /* zq */
+        "mov r5, r11\n\t"
+        "muls r3, r5\n\t"
+        "ldr r5, [r6, #52]\n\t"
+        "adds r3, r5\n"            /* R */
+        "1:\n\t"
+        PLANE_M0_PIX("0", "beq 3f")
+        PLANE_M0_PIX("4", "beq 3f")
+        PLANE_M0_PIX("8", "beq 3f")
+        PLANE_M0_PIX("12", "bne 1b")
+        "3:\n\t"
+        "add sp, #16\n\t"
+        "b 8b\n"
         "9:\n\t"
         "add sp, #4"
         : "+l"(r0)
         :
-        : "r1", "r2", "r3", "r4", "r5", "r6", "r7", "r8", "r9", "r10",
-          "r11", "r12", "lr", "cc", "memory");
+        : "r1", "r2", "r3", "r4", "r5", "r6", "r8", "r9", "r10", "r11",
+          "r12", "lr", "cc", "memory");
 }
 #undef PLANE_M0_PIX
 

@@ -44,13 +44,17 @@ done
 # tools/mcu/frames/ (mesh from host_sim mesh, no libm on the target) and
 # writes the PPM through semihosting; it must equal `host_sim render` of the
 # same scene (the host build of the core's FXL_MUL64 setting) byte for byte.
-for c in $CORES; do
+# cortex-m0plus-fp: the M0+ frames built with -fno-omit-frame-pointer
+# (mk/mcu.mk), run as cortex-m0plus.
+FP_CORES=${MCU_FP_CORES-cortex-m0plus-fp}
+for c in $CORES $FP_CORES; do
+    q=${c%-fp}
     v=$(cat "$B/$c/variant" 2>/dev/null || echo mul64)
     for f in tools/mcu/frames/*.scene; do
         n=$(basename "$f" .scene); elf=$B/$c/frame-$n.elf; ppm=$B/$c/frame-$n.ppm; ref=$B/host-$v/frame-$n.ppm
         if [ ! -f "$elf" ] || [ ! -f "$ref" ]; then echo "FAIL $c frame $n: $elf or $ref not built"; fails=$((fails + 1)); continue; fi
         rm -f "$ppm"
-        if ! sh tools/mcu/run.sh "$c" "$elf" > "$B/$c/frame-$n.out" 2> "$B/$c/frame-$n.err" || ! grep -q '^FRAME DONE' "$B/$c/frame-$n.out"; then
+        if ! sh tools/mcu/run.sh "$q" "$elf" > "$B/$c/frame-$n.out" 2> "$B/$c/frame-$n.err" || ! grep -q '^FRAME DONE' "$B/$c/frame-$n.out"; then
             echo "FAIL $c frame $n: $(tail -n 3 "$B/$c/frame-$n.err" "$B/$c/frame-$n.out" | tr '\n' ' ')"
             fails=$((fails + 1)); continue
         fi
