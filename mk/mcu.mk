@@ -235,21 +235,22 @@ $(MCU_OUT)/host-$(1)/frame-$(2).ppm: $(3) $(HOSTREF_SIM_$(1))
 endef
 $(foreach v,$(MCU_VARIANTS),$(foreach s,$(FRAME_TEST_SCENES) $(FRAME_BENCH_SCENES),$(eval $(call frame_ref_rules,$(v),$(basename $(notdir $(s))),$(s)))))
 
-# cortex-m0plus-fp: the self-test frames on the M0+ library and images
-# built with -fno-omit-frame-pointer (a common firmware setting for
-# debugging and profiling, where GCC keeps the Thumb frame pointer in r7):
-# the library's armv6-m assembly must build there and draw the same pixels
-# (fxl_format_rgb565.c, PLANE_M0); tests/system/test_mcu.sh runs them as
-# cortex-m0plus.
-FP_CORE := cortex-m0plus-fp
+# cortex-m0plus-fp, cortex-m4-fp: the self-test frames on the M0+ and M4
+# library and images built with -fno-omit-frame-pointer (a common firmware
+# setting for debugging and profiling, where GCC keeps the Thumb frame
+# pointer in r7): the library's assembly for armv6-m and armv7e-m must
+# build there and draw the same pixels (fxl_format_rgb565.c, PLANE_M0,
+# PLANE_M4); tests/system/test_mcu.sh runs them as cortex-m0plus and
+# cortex-m4.
+FP_CORES := cortex-m0plus-fp cortex-m4-fp
 MCU_ARCH_cortex-m0plus-fp = $(MCU_ARCH_cortex-m0plus) -fno-omit-frame-pointer
+MCU_ARCH_cortex-m4-fp = $(MCU_ARCH_cortex-m4) -fno-omit-frame-pointer
 MCU_VARIANT_cortex-m0plus-fp := mul32
-$(BUILD)/$(FP_CORE)/libfixlight.a: FORCE
-	@$(MAKE) --no-print-directory MCU=cortex-m0plus BUILD=$(BUILD)/$(FP_CORE) OPT="-O2 -fno-omit-frame-pointer" \
-	    CFLAGS="$(MCU_OPTS)" lib
-$(foreach n,$(FRAME_TEST_NAMES),$(eval $(call frame_core_rules,$(FP_CORE),$(n),$(FRAME_LD_cortex-m0plus))))
+$(foreach c,$(FP_CORES),$(BUILD)/$(c)/libfixlight.a): $(BUILD)/%-fp/libfixlight.a: FORCE
+	@$(MAKE) --no-print-directory MCU=$* BUILD=$(BUILD)/$*-fp OPT="-O2 -fno-omit-frame-pointer" CFLAGS="$(MCU_OPTS)" lib
+$(foreach c,$(FP_CORES),$(foreach n,$(FRAME_TEST_NAMES),$(eval $(call frame_core_rules,$(c),$(n),$(FRAME_LD_$(c:-fp=))))))
 
-MCU_FRAME_ELFS := $(foreach c,$(MCU_LIST) $(FP_CORE),$(foreach n,$(FRAME_TEST_NAMES),$(MCU_OUT)/$(c)/frame-$(n).elf))
+MCU_FRAME_ELFS := $(foreach c,$(MCU_LIST) $(FP_CORES),$(foreach n,$(FRAME_TEST_NAMES),$(MCU_OUT)/$(c)/frame-$(n).elf))
 MCU_FRAME_REFS := $(foreach v,$(MCU_VARIANTS),$(foreach n,$(FRAME_TEST_NAMES),$(MCU_OUT)/host-$(v)/frame-$(n).ppm))
 BENCH_FRAME_ELFS := $(foreach n,$(FRAME_BENCH_NAMES),$(foreach c,$(FRAME_BENCH_CORES),$(MCU_OUT)/$(c)/frame-$(n).elf) \
                     $(MCU_OUT)/host/frame-$(n) $(foreach v,$(MCU_VARIANTS),$(MCU_OUT)/host-$(v)/frame-$(n).ppm))

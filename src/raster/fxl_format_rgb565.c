@@ -817,6 +817,126 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
 #define PLANE_M0 0
 #endif
 
+/* PLANE_M4 (armv7e-m: Cortex-M4, M7; GCC optimising for speed, not
+ * position-independent): the pixels of a dithered native-order span of
+ * rows_plane in assembly, the PLANE_RUN4 loops bit for bit (the M4 and M7
+ * frames against host_sim: tests/system/test_mcu.sh). GCC's code for the
+ * C keeps the row's walk and bounds in registers across the span and
+ * reloads the three colour steps from the stack every pixel (15
+ * instructions a rejected pixel, 25 a written one). Here every value of
+ * the span is in a register: the index i (lo - hi - 1 up to 0, both rows
+ * addressed from past hi as [row, i, lsl #1]: the loop's only count), the
+ * two rows, zq, R, G, B, their steps, two temporaries: 9 instructions a
+ * rejected pixel, 20 a written one (the frame's spans are short: about
+ * two pixels on average, so the span's entry matters as much). The C
+ * passes every value in the register the block names (local register
+ * variables as operands: no store, no load; GCC keeps the steps in
+ * r8-r11 for the triangle's lines and spills the row's walk around the
+ * block), and a TBH on k = 4 (py & 3) + (lo & 3) enters one of the four
+ * rows' loops (four copies of the pixel each, the thresholds immediates
+ * as in PLANE_RUN4) at the copy of column lo & 3. Cortex-M4 frame:
+ * 4,991,768 -> 4,905,003 instructions, 6,937,546 -> 6,818,549 cycles. No
+ * r7 (GCC's Thumb frame pointer under -fno-omit-frame-pointer: see
+ * PLANE_M0; `make test` draws the M4 frames built that way too), nothing
+ * pushed, nothing called; r9 is one of its registers, hence not under
+ * __PIC__ (-msingle-pic-base's PIC base); a firmware that reserves a
+ * register by -ffixed-<reg> is not detected (see PLANE_M0). */
+#if defined(__ARM_ARCH_7EM__) && defined(__thumb2__) && defined(__GNUC__) && \
+    !defined(__clang__) && defined(__OPTIMIZE__) &&                          \
+    !defined(__OPTIMIZE_SIZE__) && !defined(__PIC__)
+#define PLANE_M4 1
+
+/* One pixel with the threshold of row operand N's byte J (its immediate:
+ * the assembler takes the byte from the packed row), then the count: at
+ * i == 0 the end, else the steps. The channel's shift 26 is
+ * 16 + FXLI_PLANE_F (checked below). */
+#define M4_TH(N, J) "#(((%c" N " >> (8 * " J ")) & 255) << 21)"
+#define M4_PIX(N, J)                                                         \
+    "ldrh lr, [r1, r0, lsl #1]\n\t" /* d */                                  \
+    "cmp lr, r3, lsr #16\n\t"                                                \
+    "bls 2f\n\t"                    /* d <= z: not nearer */                 \
+    "lsr lr, r3, #16\n\t"                                                    \
+    "strh lr, [r1, r0, lsl #1]\n\t"                                          \
+    "add lr, r5, " M4_TH(N, J) "\n\t"                                        \
+    "lsr lr, lr, #26\n\t"                                                    \
+    "add r12, r4, " M4_TH(N, J) "\n\t"                                       \
+    "lsl lr, lr, #5\n\t"                                                     \
+    "lsr r12, r12, #26\n\t"                                                  \
+    "orr lr, lr, r12, lsl #11\n\t"                                           \
+    "add r12, r6, " M4_TH(N, J) "\n\t"                                       \
+    "orr lr, lr, r12, lsr #26\n\t"                                           \
+    "strh lr, [r2, r0, lsl #1]\n"                                            \
+    "2:\n\t"                                                                 \
+    "adds r0, #1\n\t"                                                        \
+    "beq .Lm4e%=\n\t"                                                        \
+    "add r3, r8\n\t"                                                         \
+    "add r4, r9\n\t"                                                         \
+    "add r5, r10\n\t"                                                        \
+    "add r6, r11\n\t"
+
+/* Row K's loop (its thresholds: operand N): its four copies. */
+#define M4_ROW(K, N)                                                         \
+    ".Lm4_" K "0%=:\n\t" M4_PIX(N, "0") ".Lm4_" K "1%=:\n\t"               \
+    M4_PIX(N, "1") ".Lm4_" K "2%=:\n\t" M4_PIX(N, "2")                     \
+    ".Lm4_" K "3%=:\n\t" M4_PIX(N, "3") "b .Lm4_" K "0%=\n\t"
+
+#define M4_TAB(K)                                                            \
+    ".hword (.Lm4_" K "0%= - .Lm4t%=) / 2\n\t"                               \
+    ".hword (.Lm4_" K "1%= - .Lm4t%=) / 2\n\t"                               \
+    ".hword (.Lm4_" K "2%= - .Lm4t%=) / 2\n\t"                               \
+    ".hword (.Lm4_" K "3%= - .Lm4t%=) / 2\n\t"
+
+/* a row's four thresholds q (1..31) packed in one immediate operand, byte
+ * j that of x & 3 = j (as plane_thr); q 2^(11 + F) = q 2^21 */
+#define M4_Q(a, b, c, d) "i"((a) | (b) << 8 | (c) << 16 | (d) << 24)
+typedef char m4_plane_f[FXLI_PLANE_F == 10 ? 1 : -1];
+
+/* The span lo..hi of line py: i = lo - hi - 1 < 0, de, pe the rows past
+ * hi, zq, R, G, B at lo, their steps, k = 4 (py & 3) + (lo & 3). Every
+ * value in the register the block names (local register variables: GCC
+ * puts an operand there), the row's other values spilled around it. */
+static FXLI_ALWAYS_INLINE void plane_span_m4(int32_t i, uint16_t *de,
+                                             uint16_t *pe, uint32_t zq,
+                                             uint32_t R, uint32_t G,
+                                             uint32_t B, uint32_t dz,
+                                             uint32_t dR, uint32_t dG,
+                                             uint32_t dB, uint32_t k)
+{
+    register int32_t r0 __asm__("r0") = i;
+    register uint16_t *r1 __asm__("r1") = de;
+    register uint16_t *r2 __asm__("r2") = pe;
+    register uint32_t r3 __asm__("r3") = zq;
+    register uint32_t r4 __asm__("r4") = R;
+    register uint32_t r5 __asm__("r5") = G;
+    register uint32_t r6 __asm__("r6") = B;
+    register uint32_t r8 __asm__("r8") = dz;
+    register uint32_t r9 __asm__("r9") = dR;
+    register uint32_t r10 __asm__("r10") = dG;
+    register uint32_t r11 __asm__("r11") = dB;
+    register uint32_t r12 __asm__("r12") = k;
+
+    __asm__ volatile(
+        ".syntax unified\n\t"
+        "tbh [pc, r12, lsl #1]\n"
+        ".Lm4t%=:\n\t"
+        M4_TAB("0") M4_TAB("1") M4_TAB("2") M4_TAB("3")
+        M4_ROW("0", "13") M4_ROW("1", "14") M4_ROW("2", "15")
+        M4_ROW("3", "16")
+        ".Lm4e%=:"
+        : "+r"(r0), "+r"(r3), "+r"(r4), "+r"(r5), "+r"(r6), "+r"(r12)
+        : "r"(r1), "r"(r2), "r"(r8), "r"(r9), "r"(r10), "r"(r11),
+          FXLI_DITHER_ROWS(M4_Q)
+        : "lr", "cc", "memory");
+}
+#undef M4_TH
+#undef M4_PIX
+#undef M4_ROW
+#undef M4_TAB
+#undef M4_Q
+#else
+#define PLANE_M4 0
+#endif
+
 static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
                                           const fxl_tri *t, int py0,
                                           int py1, const int dither,
@@ -858,6 +978,14 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         R = t->pb[0] * 31u + ux * dR + uy * ((uint32_t)t->pgy[0] * 31u);
         G = t->pb[1] * 63u + ux * dG + uy * ((uint32_t)t->pgy[1] * 63u);
         B = t->pb[2] * 31u + ux * dB + uy * ((uint32_t)t->pgy[2] * 31u);
+#if PLANE_M4
+        if (dither && !swap) {
+            plane_span_m4(lo - hi - 1, drow + hi + 1, prow + hi + 1, zq, R,
+                          G, B, dz, dR, dG, dB,
+                          ((uint32_t)py & 3u) << 2 | ((uint32_t)lo & 3u));
+            continue;
+        }
+#endif
         if (PLANE_RUN4 && dither && !swap) {
             /* the row's thresholds as constants (PLANE_RUN4) */
             const uint16_t *de = drow + hi + 1;

@@ -44,9 +44,9 @@ done
 # tools/mcu/frames/ (mesh from host_sim mesh, no libm on the target) and
 # writes the PPM through semihosting; it must equal `host_sim render` of the
 # same scene (the host build of the core's FXL_MUL64 setting) byte for byte.
-# cortex-m0plus-fp: the M0+ frames built with -fno-omit-frame-pointer
-# (mk/mcu.mk), run as cortex-m0plus.
-FP_CORES=${MCU_FP_CORES-cortex-m0plus-fp}
+# cortex-m0plus-fp, cortex-m4-fp: the M0+ and M4 frames built with
+# -fno-omit-frame-pointer (mk/mcu.mk), run as cortex-m0plus and cortex-m4.
+FP_CORES=${MCU_FP_CORES-cortex-m0plus-fp cortex-m4-fp}
 for c in $CORES $FP_CORES; do
     q=${c%-fp}
     v=$(cat "$B/$c/variant" 2>/dev/null || echo mul64)
