@@ -391,6 +391,27 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
     g.s1 = -16 * (int32_t)t->e[1].dy;
     g.s2 = -16 * (int32_t)t->e[2].dy;
     kind = !g.zsafe ? 2 : g.dither ? 0 : 1;
+    if (t->g32) {
+        /* the plane rows' walk (every g16 triangle is g32): the bounds of
+         * fxli_walk, fxli_line_span's, from two edges a line, not three,
+         * and from fewer divides at the start (fxli_floor_div32_small):
+         * Cortex-M0+ frame 9.84 -> 9.75 M instructions, M4 5.04 -> 4.99 M */
+        int32_t l32, h32, wm1 = (int32_t)r->cfg.width - 1;
+        fxli_pwalk pw;
+
+        fxli_pwalk_init(&pw, t, &py0, &py1);
+        for (py = py0; py <= py1; py++) {
+            if (!fxli_pwalk_line(&pw, py, wm1, &l32, &h32))
+                continue;
+            if (kind == 0)
+                span_safe_dither(&g, py, (int)l32, (int)h32);
+            else if (kind == 1)
+                span_safe_round(&g, py, (int)l32, (int)h32);
+            else
+                span_clamp(&g, py, (int)l32, (int)h32);
+        }
+        return;
+    }
     fxli_walk_init(&w, t, py0, r->cfg.width);
     for (py = py0; py <= py1; py++) {
         if (!fxli_walk_line(&w, &lo, &hi))
@@ -425,7 +446,8 @@ void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
  * is the byte times 2^(11 + F); row 0 the rounding, 32768 = 16 2^11. A
  * pixel takes its byte and rotates the word by one (no table load, no x);
  * the dithered native-order rows take the bytes as constants instead
- * where PLANE_RUN4. test_plane.c checks the dithered pixels
+ * where PLANE_RUN4, and from plane_thq_all where PLANE_M0 (armv6-m).
+ * test_plane.c checks the dithered pixels
  * against its own Bayer matrix. */
 #define PLANE_W(a, b, c, d) ((a) | (b) << 8 | (c) << 16 | (d) << 24)
 static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
@@ -442,7 +464,8 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
  * 7.45 M cycles). Not on armv6-m, whose 8 low registers and 8-bit
  * immediates made the Cortex-M0+ frame 0.29 M instructions slower with
  * it, nor at -Os (its sixteen copies of the pixel: about 1.3 KB more
- * code on Cortex-M4): there the rotating word. */
+ * code on Cortex-M4): there the rotating word, or on armv6-m with GCC at
+ * -O2 PLANE_M0's assembly (below). */
 #if defined(__ARM_ARCH_6M__) || defined(__OPTIMIZE_SIZE__)
 #define PLANE_RUN4 0
 #else
@@ -488,6 +511,432 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
             PLANE_PIX(TW, 3);                                                \
         }
 
+/* PLANE_M0 (armv6-m, GCC optimising for speed): the dithered
+ * native-order rows of rows_plane in assembly, the lines of the walk and
+ * their pixels, the values and the pixels of the C loop below bit for bit
+ * (the M0+ frames against host_sim: tests/system/test_mcu.sh). GCC's
+ * armv6-m code for the C keeps a few of its values in the 8 low registers
+ * and reloads the rest every pixel and every line (the Cortex-M0+ frame's
+ * biggest item: 18 instructions of step a pixel where 6 do, about 130 a
+ * line for spans of 4 pixels on average). Here the pixel loop has every
+ * value in a register for the span: the byte index i (from -2 n up to 0,
+ * both rows addressed from their ends, the loop's only count), the two row
+ * ends, zq, R, G, B and their steps, and two temporaries. It is four
+ * copies of the pixel; copy k takes the threshold of pixel lo + k (mod 4)
+ * from the stack, where the span's start pushes four words of its row of
+ * plane_thq (a row's four thresholds times 2^(11 + F), then its first three
+ * again, so that any four in a row start at column lo & 3): no threshold
+ * word to rotate, two loads where the pixel is written. The depth test is
+ * z < d as d 2^16 > zq (zq < 2^32, d < 2^16: the same test without the
+ * shift of zq). A line takes zq, R, G, B at lo as v[k] + lo v[8 + k]
+ * (MULS: one cycle) from their values at column 0, v[0..3], stepped a line
+ * by v[4..7]; the pixel steps v[8..11] stay in r10-r12, lr for all the
+ * lines of the block. The block pushes at most 5 words (the rows' state and the
+ * thresholds): fewer than the frame of fxli_pwalk_init, which its
+ * function calls outside the block, so the deepest stack path (make
+ * stack) is unchanged; sp stays 4-byte aligned (nothing is called inside;
+ * an exception entry aligns its own frame on armv6-m), and an interrupt
+ * stacks below sp, under the words the block keeps there.
+ * The block does not use r7: it is GCC's Thumb frame pointer under
+ * -fno-omit-frame-pointer (a common firmware setting for debugging and
+ * profiling; GCC defines no macro for it, so the block cannot be left out
+ * there), where a clobber of r7 is refused ("r7 cannot be used in asm
+ * here") and a saved and restored r7 would leave a profiler's frame walk
+ * a wrong pointer while the block runs. Without r7 a written pixel loads
+ * its threshold twice (M0+ frame: 9,747,822 -> 9,746,496 instructions,
+ * 12,864,510 -> 12,891,363 cycles, against the block with r7). `make test`
+ * builds the M0+ library that way and draws the M0+ frames with it
+ * (tests/system/test_mcu.sh, cortex-m0plus-fp). r8-r12 and lr are its
+ * too: not in position-independent code (__PIC__), where -msingle-pic-base
+ * keeps GCC's PIC base in r9 (GCC refuses the clobber; no macro tells that
+ * option apart, so every PIC build takes the C). Not guarded: a firmware
+ * that reserves one of them by -ffixed-<reg> (r9 as a platform register):
+ * GCC defines no macro for it and does not refuse the clobber. */
+#if defined(__ARM_ARCH_6M__) && defined(__GNUC__) && !defined(__clang__) && \
+    defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__) && !defined(__PIC__)
+#define PLANE_M0 1
+#include <stddef.h>
+#define PLANE_Q(a, b, c, d)                                                  \
+    {(a) << (11 + FXLI_PLANE_F), (b) << (11 + FXLI_PLANE_F),                 \
+     (c) << (11 + FXLI_PLANE_F), (d) << (11 + FXLI_PLANE_F),                 \
+     (a) << (11 + FXLI_PLANE_F), (b) << (11 + FXLI_PLANE_F),                 \
+     (c) << (11 + FXLI_PLANE_F), 0u}
+/* rows of 8 words (the last unused): row y & 3 at 32 (y & 3) bytes */
+static const uint32_t plane_thq_all[5][8] = {FXLI_DITHER_ROWS(PLANE_Q)};
+#undef PLANE_Q
+
+/* What the assembly reads and steps, at the offsets it names (checked
+ * below): the walk (its two edges' b, r, s, sr, e at 0 and 20), v, the
+ * depth and pixel rows of line py (bytes), the rows' stride in bytes, the
+ * last column, the line and the segment's last line, the thresholds. */
+typedef struct {
+    fxli_pwalk w;          /* 0 */
+    uint32_t v[12];        /* 48: zq, R, G, B at column 0 of line py,
+                              their steps a line, their steps a pixel */
+    uint8_t *drow, *prow;  /* 96, 100 */
+    int32_t stride, wm1;   /* 104, 108 */
+    int32_t py, pyend;     /* 112, 116 */
+    const uint32_t *thq;   /* 120: plane_thq_all[1] */
+} m0rows;
+
+#define M0_AT(f, off) (offsetof(m0rows, f) == (off))
+typedef char m0rows_layout[M0_AT(w.l, 0) && M0_AT(w.r, 20) &&
+                                   M0_AT(v, 48) && M0_AT(drow, 96) &&
+                                   M0_AT(prow, 100) && M0_AT(stride, 104) &&
+                                   M0_AT(wm1, 108) && M0_AT(py, 112) &&
+                                   M0_AT(pyend, 116) && M0_AT(thq, 120) &&
+                                   sizeof(fxli_pedge) == 20
+                               ? 1
+                               : -1];
+#undef M0_AT
+
+/* One pixel of the loop: the depth test, the pixel with the threshold at
+ * [sp, #OFF], the steps; then the next copy or, at i == 0, the end. Two
+ * temporaries (r5, r6; r7 is not the block's, see above): the pixel is
+ * built as ((R5 << 6 | G6) << 5) | B5, the threshold consumed by G's sum
+ * (G in a high register: ADD's two-operand form) and loaded again for
+ * B's. zq in a low register stores its depth in one shift. */
+#define PLANE_M0_PIX(OFF, NEXT)                                              \
+    "ldrh r6, [r1, r0]\n\t" /* d, the depth there */                         \
+    "lsls r6, r6, #16\n\t"                                                   \
+    "cmp r6, r4\n\t"                                                         \
+    "bls 2f\n\t"            /* d 2^16 <= zq: not nearer */                   \
+    "lsrs r6, r4, #16\n\t"                                                   \
+    "strh r6, [r1, r0]\n\t" /* z = zq >> 16 */                               \
+    "ldr r5, [sp, #" OFF "]\n\t" /* th */                                    \
+    "adds r6, r5, r3\n\t"                                                    \
+    "lsrs r6, r6, #26\n\t"                                                   \
+    "lsls r6, r6, #6\n\t"   /* (R + th) >> (16 + F) << 6 */                  \
+    "add r5, r8\n\t"                                                         \
+    "lsrs r5, r5, #26\n\t"  /* (G + th) >> (16 + F) */                       \
+    "orrs r6, r5\n\t"                                                        \
+    "lsls r6, r6, #5\n\t"                                                    \
+    "ldr r5, [sp, #" OFF "]\n\t" /* th again */                              \
+    "add r5, r9\n\t"                                                         \
+    "lsrs r5, r5, #26\n\t"  /* (B + th) >> (16 + F) */                       \
+    "orrs r6, r5\n\t"                                                        \
+    "strh r6, [r2, r0]\n"                                                    \
+    "2:\n\t"                                                                 \
+    "add r4, r10\n\t"                                                        \
+    "add r3, r11\n\t"                                                        \
+    "add r8, r12\n\t"                                                        \
+    "add r9, lr\n\t"                                                         \
+    "adds r0, #2\n\t" NEXT "\n\t"
+
+/* The lines L->py .. L->pyend (at least one; no switch of the walk's
+ * edges among them): each line's span as fxli_pwalk_line (the bounds
+ * clamped to 0..wm1, then both edges stepped), its pixels, then v[0..3],
+ * the rows and py stepped to the next line. Registers: r0-r6 and r8-r12,
+ * lr, never r7. The span's code is placed after the line step, so that a
+ * line without a pixel takes two branches (both within a conditional
+ * branch's 256 bytes) and a line with pixels three. */
+static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
+{
+    register m0rows *r0 __asm__("r0") = L;
+
+    __asm__ volatile(
+        /* GCC (12) passes armv6-m inline assembly in divided syntax and
+         * switches back to unified after it */
+        ".syntax unified\n\t"
+        "push {r0}\n\t"            /* L, at [sp, #16] in the pixel loop */
+        "ldr r1, [r0, #80]\n\t"
+        "mov r10, r1\n\t"          /* dz */
+        "ldr r1, [r0, #84]\n\t"
+        "mov r11, r1\n\t"          /* dR */
+        "ldr r1, [r0, #88]\n\t"
+        "mov r12, r1\n\t"          /* dG */
+        "ldr r1, [r0, #92]\n\t"
+        "mov lr, r1\n"             /* dB: the four for all the lines */
+        "ldr r6, [sp]\n"           /* L */
+        "6:\n\t"                   /* line py, r6 = L */
+        "movs r5, r6\n\t"
+        "ldm r5!, {r0, r1, r2, r3, r4}\n\t" /* left edge: b, r, s, sr, e */
+        "adds r1, r3\n\t"
+        "movs r3, r0\n\t"
+        "bpl 2f\n\t"
+        "movs r3, #0\n"            /* lo = max(b, 0) */
+        "2:\n\t"
+        "adds r0, r2\n\t"
+        "cmp r1, r4\n\t"
+        "blt 2f\n\t"
+        "subs r1, r4\n\t"
+        "subs r0, #1\n"            /* the carry: one off a left bound */
+        "2:\n\t"
+        "str r0, [r6, #0]\n\t"
+        "str r1, [r6, #4]\n\t"
+        /* the base in the list: no write-back, r5 = e */
+        "ldm r5, {r0, r1, r2, r4, r5}\n\t" /* right edge: b, r, s, sr, e */
+        "adds r1, r4\n\t"
+        "ldr r4, [r6, #108]\n\t"   /* wm1 */
+        "cmp r0, r4\n\t"
+        "bge 2f\n\t"
+        "movs r4, r0\n"            /* hi = min(b, wm1) */
+        "2:\n\t"
+        "adds r0, r2\n\t"
+        "cmp r1, r5\n\t"
+        "blt 2f\n\t"
+        "subs r1, r5\n\t"
+        "adds r0, #1\n"            /* one onto a right bound */
+        "2:\n\t"
+        "str r0, [r6, #20]\n\t"
+        "str r1, [r6, #24]\n\t"
+        "cmp r3, r4\n\t"
+        "ble 7f\n"                 /* lo <= hi: the span, after the step */
+        "8:\n\t"                   /* the next line */
+        "ldr r6, [sp]\n\t"
+        "adds r6, #48\n\t"
+        "ldm r6!, {r0, r1, r2, r3}\n\t" /* v[0..3] */
+        "ldm r6!, {r4, r5}\n\t"
+        "adds r0, r4\n\t"
+        "adds r1, r5\n\t"
+        "ldm r6!, {r4, r5}\n\t"
+        "adds r2, r4\n\t"
+        "adds r3, r5\n\t"          /* + v[4..7] */
+        "subs r6, #32\n\t"
+        "stm r6!, {r0, r1, r2, r3}\n\t" /* r6: L + 64 */
+        "ldr r0, [r6, #32]\n\t"
+        "ldr r1, [r6, #36]\n\t"
+        "ldr r2, [r6, #40]\n\t"    /* drow, prow, stride */
+        "adds r0, r2\n\t"
+        "adds r1, r2\n\t"
+        "str r0, [r6, #32]\n\t"
+        "str r1, [r6, #36]\n\t"
+        "ldr r3, [r6, #48]\n\t"    /* py */
+        "ldr r4, [r6, #52]\n\t"    /* pyend */
+        "adds r3, #1\n\t"
+        "str r3, [r6, #48]\n\t"
+        "subs r6, #64\n\t"         /* L, for line py */
+        "cmp r3, r4\n\t"
+        "ble 6b\n\t"
+        "b 9f\n"
+        "7:\n\t"                   /* the span lo..hi (r3, r4) of line py */
+        "ldr r5, [r6, #112]\n\t"
+        "lsls r5, r5, #30\n\t"
+        "lsrs r5, r5, #25\n\t"     /* 32 (py & 3) */
+        "lsls r0, r3, #30\n\t"
+        "lsrs r0, r0, #28\n\t"     /* 4 (lo & 3) */
+        "adds r5, r0\n\t"
+        "ldr r0, [r6, #120]\n\t"
+        "adds r5, r0\n\t"          /* the thresholds of lo, lo + 1, ... */
+        "ldr r0, [r5, #12]\n\t"
+        "push {r0}\n\t"            /* th of pixel lo + 3 at [sp, #12] */
+        "ldm r5!, {r0, r1, r2}\n\t"
+        "push {r0, r1, r2}\n\t"    /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
+        "subs r0, r3, r4\n\t"
+        "subs r0, #1\n\t"
+        "lsls r0, r0, #1\n\t"      /* i = 2 (lo - hi - 1) */
+        "adds r4, #1\n\t"
+        "lsls r4, r4, #1\n\t"
+        "ldr r1, [r6, #96]\n\t"
+        "adds r1, r4\n\t"          /* de: the depth row past hi */
+        "ldr r2, [r6, #100]\n\t"
+        "adds r2, r4\n\t"          /* pe: the pixel row past hi */
+        "mov r5, lr\n\t"
+        "muls r5, r3\n\t"
+        "ldr r4, [r6, #60]\n\t"
+        "adds r5, r4\n\t"
+        "mov r9, r5\n\t"           /* B */
+        "mov r5, r12\n\t"
+        "muls r5, r3\n\t"
+        "ldr r4, [r6, #56]\n\t"
+        "adds r5, r4\n\t"
+        "mov r8, r5\n\t"           /* G */
+        "mov r5, r10\n\t"
+        "muls r5, r3\n\t"
+        "ldr r4, [r6, #48]\n\t"
+        "adds r4, r5\n\t"          /* zq */
+        "mov r5, r11\n\t"
+        "muls r3, r5\n\t"
+        "ldr r5, [r6, #52]\n\t"
+        "adds r3, r5\n"            /* R */
+        "1:\n\t"
+        PLANE_M0_PIX("0", "beq 3f")
+        PLANE_M0_PIX("4", "beq 3f")
+        PLANE_M0_PIX("8", "beq 3f")
+        PLANE_M0_PIX("12", "bne 1b")
+        "3:\n\t"
+        "add sp, #16\n\t"
+        "b 8b\n"
+        "9:\n\t"
+        "add sp, #4"
+        : "+l"(r0)
+        :
+        : "r1", "r2", "r3", "r4", "r5", "r6", "r8", "r9", "r10", "r11",
+          "r12", "lr", "cc", "memory");
+}
+#undef PLANE_M0_PIX
+
+/* rows_plane's dithered native-order rows by plane_rows_m0: the walk's
+ * lines up to its switch (fxli_pwalk_switch, in C), then the rest. */
+static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
+                                             const fxl_tri *t, int py0,
+                                             int py1)
+{
+    const fxl_raster *r = c->r;
+    size_t width = (size_t)r->cfg.width;
+    m0rows L;
+    uint32_t uy;
+    size_t row;
+
+    fxli_pwalk_init(&L.w, t, &py0, &py1);
+    if (py0 > py1)
+        return;
+    uy = (uint32_t)py0;
+    row = (size_t)(py0 - c->y0) * width;
+    /* the plane times 31, 63, 31 modulo 2^32 (rows_plane) */
+    L.v[8] = (uint32_t)t->pzx;
+    L.v[9] = (uint32_t)t->pgx[0] * 31u;
+    L.v[10] = (uint32_t)t->pgx[1] * 63u;
+    L.v[11] = (uint32_t)t->pgx[2] * 31u;
+    L.v[4] = (uint32_t)t->pzy;
+    L.v[5] = (uint32_t)t->pgy[0] * 31u;
+    L.v[6] = (uint32_t)t->pgy[1] * 63u;
+    L.v[7] = (uint32_t)t->pgy[2] * 31u;
+    L.v[0] = t->pz0 + uy * L.v[4];
+    L.v[1] = t->pb[0] * 31u + uy * L.v[5];
+    L.v[2] = t->pb[1] * 63u + uy * L.v[6];
+    L.v[3] = t->pb[2] * 31u + uy * L.v[7];
+    L.drow = (uint8_t *)(r->depth + row);
+    L.prow = (uint8_t *)((uint16_t *)r->pixels + row);
+    L.stride = (int32_t)(2 * width);
+    L.wm1 = (int32_t)width - 1;
+    L.py = py0;
+    L.thq = plane_thq_all[1];
+    /* w.ps > py0: the lines above the switch first (one copy of the
+     * block) */
+    L.pyend = L.w.ps <= py1 ? L.w.ps - 1 : py1;
+    for (;;) {
+        plane_rows_m0(&L);
+        if (L.py > py1)
+            break;
+        fxli_pwalk_switch(&L.w, L.py);
+        L.pyend = py1;
+    }
+}
+#else
+#define PLANE_M0 0
+#endif
+
+/* PLANE_M4 (armv7e-m: Cortex-M4, M7; GCC optimising for speed, not
+ * position-independent): the pixels of a dithered native-order span of
+ * rows_plane in assembly, the PLANE_RUN4 loops bit for bit (the M4 and M7
+ * frames against host_sim: tests/system/test_mcu.sh). GCC's code for the
+ * C keeps the row's walk and bounds in registers across the span and
+ * reloads the three colour steps from the stack every pixel (15
+ * instructions a rejected pixel, 25 a written one). Here every value of
+ * the span is in a register: the index i (lo - hi - 1 up to 0, both rows
+ * addressed from past hi as [row, i, lsl #1]: the loop's only count), the
+ * two rows, zq, R, G, B, their steps, two temporaries: 9 instructions a
+ * rejected pixel, 20 a written one (the frame's spans are short: about
+ * two pixels on average, so the span's entry matters as much). The C
+ * passes every value in the register the block names (local register
+ * variables as operands: no store, no load; GCC keeps the steps in
+ * r8-r11 for the triangle's lines and spills the row's walk around the
+ * block), and a TBH on k = 4 (py & 3) + (lo & 3) enters one of the four
+ * rows' loops (four copies of the pixel each, the thresholds immediates
+ * as in PLANE_RUN4) at the copy of column lo & 3. Cortex-M4 frame:
+ * 4,991,768 -> 4,905,003 instructions, 6,937,546 -> 6,818,549 cycles. No
+ * r7 (GCC's Thumb frame pointer under -fno-omit-frame-pointer: see
+ * PLANE_M0; `make test` draws the M4 frames built that way too), nothing
+ * pushed, nothing called; r9 is one of its registers, hence not under
+ * __PIC__ (-msingle-pic-base's PIC base); a firmware that reserves a
+ * register by -ffixed-<reg> is not detected (see PLANE_M0). */
+#if defined(__ARM_ARCH_7EM__) && defined(__thumb2__) && defined(__GNUC__) && \
+    !defined(__clang__) && defined(__OPTIMIZE__) &&                          \
+    !defined(__OPTIMIZE_SIZE__) && !defined(__PIC__)
+#define PLANE_M4 1
+
+/* One pixel with the threshold of row operand N's byte J (its immediate:
+ * the assembler takes the byte from the packed row), then the count: at
+ * i == 0 the end, else the steps. The channel's shift 26 is
+ * 16 + FXLI_PLANE_F (checked below). */
+#define M4_TH(N, J) "#(((%c" N " >> (8 * " J ")) & 255) << 21)"
+#define M4_PIX(N, J)                                                         \
+    "ldrh lr, [r1, r0, lsl #1]\n\t" /* d */                                  \
+    "cmp lr, r3, lsr #16\n\t"                                                \
+    "bls 2f\n\t"                    /* d <= z: not nearer */                 \
+    "lsr lr, r3, #16\n\t"                                                    \
+    "strh lr, [r1, r0, lsl #1]\n\t"                                          \
+    "add lr, r5, " M4_TH(N, J) "\n\t"                                        \
+    "lsr lr, lr, #26\n\t"                                                    \
+    "add r12, r4, " M4_TH(N, J) "\n\t"                                       \
+    "lsl lr, lr, #5\n\t"                                                     \
+    "lsr r12, r12, #26\n\t"                                                  \
+    "orr lr, lr, r12, lsl #11\n\t"                                           \
+    "add r12, r6, " M4_TH(N, J) "\n\t"                                       \
+    "orr lr, lr, r12, lsr #26\n\t"                                           \
+    "strh lr, [r2, r0, lsl #1]\n"                                            \
+    "2:\n\t"                                                                 \
+    "adds r0, #1\n\t"                                                        \
+    "beq .Lm4e%=\n\t"                                                        \
+    "add r3, r8\n\t"                                                         \
+    "add r4, r9\n\t"                                                         \
+    "add r5, r10\n\t"                                                        \
+    "add r6, r11\n\t"
+
+/* Row K's loop (its thresholds: operand N): its four copies. */
+#define M4_ROW(K, N)                                                         \
+    ".Lm4_" K "0%=:\n\t" M4_PIX(N, "0") ".Lm4_" K "1%=:\n\t"               \
+    M4_PIX(N, "1") ".Lm4_" K "2%=:\n\t" M4_PIX(N, "2")                     \
+    ".Lm4_" K "3%=:\n\t" M4_PIX(N, "3") "b .Lm4_" K "0%=\n\t"
+
+#define M4_TAB(K)                                                            \
+    ".hword (.Lm4_" K "0%= - .Lm4t%=) / 2\n\t"                               \
+    ".hword (.Lm4_" K "1%= - .Lm4t%=) / 2\n\t"                               \
+    ".hword (.Lm4_" K "2%= - .Lm4t%=) / 2\n\t"                               \
+    ".hword (.Lm4_" K "3%= - .Lm4t%=) / 2\n\t"
+
+/* a row's four thresholds q (1..31) packed in one immediate operand, byte
+ * j that of x & 3 = j (as plane_thr); q 2^(11 + F) = q 2^21 */
+#define M4_Q(a, b, c, d) "i"((a) | (b) << 8 | (c) << 16 | (d) << 24)
+typedef char m4_plane_f[FXLI_PLANE_F == 10 ? 1 : -1];
+
+/* The span lo..hi of line py: i = lo - hi - 1 < 0, de, pe the rows past
+ * hi, zq, R, G, B at lo, their steps, k = 4 (py & 3) + (lo & 3). Every
+ * value in the register the block names (local register variables: GCC
+ * puts an operand there), the row's other values spilled around it. */
+static FXLI_ALWAYS_INLINE void plane_span_m4(int32_t i, uint16_t *de,
+                                             uint16_t *pe, uint32_t zq,
+                                             uint32_t R, uint32_t G,
+                                             uint32_t B, uint32_t dz,
+                                             uint32_t dR, uint32_t dG,
+                                             uint32_t dB, uint32_t k)
+{
+    register int32_t r0 __asm__("r0") = i;
+    register uint16_t *r1 __asm__("r1") = de;
+    register uint16_t *r2 __asm__("r2") = pe;
+    register uint32_t r3 __asm__("r3") = zq;
+    register uint32_t r4 __asm__("r4") = R;
+    register uint32_t r5 __asm__("r5") = G;
+    register uint32_t r6 __asm__("r6") = B;
+    register uint32_t r8 __asm__("r8") = dz;
+    register uint32_t r9 __asm__("r9") = dR;
+    register uint32_t r10 __asm__("r10") = dG;
+    register uint32_t r11 __asm__("r11") = dB;
+    register uint32_t r12 __asm__("r12") = k;
+
+    __asm__ volatile(
+        ".syntax unified\n\t"
+        "tbh [pc, r12, lsl #1]\n"
+        ".Lm4t%=:\n\t"
+        M4_TAB("0") M4_TAB("1") M4_TAB("2") M4_TAB("3")
+        M4_ROW("0", "13") M4_ROW("1", "14") M4_ROW("2", "15")
+        M4_ROW("3", "16")
+        ".Lm4e%=:"
+        : "+r"(r0), "+r"(r3), "+r"(r4), "+r"(r5), "+r"(r6), "+r"(r12)
+        : "r"(r1), "r"(r2), "r"(r8), "r"(r9), "r"(r10), "r"(r11),
+          FXLI_DITHER_ROWS(M4_Q)
+        : "lr", "cc", "memory");
+}
+#undef M4_TH
+#undef M4_PIX
+#undef M4_ROW
+#undef M4_TAB
+#undef M4_Q
+#else
+#define PLANE_M4 0
+#endif
+
 static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
                                           const fxl_tri *t, int py0,
                                           int py1, const int dither,
@@ -503,6 +952,12 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
     fxli_pwalk w;
     int py;
 
+#if PLANE_M0
+    if (dither && !swap) {
+        rows_plane_m0(c, t, py0, py1);
+        return;
+    }
+#endif
     fxli_pwalk_init(&w, t, &py0, &py1);
     if (py0 > py1)
         return;
@@ -523,6 +978,14 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         R = t->pb[0] * 31u + ux * dR + uy * ((uint32_t)t->pgy[0] * 31u);
         G = t->pb[1] * 63u + ux * dG + uy * ((uint32_t)t->pgy[1] * 63u);
         B = t->pb[2] * 31u + ux * dB + uy * ((uint32_t)t->pgy[2] * 31u);
+#if PLANE_M4
+        if (dither && !swap) {
+            plane_span_m4(lo - hi - 1, drow + hi + 1, prow + hi + 1, zq, R,
+                          G, B, dz, dR, dG, dB,
+                          ((uint32_t)py & 3u) << 2 | ((uint32_t)lo & 3u));
+            continue;
+        }
+#endif
         if (PLANE_RUN4 && dither && !swap) {
             /* the row's thresholds as constants (PLANE_RUN4) */
             const uint16_t *de = drow + hi + 1;
@@ -539,6 +1002,7 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         span_done:
             continue;
         }
+
         /* byte j of tw: the threshold of pixel lo + j (its x & 3) */
         tw = plane_thr[dither ? 1 + (py & 3) : 0];
         s = 8u * ((uint32_t)lo & 3u);
