@@ -63,7 +63,11 @@ HOSTREF_LIB_mul64 := $(LIB)
 HOSTREF_SIM_mul64 := $(BUILD)/host_sim
 HOSTREF_LIB_mul32 := $(BUILD)/host-mul32/libfixlight.a
 HOSTREF_SIM_mul32 := $(BUILD)/host-mul32/host_sim
-$(BUILD)/host-mul32/libfixlight.a $(BUILD)/host-mul32/host_sim: FORCE
+# One recipe makes both files; host_sim waits for it (two targets of one
+# rule would each run the recipe, and under -j two sub-makes would build
+# in the same directory at once).
+$(BUILD)/host-mul32/host_sim: $(BUILD)/host-mul32/libfixlight.a
+$(BUILD)/host-mul32/libfixlight.a: FORCE
 	@$(MAKE) --no-print-directory BUILD=$(BUILD)/host-mul32 CFLAGS="$(CFLAGS) -DFXL_MUL64=0" \
 	    $(BUILD)/host-mul32/libfixlight.a $(BUILD)/host-mul32/host_sim
 variant = $(or $(MCU_VARIANT_$(1)),mul64)
