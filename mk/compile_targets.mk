@@ -6,26 +6,14 @@
 # each with the host's other options (CFLAGS) and every external symbol
 # renamed by a forced-include header (fxl_compile -> mul64_0_fxl_compile),
 # and compiles the scene with the copy of the chosen target
-# (host_sim/emit/compile_target.c). The names come from nm of the host library,
-# so a new library function needs no change here.
+# (host_sim/emit/compile_target.c). The copies are mk/libcopy.mk's.
+include mk/libcopy.mk
 ifeq ($(MCU),)
 
 CT_VARIANTS := 0 1
 CT_LIBS := $(foreach m,$(CT_VARIANTS),$(BUILD)/mul64-$(m)/libfixlight.a)
 
-define ct_rules
-$(BUILD)/mul64-$(1)/rename.h: $(LIB)
-	@mkdir -p $$(@D)
-	nm -g --defined-only $(LIB) | awk 'NF == 3 && $$$$3 ~ /^fxli?_[A-Za-z0-9_]*$$$$/ { print "#define " $$$$3 " mul64_$(1)_" $$$$3 }' | sort -u >$$@.tmp
-	mv $$@.tmp $$@
-$(BUILD)/mul64-$(1)/%.o: src/%.c $(BUILD)/mul64-$(1)/rename.h $(LIB_HDR)
-	@mkdir -p $$(@D)
-	$(CC) $(LIB_CFLAGS) -UFXL_MUL64 -DFXL_MUL64=$(1) -include $(BUILD)/mul64-$(1)/rename.h -c $$< -o $$@
-$(BUILD)/mul64-$(1)/libfixlight.a: $(patsubst src/%.c,$(BUILD)/mul64-$(1)/%.o,$(LIB_SRC))
-	rm -f $$@
-	$(AR) rcs $$@ $$^
-endef
-$(foreach m,$(CT_VARIANTS),$(eval $(call ct_rules,$(m))))
+$(foreach m,$(CT_VARIANTS),$(eval $(call libcopy_rules,$(BUILD)/mul64-$(m),mul64_$(m)_,-UFXL_MUL64 -DFXL_MUL64=$(m),$(LIB_SRC),)))
 
 $(BUILD)/host_sim: $(CT_LIBS)
 $(BUILD)/host_sim: HOST_LIBS += $(CT_LIBS)
