@@ -402,6 +402,9 @@ static int render_set_up(render_job *j)
         for (k = 0; k < j->nobj; k++)
             pairs += (size_t)j->hm[k].nt * bands;
         bytes = FXL_RASTER_BIN_BYTES(pairs < 65535u ? pairs : 65535u, bands);
+        /* and a carry slot for every triangle (the most a frame can need,
+         * to 65,535), so that --stats reports what the frame needs */
+        bytes += FXL_RASTER_CARRY_BYTES(pairs / bands < 65535u ? pairs / bands : 65535u);
         size_t vbytes = FXL_RASTER_VCACHE_BYTES(j->sc.render.vertex_cache);
         if (vbytes > 0 && cfg->vertices == FXL_VERTICES_BAND) {
             j->vcache = malloc(vbytes);

@@ -278,12 +278,23 @@ fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
  * bands) (what fxl_raster_bins_needed() reports), lets the sort keep each
  * triangle's bands from its first pass for its second instead of finding
  * them again (Cortex-M0+ bench frame: 1.8% fewer cycles); the same bins
- * either way.
+ * either way. The memory past the pairs (unread once the bins are sorted)
+ * is also the carry of a Gouraud frame: FXL_RASTER_BIN_BYTES(pairs, bands)
+ * + FXL_RASTER_CARRY_BYTES(slots) holds `slots` slots (see
+ * fxl_raster_set_bins()).
  * @param pairs (triangle, band) pairs the bins must hold
  * @param bands bands of the frame (FXL_RASTER_BANDS())
  * @return the size as a size_t */
 #define FXL_RASTER_BIN_BYTES(pairs, bands)                                 \
     (2u * ((size_t)(bands) + 1u) + 2u * (size_t)(pairs))
+
+/** Bytes of `slots` carry slots, past the pairs in the bin memory (see
+ * fxl_raster_set_bins()): 34 a slot (a 16-bit triangle number and eight
+ * 32-bit steps of a triangle's colour and depth plane, in 16-bit halves).
+ * An integer constant expression for a constant `slots`.
+ * @param slots carry slots
+ * @return the size as a size_t */
+#define FXL_RASTER_CARRY_BYTES(slots) (34u * (size_t)(slots))
 
 /** Gives the renderer bin memory (the caller's, kept until the next call;
  * its contents are scratch, rewritten by every fxl_raster_draw()). With
@@ -291,9 +302,24 @@ fxl_status fxl_raster_init(fxl_raster *r, const fxl_raster_config *cfg,
  * and each band visits only its own triangles; without them (bins NULL or
  * bytes 0: the state after fxl_raster_init()), or when they are too small
  * for a frame, every band walks every triangle. The pixels are the same
- * either way: a band draws the same triangles in the same order. Each
- * triangle is still set up once for each band it touches (its set-up, about
- * 200 bytes, kept for all triangles would take far more RAM than the bins).
+ * either way: a band draws the same triangles in the same order.
+ *
+ * The carry: a triangle is set up (oriented, its edges, weights, colours
+ * and plane found) in each band it touches, as its set-up (about 200
+ * bytes) kept for every triangle would take far more RAM than the bins.
+ * In a Gouraud frame drawn from its bins the bin memory past the pairs
+ * keeps some from one band to the next: an unclipped triangle that takes
+ * the colour plane (FXL_RASTER_AFFINE, fxl_config.h) and whose rows go on
+ * into the next band keeps its plane's steps, the costly part of its
+ * set-up, in a slot (FXL_RASTER_CARRY_BYTES(1) bytes), which the next
+ * band reads instead of setting it up again (it only orients it, places
+ * its edges at its first line and finds the plane's bases again). A slot
+ * is held from the band that keeps it until the next band draws the
+ * triangle, so a frame needs as many as there are such triangles kept at
+ * once: about as many as cross a band edge (tools/bench/frame240.scene:
+ * fewer bytes than its sort's byte a triangle, so no more memory than the
+ * faster sort's). fxl_raster_bins_needed() counts them. Where too few slots fit, the triangles that find none are
+ * set up again in each band: the same pixels, bit for bit, more time.
  * @param r     a renderer set up by fxl_raster_init()
  * @param bins  FXL_RASTER_BIN_BYTES() bytes, aligned for uint16_t, or NULL
  * @param bytes the size of bins in bytes
@@ -303,9 +329,12 @@ fxl_status fxl_raster_set_bins(fxl_raster *r, uint16_t *bins, size_t bytes);
 /** The bin memory the last frame drawn needed, in bytes:
  * FXL_RASTER_BIN_BYTES() of its (triangle, band) pairs, with at most 127
  * bands plus a byte a triangle rounded up to pairs (the faster sort,
- * FXL_RASTER_BIN_BYTES(pairs + (triangles + 1) / 2, bands)), whether or
- * not the renderer's bins were large enough to use (the pairs alone are
- * enough to use them). Counted when the renderer had
+ * FXL_RASTER_BIN_BYTES(pairs + (triangles + 1) / 2, bands)), or when more,
+ * with the slots its carry held at once had every one been free (a
+ * Gouraud frame drawn from its bins: FXL_RASTER_BIN_BYTES(pairs, bands) +
+ * FXL_RASTER_CARRY_BYTES(slots)), whether or not the renderer's bins were
+ * large enough to use (the pairs alone are enough to use them; the carry
+ * then counts once they were). Counted when the renderer had
  * bin memory for at least the band starts (FXL_RASTER_BIN_BYTES(0, bands))
  * and the frame had at most 65,535 triangles; else (and before the first
  * frame) 0. Draw a frame once with generous bins, on the host (`host_sim

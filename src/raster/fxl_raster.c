@@ -284,6 +284,7 @@ static void band_object(fxl_tri_ctx *c, const fxl_raster_object *o,
         idx[0] = ix[0];
         idx[1] = ix[1];
         idx[2] = ix[2];
+        c->g = (uint32_t)*g;
         fxli_draw_triangle(c, o, idx, tw.v, planes);
     }
 }
@@ -389,10 +390,10 @@ static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_ve
 /* Sorts the frame's triangles into r's bins (nb bands); returns 0 (bins
  * unused) when they do not fit. *needed gets the bytes the frame's bins
  * take (FXL_RASTER_BIN_BYTES of its pairs, and with at most 127 bands a
- * byte a triangle, rounded up to pairs: the faster second pass) once pass
- * 1 has counted them, else 0. */
+ * byte a triangle, rounded up to pairs: the faster second pass) and
+ * *npairs its pairs once pass 1 has counted them, else *needed 0. */
 static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_object *objects,
-                      size_t count, int nb, size_t *needed)
+                      size_t count, int nb, size_t *needed, size_t *npairs)
 {
     const fxl_raster *r = c->r;
     uint16_t *start = r->bins, *entry;
@@ -437,6 +438,7 @@ static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_objec
     }
     for (b = 0; b < nb; b++)
         pairs += start[b];
+    *npairs = pairs;
     *needed = FXL_RASTER_BIN_BYTES(
         pairs + (nb <= TRI_CODE_BANDS ? (total + 1) / 2 : 0), nb);
     if (pairs > 65535u || r->bin_bytes / 2 - ((size_t)nb + 1) < pairs)
@@ -512,10 +514,54 @@ static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
         idx[0] = ix[0];
         idx[1] = ix[1];
         idx[2] = ix[2];
+        c->g = g;
         fxli_draw_triangle(c, o, idx, tw.v,
                            (unsigned)(tw.v[0]->out | tw.v[1]->out |
                                       tw.v[2]->out));
     }
+}
+
+/* The frame's carry (fxl_raster_prim.c's ring), emptied. Counted (the
+ * slots an unbounded ring would hold, for fxl_raster_bins_needed) in a
+ * Gouraud frame whose bins' need is counted (needed > 0); kept, drawn from
+ * its bins, in the bin memory past the bins' entries (its last bytes kept
+ * the sort's codes, unread once the bins are built): as many whole slots
+ * as it holds (cap; 0: none). */
+static void carry_setup(fxl_tri_ctx *c, int binned, int nb, size_t needed)
+{
+    const fxl_raster *r = c->r;
+
+    c->carry = 0;
+    c->carry_cap = 0;
+    c->carry_head = c->carry_count = c->carry_in = 0;
+    c->carry_live = c->carry_peak = c->carry_band = 0;
+    c->carry_out = 0;
+    c->g = 0;
+    /* needed > 0: at most 65,535 triangles (the slots' 16-bit numbers) */
+    c->carry_on = FXL_RASTER_AFFINE && needed > 0 &&
+                  r->cfg.shading == FXL_SHADE_GOURAUD;
+    if (c->carry_on && binned) {
+        /* the entries end at start[nb] (the pairs) */
+        size_t used = (size_t)nb + 1 + r->bins[nb];
+        c->carry = r->bins + used;
+        c->carry_cap = (uint32_t)((r->bin_bytes / 2 - used) / FXLI_CARRY_HALVES);
+    }
+}
+
+/* A new band: the slots the band before kept for it are the ring's (the
+ * ones it was given by the band before that and left unread are
+ * dropped: never, as the bands' tests agree); so are an unbounded ring's. */
+static void carry_band(fxl_tri_ctx *c)
+{
+    uint32_t h = c->carry_head + c->carry_in;
+
+    if (!c->carry_on)
+        return;
+    c->carry_head = h >= c->carry_cap ? h - c->carry_cap : h;
+    c->carry_count -= c->carry_in;
+    c->carry_in = c->carry_count;
+    c->carry_live = c->carry_band;
+    c->carry_band = 0;
 }
 
 fxl_status fxl_raster_set_second_buffer(fxl_raster *r, void *pixels2,
@@ -582,7 +628,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
 {
     fxl_tri_ctx c;
     tri_runs tr;
-    size_t o;
+    size_t o, pairs = 0;
     int y0, b, nb, binned;
     fxl_status st;
 
@@ -619,7 +665,8 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
             c.vcache[k].key = 0xffffffffu;
     }
     nb = (int)FXL_RASTER_BANDS(r->cfg.height, r->cfg.band_height);
-    binned = bins_build(&c, objects, count, nb, &r->bins_needed);
+    binned = bins_build(&c, objects, count, nb, &r->bins_needed, &pairs);
+    carry_setup(&c, binned, nb, r->bins_needed);
     tr.run = 1;
     if (!binned)
         runs_setup(&c, objects, count, &tr);
@@ -633,6 +680,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
         if (c.y1 > r->cfg.height - 1)
             c.y1 = r->cfg.height - 1;
         fxli_clear_band(r, c.y0, c.y1);
+        carry_band(&c);
         if (binned && count > 0) {
             band_bin(&c, objects, prog, nb, b);
         } else {
@@ -644,6 +692,13 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
         rc = band_out(r, c.y0, c.y1, flush, user);
         if (rc != 0)
             return rc;
+    }
+    if (c.carry_on) {
+        /* the bins' need with the slots the carry needed */
+        size_t cn = FXL_RASTER_BIN_BYTES(pairs, nb) +
+                    FXL_RASTER_CARRY_BYTES(c.carry_peak);
+        if (cn > r->bins_needed)
+            r->bins_needed = cn;
     }
     return 0;
 }

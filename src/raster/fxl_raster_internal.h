@@ -75,6 +75,24 @@ typedef struct {
     const fxl_program *frame_prog; /* for objects whose program is NULL */
     fxl_raster_vcache_entry *vcache;
     uint32_t vcache_mask;
+    /* The carry (fxl_raster_prim.c keeps it, in the bin memory past the
+     * bins' entries: fxl_raster.c): a ring of cap slots of FXLI_CARRY_HALVES
+     * 16-bit words each, a triangle's frame number and its plane's steps
+     * (fxli_carry_put). From head on, `count` slots are live: the first
+     * carry_in of them kept by the band before for this one (ascending
+     * triangle numbers, the order the band draws in), then those this
+     * band keeps for the next. cap 0: no slots (carry_on: counted all
+     * the same). */
+    int carry_on;
+    uint16_t *carry;
+    uint32_t carry_cap, carry_head, carry_count, carry_in;
+    /* the slots an unbounded ring would hold now (live), their most in
+     * the frame (peak), the triangles this band would keep (band) */
+    uint32_t carry_live, carry_peak, carry_band;
+    uint32_t g; /* the frame number of the triangle being drawn */
+    /* set by fxli_draw_triangle for fxli_raster_triangle: the free slot
+     * for the triangle's plane steps should it keep them, or 0 */
+    uint16_t *carry_out;
 } fxl_tri_ctx;
 
 /* A triangle's three work records: pointers into its object's work array
@@ -144,10 +162,42 @@ int fxli_clip_polygon(fxl_cvert *poly, int n, unsigned planes, int nv,
 void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
                  int32_t *y, int32_t *z);
 
+/* A carry slot: the triangle's frame number, then the plane's steps
+ * pgx[3], pgy[3], pzx, pzy (the bases are found again from them:
+ * fxli_plane_restore), each as two 16-bit halves (fxli_unpack16: the bin
+ * memory is only aligned for uint16_t). 34 bytes: FXL_RASTER_CARRY_BYTES. */
+#define FXLI_CARRY_WORDS 8
+#define FXLI_CARRY_HALVES (1 + 2 * FXLI_CARRY_WORDS)
+
+/* fxli_raster_triangle's result bits, for the carry (fxl_raster_prim.c):
+ * KEPT its plane steps written to c->carry_out; FROM a plane triangle whose
+ * rows begin above the band (the band before kept it, given a slot); ON
+ * a plane triangle whose rows go on below the band (kept, given a slot). */
+#define FXLI_CARRY_KEPT 1
+#define FXLI_CARRY_FROM 2
+#define FXLI_CARRY_ON 4
+
 /* Rasterises one projected triangle into the band (culling, fill rule,
- * depth test, shading). */
-void fxli_raster_triangle(const fxl_tri_ctx *t, const fxl_svert *a,
+ * depth test, shading); returns FXLI_CARRY_* bits (0 unless it took the
+ * colour plane). */
+int fxli_raster_triangle(const fxl_tri_ctx *t, const fxl_svert *a,
                          const fxl_svert *b, const fxl_svert *c);
+
+/* A plane triangle's bases (pb, pz0) from its steps val (FXLI_CARRY_WORDS
+ * words, as fxli_plane_setup found them), its vertices and gc0: the
+ * values fxli_plane_setup gives, bit for bit (fxl_raster_plane.c). */
+struct fxl_tri;
+void fxli_plane_restore(struct fxl_tri *t, const int32_t *val);
+
+/* An unclipped plane triangle, work records wv, kept by the band before
+ * in carry slot `slot`: oriented and its rows and edges found again (a
+ * handful of operations), its plane's values from the slot's steps
+ * (fxli_plane_restore), and drawn as fxli_raster_triangle draws it, bit
+ * for bit. Returns FXLI_CARRY_FROM, with FXLI_CARRY_ON when its rows go on
+ * below the band. */
+int fxli_raster_carried(const fxl_tri_ctx *c,
+                        const fxl_raster_vertex *const wv[3],
+                        const uint16_t *slot);
 
 /* Fills the band (rows y0..y1) with the background and the far depth. */
 void fxli_clear_band(const fxl_raster *r, int y0, int y1);

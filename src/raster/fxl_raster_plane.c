@@ -348,9 +348,34 @@ void fxli_plane_setup(fxl_tri *t)
     }
     t->plane = 1;
 }
+
+void fxli_plane_restore(fxl_tri *t, const int32_t *val)
+{
+    const fxl_svert *v0 = t->v[0];
+    int32_t ox = v0->x - 8, oy = v0->y - 8;
+    int k;
+
+    for (k = 0; k < 3; k++) {
+        t->pgx[k] = val[k];
+        t->pgy[k] = val[3 + k];
+    }
+    t->pzx = val[6];
+    t->pzy = val[7];
+    t->pz0 = plane_base((uint32_t)v0->z << 16, ox, oy, t->pzx, t->pzy);
+    for (k = 0; k < 3; k++)
+        t->pb[k] = plane_base((uint32_t)t->gc0[k] << FXLI_PLANE_F, ox, oy,
+                              t->pgx[k], t->pgy[k]);
+    t->plane = 1;
+}
 #else
 void fxli_plane_setup(fxl_tri *t)
 {
     t->plane = 0;
+}
+
+void fxli_plane_restore(fxl_tri *t, const int32_t *val)
+{
+    (void)val;
+    t->plane = 0; /* never called: no plane triangle to carry */
 }
 #endif

@@ -196,8 +196,9 @@ static int polygon_back(const fxl_svert *s, int n)
 }
 
 /* A triangle inside every clip plane: the cached screen positions; the
- * varyings straight from the work array (Gouraud) or pixel_varyings. */
-static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
+ * varyings straight from the work array (Gouraud) or pixel_varyings.
+ * Returns fxli_raster_triangle's FXLI_CARRY_* bits. */
+static int draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
                            const uint32_t idx[3],
                            const fxl_raster_vertex *const wv[3])
 {
@@ -225,8 +226,7 @@ static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
                 s[k].v[5] = v->col[1][2];
             }
         }
-        fxli_raster_triangle(c, &s[0], &s[1], &s[2]);
-        return;
+        return fxli_raster_triangle(c, &s[0], &s[1], &s[2]);
     }
     for (k = 0; k < 3; k++) {
         const fxl_raster_vertex *v = wv[k];
@@ -250,7 +250,7 @@ static void draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
                 s[k].v[j] = pv[j];
         }
     }
-    fxli_raster_triangle(c, &s[0], &s[1], &s[2]);
+    return fxli_raster_triangle(c, &s[0], &s[1], &s[2]);
 }
 
 /* The triangle clipped against `planes` and projected into s (face `back`'s
@@ -271,6 +271,72 @@ static int clip_project(const fxl_tri_ctx *c, const fxl_raster_object *o,
     return n;
 }
 
+/* The carry's slot k. */
+static uint16_t *carry_slot(const fxl_tri_ctx *c, uint32_t k)
+{
+    return c->carry + FXLI_CARRY_HALVES *
+                          (k >= c->carry_cap ? k - c->carry_cap : k);
+}
+
+/* The carry of an unclipped Gouraud triangle (frame number c->g): the
+ * slot the band before kept for it, taken off the ring, or 0; then (0)
+ * c->carry_out is the free slot it may keep its set-up in, or 0 when none
+ * is free. The slots in from the band before are ascending, as the band
+ * draws, so the triangle looks at the first one only: one of a smaller
+ * number was not drawn in this band (never: the bands' tests agree;
+ * dropped all the same), one of a larger number comes later. */
+static const uint16_t *carry_take(fxl_tri_ctx *c)
+{
+    uint32_t h = c->carry_head, g = c->g;
+    const uint16_t *slot = 0;
+
+    while (c->carry_in > 0 && *carry_slot(c, h) < g) {
+        h = h + 1 == c->carry_cap ? 0 : h + 1;
+        c->carry_in--;
+        c->carry_count--;
+    }
+    if (c->carry_in > 0 && *carry_slot(c, h) == g) {
+        slot = carry_slot(c, h);
+        h = h + 1 == c->carry_cap ? 0 : h + 1;
+        c->carry_in--;
+        c->carry_count--;
+    }
+    c->carry_head = h;
+    c->carry_out = slot == 0 && c->carry_count < c->carry_cap
+                       ? carry_slot(c, h + c->carry_count)
+                       : 0;
+    return slot;
+}
+
+/* After the triangle: kept for the next band (more: fxli_raster_triangle's
+ * or fxli_raster_carried's bits) in the ring's tail, `slot` its carry in
+ * (0: set up in full); and an unbounded ring's count of slots. */
+static void carry_keep(fxl_tri_ctx *c, const uint16_t *slot, int more)
+{
+    if (slot != 0 && (more & FXLI_CARRY_ON)) {
+        /* on to the next band: into the tail (free: the slot just taken
+         * off the ring; the copy may be onto itself) */
+        uint16_t *dst = carry_slot(c, c->carry_head + c->carry_count);
+        int k;
+        for (k = 0; k < FXLI_CARRY_HALVES; k++)
+            dst[k] = slot[k];
+        c->carry_count++;
+    } else if (more & FXLI_CARRY_KEPT) {
+        c->carry_out[0] = (uint16_t)c->g; /* its steps are written */
+        c->carry_count++;
+    }
+    c->carry_out = 0;
+    /* the slots an unbounded ring would hold: this one's from the band
+     * before freed, one for the next band taken */
+    if (more & FXLI_CARRY_FROM)
+        c->carry_live -= c->carry_live > 0;
+    if (more & FXLI_CARRY_ON) {
+        c->carry_band++;
+        if (++c->carry_live > c->carry_peak)
+            c->carry_peak = c->carry_live;
+    }
+}
+
 void fxli_draw_triangle(fxl_tri_ctx *c, const fxl_raster_object *o,
                         const uint32_t idx[3],
                         const fxl_raster_vertex *const wv[3],
@@ -282,7 +348,14 @@ void fxli_draw_triangle(fxl_tri_ctx *c, const fxl_raster_object *o,
     if (c->r->cfg.shading == FXL_SHADE_FLAT)
         flat_colors(c, o, idx, wv, c->flat);
     if (planes == 0) {
-        draw_unclipped(c, o, idx, wv);
+        /* with the carry (fxl_raster.c): from the slot the band before
+         * kept, or set up in full (and kept in a free slot when it takes
+         * the plane and goes on into the next band) */
+        const uint16_t *slot = c->carry_on ? carry_take(c) : 0;
+        int more = slot != 0 ? fxli_raster_carried(c, wv, slot)
+                             : draw_unclipped(c, o, idx, wv);
+        if (c->carry_on)
+            carry_keep(c, slot, more);
         return;
     }
     n = clip_project(c, o, idx, wv, planes, 0, s);

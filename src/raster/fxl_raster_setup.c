@@ -28,8 +28,9 @@ static void edge_setup(fxl_edge *e, const fxl_svert *a, const fxl_svert *b)
 
 /* Orders a b cc so that the area is positive (t->v, t->area, t->back);
  * returns 0 for a degenerate or culled triangle. */
-static int orient(const fxl_tri_ctx *c, fxl_tri *t, const fxl_svert *a,
-                  const fxl_svert *b, const fxl_svert *cc)
+static FXLI_ALWAYS_INLINE int orient(const fxl_tri_ctx *c, fxl_tri *t,
+                                     const fxl_svert *a, const fxl_svert *b,
+                                     const fxl_svert *cc)
 {
     /* |coordinates| < 2^19 (fxl_raster_clip.c): the differences fit
      * int32, so fxli_area2 (no 64-bit multiply call on armv6-m) */
@@ -51,10 +52,14 @@ static int orient(const fxl_tri_ctx *c, fxl_tri *t, const fxl_svert *a,
 }
 
 /* The band rows *py0..*py1 whose pixel centres the triangle's box covers
- * (none: *py0 > *py1), and t->g32. In 32 bits: |coordinates| < 2^19
- * (fxl_raster_clip.c), so the box's sides are below 2^20. */
-static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
+ * (none: *py0 > *py1), and t->g32; returns FXLI_CARRY_FROM when the rows
+ * begin above the band, with FXLI_CARRY_ON when they go on below it. In
+ * 32 bits: |coordinates| < 2^19 (fxl_raster_clip.c), so the box's sides
+ * are below 2^20. */
+static FXLI_ALWAYS_INLINE int cover_rows(const fxl_tri_ctx *c, fxl_tri *t,
+                                         int *py0, int *py1)
 {
+    int more = 0;
     int32_t x0 = t->v[0]->x, x1 = t->v[1]->x, x2 = t->v[2]->x;
     int32_t y0 = t->v[0]->y, y1 = t->v[1]->y, y2 = t->v[2]->y;
     int32_t xmin = x0 < x1 ? x0 : x1, xmax = x0 < x1 ? x1 : x0;
@@ -68,10 +73,15 @@ static void cover_rows(const fxl_tri_ctx *c, fxl_tri *t, int *py0, int *py1)
     /* ceil((ymin - 8) / 16), floor((ymax - 8) / 16) (arithmetic shifts) */
     *py0 = (int)((ymin - 8 + 15) >> 4);
     *py1 = (int)((ymax - 8) >> 4);
-    if (*py0 < c->y0)
+    if (*py0 < c->y0) {
         *py0 = c->y0;
-    if (*py1 > c->y1)
+        more = FXLI_CARRY_FROM;
+    }
+    if (*py1 > c->y1) {
         *py1 = c->y1;
+        more |= FXLI_CARRY_ON;
+    }
+    return more;
 }
 
 /* fxli_inva_g32 (fxl_raster_internal.h). With V = A 2^es in [2^29, 2^30)
@@ -352,18 +362,18 @@ static void draw_rows(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
             fxli_draw_span(c, t, py, lo, hi);
 }
 
-void fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
-                          const fxl_svert *b, const fxl_svert *cc)
+int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
+                         const fxl_svert *b, const fxl_svert *cc)
 {
     fxl_tri t;
-    int py0, py1;
+    int py0, py1, more, k;
     fxli_rows_fn rows = 0;
 
     if (!orient(c, &t, a, b, cc))
-        return;
-    cover_rows(c, &t, &py0, &py1);
+        return 0;
+    more = cover_rows(c, &t, &py0, &py1);
     if (py0 > py1)
-        return;
+        return 0;
     weights_setup(&t);
     varyings_setup(c, &t);
     /* the format's own Gouraud loop where it has one, else the generic
@@ -382,11 +392,67 @@ void fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
         rows = t.plane ? f->rows_plane : f->rows_gouraud;
     }
     if (!t.plane) {
+        more = 0; /* only plane triangles are carried */
         depth_step(&t);
         perspective_setup(&t);
+    } else if ((more & FXLI_CARRY_ON) && c->carry_out != 0) {
+        /* kept for the next band (fxl_raster_prim.c gave the slot and
+         * writes its number): the steps, the costly part; the bases are
+         * found again */
+        uint16_t *h = c->carry_out + 1;
+        for (k = 0; k < 3; k++) {
+            fxli_unpack16(t.pgx[k], &h[2 * k], &h[2 * k + 1]);
+            fxli_unpack16(t.pgy[k], &h[6 + 2 * k], &h[6 + 2 * k + 1]);
+        }
+        fxli_unpack16(t.pzx, &h[12], &h[13]);
+        fxli_unpack16(t.pzy, &h[14], &h[15]);
+        more |= FXLI_CARRY_KEPT;
     }
     if (rows)
         rows(c, &t, py0, py1);
     else
         draw_rows(c, &t, py0, py1);
+    return more;
+}
+
+int fxli_raster_carried(const fxl_tri_ctx *c,
+                        const fxl_raster_vertex *const wv[3],
+                        const uint16_t *slot)
+{
+    fxl_svert s[3];
+    fxl_tri t;
+    int32_t val[FXLI_CARRY_WORDS];
+    int py0, py1, more, k;
+
+    /* what the spans of a plane triangle read: positions, depth, w */
+    for (k = 0; k < 3; k++) {
+        s[k].x = wv[k]->sx;
+        s[k].y = wv[k]->sy;
+        s[k].z = wv[k]->sz;
+        s[k].w = wv[k]->w;
+    }
+    /* the band before oriented it (nonzero area, not culled): the same
+     * order again (the test never fails) */
+    if (!orient(c, &t, &s[0], &s[1], &s[2]))
+        return FXLI_CARRY_FROM;
+    more = cover_rows(c, &t, &py0, &py1) | FXLI_CARRY_FROM;
+    if (py0 > py1)
+        return more;
+    edge_setup(&t.e[0], t.v[1], t.v[2]);
+    edge_setup(&t.e[1], t.v[2], t.v[0]);
+    edge_setup(&t.e[2], t.v[0], t.v[1]);
+    /* its set-up found: g32 (cover_rows again), g16, the face's colours
+     * from v[0] (varyings_setup: back 3.., front 0.., the work record's
+     * col[1] and col[0]), the plane */
+    t.g16 = 1;
+    t.small = 1;
+    t.off = t.back ? 3 : 0;
+    t.n = 3;
+    for (k = 0; k < 3; k++)
+        t.gc0[k] = wv[0]->col[t.back][k];
+    for (k = 0; k < FXLI_CARRY_WORDS; k++)
+        val[k] = fxli_pack16(slot[1 + 2 * k], slot[2 + 2 * k]);
+    fxli_plane_restore(&t, val);
+    fxli_format_of(c->r->cfg.format)->rows_plane(c, &t, py0, py1);
+    return more;
 }

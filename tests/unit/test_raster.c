@@ -1142,8 +1142,19 @@ static void test_bins_same_pixels(void **state)
                         assert_true(bins[bands + 1 + e - 1] < bins[bands + 1 + e]);
                 }
                 /* what the frame needs: the pairs and a byte a triangle
-                 * (at most 127 bands: all of these), in whole pairs */
+                 * (at most 127 bands: all of these), in whole pairs; in
+                 * the Gouraud frames (m 1) perhaps more, the pairs and
+                 * whole carry slots (test_carry_same_pixels) */
                 need = FXL_RASTER_BIN_BYTES(pairs + (2 * (size_t)hm.nt + 1) / 2, bands);
+                if (m == 1) {
+                    assert_true(render_bins_needed >= need);
+                    if (render_bins_needed > need)
+                        assert_int_equal((render_bins_needed - FXL_RASTER_BIN_BYTES(pairs, bands)) %
+                                             FXL_RASTER_CARRY_BYTES(1), 0);
+                    need = render_bins_needed;
+                } else {
+                    assert_int_equal(render_bins_needed, need);
+                }
                 /* exactly that (the second pass from the first's codes:
                  * the memory's last bytes, each a band pair, every band,
                  * another range or none), one byte short (the codes do
@@ -1158,7 +1169,9 @@ static void test_bins_same_pixels(void **state)
                     assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
                     if (v != 3)
                         assert_int_equal(bins[bands], pairs);
-                    if (v == 0) {
+                    /* (the Gouraud frames' carry takes the codes' bytes
+                     * once the bins are sorted) */
+                    if (v == 0 && m != 1) {
                         const unsigned char *cb = (const unsigned char *)bins + need - 2 * (size_t)hm.nt;
                         size_t t, drawn = 0;
                         for (t = 0; t < 2 * (size_t)hm.nt; t++) {
@@ -1191,6 +1204,150 @@ static void test_bins_same_pixels(void **state)
     for (k = 0; k < 2; k++)
         free(o[k].work);
     mesh_free(&hm);
+}
+
+/* The carry (the bin memory past the pairs keeping plane triangles from
+ * band to band, fxl_raster_set_bins) changes nothing: Gouraud frames (RGB565
+ * dithered, the plane's format) of the torus pair (in perspective, one
+ * crossing the near plane), and of a coarse torus in a parallel projection
+ * (every triangle a plane one, most many lines high: each crosses many
+ * band edges, kept from band to band to band) with a green copy two depth
+ * units behind it, with bands of 1, 2, 5 and 16 lines (the ring of slots
+ * wrapping many times), cull 0 and 1, drawn without bins (every triangle
+ * set up in every band: the reference) and with bins whose memory past
+ * the pairs holds exactly the slots the frame needs (what
+ * fxl_raster_bins_needed reports, where the slots need more than the
+ * sort's byte a triangle, as in every frame of the coarse torus), one slot
+ * less, one byte less, one slot only and none: the same pixels, and the
+ * same need counted each time. (A slot read back with its red step 4
+ * units a pixel off, or either depth step one depth unit a pixel off,
+ * changes the pixels: checked by breaking fxli_raster_carried.) */
+/* A plain green program (no separate specular: its triangles may take the
+ * plane) for test_carry_same_pixels's second torus. */
+static fxl_program green_program(void)
+{
+    fxl_state st;
+    fxl_program pg;
+    fxl_fixed pos[4] = {FXL_C(0.3), FXL_C(0.5), FXL_ONE, 0};
+    fxl_fixed dif[4] = {FXL_C(0.2), FXL_C(0.9), FXL_C(0.3), FXL_ONE};
+
+    assert_int_equal(fxl_state_init(&st), FXL_OK);
+    assert_int_equal(fxl_light_enable(&st, 0, 1), FXL_OK);
+    assert_int_equal(fxl_lightv(&st, 0, FXL_POSITION, pos), FXL_OK);
+    assert_int_equal(fxl_materialv(&st, FXL_FRONT_AND_BACK, FXL_DIFFUSE, dif), FXL_OK);
+    assert_int_equal(fxl_compile(&st, &pg), FXL_OK);
+    return pg;
+}
+
+static void test_carry_same_pixels(void **state)
+{
+    static const int bh[] = {1, 2, 5, 16};
+    fxl_program pg = lit_program(1, 1), green = green_program();
+    host_mesh hm;
+    fxl_mesh fm;
+    fxl_raster_object o[2];
+    host_mesh chm;
+    fxl_mesh cfm;
+    fxl_raster_vertex *cwork[2];
+    int scene, b, cull, k, wider = 0;
+
+    (void)state;
+    torus_pair(&hm, &fm, o);
+    /* a coarse torus: 80 triangles, most many lines high */
+    memset(&chm, 0, sizeof chm);
+    assert_int_equal(mesh_torus(&chm, 1.0, 0.4, 10, 4), 0);
+    cfm = mesh_fxl(&chm);
+    for (k = 0; k < 2; k++) {
+        cwork[k] = malloc(chm.nv * sizeof *cwork[k]);
+        assert_non_null(cwork[k]);
+    }
+    for (k = 0; k < 2; k++) {
+        o[k].work = malloc(hm.nv * sizeof *o[k].work);
+        assert_non_null(o[k].work);
+    }
+    for (scene = 0; scene < 2; scene++)
+        for (cull = 0; cull < 2; cull++)
+            for (b = 0; b < 4; b++) {
+                frame ref, f;
+                fxl_raster_config c;
+                fxl_raster_object big[2];
+                fxl_raster_object *objs = scene == 0 ? o : big;
+                size_t n = 2, tris = scene == 0 ? 2 * (size_t)hm.nt : 2 * (size_t)chm.nt;
+                size_t bands = FXL_RASTER_BANDS(H, bh[b]), all, pairs, need, slots, base;
+                uint16_t *bins;
+                int v, i, j;
+
+                pair_config(&c, bh[b], 1, cull);
+                /* the coarse torus in a parallel projection (w 1: every
+                 * triangle takes the plane) filling the frame, and again
+                 * in green two depth units behind it, turned a little:
+                 * where they cross the depth test decides by a unit */
+                for (i = 0; i < 2; i++) {
+                    big[i] = o[0];
+                    big[i].mesh = &cfm;
+                    big[i].work = cwork[i];
+                }
+                big[1].program = &green;
+                for (j = 0; j < 3; j++)
+                    big[1].modelview.m[0][j] += big[1].modelview.m[1][j] / 64;
+                big[1].modelview.m[2][3] -= FXL_C(0.00028);
+                if (scene == 1)
+                    assert_int_equal(fxl_mat4_ortho(&c.projection, FXL_C(-1.6), FXL_C(1.6),
+                                                    FXL_C(-1.2), FXL_C(1.2), FXL_INT(1), FXL_INT(10)),
+                                     FXL_OK);
+                render_bins = NULL;
+                render_bin_bytes = 0;
+                assert_int_equal(render(&c, &pg, objs, n, &ref), 0);
+                assert_int_equal(render_bins_needed, 0);
+                /* every pair, a byte a triangle and a slot a triangle */
+                all = FXL_RASTER_BIN_BYTES(tris * bands + tris, bands) + FXL_RASTER_CARRY_BYTES(tris);
+                bins = malloc(all);
+                assert_non_null(bins);
+                render_bins = bins;
+                render_bin_bytes = all;
+                memset(bins, 0xa5, all);
+                assert_int_equal(render(&c, &pg, objs, n, &f), 0);
+                assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
+                free(f.rgb);
+                pairs = bins[bands];
+                need = render_bins_needed;
+                base = FXL_RASTER_BIN_BYTES(pairs, bands);
+                /* at least the sort's codes; more only in whole slots */
+                assert_true(need >= FXL_RASTER_BIN_BYTES(pairs + (tris + 1) / 2, bands));
+                slots = (need - base) / FXL_RASTER_CARRY_BYTES(1);
+                if (need > FXL_RASTER_BIN_BYTES(pairs + (tris + 1) / 2, bands)) {
+                    assert_int_equal(need, base + FXL_RASTER_CARRY_BYTES(slots));
+                    wider++;
+                }
+                for (v = 0; v < 6; v++) {
+                    size_t give = v == 0   ? need
+                                  : v == 1 ? base + FXL_RASTER_CARRY_BYTES(slots) /* the slots alone */
+                                  : v == 2 ? base + FXL_RASTER_CARRY_BYTES(slots > 0 ? slots - 1 : 0)
+                                  : v == 3 ? need - 1
+                                  : v == 4 ? base + FXL_RASTER_CARRY_BYTES(1)
+                                           : base;
+                    render_bin_bytes = give;
+                    memset(bins, 0x5a, all);
+                    assert_int_equal(render(&c, &pg, objs, n, &f), 0);
+                    assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
+                    assert_int_equal(render_bins_needed, need);
+                    assert_int_equal(bins[bands], pairs);
+                    free(f.rgb);
+                }
+                render_bins = NULL;
+                render_bin_bytes = 0;
+                free(bins);
+                free(ref.rgb);
+            }
+    /* the slots needed more than the codes in some frames (all the 1-line
+     * ones): the exact size was the carry's */
+    assert_true(wider >= 4);
+    for (k = 0; k < 2; k++) {
+        free(o[k].work);
+        free(cwork[k]);
+    }
+    mesh_free(&hm);
+    mesh_free(&chm);
 }
 
 /* FXL_VERTICES_BAND (no work array) draws what FXL_VERTICES_FRAME does,
@@ -1566,6 +1723,7 @@ int main(void)
         cmocka_unit_test(test_separate_specular),
         cmocka_unit_test(test_object_programs),
         cmocka_unit_test(test_bins_same_pixels),
+        cmocka_unit_test(test_carry_same_pixels),
         cmocka_unit_test(test_band_vertices),
         cmocka_unit_test(test_span_walk),
         cmocka_unit_test(test_setup_quotients),

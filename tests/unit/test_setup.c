@@ -37,13 +37,15 @@
 #include "fixlight/fixlight.h"
 #include "../../src/raster/fxl_raster_tri.h"
 
-/* fxl_raster_plane.c again, its 32-bit sums forced on (its one external
- * symbol renamed: the library's is linked too) */
+/* fxl_raster_plane.c again, its 32-bit sums forced on (its external
+ * symbols renamed: the library's are linked too) */
 #undef FXLI_PLANE_MUL32
 #define FXLI_PLANE_MUL32 1
 #define fxli_plane_setup plane_setup_mul32
+#define fxli_plane_restore plane_restore_mul32
 #include "../../src/raster/fxl_raster_plane.c"
 #undef fxli_plane_setup
+#undef fxli_plane_restore
 void plane_setup_mul32(fxl_tri *t);
 
 #define NRAND 200000
