@@ -535,7 +535,6 @@ static void carry_setup(fxl_tri_ctx *c, int binned, int nb, size_t needed)
     c->carry_cap = 0;
     c->carry_head = c->carry_count = c->carry_in = 0;
     c->carry_live = c->carry_peak = c->carry_band = 0;
-    c->carry_out = 0;
     c->g = 0;
     /* needed > 0: at most 65,535 triangles (the slots' 16-bit numbers) */
     c->carry_on = FXL_RASTER_AFFINE && needed > 0 &&

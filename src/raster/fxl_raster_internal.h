@@ -90,9 +90,6 @@ typedef struct {
      * the frame (peak), the triangles this band would keep (band) */
     uint32_t carry_live, carry_peak, carry_band;
     uint32_t g; /* the frame number of the triangle being drawn */
-    /* set by fxli_draw_triangle for fxli_raster_triangle: the free slot
-     * for the triangle's plane steps should it keep them, or 0 */
-    uint16_t *carry_out;
 } fxl_tri_ctx;
 
 /* A triangle's three work records: pointers into its object's work array
@@ -170,7 +167,10 @@ void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
 #define FXLI_CARRY_HALVES (1 + 2 * FXLI_CARRY_WORDS)
 
 /* fxli_raster_triangle's result bits, for the carry (fxl_raster_prim.c):
- * KEPT its plane steps written to c->carry_out; FROM a plane triangle whose
+ * KEPT it took the ring's free slot after the live ones (c->carry_head +
+ * c->carry_count; a fxli_draw_triangle of an unclipped triangle, with the
+ * carry, whose rows go on below the band) for number c->g and its plane
+ * steps; FROM a plane triangle whose
  * rows begin above the band (the band before kept it, given a slot); ON
  * a plane triangle whose rows go on below the band (kept, given a slot). */
 #define FXLI_CARRY_KEPT 1
@@ -183,11 +183,13 @@ void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
 int fxli_raster_triangle(const fxl_tri_ctx *t, const fxl_svert *a,
                          const fxl_svert *b, const fxl_svert *c);
 
-/* A plane triangle's bases (pb, pz0) from its steps val (FXLI_CARRY_WORDS
- * words, as fxli_plane_setup found them), its vertices and gc0: the
- * values fxli_plane_setup gives, bit for bit (fxl_raster_plane.c). */
+/* A plane triangle's steps from a carry slot's halves h (after its
+ * number: pgx[3], pgy[3], pzx, pzy, each fxli_unpack16's two halves, as
+ * fxli_plane_setup found them) and its bases (pb, pz0) from them, its
+ * vertices and gc0: the values fxli_plane_setup gives, bit for bit
+ * (fxl_raster_plane.c). */
 struct fxl_tri;
-void fxli_plane_restore(struct fxl_tri *t, const int32_t *val);
+void fxli_plane_restore(struct fxl_tri *t, const uint16_t *h);
 
 /* An unclipped plane triangle, work records wv, kept by the band before
  * in carry slot `slot`: oriented and its rows and edges found again (a

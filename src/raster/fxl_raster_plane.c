@@ -349,18 +349,18 @@ void fxli_plane_setup(fxl_tri *t)
     t->plane = 1;
 }
 
-void fxli_plane_restore(fxl_tri *t, const int32_t *val)
+void fxli_plane_restore(fxl_tri *t, const uint16_t *h)
 {
     const fxl_svert *v0 = t->v[0];
     int32_t ox = v0->x - 8, oy = v0->y - 8;
     int k;
 
     for (k = 0; k < 3; k++) {
-        t->pgx[k] = val[k];
-        t->pgy[k] = val[3 + k];
+        t->pgx[k] = fxli_pack16(h[2 * k], h[2 * k + 1]);
+        t->pgy[k] = fxli_pack16(h[6 + 2 * k], h[7 + 2 * k]);
     }
-    t->pzx = val[6];
-    t->pzy = val[7];
+    t->pzx = fxli_pack16(h[12], h[13]);
+    t->pzy = fxli_pack16(h[14], h[15]);
     t->pz0 = plane_base((uint32_t)v0->z << 16, ox, oy, t->pzx, t->pzy);
     for (k = 0; k < 3; k++)
         t->pb[k] = plane_base((uint32_t)t->gc0[k] << FXLI_PLANE_F, ox, oy,
@@ -373,9 +373,9 @@ void fxli_plane_setup(fxl_tri *t)
     t->plane = 0;
 }
 
-void fxli_plane_restore(fxl_tri *t, const int32_t *val)
+void fxli_plane_restore(fxl_tri *t, const uint16_t *h)
 {
-    (void)val;
+    (void)h;
     t->plane = 0; /* never called: no plane triangle to carry */
 }
 #endif

@@ -279,41 +279,46 @@ static uint16_t *carry_slot(const fxl_tri_ctx *c, uint32_t k)
 }
 
 /* The carry of an unclipped Gouraud triangle (frame number c->g): the
- * slot the band before kept for it, taken off the ring, or 0; then (0)
- * c->carry_out is the free slot it may keep its set-up in, or 0 when none
- * is free. The slots in from the band before are ascending, as the band
- * draws, so the triangle looks at the first one only: one of a smaller
- * number was not drawn in this band (never: the bands' tests agree;
- * dropped all the same), one of a larger number comes later. */
+ * slot the band before kept for it, taken off the ring, or 0. The slots
+ * in from the band before are ascending, as the band draws, so the
+ * triangle looks at the first one only: one of a smaller number was not
+ * drawn in this band (never: the bands' tests agree; dropped all the
+ * same), one of a larger number comes later. */
 static const uint16_t *carry_take(fxl_tri_ctx *c)
 {
     uint32_t h = c->carry_head, g = c->g;
-    const uint16_t *slot = 0;
+    const uint16_t *slot;
 
-    while (c->carry_in > 0 && *carry_slot(c, h) < g) {
+    if (c->carry_in == 0)
+        return 0;
+    while (*(slot = carry_slot(c, h)) < g) {
         h = h + 1 == c->carry_cap ? 0 : h + 1;
-        c->carry_in--;
         c->carry_count--;
+        if (--c->carry_in == 0) {
+            c->carry_head = h;
+            return 0;
+        }
     }
-    if (c->carry_in > 0 && *carry_slot(c, h) == g) {
-        slot = carry_slot(c, h);
-        h = h + 1 == c->carry_cap ? 0 : h + 1;
-        c->carry_in--;
-        c->carry_count--;
+    if (*slot != g) {
+        c->carry_head = h;
+        return 0;
     }
-    c->carry_head = h;
-    c->carry_out = slot == 0 && c->carry_count < c->carry_cap
-                       ? carry_slot(c, h + c->carry_count)
-                       : 0;
+    c->carry_head = h + 1 == c->carry_cap ? 0 : h + 1;
+    c->carry_in--;
+    c->carry_count--;
     return slot;
 }
 
-/* After the triangle: kept for the next band (more: fxli_raster_triangle's
- * or fxli_raster_carried's bits) in the ring's tail, `slot` its carry in
- * (0: set up in full); and an unbounded ring's count of slots. */
+/* After the triangle (more: fxli_raster_triangle's or fxli_raster_carried's
+ * bits; slot its carry in, or 0: set up in full): kept for the next band
+ * in the ring's tail, and an unbounded ring's count of slots. */
 static void carry_keep(fxl_tri_ctx *c, const uint16_t *slot, int more)
 {
-    if (slot != 0 && (more & FXLI_CARRY_ON)) {
+    if (more == 0)
+        return;
+    if (more & FXLI_CARRY_KEPT) {
+        c->carry_count++; /* fxli_raster_triangle wrote the slot */
+    } else if (slot != 0 && (more & FXLI_CARRY_ON)) {
         /* on to the next band: into the tail (free: the slot just taken
          * off the ring; the copy may be onto itself) */
         uint16_t *dst = carry_slot(c, c->carry_head + c->carry_count);
@@ -321,11 +326,7 @@ static void carry_keep(fxl_tri_ctx *c, const uint16_t *slot, int more)
         for (k = 0; k < FXLI_CARRY_HALVES; k++)
             dst[k] = slot[k];
         c->carry_count++;
-    } else if (more & FXLI_CARRY_KEPT) {
-        c->carry_out[0] = (uint16_t)c->g; /* its steps are written */
-        c->carry_count++;
     }
-    c->carry_out = 0;
     /* the slots an unbounded ring would hold: this one's from the band
      * before freed, one for the next band taken */
     if (more & FXLI_CARRY_FROM)

@@ -51,25 +51,14 @@ static FXLI_ALWAYS_INLINE int orient(const fxl_tri_ctx *c, fxl_tri *t,
     return 1;
 }
 
-/* The band rows *py0..*py1 whose pixel centres the triangle's box covers
- * (none: *py0 > *py1), and t->g32; returns FXLI_CARRY_FROM when the rows
- * begin above the band, with FXLI_CARRY_ON when they go on below it. In
- * 32 bits: |coordinates| < 2^19 (fxl_raster_clip.c), so the box's sides
- * are below 2^20. */
-static FXLI_ALWAYS_INLINE int cover_rows(const fxl_tri_ctx *c, fxl_tri *t,
-                                         int *py0, int *py1)
+/* The band rows *py0..*py1 whose pixel centres lie in ymin..ymax (1/16
+ * pixel; none: *py0 > *py1); returns FXLI_CARRY_FROM when the rows begin
+ * above the band, with FXLI_CARRY_ON when they go on below it. */
+static FXLI_ALWAYS_INLINE int band_rows(const fxl_tri_ctx *c, int32_t ymin,
+                                        int32_t ymax, int *py0, int *py1)
 {
     int more = 0;
-    int32_t x0 = t->v[0]->x, x1 = t->v[1]->x, x2 = t->v[2]->x;
-    int32_t y0 = t->v[0]->y, y1 = t->v[1]->y, y2 = t->v[2]->y;
-    int32_t xmin = x0 < x1 ? x0 : x1, xmax = x0 < x1 ? x1 : x0;
-    int32_t ymin = y0 < y1 ? y0 : y1, ymax = y0 < y1 ? y1 : y0;
 
-    xmin = x2 < xmin ? x2 : xmin;
-    xmax = x2 > xmax ? x2 : xmax;
-    ymin = y2 < ymin ? y2 : ymin;
-    ymax = y2 > ymax ? y2 : ymax;
-    t->g32 = xmax - xmin < 32768 && ymax - ymin < 32768;
     /* ceil((ymin - 8) / 16), floor((ymax - 8) / 16) (arithmetic shifts) */
     *py0 = (int)((ymin - 8 + 15) >> 4);
     *py1 = (int)((ymax - 8) >> 4);
@@ -82,6 +71,25 @@ static FXLI_ALWAYS_INLINE int cover_rows(const fxl_tri_ctx *c, fxl_tri *t,
         more |= FXLI_CARRY_ON;
     }
     return more;
+}
+
+/* The band rows *py0..*py1 whose pixel centres the triangle's box covers,
+ * and t->g32; returns band_rows's bits. In 32 bits: |coordinates| < 2^19
+ * (fxl_raster_clip.c), so the box's sides are below 2^20. */
+static FXLI_ALWAYS_INLINE int cover_rows(const fxl_tri_ctx *c, fxl_tri *t,
+                                         int *py0, int *py1)
+{
+    int32_t x0 = t->v[0]->x, x1 = t->v[1]->x, x2 = t->v[2]->x;
+    int32_t y0 = t->v[0]->y, y1 = t->v[1]->y, y2 = t->v[2]->y;
+    int32_t xmin = x0 < x1 ? x0 : x1, xmax = x0 < x1 ? x1 : x0;
+    int32_t ymin = y0 < y1 ? y0 : y1, ymax = y0 < y1 ? y1 : y0;
+
+    xmin = x2 < xmin ? x2 : xmin;
+    xmax = x2 > xmax ? x2 : xmax;
+    ymin = y2 < ymin ? y2 : ymin;
+    ymax = y2 > ymax ? y2 : ymax;
+    t->g32 = xmax - xmin < 32768 && ymax - ymin < 32768;
+    return band_rows(c, ymin, ymax, py0, py1);
 }
 
 /* fxli_inva_g32 (fxl_raster_internal.h). With V = A 2^es in [2^29, 2^30)
@@ -395,11 +403,14 @@ int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
         more = 0; /* only plane triangles are carried */
         depth_step(&t);
         perspective_setup(&t);
-    } else if ((more & FXLI_CARRY_ON) && c->carry_out != 0) {
-        /* kept for the next band (fxl_raster_prim.c gave the slot and
-         * writes its number): the steps, the costly part; the bases are
-         * found again */
-        uint16_t *h = c->carry_out + 1;
+    } else if ((more & FXLI_CARRY_ON) && c->carry_count < c->carry_cap) {
+        /* kept for the next band in the ring's free slot after the live
+         * ones (fxl_raster_prim.c counts it): the steps, the costly part;
+         * the bases are found again */
+        uint32_t tail = c->carry_head + c->carry_count;
+        uint16_t *h = c->carry + FXLI_CARRY_HALVES *
+                                     (tail >= c->carry_cap ? tail - c->carry_cap : tail);
+        *h++ = (uint16_t)c->g;
         for (k = 0; k < 3; k++) {
             fxli_unpack16(t.pgx[k], &h[2 * k], &h[2 * k + 1]);
             fxli_unpack16(t.pgy[k], &h[6 + 2 * k], &h[6 + 2 * k + 1]);
@@ -421,7 +432,7 @@ int fxli_raster_carried(const fxl_tri_ctx *c,
 {
     fxl_svert s[3];
     fxl_tri t;
-    int32_t val[FXLI_CARRY_WORDS];
+    int32_t ymin, ymax;
     int py0, py1, more, k;
 
     /* what the spans of a plane triangle read: positions, depth, w */
@@ -435,7 +446,13 @@ int fxli_raster_carried(const fxl_tri_ctx *c,
      * order again (the test never fails) */
     if (!orient(c, &t, &s[0], &s[1], &s[2]))
         return FXLI_CARRY_FROM;
-    more = cover_rows(c, &t, &py0, &py1) | FXLI_CARRY_FROM;
+    /* its rows (the band before found it g32) */
+    ymin = s[0].y < s[1].y ? s[0].y : s[1].y;
+    ymax = s[0].y < s[1].y ? s[1].y : s[0].y;
+    ymin = s[2].y < ymin ? s[2].y : ymin;
+    ymax = s[2].y > ymax ? s[2].y : ymax;
+    t.g32 = 1;
+    more = band_rows(c, ymin, ymax, &py0, &py1) | FXLI_CARRY_FROM;
     if (py0 > py1)
         return more;
     edge_setup(&t.e[0], t.v[1], t.v[2]);
@@ -450,9 +467,7 @@ int fxli_raster_carried(const fxl_tri_ctx *c,
     t.n = 3;
     for (k = 0; k < 3; k++)
         t.gc0[k] = wv[0]->col[t.back][k];
-    for (k = 0; k < FXLI_CARRY_WORDS; k++)
-        val[k] = fxli_pack16(slot[1 + 2 * k], slot[2 + 2 * k]);
-    fxli_plane_restore(&t, val);
+    fxli_plane_restore(&t, slot + 1);
     fxli_format_of(c->r->cfg.format)->rows_plane(c, &t, py0, py1);
     return more;
 }
