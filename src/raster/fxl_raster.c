@@ -534,6 +534,7 @@ static void carry_setup(fxl_tri_ctx *c, int binned, int nb, size_t needed)
     c->carry = 0;
     c->carry_cap = 0;
     c->carry_head = c->carry_count = c->carry_in = 0;
+    c->carry_next = 0xffffffffu;
     c->carry_live = c->carry_peak = c->carry_band = 0;
     c->g = 0;
     /* needed > 0: at most 65,535 triangles (the slots' 16-bit numbers) */
@@ -559,6 +560,8 @@ static void carry_band(fxl_tri_ctx *c)
     c->carry_head = h >= c->carry_cap ? h - c->carry_cap : h;
     c->carry_count -= c->carry_in;
     c->carry_in = c->carry_count;
+    c->carry_next = c->carry_in > 0 ? c->carry[FXLI_CARRY_HALVES * c->carry_head]
+                                    : 0xffffffffu;
     c->carry_live = c->carry_band;
     c->carry_band = 0;
 }

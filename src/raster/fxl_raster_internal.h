@@ -86,6 +86,9 @@ typedef struct {
     int carry_on;
     uint16_t *carry;
     uint32_t carry_cap, carry_head, carry_count, carry_in;
+    /* the number in the head slot while carry_in > 0, else 2^32 - 1: the
+     * one test a triangle with nothing to read pays */
+    uint32_t carry_next;
     /* the slots an unbounded ring would hold now (live), their most in
      * the frame (peak), the triangles this band would keep (band) */
     uint32_t carry_live, carry_peak, carry_band;

@@ -278,44 +278,42 @@ static uint16_t *carry_slot(const fxl_tri_ctx *c, uint32_t k)
                           (k >= c->carry_cap ? k - c->carry_cap : k);
 }
 
-/* The carry of an unclipped Gouraud triangle (frame number c->g): the
- * slot the band before kept for it, taken off the ring, or 0. The slots
- * in from the band before are ascending, as the band draws, so the
- * triangle looks at the first one only: one of a smaller number was not
- * drawn in this band (never: the bands' tests agree; dropped all the
- * same), one of a larger number comes later. */
-static const uint16_t *carry_take(fxl_tri_ctx *c)
+/* The carry of an unclipped Gouraud triangle (frame number c->g) when
+ * the head slot's number is at most c->g (c->carry_next): the slot kept
+ * for it by the band before, taken off the ring, or 0; c->carry_next
+ * updated. The slots in from the band before are ascending, as the band
+ * draws, so the triangle looks at the first one only: one of a smaller
+ * number was not drawn in this band (never: the bands' tests agree;
+ * dropped all the same), one of a larger number comes later. */
+static FXLI_ALWAYS_INLINE const uint16_t *carry_take(fxl_tri_ctx *c)
 {
     uint32_t h = c->carry_head, g = c->g;
-    const uint16_t *slot;
+    const uint16_t *slot = carry_slot(c, h), *got = 0;
 
-    if (c->carry_in == 0)
-        return 0;
-    while (*(slot = carry_slot(c, h)) < g) {
+    while (*slot < g) {
         h = h + 1 == c->carry_cap ? 0 : h + 1;
         c->carry_count--;
-        if (--c->carry_in == 0) {
-            c->carry_head = h;
-            return 0;
-        }
+        if (--c->carry_in == 0)
+            break;
+        slot = carry_slot(c, h);
     }
-    if (*slot != g) {
-        c->carry_head = h;
-        return 0;
+    if (c->carry_in > 0 && *slot == g) {
+        got = slot;
+        h = h + 1 == c->carry_cap ? 0 : h + 1;
+        c->carry_in--;
+        c->carry_count--;
     }
-    c->carry_head = h + 1 == c->carry_cap ? 0 : h + 1;
-    c->carry_in--;
-    c->carry_count--;
-    return slot;
+    c->carry_head = h;
+    c->carry_next = c->carry_in > 0 ? *carry_slot(c, h) : 0xffffffffu;
+    return got;
 }
 
 /* After the triangle (more: fxli_raster_triangle's or fxli_raster_carried's
  * bits; slot its carry in, or 0: set up in full): kept for the next band
  * in the ring's tail, and an unbounded ring's count of slots. */
-static void carry_keep(fxl_tri_ctx *c, const uint16_t *slot, int more)
+static FXLI_ALWAYS_INLINE void carry_keep(fxl_tri_ctx *c, const uint16_t *slot,
+                                     int more)
 {
-    if (more == 0)
-        return;
     if (more & FXLI_CARRY_KEPT) {
         c->carry_count++; /* fxli_raster_triangle wrote the slot */
     } else if (slot != 0 && (more & FXLI_CARRY_ON)) {
@@ -352,10 +350,13 @@ void fxli_draw_triangle(fxl_tri_ctx *c, const fxl_raster_object *o,
         /* with the carry (fxl_raster.c): from the slot the band before
          * kept, or set up in full (and kept in a free slot when it takes
          * the plane and goes on into the next band) */
-        const uint16_t *slot = c->carry_on ? carry_take(c) : 0;
+        /* each behind one test: most triangles read no slot and keep
+         * nothing (as calls, the Cortex-M4 and M0+ frames took 29 k
+         * and 30 k cycles more; inlined without the tests, 18 k each) */
+        const uint16_t *slot = c->g >= c->carry_next ? carry_take(c) : 0;
         int more = slot != 0 ? fxli_raster_carried(c, wv, slot)
                              : draw_unclipped(c, o, idx, wv);
-        if (c->carry_on)
+        if (more != 0 && c->carry_on)
             carry_keep(c, slot, more);
         return;
     }
