@@ -330,11 +330,12 @@ fxl_status fxl_raster_set_bins(fxl_raster *r, uint16_t *bins, size_t bytes);
  * FXL_RASTER_BIN_BYTES() of its (triangle, band) pairs, with at most 127
  * bands plus a byte a triangle rounded up to pairs (the faster sort,
  * FXL_RASTER_BIN_BYTES(pairs + (triangles + 1) / 2, bands)), or when more,
- * with the slots its carry held at once had every one been free (a
- * Gouraud frame drawn from its bins: FXL_RASTER_BIN_BYTES(pairs, bands) +
- * FXL_RASTER_CARRY_BYTES(slots)), whether or not the renderer's bins were
- * large enough to use (the pairs alone are enough to use them; the carry
- * then counts once they were). Counted when the renderer had
+ * in a Gouraud frame, with the carry slots it would hold at once were
+ * every one free (FXL_RASTER_BIN_BYTES(pairs, bands) +
+ * FXL_RASTER_CARRY_BYTES(slots): the slots a frame drawn from these bins
+ * needs), whether or not the renderer's bins were large enough to use
+ * (the pairs alone are enough to use them) or held any slot; a frame
+ * ended by its flush counts no slot. Counted when the renderer had
  * bin memory for at least the band starts (FXL_RASTER_BIN_BYTES(0, bands))
  * and the frame had at most 65,535 triangles; else (and before the first
  * frame) 0. Draw a frame once with generous bins, on the host (`host_sim
