@@ -70,6 +70,7 @@ static const field prog_fields[] = {
     FLD(fxl_program, alpha, K_Q16, 2, 0, 0),
     FLD(fxl_program, base, K_I64, 2, 3, 0),
     FLD(fxl_program, base32, K_I32, 3, 0, 0),
+    FLD(fxl_program, pow_cut, K_I32, 0, 0, 0),
     FLD(fxl_program, cm_base, K_I64, 2, 3, 0),
     SUB(fxl_program, light, fxl_program_light, light_prog_fields, FXL_MAX_LIGHTS),
     END};
@@ -151,7 +152,14 @@ static void put_scalar(FILE *o, enum kind k, const unsigned char *p)
     case K_I8: memcpy(&i8, p, 1); fprintf(o, "%d", i8); break;
     case K_HEX16: memcpy(&u16, p, 2); fprintf(o, "0x%04x", u16); break;
     case K_HEX32: memcpy(&u32, p, 4); fprintf(o, "0x%08lxu", (unsigned long)u32); break;
-    case K_I32: memcpy(&i32, p, 4); fprintf(o, "%ld", (long)i32); break;
+    case K_I32:
+        memcpy(&i32, p, 4);
+        /* INT32_MIN (pow_cut of shininess 0) without a literal 2^31 */
+        if (i32 == INT32_MIN)
+            fputs("(-2147483647 - 1)", o);
+        else
+            fprintf(o, "%ld", (long)i32);
+        break;
     case K_Q16: memcpy(&i32, p, 4); fprintf(o, "%ld /* %.6f */", (long)i32, i32 / 65536.0); break;
     case K_Q30: memcpy(&i32, p, 4); fprintf(o, "%ld /* %.9f */", (long)i32, i32 / 1073741824.0); break;
     case K_I64: memcpy(&i64, p, 8); fprintf(o, "INT64_C(%lld)", (long long)i64); break;

@@ -356,6 +356,34 @@ static void fold_light_colours(const fxl_state *st, fxl_program *prog,
     prog->nlights = (uint8_t)kept;
 }
 
+/* ---- step 5b: the one-sided kernels' per-batch constants ----------------- */
+/* Computed once here rather than at every fxl_shade_batch call (the
+ * per-pixel renderer makes a call per few pixels):
+ * - base32 also takes the ambient term of each kept light whose att*spot is
+ *   1 at every vertex (no FXL_PL_ATT, no FXL_PL_SPOT): fxli_mulhi(2^30, col),
+ *   which is col >> 2 exactly in both FXL_MUL64 builds (the low half of
+ *   2^30 is 0; 2^14 (c_hi 2^16 + c_lo) / 2^16 rounds down to c >> 2), the
+ *   term shade_simple() and the kernels would add per vertex. Each term and
+ *   base32 are below 2^26 in magnitude (|col| < 2^28, base below 2^28 at
+ *   2^mant_bits), so with at most 8 lights the sum, like every partial sum
+ *   of the 32-bit accumulators (at most 25 such terms), fits 32 bits and
+ *   the order of the additions does not change it.
+ * - pow_cut = fxli_pow_zero_cut(shininess[0]): fxli_pow_q30(x, shininess[0])
+ *   is 0 for every x <= pow_cut (INT32_MIN for shininess <= 0), so the
+ *   kernels skip a specular term there. Front face only: the kernels that
+ *   read it are one-sided. */
+static void fold_batch_constants(fxl_program *prog)
+{
+    unsigned i, c;
+    for (i = 0; i < prog->nlights; i++) {
+        const fxl_program_light *pl = &prog->light[i];
+        if ((pl->flags & FXL_PL_TERM(0, 0)) && !(pl->flags & (FXL_PL_ATT | FXL_PL_SPOT)))
+            for (c = 0; c < 3; c++)
+                prog->base32[c] += pl->col[0][0][c] >> 2;
+    }
+    prog->pow_cut = fxli_pow_zero_cut(prog->shininess[0]);
+}
+
 /* ---- step 6: the shading kernel for what the scene has ------------------- */
 /* The most specialised kernel (fxl_program.h) whose conditions the kept
  * lights meet; each gives the general kernel's bits, only faster. */
@@ -394,6 +422,7 @@ fxl_status fxl_compile(const fxl_state *st, fxl_program *prog)
     n = compile_lights(st, prog, fl, &maxmag);
     choose_scale(st, prog, maxmag, base, cm_base);
     fold_light_colours(st, prog, fl, n);
+    fold_batch_constants(prog);
     prog->flags |= (uint16_t)(choose_kernel(prog) << FXL_PG_KERNEL_SHIFT);
     /* last: the mark of this build (fxl_program.h) */
     prog->magic = FXL_PROGRAM_MAGIC;

@@ -20,13 +20,22 @@
  * when a field's meaning changes without a size change. The mark is neither
  * 0 nor 0xffffffff (tests/unit/test_state.c): zeroed or erased-flash memory is
  * never taken for a program. */
-#define FXL_PG_LAYOUT_VERSION 1u
+/* 2: base32 holds the constant ambient terms, pow_cut added (in padding) */
+#define FXL_PG_LAYOUT_VERSION 2u
 #define FXL_PG_CONFIG                                                          \
     ((uint32_t)(FXL_MAX_LIGHTS - 1) | (uint32_t)FXL_MUL64 << 3 |                \
      (uint32_t)FXL_ROUND << 4 | (uint32_t)(FXL_RSQRT_STEPS - 1) << 5 |         \
      (uint32_t)(FXL_POW_LOG_BITS - 3) << 6 | (uint32_t)(FXL_POW_EXP_BITS - 3) << 9 | \
      (uint32_t)sizeof(fxl_program) << 12 | FXL_PG_LAYOUT_VERSION << 24)
 #define FXL_PROGRAM_MAGIC ((uint32_t)0x46584c50u ^ (FXL_PG_CONFIG * 0x9e3779b1u))
+
+/* Invariants of the per-batch fields fxl_compile sets (fold_batch_constants)
+ * and the one-sided kernels read instead of computing them per call:
+ *   base32[c] = the front scene colour at 2^(mant_bits - 2) plus
+ *               col[0][0][c] >> 2 of every kept light without FXL_PL_ATT or
+ *               FXL_PL_SPOT (its ambient term, att*spot = 1 everywhere);
+ *   pow_cut   = fxli_pow_zero_cut(shininess[0]): x^shininess[0] is 0 for
+ *               every x <= pow_cut (INT32_MIN when shininess[0] <= 0). */
 
 /* fxl_program.flags */
 #define FXL_PG_TWO_SIDE 0x01u

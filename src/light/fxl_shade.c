@@ -458,10 +458,15 @@ static void finish(const fxl_program *p, shade_acc *a, unsigned f, const fxl_col
         out->a = p->alpha[f];
 }
 
+/* Lights whose att*spot varies per vertex; every other light's is 1. */
+#define FXL_PL_VARIES (FXL_PL_ATT | FXL_PL_SPOT)
+
 /* The common program (one face, one accumulator group, colour values below
  * 64): each light's terms go straight into three 32-bit accumulators at
  * 2^(mant_bits - 2) (mant_bits >= 22: 4 bits finer than Q16.16), one high-
- * word multiply each (k * col < 2^58, so 25 terms stay below 2^31). Returns 0, having
+ * word multiply each (k * col < 2^58, so 25 terms stay below 2^31). They
+ * start from base32, which already holds the ambient term of every light
+ * whose att*spot is 1 (fxl_compile.c, fold_batch_constants). Returns 0, having
  * written nothing, if a light's attenuation exceeds 1 at this vertex (the
  * general path handles that). */
 #if defined(__GNUC__) || defined(__clang__)
@@ -495,7 +500,7 @@ static int shade_simple(const fxl_program *p, const fxl_vec3 *pos, const fxl_vec
                 return 0;
             lp = l;
         }
-        if (fl & FXL_PL_TERM(0, 0)) {
+        if ((fl & FXL_PL_TERM(0, 0)) && (fl & FXL_PL_VARIES)) { /* else in base32 */
             ar += fxli_mulhi(ka, pl->col[0][0][0]);
             ag += fxli_mulhi(ka, pl->col[0][0][1]);
             ab += fxli_mulhi(ka, pl->col[0][0][2]);
@@ -644,28 +649,15 @@ static FXLI_ALWAYS_INLINE void store_simple(const int32_t s[3], int sh, int32_t 
         back[v] = front[v];
 }
 
-/* Lights whose att*spot varies per vertex; every other light's is 1. */
-#define FXL_PL_VARIES (FXL_PL_ATT | FXL_PL_SPOT)
-
-/* The sums every vertex starts from: base32 plus the ambient term of each
- * light whose att*spot is 1 everywhere, fxli_mulhi(1, col) as
- * shade_simple() adds it per vertex. */
-static void simple_start(const fxl_program *p, int32_t s[3])
+/* The sums every vertex starts from: base32, which holds the ambient term
+ * of each light whose att*spot is 1 everywhere (fxl_compile.c,
+ * fold_batch_constants: col >> 2 = fxli_mulhi(2^30, col), as shade_simple()
+ * would add it per vertex). */
+static FXLI_ALWAYS_INLINE void simple_start(const fxl_program *p, int32_t s[3])
 {
-    unsigned i, c;
-    for (c = 0; c < 3; c++)
-        s[c] = p->base32[c];
-    /* fxli_mulhi(2^30, c) = c >> 2 exactly (both FXL_MUL64 settings: the
-     * low half of 2^30 is 0, and 2^14 (c_hi 2^16 + c_lo) / 2^16 rounds down
-     * to c >> 2), written so: the product is not folded on armv6-m, whose
-     * low halves come from UXTH (fxli_lo16) */
-    for (i = 0; i < p->nlights; i++)
-        if (!(p->light[i].flags & FXL_PL_VARIES)) {
-            const int32_t *a = p->light[i].col[0][0];
-            s[0] += a[0] >> 2;
-            s[1] += a[1] >> 2;
-            s[2] += a[2] >> 2;
-        }
+    s[0] = p->base32[0];
+    s[1] = p->base32[1];
+    s[2] = p->base32[2];
 }
 
 /* shade_simple()'s final shift: sh = mant_bits - 18 (> 0 for every
@@ -684,7 +676,8 @@ typedef struct {
     int sh;
     int unit, local;    /* FXL_PG_UNIT_NORMALS, FXL_PG_LOCAL_VIEWER */
     fxl_fixed shin, alpha;
-    int32_t pow_cut;    /* fxli_pow_zero_cut(shin): x^shin = 0 at or below */
+    int32_t pow_cut;    /* p->pow_cut, fxli_pow_zero_cut(shin) (fxl_compile.c):
+                         * x^shin = 0 at or below */
 } batch_setup;
 
 static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
@@ -695,7 +688,7 @@ static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
     b->local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
     b->shin = p->shininess[0];
     b->alpha = p->alpha[0];
-    b->pow_cut = INT32_MIN; /* set by the kernels with specular terms */
+    b->pow_cut = p->pow_cut;
 }
 
 /* A vertex's start: the sums from s0, the unit normal, and the unit eye
@@ -758,8 +751,6 @@ static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
 
     batch_begin(p, &b);
     b.local = 0; /* so it is (the kernel's condition), known to the compiler */
-    if (spec)
-        b.pow_cut = fxli_pow_zero_cut(b.shin);
     for (v = 0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], s[3];
@@ -906,7 +897,6 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
     size_t v;
 
     batch_begin(p, &b);
-    b.pow_cut = fxli_pow_zero_cut(b.shin);
     for (v = v0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], eyev[3], s[3];
