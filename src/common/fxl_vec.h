@@ -110,18 +110,28 @@ static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t 
 {
     uint64_t s = (uint64_t)((int64_t)x * x) + (uint64_t)((int64_t)y * y) +
                  (uint64_t)((int64_t)z * z);
-    uint32_t t, r;
-    int e, j;
+    uint32_t t, r, hi = (uint32_t)(s >> 32), lo = (uint32_t)s;
+    int e, j, k;
     if (s == 0) {
         out[0] = out[1] = out[2] = 0;
         if (len) { len->m = 0; len->e = 0; }
         return 0;
     }
-    /* s = t * 2^e, t in [2^30, 2^32), e even (negative for tiny vectors) */
-    e = 32 - fxli_clz64(s);
-    if (e & 1)
-        e++;
-    t = e >= 0 ? (uint32_t)(s >> e) : (uint32_t)s << -e;
+    /* s = t * 2^e, t in [2^30, 2^32), e even (negative for tiny vectors):
+     * e = 32 - clz64(s) rounded up to even. From the two words, not a
+     * 64-bit shift by a variable e (GCC's general one, both directions):
+     * hi != 0: k = clz(hi) & ~1 (0..30), e = 32 - k and t = s >> e =
+     * hi << k | lo >> (32 - k) (lo >> 1 >> (31 - k): no shift by 32);
+     * hi == 0: k = clz(lo) & ~1, e = -k and t = lo << k. */
+    if (hi) {
+        k = fxli_clz32(hi) & ~1;
+        e = 32 - k;
+        t = (hi << k) | ((lo >> 1) >> (31 - k));
+    } else {
+        k = fxli_clz32(lo) & ~1;
+        e = -k;
+        t = lo << k;
+    }
     r = fxli_rsqrt_inline(t);
     if (r > 0x7fffffffu)
         r = 0x7fffffffu; /* 1.0 exactly: keep it a signed 32-bit factor */
