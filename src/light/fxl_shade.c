@@ -266,11 +266,13 @@ static void eye_vector(const fxl_vec3 *v, int32_t e[3])
 
 /* n . h for the half vector of unit light vector l and the unit eye vector
  * (or +z for the infinite viewer when eye is NULL). h/2 = (l + eye)/2 has the
- * same direction and fits 32 bits. */
-#if defined(__GNUC__) || defined(__clang__)
-__attribute__((noinline))
-#endif
-static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *eye)
+ * same direction and fits 32 bits. half_dot_body: inline in the att_spot
+ * kernel (-O2), whose every vertex with a lit specular term pays it (the
+ * call, its saved registers and the arguments' stores measured 2% of the
+ * Cortex-M0+ per-pixel frame); half_dot: the one out-of-line copy the other
+ * paths call. */
+static FXLI_ALWAYS_INLINE int32_t half_dot_body(const int32_t n[3], const int32_t l[3],
+                                               const int32_t *eye)
 {
     int32_t hu[3], x, y, z;
     /* halves of unit vectors: |l/2 + eye/2| <= 1, no overflow */
@@ -285,6 +287,14 @@ static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *e
     }
     NORMALIZE_HERE(x, y, z, hu, 0);
     return fxli_dot_unit(n, hu);
+}
+
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *eye)
+{
+    return half_dot_body(n, l, eye);
 }
 
 /* One light's contribution to both faces. n: unit normal (Q2.30, or zero),
@@ -710,8 +720,9 @@ static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
 
 /* One light's diffuse and specular terms for the unit light vector lp,
  * att*spot ka (Q2.30, FXL_Q30_ONE when 1), as shade_simple() adds them.
- * pow_inline: the power inline for a program's one exponent shin > 0
- * (the same bits as fxli_pow_q30, without the call). */
+ * pow_inline: the power and the half vector's n.h inline, for a program's
+ * one exponent shin > 0 (the same bits as fxli_pow_q30 and half_dot,
+ * without the calls; the att_spot kernel at -O2). */
 static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light *pl,
                                            const int32_t n[3], const int32_t *lp,
                                            const int32_t *eye, int32_t ka,
@@ -725,7 +736,8 @@ static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light
         mac3(s, ka == FXL_Q30_ONE ? ndl : fxli_mul_q30(ka, ndl), pl->col[0][1]);
     if (fl & FXL_PL_TERM(0, 2)) {
         int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
-                                              : half_dot(n, lp, eye);
+                     : pow_inline                 ? half_dot_body(n, lp, eye)
+                                                  : half_dot(n, lp, eye);
         if (nh <= pow_cut)
             return; /* x^s = 0: k = 0 would add nothing (mac3 of 0) */
         if (pow_inline)
