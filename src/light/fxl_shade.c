@@ -251,17 +251,24 @@ static inline void normal_q30(const fxl_program *p, const fxl_vec3 *nrm, int32_t
     normal_q30_as((p->flags & FXL_PG_UNIT_NORMALS) != 0, nrm, n);
 }
 
-/* The unit vector from vertex v to the eye: -v/|v|. */
-#if defined(__GNUC__) || defined(__clang__)
-__attribute__((noinline))
-#endif
-static void eye_vector(const fxl_vec3 *v, int32_t e[3])
+/* The unit vector from vertex v to the eye: -v/|v|. eye_vector_body:
+ * inline in the att_spot kernel (-O2); eye_vector: the out-of-line copy
+ * the other paths call. */
+static FXLI_ALWAYS_INLINE void eye_vector_body(const fxl_vec3 *v, int32_t e[3])
 {
     /* fxli_normalize_q16's body here (its bits), not a second call */
     NORMALIZE_HERE(v->x, v->y, v->z, e, 0);
     e[0] = -e[0];
     e[1] = -e[1];
     e[2] = -e[2];
+}
+
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+static void eye_vector(const fxl_vec3 *v, int32_t e[3])
+{
+    eye_vector_body(v, e);
 }
 
 /* n . h for the half vector of unit light vector l and the unit eye vector
@@ -702,11 +709,13 @@ static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
 }
 
 /* A vertex's start: the sums from s0, the unit normal, and the unit eye
- * vector into eyev (returned; NULL for the infinite viewer). */
+ * vector into eyev (returned; NULL for the infinite viewer); eye_inline:
+ * eye_vector's body here, not the call. */
 static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
                                                       const fxl_vec3 *pos,
                                                       const fxl_vec3 *nrm, int32_t s[3],
-                                                      int32_t n[3], int32_t eyev[3])
+                                                      int32_t n[3], int32_t eyev[3],
+                                                      int eye_inline)
 {
     s[0] = b->s0[0];
     s[1] = b->s0[1];
@@ -714,7 +723,10 @@ static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
     normal_q30_as(b->unit, nrm, n);
     if (!b->local)
         return 0;
-    eye_vector(pos, eyev);
+    if (eye_inline)
+        eye_vector_body(pos, eyev);
+    else
+        eye_vector(pos, eyev);
     return eyev;
 }
 
@@ -766,7 +778,7 @@ static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
     for (v = 0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], s[3];
-        (void)vertex_begin(&b, 0, &nrm[v], s, n, 0);
+        (void)vertex_begin(&b, 0, &nrm[v], s, n, 0, 0);
         for (pl = lt; pl < end; pl++) {
             int32_t ndl = fxli_dot_unit(n, pl->dir);
             if (ndl <= 0)
@@ -900,6 +912,13 @@ static FXLI_ALWAYS_INLINE void attenuation_unrolled(const fxl_program_light *pl,
  * caller lights it with shade_vertex() and resumes, so that the kernel's
  * frame is not on the stack below shade_vertex's.
  * Lights vertices v0..count-1; returns count when it has lit them all. */
+/* the att_spot kernel's steps inline (-O2), else calls */
+#ifdef __OPTIMIZE_SIZE__
+#define ATT_INLINE(att) 0
+#else
+#define ATT_INLINE(att) (att)
+#endif
+
 static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, size_t count,
                                               const fxl_vec3 *pos, const fxl_vec3 *nrm,
                                               fxl_color *front, fxl_color *back, int att)
@@ -912,7 +931,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
     for (v = v0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], eyev[3], s[3];
-        const int32_t *eye = vertex_begin(&b, &pos[v], &nrm[v], s, n, eyev);
+        const int32_t *eye = vertex_begin(&b, &pos[v], &nrm[v], s, n, eyev, ATT_INLINE(att));
         for (pl = lt; pl < end; pl++) {
             unsigned fl = pl->flags;
             const int32_t *lp = pl->dir;
