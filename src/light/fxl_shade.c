@@ -829,9 +829,14 @@ static FXLI_NOINLINE void kernel_dir_spec(KERNEL_PARAMS)
  * and v differ in sign and the result's sign is not p's. */
 static FXLI_ALWAYS_INLINE int sub_fits(int32_t p, int32_t v, int32_t *d)
 {
+#if defined(__GNUC__) && __GNUC__ >= 5 || defined(__clang__)
+    /* the same test from the flags of one SUBS (signed overflow: V) */
+    return !__builtin_sub_overflow(p, v, d);
+#else
     uint32_t r = (uint32_t)p - (uint32_t)v;
     *d = (int32_t)r;
     return ((((uint32_t)p ^ (uint32_t)v) & ((uint32_t)p ^ r)) >> 31) == 0;
+#endif
 }
 
 /* The unit vector l (Q2.30) from vertex v to the light and the distance
