@@ -53,9 +53,11 @@ typedef struct {
     fxl_fixed shininess[2];  /**< Q16.16 per face */
     fxl_fixed alpha[2];      /**< lit alpha per face, Q16.16 in [0, 1] */
     int64_t base[2][3];      /**< e_cm + a_cm*a_cs per face, accumulator scale */
-    int32_t base32[3];       /**< the front one at 2^(mant_bits - 2), for the
-                                32-bit accumulators of one-sided scenes */
-    int32_t pow_cut;         /**< a cut-off below which x^shininess[0] is 0 (Q2.30) */
+    int32_t base32[3];       /**< the front one at 2^(mant_bits - 2) plus the
+                                ambient terms of the lights without
+                                attenuation or spot cone, for the 32-bit
+                                accumulators of one-sided scenes */
+    int32_t pow_cut;         /**< x^shininess[0] is 0 for x at or below it (Q2.30) */
     int64_t cm_base[2][3];   /**< a_cs when the vertex colour is the ambient */
     fxl_program_light light[FXL_MAX_LIGHTS]; /**< the kept lights */
 } fxl_program;

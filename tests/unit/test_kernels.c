@@ -389,6 +389,49 @@ static void test_pow_zero_cut(void **state)
     printf("pow zero cut-off: %u powers checked\n", checked);
 }
 
+/* The per-batch constants fxl_compile folds into the program
+ * (fold_batch_constants): pow_cut is fxli_pow_zero_cut(shininess[0]) (whose
+ * formula test_pow_zero_cut checks), and base32 holds the ambient terms of
+ * the lights whose att*spot is 1. The second is checked against the 64-bit
+ * path, which starts from base and adds every light's ambient term itself:
+ * the same program without FXL_PG_SIMPLE (shade_vertex for every vertex)
+ * must give the kernels' colours within 2 Q16.16 steps (the two paths'
+ * roundings differ), far below a missing or doubled ambient term. */
+static void test_batch_constants(void **state)
+{
+    static fxl_state st;
+    static fxl_program prog, wide;
+    static fxl_vec3 pos[NV], nrm[NV];
+    static fxl_color f1[NV], f2[NV];
+    unsigned s, i, c, chosen = 0;
+    int32_t worst = 0;
+    (void)state;
+    for (s = 0; s < SCENES; s++) {
+        scene(&st, s % 2 ? CL_POINT : CL_DIR_SPEC);
+        assert_int_equal(fxl_compile(&st, &prog), FXL_OK);
+        assert_int_equal(prog.pow_cut, fxli_pow_zero_cut(prog.shininess[0]));
+        if (!(prog.flags & FXL_PG_SIMPLE))
+            continue;
+        chosen++;
+        wide = prog;
+        wide.flags = (uint16_t)(wide.flags & ~(FXL_PG_SIMPLE | FXL_PG_KERNEL_MASK));
+        vertices(pos, nrm);
+        assert_int_equal(fxl_shade_batch(&prog, NV, pos, nrm, NULL, f1, NULL), FXL_OK);
+        assert_int_equal(fxl_shade_batch(&wide, NV, pos, nrm, NULL, f2, NULL), FXL_OK);
+        for (i = 0; i < NV; i++)
+            for (c = 0; c < 3; c++) {
+                int32_t d = (&f1[i].r)[c] - (&f2[i].r)[c];
+                d = d < 0 ? -d : d;
+                worst = d > worst ? d : worst;
+                if (d > 2)
+                    fail_msg("scene %u vertex %u channel %u: kernel %d, 64-bit path %d", s, i,
+                             c, (&f1[i].r)[c], (&f2[i].r)[c]);
+            }
+    }
+    assert_true(chosen > SCENES / 2);
+    printf("batch constants: %u programs, largest difference %d / 65536\n", chosen, worst);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -399,6 +442,7 @@ int main(void)
         cmocka_unit_test(test_entries),
         cmocka_unit_test(test_general_choice),
         cmocka_unit_test(test_pow_zero_cut),
+        cmocka_unit_test(test_batch_constants),
     };
     printf("FXL_MUL64=%d\n", FXL_MUL64);
     return cmocka_run_group_tests(tests, NULL, NULL);
