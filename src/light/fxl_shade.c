@@ -731,17 +731,18 @@ static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
 }
 
 /* One light's diffuse and specular terms for the unit light vector lp,
- * att*spot ka (Q2.30, FXL_Q30_ONE when 1), as shade_simple() adds them.
+ * ndl = n.lp (fxli_dot_unit), att*spot ka (Q2.30, FXL_Q30_ONE when 1), as
+ * shade_simple() adds them.
  * pow_inline: the power and the half vector's n.h inline, for a program's
  * one exponent shin > 0 (the same bits as fxli_pow_q30 and half_dot,
  * without the calls; the att_spot kernel at -O2). */
 static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light *pl,
                                            const int32_t n[3], const int32_t *lp,
-                                           const int32_t *eye, int32_t ka,
+                                           const int32_t *eye, int32_t ka, int32_t ndl,
                                            fxl_fixed shin, int32_t pow_cut, int pow_inline)
 {
     unsigned fl = pl->flags;
-    int32_t ndl = fxli_dot_unit(n, lp), k;
+    int32_t k;
     if (ndl <= 0)
         return;
     if (fl & FXL_PL_TERM(0, 1))
@@ -950,7 +951,8 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                     (void)positional(pl, &pos[v], l, &ae, 0);
                     lp = l;
                 }
-                light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, b.shin, b.pow_cut, 0);
+                light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, fxli_dot_unit(n, lp), b.shin,
+                            b.pow_cut, 0);
                 continue;
             }
 #ifdef __OPTIMIZE_SIZE__
@@ -967,14 +969,30 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
             }
-            light_terms(s, pl, n, lp, eye, ka, b.shin, b.pow_cut, 0);
+            light_terms(s, pl, n, lp, eye, ka, fxli_dot_unit(n, lp), b.shin, b.pow_cut, 0);
 #else
+            int32_t ndl;
             if (fl & FXL_PL_POSITIONAL) {
                 fxl_ufloat len;
                 int32_t sd = 0;
                 int ae = 0;
                 light_vector(pl, &pos[v], l, &len);
                 lp = l;
+                ndl = fxli_dot_unit(n, l);
+                /* facing away and no ambient term: the light adds nothing
+                 * whatever att*spot is, so neither the cone nor the
+                 * attenuation is needed, unless the attenuation could
+                 * exceed 1 (then shade_simple() leaves the vertex to
+                 * shade_vertex(), and so must this). It cannot when the
+                 * light has none, or k0 >= 1 (k0 = att_m[0] 2^att_e[0] with
+                 * att_m[0] in [2^29, 2^30): att_e[0] >= -29): the aligned
+                 * sum of the terms floors k0 to a multiple of 2^emax, and 1
+                 * is one (or emax > 0 and the sum is above 1 anyway), so
+                 * the sum is at least 1, top 2^(emax - sh) >= 1 with
+                 * top < 2^32, and e = sh - emax - 31 <= 0. */
+                if (ndl <= 0 && !(fl & FXL_PL_TERM(0, 0)) &&
+                    (!(fl & FXL_PL_ATT) || (pl->att_m[0] && pl->att_e[0] >= -29)))
+                    continue;
                 if (fl & FXL_PL_SPOT) {
                     /* positional()'s cone test, before the attenuation: a
                      * vertex outside adds nothing either way */
@@ -1005,8 +1023,10 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                     return v; /* att > 1 here: shade_vertex */
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
+            } else {
+                ndl = fxli_dot_unit(n, lp);
             }
-            light_terms(s, pl, n, lp, eye, ka, b.shin, b.pow_cut, 1);
+            light_terms(s, pl, n, lp, eye, ka, ndl, b.shin, b.pow_cut, 1);
 #endif
         }
         store_simple(s, b.sh, b.rnd, b.alpha, front, back, v);
