@@ -251,11 +251,10 @@ static inline void normal_q30(const fxl_program *p, const fxl_vec3 *nrm, int32_t
     normal_q30_as((p->flags & FXL_PG_UNIT_NORMALS) != 0, nrm, n);
 }
 
-/* The unit vector from vertex v to the eye: -v/|v|. */
-#if defined(__GNUC__) || defined(__clang__)
-__attribute__((noinline))
-#endif
-static void eye_vector(const fxl_vec3 *v, int32_t e[3])
+/* The unit vector from vertex v to the eye: -v/|v|. eye_vector_body:
+ * inline in the att_spot kernel (-O2); eye_vector: the out-of-line copy
+ * the other paths call. */
+static FXLI_ALWAYS_INLINE void eye_vector_body(const fxl_vec3 *v, int32_t e[3])
 {
     /* fxli_normalize_q16's body here (its bits), not a second call */
     NORMALIZE_HERE(v->x, v->y, v->z, e, 0);
@@ -264,13 +263,23 @@ static void eye_vector(const fxl_vec3 *v, int32_t e[3])
     e[2] = -e[2];
 }
 
-/* n . h for the half vector of unit light vector l and the unit eye vector
- * (or +z for the infinite viewer when eye is NULL). h/2 = (l + eye)/2 has the
- * same direction and fits 32 bits. */
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline))
 #endif
-static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *eye)
+static void eye_vector(const fxl_vec3 *v, int32_t e[3])
+{
+    eye_vector_body(v, e);
+}
+
+/* n . h for the half vector of unit light vector l and the unit eye vector
+ * (or +z for the infinite viewer when eye is NULL). h/2 = (l + eye)/2 has the
+ * same direction and fits 32 bits. half_dot_body: inline in the att_spot
+ * kernel (-O2), whose every vertex with a lit specular term pays it (the
+ * call, its saved registers and the arguments' stores measured 2% of the
+ * Cortex-M0+ per-pixel frame); half_dot: the one out-of-line copy the other
+ * paths call. */
+static FXLI_ALWAYS_INLINE int32_t half_dot_body(const int32_t n[3], const int32_t l[3],
+                                               const int32_t *eye)
 {
     int32_t hu[3], x, y, z;
     /* halves of unit vectors: |l/2 + eye/2| <= 1, no overflow */
@@ -285,6 +294,14 @@ static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *e
     }
     NORMALIZE_HERE(x, y, z, hu, 0);
     return fxli_dot_unit(n, hu);
+}
+
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+static int32_t half_dot(const int32_t n[3], const int32_t l[3], const int32_t *eye)
+{
+    return half_dot_body(n, l, eye);
 }
 
 /* One light's contribution to both faces. n: unit normal (Q2.30, or zero),
@@ -458,10 +475,15 @@ static void finish(const fxl_program *p, shade_acc *a, unsigned f, const fxl_col
         out->a = p->alpha[f];
 }
 
+/* Lights whose att*spot varies per vertex; every other light's is 1. */
+#define FXL_PL_VARIES (FXL_PL_ATT | FXL_PL_SPOT)
+
 /* The common program (one face, one accumulator group, colour values below
  * 64): each light's terms go straight into three 32-bit accumulators at
  * 2^(mant_bits - 2) (mant_bits >= 22: 4 bits finer than Q16.16), one high-
- * word multiply each (k * col < 2^58, so 25 terms stay below 2^31). Returns 0, having
+ * word multiply each (k * col < 2^58, so 25 terms stay below 2^31). They
+ * start from base32, which already holds the ambient term of every light
+ * whose att*spot is 1 (fxl_compile.c, fold_batch_constants). Returns 0, having
  * written nothing, if a light's attenuation exceeds 1 at this vertex (the
  * general path handles that). */
 #if defined(__GNUC__) || defined(__clang__)
@@ -495,7 +517,7 @@ static int shade_simple(const fxl_program *p, const fxl_vec3 *pos, const fxl_vec
                 return 0;
             lp = l;
         }
-        if (fl & FXL_PL_TERM(0, 0)) {
+        if ((fl & FXL_PL_TERM(0, 0)) && (fl & FXL_PL_VARIES)) { /* else in base32 */
             ar += fxli_mulhi(ka, pl->col[0][0][0]);
             ag += fxli_mulhi(ka, pl->col[0][0][1]);
             ab += fxli_mulhi(ka, pl->col[0][0][2]);
@@ -644,28 +666,15 @@ static FXLI_ALWAYS_INLINE void store_simple(const int32_t s[3], int sh, int32_t 
         back[v] = front[v];
 }
 
-/* Lights whose att*spot varies per vertex; every other light's is 1. */
-#define FXL_PL_VARIES (FXL_PL_ATT | FXL_PL_SPOT)
-
-/* The sums every vertex starts from: base32 plus the ambient term of each
- * light whose att*spot is 1 everywhere, fxli_mulhi(1, col) as
- * shade_simple() adds it per vertex. */
-static void simple_start(const fxl_program *p, int32_t s[3])
+/* The sums every vertex starts from: base32, which holds the ambient term
+ * of each light whose att*spot is 1 everywhere (fxl_compile.c,
+ * fold_batch_constants: col >> 2 = fxli_mulhi(2^30, col), as shade_simple()
+ * would add it per vertex). */
+static FXLI_ALWAYS_INLINE void simple_start(const fxl_program *p, int32_t s[3])
 {
-    unsigned i, c;
-    for (c = 0; c < 3; c++)
-        s[c] = p->base32[c];
-    /* fxli_mulhi(2^30, c) = c >> 2 exactly (both FXL_MUL64 settings: the
-     * low half of 2^30 is 0, and 2^14 (c_hi 2^16 + c_lo) / 2^16 rounds down
-     * to c >> 2), written so: the product is not folded on armv6-m, whose
-     * low halves come from UXTH (fxli_lo16) */
-    for (i = 0; i < p->nlights; i++)
-        if (!(p->light[i].flags & FXL_PL_VARIES)) {
-            const int32_t *a = p->light[i].col[0][0];
-            s[0] += a[0] >> 2;
-            s[1] += a[1] >> 2;
-            s[2] += a[2] >> 2;
-        }
+    s[0] = p->base32[0];
+    s[1] = p->base32[1];
+    s[2] = p->base32[2];
 }
 
 /* shade_simple()'s final shift: sh = mant_bits - 18 (> 0 for every
@@ -684,7 +693,8 @@ typedef struct {
     int sh;
     int unit, local;    /* FXL_PG_UNIT_NORMALS, FXL_PG_LOCAL_VIEWER */
     fxl_fixed shin, alpha;
-    int32_t pow_cut;    /* fxli_pow_zero_cut(shin): x^shin = 0 at or below */
+    int32_t pow_cut;    /* p->pow_cut, fxli_pow_zero_cut(shin) (fxl_compile.c):
+                         * x^shin = 0 at or below */
 } batch_setup;
 
 static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
@@ -695,15 +705,17 @@ static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
     b->local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
     b->shin = p->shininess[0];
     b->alpha = p->alpha[0];
-    b->pow_cut = INT32_MIN; /* set by the kernels with specular terms */
+    b->pow_cut = p->pow_cut;
 }
 
 /* A vertex's start: the sums from s0, the unit normal, and the unit eye
- * vector into eyev (returned; NULL for the infinite viewer). */
+ * vector into eyev (returned; NULL for the infinite viewer); eye_inline:
+ * eye_vector's body here, not the call. */
 static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
                                                       const fxl_vec3 *pos,
                                                       const fxl_vec3 *nrm, int32_t s[3],
-                                                      int32_t n[3], int32_t eyev[3])
+                                                      int32_t n[3], int32_t eyev[3],
+                                                      int eye_inline)
 {
     s[0] = b->s0[0];
     s[1] = b->s0[1];
@@ -711,28 +723,34 @@ static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
     normal_q30_as(b->unit, nrm, n);
     if (!b->local)
         return 0;
-    eye_vector(pos, eyev);
+    if (eye_inline)
+        eye_vector_body(pos, eyev);
+    else
+        eye_vector(pos, eyev);
     return eyev;
 }
 
 /* One light's diffuse and specular terms for the unit light vector lp,
- * att*spot ka (Q2.30, FXL_Q30_ONE when 1), as shade_simple() adds them.
- * pow_inline: the power inline for a program's one exponent shin > 0
- * (the same bits as fxli_pow_q30, without the call). */
+ * ndl = n.lp (fxli_dot_unit), att*spot ka (Q2.30, FXL_Q30_ONE when 1), as
+ * shade_simple() adds them.
+ * pow_inline: the power and the half vector's n.h inline, for a program's
+ * one exponent shin > 0 (the same bits as fxli_pow_q30 and half_dot,
+ * without the calls; the att_spot kernel at -O2). */
 static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light *pl,
                                            const int32_t n[3], const int32_t *lp,
-                                           const int32_t *eye, int32_t ka,
+                                           const int32_t *eye, int32_t ka, int32_t ndl,
                                            fxl_fixed shin, int32_t pow_cut, int pow_inline)
 {
     unsigned fl = pl->flags;
-    int32_t ndl = fxli_dot_unit(n, lp), k;
+    int32_t k;
     if (ndl <= 0)
         return;
     if (fl & FXL_PL_TERM(0, 1))
         mac3(s, ka == FXL_Q30_ONE ? ndl : fxli_mul_q30(ka, ndl), pl->col[0][1]);
     if (fl & FXL_PL_TERM(0, 2)) {
         int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
-                                              : half_dot(n, lp, eye);
+                     : pow_inline                 ? half_dot_body(n, lp, eye)
+                                                  : half_dot(n, lp, eye);
         if (nh <= pow_cut)
             return; /* x^s = 0: k = 0 would add nothing (mac3 of 0) */
         if (pow_inline)
@@ -758,12 +776,10 @@ static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
 
     batch_begin(p, &b);
     b.local = 0; /* so it is (the kernel's condition), known to the compiler */
-    if (spec)
-        b.pow_cut = fxli_pow_zero_cut(b.shin);
     for (v = 0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], s[3];
-        (void)vertex_begin(&b, 0, &nrm[v], s, n, 0);
+        (void)vertex_begin(&b, 0, &nrm[v], s, n, 0, 0);
         for (pl = lt; pl < end; pl++) {
             int32_t ndl = fxli_dot_unit(n, pl->dir);
             if (ndl <= 0)
@@ -814,9 +830,14 @@ static FXLI_NOINLINE void kernel_dir_spec(KERNEL_PARAMS)
  * and v differ in sign and the result's sign is not p's. */
 static FXLI_ALWAYS_INLINE int sub_fits(int32_t p, int32_t v, int32_t *d)
 {
+#if defined(__GNUC__) && __GNUC__ >= 5 || defined(__clang__)
+    /* the same test from the flags of one SUBS (signed overflow: V) */
+    return !__builtin_sub_overflow(p, v, d);
+#else
     uint32_t r = (uint32_t)p - (uint32_t)v;
     *d = (int32_t)r;
     return ((((uint32_t)p ^ (uint32_t)v) & ((uint32_t)p ^ r)) >> 31) == 0;
+#endif
 }
 
 /* The unit vector l (Q2.30) from vertex v to the light and the distance
@@ -897,6 +918,13 @@ static FXLI_ALWAYS_INLINE void attenuation_unrolled(const fxl_program_light *pl,
  * caller lights it with shade_vertex() and resumes, so that the kernel's
  * frame is not on the stack below shade_vertex's.
  * Lights vertices v0..count-1; returns count when it has lit them all. */
+/* the att_spot kernel's steps inline (-O2), else calls */
+#ifdef __OPTIMIZE_SIZE__
+#define ATT_INLINE(att) 0
+#else
+#define ATT_INLINE(att) (att)
+#endif
+
 static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, size_t count,
                                               const fxl_vec3 *pos, const fxl_vec3 *nrm,
                                               fxl_color *front, fxl_color *back, int att)
@@ -906,11 +934,10 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
     size_t v;
 
     batch_begin(p, &b);
-    b.pow_cut = fxli_pow_zero_cut(b.shin);
     for (v = v0; v < count; v++) {
         const fxl_program_light *pl;
         int32_t n[3], eyev[3], s[3];
-        const int32_t *eye = vertex_begin(&b, &pos[v], &nrm[v], s, n, eyev);
+        const int32_t *eye = vertex_begin(&b, &pos[v], &nrm[v], s, n, eyev, ATT_INLINE(att));
         for (pl = lt; pl < end; pl++) {
             unsigned fl = pl->flags;
             const int32_t *lp = pl->dir;
@@ -924,7 +951,8 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                     (void)positional(pl, &pos[v], l, &ae, 0);
                     lp = l;
                 }
-                light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, b.shin, b.pow_cut, 0);
+                light_terms(s, pl, n, lp, eye, FXL_Q30_ONE, fxli_dot_unit(n, lp), b.shin,
+                            b.pow_cut, 0);
                 continue;
             }
 #ifdef __OPTIMIZE_SIZE__
@@ -941,14 +969,30 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
             }
-            light_terms(s, pl, n, lp, eye, ka, b.shin, b.pow_cut, 0);
+            light_terms(s, pl, n, lp, eye, ka, fxli_dot_unit(n, lp), b.shin, b.pow_cut, 0);
 #else
+            int32_t ndl;
             if (fl & FXL_PL_POSITIONAL) {
                 fxl_ufloat len;
                 int32_t sd = 0;
                 int ae = 0;
                 light_vector(pl, &pos[v], l, &len);
                 lp = l;
+                ndl = fxli_dot_unit(n, l);
+                /* facing away and no ambient term: the light adds nothing
+                 * whatever att*spot is, so neither the cone nor the
+                 * attenuation is needed, unless the attenuation could
+                 * exceed 1 (then shade_simple() leaves the vertex to
+                 * shade_vertex(), and so must this). It cannot when the
+                 * light has none, or k0 >= 1 (k0 = att_m[0] 2^att_e[0] with
+                 * att_m[0] in [2^29, 2^30): att_e[0] >= -29): the aligned
+                 * sum of the terms floors k0 to a multiple of 2^emax, and 1
+                 * is one (or emax > 0 and the sum is above 1 anyway), so
+                 * the sum is at least 1, top 2^(emax - sh) >= 1 with
+                 * top < 2^32, and e = sh - emax - 31 <= 0. */
+                if (ndl <= 0 && !(fl & FXL_PL_TERM(0, 0)) &&
+                    (!(fl & FXL_PL_ATT) || (pl->att_m[0] && pl->att_e[0] >= -29)))
+                    continue;
                 if (fl & FXL_PL_SPOT) {
                     /* positional()'s cone test, before the attenuation: a
                      * vertex outside adds nothing either way */
@@ -979,8 +1023,10 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
                     return v; /* att > 1 here: shade_vertex */
                 if ((fl & FXL_PL_VARIES) && (fl & FXL_PL_TERM(0, 0)))
                     mac3(s, ka, pl->col[0][0]);
+            } else {
+                ndl = fxli_dot_unit(n, lp);
             }
-            light_terms(s, pl, n, lp, eye, ka, b.shin, b.pow_cut, 1);
+            light_terms(s, pl, n, lp, eye, ka, ndl, b.shin, b.pow_cut, 1);
 #endif
         }
         store_simple(s, b.sh, b.rnd, b.alpha, front, back, v);
