@@ -10,6 +10,7 @@
  * functions, it is invisible (it lies outside the screen).
  */
 #include "fxl_raster_internal.h"
+#include "fxl_raster_div.h" /* fxli_recip32, fxli_div32_recip */
 #include "fxl_raster_xform.h" /* FXLI_XF_INLINE */
 #include "../common/fxl_vec.h"
 
@@ -148,24 +149,6 @@ static int64_t floor_div_q(int64_t a, int64_t b)
     return -(int64_t)q - (u - (uint64_t)q * b32 != 0 ? 1 : 0);
 }
 
-/* floor(a / d) for d in [2, 2^32): the 32-bit divide when |a| < 2^32,
- * else floor_div_q. The viewport's numerators nearly always fit: a
- * vertex's x, y and w of a few units in Q16.16. */
-static FXLI_ALWAYS_INLINE int64_t floor_div_d(int64_t a, uint32_t d)
-{
-    uint32_t u, q;
-
-    if (a >= 0 && a <= (int64_t)0xffffffff)
-        return (uint32_t)a / d;
-    if (a < 0 && a >= -(int64_t)0xffffffff) {
-        /* floor(-u / d) = -ceil(u / d) */
-        u = (uint32_t)(-a);
-        q = u / d;
-        return -(int64_t)q - (u - q * d != 0 ? 1 : 0);
-    }
-    return floor_div_q(a, d);
-}
-
 /* a b exactly for any int32 a and 0 <= b <= 2^16 (the viewport's 2 hw,
  * 2 hh). Without FXL_MUL64, two 32-bit multiplies instead of
  * fxli_smul_wide's four and its sign fix-up: with a = 2^16 ah + al (ah =
@@ -193,43 +176,29 @@ static FXLI_ALWAYS_INLINE int64_t smul_u16(int32_t a, int32_t b)
  * vertex with fxli_divlu's (the M4 frame: about 60 k fewer cycles of the
  * cycle model); RV32IMAC: 244 k fewer. Other w take the divisions. */
 
-/* floor(a / d) and its remainder (*rem) for a < 2^32, d in [2^16, 2^31)
- * and R = floor((2^32 - 1) / d) (< 2^16). The estimate e = floor(a R /
- * 2^32), from a = 2^16 ah + al as floor((ah R + floor(al R / 2^16)) /
- * 2^16) (nested floors: exact; ah R + al R / 2^16 < 2^32), is at most the
- * quotient q (R < 2^32 / d) and at least q - 1: 2^32 / d - R =
- * ((2^32 - 1) mod d + 1) / d <= 1, so a / d - a R / 2^32 <= a / 2^32 < 1.
- * The remainder a - e d is then in [0, 2d), below 2^32, exact in 32 bits;
- * one step corrects it. Two multiplies (with FXL_MUL64 one 32 x 32 -> 64,
- * the same e), no divide. */
-static FXLI_ALWAYS_INLINE uint32_t udiv_recip(uint32_t a, uint32_t d, uint32_t R,
-                                              uint32_t *rem)
+/* floor(a / d) for d in [2, 2^32) when |a| < 2^32 (the viewport's
+ * numerators nearly always fit: a vertex's x, y and w of a few units in
+ * Q16.16), else floor_div_q. With `recip` (a constant at each call) the
+ * 32-bit quotient is fxli_div32_recip's by R = fxli_recip32(d), d in
+ * [2^16, 2^31), else the divide's. */
+static FXLI_ALWAYS_INLINE int64_t floor_div_d(int64_t a, uint32_t d,
+                                              uint32_t R, int recip)
 {
-#if FXL_MUL64
-    uint32_t e = (uint32_t)(((uint64_t)a * R) >> 32); /* one UMULL */
-#else
-    uint32_t e = ((a >> 16) * R + (((a & 0xffffu) * R) >> 16)) >> 16;
-#endif
-    uint32_t m = a - e * d;
+    uint32_t u, q, m;
 
-    if (m >= d) {
-        m -= d;
-        e++;
+    if (a >= 0 && a <= (int64_t)0xffffffff) {
+        u = (uint32_t)a;
+        return recip ? fxli_div32_recip(u, d, R, &m) : u / d;
     }
-    *rem = m;
-    return e;
-}
-
-/* floor_div_d for d in [2^16, 2^24] with R of udiv_recip */
-static FXLI_ALWAYS_INLINE int64_t floor_div_r(int64_t a, uint32_t d, uint32_t R)
-{
-    uint32_t q, m;
-
-    if (a >= 0 && a <= (int64_t)0xffffffff)
-        return udiv_recip((uint32_t)a, d, R, &m);
     if (a < 0 && a >= -(int64_t)0xffffffff) {
         /* floor(-u / d) = -ceil(u / d) */
-        q = udiv_recip((uint32_t)(-a), d, R, &m);
+        u = (uint32_t)(-a);
+        if (recip) {
+            q = fxli_div32_recip(u, d, R, &m);
+        } else {
+            q = u / d;
+            m = u - q * d;
+        }
         return -(int64_t)q - (m != 0 ? 1 : 0);
     }
     return floor_div_q(a, d);
@@ -240,12 +209,12 @@ static void project_recip(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
                           int32_t *y, int32_t *z)
 {
     int32_t w = c[3];
-    uint32_t d = 2u * (uint32_t)w, R = 0xffffffffu / d, q1, q2, m;
+    uint32_t d = 2u * (uint32_t)w, R = fxli_recip32(d), q1, q2, m;
     int32_t hw = r->cfg.width * 8, hh = r->cfg.height * 8, s;
     int64_t n = (int64_t)c[2] + w;
 
-    *x = (int32_t)(hw + floor_div_r(smul_u16(c[0], 2 * hw) + w, d, R));
-    *y = (int32_t)(hh - floor_div_r(smul_u16(c[1], 2 * hh) + w, d, R));
+    *x = (int32_t)(hw + floor_div_d(smul_u16(c[0], 2 * hw) + w, d, R, 1));
+    *y = (int32_t)(hh - floor_div_d(smul_u16(c[1], 2 * hh) + w, d, R, 1));
     /* the depth floor((65535 n + w) / d), n = z + w: for 0 <= n < d,
      * floor(2^16 n / d) = 2^8 q1 + q2 by two steps of long division in
      * base 2^8 (n 2^8 < d 2^8 <= 2^32, and so the remainder's), leaving
@@ -253,8 +222,8 @@ static void project_recip(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
      * s = m + w - n in (-d, 2d) (0 <= m < d, -w <= w - n <= w): one step
      * either way. n = d: 65535 + floor(w / 2w) = 65535 */
     if (n >= 0 && n < (int64_t)d) {
-        q1 = udiv_recip((uint32_t)n << 8, d, R, &m);
-        q2 = udiv_recip(m << 8, d, R, &m);
+        q1 = fxli_div32_recip((uint32_t)n << 8, d, R, &m);
+        q2 = fxli_div32_recip(m << 8, d, R, &m);
         s = (int32_t)m + w - (int32_t)n;
         *z = (int32_t)(q1 * 256u + q2) + (s < 0 ? -1 : s >= (int32_t)d ? 1 : 0);
         return;
@@ -284,8 +253,8 @@ void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
     }
 
     /* x/w in [-G, G] after clipping: |result| < 2^19 */
-    *x = (int32_t)(hw + floor_div_d(smul_u16(c[0], 2 * hw) + w, d));
-    *y = (int32_t)(hh - floor_div_d(smul_u16(c[1], 2 * hh) + w, d));
+    *x = (int32_t)(hw + floor_div_d(smul_u16(c[0], 2 * hw) + w, d, 0, 0));
+    *y = (int32_t)(hh - floor_div_d(smul_u16(c[1], 2 * hh) + w, d, 0, 0));
     /* window depth (z/w + 1) / 2 in 0..65535: between the near and far
      * planes (0 <= z + w <= 2 w, every vertex drawn unclipped)
      * floor((65535 n + w) / 2w) is in 0..65535 and n < 2^32, so the

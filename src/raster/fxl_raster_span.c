@@ -68,6 +68,8 @@ int64_t fxli_div64(int64_t a, int64_t b)
     return a < 0 ? -(int64_t)q : (int64_t)q;
 }
 
+/* fxl_raster_div.h's fxli_seg_recip: ceil(2^16 / n) = floor(65535 / n) + 1
+ * (n >= 2). */
 #define R_(n) ((65535u / (n)) + 1u)
 #define R4_(n) R_(n), R_(n + 1), R_(n + 2), R_(n + 3)
 const uint16_t fxli_seg_recip[65] = {
@@ -77,6 +79,8 @@ const uint16_t fxli_seg_recip[65] = {
 #undef R4_
 #undef R_
 
+/* fxl_raster_div.h's fxli_recip_seed: round(2^31 / m), m = 2^8 i + 2^15 +
+ * 2^7 (the middle of the i-th 2^8 of [2^15, 2^16)). */
 #define S_(i) ((uint16_t)((2147483648u + (256u * (i) + 32896u) / 2u) / \
                          (256u * (i) + 32896u)))
 #define S8_(i) S_(i), S_(i + 1), S_(i + 2), S_(i + 3), S_(i + 4), S_(i + 5), \

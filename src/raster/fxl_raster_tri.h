@@ -13,6 +13,7 @@
 #define FXL_RASTER_TRI_H
 
 #include "fxl_raster_internal.h"
+#include "fxl_raster_div.h" /* fxli_recip31, fxli_div32_16, fxli_seg_div */
 
 #define FXL_Q30 ((int64_t)1 << 30)
 
@@ -84,16 +85,11 @@ int64_t fxli_div64(int64_t a, int64_t b);
  * below, as a function (fxl_raster_span.c) for the generic span. */
 void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out);
 
-/* Where the core has no divide instruction (Cortex-M0+: a divide is a
- * call of about 85 instructions) or no count-leading-zeros (M0+, RV32IMAC:
- * a call), fxli_vary_g takes its two quotients from a reciprocal (a seed
- * and a Newton step: no divide) and its shift from a binary search; the
- * same values either way. */
-#if defined(__arm__) && !defined(__ARM_FEATURE_IDIV)
-#define FXLI_VARY_RECIP 1
-#else
-#define FXLI_VARY_RECIP 0
-#endif
+/* Where the core has no divide instruction (FXLI_VARY_RECIP,
+ * fxl_raster_div.h) fxli_vary_g takes its two quotients from a reciprocal
+ * (fxli_recip31: a seed and a Newton step, no divide); where it has no
+ * count-leading-zeros (M0+, RV32IMAC: a call) its shift from a binary
+ * search; the same values either way. */
 #if defined(__arm__) && !defined(__ARM_FEATURE_CLZ)
 #define FXLI_VARY_NOCLZ 1
 #elif defined(__riscv) && !defined(__riscv_zbb)
@@ -107,45 +103,6 @@ void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out);
 static inline int fxli_bitlen_hi(uint32_t d)
 {
     return 32 - fxli_clz32(d);
-}
-
-/* round(2^31 / m) for m = 2^8 i + 2^15 + 2^7, i = 0..127: the seeds of
- * fxli_recip31 (fxl_raster_span.c). */
-extern const uint16_t fxli_recip_seed[128];
-
-/* About 2^31 / d for d in [2^15, 2^16), no divide: the seed of d's top 8
- * bits (relative error below 2^-8, so |e| = |2^31 - d r0| < 2^23 and the
- * product below stays under 2^30) and one Newton step, r0 (1 + e / 2^31).
- * At most 2 below 2^31 / d and never above it (checked for every d). */
-static inline uint32_t fxli_recip31(uint32_t d)
-{
-    int32_t r0 = fxli_recip_seed[(d >> 8) - 128];
-    uint32_t p = d * (uint32_t)r0; /* < 2^31 + 2^23 */
-    int32_t e = p <= 0x80000000u ? (int32_t)(0x80000000u - p)
-                                 : -(int32_t)(p - 0x80000000u);
-
-    return (uint32_t)(r0 + ((r0 * (e >> 9)) >> 22));
-}
-
-/* floor(n / d) for d in [2^15, 2^16) and n < 2^31 + 2^15, given r about
- * 2^31 / d (fxli_recip31, at most 3 off): q = ((n >> 16) r) >> 15 (below
- * 2^32 before the shift) is within a few units of the quotient (the cut
- * of n costs below 2^16 / d <= 2, the reciprocal's below 3, the shift
- * below 1); the remainder moves it to the exact quotient (at most 3 steps
- * up, none down, for every d and n of fxli_vary_g: checked). */
-static inline uint32_t fxli_div_recip(uint32_t n, uint32_t d, uint32_t r)
-{
-    uint32_t q = ((n >> 16) * r) >> 15, p = q * d;
-
-    while (p > n) {
-        p -= d;
-        q--;
-    }
-    while (n - p >= d) {
-        p += d;
-        q++;
-    }
-    return q;
 }
 
 /* Gouraud colours (0..65535) at the pixel whose edge values
@@ -187,9 +144,9 @@ static FXLI_ALWAYS_INLINE void fxli_vary_g_inline(const fxl_tri *t, int32_t e1,
     }
     /* t_k <= d < 2^16: t_k 2^15 + d / 2 < 2^32 */
     if (recip) {
-        uint32_t r = fxli_recip31(d);
-        m1 = (int32_t)fxli_div_recip((t1 << 15) + (d >> 1), d, r);
-        m2 = (int32_t)fxli_div_recip((t2 << 15) + (d >> 1), d, r);
+        uint32_t r = fxli_recip31(d), rem;
+        m1 = (int32_t)fxli_div32_16((t1 << 15) + (d >> 1), d, r, &rem);
+        m2 = (int32_t)fxli_div32_16((t2 << 15) + (d >> 1), d, r, &rem);
     } else {
         m1 = (int32_t)(((t1 << 15) + (d >> 1)) / d);
         m2 = (int32_t)(((t2 << 15) + (d >> 1)) / d);
@@ -643,27 +600,6 @@ static FXLI_ALWAYS_INLINE int fxli_pwalk_line(fxli_pwalk *w, int py,
     fxli_pedge_step(&w->l, -1);
     fxli_pedge_step(&w->r, 1);
     return *lo <= *hi;
-}
-
-/* ceil(2^16 / n) for n = 0..64 (entries 0 and 1 unused), the reciprocals
- * of fxli_seg_div (fxl_raster_span.c). */
-extern const uint16_t fxli_seg_recip[65];
-
-/* v / n truncated toward zero (C's division) for |v| < 2^16 + 2^9 and n
- * in 2..64, without a divide (a segment's colour step: FXL_RASTER_SEG <=
- * 64, differences of colours within a few units of 0..2^16). q = (|v|
- * ceil(2^16 / n)) >> 16 (|v| 2^15 < 2^32: no overflow) is floor(|v| / n)
- * or one more: the excess |v| (n ceil(2^16 / n) - 2^16) / (n 2^16) is
- * below 1 for |v| < 66,846 (its least bound, at n = 51); the remainder's
- * test takes the one off. Cortex-M0+ has no divide instruction (a call of
- * about 100 instructions). */
-static inline int32_t fxli_seg_div(int32_t v, int n)
-{
-    uint32_t a = (uint32_t)(v < 0 ? -v : v);
-    uint32_t q = (a * fxli_seg_recip[n]) >> 16;
-
-    q -= q * (uint32_t)n > a;
-    return v < 0 ? -(int32_t)q : (int32_t)q;
 }
 
 /* The generic span: any shading, any format (fxl_raster_span.c). */

@@ -3,8 +3,15 @@
  * C's 64-bit `/` and `%`, with the reciprocal digits of cores without a
  * divide (FXLI_DIVLU_RECIP, set here on the host) and, through the
  * library's fxli_divlu, without them:
+ *   - fxli_recip31: floor(2^31 / d) or one less for every d in [2^15,
+ *     2^16) (never above: fxli_div32_16 corrects only upwards);
  *   - fxli_div32_16: every divisor d in [2^15, 2^16) with numerators at
  *     the ends of the range, next to multiples of d and at random;
+ *   - fxli_div32_recip (split into 16-bit products, FXLI_MUL_SPLIT, set
+ *     here; the 64-bit product through fxli_project in test_xform):
+ *     every divisor in [2^16, 2^17), a stride of [2^17, 2^24] (fxli_project's
+ *     2w), random ones up to 2^31 - 1, with numerators at the ends of the
+ *     range, next to multiples of d and at random;
  *   - fxli_divlu_body and fxli_divlu: divisors of every bit length,
  *     numerators with the high word 0, just below the divisor and random;
  *   - fxli_recip64: floor((2^64 - 1) / d) - 2^32 for normalised d;
@@ -91,6 +98,73 @@ static void div32_16(void **state)
             if (m > 0)
                 check32_16(m - 1, d, r);
         }
+    }
+    assert_int_equal(fails, 0);
+}
+
+static void recip31(void **state)
+{
+    uint32_t d;
+
+    (void)state;
+    fails = 0;
+    for (d = 32768u; d < 65536u; d++) {
+        uint32_t r = fxli_recip31(d), want = 0x80000000u / d;
+        if ((r != want && r != want - 1) && fails++ < 10)
+            printf("fxli_recip31(%u) = %u, want %u or one less\n",
+                   (unsigned)d, (unsigned)r, (unsigned)want);
+    }
+    assert_int_equal(fails, 0);
+}
+
+static void check32_recip(uint32_t a, uint32_t d, uint32_t R)
+{
+    uint32_t rem, q = fxli_div32_recip(a, d, R, &rem);
+    if ((q != a / d || rem != a % d) && fails++ < 10)
+        printf("fxli_div32_recip(%u, %u) = %u rem %u, want %u rem %u\n",
+               (unsigned)a, (unsigned)d, (unsigned)q, (unsigned)rem,
+               (unsigned)(a / d), (unsigned)(a % d));
+}
+
+/* The numerators of one divisor: the ends, next to multiples, random. */
+static void div32_recip_d(uint32_t d, int nrand)
+{
+    uint32_t R = fxli_recip32(d), m = (0xffffffffu / d) * d;
+    int k;
+
+    check32_recip(0, d, R);
+    check32_recip(d - 1, d, R);
+    check32_recip(d, d, R);
+    check32_recip(0xffffffffu, d, R);
+    check32_recip(m, d, R);
+    check32_recip(m - 1, d, R);
+    for (k = 0; k < nrand; k++) {
+        uint32_t a = next32() >> (next32() % 32);
+        check32_recip(a, d, R);
+        m = (a / d) * d;
+        check32_recip(m, d, R);
+        if (m > 0)
+            check32_recip(m - 1, d, R);
+    }
+}
+
+static void div32_recip(void **state)
+{
+    uint32_t d;
+    int k;
+
+    (void)state;
+    fails = 0;
+    for (d = 65536u; d < 131072u; d++)
+        div32_recip_d(d, 4);
+    for (d = 131072u; d <= 16777216u; d += 61)
+        div32_recip_d(d, 1);
+    div32_recip_d(16777216u, 1000);
+    div32_recip_d(0x7fffffffu, 1000);
+    for (k = 0; k < 100000; k++) {
+        d = rand_divisor();
+        if (d >= 65536u && d < 0x80000000u)
+            div32_recip_d(d, 2);
     }
     assert_int_equal(fails, 0);
 }
@@ -317,7 +391,9 @@ static void weigh_q30(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(recip31),
         cmocka_unit_test(div32_16),
+        cmocka_unit_test(div32_recip),
         cmocka_unit_test(divlu),
         cmocka_unit_test(recip64),
         cmocka_unit_test(div_preinv),

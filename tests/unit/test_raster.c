@@ -385,9 +385,9 @@ static void test_near_plane_clip(void **state)
 }
 
 
-/* The span's divide-free quotients (fxl_raster_tri.h) against C's
+/* The span's divide-free quotients (fxl_raster_div.h) against C's
  * division: fxli_seg_div (a segment's colour step) for every n in 2..64
- * and every |v| < 2^16 + 2^9; fxli_div_recip with fxli_recip31 (fxli_vary_g on
+ * and every |v| < 2^16 + 2^9; fxli_div32_16 with fxli_recip31 (fxli_vary_g on
  * cores without a divide) for every denominator in [2^15, 2^16) and
  * numerators t 2^15 + d / 2 with t at the ends, the middle and a stride
  * of 0..d (the host renders with the divide, so only this test and the
@@ -405,7 +405,7 @@ static void test_span_divides(void **state)
                 fail_msg("fxli_seg_div(%d, %d) = %d, not %d", (int)v, n,
                          (int)fxli_seg_div(v, n), (int)(v / n));
     for (d = 32768; d < 65536; d++) {
-        uint32_t r = fxli_recip31(d);
+        uint32_t r = fxli_recip31(d), rem;
         uint32_t ts[6];
         int k;
 
@@ -417,15 +417,15 @@ static void test_span_divides(void **state)
         ts[5] = d;
         for (k = 0; k < 6; k++) {
             uint32_t m = (ts[k] << 15) + (d >> 1);
-            if (fxli_div_recip(m, d, r) != m / d)
-                fail_msg("fxli_div_recip(%u, %u) = %u, not %u", m, d,
-                         fxli_div_recip(m, d, r), m / d);
+            if (fxli_div32_16(m, d, r, &rem) != m / d)
+                fail_msg("fxli_div32_16(%u, %u) = %u, not %u", m, d,
+                         fxli_div32_16(m, d, r, &rem), m / d);
         }
         for (t = d % 211; t <= d; t += 211) {
             uint32_t m = (t << 15) + (d >> 1);
-            if (fxli_div_recip(m, d, r) != m / d)
-                fail_msg("fxli_div_recip(%u, %u) = %u, not %u", m, d,
-                         fxli_div_recip(m, d, r), m / d);
+            if (fxli_div32_16(m, d, r, &rem) != m / d)
+                fail_msg("fxli_div32_16(%u, %u) = %u, not %u", m, d,
+                         fxli_div32_16(m, d, r, &rem), m / d);
         }
     }
 }
