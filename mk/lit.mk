@@ -9,7 +9,8 @@ $(BUILD)/test_div: tests/unit/test_div.c $(LIB) $(LIB_HDR) | $(BUILD)/lib
 TESTS += $(BUILD)/test_div
 
 # build/test_lit: per-pixel shading's spans against those they replaced
-# (tests/unit/lit_ref_span.c) in a copy of the library built with them, its
+# (tests/unit/lit_ref_span.c, and lit_ref_rows.c for the set-up's per-pixel
+# rows) in a copy of the library built with them, its
 # external symbols renamed by a forced-include header (fxli_raster_triangle
 # -> litref_fxli_raster_triangle, as mk/render.mk's test_plane copy), so one
 # binary draws both ways (tests/unit/lit_draw.c compiled once for each);
@@ -27,7 +28,10 @@ $(LITREF)/%.o: src/%.c $(LITREF)/rename.h $(LIB_HDR)
 $(LITREF)/lit_ref_span.o: tests/unit/lit_ref_span.c $(LITREF)/rename.h $(LIB_HDR)
 	@mkdir -p $(@D)
 	$(CC) $(LIB_CFLAGS) -Isrc/raster -include $(LITREF)/rename.h -c $< -o $@
-$(LITREF)/libfixlight.a: $(patsubst src/%.c,$(LITREF)/%.o,$(LITREF_SRC)) $(LITREF)/lit_ref_span.o
+$(LITREF)/lit_ref_rows.o: tests/unit/lit_ref_rows.c $(LITREF)/rename.h $(LIB_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(LIB_CFLAGS) -Isrc/raster -include $(LITREF)/rename.h -c $< -o $@
+$(LITREF)/libfixlight.a: $(patsubst src/%.c,$(LITREF)/%.o,$(LITREF_SRC)) $(LITREF)/lit_ref_span.o $(LITREF)/lit_ref_rows.o
 	rm -f $@
 	$(AR) rcs $@ $^
 $(BUILD)/test_lit: tests/unit/test_lit.c tests/unit/lit_draw.c tests/unit/lit_draw.h $(LIB) $(LITREF)/libfixlight.a $(LIB_HDR) | $(BUILD)/lib

@@ -332,11 +332,13 @@ typedef struct {
     int count;
 } pixel_batch;
 
-/* What a per-pixel span's batches share. */
+/* What a per-pixel triangle's spans and their batches share: the
+ * triangle's (set once, lit_begin) and the line's (lit_line_at). */
 typedef struct {
     const fxl_tri_ctx *c;
     const fxl_tri *t;
     const fxli_format *f;
+    int narrow;    /* lit_narrow */
     size_t row;    /* band element of the span line's column 0 */
     uint16_t *dep; /* its depth */
     int py;        /* screen line */
@@ -456,29 +458,22 @@ FXLI_NOINLINE static void lit_point(const fxl_tri *t, const int64_t bs[2],
  * perspective points and steps (the same varyings at every pixel), the
  * vertex colours only when the mesh has them (NV 9; without, they are 0
  * and not read: NV 6), the products in 32 bits when lit_narrow allows. */
-static FXLI_ALWAYS_INLINE void lit_span(const fxl_tri_ctx *c,
-                                        const fxl_tri *t, int py, int lo,
-                                        int hi, const int NV)
+static FXLI_ALWAYS_INLINE void lit_span(const lit_line *ls, int lo, int hi,
+                                        const int NV)
 {
+    const fxl_tri *t = ls->t;
     int32_t va[FXL_RV_MAX], vb[FXL_RV_MAX], step[FXL_RV_MAX];
     int32_t *cur = va, *end = vb; /* the segment's points */
-    int narrow = lit_narrow(t, NV), x = lo, k;
+    int narrow = ls->narrow, x = lo, k;
     span_start s;
     pixel_batch pb;
-    lit_line ls;
 
-    ls.c = c;
-    ls.t = t;
-    ls.f = fxli_format_of(c->r->cfg.format);
-    ls.row = (size_t)(py - c->y0) * (size_t)c->r->cfg.width;
-    ls.dep = c->r->depth + ls.row;
-    ls.py = py;
     pb.count = 0;
     step[6] = step[7] = step[8] = 0; /* NV 6: not used */
     if (NV > 6)
         for (k = 0; k < PIXEL_BATCH; k++)
             pb.vc[k].a = FXL_ONE;
-    start_span(t, py, lo, &s);
+    start_span(t, ls->py, lo, &s);
     lit_point(t, s.bs, 0, narrow, NV, cur);
     for (;;) {
         int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG;
@@ -491,25 +486,68 @@ static FXLI_ALWAYS_INLINE void lit_span(const fxl_tri_ctx *c,
         UNROLL_NV
         for (k = 0; k < NV; k++)
             step[k] = n >= 2 ? seg_step((int64_t)end[k] - cur[k], n) : 0;
-        lit_pixels(&ls, x, n, &s.zq, cur, step, NV, &pb);
+        lit_pixels(ls, x, n, &s.zq, cur, step, NV, &pb);
         x += n;
         tmp = cur;
         cur = end;
         end = tmp;
     }
     /* the span's last pixel: at its point */
-    lit_pixels(&ls, x, 1, &s.zq, cur, 0, NV, &pb);
+    lit_pixels(ls, x, 1, &s.zq, cur, 0, NV, &pb);
     if (pb.count > 0)
-        batch_flush(&ls, &pb);
+        batch_flush(ls, &pb);
 }
 
 /* One copy for 6 and 9 varyings: two measured 0.5 % faster on Cortex-M4
  * (the per-pixel bench frame: 63.12 M cycles, not 63.46 M) for 5 KB more
- * code. */
-FXLI_NOINLINE static void lit_span_n(const fxl_tri_ctx *c, const fxl_tri *t,
-                                     int py, int lo, int hi, int nv)
+ * code. nv is lit_nv's at every call, so that the compiler knows it is 6
+ * or 9 (loaded from lit_line it did not: lit_point's unrolled loops took
+ * 0.37 M more instructions on Cortex-M4). */
+FXLI_NOINLINE static void lit_span_n(const lit_line *ls, int lo, int hi,
+                                     int nv)
 {
-    lit_span(c, t, py, lo, hi, nv);
+    lit_span(ls, lo, hi, nv);
+}
+
+/* The varyings per-pixel shading interpolates: the eye position and
+ * normal, and the vertex colour when the mesh has one. */
+static FXLI_ALWAYS_INLINE int lit_nv(const fxl_tri_ctx *c)
+{
+    return c->has_vcolor ? 9 : 6;
+}
+
+/* The triangle's part of a per-pixel span's lit_line: once a triangle
+ * (fxli_lit_rows), not once a span. */
+static void lit_begin(const fxl_tri_ctx *c, const fxl_tri *t, lit_line *ls)
+{
+    ls->c = c;
+    ls->t = t;
+    ls->f = fxli_format_of(c->r->cfg.format);
+    ls->narrow = c->has_vcolor ? lit_narrow(t, 9) : lit_narrow(t, 6);
+}
+
+/* The line's part: band line py. */
+static FXLI_ALWAYS_INLINE void lit_line_at(const fxl_tri_ctx *c,
+                                           lit_line *ls, int py)
+{
+    ls->row = (size_t)(py - c->y0) * (size_t)c->r->cfg.width;
+    ls->dep = c->r->depth + ls->row;
+    ls->py = py;
+}
+
+void fxli_lit_rows(const fxl_tri_ctx *c, const fxl_tri *t, int py0, int py1)
+{
+    fxli_walk w;
+    lit_line ls;
+    int py, lo, hi;
+
+    lit_begin(c, t, &ls);
+    fxli_walk_init(&w, t, py0, c->r->cfg.width);
+    for (py = py0; py <= py1; py++)
+        if (fxli_walk_line(&w, &lo, &hi)) {
+            lit_line_at(c, &ls, py);
+            lit_span_n(&ls, lo, hi, lit_nv(c));
+        }
 }
 
 /* cnt pixels from x of band element row + x on: depth test against and
@@ -550,7 +588,11 @@ void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
     int x = lo, k, nv = t->n;
 
     if (c->r->cfg.shading == FXL_SHADE_PIXEL) {
-        lit_span_n(c, t, py, lo, hi, c->has_vcolor ? 9 : 6);
+        /* (the set-up takes fxli_lit_rows: the triangle's part once) */
+        lit_line ls;
+        lit_begin(c, t, &ls);
+        lit_line_at(c, &ls, py);
+        lit_span_n(&ls, lo, hi, lit_nv(c));
         return;
     }
     start_span(t, py, lo, &s);

@@ -606,4 +606,9 @@ static FXLI_ALWAYS_INLINE int fxli_pwalk_line(fxli_pwalk *w, int py,
 void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
                     int hi);
 
+/* Per-pixel shading's rows (FXL_SHADE_PIXEL, any format): the generic
+ * span's pixels, with what its spans share set once a triangle
+ * (fxl_raster_span.c). */
+void fxli_lit_rows(const fxl_tri_ctx *c, const fxl_tri *t, int py0, int py1);
+
 #endif
