@@ -357,7 +357,7 @@ void fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
 {
     fxl_tri t;
     int py0, py1;
-    fxli_rows_fn rows = c->r->cfg.shading == FXL_SHADE_PIXEL ? fxli_lit_rows : 0;
+    fxli_rows_fn rows = 0;
 
     if (!orient(c, &t, a, b, cc))
         return;
@@ -387,6 +387,8 @@ void fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
     }
     if (rows)
         rows(c, &t, py0, py1);
+    else if (c->r->cfg.shading == FXL_SHADE_PIXEL)
+        fxli_lit_rows(c, &t, py0, py1);
     else
         draw_rows(c, &t, py0, py1);
 }
