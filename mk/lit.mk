@@ -1,12 +1,20 @@
-# Per-pixel shading's spans (src/raster/fxl_raster_span.c) and the exact
-# divisions they share (src/raster/fxl_raster_div.h).
+# Per-pixel shading's spans (src/raster/fxl_raster_span.c), the batch store
+# of their lit pixels, and the renderer's exact divisions
+# (src/raster/fxl_raster_div.h).
 #   build/test_div   the divisions against C's 64-bit `/`, with the
 #                    reciprocal digits of cores without a divide too
+#   build/test_put_n each format's batch store of lit pixels against its
+#                    put on each pixel
 
 $(BUILD)/test_div: tests/unit/test_div.c $(LIB) $(LIB_HDR) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/unit/test_div.c $(LIB) -lcmocka -lm -o $@
 
 TESTS += $(BUILD)/test_div
+
+$(BUILD)/test_put_n: tests/unit/test_put_n.c $(LIB) $(LIB_HDR) | $(BUILD)/lib
+	$(CC) $(HOST_CFLAGS) tests/unit/test_put_n.c $(LIB) -lcmocka -lm -o $@
+
+TESTS += $(BUILD)/test_put_n
 
 # build/test_lit: per-pixel shading's spans against those they replaced
 # (tests/unit/lit_ref_span.c, and lit_ref_rows.c for the set-up's per-pixel

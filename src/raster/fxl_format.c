@@ -14,19 +14,21 @@
 static const fxli_format formats[FXLI_FORMAT_COUNT] = {
     /* indexed by fxl_pixel_format */
     {FXL_PIXEL_BYTES(FXL_PIXEL_RGB888), fxli_rgb888_pack, fxli_rgb888_fill,
-     fxli_rgb888_put, fxli_rgb888_rows_gouraud, PLANE(fxli_rgb888_rows_plane)},
+     fxli_rgb888_put, 0, fxli_rgb888_rows_gouraud,
+     PLANE(fxli_rgb888_rows_plane)},
     {FXL_PIXEL_BYTES(FXL_PIXEL_RGB565), fxli_rgb565_pack, fxli_rgb565_fill,
-     fxli_rgb565_put, fxli_rgb565_rows_gouraud, PLANE(fxli_rgb565_rows_plane)},
+     fxli_rgb565_put, fxli_rgb565_put_n, fxli_rgb565_rows_gouraud,
+     PLANE(fxli_rgb565_rows_plane)},
     /* the sub-byte formats and the swapped RGB565: the generic span (the
      * swapped RGB565 RGB565's plane rows, so that the two stay the same
      * pixels) */
     {FXL_PIXEL_BYTES(FXL_PIXEL_RGB565_SWAP), fxli_rgb565_swap_pack,
-     fxli_rgb565_swap_fill, fxli_rgb565_swap_put, 0,
+     fxli_rgb565_swap_fill, fxli_rgb565_swap_put, 0, 0,
      PLANE(fxli_rgb565_swap_rows_plane)},
     {FXL_PIXEL_BYTES(FXL_PIXEL_GRAY4), fxli_gray4_pack, fxli_bytes_fill,
-     fxli_gray4_put, 0, 0},
+     fxli_gray4_put, 0, 0, 0},
     {FXL_PIXEL_BYTES(FXL_PIXEL_MONO1), fxli_mono1_pack, fxli_bytes_fill,
-     fxli_mono1_put, 0, 0},
+     fxli_mono1_put, 0, 0, 0},
 };
 
 /* q 2^11 (q <= 31: below 2^16) */

@@ -358,9 +358,12 @@ FXLI_NOINLINE static void batch_flush(const lit_line *ls, pixel_batch *pb)
     (void)fxl_shade_batch(c->prog, (size_t)pb->count, pb->p, pb->n,
                           c->has_vcolor ? pb->vc : 0, pb->f,
                           back ? pb->b : 0);
-    for (j = 0; j < pb->count; j++)
-        put(r, ls->row + (size_t)pb->x[j], pb->x[j], ls->py, col[j].r,
-            col[j].g, col[j].b);
+    if (ls->f->put_n)
+        ls->f->put_n(r, ls->row, ls->py, pb->count, pb->x, col);
+    else
+        for (j = 0; j < pb->count; j++)
+            put(r, ls->row + (size_t)pb->x[j], pb->x[j], ls->py, col[j].r,
+                col[j].g, col[j].b);
     pb->count = 0;
 }
 
