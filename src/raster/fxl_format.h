@@ -43,12 +43,12 @@ typedef struct {
      * pixel (x, y) (for the dither pattern). */
     void (*put)(const fxl_raster *r, size_t i, int x, int y, fxl_fixed cr,
                 fxl_fixed cg, fxl_fixed cb);
-    /* Stores n Q16.16 colours c[j] at elements row + x[j] of r's band, on
-     * screen line y: the pixels of put on each, one call for a batch of
-     * per-pixel shading's lit pixels (fxl_raster_span.c); or 0 (put on
+    /* Stores n Q16.16 colours c[j] at elements i[j] of r's band, screen
+     * pixels (x[j], y[j]): the pixels of put on each, one call for a batch
+     * of per-pixel shading's lit pixels (fxl_raster_span.c); or 0 (put on
      * each). */
-    void (*put_n)(const fxl_raster *r, size_t row, int y, int n,
-                  const int *x, const fxl_color *c);
+    void (*put_n)(const fxl_raster *r, int n, const size_t *i, const int *x,
+                  const int *y, const fxl_color *c);
     /* Gouraud (not separate specular) rows of a g16 triangle, or 0 (the
      * generic fxli_draw_span on each line). */
     fxli_rows_fn rows_gouraud;
@@ -87,8 +87,8 @@ void fxli_rgb565_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
 void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4]);
 void fxli_rgb565_put(const fxl_raster *r, size_t i, int x, int y,
                      fxl_fixed cr, fxl_fixed cg, fxl_fixed cb);
-void fxli_rgb565_put_n(const fxl_raster *r, size_t row, int y, int n,
-                       const int *x, const fxl_color *c);
+void fxli_rgb565_put_n(const fxl_raster *r, int n, const size_t *i,
+                       const int *x, const int *y, const fxl_color *c);
 void fxli_rgb565_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
                               int py0, int py1);
 void fxli_rgb565_rows_plane(const fxl_tri_ctx *c, const fxl_tri *t,

@@ -114,20 +114,22 @@ void fxli_rgb565_put(const fxl_raster *r, size_t i, int x, int y,
     ((uint16_t *)r->pixels)[i] = fxl_rgb565(cr, cg, cb, r->cfg.dither, x, y);
 }
 
-/* fxli_rgb565_put on each of n pixels of one line: the line's threshold
- * row once, the packing inline (the per-pixel frame's lit pixels: a call
- * a pixel took about as many instructions as the packing). */
-void fxli_rgb565_put_n(const fxl_raster *r, size_t row, int y, int n,
-                       const int *x, const fxl_color *c)
+/* fxli_rgb565_put on each of n pixels: the packing inline (the per-pixel
+ * frame's lit pixels: a call a pixel took about as many instructions as
+ * the packing). */
+void fxli_rgb565_put_n(const fxl_raster *r, int n, const size_t *i,
+                       const int *x, const int *y, const fxl_color *c)
 {
-    uint16_t *p = (uint16_t *)r->pixels + row;
-    const uint32_t *th = thr_row(r->cfg.dither, y);
-    int j;
+    uint16_t *p = (uint16_t *)r->pixels;
+    /* thr_row's rows: line y's is tab[y & m] */
+    const uint32_t(*tab)[4] = &fxli_dither_thr[r->cfg.dither ? 1 : 0];
+    int m = r->cfg.dither ? 3 : 0, j;
 
     for (j = 0; j < n; j++)
-        p[x[j]] = pack565((uint32_t)fxli_clamp01(c[j].r),
+        p[i[j]] = pack565((uint32_t)fxli_clamp01(c[j].r),
                           (uint32_t)fxli_clamp01(c[j].g),
-                          (uint32_t)fxli_clamp01(c[j].b), th[x[j] & 3]);
+                          (uint32_t)fxli_clamp01(c[j].b),
+                          tab[y[j] & m][x[j] & 3]);
 }
 
 /* A perspective point's colour clamped to [0, 1] (what the packing

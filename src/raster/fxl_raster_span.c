@@ -320,15 +320,17 @@ static void vary_span(const fxl_tri *t, const span_start *s, int i,
  * nothing). A batch of 4 positions, normals, vertex colours and two colours
  * takes 304 bytes of stack; 8 took 288 bytes more for 1.4 % fewer
  * instructions in the per-pixel bench frame (Cortex-M4: 55.6 M, not 56.4 M;
- * measured before lit_span). A batch does not cross spans: in that frame
- * they are short (34,026 pixels in 8,410 spans), a batch holds 2.8 pixels
- * on average, and a larger one would change little. */
+ * measured before lit_span). A batch crosses the spans of a triangle
+ * (fxli_lit_rows flushes it at the triangle's end): in that frame spans
+ * are short (34,026 pixels in 8,410), and a batch a span held 2.8 pixels
+ * on average. Each entry keeps its band element and screen pixel. */
 #define PIXEL_BATCH 4
 
 typedef struct {
     fxl_vec3 p[PIXEL_BATCH], n[PIXEL_BATCH];
     fxl_color vc[PIXEL_BATCH], f[PIXEL_BATCH], b[PIXEL_BATCH];
-    int x[PIXEL_BATCH];
+    size_t i[PIXEL_BATCH]; /* band element */
+    int x[PIXEL_BATCH], y[PIXEL_BATCH];
     int count;
 } pixel_batch;
 
@@ -359,11 +361,11 @@ FXLI_NOINLINE static void batch_flush(const lit_line *ls, pixel_batch *pb)
                           c->has_vcolor ? pb->vc : 0, pb->f,
                           back ? pb->b : 0);
     if (ls->f->put_n)
-        ls->f->put_n(r, ls->row, ls->py, pb->count, pb->x, col);
+        ls->f->put_n(r, pb->count, pb->i, pb->x, pb->y, col);
     else
         for (j = 0; j < pb->count; j++)
-            put(r, ls->row + (size_t)pb->x[j], pb->x[j], ls->py, col[j].r,
-                col[j].g, col[j].b);
+            put(r, pb->i[j], pb->x[j], pb->y[j], col[j].r, col[j].g,
+                col[j].b);
     pb->count = 0;
 }
 
@@ -403,7 +405,9 @@ static FXLI_ALWAYS_INLINE void lit_pixels(const lit_line *ls, int x, int cnt,
         sq = q;
         if (z < dep[x]) {
             dep[x] = z;
+            pb->i[q] = ls->row + (size_t)x;
             pb->x[q] = x;
+            pb->y[q] = ls->py;
             if (++q == PIXEL_BATCH) {
                 pb->count = q;
                 batch_flush(ls, pb);
@@ -462,20 +466,15 @@ FXLI_NOINLINE static void lit_point(const fxl_tri *t, const int64_t bs[2],
  * vertex colours only when the mesh has them (NV 9; without, they are 0
  * and not read: NV 6), the products in 32 bits when lit_narrow allows. */
 static FXLI_ALWAYS_INLINE void lit_span(const lit_line *ls, int lo, int hi,
-                                        const int NV)
+                                        const int NV, pixel_batch *pb)
 {
     const fxl_tri *t = ls->t;
     int32_t va[FXL_RV_MAX], vb[FXL_RV_MAX], step[FXL_RV_MAX];
     int32_t *cur = va, *end = vb; /* the segment's points */
     int narrow = ls->narrow, x = lo, k;
     span_start s;
-    pixel_batch pb;
 
-    pb.count = 0;
     step[6] = step[7] = step[8] = 0; /* NV 6: not used */
-    if (NV > 6)
-        for (k = 0; k < PIXEL_BATCH; k++)
-            pb.vc[k].a = FXL_ONE;
     start_span(t, ls->py, lo, &s);
     lit_point(t, s.bs, 0, narrow, NV, cur);
     for (;;) {
@@ -489,16 +488,14 @@ static FXLI_ALWAYS_INLINE void lit_span(const lit_line *ls, int lo, int hi,
         UNROLL_NV
         for (k = 0; k < NV; k++)
             step[k] = n >= 2 ? seg_step((int64_t)end[k] - cur[k], n) : 0;
-        lit_pixels(ls, x, n, &s.zq, cur, step, NV, &pb);
+        lit_pixels(ls, x, n, &s.zq, cur, step, NV, pb);
         x += n;
         tmp = cur;
         cur = end;
         end = tmp;
     }
     /* the span's last pixel: at its point */
-    lit_pixels(ls, x, 1, &s.zq, cur, 0, NV, &pb);
-    if (pb.count > 0)
-        batch_flush(ls, &pb);
+    lit_pixels(ls, x, 1, &s.zq, cur, 0, NV, pb);
 }
 
 /* One copy for 6 and 9 varyings: two measured 0.5 % faster on Cortex-M4
@@ -507,9 +504,9 @@ static FXLI_ALWAYS_INLINE void lit_span(const lit_line *ls, int lo, int hi,
  * or 9 (loaded from lit_line it did not: lit_point's unrolled loops took
  * 0.37 M more instructions on Cortex-M4). */
 FXLI_NOINLINE static void lit_span_n(const lit_line *ls, int lo, int hi,
-                                     int nv)
+                                     int nv, pixel_batch *pb)
 {
-    lit_span(ls, lo, hi, nv);
+    lit_span(ls, lo, hi, nv, pb);
 }
 
 /* The varyings per-pixel shading interpolates: the eye position and
@@ -519,14 +516,20 @@ static FXLI_ALWAYS_INLINE int lit_nv(const fxl_tri_ctx *c)
     return c->has_vcolor ? 9 : 6;
 }
 
-/* The triangle's part of a per-pixel span's lit_line: once a triangle
- * (fxli_lit_rows), not once a span. */
-static void lit_begin(const fxl_tri_ctx *c, const fxl_tri *t, lit_line *ls)
+/* The triangle's part of a per-pixel span's lit_line, and its empty
+ * batch: once a triangle (fxli_lit_rows), not once a span. */
+static void lit_begin(const fxl_tri_ctx *c, const fxl_tri *t, lit_line *ls,
+                      pixel_batch *pb)
 {
+    int k;
+
     ls->c = c;
     ls->t = t;
     ls->f = fxli_format_of(c->r->cfg.format);
     ls->narrow = c->has_vcolor ? lit_narrow(t, 9) : lit_narrow(t, 6);
+    pb->count = 0;
+    for (k = 0; k < PIXEL_BATCH; k++)
+        pb->vc[k].a = FXL_ONE; /* vertex colours (nv 9): opaque */
 }
 
 /* The line's part: band line py. */
@@ -542,15 +545,18 @@ void fxli_lit_rows(const fxl_tri_ctx *c, const fxl_tri *t, int py0, int py1)
 {
     fxli_walk w;
     lit_line ls;
+    pixel_batch pb;
     int py, lo, hi;
 
-    lit_begin(c, t, &ls);
+    lit_begin(c, t, &ls, &pb);
     fxli_walk_init(&w, t, py0, c->r->cfg.width);
     for (py = py0; py <= py1; py++)
         if (fxli_walk_line(&w, &lo, &hi)) {
             lit_line_at(c, &ls, py);
-            lit_span_n(&ls, lo, hi, lit_nv(c));
+            lit_span_n(&ls, lo, hi, lit_nv(c), &pb);
         }
+    if (pb.count > 0)
+        batch_flush(&ls, &pb);
 }
 
 /* cnt pixels from x of band element row + x on: depth test against and
@@ -593,9 +599,12 @@ void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
     if (c->r->cfg.shading == FXL_SHADE_PIXEL) {
         /* (the set-up takes fxli_lit_rows: the triangle's part once) */
         lit_line ls;
-        lit_begin(c, t, &ls);
+        pixel_batch pb;
+        lit_begin(c, t, &ls, &pb);
         lit_line_at(c, &ls, py);
-        lit_span_n(&ls, lo, hi, lit_nv(c));
+        lit_span_n(&ls, lo, hi, lit_nv(c), &pb);
+        if (pb.count > 0)
+            batch_flush(&ls, &pb);
         return;
     }
     start_span(t, py, lo, &s);

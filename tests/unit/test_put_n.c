@@ -4,7 +4,8 @@
  * format's put on each pixel: the same band bytes, every byte of the band
  * compared (the pixels not stored too), with and without dither, for
  * colours at and beyond the ends of [0, 1] and at random, batches of 1 to
- * 8 pixels at random columns of random lines. A format without put_n
+ * 8 pixels at random pixels of the band (a batch crosses lines: each has
+ * its own line's dither row). A format without put_n
  * (0: the span calls put) is skipped; at least one must have one.
  */
 #include <setjmp.h>
@@ -64,10 +65,10 @@ static void put_n_as_put(void **state)
             for (trial = 0; trial < 20000; trial++) {
                 fxl_raster r;
                 fxl_color c[MAXB];
-                int x[MAXB], used[W] = {0};
-                int n = 1 + (int)(next32() % MAXB), y = (int)(next32() % H),
-                    y0 = (int)(next32() % 64), j, i;
-                size_t row = (size_t)y * W;
+                size_t e[MAXB];
+                int x[MAXB], y[MAXB], used[W * H] = {0};
+                int n = 1 + (int)(next32() % MAXB), y0 = (int)(next32() % 64),
+                    j, i;
 
                 memset(&r, 0, sizeof r);
                 r.cfg.width = W;
@@ -77,24 +78,25 @@ static void put_n_as_put(void **state)
                     band_n[i] = band_1[i] = (uint8_t)next32();
                 for (j = 0; j < n; j++) {
                     do
-                        x[j] = (int)(next32() % W);
-                    while (used[x[j]]);
-                    used[x[j]] = 1;
+                        e[j] = next32() % (W * H);
+                    while (used[e[j]]);
+                    used[e[j]] = 1;
+                    x[j] = (int)(e[j] % W);
+                    y[j] = y0 + (int)(e[j] / W);
                     c[j].r = channel();
                     c[j].g = channel();
                     c[j].b = channel();
                     c[j].a = channel();
                 }
                 r.pixels = band_n;
-                fmt->put_n(&r, row, y0 + y, n, x, c);
+                fmt->put_n(&r, n, e, x, y, c);
                 r.pixels = band_1;
                 for (j = 0; j < n; j++)
-                    fmt->put(&r, row + (size_t)x[j], x[j], y0 + y, c[j].r,
-                             c[j].g, c[j].b);
+                    fmt->put(&r, e[j], x[j], y[j], c[j].r, c[j].g, c[j].b);
                 if (memcmp(band_n, band_1, sizeof band_n) != 0)
                     fail_msg("format %d dither %d: put_n's band differs "
-                             "from put's (trial %d, %d pixels on line %d)",
-                             f, dither, trial, n, y0 + y);
+                             "from put's (trial %d, %d pixels)",
+                             f, dither, trial, n);
             }
     }
     assert_true(tested > 0);
