@@ -16,8 +16,9 @@
  * and fxli_divlu's two 32-bit divides are the core's, or reciprocal
  * digits where it has none (FXLI_DIVLU_RECIP); when the three w are
  * equal the perspective weights are the screen weights and no divide is
- * needed. Per-pixel shading has a span loop of its own (lit_span): the
- * generic span's points and steps, so the same varyings at every pixel
+ * needed. Per-pixel shading has rows (fxli_lit_rows) and a span loop of
+ * its own (lit_span): the generic span's points and steps, so the same
+ * varyings at every pixel
  * (tests/unit/test_lit.c checks them against the spans of before), with
  * the vertex colours only when the mesh has them, 32-bit products when
  * every varying is below 2^29, and each visible pixel's varyings formed
@@ -243,7 +244,7 @@ void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out)
 }
 
 /* The colour of a pixel whose interpolated varyings are val (flat and
- * Gouraud; per-pixel shading: span_pixels_lit). */
+ * Gouraud; per-pixel shading: batch_flush). */
 static void shade_pixel(const fxl_tri_ctx *c, int back, const int32_t *val,
                         fxl_color *col)
 {
@@ -461,7 +462,7 @@ FXLI_NOINLINE static void lit_point(const fxl_tri *t, const int64_t bs[2],
     vary_mix(t, l1, l2, 0, NV, narrow, out);
 }
 
-/* fxli_draw_span for per-pixel shading with NV varyings: the same
+/* The span of per-pixel shading with NV varyings: fxli_draw_span's
  * perspective points and steps (the same varyings at every pixel), the
  * vertex colours only when the mesh has them (NV 9; without, they are 0
  * and not read: NV 6), the products in 32 bits when lit_narrow allows. */
@@ -517,8 +518,10 @@ static FXLI_ALWAYS_INLINE int lit_nv(const fxl_tri_ctx *c)
 }
 
 /* The triangle's part of a per-pixel span's lit_line, and its empty
- * batch: once a triangle (fxli_lit_rows), not once a span. */
-static void lit_begin(const fxl_tri_ctx *c, const fxl_tri *t, lit_line *ls,
+ * batch: once a triangle (fxli_lit_rows), not once a span. Not inlined:
+ * inlined, it cost fxli_lit_rows' line loop registers (the per-pixel
+ * frame: 89 k more instructions on Cortex-M0+). */
+FXLI_NOINLINE static void lit_begin(const fxl_tri_ctx *c, const fxl_tri *t, lit_line *ls,
                       pixel_batch *pb)
 {
     int k;
@@ -596,17 +599,6 @@ void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
     span_start s;
     int x = lo, k, nv = t->n;
 
-    if (c->r->cfg.shading == FXL_SHADE_PIXEL) {
-        /* (the set-up takes fxli_lit_rows: the triangle's part once) */
-        lit_line ls;
-        pixel_batch pb;
-        lit_begin(c, t, &ls, &pb);
-        lit_line_at(c, &ls, py);
-        lit_span_n(&ls, lo, hi, lit_nv(c), &pb);
-        if (pb.count > 0)
-            batch_flush(&ls, &pb);
-        return;
-    }
     start_span(t, py, lo, &s);
     if (nv > 0)
         vary_span(t, &s, 0, cur);

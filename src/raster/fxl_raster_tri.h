@@ -602,7 +602,8 @@ static FXLI_ALWAYS_INLINE int fxli_pwalk_line(fxli_pwalk *w, int py,
     return *lo <= *hi;
 }
 
-/* The generic span: any shading, any format (fxl_raster_span.c). */
+/* The generic span: flat and Gouraud shading, any format
+ * (fxl_raster_span.c); per-pixel shading's spans are fxli_lit_rows'. */
 void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
                     int hi);
 
