@@ -421,6 +421,8 @@ int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
     }
     if (rows)
         rows(c, &t, py0, py1);
+    else if (c->r->cfg.shading == FXL_SHADE_PIXEL)
+        fxli_lit_rows(c, &t, py0, py1);
     else
         draw_rows(c, &t, py0, py1);
     return more;

@@ -16,8 +16,9 @@
  * and fxli_divlu's two 32-bit divides are the core's, or reciprocal
  * digits where it has none (FXLI_DIVLU_RECIP); when the three w are
  * equal the perspective weights are the screen weights and no divide is
- * needed. Per-pixel shading has a span loop of its own (lit_span): the
- * generic span's points and steps, so the same varyings at every pixel
+ * needed. Per-pixel shading has rows (fxli_lit_rows) and a span loop of
+ * its own (lit_span): the generic span's points and steps, so the same
+ * varyings at every pixel
  * (tests/unit/test_lit.c checks them against the spans of before), with
  * the vertex colours only when the mesh has them, 32-bit products when
  * every varying is below 2^29, and each visible pixel's varyings formed
@@ -68,6 +69,8 @@ int64_t fxli_div64(int64_t a, int64_t b)
     return a < 0 ? -(int64_t)q : (int64_t)q;
 }
 
+/* fxl_raster_div.h's fxli_seg_recip: ceil(2^16 / n) = floor(65535 / n) + 1
+ * (n >= 2). */
 #define R_(n) ((65535u / (n)) + 1u)
 #define R4_(n) R_(n), R_(n + 1), R_(n + 2), R_(n + 3)
 const uint16_t fxli_seg_recip[65] = {
@@ -77,6 +80,8 @@ const uint16_t fxli_seg_recip[65] = {
 #undef R4_
 #undef R_
 
+/* fxl_raster_div.h's fxli_recip_seed: round(2^31 / m), m = 2^8 i + 2^15 +
+ * 2^7 (the middle of the i-th 2^8 of [2^15, 2^16)). */
 #define S_(i) ((uint16_t)((2147483648u + (256u * (i) + 32896u) / 2u) / \
                          (256u * (i) + 32896u)))
 #define S8_(i) S_(i), S_(i + 1), S_(i + 2), S_(i + 3), S_(i + 4), S_(i + 5), \
@@ -239,7 +244,7 @@ void fxli_vary_g(const fxl_tri *t, int32_t e1, int32_t e2, int32_t *out)
 }
 
 /* The colour of a pixel whose interpolated varyings are val (flat and
- * Gouraud; per-pixel shading: span_pixels_lit). */
+ * Gouraud; per-pixel shading: batch_flush). */
 static void shade_pixel(const fxl_tri_ctx *c, int back, const int32_t *val,
                         fxl_color *col)
 {
@@ -316,23 +321,27 @@ static void vary_span(const fxl_tri *t, const span_start *s, int i,
  * nothing). A batch of 4 positions, normals, vertex colours and two colours
  * takes 304 bytes of stack; 8 took 288 bytes more for 1.4 % fewer
  * instructions in the per-pixel bench frame (Cortex-M4: 55.6 M, not 56.4 M;
- * measured before lit_span). A batch does not cross spans: in that frame
- * they are short (34,026 pixels in 8,410 spans), a batch holds 2.8 pixels
- * on average, and a larger one would change little. */
+ * measured before lit_span). A batch crosses the spans of a triangle
+ * (fxli_lit_rows flushes it at the triangle's end): in that frame spans
+ * are short (34,026 pixels in 8,410), and a batch a span held 2.8 pixels
+ * on average. Each entry keeps its band element and screen pixel. */
 #define PIXEL_BATCH 4
 
 typedef struct {
     fxl_vec3 p[PIXEL_BATCH], n[PIXEL_BATCH];
     fxl_color vc[PIXEL_BATCH], f[PIXEL_BATCH], b[PIXEL_BATCH];
-    int x[PIXEL_BATCH];
+    size_t i[PIXEL_BATCH]; /* band element */
+    int x[PIXEL_BATCH], y[PIXEL_BATCH];
     int count;
 } pixel_batch;
 
-/* What a per-pixel span's batches share. */
+/* What a per-pixel triangle's spans and their batches share: the
+ * triangle's (set once, lit_begin) and the line's (lit_line_at). */
 typedef struct {
     const fxl_tri_ctx *c;
     const fxl_tri *t;
     const fxli_format *f;
+    int narrow;    /* lit_narrow */
     size_t row;    /* band element of the span line's column 0 */
     uint16_t *dep; /* its depth */
     int py;        /* screen line */
@@ -352,9 +361,12 @@ FXLI_NOINLINE static void batch_flush(const lit_line *ls, pixel_batch *pb)
     (void)fxl_shade_batch(c->prog, (size_t)pb->count, pb->p, pb->n,
                           c->has_vcolor ? pb->vc : 0, pb->f,
                           back ? pb->b : 0);
-    for (j = 0; j < pb->count; j++)
-        put(r, ls->row + (size_t)pb->x[j], pb->x[j], ls->py, col[j].r,
-            col[j].g, col[j].b);
+    if (ls->f->put_n)
+        ls->f->put_n(r, pb->count, pb->i, pb->x, pb->y, col);
+    else
+        for (j = 0; j < pb->count; j++)
+            put(r, pb->i[j], pb->x[j], pb->y[j], col[j].r, col[j].g,
+                col[j].b);
     pb->count = 0;
 }
 
@@ -394,7 +406,9 @@ static FXLI_ALWAYS_INLINE void lit_pixels(const lit_line *ls, int x, int cnt,
         sq = q;
         if (z < dep[x]) {
             dep[x] = z;
+            pb->i[q] = ls->row + (size_t)x;
             pb->x[q] = x;
+            pb->y[q] = ls->py;
             if (++q == PIXEL_BATCH) {
                 pb->count = q;
                 batch_flush(ls, pb);
@@ -448,33 +462,21 @@ FXLI_NOINLINE static void lit_point(const fxl_tri *t, const int64_t bs[2],
     vary_mix(t, l1, l2, 0, NV, narrow, out);
 }
 
-/* fxli_draw_span for per-pixel shading with NV varyings: the same
+/* The span of per-pixel shading with NV varyings: fxli_draw_span's
  * perspective points and steps (the same varyings at every pixel), the
  * vertex colours only when the mesh has them (NV 9; without, they are 0
  * and not read: NV 6), the products in 32 bits when lit_narrow allows. */
-static FXLI_ALWAYS_INLINE void lit_span(const fxl_tri_ctx *c,
-                                        const fxl_tri *t, int py, int lo,
-                                        int hi, const int NV)
+static FXLI_ALWAYS_INLINE void lit_span(const lit_line *ls, int lo, int hi,
+                                        const int NV, pixel_batch *pb)
 {
+    const fxl_tri *t = ls->t;
     int32_t va[FXL_RV_MAX], vb[FXL_RV_MAX], step[FXL_RV_MAX];
     int32_t *cur = va, *end = vb; /* the segment's points */
-    int narrow = lit_narrow(t, NV), x = lo, k;
+    int narrow = ls->narrow, x = lo, k;
     span_start s;
-    pixel_batch pb;
-    lit_line ls;
 
-    ls.c = c;
-    ls.t = t;
-    ls.f = fxli_format_of(c->r->cfg.format);
-    ls.row = (size_t)(py - c->y0) * (size_t)c->r->cfg.width;
-    ls.dep = c->r->depth + ls.row;
-    ls.py = py;
-    pb.count = 0;
     step[6] = step[7] = step[8] = 0; /* NV 6: not used */
-    if (NV > 6)
-        for (k = 0; k < PIXEL_BATCH; k++)
-            pb.vc[k].a = FXL_ONE;
-    start_span(t, py, lo, &s);
+    start_span(t, ls->py, lo, &s);
     lit_point(t, s.bs, 0, narrow, NV, cur);
     for (;;) {
         int n = hi - x < FXL_RASTER_SEG ? hi - x : FXL_RASTER_SEG;
@@ -487,25 +489,77 @@ static FXLI_ALWAYS_INLINE void lit_span(const fxl_tri_ctx *c,
         UNROLL_NV
         for (k = 0; k < NV; k++)
             step[k] = n >= 2 ? seg_step((int64_t)end[k] - cur[k], n) : 0;
-        lit_pixels(&ls, x, n, &s.zq, cur, step, NV, &pb);
+        lit_pixels(ls, x, n, &s.zq, cur, step, NV, pb);
         x += n;
         tmp = cur;
         cur = end;
         end = tmp;
     }
     /* the span's last pixel: at its point */
-    lit_pixels(&ls, x, 1, &s.zq, cur, 0, NV, &pb);
-    if (pb.count > 0)
-        batch_flush(&ls, &pb);
+    lit_pixels(ls, x, 1, &s.zq, cur, 0, NV, pb);
 }
 
 /* One copy for 6 and 9 varyings: two measured 0.5 % faster on Cortex-M4
  * (the per-pixel bench frame: 63.12 M cycles, not 63.46 M) for 5 KB more
- * code. */
-FXLI_NOINLINE static void lit_span_n(const fxl_tri_ctx *c, const fxl_tri *t,
-                                     int py, int lo, int hi, int nv)
+ * code. nv is lit_nv's at every call, so that the compiler knows it is 6
+ * or 9 (loaded from lit_line it did not: lit_point's unrolled loops took
+ * 0.37 M more instructions on Cortex-M4). */
+FXLI_NOINLINE static void lit_span_n(const lit_line *ls, int lo, int hi,
+                                     int nv, pixel_batch *pb)
 {
-    lit_span(c, t, py, lo, hi, nv);
+    lit_span(ls, lo, hi, nv, pb);
+}
+
+/* The varyings per-pixel shading interpolates: the eye position and
+ * normal, and the vertex colour when the mesh has one. */
+static FXLI_ALWAYS_INLINE int lit_nv(const fxl_tri_ctx *c)
+{
+    return c->has_vcolor ? 9 : 6;
+}
+
+/* The triangle's part of a per-pixel span's lit_line, and its empty
+ * batch: once a triangle (fxli_lit_rows), not once a span. Not inlined:
+ * inlined, it cost fxli_lit_rows' line loop registers (the per-pixel
+ * frame: 89 k more instructions on Cortex-M0+). */
+FXLI_NOINLINE static void lit_begin(const fxl_tri_ctx *c, const fxl_tri *t, lit_line *ls,
+                      pixel_batch *pb)
+{
+    int k;
+
+    ls->c = c;
+    ls->t = t;
+    ls->f = fxli_format_of(c->r->cfg.format);
+    ls->narrow = c->has_vcolor ? lit_narrow(t, 9) : lit_narrow(t, 6);
+    pb->count = 0;
+    for (k = 0; k < PIXEL_BATCH; k++)
+        pb->vc[k].a = FXL_ONE; /* vertex colours (nv 9): opaque */
+}
+
+/* The line's part: band line py. */
+static FXLI_ALWAYS_INLINE void lit_line_at(const fxl_tri_ctx *c,
+                                           lit_line *ls, int py)
+{
+    ls->row = (size_t)(py - c->y0) * (size_t)c->r->cfg.width;
+    ls->dep = c->r->depth + ls->row;
+    ls->py = py;
+}
+
+void fxli_lit_rows(const fxl_tri_ctx *c, const fxl_tri *t, int py0, int py1)
+{
+    fxli_walk w;
+    lit_line ls;
+    pixel_batch pb;
+    int py, lo, hi;
+
+    lit_begin(c, t, &ls, &pb);
+    fxli_walk_init(&w, t, py0, c->r->cfg.width);
+    for (py = py0; py <= py1; py++)
+        if (fxli_walk_line(&w, &lo, &hi)) {
+            lit_line_at(c, &ls, py);
+            lit_span_n(&ls, lo, hi, lit_nv(c), &pb);
+        }
+    if (pb.count > 0)
+        batch_flush(&ls, &pb);
 }
 
 /* cnt pixels from x of band element row + x on: depth test against and
@@ -545,10 +599,6 @@ void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
     span_start s;
     int x = lo, k, nv = t->n;
 
-    if (c->r->cfg.shading == FXL_SHADE_PIXEL) {
-        lit_span_n(c, t, py, lo, hi, c->has_vcolor ? 9 : 6);
-        return;
-    }
     start_span(t, py, lo, &s);
     if (nv > 0)
         vary_span(t, &s, 0, cur);

@@ -24,7 +24,7 @@ static inline uint64_t rng_xs64(uint64_t *s)
 }
 
 /* xorshift32 (Marsaglia 2003, shifts 13, 17, 5), state nonzero: period
- * 2^32 - 1. test_lit, test_state. */
+ * 2^32 - 1. test_lit, test_state, test_put_n. */
 static inline uint32_t rng_xs32(uint32_t *s)
 {
     *s ^= *s << 13;
