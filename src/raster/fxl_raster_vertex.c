@@ -214,7 +214,7 @@ typedef struct {
 static FXLI_XF_INLINE void place_vertex_narrow(const fxl_raster *r,
                                                const fxl_raster_object *o,
                                                const fxl_mat4 *normal, const narrow_mats *s,
-                                               uint32_t i, fxl_raster_vertex *v,
+                                               int persp, uint32_t i, fxl_raster_vertex *v,
                                                fxl_vec3 *eye, fxl_vec3 *nrm)
 {
     fxl_fixed clip[4];
@@ -224,7 +224,9 @@ static FXLI_XF_INLINE void place_vertex_narrow(const fxl_raster *r,
         fxli_apply_point_split(&s->mv, p, eye);
     else
         fxl_mat4_apply_point(&o->modelview, p, eye);
-    if (fxli_narrow_vec(eye))
+    if (fxli_narrow_vec(eye) && persp)
+        fxli_clip_persp_split(&s->pr, eye, clip);
+    else if (fxli_narrow_vec(eye))
         fxli_clip_frustum_split(&s->pr, eye, clip);
     else
         clip_frustum_call(&r->cfg.projection, eye, clip);
@@ -337,6 +339,10 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     fxl_raster_vertex *wk = o->work;
     int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
     int frustum = fxli_is_frustum(&r->cfg.projection), small;
+#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+    /* gluPerspective's shape: three products of the six (fxli_is_persp) */
+    int persp = fxli_is_persp(&r->cfg.projection);
+#endif
     fxl_mat4 normal;
 #if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
     narrow_mats nm;
@@ -379,8 +385,8 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
 #if FXL_MUL64 || defined(__OPTIMIZE_SIZE__)
                 place_vertex_small(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);
 #else
-                place_vertex_narrow(r, o, &normal, &nm, i + j, &wk[i + j], &pos[j],
-                                    &nrm[j]);
+                place_vertex_narrow(r, o, &normal, &nm, persp, i + j, &wk[i + j],
+                                    &pos[j], &nrm[j]);
 #endif
             } else {
                 place_vertex(r, o, i + j, &wk[i + j], &pos[j]);

@@ -100,6 +100,17 @@ static FXLI_XF_INLINE void fxli_clip_frustum(const fxl_mat4 *p, const fxl_vec3 *
     clip[3] = fxli_sat32_fast(fxli_qmul_round(p->m[3][2], z) + p->m[3][3]);
 }
 
+/* A frustum (fxli_is_frustum) with m[0][2] = m[1][2] = 0, m[3][2] = -1.0
+ * and m[3][3] = 0: gluPerspective and every symmetric glFrustum. Its
+ * products with m[0][2] and m[1][2] are round(0) = 0 and the w row is
+ * round(-2^16 z / 2^16) + 0 = -z exactly (either FXL_ROUND: the 2^15 is
+ * below one step), so three products give fxl_mat4_apply()'s bits. */
+static inline int fxli_is_persp(const fxl_mat4 *p)
+{
+    return fxli_is_frustum(p) && (p->m[0][2] | p->m[1][2] | p->m[3][3]) == 0 &&
+           p->m[3][2] == -FXL_ONE;
+}
+
 /* fxl_mat4_apply(p, (e, 1)) for any p: four rows of fxli_row_point()
  * (left to the compiler to inline: projections are frustums). */
 static inline void fxli_clip_any(const fxl_mat4 *p, const fxl_vec3 *e,
@@ -379,6 +390,19 @@ static FXLI_XF_INLINE void fxli_clip_frustum_split(const fxli_split_frustum *s,
               fxli_qmul_halves(s->h[3], s->l[3], z, zh, zl);
     clip[2] = s->c[2] + fxli_qmul_halves(s->h[4], s->l[4], z, zh, zl);
     clip[3] = s->c[3] + fxli_qmul_halves(s->h[5], s->l[5], z, zh, zl);
+}
+
+/* fxli_clip_frustum_split for p of fxli_is_persp too (three products,
+ * w = -z: |z| <= 2^24 here) */
+static FXLI_XF_INLINE void fxli_clip_persp_split(const fxli_split_frustum *s,
+                                                 const fxl_vec3 *e, fxl_fixed clip[4])
+{
+    int32_t x = e->x, y = e->y, z = e->z;
+
+    clip[0] = s->c[0] + fxli_qmul_halves(s->h[0], s->l[0], x, x >> 16, (uint32_t)x & 0xffffu);
+    clip[1] = s->c[1] + fxli_qmul_halves(s->h[2], s->l[2], y, y >> 16, (uint32_t)y & 0xffffu);
+    clip[2] = s->c[2] + fxli_qmul_halves(s->h[4], s->l[4], z, z >> 16, (uint32_t)z & 0xffffu);
+    clip[3] = -z;
 }
 
 /* The two above from the matrices themselves (split here) */

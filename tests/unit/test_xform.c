@@ -545,6 +545,53 @@ static void test_front(void **state)
     }
 }
 
+/* The perspective shortcut (fxli_is_persp, fxli_clip_persp_split): three
+ * products and w = -z against the reference, for frustums of
+ * gluPerspective's shape at the edges of the 32-bit words' range; and
+ * fxli_is_persp refuses a matrix one entry away from that shape. */
+static void test_persp(void **state)
+{
+    long i;
+    int k;
+
+    (void)state;
+    for (i = 0; i < N / 2; i++) {
+        fxl_mat4 m;
+        fxli_split_frustum s;
+        fxl_vec3 p;
+        int32_t v[4], want[4], clip[4], h[3];
+        random_matrix(&m, 1);
+        for (k = 0; k < 3; k++) {
+            narrow_budget(h, 1);
+            m.m[k][k] = narrow_entry(h[0], (int)(next() & 1));
+            m.m[k][3] = narrow_const();
+        }
+        m.m[0][2] = m.m[1][2] = m.m[3][3] = 0;
+        m.m[3][2] = -FXL_ONE;
+        assert_true(fxli_is_persp(&m));
+        assert_true(fxli_narrow_frustum(&m));
+        v[0] = p.x = narrow_in();
+        v[1] = p.y = narrow_in();
+        v[2] = p.z = narrow_in();
+        v[3] = FXL_ONE;
+        ref_apply(&m, v, want);
+        fxli_split_frustum_of(&m, &s);
+        fxli_clip_persp_split(&s, &p, clip);
+        for (k = 0; k < 4; k++)
+            if (clip[k] != want[k])
+                fail_msg("fxli_clip_persp_split row %d: %ld, want %ld", k, (long)clip[k],
+                         (long)want[k]);
+        switch (next() % 5) {
+        case 0: m.m[0][2] = any32() | 1; break;
+        case 1: m.m[1][2] = any32() | 1; break;
+        case 2: m.m[3][3] = any32() | 1; break;
+        case 3: m.m[3][2] = -FXL_ONE + 1; break;
+        default: m.m[2][0] = any32() | 1; break;
+        }
+        assert_false(fxli_is_persp(&m));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -556,6 +603,7 @@ int main(void)
         cmocka_unit_test(test_project),
         cmocka_unit_test(test_project_recip),
         cmocka_unit_test(test_front),
+        cmocka_unit_test(test_persp),
     };
     printf("test_xform: FXL_MUL64 %d, FXL_ROUND %d\n", FXL_MUL64, FXL_ROUND);
     return cmocka_run_group_tests(tests, 0, 0);
