@@ -191,13 +191,56 @@ static FXLI_XF_INLINE void place_vertex_small(const fxl_raster *r,
 }
 #endif
 
-#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
-/* fxli_clip_frustum, a call (the rare vertex outside fxli_narrow_vec) */
+#if !defined(__OPTIMIZE_SIZE__)
+/* fxli_clip_frustum, a call (the rare vertex outside fxli_narrow_vec or
+ * fxli_pre_vec) */
 static FXLI_NOINLINE void clip_frustum_call(const fxl_mat4 *p, const fxl_vec3 *e,
                                             fxl_fixed clip[4])
 {
     fxli_clip_frustum(p, e, clip);
 }
+#endif
+
+#if FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+/* The frame's matrices prescaled (fxli_pre_3x3_of, fxli_pre_frustum_of):
+ * modelview, normal matrix, projection */
+typedef struct {
+    fxli_pre3x3 mv, nm;
+    fxli_pre_frustum pr;
+} pre_mats;
+
+/* place_vertex_small for a frame whose matrices pass fxli_pre3x3_ok and
+ * fxli_pre_frustum_ok (the vertex pass checks and prescales them once,
+ * into s): fxl_raster_xform.h's rows of prescaled words for each input
+ * vector within fxli_pre_vec, the general rows (a call) for the others.
+ * The same bits. */
+static FXLI_XF_INLINE void place_vertex_pre(const fxl_raster *r, const fxl_raster_object *o,
+                                            const fxl_mat4 *normal, const pre_mats *s,
+                                            int persp, uint32_t i, fxl_raster_vertex *v,
+                                            fxl_vec3 *eye, fxl_vec3 *nrm)
+{
+    fxl_fixed clip[4];
+    const fxl_vec3 *p = &o->mesh->positions[i], *n = &o->mesh->normals[i];
+
+    if (fxli_pre_vec(p))
+        fxli_apply_point_pre(&s->mv, p, eye);
+    else
+        fxl_mat4_apply_point(&o->modelview, p, eye);
+    if (fxli_pre_vec(eye) && persp)
+        fxli_clip_persp_pre(&s->pr, eye, clip);
+    else if (fxli_pre_vec(eye))
+        fxli_clip_frustum_pre(&s->pr, eye, clip);
+    else
+        clip_frustum_call(&r->cfg.projection, eye, clip);
+    if (fxli_pre_vec(n))
+        fxli_apply_point_pre(&s->nm, n, nrm);
+    else
+        fxl_mat4_apply_point(normal, n, nrm);
+    classify_vertex(r, clip, v);
+}
+#endif
+
+#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
 
 /* The frame's matrices split into halves (fxli_split3x3, fxli_split_frustum):
  * modelview, normal matrix, projection */
@@ -339,21 +382,25 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     fxl_raster_vertex *wk = o->work;
     int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
     int frustum = fxli_is_frustum(&r->cfg.projection), small;
-#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+#if !defined(__OPTIMIZE_SIZE__)
     /* gluPerspective's shape: three products of the six (fxli_is_persp) */
     int persp = fxli_is_persp(&r->cfg.projection);
 #endif
     fxl_mat4 normal;
 #if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
     narrow_mats nm;
+#elif !defined(__OPTIMIZE_SIZE__)
+    pre_mats pm;
+    int pre;
 #endif
     uint32_t i, j;
 
     /* once per object and frame: the band loop reads the normals it
      * carries from the work array */
     fxl_mat4_normal_matrix(&o->modelview, &normal);
-    /* entries within +-16384.0 (the normal matrix's are within 1.0): the
-     * rows of small entries apply (FXL_MUL64); without FXL_MUL64 entries
+    /* FXL_MUL64: entries within about +-64.0 (fxli_pre3x3_ok; the normal
+     * matrix's are within 1.0): the rows of prescaled words, else within
+     * +-16384.0 the rows of small entries; without FXL_MUL64 entries
      * within about +-60.0 (fxli_narrow3x3): the rows in 32-bit words */
 #if defined(__OPTIMIZE_SIZE__)
     /* -Os: the calls only (one copy of the arithmetic) */
@@ -370,7 +417,16 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
         fxli_split_frustum_of(&r->cfg.projection, &nm.pr);
     }
 #else
-    small = frustum && fxli_small_frustum(&r->cfg.projection) &&
+    /* the rows of prescaled words where the entries are within about
+     * +-64.0 (fxli_pre3x3_ok), else the rows of small entries */
+    pre = frustum && fxli_pre_frustum_ok(&r->cfg.projection) &&
+          fxli_pre3x3_ok(&o->modelview) && fxli_pre3x3_ok(&normal);
+    if (pre) {
+        fxli_pre_3x3_of(&o->modelview, &pm.mv);
+        fxli_pre_3x3_of(&normal, &pm.nm);
+        fxli_pre_frustum_of(&r->cfg.projection, &pm.pr);
+    }
+    small = !pre && frustum && fxli_small_frustum(&r->cfg.projection) &&
             fxli_small3x3(&o->modelview) && fxli_small3x3(&normal);
 #endif
     /* a batch at a time: every vertex transformed, classified and
@@ -381,6 +437,12 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
         uint32_t n = m->vertex_count - i < SHADE_BATCH ? m->vertex_count - i
                                                        : SHADE_BATCH;
         for (j = 0; j < n; j++) {
+#if FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+            if (pre)
+                place_vertex_pre(r, o, &normal, &pm, persp, i + j, &wk[i + j], &pos[j],
+                                 &nrm[j]);
+            else
+#endif
             if (small) { /* never at -Os */
 #if FXL_MUL64 || defined(__OPTIMIZE_SIZE__)
                 place_vertex_small(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);

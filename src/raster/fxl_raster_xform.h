@@ -236,6 +236,196 @@ static FXLI_XF_INLINE void fxli_clip_frustum_small(const fxl_mat4 *p, const fxl_
 #endif
 }
 
+/* ---- rows of prescaled words (FXL_MUL64) ---------------------------------
+ * With a 64-bit multiply-accumulate (SMLAL on Cortex-M3/M4/M7, MUL and MULH
+ * on RV32) a rounded product needs no low-half fix-up when both factors
+ * carry 8 more bits: with M = 2^8 m and X = 2^8 x, M X = 2^16 m x, so
+ *   (M X + 2^31) >> 32 = floor((2^16 m x + 2^31) / 2^32)
+ *                      = floor((m x + 2^15) / 2^16) = round(m x / 2^16)
+ * exactly (FXL_ROUND 0: no 2^31, the floor, as fxli_qmul_round). A row
+ * keeps its running sum in the high word of one 64-bit accumulator and sets
+ * the low word to 2^31 (or 0) before each product: each product's bits
+ * below 2^32 are its own, and what carries into the high word is its
+ * rounded value. Two instructions a product (a move, an SMLAL) instead of
+ * the seven of fxli_row_small.
+ * In range: entries within +-2^22 (m ~ 64.0) so that M < 2^30, each row with
+ * sum |m| <= 2^22 and |c| < 2^30 (the constant), inputs within [-2^23, 2^23)
+ * (+-128.0) so that |X| <= 2^31. Then |round(m x / 2^16)| <= |m| 2^7 + 1,
+ * every partial sum of a row is below 2^22 2^7 + 3 + 2^30 < 2^31 in
+ * magnitude (the 64-bit accumulator below 2^63: 2^31 2^32 + 2^30 2^31), no
+ * int32 overflow, and the saturation of fxli_row_point changes nothing.
+ * The same bits as fxli_row_point / fxli_clip_frustum. */
+#if FXL_MUL64
+/* 2^31 when the products round (FXL_ROUND), else 0 */
+#define FXLI_PRE_ROUND ((uint32_t)FXL_ROUND << 31)
+
+/* A matrix's rows 0..2 prescaled once a frame (the vertex pass) */
+typedef struct {
+    int32_t m[3][3]; /* 2^8 entry */
+    int32_t c[3];    /* column 3, as it is */
+} fxli_pre3x3;
+
+/* The prescaled entries fxli_clip_frustum multiplies ([0][0], [0][2],
+ * [1][1], [1][2], [2][2], [3][2]) and column 3 */
+typedef struct {
+    int32_t m[6];
+    int32_t c[4];
+} fxli_pre_frustum;
+
+/* Whether the n entries e[] sum to at most 2^22 in magnitude and c is
+ * within (-2^30, 2^30): a row of prescaled words */
+static inline int fxli_pre_row_ok(const fxl_fixed *const e[3], int n, fxl_fixed c)
+{
+    uint32_t s = 0;
+    int k;
+
+    for (k = 0; k < n; k++) {
+        uint32_t a = *e[k] < 0 ? 0u - (uint32_t)*e[k] : (uint32_t)*e[k];
+        if (a > ((uint32_t)1 << 22))
+            return 0; /* (and the sum below 2^32) */
+        s += a;
+    }
+    return s <= ((uint32_t)1 << 22) && c > -((int32_t)1 << 30) && c < ((int32_t)1 << 30);
+}
+
+/* Whether rows 0..2 of m are rows of prescaled words */
+static inline int fxli_pre3x3_ok(const fxl_mat4 *m)
+{
+    int i;
+
+    for (i = 0; i < 3; i++) {
+        const fxl_fixed *const e[3] = {&m->m[i][0], &m->m[i][1], &m->m[i][2]};
+        if (!fxli_pre_row_ok(e, 3, m->m[i][3]))
+            return 0;
+    }
+    return 1;
+}
+
+/* Whether the four rows of a frustum p (fxli_is_frustum) are */
+static inline int fxli_pre_frustum_ok(const fxl_mat4 *p)
+{
+    const fxl_fixed *const r0[3] = {&p->m[0][0], &p->m[0][2], 0};
+    const fxl_fixed *const r1[3] = {&p->m[1][1], &p->m[1][2], 0};
+    const fxl_fixed *const r2[3] = {&p->m[2][2], 0, 0};
+    const fxl_fixed *const r3[3] = {&p->m[3][2], 0, 0};
+
+    return fxli_pre_row_ok(r0, 2, p->m[0][3]) && fxli_pre_row_ok(r1, 2, p->m[1][3]) &&
+           fxli_pre_row_ok(r2, 1, p->m[2][3]) && fxli_pre_row_ok(r3, 1, p->m[3][3]);
+}
+
+/* 2^8 v for |v| <= 2^22 (a multiply: no left shift of a negative value) */
+static inline int32_t fxli_pre_scale(fxl_fixed v)
+{
+    return v * 256;
+}
+
+static inline void fxli_pre_3x3_of(const fxl_mat4 *m, fxli_pre3x3 *s)
+{
+    int i, j;
+
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++)
+            s->m[i][j] = fxli_pre_scale(m->m[i][j]);
+        s->c[i] = m->m[i][3];
+    }
+}
+
+static inline void fxli_pre_frustum_of(const fxl_mat4 *p, fxli_pre_frustum *s)
+{
+    static const unsigned char at[6][2] = {{0, 0}, {0, 2}, {1, 1}, {1, 2}, {2, 2}, {3, 2}};
+    int k;
+
+    for (k = 0; k < 6; k++)
+        s->m[k] = fxli_pre_scale(p->m[at[k][0]][at[k][1]]);
+    for (k = 0; k < 4; k++)
+        s->c[k] = p->m[k][3];
+}
+
+/* Whether x, y and z are all within [-2^23, 2^23): inputs of the
+ * prescaled words */
+static FXLI_XF_INLINE int fxli_pre_vec(const fxl_vec3 *p)
+{
+    return (((uint32_t)p->x + ((uint32_t)1 << 23)) | ((uint32_t)p->y + ((uint32_t)1 << 23)) |
+            ((uint32_t)p->z + ((uint32_t)1 << 23))) < ((uint32_t)1 << 24);
+}
+
+/* The accumulator with c in its high word, the low word set to round */
+static FXLI_XF_INLINE int64_t fxli_pre_start(int32_t c)
+{
+    return (int64_t)c * 4294967296 + (int64_t)FXLI_PRE_ROUND;
+}
+
+/* The accumulator s plus round(m x / 2^16) in its high word (M = 2^8 m,
+ * X = 2^8 x), its low word set to round again */
+static FXLI_XF_INLINE int64_t fxli_pre_add(int64_t s, int32_t M, int32_t X)
+{
+    s += (int64_t)M * X;
+    return (int64_t)((uint64_t)s & 0xffffffff00000000u) + (int64_t)FXLI_PRE_ROUND;
+}
+
+/* The high word: the row's sum */
+static FXLI_XF_INLINE int32_t fxli_pre_end(int64_t s)
+{
+    return (int32_t)(s >> 32);
+}
+
+/* c + round(m0 x) + round(m1 y) + round(m2 z) for a row of prescaled
+ * words (X, Y, Z = 2^8 x, y, z) */
+static FXLI_XF_INLINE int32_t fxli_row_pre(const int32_t M[3], int32_t c, int32_t X,
+                                           int32_t Y, int32_t Z)
+{
+    int64_t s = fxli_pre_start(c);
+
+    s = fxli_pre_add(s, M[0], X);
+    s = fxli_pre_add(s, M[1], Y);
+    s += (int64_t)M[2] * Z;
+    return fxli_pre_end(s);
+}
+
+/* fxli_apply_point for m of fxli_pre3x3_ok (prescaled by fxli_pre_3x3_of)
+ * and p of fxli_pre_vec */
+static FXLI_XF_INLINE void fxli_apply_point_pre(const fxli_pre3x3 *s, const fxl_vec3 *p,
+                                                fxl_vec3 *out)
+{
+    int32_t X = fxli_pre_scale(p->x), Y = fxli_pre_scale(p->y), Z = fxli_pre_scale(p->z);
+
+    out->x = fxli_row_pre(s->m[0], s->c[0], X, Y, Z);
+    out->y = fxli_row_pre(s->m[1], s->c[1], X, Y, Z);
+    out->z = fxli_row_pre(s->m[2], s->c[2], X, Y, Z);
+}
+
+/* One product row of a frustum: c + round(m x / 2^16) */
+static FXLI_XF_INLINE int32_t fxli_row1_pre(int32_t M, int32_t c, int32_t X)
+{
+    return fxli_pre_end(fxli_pre_start(c) + (int64_t)M * X);
+}
+
+/* fxli_clip_frustum for p of fxli_pre_frustum_ok (fxli_pre_frustum_of)
+ * and e of fxli_pre_vec */
+static FXLI_XF_INLINE void fxli_clip_frustum_pre(const fxli_pre_frustum *s, const fxl_vec3 *e,
+                                                 fxl_fixed clip[4])
+{
+    int32_t X = fxli_pre_scale(e->x), Y = fxli_pre_scale(e->y), Z = fxli_pre_scale(e->z);
+
+    clip[0] = fxli_pre_end(fxli_pre_add(fxli_pre_start(s->c[0]), s->m[0], X) +
+                           (int64_t)s->m[1] * Z);
+    clip[1] = fxli_pre_end(fxli_pre_add(fxli_pre_start(s->c[1]), s->m[2], Y) +
+                           (int64_t)s->m[3] * Z);
+    clip[2] = fxli_row1_pre(s->m[4], s->c[2], Z);
+    clip[3] = fxli_row1_pre(s->m[5], s->c[3], Z);
+}
+
+/* fxli_clip_frustum_pre for p of fxli_is_persp too (w = -z: |z| < 2^23) */
+static FXLI_XF_INLINE void fxli_clip_persp_pre(const fxli_pre_frustum *s, const fxl_vec3 *e,
+                                               fxl_fixed clip[4])
+{
+    clip[0] = fxli_row1_pre(s->m[0], s->c[0], fxli_pre_scale(e->x));
+    clip[1] = fxli_row1_pre(s->m[2], s->c[1], fxli_pre_scale(e->y));
+    clip[2] = fxli_row1_pre(s->m[4], s->c[2], fxli_pre_scale(e->z));
+    clip[3] = -e->z;
+}
+#endif
+
 /* ---- rows in 32-bit words (armv6-m) --------------------------------------
  * Without FXL_MUL64 a 64-bit product is four 16x16-bit products and a sign
  * fix-up (fxli_smul_wide), ~50 instructions on Cortex-M0+. For entries and

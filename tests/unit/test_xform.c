@@ -592,6 +592,130 @@ static void test_persp(void **state)
     }
 }
 
+#if FXL_MUL64
+/* n entries whose magnitudes sum to at most 2^22 (often exactly), signs
+ * random */
+static void pre_entries(int32_t *e, int n)
+{
+    int32_t left = (next() & 1) ? (int32_t)1 << 22 : (int32_t)(next() % ((1u << 22) + 1));
+    int k;
+
+    for (k = 0; k < n; k++) {
+        int32_t a = k == n - 1 ? left : (int32_t)(next() % (uint64_t)(left + 1));
+        left -= a;
+        e[k] = (next() & 1) ? -a : a;
+    }
+}
+
+/* an input within [-2^23, 2^23), often an end */
+static int32_t pre_in(void)
+{
+    switch (next() & 7) {
+    case 0: return -((int32_t)1 << 23);
+    case 1: return ((int32_t)1 << 23) - 1;
+    default: return (int32_t)(next() % ((uint64_t)1 << 24)) - ((int32_t)1 << 23);
+    }
+}
+
+/* The rows of prescaled words (FXL_MUL64's vertex pass):
+ * fxli_apply_point_pre, fxli_clip_frustum_pre and fxli_clip_persp_pre
+ * against the reference at the edges of their range (rows with
+ * sum |e| = 2^22, constants near +-2^30, inputs at -2^23 and 2^23 - 1);
+ * fxli_pre3x3_ok, fxli_pre_frustum_ok and fxli_pre_vec accept those and
+ * refuse one step beyond. */
+static void test_pre(void **state)
+{
+    static const int fr[4][2] = {{0, 2}, {1, 2}, {2, -1}, {2, -1}};
+    long i;
+    int k, j;
+
+    (void)state;
+    for (i = 0; i < N / 2; i++) {
+        fxl_mat4 m;
+        fxli_pre3x3 s3;
+        fxli_pre_frustum sf;
+        fxl_vec3 p, o3;
+        int32_t v[4], want[4], clip[4], e[3];
+        random_matrix(&m, 1);
+        for (k = 0; k < 4; k++) {
+            int n = k < 2 ? 2 : 1;
+            pre_entries(e, n);
+            for (j = 0; j < n; j++)
+                m.m[k][fr[k][j]] = e[j];
+            m.m[k][3] = narrow_const();
+        }
+        assert_true(fxli_pre_frustum_ok(&m));
+        v[0] = p.x = pre_in();
+        v[1] = p.y = pre_in();
+        v[2] = p.z = pre_in();
+        v[3] = FXL_ONE;
+        assert_true(fxli_pre_vec(&p));
+        ref_apply(&m, v, want);
+        fxli_pre_frustum_of(&m, &sf);
+        fxli_clip_frustum_pre(&sf, &p, clip);
+        for (k = 0; k < 4; k++)
+            if (clip[k] != want[k])
+                fail_msg("fxli_clip_frustum_pre row %d: %ld, want %ld", k, (long)clip[k],
+                         (long)want[k]);
+        m.m[0][2] = m.m[1][2] = m.m[3][3] = 0;
+        m.m[3][2] = -FXL_ONE;
+        assert_true(fxli_is_persp(&m) && fxli_pre_frustum_ok(&m));
+        ref_apply(&m, v, want);
+        fxli_pre_frustum_of(&m, &sf);
+        fxli_clip_persp_pre(&sf, &p, clip);
+        for (k = 0; k < 4; k++)
+            if (clip[k] != want[k])
+                fail_msg("fxli_clip_persp_pre row %d: %ld, want %ld", k, (long)clip[k],
+                         (long)want[k]);
+        for (k = 0; k < 3; k++) {
+            pre_entries(e, 3);
+            for (j = 0; j < 3; j++)
+                m.m[k][j] = e[j];
+            m.m[k][3] = narrow_const();
+        }
+        assert_true(fxli_pre3x3_ok(&m));
+        ref_apply(&m, v, want);
+        fxli_pre_3x3_of(&m, &s3);
+        fxli_apply_point_pre(&s3, &p, &o3);
+        if (o3.x != want[0] || o3.y != want[1] || o3.z != want[2])
+            fail_msg("fxli_apply_point_pre: (%ld %ld %ld), want (%ld %ld %ld)", (long)o3.x,
+                     (long)o3.y, (long)o3.z, (long)want[0], (long)want[1], (long)want[2]);
+        /* one step beyond: a row's sum |e| above 2^22, a constant at
+         * +-2^30, an input at 2^23 or below -2^23 */
+        k = (int)(next() % 3);
+        switch (next() % 3) {
+        case 0: {
+            uint32_t sum = 0;
+            j = (int)(next() % 3);
+            m.m[k][j] = m.m[k][j] < 0 ? m.m[k][j] - 1 - (int32_t)(next() % 1000)
+                                      : m.m[k][j] + 1 + (int32_t)(next() % 1000);
+            for (j = 0; j < 3; j++)
+                sum += (uint32_t)(m.m[k][j] < 0 ? -m.m[k][j] : m.m[k][j]);
+            if (sum > (1u << 22))
+                assert_false(fxli_pre3x3_ok(&m));
+            else
+                assert_true(fxli_pre3x3_ok(&m));
+            break;
+        }
+        case 1:
+            m.m[k][3] = (next() & 1) ? (int32_t)1 << 30 : -((int32_t)1 << 30);
+            assert_false(fxli_pre3x3_ok(&m));
+            break;
+        default:
+            if (next() & 1)
+                p.y = (int32_t)1 << 23;
+            else
+                p.z = -((int32_t)1 << 23) - 1 - (int32_t)(next() % 1000);
+            assert_false(fxli_pre_vec(&p));
+            break;
+        }
+        /* an entry beyond 2^22 alone (where the sum would wrap) */
+        m.m[0][0] = (next() & 1) ? INT32_MIN : ((int32_t)1 << 22) + 1;
+        assert_false(fxli_pre3x3_ok(&m));
+    }
+}
+#endif
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -604,6 +728,9 @@ int main(void)
         cmocka_unit_test(test_project_recip),
         cmocka_unit_test(test_front),
         cmocka_unit_test(test_persp),
+#if FXL_MUL64
+        cmocka_unit_test(test_pre),
+#endif
     };
     printf("test_xform: FXL_MUL64 %d, FXL_ROUND %d\n", FXL_MUL64, FXL_ROUND);
     return cmocka_run_group_tests(tests, 0, 0);
