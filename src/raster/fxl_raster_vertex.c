@@ -281,6 +281,54 @@ static FXLI_XF_INLINE void place_vertex_narrow(const fxl_raster *r,
 }
 #endif
 
+/* ---- band style without FXL_MUL64: each vector checks its matrix -------
+ * fxli_tri_place_band and fxli_tri_shade_band place and light a
+ * triangle's vertices that the cache misses, with no per-frame state of
+ * their own (fxl_tri_ctx): on armv6-m each vector tests and splits the
+ * matrix it is applied with (fxli_narrow3x3_quick, fxli_narrow_frustum:
+ * about 100 instructions) and takes the rows in 32-bit words, the same
+ * bits as the general rows, which cost about 850 instructions a vertex on
+ * Cortex-M0+ (fxli_smul_wide's 64-bit products). With FXL_MUL64 the
+ * general rows are cheap (SMLAL) and the tests would cost more than they
+ * save (measured: +630 k instructions on the Cortex-M4 band frame). */
+#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+/* fxl_mat4_apply_point(m, p, out) */
+static void apply_point_band(const fxl_mat4 *m, const fxl_vec3 *p, fxl_vec3 *out)
+{
+    if (fxli_narrow_vec(p) && fxli_narrow3x3_quick(m)) {
+        fxli_apply_point_narrow(m, p, out);
+        return;
+    }
+    fxl_mat4_apply_point(m, p, out);
+}
+
+/* place_vertex(r, o, i, v, eye) */
+static void place_vertex_band(const fxl_raster *r, const fxl_raster_object *o, uint32_t i,
+                              fxl_raster_vertex *v, fxl_vec3 *eye)
+{
+    const fxl_mat4 *pr = &r->cfg.projection;
+    fxl_fixed clip[4];
+
+    apply_point_band(&o->modelview, &o->mesh->positions[i], eye);
+    if (fxli_narrow_vec(eye) && fxli_is_frustum(pr) && fxli_narrow_frustum(pr)) {
+        fxli_split_frustum f;
+        fxli_split_frustum_of(pr, &f);
+        if (fxli_is_persp(pr))
+            fxli_clip_persp_split(&f, eye, clip);
+        else
+            fxli_clip_frustum_split(&f, eye, clip);
+    } else if (fxli_is_frustum(pr)) {
+        clip_frustum_call(pr, eye, clip);
+    } else {
+        fxli_clip_any(pr, eye, clip);
+    }
+    classify_vertex(r, clip, v);
+}
+#else
+#define apply_point_band fxl_mat4_apply_point
+#define place_vertex_band place_vertex
+#endif
+
 /* The vertex cache entry of key `key` (index ix of object number on),
  * direct-mapped: consecutive indices to consecutive entries, each object
  * at its own offset. */
@@ -310,13 +358,13 @@ void fxli_tri_place_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
                 copy_back(tw->own[k].back, e->back);
                 continue;
             }
-            place_vertex(r, o, ix[k], &tw->own[k].v, &eye);
+            place_vertex_band(r, o, ix[k], &tw->own[k].v, &eye);
             e->v = tw->own[k].v;
             e->eye = eye;
             e->key = key;
             continue;
         }
-        place_vertex(r, o, ix[k], &tw->own[k].v, &eye); /* pad 0: not lit */
+        place_vertex_band(r, o, ix[k], &tw->own[k].v, &eye); /* pad 0: not lit */
     }
 }
 
@@ -334,7 +382,7 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
 
     /* the vertices not lit yet (pad 0), gathered (a batch of n), with
      * their eye positions: the cache's, or transformed again as
-     * fxli_eye_clip did */
+     * fxli_eye_clip did (apply_point_band: the same bits) */
     for (k = 0; k < 3; k++) {
         const fxl_raster_vcache_entry *e =
             c->vcache != 0 ? vcache_slot(c, on, ix[k]) : 0;
@@ -345,8 +393,8 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
         if (e != 0 && e->key == (on << 16 | ix[k]))
             eye[n] = e->eye;
         else
-            fxl_mat4_apply_point(&o->modelview, &m->positions[ix[k]], &eye[n]);
-        fxl_mat4_apply_point(&c->normal, &m->normals[ix[k]], &nrm[n]);
+            apply_point_band(&o->modelview, &m->positions[ix[k]], &eye[n]);
+        apply_point_band(&c->normal, &m->normals[ix[k]], &nrm[n]);
         if (m->colors)
             vc[n] = m->colors[ix[k]];
         n++;

@@ -524,6 +524,22 @@ static inline int fxli_narrow3x3(const fxl_mat4 *m)
     return 1;
 }
 
+/* A test of fewer instructions that implies fxli_narrow3x3 (for a test
+ * per vector): rows 0..2, columns 0..2 of m within [-2^20, 2^20) (+-16.0:
+ * sum |e >> 16| <= 3 16 <= 60) and column 3 within [-2^29, 2^29). */
+static inline int fxli_narrow3x3_quick(const fxl_mat4 *m)
+{
+    uint32_t e = 0, c = 0;
+    int i, j;
+
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++)
+            e |= (uint32_t)m->m[i][j] + ((uint32_t)1 << 20);
+        c |= (uint32_t)m->m[i][3] + ((uint32_t)1 << 29);
+    }
+    return e < ((uint32_t)1 << 21) && c < ((uint32_t)1 << 30);
+}
+
 /* Whether the four rows of a frustum p (fxli_is_frustum) are rows of the
  * 32-bit words (fxli_clip_frustum_narrow). */
 static inline int fxli_narrow_frustum(const fxl_mat4 *p)

@@ -592,6 +592,53 @@ static void test_persp(void **state)
     }
 }
 
+/* fxli_narrow3x3_quick (the band-style vertices' test per vector) accepts
+ * entries within [-2^20, 2^20) and constants within [-2^29, 2^29), each
+ * such matrix passes fxli_narrow3x3 (so the rows in 32-bit words give the
+ * reference's bits), and one entry or constant a step beyond is refused. */
+static void test_narrow_quick(void **state)
+{
+    static const int32_t ends[4] = {-((int32_t)1 << 20), ((int32_t)1 << 20) - 1, 0, -1};
+    long i;
+    int k, j;
+
+    (void)state;
+    for (i = 0; i < N / 4; i++) {
+        fxl_mat4 m;
+        fxl_vec3 p, o3;
+        int32_t v[4], want[4];
+        random_matrix(&m, 0);
+        for (k = 0; k < 3; k++) {
+            for (j = 0; j < 3; j++)
+                m.m[k][j] = (next() & 3) == 0 ? ends[next() & 3]
+                                              : (int32_t)(next() % (1u << 21)) - (1 << 20);
+            m.m[k][3] = (next() & 3) == 0 ? ((next() & 1) ? -(1 << 29) : (1 << 29) - 1)
+                                          : (int32_t)(next() % (1u << 30)) - (1 << 29);
+        }
+        assert_true(fxli_narrow3x3_quick(&m));
+        assert_true(fxli_narrow3x3(&m));
+        v[0] = p.x = narrow_in();
+        v[1] = p.y = narrow_in();
+        v[2] = p.z = narrow_in();
+        v[3] = FXL_ONE;
+        ref_apply(&m, v, want);
+        fxli_apply_point_narrow(&m, &p, &o3);
+        if (o3.x != want[0] || o3.y != want[1] || o3.z != want[2])
+            fail_msg("fxli_apply_point_narrow (quick): (%ld %ld %ld), want (%ld %ld %ld)",
+                     (long)o3.x, (long)o3.y, (long)o3.z, (long)want[0], (long)want[1],
+                     (long)want[2]);
+        k = (int)(next() % 3);
+        if (next() & 1) {
+            j = (int)(next() % 3);
+            m.m[k][j] = (next() & 1) ? -(1 << 20) - 1 - (int32_t)(next() % 1000)
+                                     : (1 << 20) + (int32_t)(next() % 1000);
+        } else {
+            m.m[k][3] = (next() & 1) ? -(1 << 29) - 1 : 1 << 29;
+        }
+        assert_false(fxli_narrow3x3_quick(&m));
+    }
+}
+
 #if FXL_MUL64
 /* n entries whose magnitudes sum to at most 2^22 (often exactly), signs
  * random */
@@ -728,6 +775,7 @@ int main(void)
         cmocka_unit_test(test_project_recip),
         cmocka_unit_test(test_front),
         cmocka_unit_test(test_persp),
+        cmocka_unit_test(test_narrow_quick),
 #if FXL_MUL64
         cmocka_unit_test(test_pre),
 #endif
