@@ -360,7 +360,9 @@ static FXLI_XF_INLINE int64_t fxli_pre_start(int32_t c)
 static FXLI_XF_INLINE int64_t fxli_pre_add(int64_t s, int32_t M, int32_t X)
 {
     s += (int64_t)M * X;
-    return (int64_t)((uint64_t)s & 0xffffffff00000000u) + (int64_t)FXLI_PRE_ROUND;
+    /* s less its low word (s's high word times 2^32, no conversion of an
+     * out-of-range unsigned value), plus round */
+    return s - (int64_t)(uint32_t)s + (int64_t)FXLI_PRE_ROUND;
 }
 
 /* The high word: the row's sum */
