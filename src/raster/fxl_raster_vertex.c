@@ -162,9 +162,11 @@ static FXLI_XF_INLINE void classify_vertex(const fxl_raster *r, const fxl_fixed 
 }
 
 /* Clip position, outcode and (inside every plane) screen position of mesh
- * vertex i into v; its eye position into eye. */
-static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
-                         uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
+ * vertex i into v; its eye position into eye. A call: inlined into the
+ * vertex pass (its fallback) it cost 8 k instructions on the Cortex-M0+
+ * frame in spills. */
+static FXLI_NOINLINE void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
+                                       uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
 {
     fxl_fixed clip[4];
 
