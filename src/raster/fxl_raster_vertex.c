@@ -162,9 +162,11 @@ static FXLI_XF_INLINE void classify_vertex(const fxl_raster *r, const fxl_fixed 
 }
 
 /* Clip position, outcode and (inside every plane) screen position of mesh
- * vertex i into v; its eye position into eye. */
-static void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
-                         uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
+ * vertex i into v; its eye position into eye. A call: inlined into the
+ * vertex pass (its fallback) it cost 8 k instructions on the Cortex-M0+
+ * frame in spills. */
+static FXLI_NOINLINE void place_vertex(const fxl_raster *r, const fxl_raster_object *o,
+                                       uint32_t i, fxl_raster_vertex *v, fxl_vec3 *eye)
 {
     fxl_fixed clip[4];
 
@@ -191,13 +193,56 @@ static FXLI_XF_INLINE void place_vertex_small(const fxl_raster *r,
 }
 #endif
 
-#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
-/* fxli_clip_frustum, a call (the rare vertex outside fxli_narrow_vec) */
+#if !defined(__OPTIMIZE_SIZE__)
+/* fxli_clip_frustum, a call (the rare vertex outside fxli_narrow_vec or
+ * fxli_pre_vec) */
 static FXLI_NOINLINE void clip_frustum_call(const fxl_mat4 *p, const fxl_vec3 *e,
                                             fxl_fixed clip[4])
 {
     fxli_clip_frustum(p, e, clip);
 }
+#endif
+
+#if FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+/* The frame's matrices prescaled (fxli_pre_3x3_of, fxli_pre_frustum_of):
+ * modelview, normal matrix, projection */
+typedef struct {
+    fxli_pre3x3 mv, nm;
+    fxli_pre_frustum pr;
+} pre_mats;
+
+/* place_vertex_small for a frame whose matrices pass fxli_pre3x3_ok and
+ * fxli_pre_frustum_ok (the vertex pass checks and prescales them once,
+ * into s): fxl_raster_xform.h's rows of prescaled words for each input
+ * vector within fxli_pre_vec, the general rows (a call) for the others.
+ * The same bits. */
+static FXLI_XF_INLINE void place_vertex_pre(const fxl_raster *r, const fxl_raster_object *o,
+                                            const fxl_mat4 *normal, const pre_mats *s,
+                                            int persp, uint32_t i, fxl_raster_vertex *v,
+                                            fxl_vec3 *eye, fxl_vec3 *nrm)
+{
+    fxl_fixed clip[4];
+    const fxl_vec3 *p = &o->mesh->positions[i], *n = &o->mesh->normals[i];
+
+    if (fxli_pre_vec(p))
+        fxli_apply_point_pre(&s->mv, p, eye);
+    else
+        fxl_mat4_apply_point(&o->modelview, p, eye);
+    if (fxli_pre_vec(eye) && persp)
+        fxli_clip_persp_pre(&s->pr, eye, clip);
+    else if (fxli_pre_vec(eye))
+        fxli_clip_frustum_pre(&s->pr, eye, clip);
+    else
+        clip_frustum_call(&r->cfg.projection, eye, clip);
+    if (fxli_pre_vec(n))
+        fxli_apply_point_pre(&s->nm, n, nrm);
+    else
+        fxl_mat4_apply_point(normal, n, nrm);
+    classify_vertex(r, clip, v);
+}
+#endif
+
+#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
 
 /* The frame's matrices split into halves (fxli_split3x3, fxli_split_frustum):
  * modelview, normal matrix, projection */
@@ -214,7 +259,7 @@ typedef struct {
 static FXLI_XF_INLINE void place_vertex_narrow(const fxl_raster *r,
                                                const fxl_raster_object *o,
                                                const fxl_mat4 *normal, const narrow_mats *s,
-                                               uint32_t i, fxl_raster_vertex *v,
+                                               int persp, uint32_t i, fxl_raster_vertex *v,
                                                fxl_vec3 *eye, fxl_vec3 *nrm)
 {
     fxl_fixed clip[4];
@@ -224,7 +269,9 @@ static FXLI_XF_INLINE void place_vertex_narrow(const fxl_raster *r,
         fxli_apply_point_split(&s->mv, p, eye);
     else
         fxl_mat4_apply_point(&o->modelview, p, eye);
-    if (fxli_narrow_vec(eye))
+    if (fxli_narrow_vec(eye) && persp)
+        fxli_clip_persp_split(&s->pr, eye, clip);
+    else if (fxli_narrow_vec(eye))
         fxli_clip_frustum_split(&s->pr, eye, clip);
     else
         clip_frustum_call(&r->cfg.projection, eye, clip);
@@ -234,6 +281,54 @@ static FXLI_XF_INLINE void place_vertex_narrow(const fxl_raster *r,
         fxl_mat4_apply_point(normal, n, nrm);
     classify_vertex(r, clip, v);
 }
+#endif
+
+/* ---- band style without FXL_MUL64: each vector checks its matrix -------
+ * fxli_tri_place_band and fxli_tri_shade_band place and light a
+ * triangle's vertices that the cache misses, with no per-frame state of
+ * their own (fxl_tri_ctx): on armv6-m each vector tests and splits the
+ * matrix it is applied with (fxli_narrow3x3_quick, fxli_narrow_frustum:
+ * about 100 instructions) and takes the rows in 32-bit words, the same
+ * bits as the general rows, which cost about 850 instructions a vertex on
+ * Cortex-M0+ (fxli_smul_wide's 64-bit products). With FXL_MUL64 the
+ * general rows are cheap (SMLAL) and the tests would cost more than they
+ * save (measured: +630 k instructions on the Cortex-M4 band frame). */
+#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+/* fxl_mat4_apply_point(m, p, out) */
+static void apply_point_band(const fxl_mat4 *m, const fxl_vec3 *p, fxl_vec3 *out)
+{
+    if (fxli_narrow_vec(p) && fxli_narrow3x3_quick(m)) {
+        fxli_apply_point_narrow(m, p, out);
+        return;
+    }
+    fxl_mat4_apply_point(m, p, out);
+}
+
+/* place_vertex(r, o, i, v, eye) */
+static void place_vertex_band(const fxl_raster *r, const fxl_raster_object *o, uint32_t i,
+                              fxl_raster_vertex *v, fxl_vec3 *eye)
+{
+    const fxl_mat4 *pr = &r->cfg.projection;
+    fxl_fixed clip[4];
+
+    apply_point_band(&o->modelview, &o->mesh->positions[i], eye);
+    if (fxli_narrow_vec(eye) && fxli_is_frustum(pr) && fxli_narrow_frustum(pr)) {
+        fxli_split_frustum f;
+        fxli_split_frustum_of(pr, &f);
+        if (fxli_is_persp(pr))
+            fxli_clip_persp_split(&f, eye, clip);
+        else
+            fxli_clip_frustum_split(&f, eye, clip);
+    } else if (fxli_is_frustum(pr)) {
+        clip_frustum_call(pr, eye, clip);
+    } else {
+        fxli_clip_any(pr, eye, clip);
+    }
+    classify_vertex(r, clip, v);
+}
+#else
+#define apply_point_band fxl_mat4_apply_point
+#define place_vertex_band place_vertex
 #endif
 
 /* The vertex cache entry of key `key` (index ix of object number on),
@@ -265,13 +360,13 @@ void fxli_tri_place_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
                 copy_back(tw->own[k].back, e->back);
                 continue;
             }
-            place_vertex(r, o, ix[k], &tw->own[k].v, &eye);
+            place_vertex_band(r, o, ix[k], &tw->own[k].v, &eye);
             e->v = tw->own[k].v;
             e->eye = eye;
             e->key = key;
             continue;
         }
-        place_vertex(r, o, ix[k], &tw->own[k].v, &eye); /* pad 0: not lit */
+        place_vertex_band(r, o, ix[k], &tw->own[k].v, &eye); /* pad 0: not lit */
     }
 }
 
@@ -289,7 +384,7 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
 
     /* the vertices not lit yet (pad 0), gathered (a batch of n), with
      * their eye positions: the cache's, or transformed again as
-     * fxli_eye_clip did */
+     * fxli_eye_clip did (apply_point_band: the same bits) */
     for (k = 0; k < 3; k++) {
         const fxl_raster_vcache_entry *e =
             c->vcache != 0 ? vcache_slot(c, on, ix[k]) : 0;
@@ -300,8 +395,8 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
         if (e != 0 && e->key == (on << 16 | ix[k]))
             eye[n] = e->eye;
         else
-            fxl_mat4_apply_point(&o->modelview, &m->positions[ix[k]], &eye[n]);
-        fxl_mat4_apply_point(&c->normal, &m->normals[ix[k]], &nrm[n]);
+            apply_point_band(&o->modelview, &m->positions[ix[k]], &eye[n]);
+        apply_point_band(&c->normal, &m->normals[ix[k]], &nrm[n]);
         if (m->colors)
             vc[n] = m->colors[ix[k]];
         n++;
@@ -337,17 +432,25 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     fxl_raster_vertex *wk = o->work;
     int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
     int frustum = fxli_is_frustum(&r->cfg.projection), small;
+#if !defined(__OPTIMIZE_SIZE__)
+    /* gluPerspective's shape: three products of the six (fxli_is_persp) */
+    int persp = fxli_is_persp(&r->cfg.projection);
+#endif
     fxl_mat4 normal;
 #if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
     narrow_mats nm;
+#elif !defined(__OPTIMIZE_SIZE__)
+    pre_mats pm;
+    int pre;
 #endif
     uint32_t i, j;
 
     /* once per object and frame: the band loop reads the normals it
      * carries from the work array */
     fxl_mat4_normal_matrix(&o->modelview, &normal);
-    /* entries within +-16384.0 (the normal matrix's are within 1.0): the
-     * rows of small entries apply (FXL_MUL64); without FXL_MUL64 entries
+    /* FXL_MUL64: entries within about +-64.0 (fxli_pre3x3_ok; the normal
+     * matrix's are within 1.0): the rows of prescaled words, else within
+     * +-16384.0 the rows of small entries; without FXL_MUL64 entries
      * within about +-60.0 (fxli_narrow3x3): the rows in 32-bit words */
 #if defined(__OPTIMIZE_SIZE__)
     /* -Os: the calls only (one copy of the arithmetic) */
@@ -364,7 +467,16 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
         fxli_split_frustum_of(&r->cfg.projection, &nm.pr);
     }
 #else
-    small = frustum && fxli_small_frustum(&r->cfg.projection) &&
+    /* the rows of prescaled words where the entries are within about
+     * +-64.0 (fxli_pre3x3_ok), else the rows of small entries */
+    pre = frustum && fxli_pre_frustum_ok(&r->cfg.projection) &&
+          fxli_pre3x3_ok(&o->modelview) && fxli_pre3x3_ok(&normal);
+    if (pre) {
+        fxli_pre_3x3_of(&o->modelview, &pm.mv);
+        fxli_pre_3x3_of(&normal, &pm.nm);
+        fxli_pre_frustum_of(&r->cfg.projection, &pm.pr);
+    }
+    small = !pre && frustum && fxli_small_frustum(&r->cfg.projection) &&
             fxli_small3x3(&o->modelview) && fxli_small3x3(&normal);
 #endif
     /* a batch at a time: every vertex transformed, classified and
@@ -375,12 +487,18 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
         uint32_t n = m->vertex_count - i < SHADE_BATCH ? m->vertex_count - i
                                                        : SHADE_BATCH;
         for (j = 0; j < n; j++) {
+#if FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+            if (pre)
+                place_vertex_pre(r, o, &normal, &pm, persp, i + j, &wk[i + j], &pos[j],
+                                 &nrm[j]);
+            else
+#endif
             if (small) { /* never at -Os */
 #if FXL_MUL64 || defined(__OPTIMIZE_SIZE__)
                 place_vertex_small(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);
 #else
-                place_vertex_narrow(r, o, &normal, &nm, i + j, &wk[i + j], &pos[j],
-                                    &nrm[j]);
+                place_vertex_narrow(r, o, &normal, &nm, persp, i + j, &wk[i + j],
+                                    &pos[j], &nrm[j]);
 #endif
             } else {
                 place_vertex(r, o, i + j, &wk[i + j], &pos[j]);
