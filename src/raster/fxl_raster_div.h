@@ -14,7 +14,8 @@
  *   d in [2^15, 2^16)  a Newton step, no divide   up        fxli_vary_g,
  *                                                           fxli_divlu_body
  *   a / d, a < 2^32,   fxli_recip32: one 32-bit   1 up      fxli_div32_recip:
- *   d in [2^16, 2^31)  divide a divisor                     fxli_project
+ *   d in [2^16, 2^31)  divide a divisor (no                 fxli_project
+ *                      divide: recip31, up to 4)
  *   u / v, 64 / 32     -                          -         fxli_divlu_body:
  *                                                           long division
  *   u / d, 64 / 32,    fxli_recip64: one          2         fxli_div_preinv:
@@ -167,11 +168,40 @@ static FXLI_ALWAYS_INLINE uint32_t fxli_div32_16(uint32_t n, uint32_t d,
 
 /* ---- a / d for a wider d: one divide for several quotients ------------- */
 
-/* fxli_div32_recip's reciprocal of d in [2^16, 2^31): floor((2^32 - 1) /
- * d), below 2^16 (one 32-bit divide). */
+/* fxli_recip32 without a divide where the core has none (FXLI_VARY_RECIP:
+ * on Cortex-M0+ the divide is a call of __udivsi3, about 96 instructions
+ * for fxli_project's d); tests/unit/test_div.c sets it on the host. */
+#ifndef FXLI_RECIP32_NEWTON
+#define FXLI_RECIP32_NEWTON FXLI_VARY_RECIP
+#endif
+
+/* fxli_div32_recip's reciprocal of d in [2^16, 2^31): R = floor((2^32 -
+ * 1) / d), below 2^16: one 32-bit divide, or with FXLI_RECIP32_NEWTON
+ * (exactly the same R) from fxli_recip31 of d's top 16 bits, h = d >> s
+ * in [2^15, 2^16) (s = 1..15), and steps up. r = fxli_recip31(h) is in
+ * [2^31 / h - 2, 2^31 / h], so e = floor(r / 2^(s - 1)) against x =
+ * 2^32 / d (R = ceil(x) - 1): e <= 2^32 / (h 2^s) < x (1 + 1 / h) <= x +
+ * 2^(2 - s) <= x + 2 (h 2^s <= d < (h + 1) 2^s, d h >= 2^(30 + s)), so
+ * e - 2 <= R; and e > 2^32 / (h 2^s) - 2^(2 - s) - 1 >= x - 3, so e - 2
+ * >= R - 4. From R0 = max(e - 2, 0) <= R, R0 d <= 2^32 - 1 (no overflow)
+ * and the remainder 2^32 - 1 - R0 d takes at most 4 steps of d.
+ * test_div checks every d in [2^16, 2^24] (fxli_project's 2w) and d at
+ * every top 16 bits up to 2^31 against the divide. */
 static FXLI_ALWAYS_INLINE uint32_t fxli_recip32(uint32_t d)
 {
+#if FXLI_RECIP32_NEWTON
+    int s = 16 - fxli_clz32(d); /* d >= 2^16: s in 1..15 */
+    uint32_t e = fxli_recip31(d >> s) >> (s - 1);
+    uint32_t R = e > 2u ? e - 2u : 0u, m = 0xffffffffu - R * d;
+
+    while (m >= d) {
+        m -= d;
+        R++;
+    }
+    return R;
+#else
     return 0xffffffffu / d;
+#endif
 }
 
 /* floor(a / d) and its remainder (*rem) for any a < 2^32, d in [2^16,

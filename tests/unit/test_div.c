@@ -12,6 +12,10 @@
  *     every divisor in [2^16, 2^17), a stride of [2^17, 2^24] (fxli_project's
  *     2w), random ones up to 2^31 - 1, with numerators at the ends of the
  *     range, next to multiples of d and at random;
+ *   - fxli_recip32 without a divide (FXLI_RECIP32_NEWTON, set here):
+ *     floor((2^32 - 1) / d) for every d in [2^16, 2^24] (fxli_project's
+ *     2w) and, up to 2^31 - 1, every top 16 bits of d with the low bits
+ *     0, 1, all ones and random;
  *   - fxli_divlu_body and fxli_divlu: divisors of every bit length,
  *     numerators with the high word 0, just below the divisor and random;
  *   - fxli_recip64: floor((2^64 - 1) / d) - 2^32 for normalised d;
@@ -35,6 +39,7 @@
 
 #define FXLI_DIVLU_RECIP 1
 #define FXLI_MUL_SPLIT 1
+#define FXLI_RECIP32_NEWTON 1
 #include "../../src/raster/fxl_raster_div.h"
 #include "test_rng.h"
 
@@ -164,6 +169,39 @@ static void div32_recip(void **state)
         if (d >= 65536u && d < 0x80000000u)
             div32_recip_d(d, 2);
     }
+    assert_int_equal(fails, 0);
+}
+
+/* fxli_recip32 (FXLI_RECIP32_NEWTON) against the divide: the range its
+ * user takes, fxli_project's d = 2w in [2^16, 2^24], whole; beyond, up
+ * to 2^31 - 1, d = h 2^s + l for every h in [2^15, 2^16), s = 1..15 and
+ * the low bits l at both ends and at random (the estimate depends on h
+ * and s only; its distance from R is largest at the ends of l). */
+static void check_recip32(uint32_t d)
+{
+    uint32_t R = fxli_recip32(d);
+    if (R != 0xffffffffu / d && fails++ < 10)
+        printf("fxli_recip32(%u) = %u, want %u\n", (unsigned)d,
+               (unsigned)R, (unsigned)(0xffffffffu / d));
+}
+
+static void recip32(void **state)
+{
+    uint32_t d, h;
+    int s;
+
+    (void)state;
+    fails = 0;
+    for (d = 65536u; d <= 16777216u; d++)
+        check_recip32(d);
+    for (s = 9; s <= 15; s++)
+        for (h = 32768u; h < 65536u; h++) {
+            uint32_t lo = h << s, ones = (1u << s) - 1u;
+            check_recip32(lo);
+            check_recip32(lo + 1u);
+            check_recip32(lo + ones);
+            check_recip32(lo + (next32() & ones));
+        }
     assert_int_equal(fails, 0);
 }
 
@@ -392,6 +430,7 @@ int main(void)
         cmocka_unit_test(recip31),
         cmocka_unit_test(div32_16),
         cmocka_unit_test(div32_recip),
+        cmocka_unit_test(recip32),
         cmocka_unit_test(divlu),
         cmocka_unit_test(recip64),
         cmocka_unit_test(div_preinv),
