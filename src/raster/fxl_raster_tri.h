@@ -322,14 +322,19 @@ static inline int32_t fxli_floor_div32(int32_t a, int32_t b, int32_t *rem)
     return q;
 }
 
-/* fxli_floor_div32 for b > 0 where the core has no divide instruction
- * (FXLI_VARY_RECIP, Cortex-M0+: a divide is a call of about 85
- * instructions): a quotient of 0 or -1 (-b <= a < b) without it, the
- * same quotient and remainder. Frequent in the plane walk's edges
- * (fxli_pedge_init): a step of less than a pixel a line (|dx| < |dy|), a
- * first bound within a pixel of k. (A wider range, -2..1 by two
- * compare-and-subtract steps, measured slower on the frame: the walk's
- * set-up is then inlined into its callers.) */
+/* fxli_floor_div32 for 0 < b < 2^27 where the core has no divide
+ * instruction (FXLI_VARY_RECIP, Cortex-M0+: a divide is a call of
+ * __divsi3, about 36 instructions for these operands, and the argument
+ * registers lost to it): the same quotient and remainder, without the
+ * divide when the quotient is in -16..15 (|a| < 16 b). The walk's edges
+ * (fxli_pedge_init, b = 16 |dy| < 2^20): a step of a few pixels a line
+ * at most, a first bound within a few pixels of k; on the frame240
+ * bench 48 % of the quotients are 0 or -1 (taken first, two compares),
+ * 99 % in -16..15. The rest: with u = a (a >= 0) or -1 - a (a < 0: no
+ * overflow), u < 16 b (16 b < 2^31), the quotient's four bits of u / b
+ * by compare and subtract of b 8, b 4, b 2, b (restoring division),
+ * leaving u mod b; then floor(a / b) = -1 - floor(u / b) and the
+ * remainder b - 1 - u mod b for a < 0 (a = -1 - u). */
 #ifndef FXLI_DIV_SMALLQ /* tests/unit/test_plane.c sets it on the host */
 #define FXLI_DIV_SMALLQ FXLI_VARY_RECIP
 #endif
@@ -337,6 +342,8 @@ static inline int32_t fxli_floor_div32_small(int32_t a, int32_t b,
                                              int32_t *rem)
 {
 #if FXLI_DIV_SMALLQ
+    uint32_t u, bu = (uint32_t)b, q;
+
     if (a >= 0 && a < b) {
         *rem = a;
         return 0;
@@ -344,6 +351,32 @@ static inline int32_t fxli_floor_div32_small(int32_t a, int32_t b,
     if (a < 0 && a >= -b) {
         *rem = a + b; /* in [0, b) */
         return -1;
+    }
+    u = a < 0 ? (uint32_t)(-1 - a) : (uint32_t)a;
+    if (u < bu << 4) {
+        q = 0;
+        if (u >= bu << 3) {
+            u -= bu << 3;
+            q = 8;
+        }
+        if (u >= bu << 2) {
+            u -= bu << 2;
+            q += 4;
+        }
+        if (u >= bu << 1) {
+            u -= bu << 1;
+            q += 2;
+        }
+        if (u >= bu) {
+            u -= bu;
+            q += 1;
+        }
+        if (a < 0) {
+            *rem = (int32_t)(bu - 1u - u);
+            return -1 - (int32_t)q;
+        }
+        *rem = (int32_t)u;
+        return (int32_t)q;
     }
 #endif
     return fxli_floor_div32(a, b, rem);
@@ -461,8 +494,17 @@ typedef struct {
     int ps;               /* the first line it takes (> the first line) */
 } fxli_pwalk;
 
-/* Edge e's DDA (dy != 0) from line py. */
-static inline void fxli_pedge_init(fxli_pedge *p, const fxl_edge *e, int py)
+/* Edge e's DDA (dy != 0) from line py. Inline everywhere with
+ * FXLI_DIV_SMALLQ (GCC otherwise keeps it a call with the shortcut's
+ * steps inside: the M0+ frame measured 34 k instructions, 69 k cycles
+ * more); elsewhere GCC's choice, as measured on the Cortex-M4. */
+#if FXLI_DIV_SMALLQ
+#define FXLI_PEDGE_INLINE FXLI_ALWAYS_INLINE
+#else
+#define FXLI_PEDGE_INLINE inline
+#endif
+static FXLI_PEDGE_INLINE void fxli_pedge_init(fxli_pedge *p,
+                                              const fxl_edge *e, int py)
 {
     int32_t dx = (int32_t)e->dx, dy = (int32_t)e->dy;
     int32_t D = dy < 0 ? -dy : dy, E = 16 * D, a8 = (int32_t)e->ax - 8;

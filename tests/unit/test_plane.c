@@ -400,7 +400,8 @@ static void plane_walk(void **state)
 }
 
 /* fxli_floor_div32_small (the walk's divides with FXLI_DIV_SMALLQ: its
- * quotients 0 and -1 without a divide) against floor(a / b) in double
+ * quotients 0 and -1 first, -16..15 by four steps, without a divide;
+ * small_quotient_steps below checks the steps' range whole) against floor(a / b) in double
  * (exact: |a|, b < 2^31), around the shortcut's ends -b and b and
  * beyond, for divisors of the walk's edges (16 |dy|, up to 2^21). */
 static void small_quotient(void **state)
@@ -434,6 +435,61 @@ static void small_quotient(void **state)
     }
     printf("small quotients: %ld of 400000 in the shortcut's range\n", fast);
     assert_true(fast > 60000);
+}
+
+/* fxli_floor_div32_small's four-step shortcut (FXLI_DIV_SMALLQ, quotients
+ * -16..15 without a divide) against C's `/` and `%` in 64 bits, over the
+ * range its callers use: b = 16 |dy| in [16, 2^19] (a g32 triangle's
+ * edges, fxli_pedge_init) and any |a| < 2^31. Every a in [-17 b, 17 b]
+ * for b = 1..160 (the shortcut's ends -16 b and 16 b, each step's b 2^k
+ * and beyond); for b at random up to 2^19 and at 2^19, a next to every
+ * multiple k b, k = -17..17, and at random. */
+static int32_t floor_ref(int32_t a, int32_t b, int32_t *r)
+{
+    int64_t q = (int64_t)a / b, m = (int64_t)a % b;
+
+    if (m < 0) {
+        q--;
+        m += b;
+    }
+    *r = (int32_t)m;
+    return (int32_t)q;
+}
+
+static long small_q_fails;
+
+static void check_small_q(int32_t a, int32_t b)
+{
+    int32_t r, rr, q = fxli_floor_div32_small(a, b, &r),
+                   qq = floor_ref(a, b, &rr);
+    if ((q != qq || r != rr) && small_q_fails++ < 10)
+        printf("fxli_floor_div32_small(%ld, %ld) = %ld rem %ld, want %ld "
+               "rem %ld\n", (long)a, (long)b, (long)q, (long)r, (long)qq,
+               (long)rr);
+}
+
+static void small_quotient_steps(void **state)
+{
+    int32_t a, b, k, d;
+    long n;
+
+    (void)state;
+    small_q_fails = 0;
+    for (b = 1; b <= 160; b++)
+        for (a = -17 * b; a <= 17 * b; a++)
+            check_small_q(a, b);
+    for (n = 0; n < 20000; n++) {
+        b = n == 0 ? 1 << 19 : (int32_t)(16 + next() % (1u << 19));
+        for (k = -17; k <= 17; k++)
+            for (d = -2; d <= 2; d++)
+                check_small_q(k * b + d, b);
+        a = (int32_t)(((uint32_t)next() << 7 ^ next()) & 0x7fffffffu);
+        check_small_q(a, b);
+        check_small_q(-a, b);
+        check_small_q((int32_t)0x7fffffff, b);
+        check_small_q(-(int32_t)0x7fffffff - 1, b);
+    }
+    assert_int_equal(small_q_fails, 0);
 }
 
 /* fxli_bitlen_hi (fxl_vary_g's shift) against a bit count, for every
@@ -488,6 +544,7 @@ int main(void)
         cmocka_unit_test(outside_condition),
         cmocka_unit_test(plane_walk),
         cmocka_unit_test(small_quotient),
+        cmocka_unit_test(small_quotient_steps),
         cmocka_unit_test(bitlen_hi),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
