@@ -15,7 +15,7 @@
  *                                                           fxli_divlu_body
  *   a / d, a < 2^32,   fxli_recip32: one 32-bit   1 up      fxli_div32_recip:
  *   d in [2^16, 2^31)  divide a divisor (no                 fxli_project
- *                      divide: recip31, up to 4)
+ *                      divide: recip31, up to 3)
  *   u / v, 64 / 32     -                          -         fxli_divlu_body:
  *                                                           long division
  *   u / d, 64 / 32,    fxli_recip64: one          2         fxli_div_preinv:
@@ -180,11 +180,12 @@ static FXLI_ALWAYS_INLINE uint32_t fxli_div32_16(uint32_t n, uint32_t d,
  * (exactly the same R) from fxli_recip31 of d's top 16 bits, h = d >> s
  * in [2^15, 2^16) (s = 1..15), and steps up. r = fxli_recip31(h) is in
  * [2^31 / h - 2, 2^31 / h], so e = floor(r / 2^(s - 1)) against x =
- * 2^32 / d (R = ceil(x) - 1): e <= 2^32 / (h 2^s) < x (1 + 1 / h) <= x +
- * 2^(2 - s) <= x + 2 (h 2^s <= d < (h + 1) 2^s, d h >= 2^(30 + s)), so
- * e - 2 <= R; and e > 2^32 / (h 2^s) - 2^(2 - s) - 1 >= x - 3, so e - 2
- * >= R - 4. From R0 = max(e - 2, 0) <= R, R0 d <= 2^32 - 1 (no overflow)
- * and the remainder 2^32 - 1 - R0 d takes at most 4 steps of d.
+ * 2^32 / d (R = ceil(x) - 1): with h 2^s <= d <= h 2^s + 2^s - 1, e <=
+ * 2^32 / (h 2^s) <= x + 2^32 (2^s - 1) / (h 2^s d) < x + 1 (h >= 2^15,
+ * d >= 2^(15 + s): below 2^(2 - s) for s >= 2, 1 for s = 1), so e - 1 <=
+ * R; and e > 2^32 / (h 2^s) - 2^(2 - s) - 1 >= x - 3, so e - 1 >= R - 3.
+ * From R0 = max(e - 1, 0) <= R, R0 d <= 2^32 - 1 (no overflow) and the
+ * remainder 2^32 - 1 - R0 d takes at most 3 steps of d.
  * test_div checks every d in [2^16, 2^24] (fxli_project's 2w) and d at
  * every top 16 bits up to 2^31 against the divide. */
 static FXLI_ALWAYS_INLINE uint32_t fxli_recip32(uint32_t d)
@@ -192,7 +193,7 @@ static FXLI_ALWAYS_INLINE uint32_t fxli_recip32(uint32_t d)
 #if FXLI_RECIP32_NEWTON
     int s = 16 - fxli_clz32(d); /* d >= 2^16: s in 1..15 */
     uint32_t e = fxli_recip31(d >> s) >> (s - 1);
-    uint32_t R = e > 2u ? e - 2u : 0u, m = 0xffffffffu - R * d;
+    uint32_t R = e > 1u ? e - 1u : 0u, m = 0xffffffffu - R * d;
 
     while (m >= d) {
         m -= d;
