@@ -332,7 +332,9 @@ static inline int32_t fxli_floor_div32(int32_t a, int32_t b, int32_t *rem)
  * bench 48 % of the quotients are 0 or -1 (taken first, two compares),
  * 99 % in -16..15. The rest: with u = a (a >= 0) or -1 - a (a < 0: no
  * overflow), u < 16 b (16 b < 2^31), the quotient's four bits of u / b
- * by compare and subtract of b 8, b 4, b 2, b (restoring division),
+ * by compare and subtract of b 8, b 4, b 2, b (restoring division;
+ * the first two only when u >= 4 b: 62 % of the frame's quotients past
+ * 0 and -1 are in -4..3),
  * leaving u mod b; then floor(a / b) = -1 - floor(u / b) and the
  * remainder b - 1 - u mod b for a < 0 (a = -1 - u). */
 #ifndef FXLI_DIV_SMALLQ /* tests/unit/test_plane.c sets it on the host */
@@ -355,13 +357,15 @@ static inline int32_t fxli_floor_div32_small(int32_t a, int32_t b,
     u = a < 0 ? (uint32_t)(-1 - a) : (uint32_t)a;
     if (u < bu << 4) {
         q = 0;
-        if (u >= bu << 3) {
-            u -= bu << 3;
-            q = 8;
-        }
         if (u >= bu << 2) {
-            u -= bu << 2;
-            q += 4;
+            if (u >= bu << 3) {
+                u -= bu << 3;
+                q = 8;
+            }
+            if (u >= bu << 2) {
+                u -= bu << 2;
+                q += 4;
+            }
         }
         if (u >= bu << 1) {
             u -= bu << 1;
