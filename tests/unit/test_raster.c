@@ -1327,8 +1327,13 @@ static void test_carry_same_pixels(void **state)
                 free(ref.rgb);
             }
     /* the slots needed more than the codes in some frames (all the 1-line
-     * ones): the exact size was the carry's */
+     * ones): the exact size was the carry's. Without the plane
+     * (FXL_RASTER_AFFINE 0) no triangle is carried: the codes' size. */
+#if FXL_RASTER_AFFINE > 0
     assert_true(wider >= 4);
+#else
+    assert_int_equal(wider, 0);
+#endif
     for (k = 0; k < 2; k++) {
         free(o[k].work);
         free(cwork[k]);
