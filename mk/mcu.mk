@@ -296,6 +296,9 @@ endif
 # The no-float proof runs with the tests too (a few seconds).
 TESTS += tests/system/test_nofloat.sh
 
+# FXL_ASM 0 leaves no inline assembly (tests/system/test_asm_off.sh)
+TESTS += tests/system/test_asm_off.sh
+
 # One bench frame on one core, counted (tools/mcu/frame_count.sh): `make
 # frame-count CORE=cortex-m4 FRAME=frame240 TOP=16` prints the draw's
 # instructions, its estimated cycles and the TOP functions (TOP=0: none).

@@ -87,6 +87,18 @@
 #endif
 #endif
 
+/** 1: GCC builds at -O2 for armv6-m (Cortex-M0/M0+) and armv7e-m
+ * (Cortex-M4/M7) take the RGB565 dithered plane rows in inline assembly
+ * (src/raster/fxl_format_rgb565.c; the same pixels as the C). The blocks
+ * use r8-r12 and lr, never r7 (the Thumb frame pointer), and turn
+ * themselves off under clang, -Os and position-independent code. 0: the C
+ * everywhere. Set 0 when the firmware reserves one of r8-r12 with
+ * -ffixed-<reg> (a platform or static-base register): GCC gives no sign of
+ * that to the source and does not refuse the blocks' clobbers. */
+#ifndef FXL_ASM
+#define FXL_ASM 1
+#endif
+
 #if FXL_MAX_LIGHTS < 1 || FXL_MAX_LIGHTS > 8
 #error "FXL_MAX_LIGHTS must be in 1..8"
 #endif
@@ -110,6 +122,9 @@
 #endif
 #if FXL_ROUND != 0 && FXL_ROUND != 1
 #error "FXL_ROUND must be 0 or 1"
+#endif
+#if FXL_ASM != 0 && FXL_ASM != 1
+#error "FXL_ASM must be 0 or 1"
 #endif
 
 #endif /* FXL_CONFIG_H */

@@ -567,11 +567,14 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
  * (tests/system/test_mcu.sh, cortex-m0plus-fp). r8-r12 and lr are its
  * too: not in position-independent code (__PIC__), where -msingle-pic-base
  * keeps GCC's PIC base in r9 (GCC refuses the clobber; no macro tells that
- * option apart, so every PIC build takes the C). Not guarded: a firmware
- * that reserves one of them by -ffixed-<reg> (r9 as a platform register):
- * GCC defines no macro for it and does not refuse the clobber. */
-#if defined(__ARM_ARCH_6M__) && defined(__GNUC__) && !defined(__clang__) && \
-    defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__) && !defined(__PIC__)
+ * option apart, so every PIC build takes the C). A firmware that reserves
+ * one of them by -ffixed-<reg> (r9 as a platform register) must build
+ * with FXL_ASM 0 (fxl_config.h): GCC defines no macro for it and does not
+ * refuse the clobber (tests/system/test_asm_off.sh checks that FXL_ASM 0
+ * leaves no use of r8-r12 in this file's code). */
+#if FXL_ASM && defined(__ARM_ARCH_6M__) && defined(__GNUC__) &&              \
+    !defined(__clang__) && defined(__OPTIMIZE__) &&                          \
+    !defined(__OPTIMIZE_SIZE__) && !defined(__PIC__)
 #define PLANE_M0 1
 #include <stddef.h>
 #define PLANE_Q(a, b, c, d)                                                  \
@@ -858,9 +861,9 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
  * PLANE_M0; `make test` draws the M4 frames built that way too), nothing
  * pushed, nothing called; r9 is one of its registers, hence not under
  * __PIC__ (-msingle-pic-base's PIC base); a firmware that reserves a
- * register by -ffixed-<reg> is not detected (see PLANE_M0). */
-#if defined(__ARM_ARCH_7EM__) && defined(__thumb2__) && defined(__GNUC__) && \
-    !defined(__clang__) && defined(__OPTIMIZE__) &&                          \
+ * register by -ffixed-<reg> builds with FXL_ASM 0 (see PLANE_M0). */
+#if FXL_ASM && defined(__ARM_ARCH_7EM__) && defined(__thumb2__) &&          \
+    defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) &&     \
     !defined(__OPTIMIZE_SIZE__) && !defined(__PIC__)
 #define PLANE_M4 1
 
