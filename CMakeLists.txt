@@ -16,7 +16,7 @@ cmake_minimum_required(VERSION 3.13)
 
 file(GLOB_RECURSE FIXLIGHT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/src/*.c")
 set(FIXLIGHT_OPTIONS FXL_MAX_LIGHTS FXL_POW_LOG_BITS FXL_POW_EXP_BITS
-    FXL_RSQRT_STEPS FXL_ROUND FXL_RASTER_SEG FXL_MUL64)
+    FXL_RSQRT_STEPS FXL_ROUND FXL_RASTER_SEG FXL_MUL64 FXL_ASM)
 
 if(ESP_PLATFORM)
     idf_component_register(SRCS ${FIXLIGHT_SOURCES} INCLUDE_DIRS include)
@@ -34,6 +34,7 @@ set(FXL_RSQRT_STEPS  default CACHE STRING "Newton steps of the reciprocal square
 set(FXL_ROUND        default CACHE STRING "round (1) or truncate (0) fixed-point products (default 1)")
 set(FXL_RASTER_SEG   default CACHE STRING "pixels between perspective-correct points (default 8)")
 set(FXL_MUL64        default CACHE STRING "64-bit products (1) or 16-bit partial products (0); default by core")
+set(FXL_ASM          default CACHE STRING "inline assembly of the RGB565 pixel loop on GCC -O2 armv6-m/armv7e-m (1, default) or none (0)")
 
 add_library(fixlight STATIC ${FIXLIGHT_SOURCES})
 add_library(fixlight::fixlight ALIAS fixlight)

@@ -14,6 +14,6 @@
 FIXLIGHT_DIR ?= $(patsubst %/,%,$(dir $(lastword $(MAKEFILE_LIST))))
 FIXLIGHT_CSRCS := $(wildcard $(FIXLIGHT_DIR)/src/*.c $(FIXLIGHT_DIR)/src/*/*.c)
 FIXLIGHT_OPTIONS := FXL_MAX_LIGHTS FXL_POW_LOG_BITS FXL_POW_EXP_BITS FXL_RSQRT_STEPS \
-                    FXL_ROUND FXL_RASTER_SEG FXL_MUL64
+                    FXL_ROUND FXL_RASTER_SEG FXL_MUL64 FXL_ASM
 FIXLIGHT_CFLAGS := -I$(FIXLIGHT_DIR)/include \
                    $(foreach o,$(FIXLIGHT_OPTIONS),$(if $($(o)),-D$(o)=$($(o))))
