@@ -12,7 +12,8 @@
 #
 # Variants: the default; every option at every other value of its range
 # with the rest at their defaults; every two-valued option's non-default
-# value crossed with the extremes of every wider option; "all-min" and
+# value crossed with the extremes of every wider option (except the
+# target-only options, TARGET_ONLY below); "all-min" and
 # "all-max" (every option at its minimum / maximum). Each builds into build/variant-NAME/ with
 # CFLAGS="-Wundef -Werror -DFXL_X=v ..." (the library is always built with
 # -Wundef -Werror too) and runs:
@@ -176,10 +177,17 @@ mins=$(printf '%s' "$spec" | awk '{ printf "-D%s=%s ", $1, $3 }')
 maxs=$(printf '%s' "$spec" | awk '{ printf "-D%s=%s ", $1, $NF }')
 # each two-valued option at its non-default value crossed with the
 # smallest and largest value of every option with a wider range (arithmetic
-# paths that only meet there: FXL_MUL64=0 with small or large tables)
+# paths that only meet there: FXL_MUL64=0 with small or large tables).
+# Not crossed: the options in TARGET_ONLY, which select code compiled only
+# for a target core, so that on this host both values build the same
+# objects (FXL_ASM: the Arm inline assembly of fxl_format_rgb565.c). They
+# are built once at the non-default value (above); their target builds are
+# tested by tests/system/test_asm_off.sh (make test).
+TARGET_ONLY="FXL_ASM"
 printf '%s' "$spec" | while read -r b bdef bvals; do
     set -- $bvals
     [ $# -eq 2 ] || continue
+    case " $TARGET_ONLY " in *" $b "*) continue ;; esac
     for bv in $bvals; do
         [ "$bv" = "$bdef" ] && continue
         bshort=$(printf '%s' "$b" | sed 's/^FXL_//' | tr 'A-Z_' 'a-z-')
