@@ -14,16 +14,16 @@
 static const fxli_format formats[FXLI_FORMAT_COUNT] = {
     /* indexed by fxl_pixel_format */
     {FXL_PIXEL_BYTES(FXL_PIXEL_RGB888), fxli_rgb888_pack, fxli_rgb888_fill,
-     fxli_rgb888_put, 0, fxli_rgb888_rows_gouraud,
+     fxli_rgb888_put, fxli_rgb888_put_n, fxli_rgb888_rows_gouraud,
      PLANE(fxli_rgb888_rows_plane)},
     {FXL_PIXEL_BYTES(FXL_PIXEL_RGB565), fxli_rgb565_pack, fxli_rgb565_fill,
      fxli_rgb565_put, fxli_rgb565_put_n, fxli_rgb565_rows_gouraud,
      PLANE(fxli_rgb565_rows_plane)},
     /* the sub-byte formats and the swapped RGB565: the generic span (the
      * swapped RGB565 RGB565's plane rows, so that the two stay the same
-     * pixels) */
+     * pixels; and a batch store of its own) */
     {FXL_PIXEL_BYTES(FXL_PIXEL_RGB565_SWAP), fxli_rgb565_swap_pack,
-     fxli_rgb565_swap_fill, fxli_rgb565_swap_put, 0, 0,
+     fxli_rgb565_swap_fill, fxli_rgb565_swap_put, fxli_rgb565_swap_put_n, 0,
      PLANE(fxli_rgb565_swap_rows_plane)},
     {FXL_PIXEL_BYTES(FXL_PIXEL_GRAY4), fxli_gray4_pack, fxli_bytes_fill,
      fxli_gray4_put, 0, 0, 0},

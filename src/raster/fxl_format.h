@@ -76,6 +76,8 @@ void fxli_rgb888_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
 void fxli_rgb888_fill(void *pixels, size_t n, const uint8_t px[4]);
 void fxli_rgb888_put(const fxl_raster *r, size_t i, int x, int y,
                      fxl_fixed cr, fxl_fixed cg, fxl_fixed cb);
+void fxli_rgb888_put_n(const fxl_raster *r, int n, const size_t *i,
+                       const int *x, const int *y, const fxl_color *c);
 
 void fxli_rgb888_rows_gouraud(const fxl_tri_ctx *c, const fxl_tri *t,
                               int py0, int py1);
@@ -143,6 +145,8 @@ void fxli_rgb565_swap_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
 void fxli_rgb565_swap_fill(void *pixels, size_t n, const uint8_t px[4]);
 void fxli_rgb565_swap_put(const fxl_raster *r, size_t i, int x, int y,
                           fxl_fixed cr, fxl_fixed cg, fxl_fixed cb);
+void fxli_rgb565_swap_put_n(const fxl_raster *r, int n, const size_t *i,
+                            const int *x, const int *y, const fxl_color *c);
 
 void fxli_gray4_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
                      int x, int y, uint8_t px[4]);

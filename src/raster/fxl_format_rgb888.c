@@ -6,10 +6,17 @@
  */
 #include "fxl_format.h"
 
+/* A channel clamped to [0, 1] as 8 bits: c * 255 <= 2^24, exact; + 1/2
+ * rounds to nearest. The one definition of the RGB888 packing
+ * (fxl_channel8, and put_n's inline). */
+static inline uint8_t chan8(fxl_fixed c)
+{
+    return (uint8_t)((fxli_clamp01(c) * 255 + FXL_HALF) >> 16);
+}
+
 uint8_t fxl_channel8(fxl_fixed c)
 {
-    /* c * 255 <= 2^24: exact; + 1/2 rounds to nearest */
-    return (uint8_t)((fxli_clamp01(c) * 255 + FXL_HALF) >> 16);
+    return chan8(c);
 }
 
 void fxli_rgb888_pack(fxl_fixed r, fxl_fixed g, fxl_fixed b, int dither,
@@ -46,6 +53,24 @@ void fxli_rgb888_put(const fxl_raster *r, size_t i, int x, int y,
     p[0] = fxl_channel8(cr);
     p[1] = fxl_channel8(cg);
     p[2] = fxl_channel8(cb);
+}
+
+/* fxli_rgb888_put on each of n pixels, the packing inline (the per-pixel
+ * frame's lit pixels: no call a pixel). No dither: x and y unread. */
+void fxli_rgb888_put_n(const fxl_raster *r, int n, const size_t *i,
+                       const int *x, const int *y, const fxl_color *c)
+{
+    uint8_t *pix = (uint8_t *)r->pixels;
+    int j;
+
+    (void)x;
+    (void)y;
+    for (j = 0; j < n; j++) {
+        uint8_t *p = pix + 3 * i[j];
+        p[0] = chan8(c[j].r);
+        p[1] = chan8(c[j].g);
+        p[2] = chan8(c[j].b);
+    }
 }
 
 /* The pixels x .. stop - 1 of a segment whose two perspective points

@@ -6,7 +6,11 @@
  * colours at and beyond the ends of [0, 1] and at random, batches of 1 to
  * 8 pixels at random pixels of the band (a batch crosses lines: each has
  * its own line's dither row). A format without put_n
- * (0: the span calls put) is skipped; at least one must have one.
+ * (0: the span calls put) is skipped; RGB888, RGB565 and RGB565_SWAP must
+ * have one (the per-pixel frame's formats with a packing inline). Fails on
+ * a wrong dither column or row (x + 1, y + 1), RGB565_SWAP's bytes in
+ * native order, RGB888's channels or element (3 i) swapped, a pixel of the
+ * batch skipped.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -97,7 +101,10 @@ static void put_n_as_put(void **state)
                              f, dither, trial, n);
             }
     }
-    assert_true(tested > 0);
+    assert_true(tested >= 3);
+    assert_non_null(fxli_format_of(FXL_PIXEL_RGB888)->put_n);
+    assert_non_null(fxli_format_of(FXL_PIXEL_RGB565)->put_n);
+    assert_non_null(fxli_format_of(FXL_PIXEL_RGB565_SWAP)->put_n);
 }
 
 int main(void)
