@@ -1073,6 +1073,19 @@ static void test_separate_specular(void **state)
 
 /* ---- bins and the span walk ------------------------------------------ */
 
+/* The bin memory past the bytes given (give .. all - 1) as the test set it
+ * (0xa5): the renderer wrote none of it. */
+static void bins_canary(const uint16_t *bins, size_t give, size_t all)
+{
+    const unsigned char *b = (const unsigned char *)bins;
+    size_t t;
+
+    for (t = give; t < all; t++)
+        if (b[t] != 0xa5)
+            fail_msg("bin memory byte %lu written, past the %lu given", (unsigned long)t,
+                     (unsigned long)give);
+}
+
 /* Bins change nothing: two tori (one crossing the near plane and the
  * frame's edges, so that some triangles are clipped and land in every
  * band) drawn with no bins, with bins for every pair, with exactly what
@@ -1080,7 +1093,19 @@ static void test_separate_specular(void **state)
  * second pass from the first's codes), a byte less (the codes do not fit),
  * exactly the pairs, and one pair too few (drawn without them), in each
  * shading mode, format, culling and band height. With enough bins their
- * memory holds the sorted frame: each band's triangles ascending. */
+ * memory holds the sorted frame: each band's triangles ascending. The
+ * renderer writes no byte of the memory past the bytes it was given
+ * (fxl_raster_set_bins: a canary past every size, the exact need
+ * included). Given exactly the need, the sort's codes fill the memory's
+ * last byte a triangle: each a band pair or one of its marks, checked
+ * wherever no carry slot can stand: every code in the flat and per-pixel
+ * frames, in the Gouraud ones those past the whole slots that fit (whole
+ * FXL_RASTER_CARRY_BYTES from the pairs' end, FXL_RASTER_BIN_BYTES(pairs,
+ * bands); the ring goes round them all and overwrites the codes there once
+ * the bins are sorted, even with one band: a triangle whose rows go on
+ * below the frame is kept too). Fails (checked, by breaking fxl_raster.c)
+ * with the codes one byte further on, one slot more than fits, the codes
+ * kept only with a byte more than the need. */
 static void test_bins_same_pixels(void **state)
 {
     static const int bh[] = {1, 7, 16, H};
@@ -1088,7 +1113,8 @@ static void test_bins_same_pixels(void **state)
     host_mesh hm;
     fxl_mesh fm;
     fxl_raster_object o[2];
-    int m, b, cull, k;
+    int m, b, cull, k, codes_whole = 0;
+    size_t codes_tail = 0;
 
     (void)state;
     torus_pair(&hm, &fm, o); /* programs NULL: the draw's */
@@ -1156,16 +1182,29 @@ static void test_bins_same_pixels(void **state)
                     assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
                     if (v != 3)
                         assert_int_equal(bins[bands], pairs);
-                    /* (the Gouraud frames' carry takes the codes' bytes
-                     * once the bins are sorted) */
-                    if (v == 0 && m != 1) {
-                        const unsigned char *cb = (const unsigned char *)bins + need - 2 * (size_t)hm.nt;
-                        size_t t, drawn = 0;
-                        for (t = 0; t < 2 * (size_t)hm.nt; t++) {
-                            assert_true(cb[t] >= 0xfd || cb[t] < 2 * bands);
+                    bins_canary(bins, render_bin_bytes, all);
+                    if (v == 0) {
+                        /* the codes past the slots that fit (a Gouraud
+                         * frame) */
+                        size_t base = FXL_RASTER_BIN_BYTES(pairs, bands);
+                        size_t slot_end = m == 1 ? base + FXL_RASTER_CARRY_BYTES(
+                                                              (need - base) / FXL_RASTER_CARRY_BYTES(1))
+                                                 : 0;
+                        size_t t = need - 2 * (size_t)hm.nt, drawn = 0;
+                        const unsigned char *cb = (const unsigned char *)bins;
+                        if (slot_end == 0)
+                            codes_whole++;
+                        else
+                            codes_tail += slot_end < need ? need - slot_end : 0;
+                        for (t = t > slot_end ? t : slot_end; t < need; t++) {
+                            if (!(cb[t] >= 0xfd || cb[t] < 2 * bands))
+                                fail_msg("mode %d cull %d bands %d: code byte %lu of %lu is %d",
+                                         m, cull, (int)bands, (unsigned long)t,
+                                         (unsigned long)need, cb[t]);
                             drawn += cb[t] != 0xff;
                         }
-                        assert_true(drawn > 0);
+                        if (slot_end == 0)
+                            assert_true(drawn > 0);
                     }
                     assert_int_equal(render_bins_needed, need);
                     free(f.rgb);
@@ -1173,19 +1212,31 @@ static void test_bins_same_pixels(void **state)
                 /* room for the starts only (counted), one word less (not
                  * counted); and set_bins NULL */
                 render_bin_bytes = FXL_RASTER_BIN_BYTES(0, bands);
+                memset(bins, 0xa5, all);
                 assert_int_equal(render(&c, &pg, o, 2, &f), 0);
                 assert_int_equal(render_bins_needed, need);
+                bins_canary(bins, render_bin_bytes, all);
                 free(f.rgb);
                 render_bin_bytes = FXL_RASTER_BIN_BYTES(0, bands) - 2;
+                memset(bins, 0xa5, all);
                 assert_int_equal(render(&c, &pg, o, 2, &f), 0);
                 assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
                 assert_int_equal(render_bins_needed, 0);
+                bins_canary(bins, render_bin_bytes, all);
                 free(f.rgb);
                 render_bins = NULL;
                 render_bin_bytes = 0;
                 free(bins);
                 free(ref.rgb);
             }
+    /* the codes checked: every one in the flat and per-pixel frames (two
+     * modes, two culls, four band heights), the last ones in the Gouraud
+     * frames */
+    printf("test_bins_same_pixels: every code checked in %d frames, %lu code bytes past the "
+           "slots in the 8 Gouraud frames\n",
+           codes_whole, (unsigned long)codes_tail);
+    assert_int_equal(codes_whole, 2 * 2 * 4);
+    assert_true(codes_tail > 0);
     assert_int_equal(fxl_raster_set_bins(NULL, NULL, 0), FXL_ERR_NULL);
     assert_int_equal(fxl_raster_bins_needed(NULL), 0);
     for (k = 0; k < 2; k++)
