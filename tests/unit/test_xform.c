@@ -7,7 +7,11 @@
  * build checks the 16-bit-piece products against it, and every build the
  * w = 1 and frustum shortcuts and the two-word saturation test. Random
  * values of every magnitude, the extremes (INT32_MIN, INT32_MAX, 0, +-1.0)
- * and sums that saturate either way. And fxli_project (the viewport
+ * and sums that saturate either way. The fast rows of a limited range (the
+ * 32-bit words, their quick test, the prescaled words of FXL_MUL64) in one
+ * table-driven test (test_ranges): at the edges of each range the
+ * reference's bits, and each range's tests refuse one step beyond it. And
+ * fxli_project (the viewport
  * transform's three floor divisions: 32-bit divides when the numerators
  * fit, one divlu for a depth between the planes, else the 64-bit floor)
  * against the divisions done plainly here (and its reciprocal for w in
@@ -256,106 +260,26 @@ static void narrow_budget(int32_t h[3], int n)
     }
 }
 
+/* a value within [lo, hi], often an end */
+static int32_t pick(int32_t lo, int32_t hi)
+{
+    switch (next() & 7) {
+    case 0: return lo;
+    case 1: return hi;
+    default: return (int32_t)(lo + (int64_t)(next() % (uint64_t)((int64_t)hi - lo + 1)));
+    }
+}
+
 /* an input within [-2^24, 2^24), often an end */
 static int32_t narrow_in(void)
 {
-    switch (next() & 7) {
-    case 0: return -((int32_t)1 << 24);
-    case 1: return ((int32_t)1 << 24) - 1;
-    default: return (int32_t)(next() % ((uint64_t)1 << 25)) - ((int32_t)1 << 24);
-    }
+    return pick(-((int32_t)1 << 24), ((int32_t)1 << 24) - 1);
 }
 
 /* a constant within (-2^30, 2^30), often an end */
 static int32_t narrow_const(void)
 {
-    switch (next() & 7) {
-    case 0: return -((int32_t)1 << 30) + 1;
-    case 1: return ((int32_t)1 << 30) - 1;
-    default: return (int32_t)(next() % ((uint64_t)1 << 31)) - ((int32_t)1 << 30) + 1;
-    }
-}
-
-/* The rows in 32-bit words (armv6-m's vertex pass): fxli_apply_point_narrow
- * and fxli_clip_frustum_narrow against the reference at the edges of their
- * range (rows with sum |e >> 16| = 60, constants near +-2^30, inputs at
- * -2^24 and 2^24 - 1); fxli_narrow3x3, fxli_narrow_frustum and
- * fxli_narrow_vec accept those and refuse one step beyond. */
-static void test_narrow(void **state)
-{
-    /* the columns fxli_clip_frustum multiplies in each row */
-    static const int fr[4][2] = {{0, 2}, {1, 2}, {2, -1}, {2, -1}};
-    long i;
-    int k, j;
-
-    (void)state;
-    for (i = 0; i < N / 2; i++) {
-        fxl_mat4 m;
-        fxl_vec3 p, o3;
-        int32_t v[4], want[4], clip[4], h[3];
-        random_matrix(&m, 1);
-        for (k = 0; k < 4; k++) {
-            int n = k < 2 ? 2 : 1;
-            narrow_budget(h, n);
-            for (j = 0; j < n; j++)
-                m.m[k][fr[k][j]] = narrow_entry(h[j], (int)(next() & 1));
-            m.m[k][3] = narrow_const();
-        }
-        assert_true(fxli_is_frustum(&m));
-        assert_true(fxli_narrow_frustum(&m));
-        v[0] = p.x = narrow_in();
-        v[1] = p.y = narrow_in();
-        v[2] = p.z = narrow_in();
-        v[3] = FXL_ONE;
-        assert_true(fxli_narrow_vec(&p));
-        ref_apply(&m, v, want);
-        fxli_clip_frustum_narrow(&m, &p, clip);
-        for (k = 0; k < 4; k++)
-            if (clip[k] != want[k])
-                fail_msg("fxli_clip_frustum_narrow row %d: %ld, want %ld", k, (long)clip[k],
-                         (long)want[k]);
-        for (k = 0; k < 3; k++) {
-            narrow_budget(h, 3);
-            for (j = 0; j < 3; j++)
-                m.m[k][j] = narrow_entry(h[j], (int)(next() & 1));
-            m.m[k][3] = narrow_const();
-        }
-        assert_true(fxli_narrow3x3(&m));
-        ref_apply(&m, v, want);
-        fxli_apply_point_narrow(&m, &p, &o3);
-        if (o3.x != want[0] || o3.y != want[1] || o3.z != want[2])
-            fail_msg("fxli_apply_point_narrow: (%ld %ld %ld), want (%ld %ld %ld)", (long)o3.x,
-                     (long)o3.y, (long)o3.z, (long)want[0], (long)want[1], (long)want[2]);
-        /* one step beyond: an entry's |e >> 16| one more, a constant at
-         * +-2^30, an input at 2^24 or below -2^24 */
-        k = (int)(next() % 3);
-        switch (next() % 3) {
-        case 0:
-            j = (int)(next() % 3);
-            m.m[k][j] = m.m[k][j] < 0 ? m.m[k][j] - 65536 : m.m[k][j] + 65536;
-            {
-                int32_t s = 0;
-                for (j = 0; j < 3; j++)
-                    s += m.m[k][j] >> 16 < 0 ? -(m.m[k][j] >> 16) : m.m[k][j] >> 16;
-                if (s > 60)
-                    assert_false(fxli_narrow3x3(&m));
-                else
-                    assert_true(fxli_narrow3x3(&m));
-            }
-            break;
-        case 1:
-            m.m[k][3] = (next() & 1) ? (int32_t)1 << 30 : -((int32_t)1 << 30);
-            assert_false(fxli_narrow3x3(&m));
-            break;
-        default:
-            if (next() & 1)
-                p.y = (int32_t)1 << 24;
-            else
-                p.z = -((int32_t)1 << 24) - 1 - (int32_t)(next() % 1000);
-            assert_false(fxli_narrow_vec(&p));
-            break;
-        }
-    }
+    return pick(-((int32_t)1 << 30) + 1, ((int32_t)1 << 30) - 1);
 }
 
 /* floor(a / b), b > 0, plain C */
@@ -592,56 +516,118 @@ static void test_persp(void **state)
     }
 }
 
-/* fxli_narrow3x3_quick (the band-style vertices' test per vector) accepts
- * entries within [-2^20, 2^20) and constants within [-2^29, 2^29), each
- * such matrix passes fxli_narrow3x3 (so the rows in 32-bit words give the
- * reference's bits), and one entry or constant a step beyond is refused. */
-static void test_narrow_quick(void **state)
-{
-    static const int32_t ends[4] = {-((int32_t)1 << 20), ((int32_t)1 << 20) - 1, 0, -1};
-    long i;
-    int k, j;
+/* ---- the fast rows' ranges ------------------------------------------------
+ * Each fast form of the matrix rows (the 32-bit words without FXL_MUL64,
+ * the prescaled words with it, and the band-style vertices' quick test of
+ * the 32-bit words) holds within a range: rows of entries within a budget,
+ * constants and inputs within bounds. One test for all of them, a row of
+ * the table each: matrices and inputs at the edges of the range (rows at
+ * their budget, constants and inputs at their ends) give the reference's
+ * bits through the form's rows (the frustum's, gluPerspective's shape's
+ * and the 3x3's), its tests accept them, and refuse one step beyond (an
+ * entry a step further from 0: refused exactly when the budget, written
+ * plainly here, says so; a constant or an input one past its end; an entry
+ * beyond the budget alone). */
+typedef struct {
+    const char *name;
+    long trials;
+    /* n entries of one row within the budget, often at it */
+    void (*entries)(int32_t *e, int n);
+    /* the budget, plainly: whether the n entries e[] are within it */
+    int (*fits)(const int32_t *e, int n);
+    /* an entry's step further from 0 */
+    int32_t (*step)(void);
+    /* an entry beyond the budget alone */
+    int32_t (*beyond)(void);
+    int32_t c_lo, c_hi;   /* column 3 within [c_lo, c_hi] */
+    int32_t in_lo, in_hi; /* each input within [in_lo, in_hi] */
+    /* the tests: the frustum's (0: no frustum rows), rows 0..2's, a test
+     * that rows 0..2's implies (or 0), the inputs' */
+    int (*frustum_ok)(const fxl_mat4 *m);
+    int (*ok3x3)(const fxl_mat4 *m);
+    int (*implies)(const fxl_mat4 *m);
+    int (*vec_ok)(const fxl_vec3 *p);
+    /* the rows: fxli_clip_frustum's, the perspective shape's (fxli_is_persp)
+     * and fxli_apply_point's */
+    void (*clip)(const fxl_mat4 *m, const fxl_vec3 *p, fxl_fixed clip[4]);
+    void (*persp)(const fxl_mat4 *m, const fxl_vec3 *p, fxl_fixed clip[4]);
+    void (*apply)(const fxl_mat4 *m, const fxl_vec3 *p, fxl_vec3 *out);
+} row_range;
 
-    (void)state;
-    for (i = 0; i < N / 4; i++) {
-        fxl_mat4 m;
-        fxl_vec3 p, o3;
-        int32_t v[4], want[4];
-        random_matrix(&m, 0);
-        for (k = 0; k < 3; k++) {
-            for (j = 0; j < 3; j++)
-                m.m[k][j] = (next() & 3) == 0 ? ends[next() & 3]
-                                              : (int32_t)(next() % (1u << 21)) - (1 << 20);
-            m.m[k][3] = (next() & 3) == 0 ? ((next() & 1) ? -(1 << 29) : (1 << 29) - 1)
-                                          : (int32_t)(next() % (1u << 30)) - (1 << 29);
-        }
-        assert_true(fxli_narrow3x3_quick(&m));
-        assert_true(fxli_narrow3x3(&m));
-        v[0] = p.x = narrow_in();
-        v[1] = p.y = narrow_in();
-        v[2] = p.z = narrow_in();
-        v[3] = FXL_ONE;
-        ref_apply(&m, v, want);
-        fxli_apply_point_narrow(&m, &p, &o3);
-        if (o3.x != want[0] || o3.y != want[1] || o3.z != want[2])
-            fail_msg("fxli_apply_point_narrow (quick): (%ld %ld %ld), want (%ld %ld %ld)",
-                     (long)o3.x, (long)o3.y, (long)o3.z, (long)want[0], (long)want[1],
-                     (long)want[2]);
-        k = (int)(next() % 3);
-        if (next() & 1) {
-            j = (int)(next() % 3);
-            m.m[k][j] = (next() & 1) ? -(1 << 20) - 1 - (int32_t)(next() % 1000)
-                                     : (1 << 20) + (int32_t)(next() % 1000);
-        } else {
-            m.m[k][3] = (next() & 1) ? -(1 << 29) - 1 : 1 << 29;
-        }
-        assert_false(fxli_narrow3x3_quick(&m));
+/* The 32-bit words (armv6-m's vertex pass): rows with sum |e >> 16| <= 60,
+ * constants within (-2^30, 2^30), inputs within [-2^24, 2^24). */
+static void narrow_entries(int32_t *e, int n)
+{
+    int32_t h[3];
+    int k;
+
+    narrow_budget(h, n);
+    for (k = 0; k < n; k++)
+        e[k] = narrow_entry(h[k], (int)(next() & 1));
+}
+
+static int narrow_fits(const int32_t *e, int n)
+{
+    int32_t s = 0;
+    int k;
+
+    for (k = 0; k < n; k++)
+        s += e[k] >> 16 < 0 ? -(e[k] >> 16) : e[k] >> 16;
+    return s <= 60;
+}
+
+static int32_t narrow_step(void) { return 65536; } /* |e >> 16| one more */
+
+static int32_t narrow_beyond(void)
+{
+    switch (next() % 3) {
+    case 0: return INT32_MIN; /* e >> 16 = -32768 */
+    case 1: return narrow_entry(61, 0);
+    default: return narrow_entry(61, 1);
     }
 }
 
+static void narrow_persp(const fxl_mat4 *m, const fxl_vec3 *p, fxl_fixed clip[4])
+{
+    fxli_split_frustum s;
+
+    fxli_split_frustum_of(m, &s);
+    fxli_clip_persp_split(&s, p, clip);
+}
+
+/* fxli_narrow3x3_quick's range (the band-style vertices' test a vector):
+ * entries within [-2^20, 2^20), constants within [-2^29, 2^29) */
+static void quick_entries(int32_t *e, int n)
+{
+    static const int32_t ends[4] = {-((int32_t)1 << 20), ((int32_t)1 << 20) - 1, 0, -1};
+    int k;
+
+    for (k = 0; k < n; k++)
+        e[k] = (next() & 3) == 0 ? ends[next() & 3] : (int32_t)(next() % (1u << 21)) - (1 << 20);
+}
+
+static int quick_fits(const int32_t *e, int n)
+{
+    int k;
+
+    for (k = 0; k < n; k++)
+        if (e[k] < -((int32_t)1 << 20) || e[k] >= (int32_t)1 << 20)
+            return 0;
+    return 1;
+}
+
+static int32_t small_step(void) { return 1 + (int32_t)(next() % 1000); }
+
+static int32_t quick_beyond(void)
+{
+    return (next() & 1) ? -(1 << 20) - 1 - (int32_t)(next() % 1000)
+                        : (1 << 20) + (int32_t)(next() % 1000);
+}
+
 #if FXL_MUL64
-/* n entries whose magnitudes sum to at most 2^22 (often exactly), signs
- * random */
+/* The prescaled words (FXL_MUL64's vertex pass): rows with sum |e| <= 2^22,
+ * constants within (-2^30, 2^30), inputs within [-2^23, 2^23). n entries
+ * whose magnitudes sum to at most 2^22 (often exactly), signs random. */
 static void pre_entries(int32_t *e, int n)
 {
     int32_t left = (next() & 1) ? (int32_t)1 << 22 : (int32_t)(next() % ((1u << 22) + 1));
@@ -654,114 +640,209 @@ static void pre_entries(int32_t *e, int n)
     }
 }
 
-/* an input within [-2^23, 2^23), often an end */
-static int32_t pre_in(void)
+static int pre_fits(const int32_t *e, int n)
 {
-    switch (next() & 7) {
-    case 0: return -((int32_t)1 << 23);
-    case 1: return ((int32_t)1 << 23) - 1;
-    default: return (int32_t)(next() % ((uint64_t)1 << 24)) - ((int32_t)1 << 23);
-    }
+    int64_t s = 0;
+    int k;
+
+    for (k = 0; k < n; k++)
+        s += e[k] < 0 ? -(int64_t)e[k] : e[k];
+    return s <= (int64_t)1 << 22;
 }
 
-/* The rows of prescaled words (FXL_MUL64's vertex pass):
- * fxli_apply_point_pre, fxli_clip_frustum_pre and fxli_clip_persp_pre
- * against the reference at the edges of their range (rows with
- * sum |e| = 2^22, constants near +-2^30, inputs at -2^23 and 2^23 - 1);
- * fxli_pre3x3_ok, fxli_pre_frustum_ok and fxli_pre_vec accept those and
- * refuse one step beyond. */
-static void test_pre(void **state)
+/* (INT32_MIN: where a sum of magnitudes in 32 bits would wrap) */
+static int32_t pre_beyond(void)
 {
-    static const int fr[4][2] = {{0, 2}, {1, 2}, {2, -1}, {2, -1}};
-    long i;
-    int k, j;
+    return (next() & 1) ? INT32_MIN : ((int32_t)1 << 22) + 1 + (int32_t)(next() % 1000);
+}
 
-    (void)state;
-    for (i = 0; i < N / 2; i++) {
-        fxl_mat4 m;
-        fxli_pre3x3 s3;
-        fxli_pre_frustum sf;
-        fxl_vec3 p, o3;
-        int32_t v[4], want[4], clip[4], e[3];
-        random_matrix(&m, 1);
-        for (k = 0; k < 4; k++) {
-            int n = k < 2 ? 2 : 1;
-            pre_entries(e, n);
-            for (j = 0; j < n; j++)
-                m.m[k][fr[k][j]] = e[j];
-            m.m[k][3] = narrow_const();
-        }
-        assert_true(fxli_pre_frustum_ok(&m));
-        v[0] = p.x = pre_in();
-        v[1] = p.y = pre_in();
-        v[2] = p.z = pre_in();
-        v[3] = FXL_ONE;
-        assert_true(fxli_pre_vec(&p));
-        ref_apply(&m, v, want);
-        fxli_pre_frustum_of(&m, &sf);
-        fxli_clip_frustum_pre(&sf, &p, clip);
-        for (k = 0; k < 4; k++)
-            if (clip[k] != want[k])
-                fail_msg("fxli_clip_frustum_pre row %d: %ld, want %ld", k, (long)clip[k],
-                         (long)want[k]);
-        m.m[0][2] = m.m[1][2] = m.m[3][3] = 0;
-        m.m[3][2] = -FXL_ONE;
-        assert_true(fxli_is_persp(&m) && fxli_pre_frustum_ok(&m));
-        ref_apply(&m, v, want);
-        fxli_pre_frustum_of(&m, &sf);
-        fxli_clip_persp_pre(&sf, &p, clip);
-        for (k = 0; k < 4; k++)
-            if (clip[k] != want[k])
-                fail_msg("fxli_clip_persp_pre row %d: %ld, want %ld", k, (long)clip[k],
-                         (long)want[k]);
-        for (k = 0; k < 3; k++) {
-            pre_entries(e, 3);
-            for (j = 0; j < 3; j++)
-                m.m[k][j] = e[j];
-            m.m[k][3] = narrow_const();
-        }
-        assert_true(fxli_pre3x3_ok(&m));
-        ref_apply(&m, v, want);
-        fxli_pre_3x3_of(&m, &s3);
-        fxli_apply_point_pre(&s3, &p, &o3);
-        if (o3.x != want[0] || o3.y != want[1] || o3.z != want[2])
-            fail_msg("fxli_apply_point_pre: (%ld %ld %ld), want (%ld %ld %ld)", (long)o3.x,
-                     (long)o3.y, (long)o3.z, (long)want[0], (long)want[1], (long)want[2]);
-        /* one step beyond: a row's sum |e| above 2^22, a constant at
-         * +-2^30, an input at 2^23 or below -2^23 */
-        k = (int)(next() % 3);
-        switch (next() % 3) {
-        case 0: {
-            uint32_t sum = 0;
-            j = (int)(next() % 3);
-            m.m[k][j] = m.m[k][j] < 0 ? m.m[k][j] - 1 - (int32_t)(next() % 1000)
-                                      : m.m[k][j] + 1 + (int32_t)(next() % 1000);
-            for (j = 0; j < 3; j++)
-                sum += (uint32_t)(m.m[k][j] < 0 ? -m.m[k][j] : m.m[k][j]);
-            if (sum > (1u << 22))
-                assert_false(fxli_pre3x3_ok(&m));
-            else
-                assert_true(fxli_pre3x3_ok(&m));
-            break;
-        }
-        case 1:
-            m.m[k][3] = (next() & 1) ? (int32_t)1 << 30 : -((int32_t)1 << 30);
-            assert_false(fxli_pre3x3_ok(&m));
-            break;
-        default:
-            if (next() & 1)
-                p.y = (int32_t)1 << 23;
-            else
-                p.z = -((int32_t)1 << 23) - 1 - (int32_t)(next() % 1000);
-            assert_false(fxli_pre_vec(&p));
-            break;
-        }
-        /* an entry beyond 2^22 alone (where the sum would wrap) */
-        m.m[0][0] = (next() & 1) ? INT32_MIN : ((int32_t)1 << 22) + 1;
-        assert_false(fxli_pre3x3_ok(&m));
-    }
+static void pre_clip(const fxl_mat4 *m, const fxl_vec3 *p, fxl_fixed clip[4])
+{
+    fxli_pre_frustum s;
+
+    fxli_pre_frustum_of(m, &s);
+    fxli_clip_frustum_pre(&s, p, clip);
+}
+
+static void pre_persp(const fxl_mat4 *m, const fxl_vec3 *p, fxl_fixed clip[4])
+{
+    fxli_pre_frustum s;
+
+    fxli_pre_frustum_of(m, &s);
+    fxli_clip_persp_pre(&s, p, clip);
+}
+
+static void pre_apply(const fxl_mat4 *m, const fxl_vec3 *p, fxl_vec3 *out)
+{
+    fxli_pre3x3 s;
+
+    fxli_pre_3x3_of(m, &s);
+    fxli_apply_point_pre(&s, p, out);
 }
 #endif
+
+static const row_range ranges[] = {
+    {"32-bit words", N / 2, narrow_entries, narrow_fits, narrow_step, narrow_beyond,
+     -((int32_t)1 << 30) + 1, ((int32_t)1 << 30) - 1, -((int32_t)1 << 24),
+     ((int32_t)1 << 24) - 1, fxli_narrow_frustum, fxli_narrow3x3, 0, fxli_narrow_vec,
+     fxli_clip_frustum_narrow, narrow_persp, fxli_apply_point_narrow},
+    {"32-bit words, quick test", N / 4, quick_entries, quick_fits, small_step, quick_beyond,
+     -((int32_t)1 << 29), ((int32_t)1 << 29) - 1, -((int32_t)1 << 24), ((int32_t)1 << 24) - 1, 0,
+     fxli_narrow3x3_quick, fxli_narrow3x3, fxli_narrow_vec, 0, 0, fxli_apply_point_narrow},
+#if FXL_MUL64
+    {"prescaled words", N / 2, pre_entries, pre_fits, small_step, pre_beyond,
+     -((int32_t)1 << 30) + 1, ((int32_t)1 << 30) - 1, -((int32_t)1 << 23),
+     ((int32_t)1 << 23) - 1, fxli_pre_frustum_ok, fxli_pre3x3_ok, 0, fxli_pre_vec, pre_clip,
+     pre_persp, pre_apply},
+#endif
+};
+
+/* What one range's checks counted */
+typedef struct {
+    long rows, accepted, refused;
+} range_count;
+
+/* clip against the reference's rows of m (v, 1) */
+static void check_clip(const row_range *g, const char *what, const fxl_mat4 *m, const int32_t v[4],
+                       const fxl_fixed clip[4], range_count *n)
+{
+    int32_t want[4];
+    int k;
+
+    ref_apply(m, v, want);
+    for (k = 0; k < 4; k++)
+        if (clip[k] != want[k])
+            fail_msg("%s, %s row %d: %ld, want %ld", g->name, what, k, (long)clip[k],
+                     (long)want[k]);
+    n->rows += 4;
+}
+
+/* One step beyond the range of g in a matrix m of it and an input p of it */
+static void check_beyond(const row_range *g, const fxl_mat4 *in, const fxl_vec3 *pin,
+                         range_count *n)
+{
+    fxl_mat4 m = *in;
+    fxl_vec3 p = *pin;
+    int k = (int)(next() % 3), j = (int)(next() % 3);
+
+    switch (next() % 3) {
+    case 0: { /* an entry a step further from 0: refused where the budget says */
+        int32_t s = g->step();
+        int fits;
+        m.m[k][j] = m.m[k][j] < 0 ? m.m[k][j] - s : m.m[k][j] + s;
+        fits = g->fits(&m.m[k][0], 3);
+        if (g->ok3x3(&m) != fits)
+            fail_msg("%s: row %d (%ld %ld %ld) %s", g->name, k, (long)m.m[k][0],
+                     (long)m.m[k][1], (long)m.m[k][2], fits ? "refused" : "accepted");
+        n->refused += !fits;
+        n->accepted += fits;
+        break;
+    }
+    case 1: /* a constant one past an end */
+        m.m[k][3] = (next() & 1) ? g->c_hi + 1 : g->c_lo - 1;
+        assert_false(g->ok3x3(&m));
+        n->refused++;
+        break;
+    default: /* an input one past an end, or more */
+        if (next() & 1)
+            p.y = g->in_hi + 1;
+        else
+            p.z = g->in_lo - 1 - (int32_t)(next() % 1000);
+        assert_false(g->vec_ok(&p));
+        n->refused++;
+        break;
+    }
+    /* an entry beyond the budget alone */
+    m = *in;
+    m.m[k][j] = g->beyond();
+    assert_false(g->ok3x3(&m));
+    /* two at INT32_MIN: magnitudes that sum to 2^32, 0 in 32 bits */
+    m.m[k][j] = m.m[k][(j + 1) % 3] = INT32_MIN;
+    assert_false(g->ok3x3(&m));
+    n->refused += 2;
+}
+
+/* One of the frustum's four rows beyond: its constant one past an end,
+ * or an entry it multiplies (fr) beyond the budget alone */
+static void check_frustum_beyond(const row_range *g, const fxl_mat4 *in, const int fr[4][2],
+                                 range_count *n)
+{
+    fxl_mat4 m = *in;
+    int k = (int)(next() % 4);
+
+    if (next() & 1)
+        m.m[k][3] = (next() & 1) ? g->c_hi + 1 : g->c_lo - 1;
+    else
+        m.m[k][fr[k][next() % (k < 2 ? 2u : 1u)]] = g->beyond();
+    assert_false(g->frustum_ok(&m));
+    n->refused++;
+}
+
+static void test_ranges(void **state)
+{
+    static const int fr[4][2] = {{0, 2}, {1, 2}, {2, -1}, {2, -1}};
+    size_t r;
+
+    (void)state;
+    for (r = 0; r < sizeof ranges / sizeof ranges[0]; r++) {
+        const row_range *g = &ranges[r];
+        range_count n = {0, 0, 0};
+        long i;
+
+        for (i = 0; i < g->trials; i++) {
+            fxl_mat4 m;
+            fxl_vec3 p, o3;
+            int32_t v[4], want[4], clip[4], e[3];
+            int k, j;
+            random_matrix(&m, 1);
+            v[0] = p.x = pick(g->in_lo, g->in_hi);
+            v[1] = p.y = pick(g->in_lo, g->in_hi);
+            v[2] = p.z = pick(g->in_lo, g->in_hi);
+            v[3] = FXL_ONE;
+            assert_true(g->vec_ok(&p));
+            if (g->frustum_ok) {
+                /* the frustum's rows: the entries fxli_clip_frustum
+                 * multiplies (fr), then gluPerspective's shape */
+                for (k = 0; k < 4; k++) {
+                    int nk = k < 2 ? 2 : 1;
+                    g->entries(e, nk);
+                    for (j = 0; j < nk; j++)
+                        m.m[k][fr[k][j]] = e[j];
+                    m.m[k][3] = pick(g->c_lo, g->c_hi);
+                }
+                assert_true(fxli_is_frustum(&m));
+                assert_true(g->frustum_ok(&m));
+                g->clip(&m, &p, clip);
+                check_clip(g, "frustum", &m, v, clip, &n);
+                m.m[0][2] = m.m[1][2] = m.m[3][3] = 0;
+                m.m[3][2] = -FXL_ONE;
+                assert_true(fxli_is_persp(&m) && g->frustum_ok(&m));
+                g->persp(&m, &p, clip);
+                check_clip(g, "perspective", &m, v, clip, &n);
+                check_frustum_beyond(g, &m, fr, &n);
+            }
+            for (k = 0; k < 3; k++) {
+                g->entries(e, 3);
+                for (j = 0; j < 3; j++)
+                    m.m[k][j] = e[j];
+                m.m[k][3] = pick(g->c_lo, g->c_hi);
+            }
+            assert_true(g->ok3x3(&m));
+            if (g->implies)
+                assert_true(g->implies(&m));
+            ref_apply(&m, v, want);
+            g->apply(&m, &p, &o3);
+            if (o3.x != want[0] || o3.y != want[1] || o3.z != want[2])
+                fail_msg("%s, 3x3: (%ld %ld %ld), want (%ld %ld %ld)", g->name, (long)o3.x,
+                         (long)o3.y, (long)o3.z, (long)want[0], (long)want[1], (long)want[2]);
+            n.rows += 3;
+            check_beyond(g, &m, &p, &n);
+        }
+        printf("test_ranges: %s: %ld matrices, %ld rows as the reference's, one step beyond "
+               "%ld refused, %ld accepted (within the budget)\n",
+               g->name, g->trials, n.rows, n.refused, n.accepted);
+    }
+}
 
 int main(void)
 {
@@ -770,15 +851,11 @@ int main(void)
         cmocka_unit_test(test_rows),
         cmocka_unit_test(test_frustum),
         cmocka_unit_test(test_small),
-        cmocka_unit_test(test_narrow),
         cmocka_unit_test(test_project),
         cmocka_unit_test(test_project_recip),
         cmocka_unit_test(test_front),
         cmocka_unit_test(test_persp),
-        cmocka_unit_test(test_narrow_quick),
-#if FXL_MUL64
-        cmocka_unit_test(test_pre),
-#endif
+        cmocka_unit_test(test_ranges),
     };
     printf("test_xform: FXL_MUL64 %d, FXL_ROUND %d\n", FXL_MUL64, FXL_ROUND);
     return cmocka_run_group_tests(tests, 0, 0);
