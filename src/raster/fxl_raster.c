@@ -1,7 +1,8 @@
 /*
  * fxl_raster.c - the frame: checking the set-up, the vertex pass of each
  * object (fxl_raster_vertex.c), the triangles sorted into bins by band
- * (with the caller's bin memory), and the band loop that hands each
+ * (with the caller's bin memory; the vertices of those a band draws
+ * marked, and lit: fxli_vertex_light), and the band loop that hands each
  * triangle touching a band to fxli_draw_triangle (fxl_raster_prim.c) and
  * the band to the flush callback.
  */
@@ -166,8 +167,9 @@ static void object_program(fxl_tri_ctx *c, const fxl_raster_object *o,
 }
 
 /* Widens run q's rows by the triangle a b c (which a band can draw: not all
- * outside one plane, not culled; a clipped one: every row). */
-static void run_add(const fxl_raster *r, tri_runs *tr, size_t q,
+ * outside one plane, not culled; a clipped one: every row); returns
+ * whether a band can draw it (band_may_draw's tests but the rows). */
+static int run_add(const fxl_raster *r, tri_runs *tr, size_t q,
                     const fxl_raster_vertex *va, const fxl_raster_vertex *vb,
                     const fxl_raster_vertex *vc)
 {
@@ -175,14 +177,14 @@ static void run_add(const fxl_raster *r, tri_runs *tr, size_t q,
     int32_t ya = va->sy, yb = vb->sy, yc = vc->sy, mn, mx;
 
     if (o0 & o1 & o2)
-        return;
+        return 0;
     if ((o0 | o1 | o2) != 0) {
         tr->lo[q] = INT16_MIN;
         tr->hi[q] = INT16_MAX;
-        return;
+        return 1;
     }
     if (r->cfg.cull && !fxli_front(va, vb, vc))
-        return;
+        return 0;
     mn = ya < yb ? ya : yb;
     mn = mn < yc ? mn : yc;
     mx = ya > yb ? ya : yb;
@@ -192,9 +194,12 @@ static void run_add(const fxl_raster *r, tri_runs *tr, size_t q,
         tr->lo[q] = (int16_t)(mn >> 4);
     if ((mx >> 4) + 1 > tr->hi[q])
         tr->hi[q] = (int16_t)((mx >> 4) + 1);
+    return 1;
 }
 
-/* The runs' row ranges over all objects' triangles, in order. */
+/* The runs' row ranges over all objects' triangles, in order; the work
+ * records of the triangles a band can draw marked (fxli_mark_drawn: a
+ * superset of those band_object draws). */
 static void runs_setup(const fxl_tri_ctx *c, const fxl_raster_object *objects,
                        size_t count, tri_runs *tr)
 {
@@ -218,7 +223,8 @@ static void runs_setup(const fxl_tri_ctx *c, const fxl_raster_object *objects,
         for (t = 0; t < m->triangle_count; t++, ix += 3, g++) {
             fxl_tri_work tw;
             fxli_tri_place(c, &objects[o], bs, ix, &tw);
-            run_add(r, tr, g / tr->run, tw.v[0], tw.v[1], tw.v[2]);
+            if (run_add(r, tr, g / tr->run, tw.v[0], tw.v[1], tw.v[2]) && !bs)
+                fxli_mark_drawn(&objects[o], ix);
         }
     }
 }
@@ -388,7 +394,9 @@ static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_ve
 }
 
 /* Sorts the frame's triangles into r's bins (nb bands); returns 0 (bins
- * unused) when they do not fit. *needed gets the bytes the frame's bins
+ * unused) when they do not fit. Pass 1, when it runs, marks the work
+ * records of the triangles a band draws (fxli_mark_drawn), which are then
+ * the triangles band_bin draws. *needed gets the bytes the frame's bins
  * take (FXL_RASTER_BIN_BYTES of its pairs, and with at most 127 bands a
  * byte a triangle, rounded up to pairs: the faster second pass) and
  * *npairs its pairs once pass 1 has counted them, else *needed 0. */
@@ -429,9 +437,12 @@ static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_objec
             int has;
             fxli_tri_place(c, &objects[o], bs, ix, &tw);
             has = tri_bands(r, tw.v[0], tw.v[1], tw.v[2], nb, sh, &b0, &b1);
-            if (has)
+            if (has) {
                 for (b = b0; b <= b1; b++)
                     start[b]++;
+                if (!bs) /* its vertices to be lit */
+                    fxli_mark_drawn(&objects[o], ix);
+            }
             if (code != 0)
                 code[g] = (unsigned char)tri_code(has, b0, b1, nb);
         }
@@ -672,6 +683,14 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
     tr.run = 1;
     if (!binned)
         runs_setup(&c, objects, count, &tr);
+    /* the marked vertices lit (bins_build's pass 1 marked them, or
+     * runs_setup when the frame has no bins), before any band draws */
+    for (o = 0; o < count; o++) {
+        if (fxli_band_style(&c, &objects[o]))
+            continue;
+        object_program(&c, &objects[o], prog);
+        fxli_vertex_light(&c, &objects[o]);
+    }
 
     for (y0 = 0, b = 0; y0 < r->cfg.height; y0 += r->cfg.band_height, b++) {
         size_t g = 0;

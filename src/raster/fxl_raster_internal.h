@@ -109,9 +109,10 @@ typedef struct {
     fxli_bvert own[3];
 } fxl_tri_work;
 /* (Kept small: it is live below every triangle drawn, on the deepest
- * stack path. FXL_VERTICES_BAND marks a lit record with pad = 1; the eye
- * positions lighting needs come from the vertex cache or are transformed
- * again, the same bits.) */
+ * stack path. A lit record has pad = 1 (FXL_VERTICES_FRAME: from the mark
+ * on, fxli_vertex_pass); FXL_VERTICES_BAND lights a triangle's records
+ * with pad 0 before it is drawn, the eye positions lighting needs from the
+ * vertex cache or transformed again, the same bits.) */
 
 /* Outcode of a clip-space position. */
 unsigned fxli_clip_outcode(const fxl_fixed c[4]);
@@ -213,14 +214,37 @@ void fxli_clear_band(const fxl_raster *r, int y0, int y1);
 void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
                    uint32_t i, fxl_vec3 *eye, fxl_fixed clip[4]);
 
-/* The vertex pass of object o (fxl_raster_vertex.c; FXL_VERTICES_FRAME). */
+/* FXL_VERTICES_FRAME, in three steps (fxl_raster_vertex.c, fxl_raster.c):
+ * the vertex pass of object o places every vertex into its work record
+ * (clip position, outcode, screen position; pad 0: not lit); the bins'
+ * first pass (or without bins the runs' pass) marks the records of the
+ * vertices of every triangle a band may draw (fxli_mark_drawn: pad 1);
+ * then fxli_vertex_light gives the marked records what a triangle reads
+ * besides: Gouraud the lit colours (fxl_shade_batch, a batch of marked
+ * vertices a call, from the eye positions the vertex pass kept in the
+ * records, fxli_work_eye, and their normals, transformed with the rows the
+ * vertex pass chose: the same bits), flat and per-pixel the eye normals.
+ * A vertex that only culled triangles, or triangles outside one plane,
+ * use is never lit. */
 void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o);
+void fxli_vertex_light(const fxl_tri_ctx *c, const fxl_raster_object *o);
+
+/* Marks the work records of the triangle with mesh indices ix of object o
+ * (not band-style: its records are its work array's) for
+ * fxli_vertex_light. */
+static FXLI_ALWAYS_INLINE void fxli_mark_drawn(const fxl_raster_object *o,
+                                               const uint16_t ix[3])
+{
+    o->work[ix[0]].pad = 1;
+    o->work[ix[1]].pad = 1;
+    o->work[ix[2]].pad = 1;
+}
 
 /* FXL_VERTICES_BAND: the three vertices of the triangle with mesh indices
  * ix of object o placed into tw->own (clip position, outcode, screen
- * position), tw->v pointing at them; then (fxli_tri_shade_band) what the
- * vertex pass adds: Gouraud the lit colours, flat and per-pixel the eye
- * normals (fxl_raster_vertex.c). */
+ * position), tw->v pointing at them; then (fxli_tri_shade_band) what
+ * FXL_VERTICES_FRAME's fxli_vertex_light adds: Gouraud the lit colours,
+ * flat and per-pixel the eye normals (fxl_raster_vertex.c). */
 void fxli_tri_place_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
                          const uint16_t ix[3], fxl_tri_work *tw);
 void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
@@ -262,7 +286,7 @@ static inline void fxli_tri_place(const fxl_tri_ctx *c,
 }
 
 /* Before a placed triangle is drawn: lit (FXL_VERTICES_BAND; nothing to
- * do in FXL_VERTICES_FRAME, where the vertex pass lit it). */
+ * do in FXL_VERTICES_FRAME, where fxli_vertex_light lit it). */
 static inline void fxli_tri_shade(const fxl_tri_ctx *c,
                                   const fxl_raster_object *o, int band_style,
                                   const uint16_t ix[3], fxl_tri_work *tw)
@@ -353,7 +377,7 @@ static inline void fxli_unpack16(fxl_fixed v, uint16_t *lo, uint16_t *hi)
     *hi = (uint16_t)(((uint32_t)v >> 16) ^ 0x8000u);
 }
 
-/* Flat and per-pixel shading: the vertex pass keeps a vertex's eye-space
+/* Flat and per-pixel shading: fxli_vertex_light keeps a vertex's eye-space
  * normal (Q16.16) in its work entry's unused colours, col[0][k] and
  * col[1][k] the halves of component k (fxli_pack16). */
 static inline void fxli_work_set_normal(fxl_raster_vertex *w,
@@ -369,6 +393,20 @@ static inline void fxli_work_normal(const fxl_raster_vertex *w, fxl_vec3 *n)
     n->x = fxli_pack16(w->col[0][0], w->col[1][0]);
     n->y = fxli_pack16(w->col[0][1], w->col[1][1]);
     n->z = fxli_pack16(w->col[0][2], w->col[1][2]);
+}
+
+/* FXL_VERTICES_FRAME: from the vertex pass until it is lit
+ * (fxli_vertex_light) a record's colours keep its eye position (Q16.16),
+ * in the same halves: lighting needs it, and transforming it again cost
+ * about 190 instructions a vertex on Cortex-M0+. */
+static inline void fxli_work_set_eye(fxl_raster_vertex *w, const fxl_vec3 *e)
+{
+    fxli_work_set_normal(w, e);
+}
+
+static inline void fxli_work_eye(const fxl_raster_vertex *w, fxl_vec3 *e)
+{
+    fxli_work_normal(w, e);
 }
 
 /* (u1 2^32 + u0) / v for u1 < v, exactly, with 32-bit divides

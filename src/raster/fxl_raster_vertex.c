@@ -1,11 +1,12 @@
 /*
  * fxl_raster_vertex.c - the vertex pass, once per object and frame: every
  * vertex transformed to eye and clip space, classified against the clip
- * planes and projected; with Gouraud shading lit (fxl_shade_batch), with
- * flat and per-pixel shading its eye-space normal kept. Results go to the
- * object's work array, which the band loop reads. With FXL_VERTICES_BAND
- * the same steps run per triangle (fxli_tri_place, fxli_tri_shade) into
- * three records of its own.
+ * planes and projected; then (fxli_vertex_light, once the bins have marked
+ * the vertices of the triangles a band draws) the marked ones lit with
+ * Gouraud shading (fxl_shade_batch), or with flat and per-pixel shading
+ * given their eye-space normals. Results go to the object's work array,
+ * which the band loop reads. With FXL_VERTICES_BAND the same steps run per
+ * triangle (fxli_tri_place, fxli_tri_shade) into three records of its own.
  */
 #include "fxl_raster_internal.h"
 #include "fxl_raster_xform.h"
@@ -72,7 +73,7 @@ void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
  * fragment). col[0] and col[1] get the front primary and secondary colour;
  * with separate4 the back ones go to bk[j] (band-style records only),
  * batches of 4 so that the four colour sets fit the two arrays. */
-static void shade_separate(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
+static void shade_separate(const fxl_tri_ctx *c, fxl_raster_vertex *const *wp,
                            uint16_t (*bk)[2][3], uint32_t n,
                            const fxl_vec3 *pos, const fxl_vec3 *nrm,
                            const fxl_color *vc, fxl_color *front,
@@ -90,7 +91,7 @@ static void shade_separate(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
             fxli_shade_batch_separate(c->prog, k, pos + j0, nrm + j0,
                                       vc ? vc + j0 : 0, front, back, 0, 0);
         for (j = 0; j < k; j++) {
-            fxl_raster_vertex *v = &wk[j0 + j];
+            fxl_raster_vertex *v = wp[j0 + j];
             const fxl_color *fs = c->separate4 ? &front[h + j] : &back[j];
             v->col[0][0] = col16(front[j].r);
             v->col[0][1] = col16(front[j].g);
@@ -112,9 +113,9 @@ static void shade_separate(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
     }
 }
 
-/* Gouraud: the n vertices of wk lit at pos with normals nrm (separate4:
- * the back colours to bk). */
-static void shade_gouraud(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
+/* Gouraud: the n records wp[0..n-1] lit at pos with normals nrm and vertex
+ * colours vc (or none) (separate4: the back colours to bk). */
+static void shade_gouraud(const fxl_tri_ctx *c, fxl_raster_vertex *const *wp,
                           uint16_t (*bk)[2][3], uint32_t n,
                           const fxl_vec3 *pos, const fxl_vec3 *nrm,
                           const fxl_color *vc)
@@ -123,12 +124,12 @@ static void shade_gouraud(const fxl_tri_ctx *c, fxl_raster_vertex *wk,
     uint32_t j;
 
     if (c->separate) {
-        shade_separate(c, wk, bk, n, pos, nrm, vc, front, back);
+        shade_separate(c, wp, bk, n, pos, nrm, vc, front, back);
         return;
     }
     fxl_shade_batch(c->prog, n, pos, nrm, vc, front, back);
     for (j = 0; j < n; j++) {
-        fxl_raster_vertex *v = &wk[j];
+        fxl_raster_vertex *v = wp[j];
         v->col[0][0] = col16(front[j].r);
         v->col[0][1] = col16(front[j].g);
         v->col[0][2] = col16(front[j].b);
@@ -174,25 +175,6 @@ static FXLI_NOINLINE void place_vertex(const fxl_raster *r, const fxl_raster_obj
     classify_vertex(r, clip, v);
 }
 
-#if FXL_MUL64 || defined(__OPTIMIZE_SIZE__)
-/* place_vertex for a frame whose matrices pass fxli_small3x3 and
- * fxli_small_frustum (the vertex pass checks once), with the normal:
- * fxl_raster_xform.h's rows of small entries, inline, the same bits. */
-static FXLI_XF_INLINE void place_vertex_small(const fxl_raster *r,
-                                              const fxl_raster_object *o,
-                                              const fxl_mat4 *normal, uint32_t i,
-                                              fxl_raster_vertex *v, fxl_vec3 *eye,
-                                              fxl_vec3 *nrm)
-{
-    fxl_fixed clip[4];
-
-    fxli_apply_point_small(&o->modelview, &o->mesh->positions[i], eye);
-    fxli_clip_frustum_small(&r->cfg.projection, eye, clip);
-    fxli_apply_point_small(normal, &o->mesh->normals[i], nrm);
-    classify_vertex(r, clip, v);
-}
-#endif
-
 #if !defined(__OPTIMIZE_SIZE__)
 /* fxli_clip_frustum, a call (the rare vertex outside fxli_narrow_vec or
  * fxli_pre_vec) */
@@ -203,82 +185,179 @@ static FXLI_NOINLINE void clip_frustum_call(const fxl_mat4 *p, const fxl_vec3 *e
 }
 #endif
 
-#if FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
-/* The frame's matrices prescaled (fxli_pre_3x3_of, fxli_pre_frustum_of):
- * modelview, normal matrix, projection */
+/* ---- the frame's matrices, once per object ------------------------------
+ * The vertex pass (every vertex: eye, clip, screen position) and the light
+ * pass (the vertices of drawn triangles: eye again and normal, lit) take
+ * the same rows, chosen by the same tests (xf_setup), so a vertex's eye
+ * position and normal are the bits the one pass that did both gave. Every
+ * choice gives fxl_mat4_apply_point()'s and fxl_mat4_apply()'s bits
+ * (fxl_raster_xform.h); the choice is for speed. */
 typedef struct {
+    fxl_mat4 normal; /* the object's normal matrix */
+    /* FXL_MUL64: entries within about +-64.0 (fxli_pre3x3_ok; the normal
+     * matrix's are within 1.0): the rows of prescaled words (pre), else
+     * within +-16384.0 the rows of small entries (small); without
+     * FXL_MUL64 entries within about +-60.0 (fxli_narrow3x3): the rows in
+     * 32-bit words (small); at -Os neither */
+    int small;
+#if !defined(__OPTIMIZE_SIZE__)
+    /* gluPerspective's shape: three products of the six (fxli_is_persp) */
+    int persp;
+#endif
+#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+    /* the matrices split into halves (fxli_split3x3, fxli_split_frustum):
+     * modelview, normal matrix, projection */
+    fxli_split3x3 mv, nm;
+    fxli_split_frustum pr;
+#elif !defined(__OPTIMIZE_SIZE__)
+    int pre;
+    /* prescaled (fxli_pre_3x3_of, fxli_pre_frustum_of) */
     fxli_pre3x3 mv, nm;
     fxli_pre_frustum pr;
-} pre_mats;
+#endif
+} xf_mats;
 
-/* place_vertex_small for a frame whose matrices pass fxli_pre3x3_ok and
- * fxli_pre_frustum_ok (the vertex pass checks and prescales them once,
- * into s): fxl_raster_xform.h's rows of prescaled words for each input
- * vector within fxli_pre_vec, the general rows (a call) for the others.
- * The same bits. */
-static FXLI_XF_INLINE void place_vertex_pre(const fxl_raster *r, const fxl_raster_object *o,
-                                            const fxl_mat4 *normal, const pre_mats *s,
-                                            int persp, uint32_t i, fxl_raster_vertex *v,
-                                            fxl_vec3 *eye, fxl_vec3 *nrm)
+/* Object o's matrices into s (the normal matrix, the tests, and the
+ * prescaled or split rows they choose). */
+static void xf_setup(const fxl_raster *r, const fxl_raster_object *o, xf_mats *s)
 {
-    fxl_fixed clip[4];
-    const fxl_vec3 *p = &o->mesh->positions[i], *n = &o->mesh->normals[i];
+    int frustum = fxli_is_frustum(&r->cfg.projection);
+
+    fxl_mat4_normal_matrix(&o->modelview, &s->normal);
+#if defined(__OPTIMIZE_SIZE__)
+    /* -Os: the calls only (one copy of the arithmetic) */
+    s->small = 0;
+    (void)frustum;
+#elif !FXL_MUL64
+    /* without FXL_MUL64 the rows of small entries are the general rows (no
+     * gain); the rows in 32-bit words are (place_vertex_narrow) */
+    s->persp = fxli_is_persp(&r->cfg.projection);
+    s->small = frustum && fxli_narrow_frustum(&r->cfg.projection) &&
+               fxli_narrow3x3(&o->modelview) && fxli_narrow3x3(&s->normal);
+    if (s->small) {
+        fxli_split_3x3(&o->modelview, &s->mv);
+        fxli_split_3x3(&s->normal, &s->nm);
+        fxli_split_frustum_of(&r->cfg.projection, &s->pr);
+    }
+#else
+    s->persp = fxli_is_persp(&r->cfg.projection);
+    s->pre = frustum && fxli_pre_frustum_ok(&r->cfg.projection) &&
+             fxli_pre3x3_ok(&o->modelview) && fxli_pre3x3_ok(&s->normal);
+    if (s->pre) {
+        fxli_pre_3x3_of(&o->modelview, &s->mv);
+        fxli_pre_3x3_of(&s->normal, &s->nm);
+        fxli_pre_frustum_of(&r->cfg.projection, &s->pr);
+    }
+    s->small = !s->pre && frustum && fxli_small_frustum(&r->cfg.projection) &&
+               fxli_small3x3(&o->modelview) && fxli_small3x3(&s->normal);
+#endif
+}
+
+#if FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+/* s->pre: the eye position and (xf_normal_pre) the normal of mesh vertex
+ * i, fxl_raster_xform.h's rows of prescaled words for each input vector
+ * within fxli_pre_vec, the general rows (a call) for the others */
+static FXLI_XF_INLINE void xf_eye_pre(const fxl_raster_object *o, const xf_mats *s,
+                                      uint32_t i, fxl_vec3 *eye)
+{
+    const fxl_vec3 *p = &o->mesh->positions[i];
 
     if (fxli_pre_vec(p))
         fxli_apply_point_pre(&s->mv, p, eye);
     else
         fxl_mat4_apply_point(&o->modelview, p, eye);
-    if (fxli_pre_vec(eye) && persp)
-        fxli_clip_persp_pre(&s->pr, eye, clip);
-    else if (fxli_pre_vec(eye))
-        fxli_clip_frustum_pre(&s->pr, eye, clip);
-    else
-        clip_frustum_call(&r->cfg.projection, eye, clip);
+}
+
+static FXLI_XF_INLINE void xf_normal_pre(const fxl_raster_object *o, const xf_mats *s,
+                                         uint32_t i, fxl_vec3 *nrm)
+{
+    const fxl_vec3 *n = &o->mesh->normals[i];
+
     if (fxli_pre_vec(n))
         fxli_apply_point_pre(&s->nm, n, nrm);
     else
-        fxl_mat4_apply_point(normal, n, nrm);
+        fxl_mat4_apply_point(&s->normal, n, nrm);
+}
+
+/* place_vertex for s->pre */
+static FXLI_XF_INLINE void place_vertex_pre(const fxl_raster *r, const fxl_raster_object *o,
+                                            const xf_mats *s, uint32_t i,
+                                            fxl_raster_vertex *v)
+{
+    fxl_fixed clip[4];
+    fxl_vec3 eye;
+
+    xf_eye_pre(o, s, i, &eye);
+    fxli_work_set_eye(v, &eye);
+    if (fxli_pre_vec(&eye) && s->persp)
+        fxli_clip_persp_pre(&s->pr, &eye, clip);
+    else if (fxli_pre_vec(&eye))
+        fxli_clip_frustum_pre(&s->pr, &eye, clip);
+    else
+        clip_frustum_call(&r->cfg.projection, &eye, clip);
+    classify_vertex(r, clip, v);
+}
+
+/* place_vertex for s->small: the rows of small entries, inline */
+static FXLI_XF_INLINE void place_vertex_small(const fxl_raster *r,
+                                              const fxl_raster_object *o, uint32_t i,
+                                              fxl_raster_vertex *v)
+{
+    fxl_fixed clip[4];
+    fxl_vec3 eye;
+
+    fxli_apply_point_small(&o->modelview, &o->mesh->positions[i], &eye);
+    fxli_work_set_eye(v, &eye);
+    fxli_clip_frustum_small(&r->cfg.projection, &eye, clip);
     classify_vertex(r, clip, v);
 }
 #endif
 
 #if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
-
-/* The frame's matrices split into halves (fxli_split3x3, fxli_split_frustum):
- * modelview, normal matrix, projection */
-typedef struct {
-    fxli_split3x3 mv, nm;
-    fxli_split_frustum pr;
-} narrow_mats;
-
-/* place_vertex_small without FXL_MUL64 (armv6-m), for a frame whose
- * matrices pass fxli_narrow3x3 and fxli_narrow_frustum (the vertex pass
- * checks and splits them once, into s): fxl_raster_xform.h's rows in
- * 32-bit words for each input vector within fxli_narrow_vec, the general
- * rows (a call) for the others. The same bits. */
-static FXLI_XF_INLINE void place_vertex_narrow(const fxl_raster *r,
-                                               const fxl_raster_object *o,
-                                               const fxl_mat4 *normal, const narrow_mats *s,
-                                               int persp, uint32_t i, fxl_raster_vertex *v,
-                                               fxl_vec3 *eye, fxl_vec3 *nrm)
+/* s->small without FXL_MUL64 (armv6-m): the eye position and
+ * (xf_normal_narrow) the normal of mesh vertex i, fxl_raster_xform.h's
+ * rows in 32-bit words for each input vector within fxli_narrow_vec, the
+ * general rows (a call) for the others */
+static FXLI_XF_INLINE void xf_eye_narrow(const fxl_raster_object *o, const xf_mats *s,
+                                         uint32_t i, fxl_vec3 *eye)
 {
-    fxl_fixed clip[4];
-    const fxl_vec3 *p = &o->mesh->positions[i], *n = &o->mesh->normals[i];
+    const fxl_vec3 *p = &o->mesh->positions[i];
 
     if (fxli_narrow_vec(p))
         fxli_apply_point_split(&s->mv, p, eye);
     else
         fxl_mat4_apply_point(&o->modelview, p, eye);
-    if (fxli_narrow_vec(eye) && persp)
-        fxli_clip_persp_split(&s->pr, eye, clip);
-    else if (fxli_narrow_vec(eye))
-        fxli_clip_frustum_split(&s->pr, eye, clip);
-    else
-        clip_frustum_call(&r->cfg.projection, eye, clip);
+}
+
+static FXLI_XF_INLINE void xf_normal_narrow(const fxl_raster_object *o,
+                                            const xf_mats *s, uint32_t i,
+                                            fxl_vec3 *nrm)
+{
+    const fxl_vec3 *n = &o->mesh->normals[i];
+
     if (fxli_narrow_vec(n))
         fxli_apply_point_split(&s->nm, n, nrm);
     else
-        fxl_mat4_apply_point(normal, n, nrm);
+        fxl_mat4_apply_point(&s->normal, n, nrm);
+}
+
+/* place_vertex for s->small without FXL_MUL64 */
+static FXLI_XF_INLINE void place_vertex_narrow(const fxl_raster *r,
+                                               const fxl_raster_object *o,
+                                               const xf_mats *s, uint32_t i,
+                                               fxl_raster_vertex *v)
+{
+    fxl_fixed clip[4];
+    fxl_vec3 eye;
+
+    xf_eye_narrow(o, s, i, &eye);
+    fxli_work_set_eye(v, &eye);
+    if (fxli_narrow_vec(&eye) && s->persp)
+        fxli_clip_persp_split(&s->pr, &eye, clip);
+    else if (fxli_narrow_vec(&eye))
+        fxli_clip_frustum_split(&s->pr, &eye, clip);
+    else
+        clip_frustum_call(&r->cfg.projection, &eye, clip);
     classify_vertex(r, clip, v);
 }
 #endif
@@ -376,7 +455,7 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
     const fxl_raster *r = c->r;
     const fxl_mesh *m = o->mesh;
     uint32_t on = (uint32_t)(o - c->objects);
-    fxl_raster_vertex wk[3];
+    fxl_raster_vertex wk[3], *wp[3] = {&wk[0], &wk[1], &wk[2]};
     uint16_t bk[3][2][3];
     fxl_vec3 nrm[3], eye[3];
     fxl_color vc[3];
@@ -404,7 +483,7 @@ void fxli_tri_shade_band(const fxl_tri_ctx *c, const fxl_raster_object *o,
     if (n == 0)
         return;
     if (r->cfg.shading == FXL_SHADE_GOURAUD)
-        shade_gouraud(c, wk, bk, (uint32_t)n, eye, nrm, m->colors ? vc : 0);
+        shade_gouraud(c, wp, bk, (uint32_t)n, eye, nrm, m->colors ? vc : 0);
     else
         for (k = 0; k < n; k++)
             fxli_work_set_normal(&wk[k], &nrm[k]);
@@ -430,85 +509,95 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     const fxl_raster *r = c->r;
     const fxl_mesh *m = o->mesh;
     fxl_raster_vertex *wk = o->work;
-    int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
-    int frustum = fxli_is_frustum(&r->cfg.projection), small;
-#if !defined(__OPTIMIZE_SIZE__)
-    /* gluPerspective's shape: three products of the six (fxli_is_persp) */
-    int persp = fxli_is_persp(&r->cfg.projection);
-#endif
-    fxl_mat4 normal;
-#if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
-    narrow_mats nm;
-#elif !defined(__OPTIMIZE_SIZE__)
-    pre_mats pm;
-    int pre;
-#endif
-    uint32_t i, j;
+    xf_mats s;
+    uint32_t i;
 
-    /* once per object and frame: the band loop reads the normals it
-     * carries from the work array */
-    fxl_mat4_normal_matrix(&o->modelview, &normal);
-    /* FXL_MUL64: entries within about +-64.0 (fxli_pre3x3_ok; the normal
-     * matrix's are within 1.0): the rows of prescaled words, else within
-     * +-16384.0 the rows of small entries; without FXL_MUL64 entries
-     * within about +-60.0 (fxli_narrow3x3): the rows in 32-bit words */
-#if defined(__OPTIMIZE_SIZE__)
-    /* -Os: the calls only (one copy of the arithmetic) */
-    small = 0;
-    (void)frustum;
-#elif !FXL_MUL64
-    /* without FXL_MUL64 the rows of small entries are the general rows (no
-     * gain); the rows in 32-bit words are (place_vertex_narrow) */
-    small = frustum && fxli_narrow_frustum(&r->cfg.projection) &&
-            fxli_narrow3x3(&o->modelview) && fxli_narrow3x3(&normal);
-    if (small) {
-        fxli_split_3x3(&o->modelview, &nm.mv);
-        fxli_split_3x3(&normal, &nm.nm);
-        fxli_split_frustum_of(&r->cfg.projection, &nm.pr);
-    }
-#else
-    /* the rows of prescaled words where the entries are within about
-     * +-64.0 (fxli_pre3x3_ok), else the rows of small entries */
-    pre = frustum && fxli_pre_frustum_ok(&r->cfg.projection) &&
-          fxli_pre3x3_ok(&o->modelview) && fxli_pre3x3_ok(&normal);
-    if (pre) {
-        fxli_pre_3x3_of(&o->modelview, &pm.mv);
-        fxli_pre_3x3_of(&normal, &pm.nm);
-        fxli_pre_frustum_of(&r->cfg.projection, &pm.pr);
-    }
-    small = !pre && frustum && fxli_small_frustum(&r->cfg.projection) &&
-            fxli_small3x3(&o->modelview) && fxli_small3x3(&normal);
-#endif
-    /* a batch at a time: every vertex transformed, classified and
-     * projected, and with Gouraud lit (fxl_shade_batch) from the same eye
-     * positions */
-    for (i = 0; i < m->vertex_count; i += SHADE_BATCH) {
-        fxl_vec3 pos[SHADE_BATCH], nrm[SHADE_BATCH];
-        uint32_t n = m->vertex_count - i < SHADE_BATCH ? m->vertex_count - i
-                                                       : SHADE_BATCH;
-        for (j = 0; j < n; j++) {
+    /* every vertex transformed, classified and projected, its eye
+     * position kept in the record's colours until it is lit (pad 0: not
+     * lit; the bins mark the ones a drawn triangle uses, fxli_vertex_light
+     * lights them); no normal yet */
+    xf_setup(r, o, &s);
+    for (i = 0; i < m->vertex_count; i++) {
 #if FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
-            if (pre)
-                place_vertex_pre(r, o, &normal, &pm, persp, i + j, &wk[i + j], &pos[j],
-                                 &nrm[j]);
-            else
-#endif
-            if (small) { /* never at -Os */
-#if FXL_MUL64 || defined(__OPTIMIZE_SIZE__)
-                place_vertex_small(r, o, &normal, i + j, &wk[i + j], &pos[j], &nrm[j]);
-#else
-                place_vertex_narrow(r, o, &normal, &nm, persp, i + j, &wk[i + j],
-                                    &pos[j], &nrm[j]);
-#endif
-            } else {
-                place_vertex(r, o, i + j, &wk[i + j], &pos[j]);
-                fxl_mat4_apply_point(&normal, &m->normals[i + j], &nrm[j]);
-            }
-            if (!gouraud)
-                fxli_work_set_normal(&wk[i + j], &nrm[j]);
+        if (s.pre) {
+            place_vertex_pre(r, o, &s, i, &wk[i]);
+            continue;
         }
-        if (gouraud) /* never separate4 (drawn band-style) */
-            shade_gouraud(c, &wk[i], 0, n, pos, nrm,
-                          m->colors ? &m->colors[i] : 0);
+        if (s.small) {
+            place_vertex_small(r, o, i, &wk[i]);
+            continue;
+        }
+#elif !defined(__OPTIMIZE_SIZE__)
+        if (s.small) {
+            place_vertex_narrow(r, o, &s, i, &wk[i]);
+            continue;
+        }
+#endif
+        {
+            fxl_vec3 eye;
+            place_vertex(r, o, i, &wk[i], &eye);
+            fxli_work_set_eye(&wk[i], &eye);
+        }
     }
+}
+
+/* The eye normal of mesh vertex i of object o: the rows the vertex pass
+ * chose for its eye position (xf_setup), the same bits. */
+static FXLI_XF_INLINE void xf_normal(const fxl_raster_object *o, const xf_mats *s,
+                                     uint32_t i, fxl_vec3 *nrm)
+{
+#if FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
+    if (s->pre) {
+        xf_normal_pre(o, s, i, nrm);
+        return;
+    }
+    if (s->small) {
+        fxli_apply_point_small(&s->normal, &o->mesh->normals[i], nrm);
+        return;
+    }
+#elif !defined(__OPTIMIZE_SIZE__)
+    if (s->small) {
+        xf_normal_narrow(o, s, i, nrm);
+        return;
+    }
+#endif
+    fxl_mat4_apply_point(&s->normal, &o->mesh->normals[i], nrm);
+}
+
+void fxli_vertex_light(const fxl_tri_ctx *c, const fxl_raster_object *o)
+{
+    const fxl_raster *r = c->r;
+    const fxl_mesh *m = o->mesh;
+    fxl_raster_vertex *wk = o->work;
+    int gouraud = r->cfg.shading == FXL_SHADE_GOURAUD;
+    fxl_raster_vertex *wp[SHADE_BATCH];
+    fxl_vec3 pos[SHADE_BATCH], nrm[SHADE_BATCH];
+    fxl_color vc[SHADE_BATCH];
+    xf_mats s;
+    uint32_t i, n = 0;
+
+    xf_setup(r, o, &s);
+    /* the marked records (pad 1) in index order, SHADE_BATCH to a
+     * fxl_shade_batch call (its set-up shared), with the eye positions the
+     * vertex pass kept in them and their normals; flat and per-pixel
+     * shading keep the normal only (lit per triangle, per pixel) */
+    for (i = 0; i < m->vertex_count; i++) {
+        if (!wk[i].pad)
+            continue;
+        xf_normal(o, &s, i, &nrm[n]);
+        if (!gouraud) {
+            fxli_work_set_normal(&wk[i], &nrm[n]);
+            continue;
+        }
+        fxli_work_eye(&wk[i], &pos[n]);
+        wp[n] = &wk[i];
+        if (m->colors)
+            vc[n] = m->colors[i];
+        if (++n == SHADE_BATCH) { /* never separate4 (drawn band-style) */
+            shade_gouraud(c, wp, 0, n, pos, nrm, m->colors ? vc : 0);
+            n = 0;
+        }
+    }
+    if (n > 0)
+        shade_gouraud(c, wp, 0, n, pos, nrm, m->colors ? vc : 0);
 }
