@@ -9,8 +9,10 @@
  *
  *   1. vertex pass, once per object: every vertex is transformed
  *      (modelview, projection), classified against the clip planes and
- *      projected; with Gouraud shading it is also lit (fxl_shade_batch) and
- *      its colours kept. Results go to the object's `work` array.
+ *      projected; once the triangles are sorted (step 2), the vertices of
+ *      those a band can draw are lit with Gouraud shading
+ *      (fxl_shade_batch) and their colours kept. Results go to the
+ *      object's `work` array.
  *      (FXL_VERTICES_BAND: no vertex pass and no work array; steps 2 and 3
  *      transform, and light, each triangle's vertices where they need them.)
  *   2. with bin memory (fxl_raster_set_bins()): the triangles sorted by
@@ -101,7 +103,7 @@ typedef struct {
     fxl_fixed w;        /**< clip-space w, Q16.16 (when out == 0) */
     uint16_t sz;        /**< depth 0..65535 (when out == 0) */
     uint8_t out;        /**< clip planes the vertex is outside of (bits) */
-    uint8_t pad;        /**< FXL_VERTICES_BAND: 1 once lit */
+    uint8_t pad;        /**< 1 once lit (or marked to be lit) */
     /** Gouraud: lit front / back colour, 0..65535; with separate specular
      * the primary / secondary colour; flat and per-pixel shading: the
      * eye-space normal, split in 16-bit halves. (An object whose program
