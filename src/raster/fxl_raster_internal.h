@@ -229,15 +229,18 @@ void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
 void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o);
 void fxli_vertex_light(const fxl_tri_ctx *c, const fxl_raster_object *o);
 
-/* Marks the work records of the triangle with mesh indices ix of object o
- * (not band-style: its records are its work array's) for
- * fxli_vertex_light. */
-static FXLI_ALWAYS_INLINE void fxli_mark_drawn(const fxl_raster_object *o,
-                                               const uint16_t ix[3])
+/* Marks a placed triangle's records wv (fxli_tri_place's tw.v) for
+ * fxli_vertex_light. They are its object's work array, which is not const
+ * (fxl_raster_object.work): only the pointers at hand are; a band-style
+ * triangle's are its fxl_tri_work's own copies, which the mark leaves
+ * unread. Through the pointers fxli_tri_place found: on Cortex-M0+ the
+ * records' addresses found again from the indices cost 16 k instructions
+ * more on the bench frame (about 14 a marked triangle). */
+static FXLI_ALWAYS_INLINE void fxli_mark_drawn(const fxl_raster_vertex *const wv[3])
 {
-    o->work[ix[0]].pad = 1;
-    o->work[ix[1]].pad = 1;
-    o->work[ix[2]].pad = 1;
+    ((fxl_raster_vertex *)wv[0])->pad = 1;
+    ((fxl_raster_vertex *)wv[1])->pad = 1;
+    ((fxl_raster_vertex *)wv[2])->pad = 1;
 }
 
 /* FXL_VERTICES_BAND: the three vertices of the triangle with mesh indices
