@@ -223,7 +223,7 @@ static void runs_setup(const fxl_tri_ctx *c, const fxl_raster_object *objects,
         for (t = 0; t < m->triangle_count; t++, ix += 3, g++) {
             fxl_tri_work tw;
             fxli_tri_place(c, &objects[o], bs, ix, &tw);
-            if (run_add(r, tr, g / tr->run, tw.v[0], tw.v[1], tw.v[2]))
+            if (run_add(r, tr, g / tr->run, tw.v[0], tw.v[1], tw.v[2]) && !bs)
                 fxli_mark_drawn(tw.v);
         }
     }
@@ -440,7 +440,8 @@ static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_objec
             if (has) {
                 for (b = b0; b <= b1; b++)
                     start[b]++;
-                fxli_mark_drawn(tw.v); /* its vertices to be lit */
+                if (!bs) /* its vertices to be lit */
+                    fxli_mark_drawn(tw.v);
             }
             if (code != 0)
                 code[g] = (unsigned char)tri_code(has, b0, b1, nb);

@@ -229,11 +229,12 @@ void fxli_eye_clip(const fxl_raster *r, const fxl_raster_object *o,
 void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o);
 void fxli_vertex_light(const fxl_tri_ctx *c, const fxl_raster_object *o);
 
-/* Marks a placed triangle's records wv (fxli_tri_place's tw.v) for
- * fxli_vertex_light. They are its object's work array, which is not const
- * (fxl_raster_object.work): only the pointers at hand are; a band-style
- * triangle's are its fxl_tri_work's own copies, which the mark leaves
- * unread. Through the pointers fxli_tri_place found: on Cortex-M0+ the
+/* Marks a placed triangle's records wv (fxli_tri_place's tw.v; not
+ * band-style) for fxli_vertex_light. They are its object's work array,
+ * which is not const (fxl_raster_object.work): only the pointers at hand
+ * are. (A band-style triangle's are its fxl_tri_work's own copies: marking
+ * them cost the band frame 45 k cycles on Cortex-M0+ for nothing.)
+ * Through the pointers fxli_tri_place found: on Cortex-M0+ the
  * records' addresses found again from the indices cost 16 k instructions
  * more on the bench frame (about 14 a marked triangle). */
 static FXLI_ALWAYS_INLINE void fxli_mark_drawn(const fxl_raster_vertex *const wv[3])

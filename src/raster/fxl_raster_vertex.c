@@ -186,14 +186,15 @@ static FXLI_NOINLINE void clip_frustum_call(const fxl_mat4 *p, const fxl_vec3 *e
 #endif
 
 /* ---- the frame's matrices, once per object ------------------------------
- * The vertex pass (every vertex: eye, clip, screen position) and the light
- * pass (the vertices of drawn triangles: eye again and normal, lit) take
- * the same rows, chosen by the same tests (xf_setup), so a vertex's eye
- * position and normal are the bits the one pass that did both gave. Every
- * choice gives fxl_mat4_apply_point()'s and fxl_mat4_apply()'s bits
- * (fxl_raster_xform.h); the choice is for speed. */
+ * The vertex pass (every vertex: eye, clip, screen position) applies the
+ * modelview and the projection, the light pass (the vertices of drawn
+ * triangles: their normals, lit) the normal matrix; each chooses its rows
+ * by tests of the matrices it applies (xf_setup). Every choice gives
+ * fxl_mat4_apply_point()'s and fxl_mat4_apply()'s bits
+ * (fxl_raster_xform.h): the choice is for speed only, so a vertex's eye
+ * position and normal are the bits the one pass that did both gave. */
 typedef struct {
-    fxl_mat4 normal; /* the object's normal matrix */
+    fxl_mat4 normal; /* the object's normal matrix (the light pass) */
     /* FXL_MUL64: entries within about +-64.0 (fxli_pre3x3_ok; the normal
      * matrix's are within 1.0): the rows of prescaled words (pre), else
      * within +-16384.0 the rows of small entries (small); without
@@ -206,24 +207,28 @@ typedef struct {
 #endif
 #if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
     /* the matrices split into halves (fxli_split3x3, fxli_split_frustum):
-     * modelview, normal matrix, projection */
+     * modelview and projection (the vertex pass), normal matrix (the
+     * light pass) */
     fxli_split3x3 mv, nm;
     fxli_split_frustum pr;
 #elif !defined(__OPTIMIZE_SIZE__)
     int pre;
-    /* prescaled (fxli_pre_3x3_of, fxli_pre_frustum_of) */
+    /* prescaled (fxli_pre_3x3_of, fxli_pre_frustum_of), as above */
     fxli_pre3x3 mv, nm;
     fxli_pre_frustum pr;
 #endif
 } xf_mats;
 
-/* Object o's matrices into s (the normal matrix, the tests, and the
- * prescaled or split rows they choose). */
-static void xf_setup(const fxl_raster *r, const fxl_raster_object *o, xf_mats *s)
+/* Object o's matrices into s: for the light pass (light) its normal
+ * matrix, tested and prescaled or split; for the vertex pass the
+ * modelview and the projection. */
+static void xf_setup(const fxl_raster *r, const fxl_raster_object *o, int light,
+                     xf_mats *s)
 {
     int frustum = fxli_is_frustum(&r->cfg.projection);
 
-    fxl_mat4_normal_matrix(&o->modelview, &s->normal);
+    if (light)
+        fxl_mat4_normal_matrix(&o->modelview, &s->normal);
 #if defined(__OPTIMIZE_SIZE__)
     /* -Os: the calls only (one copy of the arithmetic) */
     s->small = 0;
@@ -232,24 +237,35 @@ static void xf_setup(const fxl_raster *r, const fxl_raster_object *o, xf_mats *s
     /* without FXL_MUL64 the rows of small entries are the general rows (no
      * gain); the rows in 32-bit words are (place_vertex_narrow) */
     s->persp = fxli_is_persp(&r->cfg.projection);
+    if (light) {
+        s->small = fxli_narrow3x3(&s->normal);
+        if (s->small)
+            fxli_split_3x3(&s->normal, &s->nm);
+        return;
+    }
     s->small = frustum && fxli_narrow_frustum(&r->cfg.projection) &&
-               fxli_narrow3x3(&o->modelview) && fxli_narrow3x3(&s->normal);
+               fxli_narrow3x3(&o->modelview);
     if (s->small) {
         fxli_split_3x3(&o->modelview, &s->mv);
-        fxli_split_3x3(&s->normal, &s->nm);
         fxli_split_frustum_of(&r->cfg.projection, &s->pr);
     }
 #else
     s->persp = fxli_is_persp(&r->cfg.projection);
+    if (light) {
+        s->pre = fxli_pre3x3_ok(&s->normal);
+        if (s->pre)
+            fxli_pre_3x3_of(&s->normal, &s->nm);
+        s->small = !s->pre && fxli_small3x3(&s->normal);
+        return;
+    }
     s->pre = frustum && fxli_pre_frustum_ok(&r->cfg.projection) &&
-             fxli_pre3x3_ok(&o->modelview) && fxli_pre3x3_ok(&s->normal);
+             fxli_pre3x3_ok(&o->modelview);
     if (s->pre) {
         fxli_pre_3x3_of(&o->modelview, &s->mv);
-        fxli_pre_3x3_of(&s->normal, &s->nm);
         fxli_pre_frustum_of(&r->cfg.projection, &s->pr);
     }
     s->small = !s->pre && frustum && fxli_small_frustum(&r->cfg.projection) &&
-               fxli_small3x3(&o->modelview) && fxli_small3x3(&s->normal);
+               fxli_small3x3(&o->modelview);
 #endif
 }
 
@@ -516,7 +532,7 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
      * position kept in the record's colours until it is lit (pad 0: not
      * lit; the bins mark the ones a drawn triangle uses, fxli_vertex_light
      * lights them); no normal yet */
-    xf_setup(r, o, &s);
+    xf_setup(r, o, 0, &s);
     for (i = 0; i < m->vertex_count; i++) {
 #if FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
         if (s.pre) {
@@ -541,8 +557,8 @@ void fxli_vertex_pass(const fxl_tri_ctx *c, const fxl_raster_object *o)
     }
 }
 
-/* The eye normal of mesh vertex i of object o: the rows the vertex pass
- * chose for its eye position (xf_setup), the same bits. */
+/* The eye normal of mesh vertex i of object o: the rows xf_setup chose
+ * for the normal matrix, fxl_mat4_apply_point()'s bits. */
 static FXLI_XF_INLINE void xf_normal(const fxl_raster_object *o, const xf_mats *s,
                                      uint32_t i, fxl_vec3 *nrm)
 {
@@ -576,7 +592,7 @@ void fxli_vertex_light(const fxl_tri_ctx *c, const fxl_raster_object *o)
     xf_mats s;
     uint32_t i, n = 0;
 
-    xf_setup(r, o, &s);
+    xf_setup(r, o, 1, &s);
     /* the marked records (pad 1) in index order, SHADE_BATCH to a
      * fxl_shade_batch call (its set-up shared), with the eye positions the
      * vertex pass kept in them and their normals; flat and per-pixel
