@@ -296,6 +296,17 @@ static FXLI_ALWAYS_INLINE int32_t half_dot_body(const int32_t n[3], const int32_
     return fxli_dot_unit(n, hu);
 }
 
+/* half_dot_body for eh = eye / 2 taken once per vertex (each component
+ * >> 1; (0, 0, 2^29) for the infinite viewer): the same sum, so the same
+ * bits, without halving the eye vector again for every light. */
+static FXLI_ALWAYS_INLINE int32_t half_dot_halved(const int32_t n[3], const int32_t l[3],
+                                                 const int32_t eh[3])
+{
+    int32_t hu[3];
+    NORMALIZE_HERE((l[0] >> 1) + eh[0], (l[1] >> 1) + eh[1], (l[2] >> 1) + eh[2], hu, 0);
+    return fxli_dot_unit(n, hu);
+}
+
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline))
 #endif
@@ -735,7 +746,8 @@ static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
  * shade_simple() adds them.
  * pow_inline: the power and the half vector's n.h inline, for a program's
  * one exponent shin > 0 (the same bits as fxli_pow_q30 and half_dot,
- * without the calls; the att_spot kernel at -O2). */
+ * without the calls; the att_spot kernel at -O2), and eye is then the
+ * halved eye vector of half_dot_halved (never NULL). */
 static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light *pl,
                                            const int32_t n[3], const int32_t *lp,
                                            const int32_t *eye, int32_t ka, int32_t ndl,
@@ -749,7 +761,7 @@ static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light
         mac3(s, ka == FXL_Q30_ONE ? ndl : fxli_mul_q30(ka, ndl), pl->col[0][1]);
     if (fl & FXL_PL_TERM(0, 2)) {
         int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
-                     : pow_inline                 ? half_dot_body(n, lp, eye)
+                     : pow_inline                 ? half_dot_halved(n, lp, eye)
                                                   : half_dot(n, lp, eye);
         if (nh <= pow_cut)
             return; /* x^s = 0: k = 0 would add nothing (mac3 of 0) */
@@ -877,6 +889,29 @@ static FXLI_ALWAYS_INLINE void attenuation_unrolled(const fxl_program_light *pl,
     uint32_t t0 = (uint32_t)pl->att_m[0], t1 = 0, t2 = 0, sum = 0, top;
     int e0 = pl->att_e[0], e1 = pl->att_e[1] + len->e + 32;
     int e2 = pl->att_e[2] + 2 * len->e + 64, emax = -10000, sh;
+    if (t0 && pl->att_m[1] && pl->att_m[2] && len->m) {
+        /* All three k nonzero (the usual light) and a nonzero distance
+         * (len->m in [2^30, 2^31)): every term is nonzero (att_m[i] in
+         * [2^29, 2^30): t1 >= 2^27, t2 >= 2^25), so the tests of the
+         * general case below are known; the largest term is added
+         * unshifted, so the sum is nonzero too. The same sum. */
+        int d;
+        t1 = fxli_umulhi((uint32_t)pl->att_m[1], len->m);
+        t2 = fxli_umulhi((uint32_t)pl->att_m[2], fxli_umulhi(len->m, len->m));
+        emax = e0 > e1 ? e0 : e1;
+        emax = emax > e2 ? emax : e2;
+        d = emax - e0;
+        sum = d < 32 ? t0 >> d : 0;
+        d = emax - e1;
+        sum += d < 32 ? t1 >> d : 0;
+        d = emax - e2;
+        sum += d < 32 ? t2 >> d : 0;
+        sh = fxli_clz32(sum);
+        top = sum << sh;
+        *m = fxli_recip_inline(top) >> 1;
+        *e = sh - emax - 31;
+        return;
+    }
     if (pl->att_m[1])
         t1 = fxli_umulhi((uint32_t)pl->att_m[1], len->m);
     if (pl->att_m[2])
@@ -938,6 +973,14 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
         const fxl_program_light *pl;
         int32_t n[3], eyev[3], s[3];
         const int32_t *eye = vertex_begin(&b, &pos[v], &nrm[v], s, n, eyev, ATT_INLINE(att));
+#ifndef __OPTIMIZE_SIZE__
+        int32_t eh[3]; /* eye / 2 for half_dot_halved, once for all the lights */
+        if (att) {
+            eh[0] = eye ? eye[0] >> 1 : 0;
+            eh[1] = eye ? eye[1] >> 1 : 0;
+            eh[2] = eye ? eye[2] >> 1 : FXL_Q30_ONE >> 1;
+        }
+#endif
         for (pl = lt; pl < end; pl++) {
             unsigned fl = pl->flags;
             const int32_t *lp = pl->dir;
@@ -1026,7 +1069,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
             } else {
                 ndl = fxli_dot_unit(n, lp);
             }
-            light_terms(s, pl, n, lp, eye, ka, ndl, b.shin, b.pow_cut, 1);
+            light_terms(s, pl, n, lp, eh, ka, ndl, b.shin, b.pow_cut, 1);
 #endif
         }
         store_simple(s, b.sh, b.rnd, b.alpha, front, back, v);
