@@ -111,7 +111,7 @@ static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t 
     uint64_t s = (uint64_t)((int64_t)x * x) + (uint64_t)((int64_t)y * y) +
                  (uint64_t)((int64_t)z * z);
     uint32_t t, r, hi = (uint32_t)(s >> 32), lo = (uint32_t)s;
-    int e, j, k;
+    int eh, j, k;
     if (s == 0) {
         out[0] = out[1] = out[2] = 0;
         if (len) { len->m = 0; len->e = 0; }
@@ -122,14 +122,15 @@ static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t 
      * 64-bit shift by a variable e (GCC's general one, both directions):
      * hi != 0: k = clz(hi) & ~1 (0..30), e = 32 - k and t = s >> e =
      * hi << k | lo >> (32 - k) (lo >> 1 >> (31 - k): no shift by 32);
-     * hi == 0: k = clz(lo) & ~1, e = -k and t = lo << k. */
+     * hi == 0: k = clz(lo) & ~1, e = -k and t = lo << k. Kept as
+     * eh = e / 2 (k even: 16 - k / 2, or -k / 2), the only use of e. */
     if (hi) {
         k = fxli_clz32(hi) & ~1;
-        e = 32 - k;
+        eh = 16 - (k >> 1);
         t = (hi << k) | ((lo >> 1) >> (31 - k));
     } else {
         k = fxli_clz32(lo) & ~1;
-        e = -k;
+        eh = -(k >> 1);
         t = lo << k;
     }
     r = fxli_rsqrt_inline(t);
@@ -139,13 +140,13 @@ static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t 
         /* sqrt(s) = sqrt(t/2^30) 2^(15 + e/2) and sqrt(t/2^30) = t r 2^-61 */
         uint32_t lm = (uint32_t)(((uint64_t)t * r) >> 31);
         len->m = lm < (1u << 30) ? 1u << 30 : lm;
-        len->e = e / 2 - 15;
+        len->e = eh - 15;
     }
     FXL_OPAQUE(r);
     /* Scale the vector by 2^j = 2^(14 - e/2) so that |v| 2^j lies in
      * [2^29, 2^30): then unit = v 2^j * r / 2^30 is always the same shift,
      * and the scaled components fit 32 bits. */
-    j = 14 - e / 2;
+    j = 14 - eh;
     fxli_scale3(&x, &y, &z, j);
     {
         int32_t ux = (int32_t)(((int64_t)x * (int32_t)r) >> 30);
