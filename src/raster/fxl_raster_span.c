@@ -116,18 +116,36 @@ const int8_t fxli_seg_shift[65] = {
  * the core has no divide, FXLI_VARY_RECIP, fxli_div_small: on Cortex-M4
  * its product measured no cheaper than the divide); |d| < 2^32, so the
  * quotient fits int32. */
+static FXLI_ALWAYS_INLINE int32_t seg_step32(int32_t d32, int n)
+{
+    /* |d32| <= 2^31 - 1 */
+#if FXLI_VARY_RECIP
+    return n == FXL_RASTER_SEG ? d32 / FXL_RASTER_SEG : fxli_div_small(d32, n);
+#else
+    return n == FXL_RASTER_SEG ? d32 / FXL_RASTER_SEG : d32 / n;
+#endif
+}
+
 static FXLI_ALWAYS_INLINE int32_t seg_step(int64_t d, int n)
 {
-    if (d >= -(int64_t)0x7fffffff && d <= (int64_t)0x7fffffff) {
-        int32_t d32 = (int32_t)d;
-#if FXLI_VARY_RECIP
-        return n == FXL_RASTER_SEG ? d32 / FXL_RASTER_SEG
-                                   : fxli_div_small(d32, n);
-#else
-        return n == FXL_RASTER_SEG ? d32 / FXL_RASTER_SEG : d32 / n;
-#endif
-    }
+    if (d >= -(int64_t)0x7fffffff && d <= (int64_t)0x7fffffff)
+        return seg_step32((int32_t)d, n);
     return (int32_t)(n == FXL_RASTER_SEG ? d / FXL_RASTER_SEG : d / n);
+}
+
+/* seg_step(e - c, n) for two int32 points e, c: where the compiler has
+ * __builtin_sub_overflow the difference and seg_step's range test are
+ * one SUBS and its flags (the difference fits int32 and is not -2^31:
+ * seg_step's 32-bit case), the 64-bit difference only for the rare
+ * wide pair. The same quotient either way. */
+static FXLI_ALWAYS_INLINE int32_t seg_step_of(int32_t e, int32_t c, int n)
+{
+#if defined(__GNUC__) && __GNUC__ >= 5 || defined(__clang__)
+    int32_t d;
+    if (!__builtin_sub_overflow(e, c, &d) && d != INT32_MIN)
+        return seg_step32(d, n);
+#endif
+    return seg_step((int64_t)e - c, n);
 }
 
 /* i db for a span offset 0 <= i < 2^13 (FXL_RASTER_MAX_DIM) and a weight
@@ -488,7 +506,7 @@ static FXLI_ALWAYS_INLINE void lit_span(const lit_line *ls, int lo, int hi,
         /* the step of fxli_draw_span's invariant (n = 1: not used) */
         UNROLL_NV
         for (k = 0; k < NV; k++)
-            step[k] = n >= 2 ? seg_step((int64_t)end[k] - cur[k], n) : 0;
+            step[k] = n >= 2 ? seg_step_of(end[k], cur[k], n) : 0;
         lit_pixels(ls, x, n, &s.zq, cur, step, NV, pb);
         x += n;
         tmp = cur;
@@ -617,7 +635,7 @@ void fxli_draw_span(const fxl_tri_ctx *c, const fxl_tri *t, int py, int lo,
          * with the previous segment's step overflowed on saturated eye
          * coordinates.) */
         for (k = 0; k < nv; k++)
-            step[k] = n >= 2 ? seg_step((int64_t)end[k] - cur[k], n) : 0;
+            step[k] = n >= 2 ? seg_step_of(end[k], cur[k], n) : 0;
         span_pixels(c, t, py, row, x, n > 0 ? n : 1, &s.zq, cur, step);
         if (n == 0)
             break;
