@@ -276,4 +276,14 @@ fxl_status fxli_shade_batch_separate(const fxl_program *prog, size_t count,
                                     fxl_color *front_sec, fxl_color *back,
                                     fxl_color *back_sec);
 
+/* fxl_shade_batch without its checks, for a caller that has made them
+ * (the per-pixel renderer: fxl_raster_draw checked the program once a
+ * draw, and its batches' arrays are its own): prog passes
+ * fxli_program_ok, normals and front are not NULL, positions not NULL
+ * when the program needs them. The program's kernel, as fxl_shade_batch
+ * dispatches it: the same bits. */
+void fxli_shade_batch_checked(const fxl_program *prog, size_t count,
+                              const fxl_vec3 *positions, const fxl_vec3 *normals,
+                              const fxl_color *vcolors, fxl_color *front, fxl_color *back);
+
 #endif

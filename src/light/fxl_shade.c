@@ -1154,6 +1154,14 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
     fxl_status st = batch_ok(prog, positions, normals, front);
     if (st != FXL_OK)
         return st;
+    fxli_shade_batch_checked(prog, count, positions, normals, vcolors, front, back);
+    return FXL_OK;
+}
+
+void fxli_shade_batch_checked(const fxl_program *prog, size_t count,
+                              const fxl_vec3 *positions, const fxl_vec3 *normals,
+                              const fxl_color *vcolors, fxl_color *front, fxl_color *back)
+{
     /* direct calls, not a table of pointers: the stack analysis (make
      * stack) follows them */
     switch (FXL_PG_KERNEL(prog->flags)) {
@@ -1173,7 +1181,6 @@ fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
         kernel_general(prog, count, positions, normals, vcolors, front, back);
         break;
     }
-    return FXL_OK;
 }
 
 /* An entry of one kernel: kernel_ok's checks, then the kernel (a

@@ -333,8 +333,9 @@ static void vary_span(const fxl_tri *t, const span_start *s, int i,
 }
 
 /* Per-pixel shading lights the visible pixels of a span together, up to
- * PIXEL_BATCH at a time, by fxl_shade_batch (the program's kernel: the
- * same bits as fxl_shade a pixel, the program checked once a batch; the
+ * PIXEL_BATCH at a time, by fxli_shade_batch_checked (fxl_shade_batch's
+ * kernel: the same bits as fxl_shade a pixel; the program checked once a
+ * draw, by fxl_raster_draw, not again each batch; the
  * depth test does not depend on the colours, so lighting after it changes
  * nothing). A batch of 4 positions, normals, vertex colours and two colours
  * takes 304 bytes of stack; 8 took 288 bytes more for 1.4 % fewer
@@ -376,9 +377,9 @@ FXLI_NOINLINE static void batch_flush(const lit_line *ls, pixel_batch *pb)
                 fxl_fixed) = ls->f->put;
     int j;
 
-    (void)fxl_shade_batch(c->prog, (size_t)pb->count, pb->p, pb->n,
-                          c->has_vcolor ? pb->vc : 0, pb->f,
-                          back ? pb->b : 0);
+    /* the program checked by fxl_raster_draw, the arrays the batch's */
+    fxli_shade_batch_checked(c->prog, (size_t)pb->count, pb->p, pb->n,
+                             c->has_vcolor ? pb->vc : 0, pb->f, back ? pb->b : 0);
     if (ls->f->put_n)
         ls->f->put_n(r, pb->count, pb->i, pb->x, pb->y, col);
     else
