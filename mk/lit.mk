@@ -21,8 +21,8 @@ TESTS += $(BUILD)/test_put_n
 # rows) in a copy of the library built with them, its external symbols
 # renamed litref_* (mk/libcopy.mk, as mk/render.mk's test_plane copy), so
 # one binary draws both ways (tests/unit/tri_draw.c compiled for each);
-# fxl_shade_batch of both is wrapped (the link's --wrap) to see what each
-# pixel is lit with.
+# the library's fxli_shade_batch_checked and the copy's fxl_shade_batch
+# are wrapped (the link's --wrap) to see what each pixel is lit with.
 include mk/libcopy.mk
 LITREF := $(BUILD)/litref
 $(eval $(call libcopy_rules,$(LITREF),litref_,,$(filter-out src/raster/fxl_raster_span.c,$(LIB_SRC)),$(LITREF)/lit_ref_span.o $(LITREF)/lit_ref_rows.o))
@@ -35,6 +35,6 @@ $(LITREF)/lit_ref_rows.o: tests/unit/lit_ref_rows.c $(LITREF)/rename.h $(LIB_HDR
 $(BUILD)/test_lit: tests/unit/test_lit.c tests/unit/test_rng.h $(BUILD)/tri_draw_lib.o $(LITREF)/tri_draw_copy.o \
                    $(LIB) $(LITREF)/libfixlight.a $(LIB_HDR) | $(BUILD)/lib
 	$(CC) $(HOST_CFLAGS) tests/unit/test_lit.c $(BUILD)/tri_draw_lib.o $(LITREF)/tri_draw_copy.o $(LIB) \
-	    $(LITREF)/libfixlight.a -Wl,--wrap=fxl_shade_batch,--wrap=litref_fxl_shade_batch -lcmocka -lm -o $@
+	    $(LITREF)/libfixlight.a -Wl,--wrap=fxli_shade_batch_checked,--wrap=litref_fxl_shade_batch -lcmocka -lm -o $@
 
 TESTS += $(BUILD)/test_lit

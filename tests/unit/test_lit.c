@@ -3,9 +3,10 @@
  * lit_span6, lit_span9) against the spans they replaced
  * (tests/unit/lit_ref_span.c, a copy of the library built with them:
  * mk/lit.mk). The same triangles are drawn both ways (tests/unit/tri_draw.h:
- * tri_draw_lib and tri_draw_copy, through fxli_raster_triangle) and fxl_shade_batch is wrapped (the link's
- * --wrap) to record the position, normal and vertex colour every lit pixel
- * gets: the two records, the pixels and the depth must be the same, bit
+ * tri_draw_lib and tri_draw_copy, through fxli_raster_triangle) and the
+ * shading of both (fxli_shade_batch_checked, fxl_shade_batch) is wrapped
+ * (the link's --wrap) to record the position, normal and vertex colour
+ * every lit pixel gets: the two records, the pixels and the depth must be the same, bit
  * for bit. Triangles small and large (edge functions beyond 32 bits),
  * with equal w (the affine weights) and w up to 64 times apart,
  * overlapping (hidden pixels), with and without vertex colours; varyings
@@ -65,16 +66,17 @@ static void rec_add(record *r, size_t count, const fxl_vec3 *p,
     const fxl_program *prog, size_t count, const fxl_vec3 *positions,      \
         const fxl_vec3 *normals, const fxl_color *vcolors, fxl_color *front, \
         fxl_color *back
-fxl_status __real_fxl_shade_batch(SHADE_BATCH_PARAMS);
+void __real_fxli_shade_batch_checked(SHADE_BATCH_PARAMS);
 fxl_status __real_litref_fxl_shade_batch(SHADE_BATCH_PARAMS);
-fxl_status __wrap_fxl_shade_batch(SHADE_BATCH_PARAMS);
+void __wrap_fxli_shade_batch_checked(SHADE_BATCH_PARAMS);
 fxl_status __wrap_litref_fxl_shade_batch(SHADE_BATCH_PARAMS);
 
-fxl_status __wrap_fxl_shade_batch(SHADE_BATCH_PARAMS)
+/* the library's spans light their batches by fxli_shade_batch_checked
+ * (fxl_shade_batch without the checks), the copy's by fxl_shade_batch */
+void __wrap_fxli_shade_batch_checked(SHADE_BATCH_PARAMS)
 {
     rec_add(&rec_on, count, positions, normals, vcolors);
-    return __real_fxl_shade_batch(prog, count, positions, normals, vcolors,
-                                  front, back);
+    __real_fxli_shade_batch_checked(prog, count, positions, normals, vcolors, front, back);
 }
 
 fxl_status __wrap_litref_fxl_shade_batch(SHADE_BATCH_PARAMS)
