@@ -861,8 +861,8 @@ static FXLI_ALWAYS_INLINE void light_vector(const fxl_program_light *pl, const f
 {
     int32_t x, y, z;
     if ((pl->flags & FXL_PL_POS_Q16) &&
-        sub_fits((int32_t)(pl->pos[0] >> 16), v->x, &x) &
-        sub_fits((int32_t)(pl->pos[1] >> 16), v->y, &y) &
+        sub_fits((int32_t)(pl->pos[0] >> 16), v->x, &x) &&
+        sub_fits((int32_t)(pl->pos[1] >> 16), v->y, &y) &&
         sub_fits((int32_t)(pl->pos[2] >> 16), v->z, &z)) {
         FXL_OPAQUE(x); /* 32-bit from here on (one SMULL a square) */
         FXL_OPAQUE(y);
