@@ -112,23 +112,30 @@ static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t 
                  (uint64_t)((int64_t)z * z);
     uint32_t t, r, hi = (uint32_t)(s >> 32), lo = (uint32_t)s;
     int eh, j, k;
-    if (s == 0) {
-        out[0] = out[1] = out[2] = 0;
-        if (len) { len->m = 0; len->e = 0; }
-        return 0;
-    }
     /* s = t * 2^e, t in [2^30, 2^32), e even (negative for tiny vectors):
      * e = 32 - clz64(s) rounded up to even. From the two words, not a
      * 64-bit shift by a variable e (GCC's general one, both directions):
      * hi != 0: k = clz(hi) & ~1 (0..30), e = 32 - k and t = s >> e =
      * hi << k | lo >> (32 - k) (lo >> 1 >> (31 - k): no shift by 32);
      * hi == 0: k = clz(lo) & ~1, e = -k and t = lo << k. Kept as
-     * eh = e / 2 (k even: 16 - k / 2, or -k / 2), the only use of e. */
+     * eh = e / 2 (k even: 16 - k / 2, or -k / 2), the only use of e.
+     * s == 0 (the zero vector) is tested in the hi == 0 branch only: hi
+     * is nonzero for most vectors the shading normalises (every one of
+     * length 2^16 or more in its units), one test fewer for them. */
+#if defined(__GNUC__) || defined(__clang__)
+    if (__builtin_expect(hi != 0, 1)) {
+#else
     if (hi) {
+#endif
         k = fxli_clz32(hi) & ~1;
         eh = 16 - (k >> 1);
         t = (hi << k) | ((lo >> 1) >> (31 - k));
     } else {
+        if (lo == 0) {
+            out[0] = out[1] = out[2] = 0;
+            if (len) { len->m = 0; len->e = 0; }
+            return 0;
+        }
         k = fxli_clz32(lo) & ~1;
         eh = -(k >> 1);
         t = lo << k;
