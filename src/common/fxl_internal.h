@@ -121,6 +121,15 @@ static inline int64_t fxli_rshift_round64(int64_t v, int s)
 #define FXLI_NOINLINE
 #endif
 
+/* FXLI_LIKELY(c): c (0 or 1) as it is, with the hint that it is usually 1,
+ * so that the compiler lays the usual case out as the fall-through (a
+ * taken branch costs 2 to 3 cycles on Cortex-M, a branch not taken 1). */
+#if defined(__GNUC__) || defined(__clang__)
+#define FXLI_LIKELY(c) __builtin_expect((c) != 0, 1)
+#else
+#define FXLI_LIKELY(c) ((c) != 0)
+#endif
+
 /* Hides what the compiler knows of a value's range. GCC, knowing a factor
  * is non-negative, widens it as unsigned and then turns a signed 32x32->64
  * product (one SMULL) into three multiplies; this keeps it one. No effect

@@ -122,11 +122,7 @@ static FXLI_ALWAYS_INLINE int fxli_normalize_body(int32_t x, int32_t y, int32_t 
      * s == 0 (the zero vector) is tested in the hi == 0 branch only: hi
      * is nonzero for most vectors the shading normalises (every one of
      * length 2^16 or more in its units), one test fewer for them. */
-#if defined(__GNUC__) || defined(__clang__)
-    if (__builtin_expect(hi != 0, 1)) {
-#else
-    if (hi) {
-#endif
+    if (FXLI_LIKELY(hi)) {
         k = fxli_clz32(hi) & ~1;
         eh = 16 - (k >> 1);
         t = (hi << k) | ((lo >> 1) >> (31 - k));

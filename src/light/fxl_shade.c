@@ -760,13 +760,16 @@ static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light
     if (fl & FXL_PL_TERM(0, 1))
         mac3(s, ka == FXL_Q30_ONE ? ndl : fxli_mul_q30(ka, ndl), pl->col[0][1]);
     if (fl & FXL_PL_TERM(0, 2)) {
-        int32_t nh = (fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
-                     : pow_inline                 ? half_dot_halved(n, lp, eye)
-                                                  : half_dot(n, lp, eye);
+        /* the local viewer's half vector laid out as the usual case (the
+         * att_spot kernel's other lights, directional with a constant
+         * half vector, are the cheap case) */
+        int32_t nh = !FXLI_LIKELY(!(fl & FXL_PL_HALF_CONST)) ? fxli_dot_unit(n, pl->half)
+                     : pow_inline ? half_dot_halved(n, lp, eye)
+                                  : half_dot(n, lp, eye);
         if (nh <= pow_cut)
             return; /* x^s = 0: k = 0 would add nothing (mac3 of 0) */
         if (pow_inline)
-            k = shin > 0 ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE;
+            k = FXLI_LIKELY(shin > 0) ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE;
         else
             k = fxli_pow_q30(nh, shin); /* a call: flash before speed here */
         if (ka != FXL_Q30_ONE)
