@@ -121,13 +121,18 @@ static inline int64_t fxli_rshift_round64(int64_t v, int s)
 #define FXLI_NOINLINE
 #endif
 
-/* FXLI_LIKELY(c): c (0 or 1) as it is, with the hint that it is usually 1,
- * so that the compiler lays the usual case out as the fall-through (a
- * taken branch costs 2 to 3 cycles on Cortex-M, a branch not taken 1). */
+/* FXLI_LIKELY(c): c != 0, with the hint that it is usually 1 (FXLI_UNLIKELY:
+ * usually 0), so that the compiler lays the usual case out as the
+ * fall-through (a taken branch costs 2 to 3 cycles on Cortex-M, a branch
+ * not taken 1). Measure before adding one: a hint also moves GCC's
+ * register choices (in the att_spot kernel, hints on the normalisation,
+ * the attenuation's usual case and the spot tests each cost cycles). */
 #if defined(__GNUC__) || defined(__clang__)
 #define FXLI_LIKELY(c) __builtin_expect((c) != 0, 1)
+#define FXLI_UNLIKELY(c) __builtin_expect((c) != 0, 0)
 #else
 #define FXLI_LIKELY(c) ((c) != 0)
+#define FXLI_UNLIKELY(c) ((c) != 0)
 #endif
 
 /* Hides what the compiler knows of a value's range. GCC, knowing a factor

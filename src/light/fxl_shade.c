@@ -763,7 +763,7 @@ static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light
         /* the local viewer's half vector laid out as the usual case (the
          * att_spot kernel's other lights, directional with a constant
          * half vector, are the cheap case) */
-        int32_t nh = !FXLI_LIKELY(!(fl & FXL_PL_HALF_CONST)) ? fxli_dot_unit(n, pl->half)
+        int32_t nh = FXLI_UNLIKELY(fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
                      : pow_inline ? half_dot_halved(n, lp, eye)
                                   : half_dot(n, lp, eye);
         if (nh <= pow_cut)
