@@ -748,6 +748,17 @@ static FXLI_ALWAYS_INLINE const int32_t *vertex_begin(const batch_setup *b,
  * one exponent shin > 0 (the same bits as fxli_pow_q30 and half_dot,
  * without the calls; the att_spot kernel at -O2), and eye is then the
  * halved eye vector of half_dot_halved (never NULL). */
+/* The layout hints of light_terms' specular path: measured on Cortex-M4
+ * (the per-pixel frame: 0.77 M cycles fewer); on Cortex-M0+ (FXL_MUL64 0)
+ * they cost cycles in the Gouraud frame, so none there. */
+#if FXL_MUL64
+#define SPEC_LIKELY FXLI_LIKELY
+#define SPEC_UNLIKELY FXLI_UNLIKELY
+#else
+#define SPEC_LIKELY(c) ((c) != 0)
+#define SPEC_UNLIKELY(c) ((c) != 0)
+#endif
+
 static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light *pl,
                                            const int32_t n[3], const int32_t *lp,
                                            const int32_t *eye, int32_t ka, int32_t ndl,
@@ -763,13 +774,13 @@ static FXLI_ALWAYS_INLINE void light_terms(int32_t s[3], const fxl_program_light
         /* the local viewer's half vector laid out as the usual case (the
          * att_spot kernel's other lights, directional with a constant
          * half vector, are the cheap case) */
-        int32_t nh = FXLI_UNLIKELY(fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
+        int32_t nh = SPEC_UNLIKELY(fl & FXL_PL_HALF_CONST) ? fxli_dot_unit(n, pl->half)
                      : pow_inline ? half_dot_halved(n, lp, eye)
                                   : half_dot(n, lp, eye);
         if (nh <= pow_cut)
             return; /* x^s = 0: k = 0 would add nothing (mac3 of 0) */
         if (pow_inline)
-            k = FXLI_LIKELY(shin > 0) ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE;
+            k = SPEC_LIKELY(shin > 0) ? fxli_pow_pos_inline(nh, shin) : FXL_Q30_ONE;
         else
             k = fxli_pow_q30(nh, shin); /* a call: flash before speed here */
         if (ka != FXL_Q30_ONE)
@@ -863,10 +874,19 @@ static FXLI_ALWAYS_INLINE void light_vector(const fxl_program_light *pl, const f
                                             int32_t l[3], fxl_ufloat *len)
 {
     int32_t x, y, z;
+    /* FXL_MUL64 (Cortex-M3 and up): the tests joined by && (a SUBS and a
+     * branch each; with & GCC gathered the three V flags in IT blocks);
+     * without (Cortex-M0+, no IT blocks): by &, measured the cheaper there */
+#if FXL_MUL64
+#define SUB_FITS_AND &&
+#else
+#define SUB_FITS_AND &
+#endif
     if ((pl->flags & FXL_PL_POS_Q16) &&
-        sub_fits((int32_t)(pl->pos[0] >> 16), v->x, &x) &&
-        sub_fits((int32_t)(pl->pos[1] >> 16), v->y, &y) &&
+        sub_fits((int32_t)(pl->pos[0] >> 16), v->x, &x) SUB_FITS_AND
+        sub_fits((int32_t)(pl->pos[1] >> 16), v->y, &y) SUB_FITS_AND
         sub_fits((int32_t)(pl->pos[2] >> 16), v->z, &z)) {
+#undef SUB_FITS_AND
         FXL_OPAQUE(x); /* 32-bit from here on (one SMULL a square) */
         FXL_OPAQUE(y);
         FXL_OPAQUE(z);
@@ -1149,21 +1169,12 @@ fxl_status fxl_shade(const fxl_program *prog, const fxl_vec3 *position,
     return fxl_shade_batch(prog, 1, position, normal, vcolor, front, back);
 }
 
-fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
-                           const fxl_vec3 *positions, const fxl_vec3 *normals,
-                           const fxl_color *vcolors, fxl_color *front,
-                           fxl_color *back)
-{
-    fxl_status st = batch_ok(prog, positions, normals, front);
-    if (st != FXL_OK)
-        return st;
-    fxli_shade_batch_checked(prog, count, positions, normals, vcolors, front, back);
-    return FXL_OK;
-}
-
-void fxli_shade_batch_checked(const fxl_program *prog, size_t count,
-                              const fxl_vec3 *positions, const fxl_vec3 *normals,
-                              const fxl_color *vcolors, fxl_color *front, fxl_color *back)
+/* The program's kernel (fxl_shade_batch and fxli_shade_batch_checked,
+ * each its own copy: no call more for fxl_shade_batch) */
+static FXLI_ALWAYS_INLINE void dispatch(const fxl_program *prog, size_t count,
+                                        const fxl_vec3 *positions, const fxl_vec3 *normals,
+                                        const fxl_color *vcolors, fxl_color *front,
+                                        fxl_color *back)
 {
     /* direct calls, not a table of pointers: the stack analysis (make
      * stack) follows them */
@@ -1184,6 +1195,25 @@ void fxli_shade_batch_checked(const fxl_program *prog, size_t count,
         kernel_general(prog, count, positions, normals, vcolors, front, back);
         break;
     }
+}
+
+fxl_status fxl_shade_batch(const fxl_program *prog, size_t count,
+                           const fxl_vec3 *positions, const fxl_vec3 *normals,
+                           const fxl_color *vcolors, fxl_color *front,
+                           fxl_color *back)
+{
+    fxl_status st = batch_ok(prog, positions, normals, front);
+    if (st != FXL_OK)
+        return st;
+    dispatch(prog, count, positions, normals, vcolors, front, back);
+    return FXL_OK;
+}
+
+void fxli_shade_batch_checked(const fxl_program *prog, size_t count,
+                              const fxl_vec3 *positions, const fxl_vec3 *normals,
+                              const fxl_color *vcolors, fxl_color *front, fxl_color *back)
+{
+    dispatch(prog, count, positions, normals, vcolors, front, back);
 }
 
 /* An entry of one kernel: kernel_ok's checks, then the kernel (a
