@@ -121,6 +121,20 @@ static inline int64_t fxli_rshift_round64(int64_t v, int s)
 #define FXLI_NOINLINE
 #endif
 
+/* FXLI_LIKELY(c): c != 0, with the hint that it is usually 1 (FXLI_UNLIKELY:
+ * usually 0), so that the compiler lays the usual case out as the
+ * fall-through (a taken branch costs 2 to 3 cycles on Cortex-M, a branch
+ * not taken 1). Measure before adding one: a hint also moves GCC's
+ * register choices (in the att_spot kernel, hints on the normalisation,
+ * the attenuation's usual case and the spot tests each cost cycles). */
+#if defined(__GNUC__) || defined(__clang__)
+#define FXLI_LIKELY(c) __builtin_expect((c) != 0, 1)
+#define FXLI_UNLIKELY(c) __builtin_expect((c) != 0, 0)
+#else
+#define FXLI_LIKELY(c) ((c) != 0)
+#define FXLI_UNLIKELY(c) ((c) != 0)
+#endif
+
 /* Hides what the compiler knows of a value's range. GCC, knowing a factor
  * is non-negative, widens it as unsigned and then turns a signed 32x32->64
  * product (one SMULL) into three multiplies; this keeps it one. No effect
@@ -275,5 +289,15 @@ fxl_status fxli_shade_batch_separate(const fxl_program *prog, size_t count,
                                     const fxl_color *vcolors, fxl_color *front,
                                     fxl_color *front_sec, fxl_color *back,
                                     fxl_color *back_sec);
+
+/* fxl_shade_batch without its checks, for a caller that has made them
+ * (the per-pixel renderer: fxl_raster_draw checked the program once a
+ * draw, and its batches' arrays are its own): prog passes
+ * fxli_program_ok, normals and front are not NULL, positions not NULL
+ * when the program needs them. The program's kernel, as fxl_shade_batch
+ * dispatches it: the same bits. */
+void fxli_shade_batch_checked(const fxl_program *prog, size_t count,
+                              const fxl_vec3 *positions, const fxl_vec3 *normals,
+                              const fxl_color *vcolors, fxl_color *front, fxl_color *back);
 
 #endif
