@@ -839,56 +839,102 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
 #endif
 
 /* PLANE_M4 (armv7e-m: Cortex-M4, M7; GCC optimising for speed, not
- * position-independent): the pixels of a dithered native-order span of
- * rows_plane in assembly, the PLANE_RUN4 loops bit for bit (the M4 and M7
- * frames against host_sim: tests/system/test_mcu.sh). GCC's code for the
- * C keeps the row's walk and bounds in registers across the span and
- * reloads the three colour steps from the stack every pixel (15
- * instructions a rejected pixel, 25 a written one). Here every value of
- * the span is in a register: the index i (lo - hi - 1 up to 0, both rows
- * addressed from past hi as [row, i, lsl #1]: the loop's only count), the
- * two rows, zq, R, G, B, their steps, two temporaries: 9 instructions a
- * rejected pixel, 20 a written one (the frame's spans are short: about
- * two pixels on average, so the span's entry matters as much). The C
- * passes every value in the register the block names (local register
- * variables as operands: no store, no load; GCC keeps the steps in
- * r8-r11 for the triangle's lines and spills the row's walk around the
- * block), and a TBH on k = 4 (py & 3) + (lo & 3) enters one of the four
- * rows' loops (four copies of the pixel each, the thresholds immediates
- * as in PLANE_RUN4) at the copy of column lo & 3. Cortex-M4 frame:
- * 4,991,768 -> 4,905,003 instructions, 6,937,546 -> 6,818,549 cycles. No
- * r7 (GCC's Thumb frame pointer under -fno-omit-frame-pointer: see
- * PLANE_M0; `make test` draws the M4 frames built that way too), nothing
- * pushed, nothing called; r9 is one of its registers, hence not under
- * __PIC__ (-msingle-pic-base's PIC base); a firmware that reserves a
- * register by -ffixed-<reg> builds with FXL_ASM 0 (see PLANE_M0). */
+ * position-independent): the dithered native-order rows of rows_plane in
+ * assembly, the lines of the walk and their pixels, as PLANE_M0 does on
+ * armv6-m: the values and the pixels of the C loop below bit for bit (the
+ * M4 and M7 frames against host_sim: tests/system/test_mcu.sh). With
+ * only the span's pixels in assembly (the block before this one), the
+ * frame's spans being short (30,833 pixels on 7,571 spans of 8,566 lines
+ * of 1,432 triangle rows in the Cortex-M4 frame: 4 pixels a span), GCC's
+ * C for a line cost as much as the span's pixels: about 70 instructions,
+ * two dozen of them loads of the walk, the triangle and the rows from
+ * the stack and the triangle, and 4 MLAs (2 cycles each).
+ *
+ * Here a line is: one LDM of py, pyend, wm1 and the left edge (b, r, s,
+ * sr, e: m4rows puts the three before the walk for that), its bound and
+ * step, one LDM of the right edge, its bound and step (the carry into the
+ * bound by ADC), the four stores of the two edges and one of py + 1; a
+ * line with pixels then takes zq, R, G, B at (lo, py) as W + py GY + lo
+ * GX, one MUL and one UMAAL a channel (UMAAL adds both 32-bit addends to
+ * the product: the low word is the sum modulo 2^32, as the C's), the
+ * rows' addresses from py stride (both rows addressed from past hi as
+ * [row, i, lsl #1], i from lo - hi - 1 up to 0, the loop's only count)
+ * and a TBH on k = 4 (py & 3) + (lo & 3) into one of the four rows'
+ * loops (four copies of the pixel each, the thresholds immediates as in
+ * PLANE_RUN4) at the copy of column lo & 3: 9 instructions a rejected
+ * pixel, 20 a written one, as before. The pixel steps GX stay in r8-r11
+ * for all the lines of the block; everything else the loop needs is
+ * reloaded after each span (the pixel loop has every one of r0-r6, r8-r12
+ * and lr), from m4rows, whose address the block keeps at [sp] (one word
+ * pushed: fewer than the frame of fxli_pwalk_init, which the function
+ * calls outside the block, so the deepest stack path (make stack) is
+ * unchanged; sp stays 4-byte aligned, nothing is called inside, and an
+ * exception entry aligns its own frame). A line without a pixel skips
+ * the span (the walk's empty lines: 995 of the frame's 8,566).
+ * Cortex-M4 frame: 4,581,408 -> X instructions, 6,386,400 -> X cycles.
+ * No r7 (GCC's Thumb frame pointer under -fno-omit-frame-pointer: see
+ * PLANE_M0; `make test` draws the M4 frames built that way too); r9 is
+ * one of its registers, hence not under __PIC__ (-msingle-pic-base's PIC
+ * base); a firmware that reserves a register by -ffixed-<reg> builds with
+ * FXL_ASM 0 (see PLANE_M0). */
 #if FXL_ASM && defined(__ARM_ARCH_7EM__) && defined(__thumb2__) &&          \
     defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) &&     \
     !defined(__OPTIMIZE_SIZE__) && !defined(__PIC__)
 #define PLANE_M4 1
+#include <stddef.h>
+
+/* What the assembly reads and steps, at the offsets it names (checked
+ * below; the block addresses it from L + 32, the right edge, after the
+ * first LDM): py, pyend and wm1 just before the walk's left edge, so that
+ * one LDM takes all eight; then per channel (zq, R, G, B) its value at
+ * (0, 0) and its step a line, the plane times 1, 31, 63, 31 modulo 2^32,
+ * in pairs for an LDRD; the rows' stride in bytes; the depth and pixel
+ * rows of line 0 plus one pixel (the addresses modulo 2^32: line py's
+ * row past pixel hi is base + py stride + 2 hi). */
+typedef struct {
+    int32_t py, pyend, wm1; /* 0, 4, 8: this line, the block's last */
+    fxli_pwalk w;           /* 12: l at 12, r at 32 */
+    uint32_t wg[8];         /* 60: W, GY of zq, R, G, B */
+    uint32_t stride;        /* 92 */
+    uint32_t dbase, pbase;  /* 96, 100 */
+} m4rows;
+
+#define M4_AT(f, off) (offsetof(m4rows, f) == (off))
+typedef char m4rows_layout[M4_AT(py, 0) && M4_AT(pyend, 4) &&
+                                   M4_AT(wm1, 8) && M4_AT(w.l, 12) &&
+                                   M4_AT(w.r, 32) && M4_AT(wg, 60) &&
+                                   M4_AT(stride, 92) && M4_AT(dbase, 96) &&
+                                   M4_AT(pbase, 100) &&
+                                   sizeof(fxli_pedge) == 20 &&
+                                   sizeof(void *) == 4
+                               ? 1
+                               : -1];
+#undef M4_AT
 
 /* One pixel with the threshold of row operand N's byte J (its immediate:
  * the assembler takes the byte from the packed row), then the count: at
- * i == 0 the end, else the steps. The channel's shift 26 is
+ * i == 0 the end of the span (the next line), else the steps. Registers:
+ * i r1, the rows past hi r2 (depth), r12 (pixels), zq r3, R G B r4-r6,
+ * their steps r8-r11, temporaries lr and r0. The channel's shift 26 is
  * 16 + FXLI_PLANE_F (checked below). */
 #define M4_TH(N, J) "#(((%c" N " >> (8 * " J ")) & 255) << 21)"
 #define M4_PIX(N, J)                                                         \
-    "ldrh lr, [r1, r0, lsl #1]\n\t" /* d */                                  \
+    "ldrh lr, [r2, r1, lsl #1]\n\t" /* d */                                  \
     "cmp lr, r3, lsr #16\n\t"                                                \
     "bls 2f\n\t"                    /* d <= z: not nearer */                 \
     "lsr lr, r3, #16\n\t"                                                    \
-    "strh lr, [r1, r0, lsl #1]\n\t"                                          \
+    "strh lr, [r2, r1, lsl #1]\n\t"                                          \
     "add lr, r5, " M4_TH(N, J) "\n\t"                                        \
     "lsr lr, lr, #26\n\t"                                                    \
-    "add r12, r4, " M4_TH(N, J) "\n\t"                                       \
+    "add r0, r4, " M4_TH(N, J) "\n\t"                                        \
     "lsl lr, lr, #5\n\t"                                                     \
-    "lsr r12, r12, #26\n\t"                                                  \
-    "orr lr, lr, r12, lsl #11\n\t"                                           \
-    "add r12, r6, " M4_TH(N, J) "\n\t"                                       \
-    "orr lr, lr, r12, lsr #26\n\t"                                           \
-    "strh lr, [r2, r0, lsl #1]\n"                                            \
+    "lsr r0, r0, #26\n\t"                                                    \
+    "orr lr, lr, r0, lsl #11\n\t"                                            \
+    "add r0, r6, " M4_TH(N, J) "\n\t"                                        \
+    "orr lr, lr, r0, lsr #26\n\t"                                            \
+    "strh lr, [r12, r1, lsl #1]\n"                                           \
     "2:\n\t"                                                                 \
-    "adds r0, #1\n\t"                                                        \
+    "adds r1, #1\n\t"                                                        \
     "beq .Lm4e%=\n\t"                                                        \
     "add r3, r8\n\t"                                                         \
     "add r4, r9\n\t"                                                         \
@@ -912,48 +958,139 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
 #define M4_Q(a, b, c, d) "i"((a) | (b) << 8 | (c) << 16 | (d) << 24)
 typedef char m4_plane_f[FXLI_PLANE_F == 10 ? 1 : -1];
 
-/* The span lo..hi of line py: i = lo - hi - 1 < 0, de, pe the rows past
- * hi, zq, R, G, B at lo, their steps, k = 4 (py & 3) + (lo & 3). Every
- * value in the register the block names (local register variables: GCC
- * puts an operand there), the row's other values spilled around it. */
-static FXLI_ALWAYS_INLINE void plane_span_m4(int32_t i, uint16_t *de,
-                                             uint16_t *pe, uint32_t zq,
-                                             uint32_t R, uint32_t G,
-                                             uint32_t B, uint32_t dz,
+/* The lines L->py .. L->pyend (no switch of the walk's edges among them;
+ * none when py > pyend): each line's span as fxli_pwalk_line (the bounds
+ * clamped to 0..wm1, then both edges stepped), its pixels; the pixel
+ * steps GX (dz, dR, dG, dB) in r8-r11 throughout. Leaves L->py at
+ * pyend + 1. Registers: r0-r6, r8-r12, lr, never r7. */
+static FXLI_ALWAYS_INLINE void plane_rows_m4(m4rows *L, uint32_t dz,
                                              uint32_t dR, uint32_t dG,
-                                             uint32_t dB, uint32_t k)
+                                             uint32_t dB)
 {
-    register int32_t r0 __asm__("r0") = i;
-    register uint16_t *r1 __asm__("r1") = de;
-    register uint16_t *r2 __asm__("r2") = pe;
-    register uint32_t r3 __asm__("r3") = zq;
-    register uint32_t r4 __asm__("r4") = R;
-    register uint32_t r5 __asm__("r5") = G;
-    register uint32_t r6 __asm__("r6") = B;
+    register m4rows *r0 __asm__("r0") = L;
     register uint32_t r8 __asm__("r8") = dz;
     register uint32_t r9 __asm__("r9") = dR;
     register uint32_t r10 __asm__("r10") = dG;
     register uint32_t r11 __asm__("r11") = dB;
-    register uint32_t r12 __asm__("r12") = k;
 
     __asm__ volatile(
         ".syntax unified\n\t"
-        "tbh [pc, r12, lsl #1]\n"
+        "push {r0}\n"                 /* L, at [sp] */
+        ".Lm4e%=:\n\t"                /* a line's end */
+        "ldr lr, [sp]\n"
+        ".Lline%=:\n\t"               /* line py, lr = L */
+        /* py, pyend, wm1 (r0-r2), the left edge: b r s sr e (r3-r6,
+         * r12); lr = L + 32, the right edge, from here on */
+        "ldmia lr!, {r0, r1, r2, r3, r4, r5, r6, r12}\n\t"
+        "cmp r0, r1\n\t"
+        "bgt .Ldone%=\n\t"
+        "adds r1, r0, #1\n\t"
+        "str r1, [lr, #-32]\n\t"      /* py + 1 */
+        "bic r1, r3, r3, asr #31\n\t" /* lo = max(b, 0) */
+        "add r3, r5\n\t"
+        "add r4, r6\n\t"
+        "cmp r4, r12\n\t"
+        "itt ge\n\t"
+        "subge r4, r4, r12\n\t"
+        "subge r3, r3, #1\n\t"        /* the carry: one off a left bound */
+        "str r3, [lr, #-20]\n\t"
+        "str r4, [lr, #-16]\n\t"
+        "ldm lr, {r3, r4, r5, r6, r12}\n\t" /* right edge: b r s sr e */
+        "cmp r3, r2\n\t"
+        "it lt\n\t"
+        "movlt r2, r3\n\t"            /* hi = min(b, wm1) */
+        "add r4, r6\n\t"
+        "cmp r4, r12\n\t"             /* C: r >= e (both in [0, 2^31)) */
+        "it cs\n\t"
+        "subcs r4, r4, r12\n\t"       /* (no flags in an IT block) */
+        "adc r3, r3, r5\n\t"          /* b + s + the carry */
+        "str r3, [lr]\n\t"
+        "str r4, [lr, #4]\n\t"
+        "cmp r1, r2\n\t"
+        "bgt .Lm4e%=\n\t"             /* lo > hi: no pixel */
+        /* the span lo..hi (r1, r2) of line py (r0): zq, R, G, B (r3-r6)
+         * = W + py GY + lo GX modulo 2^32 */
+        "ldrd r3, r12, [lr, #28]\n\t"
+        "mul r12, r0, r12\n\t"
+        "umaal r3, r12, r1, r8\n\t"
+        "ldrd r4, r12, [lr, #36]\n\t"
+        "mul r12, r0, r12\n\t"
+        "umaal r4, r12, r1, r9\n\t"
+        "ldrd r5, r12, [lr, #44]\n\t"
+        "mul r12, r0, r12\n\t"
+        "umaal r5, r12, r1, r10\n\t"
+        "ldrd r6, r12, [lr, #52]\n\t"
+        "mul r12, r0, r12\n\t"
+        "umaal r6, r12, r1, r11\n\t"
+        "ldr r12, [lr, #60]\n\t"
+        "mul r12, r0, r12\n\t"        /* py stride */
+        "lsl r0, r0, #30\n\t"
+        "lsr r0, r0, #28\n\t"
+        "bfi r0, r1, #0, #2\n\t"      /* k = 4 (py & 3) + (lo & 3) */
+        "sub r1, r1, r2\n\t"
+        "sub r1, r1, #1\n\t"          /* i = lo - hi - 1 */
+        "add r12, r12, r2, lsl #1\n\t"
+        "ldrd r2, lr, [lr, #64]\n\t"  /* dbase, pbase */
+        "add r2, r2, r12\n\t"         /* the depth row past hi */
+        "add r12, r12, lr\n\t"        /* the pixel row past hi */
+        "tbh [pc, r0, lsl #1]\n"
         ".Lm4t%=:\n\t"
         M4_TAB("0") M4_TAB("1") M4_TAB("2") M4_TAB("3")
-        M4_ROW("0", "13") M4_ROW("1", "14") M4_ROW("2", "15")
-        M4_ROW("3", "16")
-        ".Lm4e%=:"
-        : "+r"(r0), "+r"(r3), "+r"(r4), "+r"(r5), "+r"(r6), "+r"(r12)
-        : "r"(r1), "r"(r2), "r"(r8), "r"(r9), "r"(r10), "r"(r11),
-          FXLI_DITHER_ROWS(M4_Q)
-        : "lr", "cc", "memory");
+        M4_ROW("0", "6") M4_ROW("1", "7") M4_ROW("2", "8")
+        M4_ROW("3", "9")
+        ".Ldone%=:\n\t"
+        "add sp, #4"
+        : "+r"(r0)
+        : "r"(r8), "r"(r9), "r"(r10), "r"(r11), FXLI_DITHER_ROWS(M4_Q)
+        : "r1", "r2", "r3", "r4", "r5", "r6", "r12", "lr", "cc", "memory");
 }
 #undef M4_TH
 #undef M4_PIX
 #undef M4_ROW
 #undef M4_TAB
 #undef M4_Q
+
+/* rows_plane's dithered native-order rows by plane_rows_m4: the walk's
+ * lines up to its switch (fxli_pwalk_switch, in C), then the rest. */
+static FXLI_ALWAYS_INLINE void rows_plane_m4(const fxl_tri_ctx *c,
+                                             const fxl_tri *t, int py0,
+                                             int py1)
+{
+    const fxl_raster *r = c->r;
+    uint32_t width = (uint32_t)r->cfg.width, y0 = (uint32_t)c->y0;
+    m4rows L;
+
+    fxli_pwalk_init(&L.w, t, &py0, &py1);
+    if (py0 > py1)
+        return;
+    /* the plane times 1, 31, 63, 31 modulo 2^32 (rows_plane) */
+    L.wg[0] = t->pz0;
+    L.wg[1] = (uint32_t)t->pzy;
+    L.wg[2] = t->pb[0] * 31u;
+    L.wg[3] = (uint32_t)t->pgy[0] * 31u;
+    L.wg[4] = t->pb[1] * 63u;
+    L.wg[5] = (uint32_t)t->pgy[1] * 63u;
+    L.wg[6] = t->pb[2] * 31u;
+    L.wg[7] = (uint32_t)t->pgy[2] * 31u;
+    L.stride = 2u * width;
+    /* line py's rows past pixel hi at base + py stride + 2 hi (line y0
+     * the band's first) */
+    L.dbase = (uint32_t)(uintptr_t)r->depth - y0 * L.stride + 2u;
+    L.pbase = (uint32_t)(uintptr_t)r->pixels - y0 * L.stride + 2u;
+    L.wm1 = (int32_t)width - 1;
+    L.py = py0;
+    /* w.ps > py0: the lines above the switch first (one copy of the
+     * block) */
+    L.pyend = L.w.ps <= py1 ? L.w.ps - 1 : py1;
+    for (;;) {
+        plane_rows_m4(&L, (uint32_t)t->pzx, (uint32_t)t->pgx[0] * 31u,
+                      (uint32_t)t->pgx[1] * 63u, (uint32_t)t->pgx[2] * 31u);
+        if (L.py > py1)
+            break;
+        fxli_pwalk_switch(&L.w, L.py);
+        L.pyend = py1;
+    }
+}
 #else
 #define PLANE_M4 0
 #endif
@@ -979,6 +1116,12 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         return;
     }
 #endif
+#if PLANE_M4
+    if (dither && !swap) {
+        rows_plane_m4(c, t, py0, py1);
+        return;
+    }
+#endif
     fxli_pwalk_init(&w, t, &py0, &py1);
     if (py0 > py1)
         return;
@@ -999,14 +1142,6 @@ static FXLI_ALWAYS_INLINE void rows_plane(const fxl_tri_ctx *c,
         R = t->pb[0] * 31u + ux * dR + uy * ((uint32_t)t->pgy[0] * 31u);
         G = t->pb[1] * 63u + ux * dG + uy * ((uint32_t)t->pgy[1] * 63u);
         B = t->pb[2] * 31u + ux * dB + uy * ((uint32_t)t->pgy[2] * 31u);
-#if PLANE_M4
-        if (dither && !swap) {
-            plane_span_m4(lo - hi - 1, drow + hi + 1, prow + hi + 1, zq, R,
-                          G, B, dz, dR, dG, dB,
-                          ((uint32_t)py & 3u) << 2 | ((uint32_t)lo & 3u));
-            continue;
-        }
-#endif
         if (PLANE_RUN4 && dither && !swap) {
             /* the row's thresholds as constants (PLANE_RUN4) */
             const uint16_t *de = drow + hi + 1;
