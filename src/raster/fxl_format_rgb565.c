@@ -1056,9 +1056,17 @@ static FXLI_ALWAYS_INLINE void rows_plane_m4(const fxl_tri_ctx *c,
                                              const fxl_tri *t, int py0,
                                              int py1)
 {
-    const fxl_raster *r = c->r;
-    uint32_t width = (uint32_t)r->cfg.width, y0 = (uint32_t)c->y0;
+    const fxl_raster *r;
+    uint32_t width, y0;
     m4rows L;
+
+    /* c as a value, not only its fields: GCC (12) otherwise passes r and
+     * y0 instead of c to rows_plane_dither (IPA-SRA), and the caller's
+     * shuffle of the arguments cost the M4 frame 11 k instructions */
+    FXL_OPAQUE(c);
+    r = c->r;
+    width = (uint32_t)r->cfg.width;
+    y0 = (uint32_t)c->y0;
 
     fxli_pwalk_init(&L.w, t, &py0, &py1);
     if (py0 > py1)
