@@ -857,8 +857,8 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
  * line with pixels then takes zq, R, G, B at (lo, py) as W + py GY + lo
  * GX, one MUL and one UMAAL a channel (UMAAL adds both 32-bit addends to
  * the product: the low word is the sum modulo 2^32, as the C's), the
- * rows' addresses from py stride (both rows addressed from past hi as
- * [row, i, lsl #1], i from lo - hi - 1 up to 0, the loop's only count)
+ * rows' addresses from py stride (both rows addressed from pixel hi as
+ * [row, i, lsl #1], i from lo - hi up to 0, the loop's only count)
  * and a TBH on k = 4 (py & 3) + (lo & 3) into one of the four rows'
  * loops (four copies of the pixel each, the thresholds immediates as in
  * PLANE_RUN4) at the copy of column lo & 3: 9 instructions a rejected
@@ -913,8 +913,8 @@ typedef char m4rows_layout[M4_AT(py, 0) && M4_AT(pyend, 4) &&
 
 /* One pixel with the threshold of row operand N's byte J (its immediate:
  * the assembler takes the byte from the packed row), then the count: at
- * i == 0 the end of the span (the next line), else the steps. Registers:
- * i r1, the rows past hi r2 (depth), r12 (pixels), zq r3, R G B r4-r6,
+ * i > 0 the end of the span (the next line), else the steps. Registers:
+ * i r1, the rows at hi r2 (depth), r12 (pixels), zq r3, R G B r4-r6,
  * their steps r8-r11, temporaries lr and r0. The channel's shift 26 is
  * 16 + FXLI_PLANE_F (checked below). */
 #define M4_TH(N, J) "#(((%c" N " >> (8 * " J ")) & 255) << 21)"
@@ -935,7 +935,7 @@ typedef char m4rows_layout[M4_AT(py, 0) && M4_AT(pyend, 4) &&
     "strh lr, [r12, r1, lsl #1]\n"                                           \
     "2:\n\t"                                                                 \
     "adds r1, #1\n\t"                                                        \
-    "beq .Lm4e%=\n\t"                                                        \
+    "bgt .Lm4e%=\n\t"                                                        \
     "add r3, r8\n\t"                                                         \
     "add r4, r9\n\t"                                                         \
     "add r5, r10\n\t"                                                        \
@@ -1027,12 +1027,11 @@ static FXLI_ALWAYS_INLINE void plane_rows_m4(m4rows *L, uint32_t dz,
         "lsl r0, r0, #30\n\t"
         "lsr r0, r0, #28\n\t"
         "bfi r0, r1, #0, #2\n\t"      /* k = 4 (py & 3) + (lo & 3) */
-        "sub r1, r1, r2\n\t"
-        "sub r1, r1, #1\n\t"          /* i = lo - hi - 1 */
+        "sub r1, r1, r2\n\t"          /* i = lo - hi */
         "add r12, r12, r2, lsl #1\n\t"
         "ldrd r2, lr, [lr, #64]\n\t"  /* dbase, pbase */
-        "add r2, r2, r12\n\t"         /* the depth row past hi */
-        "add r12, r12, lr\n\t"        /* the pixel row past hi */
+        "add r2, r2, r12\n\t"         /* the depth row at hi */
+        "add r12, r12, lr\n\t"        /* the pixel row at hi */
         "tbh [pc, r0, lsl #1]\n"
         ".Lm4t%=:\n\t"
         M4_TAB("0") M4_TAB("1") M4_TAB("2") M4_TAB("3")
@@ -1081,10 +1080,10 @@ static FXLI_ALWAYS_INLINE void rows_plane_m4(const fxl_tri_ctx *c,
     L.wg[6] = t->pb[2] * 31u;
     L.wg[7] = (uint32_t)t->pgy[2] * 31u;
     L.stride = 2u * width;
-    /* line py's rows past pixel hi at base + py stride + 2 hi (line y0
-     * the band's first) */
-    L.dbase = (uint32_t)(uintptr_t)r->depth - y0 * L.stride + 2u;
-    L.pbase = (uint32_t)(uintptr_t)r->pixels - y0 * L.stride + 2u;
+    /* line py's pixel hi at base + py stride + 2 hi (line y0 the band's
+     * first) */
+    L.dbase = (uint32_t)(uintptr_t)r->depth - y0 * L.stride;
+    L.pbase = (uint32_t)(uintptr_t)r->pixels - y0 * L.stride;
     L.wm1 = (int32_t)width - 1;
     L.py = py0;
     /* w.ps > py0: the lines above the switch first (one copy of the
