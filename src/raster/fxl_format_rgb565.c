@@ -842,41 +842,44 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
  * position-independent): the dithered native-order rows of rows_plane in
  * assembly, the lines of the walk and their pixels, as PLANE_M0 does on
  * armv6-m: the values and the pixels of the C loop below bit for bit (the
- * M4 and M7 frames against host_sim: tests/system/test_mcu.sh). With
- * only the span's pixels in assembly (the block before this one), the
- * frame's spans being short (30,833 pixels on 7,571 spans of 8,566 lines
- * of 1,432 triangle rows in the Cortex-M4 frame: 4 pixels a span), GCC's
- * C for a line cost as much as the span's pixels: about 70 instructions,
- * two dozen of them loads of the walk, the triangle and the rows from
- * the stack and the triangle, and 4 MLAs (2 cycles each).
+ * M4 and M7 frames against host_sim: tests/system/test_mcu.sh). The
+ * frame's spans are short (Cortex-M4 frame: 30,833 pixels on 7,571 spans
+ * of 8,566 lines of 1,432 triangle rows, 4 pixels a span), so what a line
+ * costs besides its pixels matters as much as they do: with only the
+ * span's pixels in assembly, GCC's C for the walk and the span's start
+ * kept the walk, the rows and the line on the stack and read the
+ * triangle's plane every line: 68 instructions from a line's start to
+ * the span's TBH and 17 at its end, a third of them loads.
  *
- * Here a line is: one LDM of py, pyend, wm1 and the left edge (b, r, s,
- * sr, e: m4rows puts the three before the walk for that), its bound and
- * step, one LDM of the right edge, its bound and step (the carry into the
- * bound by ADC), the four stores of the two edges and one of py + 1; a
- * line with pixels then takes zq, R, G, B at (lo, py) as W + py GY + lo
- * GX, one MUL and one UMAAL a channel (UMAAL adds both 32-bit addends to
- * the product: the low word is the sum modulo 2^32, as the C's), the
- * rows' addresses from py stride (both rows addressed from pixel hi as
- * [row, i, lsl #1], i from lo - hi up to 0, the loop's only count)
- * and a TBH on k = 4 (py & 3) + (lo & 3) into one of the four rows'
- * loops (four copies of the pixel each, the thresholds immediates as in
- * PLANE_RUN4) at the copy of column lo & 3: 9 instructions a rejected
- * pixel, 20 a written one, as before. The pixel steps GX stay in r8-r11
- * for all the lines of the block; everything else the loop needs is
- * reloaded after each span (the pixel loop has every one of r0-r6, r8-r12
- * and lr), from m4rows, whose address the block keeps at [sp] (one word
- * pushed: fewer than the frame of fxli_pwalk_init, which the function
- * calls outside the block, so the deepest stack path (make stack) is
- * unchanged; sp stays 4-byte aligned, nothing is called inside, and an
- * exception entry aligns its own frame). A line without a pixel skips
- * the span (the walk's empty lines: 995 of the frame's 8,566).
- * Cortex-M4 frame: 4,581,408 -> X instructions, 6,386,400 -> X cycles.
- * No r7 (GCC's Thumb frame pointer under -fno-omit-frame-pointer: see
- * PLANE_M0; `make test` draws the M4 frames built that way too); r9 is
- * one of its registers, hence not under __PIC__ (-msingle-pic-base's PIC
- * base); a firmware that reserves a register by -ffixed-<reg> builds with
- * FXL_ASM 0 (see PLANE_M0). */
+ * Here a line is one LDM of py, pyend, wm1 and the left edge (b, r, s,
+ * sr, e: m4rows puts the three just before the walk for that), its bound
+ * (BIC) and step, one LDM of the right edge, its bound and step (the
+ * carry into the bound by ADC), and the stores of both edges' b and r and
+ * of py + 1: 28 instructions (a line without a pixel ends there: 995 of
+ * the 8,566). A line with pixels then takes zq, R, G, B at (lo, py) as
+ * W + py GY + lo GX, one LDRD (W, GY), MUL and UMAAL a channel (UMAAL adds
+ * both 32-bit addends to the product: its low word is the C's sum modulo
+ * 2^32; MLA is 2 cycles on Cortex-M4, UMAAL 1), the rows' addresses from
+ * py stride (both rows addressed from pixel hi as [row, i, lsl #1], i
+ * from lo - hi up to 0, the loop's only count) and a TBH on k = 4 (py &
+ * 3) + (lo & 3) into one of the four rows' loops (four copies of the
+ * pixel each, the thresholds immediates as in PLANE_RUN4) at the copy of
+ * column lo & 3: 51 instructions a line in all; 9 a rejected pixel, 20 a
+ * written one. The pixel steps GX stay in r8-r11 for all the lines of the
+ * block; everything else a line needs is loaded again after each span
+ * (the pixel loop has every one of r0-r6, r8-r12 and lr) from m4rows,
+ * whose address the block keeps at [sp] (one word pushed: fewer than the
+ * frame of fxli_pwalk_init, which the function calls outside the block,
+ * so the deepest stack path (make stack) is unchanged; sp stays 4-byte
+ * aligned, nothing is called inside, and an exception entry aligns its
+ * own frame). Cortex-M4 frame: 4,581,408 -> 4,410,395 instructions,
+ * 6,386,400 -> 6,135,323 cycles (rows_plane_dither 1,329,428 -> 1,158,415
+ * instructions); Cortex-M7: 4,585,632 -> 4,402,264 instructions. No r7
+ * (GCC's Thumb frame pointer under -fno-omit-frame-pointer: see PLANE_M0;
+ * `make test` draws the M4 frames built that way too); r9 is one of its
+ * registers, hence not under __PIC__ (-msingle-pic-base's PIC base); a
+ * firmware that reserves a register by -ffixed-<reg> builds with FXL_ASM
+ * 0 (see PLANE_M0). */
 #if FXL_ASM && defined(__ARM_ARCH_7EM__) && defined(__thumb2__) &&          \
     defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) &&     \
     !defined(__OPTIMIZE_SIZE__) && !defined(__PIC__)
@@ -889,8 +892,8 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
  * one LDM takes all eight; then per channel (zq, R, G, B) its value at
  * (0, 0) and its step a line, the plane times 1, 31, 63, 31 modulo 2^32,
  * in pairs for an LDRD; the rows' stride in bytes; the depth and pixel
- * rows of line 0 plus one pixel (the addresses modulo 2^32: line py's
- * row past pixel hi is base + py stride + 2 hi). */
+ * rows of line 0 (the addresses modulo 2^32: line py's pixel hi is at
+ * base + py stride + 2 hi). */
 typedef struct {
     int32_t py, pyend, wm1; /* 0, 4, 8: this line, the block's last */
     fxli_pwalk w;           /* 12: l at 12, r at 32 */
