@@ -869,10 +869,12 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
  * block; everything else a line needs is loaded again after each span
  * (the pixel loop has every one of r0-r6, r8-r12 and lr) from m4rows,
  * whose address the block keeps at [sp] (one word pushed: fewer than the
- * frame of fxli_pwalk_init, which the function calls outside the block,
- * so the deepest stack path (make stack) is unchanged; sp stays 4-byte
- * aligned, nothing is called inside, and an exception entry aligns its
- * own frame). Cortex-M4 frame: 4,581,408 -> 4,410,395 instructions,
+ * frame of fxli_pwalk_init, which the function calls outside the block;
+ * sp stays 4-byte aligned, nothing is called inside, and an exception
+ * entry aligns its own frame). m4rows makes rows_plane_dither's frame 152
+ * bytes on Cortex-M4 (128 with the C walk), not on the deepest path (make
+ * stack: fxl_raster_draw's 4,008 bytes, through the per-pixel rows,
+ * unchanged). Cortex-M4 frame: 4,581,408 -> 4,410,395 instructions,
  * 6,386,400 -> 6,135,323 cycles (rows_plane_dither 1,329,428 -> 1,158,415
  * instructions); Cortex-M7: 4,585,632 -> 4,402,264 instructions. No r7
  * (GCC's Thumb frame pointer under -fno-omit-frame-pointer: see PLANE_M0;
