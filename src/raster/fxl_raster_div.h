@@ -376,4 +376,98 @@ static FXLI_ALWAYS_INLINE int32_t fxli_weigh_q30(int32_t l, int32_t d)
 #endif
 }
 
+/* ---- sums of products over a power of two in 32-bit words -------------- */
+
+/* The plane's set-up where a 64-bit product is a call or a composition
+ * (FXLI_PLANE_MUL32, fxl_raster_plane.c: FXL_MUL64 0, armv6-m): the weight
+ * steps times the vertex differences, and the bases, from 32-bit products
+ * only; exactly the 64-bit values. */
+
+/* floor((a1 b1 + a2 b2) / 2^15), and the sum modulo 2^15 (*lo), for |a| <
+ * 2^29 and |b| < 2^16: with a = h 2^15 + l (h = a >> 15 in [-2^14, 2^14),
+ * l in [0, 2^15)), floor(a b / 2^15) = h b + floor(l b / 2^15), both
+ * exact in int32 (|h b| <= 2^30 - 2^14, |l b| < 2^31), and the two
+ * floors' fractions carry at most one. Each term's floor is below 2^30 in
+ * magnitude, the result below 2^31 - 2^15 (|sum| < 2 2^29 2^16 = 2^46). */
+static FXLI_ALWAYS_INLINE int32_t fxli_dot2_15(int32_t a1, int32_t b1,
+                                               int32_t a2, int32_t b2,
+                                               uint32_t *lo)
+{
+    int32_t p1 = (int32_t)((uint32_t)a1 & 0x7fffu) * b1;
+    int32_t p2 = (int32_t)((uint32_t)a2 & 0x7fffu) * b2;
+    uint32_t f = ((uint32_t)p1 & 0x7fffu) + ((uint32_t)p2 & 0x7fffu);
+
+    *lo = f & 0x7fffu;
+    return ((a1 >> 15) * b1 + (p1 >> 15)) + ((a2 >> 15) * b2 + (p2 >> 15)) +
+           (int32_t)(f >> 15);
+}
+
+/* The same for |a| < 2^29 and b in [-2^15, 2^15) (fxli_short15: a vertex
+ * difference below half the range, nearly every triangle's), in fewer
+ * operations: l b is then below 2^30 in magnitude, so the two low sums
+ * add in int32 (|l1 b1 + l2 b2| < 2^31) and the sum's floor by 2^15 is
+ * h1 b1 + h2 b2 + ((l1 b1 + l2 b2) >> 15) (|h b| <= 2^29: no overflow);
+ * 2^15 (h1 b1 + h2 b2) leaves the sum's low 15 bits those of the low sum. */
+static FXLI_ALWAYS_INLINE int32_t fxli_dot2_15s(int32_t a1, int32_t b1,
+                                                int32_t a2, int32_t b2,
+                                                uint32_t *lo)
+{
+    int32_t l = (int32_t)((uint32_t)a1 & 0x7fffu) * b1 +
+                (int32_t)((uint32_t)a2 & 0x7fffu) * b2;
+
+    *lo = (uint32_t)l & 0x7fffu;
+    return (a1 >> 15) * b1 + (a2 >> 15) * b2 + (l >> 15);
+}
+
+/* Whether each of b1..b4 is in [-2^15, 2^15) (fxli_dot2_15s's range). */
+static FXLI_ALWAYS_INLINE int fxli_short15(int32_t b1, int32_t b2,
+                                           int32_t b3, int32_t b4)
+{
+    return (((uint32_t)b1 + 0x8000u) | ((uint32_t)b2 + 0x8000u) |
+            ((uint32_t)b3 + 0x8000u) | ((uint32_t)b4 + 0x8000u)) < 0x10000u;
+}
+
+/* floor((ox g + oy h + 8) / 16) modulo 2^32 (the plane's bases) for |ox|,
+ * |oy| < 2^31 and any g, h: with ox = 16 x0 + fx and g = 16 ga + gb (fx,
+ * gb in 0..15: arithmetic shifts), ox g / 16 = x0 g + fx ga + fx gb / 16,
+ * the first two exact modulo 2^32, the fractions' sum below 2 x 15 x 15 +
+ * 8 before the shift. */
+static FXLI_ALWAYS_INLINE uint32_t fxli_lin16(int32_t ox, int32_t oy,
+                                              int32_t g, int32_t h)
+{
+    uint32_t x0 = (uint32_t)(ox >> 4), fx = (uint32_t)ox & 15u,
+             y0 = (uint32_t)(oy >> 4), fy = (uint32_t)oy & 15u;
+    uint32_t ga = (uint32_t)(g >> 4), gb = (uint32_t)g & 15u,
+             ha = (uint32_t)(h >> 4), hb = (uint32_t)h & 15u;
+
+    return x0 * (uint32_t)g + y0 * (uint32_t)h + fx * ga + fy * ha +
+           ((fx * gb + fy * hb + 8u) >> 4);
+}
+
+/* The same for g, h in [-2^26, 2^26) (fxli_short26: a colour changing by
+ * less than its range a pixel, a depth by less than 1024 units: nearly
+ * every triangle's), in fewer products: fx g + fy h + 8 is then below
+ * 2 x 15 x 2^26 + 8 < 2^31 in magnitude, one int32 sum, and its floor by
+ * 16 (an arithmetic shift) is fx ga + fy ha + floor((fx gb + fy hb + 8) /
+ * 16). */
+static FXLI_ALWAYS_INLINE uint32_t fxli_lin16s(int32_t ox, int32_t oy,
+                                               int32_t g, int32_t h)
+{
+    int32_t fx = (int32_t)((uint32_t)ox & 15u),
+            fy = (int32_t)((uint32_t)oy & 15u);
+
+    return (uint32_t)(ox >> 4) * (uint32_t)g +
+           (uint32_t)(oy >> 4) * (uint32_t)h +
+           (uint32_t)((fx * g + fy * h + 8) >> 4);
+}
+
+/* Whether each of g1..g4 is in [-2^26, 2^26) (fxli_lin16s's range). */
+static FXLI_ALWAYS_INLINE int fxli_short26(int32_t g1, int32_t g2,
+                                           int32_t g3, int32_t g4)
+{
+    return (((uint32_t)g1 + (1u << 26)) | ((uint32_t)g2 + (1u << 26)) |
+            ((uint32_t)g3 + (1u << 26)) | ((uint32_t)g4 + (1u << 26))) <
+           (1u << 27);
+}
+
 #endif

@@ -138,28 +138,74 @@ static FXLI_ALWAYS_INLINE int32_t line_step(const fxl_tri *t,
 }
 
 /* v0 - round((ox g + oy h) / 16) modulo 2^32 (half up). In 64 bits (one
- * SMULL and one SMLAL), or with FXLI_PLANE_MUL32 in 32-bit words: with
- * ox = 16 x0 + fx and g = 16 a + b (fx, b in 0..15: arithmetic shifts),
- * ox g / 16 = x0 g + fx a + fx b / 16, the first two exact modulo 2^32,
- * the fractions' sum below 2 x 15 x 15 + 8 before the rounding shift. */
-static inline uint32_t plane_base(uint32_t v0, int32_t ox, int32_t oy,
-                                  int32_t g, int32_t h)
+ * SMULL and one SMLAL), or with FXLI_PLANE_MUL32 in 32-bit words
+ * (fxli_lin16, fxl_raster_div.h; fxli_lin16s with fewer products when
+ * s26: g and h in [-2^26, 2^26)). */
+static FXLI_ALWAYS_INLINE uint32_t plane_base(uint32_t v0, int32_t ox,
+                                              int32_t oy, int32_t g,
+                                              int32_t h, const int s26)
 {
 #if !FXLI_PLANE_MUL32
     /* |ox|, |oy| < 2^20, |g|, |h| < 2^31: the sum below 2^52; its floor
      * by 16 modulo 2^32 */
     int64_t s = (int64_t)ox * g + (int64_t)oy * h + 8;
 
+    (void)s26;
     return v0 - (uint32_t)(s >> 4);
 #else
-    uint32_t x0 = (uint32_t)(ox >> 4), fx = (uint32_t)ox & 15u,
-             y0 = (uint32_t)(oy >> 4), fy = (uint32_t)oy & 15u;
-    uint32_t ga = (uint32_t)(g >> 4), gb = (uint32_t)g & 15u,
-             ha = (uint32_t)(h >> 4), hb = (uint32_t)h & 15u;
-
-    return v0 - (x0 * (uint32_t)g + y0 * (uint32_t)h + fx * ga + fy * ha +
-                 ((fx * gb + fy * hb + 8u) >> 4));
+    return v0 - (s26 ? fxli_lin16s(ox, oy, g, h) : fxli_lin16(ox, oy, g, h));
 #endif
+}
+
+/* The plane's bases (t->pz0, t->pb) from its steps: vertex 0's depth and
+ * colours, its place from pixel (0, 0)'s centre; with FXLI_PLANE_MUL32 the
+ * shorter products for the depth when sz (zx, zy in [-2^26, 2^26)), for
+ * the colours when sc (each gx, gy in it). */
+static FXLI_ALWAYS_INLINE void plane_bases_with(fxl_tri *t, const int sz,
+                                                const int sc)
+{
+    const fxl_svert *v0 = t->v[0];
+    int32_t ox = v0->x - 8, oy = v0->y - 8;
+    int k;
+
+    /* z0 < 2^16: z0 2^16 fits 32 bits; gc0 < 2^16: gc0 2^10 fits */
+    t->pz0 = plane_base((uint32_t)v0->z << 16, ox, oy, t->pzx, t->pzy, sz);
+    for (k = 0; k < 3; k++)
+        t->pb[k] = plane_base((uint32_t)t->gc0[k] << FXLI_PLANE_F, ox, oy,
+                              t->pgx[k], t->pgy[k], sc);
+}
+
+/* plane_bases_with from the steps the caller has in registers (zx, zy,
+ * gx, gy: before or after storing them), testing which are in [-2^26,
+ * 2^26) (fxli_short26, fxl_raster_div.h); the colours' are known to be
+ * when cs (fxli_dot2_15s's triangles: below 2^25 + 1, plane_steps) */
+static FXLI_ALWAYS_INLINE void plane_bases(fxl_tri *t, int32_t zx,
+                                           int32_t zy, const int32_t *gx,
+                                           const int32_t *gy, const int cs)
+{
+#if FXLI_PLANE_MUL32
+    int sz = fxli_short26(zx, zy, zx, zy);
+
+    if (cs || (fxli_short26(gx[0], gy[0], gx[1], gy[1]) &&
+               fxli_short26(gx[2], gy[2], gx[2], gy[2]))) {
+        if (sz)
+            plane_bases_with(t, 1, 1);
+        else
+            plane_bases_with(t, 0, 1);
+        return;
+    }
+    if (sz) {
+        plane_bases_with(t, 1, 0);
+        return;
+    }
+#else
+    (void)zx;
+    (void)zy;
+    (void)gx;
+    (void)gy;
+    (void)cs;
+#endif
+    plane_bases_with(t, 0, 0);
 }
 
 /* a b exactly for |a| < 2^31, |b| < 2^16: one SMULL with FXL_MUL64, else
@@ -188,33 +234,25 @@ static inline int64_t dot2(int32_t a1, int32_t b1, int32_t a2, int32_t b2,
 }
 
 #if FXLI_PLANE_MUL32
-/* floor((a1 b1 + a2 b2) / 2^15), and the sum modulo 2^15 (*lo), for |a| <
- * 2^29 and |b| < 2^16, from 32-bit products only: with a = h 2^15 + l
- * (h = a >> 15 in [-2^14, 2^14), l in [0, 2^15)), floor(a b / 2^15) = h b
- * + floor(l b / 2^15), both exact in int32 (|h b| <= 2^30 - 2^14, |l b| <
- * 2^31), and the two floors' fractions carry at most one. Each term's
- * floor is below 2^30 in magnitude, the result below 2^31 - 2^15
- * (|sum| < 2 2^29 2^16 = 2^46). */
+/* floor((a1 b1 + a2 b2) / 2^15) and the sum modulo 2^15 (*lo) for |a| <
+ * 2^29, |b| < 2^16 (fxl_raster_div.h): fxli_dot2_15s when sh (each b in
+ * [-2^15, 2^15)), else fxli_dot2_15 */
 static FXLI_ALWAYS_INLINE int32_t dot2_15(int32_t a1, int32_t b1,
                                           int32_t a2, int32_t b2,
-                                          uint32_t *lo)
+                                          uint32_t *lo, const int sh)
 {
-    int32_t p1 = (int32_t)((uint32_t)a1 & 0x7fffu) * b1;
-    int32_t p2 = (int32_t)((uint32_t)a2 & 0x7fffu) * b2;
-    uint32_t f = ((uint32_t)p1 & 0x7fffu) + ((uint32_t)p2 & 0x7fffu);
-
-    *lo = f & 0x7fffu;
-    return ((a1 >> 15) * b1 + (p1 >> 15)) + ((a2 >> 15) * b2 + (p2 >> 15)) +
-           (int32_t)(f >> 15);
+    return sh ? fxli_dot2_15s(a1, b1, a2, b2, lo)
+              : fxli_dot2_15(a1, b1, a2, b2, lo);
 }
 
 /* round(x / 2^20) for x = a1 b1 + a2 b2 (a colour's step) from dot2_15:
  * floor((x + 2^19) / 2^20) = floor((floor(x / 2^15) + 2^4) / 2^5) */
 static FXLI_ALWAYS_INLINE int32_t colour_step15(int32_t a1, int32_t b1,
-                                                int32_t a2, int32_t b2)
+                                                int32_t a2, int32_t b2,
+                                                const int sh)
 {
     uint32_t lo;
-    int32_t f = dot2_15(a1, b1, a2, b2, &lo);
+    int32_t f = dot2_15(a1, b1, a2, b2, &lo, sh);
 
     return (f + (FXL_ROUND ? 16 : 0)) >> (30 - FXLI_PLANE_F - 15);
 }
@@ -223,10 +261,11 @@ static FXLI_ALWAYS_INLINE int32_t colour_step15(int32_t a1, int32_t b1,
  * 2^15) + floor((lo + 2^13) / 2^14) (0..2), in 64 bits: it may reach
  * 2^31 (the caller's test) */
 static FXLI_ALWAYS_INLINE int64_t depth_step15(int32_t a1, int32_t b1,
-                                               int32_t a2, int32_t b2)
+                                               int32_t a2, int32_t b2,
+                                               const int sh)
 {
     uint32_t lo;
-    int32_t f = dot2_15(a1, b1, a2, b2, &lo);
+    int32_t f = dot2_15(a1, b1, a2, b2, &lo, sh);
 
     return (int64_t)f * 2 + (int32_t)((lo + (FXL_ROUND ? 8192u : 0u)) >> 14);
 }
@@ -241,21 +280,74 @@ static FXLI_ALWAYS_INLINE int steps_below_2p29(int32_t a, int32_t b,
 }
 #endif
 
+/* The depth's and the colours' steps (t->pzx, t->pzy, t->pgx, t->pgy)
+ * from the weights' steps a pixel (bx0, bx1) and a line (by0, by1), below
+ * 2^31, and the depth differences dz1, dz2 (below 2^16); mode 0: the
+ * 64-bit sums (dot2), 1: the 32-bit words (dot2_15: every step below
+ * 2^29), 2: the shorter 32-bit words (besides, every vertex difference
+ * in [-2^15, 2^15)); the same values each way. Then the bases
+ * (plane_bases). Returns 0 (nothing set) when a depth step is 2^31 or
+ * more. */
+static FXLI_ALWAYS_INLINE int plane_steps(fxl_tri *t, int32_t bx0,
+                                          int32_t bx1, int32_t by0,
+                                          int32_t by1, int32_t dz1,
+                                          int32_t dz2, const int mode)
+{
+    int64_t zx, zy;
+    int32_t gx[3], gy[3];
+    int k;
+
+    (void)mode; /* always 0 without FXLI_PLANE_MUL32 */
+    /* the depth's steps, Q16: round((db1 dz1 + db2 dz2) / 2^14), zx the
+     * same value as round(dzq / 2^14) of fxl_raster_setup.c's Q30 step
+     * (dzq = db1 dz1 + db2 dz2 exactly; the plane needs no dzq of its
+     * own); |db| < 2^31, |dz| < 2^16: below 2^33, the test below */
+#if FXLI_PLANE_MUL32
+    if (mode != 0) {
+        zx = depth_step15(bx0, dz1, bx1, dz2, mode == 2);
+        zy = depth_step15(by0, dz1, by1, dz2, mode == 2);
+    } else
+#endif
+    {
+        zx = dot2(bx0, dz1, bx1, dz2, 14);
+        zy = dot2(by0, dz1, by1, dz2, 14);
+    }
+    if (zx >= ((int64_t)1 << 31) || zx < -((int64_t)1 << 31) ||
+        zy >= ((int64_t)1 << 31) || zy < -((int64_t)1 << 31))
+        return 0;
+    for (k = 0; k < 3; k++) {
+        /* |db|, |dby| < 2^31, |d| < 2^16: |gx|, |gy| < 2^28 */
+#if FXLI_PLANE_MUL32
+        if (mode != 0) {
+            gx[k] = colour_step15(bx0, t->gd1[k], bx1, t->gd2[k], mode == 2);
+            gy[k] = colour_step15(by0, t->gd1[k], by1, t->gd2[k], mode == 2);
+        } else
+#endif
+        {
+            gx[k] = (int32_t)dot2(bx0, t->gd1[k], bx1, t->gd2[k],
+                                  30 - FXLI_PLANE_F);
+            gy[k] = (int32_t)dot2(by0, t->gd1[k], by1, t->gd2[k],
+                                  30 - FXLI_PLANE_F);
+        }
+        t->pgx[k] = gx[k];
+        t->pgy[k] = gy[k];
+    }
+    t->pzx = (int32_t)zx;
+    t->pzy = (int32_t)zy;
+    plane_bases(t, (int32_t)zx, (int32_t)zy, gx, gy, mode == 2);
+    return 1;
+}
+
 void fxli_plane_setup(fxl_tri *t)
 {
     const fxl_svert *v0 = t->v[0];
     fxl_fixed w0 = v0->w, w1 = t->v[1]->w, w2 = t->v[2]->w;
     fxl_fixed wmin = w0 < w1 ? w0 : w1, wmax = w0 > w1 ? w0 : w1;
     uint32_t d = channel_range(t, 0), dk;
-    int32_t ox = v0->x - 8, oy = v0->y - 8;
     int32_t dz1 = t->v[1]->z - v0->z, dz2 = t->v[2]->z - v0->z;
     int32_t dbx0, dbx1, dby0, dby1;
-    int64_t zx, zy;
     int32_t zmin = v0->z, zmax = v0->z;
     int k, ok = 1;
-#if FXLI_PLANE_MUL32
-    int narrow;
-#endif
 
     t->plane = 0;
     wmin = wmin < w2 ? wmin : w2;
@@ -303,68 +395,38 @@ void fxli_plane_setup(fxl_tri *t)
     if (!ok)
         return;
     /* every step below 2^29 (all but slivers: a weight changing by 1/2 a
-     * pixel or a line): the 32-bit sums where they pay */
+     * pixel or a line): the 32-bit sums where they pay, the shorter ones
+     * where besides each vertex difference is in [-2^15, 2^15) (all but
+     * triangles across half the range of a colour or of the depth) */
 #if FXLI_PLANE_MUL32
-    narrow = steps_below_2p29(dbx0, dbx1, dby0, dby1);
-#endif
-    /* the depth's steps, Q16: round((db1 dz1 + db2 dz2) / 2^14), zx the
-     * same value as round(dzq / 2^14) of fxl_raster_setup.c's Q30 step
-     * (dzq = db1 dz1 + db2 dz2 exactly; the plane needs no dzq of its
-     * own); |db| < 2^31, |dz| < 2^16: below 2^33, the test below */
-#if FXLI_PLANE_MUL32
-    if (narrow) {
-        zx = depth_step15(dbx0, dz1, dbx1, dz2);
-        zy = depth_step15(dby0, dz1, dby1, dz2);
+    if (steps_below_2p29(dbx0, dbx1, dby0, dby1)) {
+        if (fxli_short15(dz1, dz2, t->gd1[0], t->gd2[0]) &&
+            fxli_short15(t->gd1[1], t->gd2[1], t->gd1[2], t->gd2[2]))
+            ok = plane_steps(t, dbx0, dbx1, dby0, dby1, dz1, dz2, 2);
+        else
+            ok = plane_steps(t, dbx0, dbx1, dby0, dby1, dz1, dz2, 1);
     } else
 #endif
-    {
-        zx = dot2(dbx0, dz1, dbx1, dz2, 14);
-        zy = dot2(dby0, dz1, dby1, dz2, 14);
-    }
-    if (zx >= ((int64_t)1 << 31) || zx < -((int64_t)1 << 31) ||
-        zy >= ((int64_t)1 << 31) || zy < -((int64_t)1 << 31))
-        return;
-    t->pzx = (int32_t)zx;
-    t->pzy = (int32_t)zy;
-    /* z0 < 2^16: z0 2^16 fits 32 bits */
-    t->pz0 = plane_base((uint32_t)v0->z << 16, ox, oy, t->pzx, t->pzy);
-    for (k = 0; k < 3; k++) {
-        /* |db|, |dby| < 2^31, |d| < 2^16: |gx|, |gy| < 2^28 */
-#if FXLI_PLANE_MUL32
-        if (narrow) {
-            t->pgx[k] = colour_step15(dbx0, t->gd1[k], dbx1, t->gd2[k]);
-            t->pgy[k] = colour_step15(dby0, t->gd1[k], dby1, t->gd2[k]);
-        } else
-#endif
-        {
-            t->pgx[k] = (int32_t)dot2(dbx0, t->gd1[k], dbx1, t->gd2[k],
-                                      30 - FXLI_PLANE_F);
-            t->pgy[k] = (int32_t)dot2(dby0, t->gd1[k], dby1, t->gd2[k],
-                                      30 - FXLI_PLANE_F);
-        }
-        /* gc0 < 2^16: gc0 2^10 fits */
-        t->pb[k] = plane_base((uint32_t)t->gc0[k] << FXLI_PLANE_F, ox, oy,
-                              t->pgx[k], t->pgy[k]);
-    }
-    t->plane = 1;
+        ok = plane_steps(t, dbx0, dbx1, dby0, dby1, dz1, dz2, 0);
+    t->plane = ok;
 }
 
 void fxli_plane_restore(fxl_tri *t, const uint16_t *h)
 {
-    const fxl_svert *v0 = t->v[0];
-    int32_t ox = v0->x - 8, oy = v0->y - 8;
+    int32_t gx[3], gy[3], zx, zy;
     int k;
 
     for (k = 0; k < 3; k++) {
-        t->pgx[k] = fxli_pack16(h[2 * k], h[2 * k + 1]);
-        t->pgy[k] = fxli_pack16(h[6 + 2 * k], h[7 + 2 * k]);
+        gx[k] = fxli_pack16(h[2 * k], h[2 * k + 1]);
+        gy[k] = fxli_pack16(h[6 + 2 * k], h[7 + 2 * k]);
+        t->pgx[k] = gx[k];
+        t->pgy[k] = gy[k];
     }
-    t->pzx = fxli_pack16(h[12], h[13]);
-    t->pzy = fxli_pack16(h[14], h[15]);
-    t->pz0 = plane_base((uint32_t)v0->z << 16, ox, oy, t->pzx, t->pzy);
-    for (k = 0; k < 3; k++)
-        t->pb[k] = plane_base((uint32_t)t->gc0[k] << FXLI_PLANE_F, ox, oy,
-                              t->pgx[k], t->pgy[k]);
+    zx = fxli_pack16(h[12], h[13]);
+    zy = fxli_pack16(h[14], h[15]);
+    t->pzx = zx;
+    t->pzy = zy;
+    plane_bases(t, zx, zy, gx, gy, 0);
     t->plane = 1;
 }
 #else
