@@ -137,6 +137,14 @@ static FXLI_ALWAYS_INLINE int32_t line_step(const fxl_tri *t,
     return n < 0 ? -(int32_t)q : (int32_t)q; /* q < 2^31 */
 }
 
+/* Where a shorter product is taken, its operands' range (a no-op;
+ * tests/unit/test_plane.c counts the cases outside it: the host's
+ * compiler may widen an overflowing int32 sum, hiding the wrong value
+ * the Cortex-M0+ would compute). */
+#ifndef FXLI_PLANE_RANGE
+#define FXLI_PLANE_RANGE(in_range) ((void)0)
+#endif
+
 /* v0 - round((ox g + oy h) / 16) modulo 2^32 (half up). In 64 bits (one
  * SMULL and one SMLAL), or with FXLI_PLANE_MUL32 in 32-bit words
  * (fxli_lin16, fxl_raster_div.h; fxli_lin16s with fewer products when
@@ -153,6 +161,8 @@ static FXLI_ALWAYS_INLINE uint32_t plane_base(uint32_t v0, int32_t ox,
     (void)s26;
     return v0 - (uint32_t)(s >> 4);
 #else
+    if (s26)
+        FXLI_PLANE_RANGE(fxli_short26(g, h, g, h));
     return v0 - (s26 ? fxli_lin16s(ox, oy, g, h) : fxli_lin16(ox, oy, g, h));
 #endif
 }
@@ -241,6 +251,8 @@ static FXLI_ALWAYS_INLINE int32_t dot2_15(int32_t a1, int32_t b1,
                                           int32_t a2, int32_t b2,
                                           uint32_t *lo, const int sh)
 {
+    if (sh)
+        FXLI_PLANE_RANGE(fxli_short15(b1, b2, b1, b2));
     return sh ? fxli_dot2_15s(a1, b1, a2, b2, lo)
               : fxli_dot2_15(a1, b1, a2, b2, lo);
 }
@@ -315,15 +327,13 @@ static FXLI_ALWAYS_INLINE int plane_steps(fxl_tri *t, int32_t bx0,
     if (zx >= ((int64_t)1 << 31) || zx < -((int64_t)1 << 31) ||
         zy >= ((int64_t)1 << 31) || zy < -((int64_t)1 << 31))
         return 0;
+#if FXLI_PLANE_MUL32
     for (k = 0; k < 3; k++) {
         /* |db|, |dby| < 2^31, |d| < 2^16: |gx|, |gy| < 2^28 */
-#if FXLI_PLANE_MUL32
         if (mode != 0) {
             gx[k] = colour_step15(bx0, t->gd1[k], bx1, t->gd2[k], mode == 2);
             gy[k] = colour_step15(by0, t->gd1[k], by1, t->gd2[k], mode == 2);
-        } else
-#endif
-        {
+        } else {
             gx[k] = (int32_t)dot2(bx0, t->gd1[k], bx1, t->gd2[k],
                                   30 - FXLI_PLANE_F);
             gy[k] = (int32_t)dot2(by0, t->gd1[k], by1, t->gd2[k],
@@ -335,6 +345,30 @@ static FXLI_ALWAYS_INLINE int plane_steps(fxl_tri *t, int32_t bx0,
     t->pzx = (int32_t)zx;
     t->pzy = (int32_t)zy;
     plane_bases(t, (int32_t)zx, (int32_t)zy, gx, gy, mode == 2);
+#else
+    /* each channel's base after its steps (in registers: the Cortex-M4
+     * frame measured 24 k instructions fewer than after all of them) */
+    {
+        const fxl_svert *v0 = t->v[0];
+        int32_t ox = v0->x - 8, oy = v0->y - 8;
+
+        (void)gx;
+        (void)gy;
+        t->pzx = (int32_t)zx;
+        t->pzy = (int32_t)zy;
+        t->pz0 = plane_base((uint32_t)v0->z << 16, ox, oy, t->pzx, t->pzy,
+                            0);
+        for (k = 0; k < 3; k++) {
+            /* |db|, |dby| < 2^31, |d| < 2^16: |gx|, |gy| < 2^28 */
+            t->pgx[k] = (int32_t)dot2(bx0, t->gd1[k], bx1, t->gd2[k],
+                                      30 - FXLI_PLANE_F);
+            t->pgy[k] = (int32_t)dot2(by0, t->gd1[k], by1, t->gd2[k],
+                                      30 - FXLI_PLANE_F);
+            t->pb[k] = plane_base((uint32_t)t->gc0[k] << FXLI_PLANE_F, ox,
+                                  oy, t->pgx[k], t->pgy[k], 0);
+        }
+    }
+#endif
     return 1;
 }
 

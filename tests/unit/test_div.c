@@ -27,7 +27,17 @@
  *     at random;
  *   - fxli_weigh_q30 split into 16-bit pieces (FXLI_MUL_SPLIT, set here)
  *     against the 64-bit product's fxli_rshift_round64: the ends of its
- *     range (l 0 and 2^30, d +-(2^30 - 1)), half-way cases, random.
+ *     range (l 0 and 2^30, d +-(2^30 - 1)), half-way cases, random;
+ *   - the plane's 32-bit sums of products (fxl_raster_plane.c with
+ *     FXLI_PLANE_MUL32): fxli_dot2_15 and fxli_dot2_15s against the
+ *     64-bit floor((a1 b1 + a2 b2) / 2^15) and its remainder, fxli_lin16
+ *     and fxli_lin16s against the 64-bit floor((ox g + oy h + 8) / 16)
+ *     modulo 2^32, at the ends of their ranges (a -2^29, 2^29 - 1; b of
+ *     the short form -2^15, 2^15 - 1, of the long one +-65535; g, h of
+ *     the short form -2^26, 2^26 - 1, of the long one +-(2^31 - 1)), each
+ *     fx, fy and at random; and the range tests fxli_short15 and
+ *     fxli_short26 exactly at their bounds (in: -2^15, 2^15 - 1, out: one
+ *     beyond; likewise 2^26), each argument on its own and in all four.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -424,6 +434,167 @@ static void weigh_q30(void **state)
     assert_int_equal(fails, 0);
 }
 
+/* a b over a power of two, the reference: floor(x / 2^s) of a 64-bit x */
+static int64_t floor_shift(int64_t x, int s)
+{
+    int64_t d = (int64_t)1 << s;
+    int64_t q = x / d;
+
+    return (x % d != 0 && x < 0) ? q - 1 : q;
+}
+
+static void check_dot2(int32_t a1, int32_t b1, int32_t a2, int32_t b2,
+                       int shortb)
+{
+    int64_t x = (int64_t)a1 * b1 + (int64_t)a2 * b2;
+    int64_t want = floor_shift(x, 15);
+    uint32_t wlo = (uint32_t)(x - want * 32768), lo = 0xffffffffu;
+    int32_t got = shortb ? fxli_dot2_15s(a1, b1, a2, b2, &lo)
+                         : fxli_dot2_15(a1, b1, a2, b2, &lo);
+
+    if ((got != want || lo != wlo) && fails++ < 10)
+        printf("fxli_dot2_15%s(%d, %d, %d, %d) = %d (lo %u), want %lld "
+               "(lo %u)\n",
+               shortb ? "s" : "", (int)a1, (int)b1, (int)a2, (int)b2,
+               (int)got, (unsigned)lo, (long long)want, (unsigned)wlo);
+}
+
+static void dot2_15(void **state)
+{
+    /* a in [-2^29, 2^29); b of fxli_dot2_15 |b| < 2^16, of fxli_dot2_15s
+     * [-2^15, 2^15) */
+    static const int32_t as[] = {0, 1, -1, 32767, 32768, -32768, -32769,
+                                 (1 << 29) - 1, -(1 << 29),
+                                 (1 << 29) - 32768, -(1 << 29) + 32767};
+    static const int32_t bl[] = {0, 1, -1, 32767, -32768, 32768, -32769,
+                                 65535, -65535};
+    static const int32_t bs[] = {0, 1, -1, 32767, -32768, 16384, -16385};
+    size_t i, j, k, l;
+    int n;
+
+    (void)state;
+    fails = 0;
+    for (i = 0; i < sizeof as / sizeof as[0]; i++)
+        for (j = 0; j < sizeof as / sizeof as[0]; j++) {
+            for (k = 0; k < sizeof bl / sizeof bl[0]; k++)
+                for (l = 0; l < sizeof bl / sizeof bl[0]; l++)
+                    check_dot2(as[i], bl[k], as[j], bl[l], 0);
+            for (k = 0; k < sizeof bs / sizeof bs[0]; k++)
+                for (l = 0; l < sizeof bs / sizeof bs[0]; l++)
+                    check_dot2(as[i], bs[k], as[j], bs[l], 1);
+        }
+    for (n = 0; n < 1000000; n++) {
+        int32_t a1 = (int32_t)(next32() >> 2) - (1 << 29);
+        int32_t a2 = (int32_t)(next32() >> 2) - (1 << 29);
+        int32_t b1 = (int32_t)(next32() % 131071u) - 65535;
+        int32_t b2 = (int32_t)(next32() % 131071u) - 65535;
+        check_dot2(a1, b1, a2, b2, 0);
+        check_dot2(a1, (int32_t)(next32() >> 16) - 32768, a2,
+                   (int32_t)(next32() >> 16) - 32768, 1);
+    }
+    assert_int_equal(fails, 0);
+}
+
+static void check_lin16(int32_t ox, int32_t oy, int32_t g, int32_t h,
+                        int shortg)
+{
+    uint32_t want = (uint32_t)floor_shift(
+        (int64_t)ox * g + (int64_t)oy * h + 8, 4);
+    uint32_t got = shortg ? fxli_lin16s(ox, oy, g, h) : fxli_lin16(ox, oy, g, h);
+
+    if (got != want && fails++ < 10)
+        printf("fxli_lin16%s(%d, %d, %d, %d) = %u, want %u\n",
+               shortg ? "s" : "", (int)ox, (int)oy, (int)g, (int)h,
+               (unsigned)got, (unsigned)want);
+}
+
+static void lin16(void **state)
+{
+    /* the plane's ox, oy: below 2^20 in magnitude; here up to 2^24 */
+    static const int32_t gl[] = {0, 1, -1, 15, -16, (1 << 26) - 1,
+                                 -(1 << 26), 1 << 26, -(1 << 26) - 1,
+                                 0x7fffffff, -0x7fffffff};
+    static const int32_t gs[] = {0, 1, -1, 15, -16, 17, -17, (1 << 26) - 1,
+                                 -(1 << 26), (1 << 26) - 16, -(1 << 26) + 15};
+    static const int32_t os[] = {0, 8, -8, (1 << 20) - 1, -(1 << 20) + 1,
+                                 (1 << 24) - 1, -(1 << 24)};
+    size_t i, j, k, l;
+    int f, e, n;
+
+    (void)state;
+    fails = 0;
+    for (i = 0; i < sizeof os / sizeof os[0]; i++)
+        for (j = 0; j < sizeof os / sizeof os[0]; j++)
+            for (f = 0; f < 16; f++)
+                for (e = 0; e < 16; e += 5) {
+                    /* ox with each fraction, oy with some */
+                    int32_t ox = (os[i] & ~15) + f, oy = (os[j] & ~15) + e;
+                    for (k = 0; k < sizeof gl / sizeof gl[0]; k++)
+                        for (l = 0; l < sizeof gl / sizeof gl[0]; l++)
+                            check_lin16(ox, oy, gl[k], gl[l], 0);
+                    for (k = 0; k < sizeof gs / sizeof gs[0]; k++)
+                        for (l = 0; l < sizeof gs / sizeof gs[0]; l++)
+                            check_lin16(ox, oy, gs[k], gs[l], 1);
+                }
+    for (n = 0; n < 1000000; n++) {
+        int32_t ox = (int32_t)(next32() >> 11) - (1 << 20);
+        int32_t oy = (int32_t)(next32() >> 11) - (1 << 20);
+        check_lin16(ox, oy, (int32_t)next32(), (int32_t)next32(), 0);
+        check_lin16(ox, oy, (int32_t)(next32() >> 5) - (1 << 26),
+                    (int32_t)(next32() >> 5) - (1 << 26), 1);
+    }
+    assert_int_equal(fails, 0);
+}
+
+/* fxli_short15 (fxli_short26: bits 26) against its definition, each
+ * argument at and beyond the bounds with the others in range */
+static void short_ranges(void **state)
+{
+    static const int32_t v15[] = {0, 1, -1, 32767, -32768, 32768, -32769,
+                                  65535, -65535, 0x7fffffff,
+                                  -0x7fffffff - 1};
+    static const int32_t v26[] = {0, 1, -1, (1 << 26) - 1, -(1 << 26),
+                                  1 << 26, -(1 << 26) - 1, 0x7fffffff,
+                                  -0x7fffffff - 1};
+    size_t i;
+    int p;
+
+    (void)state;
+    fails = 0;
+    for (p = 0; p < 4; p++) {
+        for (i = 0; i < sizeof v15 / sizeof v15[0]; i++) {
+            int32_t b[4] = {0, -32768, 32767, 5};
+            int want = v15[i] >= -32768 && v15[i] < 32768;
+            b[p] = v15[i];
+            if (fxli_short15(b[0], b[1], b[2], b[3]) != want && fails++ < 10)
+                printf("fxli_short15 with %d in place %d: %d\n",
+                       (int)v15[i], p, !want);
+        }
+        for (i = 0; i < sizeof v26 / sizeof v26[0]; i++) {
+            int32_t g[4] = {0, -(1 << 26), (1 << 26) - 1, -7};
+            int want = v26[i] >= -(1 << 26) && v26[i] < (1 << 26);
+            g[p] = v26[i];
+            if (fxli_short26(g[0], g[1], g[2], g[3]) != want && fails++ < 10)
+                printf("fxli_short26 with %d in place %d: %d\n",
+                       (int)v26[i], p, !want);
+        }
+    }
+    /* each value in all four places (no other argument's bits) */
+    for (i = 0; i < sizeof v15 / sizeof v15[0]; i++) {
+        int32_t v = v15[i];
+        if (fxli_short15(v, v, v, v) != (v >= -32768 && v < 32768) &&
+            fails++ < 10)
+            printf("fxli_short15 with %d in every place\n", (int)v);
+    }
+    for (i = 0; i < sizeof v26 / sizeof v26[0]; i++) {
+        int32_t v = v26[i];
+        if (fxli_short26(v, v, v, v) != (v >= -(1 << 26) && v < (1 << 26)) &&
+            fails++ < 10)
+            printf("fxli_short26 with %d in every place\n", (int)v);
+    }
+    assert_int_equal(fails, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -437,6 +608,9 @@ int main(void)
         cmocka_unit_test(quot2_q30),
         cmocka_unit_test(div_small),
         cmocka_unit_test(weigh_q30),
+        cmocka_unit_test(dot2_15),
+        cmocka_unit_test(lin16),
+        cmocka_unit_test(short_ranges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

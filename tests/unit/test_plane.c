@@ -20,6 +20,16 @@
  *     every line from any first line on (a band's), for random g32
  *     triangles with vertices on pixel centres' lines, horizontal and
  *     vertical edges, through the rows' own line step (fxli_pwalk_line);
+ *   - the plane's set-up in 32-bit words (a copy of fxl_raster_plane.c
+ *     with FXLI_PLANE_MUL32, the Cortex-M0+'s) against the library's (the
+ *     host's 64-bit products; with FXL_MUL64 0 the same 32-bit code),
+ *     set-up and restore, field for field, on triangles at the bounds of
+ *     its shorter products: vertex differences of a colour and of the
+ *     depth exactly -2^15 and 2^15 - 1 (fxli_dot2_15s) and one beyond,
+ *     depth and colour steps on both sides of 2^26 (fxli_lin16s), vertex
+ *     0 at every fraction of a pixel; and that no shorter product is
+ *     taken outside its range (FXLI_PLANE_RANGE: the host may widen an
+ *     int32 sum that would wrap on the core);
  *   - fxli_bitlen_hi (fxli_vary_g's shift) and the soft count-leading-
  *     zeros it takes on cores without one against a bit count.
  * Vertex colours include 0 and 65535 (the plane's range argument).
@@ -43,6 +53,22 @@
 #define FXLI_DIV_SMALLQ 1
 #include "../../src/raster/fxl_raster_tri.h" /* fxli_pwalk, fxli_line_span */
 #include "test_tri.h" /* walk_tri, box_lines, test_tri_range */
+
+/* fxl_raster_plane.c again, its 32-bit sums forced on (the Cortex-M0+'s
+ * set-up; its external symbols renamed: the library's are linked too),
+ * for plane_short_paths */
+#undef FXLI_PLANE_MUL32
+#define FXLI_PLANE_MUL32 1
+/* each shorter product taken outside its range, counted */
+static long n_range;
+#define FXLI_PLANE_RANGE(in_range) ((void)(n_range += !(in_range)))
+#define fxli_plane_setup plane_setup_m32
+#define fxli_plane_restore plane_restore_m32
+#include "../../src/raster/fxl_raster_plane.c"
+#undef fxli_plane_setup
+#undef fxli_plane_restore
+void plane_setup_m32(fxl_tri *t);
+void plane_restore_m32(fxl_tri *t, const uint16_t *h);
 
 #define PD_W 96
 #define PD_H 64
@@ -537,6 +563,183 @@ static void bitlen_hi(void **state)
     }
 }
 
+/* The fields a plane triangle's rows read, and whether it took the plane */
+static int plane_differs(const fxl_tri *a, const fxl_tri *b)
+{
+    int k, d = a->plane != b->plane;
+
+    if (a->plane && b->plane) {
+        d = d || a->pz0 != b->pz0 || a->pzx != b->pzx || a->pzy != b->pzy;
+        for (k = 0; k < 3; k++)
+            d = d || a->pb[k] != b->pb[k] || a->pgx[k] != b->pgx[k] ||
+                a->pgy[k] != b->pgy[k];
+    }
+    return d;
+}
+
+/* t from s as fxli_raster_triangle sets up a g32, g16 triangle (0: not
+ * one) */
+static int short_set_up(fxl_tri *t, const fxl_svert *s)
+{
+    int32_t xmin = s[0].x, xmax = s[0].x, ymin = s[0].y, ymax = s[0].y;
+    int64_t A;
+    int k, j;
+
+    for (k = 1; k < 3; k++) {
+        xmin = s[k].x < xmin ? s[k].x : xmin;
+        xmax = s[k].x > xmax ? s[k].x : xmax;
+        ymin = s[k].y < ymin ? s[k].y : ymin;
+        ymax = s[k].y > ymax ? s[k].y : ymax;
+    }
+    if (xmax - xmin >= 32768 || ymax - ymin >= 32768)
+        return 0;
+    A = test_tri_orient(t, s);
+    if (A == 0)
+        return 0;
+    t->back = A > 0;
+    t->area = A > 0 ? A : -A;
+    t->area_s = t->area;
+    t->g32 = 1;
+    t->g16 = 1;
+    t->small = 1;
+    t->n = 3;
+    t->inva = fxli_inva_g32((uint32_t)t->area, &t->es);
+    t->db[0] = fxli_step_g32((uint32_t)t->area, t->inva, t->es, t->e[1].dy);
+    t->db[1] = fxli_step_g32((uint32_t)t->area, t->inva, t->es, t->e[2].dy);
+    for (j = 0; j < 3; j++) {
+        t->gc0[j] = t->v[0]->v[j];
+        t->gd1[j] = t->v[1]->v[j] - t->v[0]->v[j];
+        t->gd2[j] = t->v[2]->v[j] - t->v[0]->v[j];
+    }
+    return 1;
+}
+
+/* counts of the bounds' two sides (each must occur) */
+static long n_dshort, n_dlong, n_zin, n_zout, n_zfar, n_cin, n_cout,
+    n_pdiff;
+
+static void check_short(const fxl_svert *s)
+{
+    fxl_tri t, u;
+    uint16_t h[16];
+    int k, j, dmax = 0;
+    int32_t zx;
+
+    if (!short_set_up(&t, s))
+        return;
+    u = t;
+    fxli_plane_setup(&t);
+    plane_setup_m32(&u);
+    if (plane_differs(&t, &u) && n_pdiff++ < 10)
+        printf("plane set-up differs: (%d %d %d) (%d %d %d) (%d %d %d)\n",
+               (int)s[0].x, (int)s[0].y, (int)s[0].z, (int)s[1].x,
+               (int)s[1].y, (int)s[1].z, (int)s[2].x, (int)s[2].y,
+               (int)s[2].z);
+    if (!t.plane)
+        return;
+    /* which side of each bound it was on */
+    for (j = 0; j < 3; j++) {
+        int32_t a = t.gd1[j] < 0 ? -t.gd1[j] - 1 : t.gd1[j],
+                b = t.gd2[j] < 0 ? -t.gd2[j] - 1 : t.gd2[j];
+        dmax = a > dmax ? a : dmax;
+        dmax = b > dmax ? b : dmax;
+    }
+    if (dmax == 32767)
+        n_dshort++;
+    else if (dmax == 32768)
+        n_dlong++;
+    zx = t.pzx < 0 ? -t.pzx - 1 : t.pzx;
+    if (zx < (1 << 26) && zx >= (1 << 26) - (1 << 23))
+        n_zin++;
+    else if (zx >= (1 << 26) && zx < (1 << 26) + (1 << 24))
+        n_zout++;
+    /* where the short products would overflow (fx zx + fy zy beyond 2^31) */
+    if (zx >= (1 << 28))
+        n_zfar++;
+    for (k = 0; k < 3; k++) {
+        int32_t g = t.pgx[k] < 0 ? -t.pgx[k] - 1 : t.pgx[k];
+        if (g < (1 << 26) && g >= (1 << 26) - (1 << 23))
+            n_cin++;
+        else if (g >= (1 << 26) && g < (1 << 26) + (1 << 24))
+            n_cout++;
+    }
+    /* the next band's restore from the steps (as fxl_raster_setup.c keeps
+     * them) */
+    for (k = 0; k < 3; k++) {
+        fxli_unpack16(t.pgx[k], &h[2 * k], &h[2 * k + 1]);
+        fxli_unpack16(t.pgy[k], &h[6 + 2 * k], &h[7 + 2 * k]);
+    }
+    fxli_unpack16(t.pzx, &h[12], &h[13]);
+    fxli_unpack16(t.pzy, &h[14], &h[15]);
+    memset(t.pb, 0, sizeof t.pb);
+    t.pz0 = 0;
+    u = t;
+    fxli_plane_restore(&t, h);
+    plane_restore_m32(&u, h);
+    if (plane_differs(&t, &u) && n_pdiff++ < 10)
+        printf("plane restore differs: (%d %d) (%d %d) (%d %d)\n",
+               (int)s[0].x, (int)s[0].y, (int)s[1].x, (int)s[1].y,
+               (int)s[2].x, (int)s[2].y);
+}
+
+static void plane_short_paths(void **state)
+{
+    /* vertex 1's offsets from vertex 0 that make a colour (and the depth)
+     * differ by exactly 2^15 - 1 or -2^15 (in), 2^15 or -2^15 - 1 (out) */
+    static const int32_t c0s[] = {32768, 32767, 32768, 0, 65535};
+    static const int32_t c1s[] = {0, 65535, 65535, 32768, 32767};
+    fxl_svert s[3];
+    int n, i;
+
+    (void)state;
+    n_dshort = n_dlong = n_zin = n_zout = n_zfar = n_cin = n_cout = 0;
+    n_pdiff = n_range = 0;
+    if (FXL_RASTER_AFFINE == 0) {
+        /* no triangle takes the plane: nothing to compare */
+        skip();
+        return;
+    }
+    for (n = 0; n < 400000; n++) {
+        /* sizes from 1 to 64 pixels, vertex 0 at any fraction; depth
+         * ranges up to the whole; nearly equal w (the plane's condition) */
+        int32_t size = 16 + (int32_t)(next() % (64 * 16));
+        int32_t zr = (int32_t)(next() % 65000u) >> (next() % 12);
+        int k, j;
+
+        memset(s, 0, sizeof s);
+        for (k = 0; k < 3; k++) {
+            s[k].x = 4000 + (int32_t)(next() % (uint32_t)size);
+            s[k].y = 4000 + (int32_t)(next() % (uint32_t)size);
+            s[k].w = 65536 * 4 + (int32_t)(next() % 16);
+            s[k].z = 1 + (int32_t)(next() % (uint32_t)(zr + 1));
+            for (j = 0; j < 3; j++)
+                s[k].v[j] = (int32_t)(next() % 65536u) >>
+                            (next() % 4 == 0 ? 0 : 3);
+        }
+        if (n % 4 == 0) {
+            /* a colour and the depth at the bounds of fxli_dot2_15s */
+            i = (int)(next() % 5);
+            s[0].v[n % 3] = c0s[i];
+            s[1].v[n % 3] = c1s[i];
+            s[0].z = 1 + c0s[i] / 2 * 2 - (c0s[i] > 32767);
+            s[1].z = s[0].z + (c1s[i] - c0s[i]);
+            if (s[1].z < 1 || s[1].z > 65534)
+                s[1].z = s[0].z;
+            s[2].z = s[0].z;
+        }
+        check_short(s);
+    }
+    printf("plane 32-bit against 64-bit: vertex differences 2^15 - 1 %ld, "
+           "2^15 %ld; depth steps below 2^26 %ld, above %ld; colour steps "
+           "below %ld, above %ld; depth steps of 2^28 or more %ld\n",
+           n_dshort, n_dlong, n_zin, n_zout, n_cin, n_cout, n_zfar);
+    assert_int_equal(n_pdiff, 0);
+    assert_int_equal(n_range, 0);
+    assert_true(n_dshort > 0 && n_dlong > 0);
+    assert_true(n_zin > 0 && n_zout > 0 && n_zfar > 0);
+    assert_true(n_cin > 0 && n_cout > 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -546,6 +749,7 @@ int main(void)
         cmocka_unit_test(small_quotient),
         cmocka_unit_test(small_quotient_steps),
         cmocka_unit_test(bitlen_hi),
+        cmocka_unit_test(plane_short_paths),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
