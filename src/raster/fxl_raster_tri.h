@@ -566,6 +566,60 @@ static inline void fxli_pwalk_init(fxli_pwalk *w, const fxl_tri *t,
 
     w->next = 0;
     w->ps = *py1 + 1;
+    if (t->e[0].dy != 0 && t->e[1].dy != 0 && t->e[2].dy != 0) {
+        /* no horizontal edge (nearly every triangle): the lone edge of
+         * one side, the two of the other (a before b, as the loop below
+         * takes them; the dy sum to 0, so both sides have one), without
+         * the loop's lists: the same edges, lines and switch */
+        const fxl_edge *a, *b, *lone, *up, *low;
+        int32_t ym;
+        int ps;
+
+        if ((t->e[0].dy < 0) == (t->e[1].dy < 0)) {
+            a = &t->e[0];
+            b = &t->e[1];
+            lone = &t->e[2];
+        } else if ((t->e[0].dy < 0) == (t->e[2].dy < 0)) {
+            a = &t->e[0];
+            b = &t->e[2];
+            lone = &t->e[1];
+        } else {
+            a = &t->e[1];
+            b = &t->e[2];
+            lone = &t->e[0];
+        }
+        if (lone->dy > 0) {
+            /* two left edges: the upper one ends (its top, ay + dy) at the
+             * top vertex, the lower one at the middle vertex */
+            int u = a->ay + a->dy < b->ay + b->dy;
+            up = u ? a : b;
+            low = u ? b : a;
+            ym = low->ay + low->dy;
+        } else {
+            /* two right edges: the upper one starts at the top vertex */
+            int u = a->ay < b->ay;
+            up = u ? a : b;
+            low = u ? b : a;
+            ym = low->ay;
+        }
+        ps = (ym - 8 + 15) >> 4; /* the first line with Y >= y_m */
+        if (ps <= *py0) {
+            up = low; /* below y_m from the start */
+        } else if (ps <= *py1) {
+            w->next = low;
+            w->ps = ps;
+        }
+        if (*py0 > *py1)
+            return;
+        if (lone->dy > 0) {
+            fxli_pedge_init(&w->l, up, *py0);
+            fxli_pedge_init(&w->r, lone, *py0);
+        } else {
+            fxli_pedge_init(&w->l, lone, *py0);
+            fxli_pedge_init(&w->r, up, *py0);
+        }
+        return;
+    }
     for (k = 0; k < 3; k++) {
         const fxl_edge *e = &t->e[k];
         int32_t ay = (int32_t)e->ay;
