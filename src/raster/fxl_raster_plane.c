@@ -54,8 +54,13 @@
  *   - the sums of two products, below 2^48, are 64-bit (one SMULL and
  *     SMLAL each with FXL_MUL64), or without FXL_MUL64 (armv6-m: a
  *     64-bit product is a composition or a call) in 32-bit words when
- *     every step is below 2^29 (the sums below 2^46: dot2_15), which
- *     all but slivers are; the same values either way.
+ *     every step is below 2^29 (the sums below 2^46: fxli_dot2_15,
+ *     fxl_raster_div.h), which all but slivers are, in fewer of them
+ *     (fxli_dot2_15s) when besides every vertex difference of a colour
+ *     and of the depth is in [-2^15, 2^15) (all but triangles across
+ *     half a range; the colour steps then below 2^25 + 1); the bases the
+ *     same (fxli_lin16, fewer products by fxli_lin16s where the steps
+ *     are in [-2^26, 2^26)); the same values every way.
  * The depth the same in Q16 (fxl_format_rgb565.c's and rgb888.c's spans):
  * zx = round((db1 dz1 + db2 dz2) / 2^14) (the Q30 step dzq of the other
  * spans, fxl_raster_setup.c, which a plane triangle does not set; its
@@ -91,10 +96,11 @@
 #define PLANE_K (256 * FXL_RASTER_AFFINE - 32)
 
 /* Where a 64-bit product is a call or a composition (FXL_MUL64 0,
- * armv6-m): the plane's seven sums of two products in 32-bit words when
+ * armv6-m): the plane's eight sums of two products in 32-bit words when
  * every weight step is below 2^29 (dot2_15 below), its bases (plane_base)
  * and mostly its condition too; the same values as the 64-bit forms.
- * tests/unit/test_setup.c sets it on the host. */
+ * tests/unit/test_setup.c and test_plane.c set it on the host (copies of
+ * this file against the library's 64-bit forms). */
 #ifndef FXLI_PLANE_MUL32
 #define FXLI_PLANE_MUL32 (!FXL_MUL64)
 #endif
