@@ -556,70 +556,16 @@ static FXLI_ALWAYS_INLINE void fxli_pedge_step(fxli_pedge *p, const int c)
 #endif
 }
 
-/* The walk of g32 triangle t from line *py0 on; narrows *py0..*py1 by
- * its horizontal edges (none left: *py0 > *py1). */
-static inline void fxli_pwalk_init(fxli_pwalk *w, const fxl_tri *t,
-                                   int *py0, int *py1)
+/* fxli_pwalk_init's general case (a horizontal edge, or a degenerate
+ * triangle): the left and right edges in L, R (L[0], R[0] those of the
+ * first line), the lines narrowed by the horizontal edges, the switch. */
+static inline void fxli_pwalk_classify(fxli_pwalk *w, const fxl_tri *t,
+                                       const fxl_edge **L,
+                                       const fxl_edge **R, int *py0,
+                                       int *py1)
 {
-    const fxl_edge *L[3], *R[3];
     int nl = 0, nr = 0, k;
 
-    w->next = 0;
-    w->ps = *py1 + 1;
-    if (t->e[0].dy != 0 && t->e[1].dy != 0 && t->e[2].dy != 0) {
-        /* no horizontal edge (nearly every triangle): the lone edge of
-         * one side, the two of the other (a before b, as the loop below
-         * takes them; the dy sum to 0, so both sides have one), without
-         * the loop's lists: the same edges, lines and switch */
-        const fxl_edge *a, *b, *lone, *up, *low;
-        int32_t ym;
-        int ps;
-
-        if ((t->e[0].dy < 0) == (t->e[1].dy < 0)) {
-            a = &t->e[0];
-            b = &t->e[1];
-            lone = &t->e[2];
-        } else if ((t->e[0].dy < 0) == (t->e[2].dy < 0)) {
-            a = &t->e[0];
-            b = &t->e[2];
-            lone = &t->e[1];
-        } else {
-            a = &t->e[1];
-            b = &t->e[2];
-            lone = &t->e[0];
-        }
-        if (lone->dy > 0) {
-            /* two left edges: the upper one ends (its top, ay + dy) at the
-             * top vertex, the lower one at the middle vertex */
-            int u = a->ay + a->dy < b->ay + b->dy;
-            up = u ? a : b;
-            low = u ? b : a;
-            ym = low->ay + low->dy;
-        } else {
-            /* two right edges: the upper one starts at the top vertex */
-            int u = a->ay < b->ay;
-            up = u ? a : b;
-            low = u ? b : a;
-            ym = low->ay;
-        }
-        ps = (ym - 8 + 15) >> 4; /* the first line with Y >= y_m */
-        if (ps <= *py0) {
-            up = low; /* below y_m from the start */
-        } else if (ps <= *py1) {
-            w->next = low;
-            w->ps = ps;
-        }
-        if (*py0 > *py1)
-            return;
-        if (lone->dy > 0) {
-            fxli_pedge_init(&w->l, up, *py0);
-            fxli_pedge_init(&w->r, lone, *py0);
-        } else {
-            fxli_pedge_init(&w->l, lone, *py0);
-            fxli_pedge_init(&w->r, up, *py0);
-        }
-        return;
-    }
     for (k = 0; k < 3; k++) {
         const fxl_edge *e = &t->e[k];
         int32_t ay = (int32_t)e->ay;
@@ -671,8 +617,68 @@ static inline void fxli_pwalk_init(fxli_pwalk *w, const fxl_tri *t,
             }
         }
     }
+}
+
+/* The walk of g32 triangle t from line *py0 on; narrows *py0..*py1 by
+ * its horizontal edges (none left: *py0 > *py1). */
+static inline void fxli_pwalk_init(fxli_pwalk *w, const fxl_tri *t,
+                                   int *py0, int *py1)
+{
+    const fxl_edge *L[3], *R[3];
+
+    w->next = 0;
+    w->ps = *py1 + 1;
+    if (t->e[0].dy != 0 && t->e[1].dy != 0 && t->e[2].dy != 0) {
+        /* no horizontal edge (nearly every triangle): the lone edge of
+         * one side, the two of the other (a before b, as the loop below
+         * takes them; the dy sum to 0, so both sides have one), without
+         * the loop's lists: the same edges, lines and switch */
+        const fxl_edge *a, *b, *lone, *up, *low;
+        int32_t ym;
+        int ps;
+
+        if ((t->e[0].dy < 0) == (t->e[1].dy < 0)) {
+            a = &t->e[0];
+            b = &t->e[1];
+            lone = &t->e[2];
+        } else if ((t->e[0].dy < 0) == (t->e[2].dy < 0)) {
+            a = &t->e[0];
+            b = &t->e[2];
+            lone = &t->e[1];
+        } else {
+            a = &t->e[1];
+            b = &t->e[2];
+            lone = &t->e[0];
+        }
+        if (lone->dy > 0) {
+            /* two left edges: the upper one ends (its top, ay + dy) at the
+             * top vertex, the lower one at the middle vertex */
+            int u = a->ay + a->dy < b->ay + b->dy;
+            up = u ? a : b;
+            low = u ? b : a;
+            ym = low->ay + low->dy;
+        } else {
+            /* two right edges: the upper one starts at the top vertex */
+            int u = a->ay < b->ay;
+            up = u ? a : b;
+            low = u ? b : a;
+            ym = low->ay;
+        }
+        ps = (ym - 8 + 15) >> 4; /* the first line with Y >= y_m */
+        if (ps <= *py0) {
+            up = low; /* below y_m from the start */
+        } else if (ps <= *py1) {
+            w->next = low;
+            w->ps = ps;
+        }
+        L[0] = lone->dy > 0 ? up : lone;
+        R[0] = lone->dy > 0 ? lone : up;
+    } else {
+        fxli_pwalk_classify(w, t, L, R, py0, py1);
+    }
     if (*py0 > *py1)
         return;
+    /* one copy of each edge's set-up for both (inline on armv6-m) */
     fxli_pedge_init(&w->l, L[0], *py0);
     fxli_pedge_init(&w->r, R[0], *py0);
 }
