@@ -93,8 +93,8 @@
  * use r8-r12 and lr, never r7 (the Thumb frame pointer), and turn
  * themselves off under clang, -Os and position-independent code. 0: the C
  * everywhere. Set 0 when the firmware reserves one of r8-r12 with
- * -ffixed-<reg> (a platform or static-base register): GCC gives no sign of
- * that to the source and does not refuse the blocks' clobbers. */
+ * -ffixed-r9 or the like (a platform or static-base register): GCC gives
+ * no sign of that to the source and does not refuse the blocks' clobbers. */
 #ifndef FXL_ASM
 #define FXL_ASM 1
 #endif
