@@ -178,68 +178,91 @@ static FXLI_ALWAYS_INLINE int64_t smul_u16(int32_t a, int32_t b)
 
 /* floor(a / d) for d in [2, 2^32) when |a| < 2^32 (the viewport's
  * numerators nearly always fit: a vertex's x, y and w of a few units in
- * Q16.16), else floor_div_q. With `recip` (a constant at each call) the
- * 32-bit quotient is fxli_div32_recip's by R = fxli_recip32(d), d in
- * [2^16, 2^31), else the divide's. */
-static FXLI_ALWAYS_INLINE int64_t floor_div_d(int64_t a, uint32_t d,
-                                              uint32_t R, int recip)
+ * Q16.16) by the 32-bit divide, else floor_div_q. */
+static FXLI_ALWAYS_INLINE int64_t floor_div_d(int64_t a, uint32_t d)
 {
-    uint32_t u, q, m;
+    uint32_t u, q;
 
-    if (a >= 0 && a <= (int64_t)0xffffffff) {
-        u = (uint32_t)a;
-        return recip ? fxli_div32_recip(u, d, R, &m) : u / d;
-    }
+    if (a >= 0 && a <= (int64_t)0xffffffff)
+        return (uint32_t)a / d;
     if (a < 0 && a >= -(int64_t)0xffffffff) {
         /* floor(-u / d) = -ceil(u / d) */
         u = (uint32_t)(-a);
-        if (recip) {
-            q = fxli_div32_recip(u, d, R, &m);
-        } else {
-            q = u / d;
-            m = u - q * d;
-        }
-        return -(int64_t)q - (m != 0 ? 1 : 0);
+        q = u / d;
+        return -(int64_t)q - (u - q * d != 0 ? 1 : 0);
     }
     return floor_div_q(a, d);
 }
 
-/* fxli_project for w in [2^15, 2^23] (d = 2w in [2^16, 2^24]) */
-static void project_recip(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
-                          int32_t *y, int32_t *z)
+/* floor(N / d) into *q for |N| < 2^32 (the viewport's numerators nearly
+ * always: a vertex's x, y of a few units in Q16.16 times 2 hw <= 2^16),
+ * given R = fxli_recip32(d), d in [2^16, 2^24]; 0 for other N (the
+ * caller takes floor_div_q). The quotient's magnitude is below 2^32 /
+ * 2^16 = 2^16: it and the caller's sum with the viewport's half size
+ * (<= 2^15) stay in 32 bits, no 64-bit negation or addition. */
+static FXLI_ALWAYS_INLINE int vp_floor32(int64_t N, uint32_t d, uint32_t R,
+                                         int32_t *q)
 {
-    int32_t w = c[3];
-    uint32_t d = 2u * (uint32_t)w, R = fxli_recip32(d), q1, q2, m;
-    int32_t hw = r->cfg.width * 8, hh = r->cfg.height * 8, s;
-    int64_t n = (int64_t)c[2] + w;
+    uint32_t m, e;
 
-    *x = (int32_t)(hw + floor_div_d(smul_u16(c[0], 2 * hw) + w, d, R, 1));
-    *y = (int32_t)(hh - floor_div_d(smul_u16(c[1], 2 * hh) + w, d, R, 1));
-    /* the depth floor((65535 n + w) / d), n = z + w: for 0 <= n < d,
+    if (N >= 0 && N <= (int64_t)0xffffffff) {
+        *q = (int32_t)fxli_div32_recip((uint32_t)N, d, R, &m);
+        return 1;
+    }
+    if (N < 0 && N >= -(int64_t)0xffffffff) {
+        /* floor(-u / d) = -ceil(u / d) */
+        e = fxli_div32_recip((uint32_t)(-N), d, R, &m);
+        *q = -(int32_t)e - (m != 0 ? 1 : 0);
+        return 1;
+    }
+    return 0;
+}
+
+/* fxli_project for w in [2^15, 2^23] (d = 2w in [2^16, 2^24]), inlined
+ * into it; project_div is a call: inlined too, the two shared one
+ * prologue that set up both paths' 64-bit values before the range test
+ * (Cortex-M0+ frame: 358 k instructions in fxli_project, 317 k apart). */
+static FXLI_ALWAYS_INLINE void project_recip(const fxl_raster *r,
+                                        const fxl_fixed c[4], int32_t *x,
+                                        int32_t *y, int32_t *z)
+{
+    int32_t w = c[3], zc = c[2], q;
+    uint32_t d = 2u * (uint32_t)w, R = fxli_recip32(d), q1, q2, m, n;
+    int32_t hw = r->cfg.width * 8, hh = r->cfg.height * 8, s;
+    int64_t N;
+
+    N = smul_u16(c[0], 2 * hw) + w;
+    *x = vp_floor32(N, d, R, &q) ? hw + q : (int32_t)(hw + floor_div_q(N, d));
+    N = smul_u16(c[1], 2 * hh) + w;
+    *y = vp_floor32(N, d, R, &q) ? hh - q : (int32_t)(hh - floor_div_q(N, d));
+    /* the depth floor((65535 n + w) / d), n = z + w: for 0 <= n < d
+     * (-w <= z < w, so z + w does not overflow: w <= 2^23),
      * floor(2^16 n / d) = 2^8 q1 + q2 by two steps of long division in
      * base 2^8 (n 2^8 < d 2^8 <= 2^32, and so the remainder's), leaving
      * the remainder m; then 65535 n + w = (2^8 q1 + q2) d + s with
      * s = m + w - n in (-d, 2d) (0 <= m < d, -w <= w - n <= w): one step
      * either way. n = d: 65535 + floor(w / 2w) = 65535 */
-    if (n >= 0 && n < (int64_t)d) {
-        q1 = fxli_div32_recip((uint32_t)n << 8, d, R, &m);
+    if (zc >= -w && zc < w) {
+        n = (uint32_t)(zc + w);
+        q1 = fxli_div32_recip(n << 8, d, R, &m);
         q2 = fxli_div32_recip(m << 8, d, R, &m);
         s = (int32_t)m + w - (int32_t)n;
         *z = (int32_t)(q1 * 256u + q2) + (s < 0 ? -1 : s >= (int32_t)d ? 1 : 0);
         return;
     }
-    if (n == (int64_t)d) {
+    if (zc == w) {
         *z = 65535;
         return;
     }
     /* outside the near and far planes (a clipped polygon's vertex never
-     * is): as fxli_project */
-    n = floor_div_q(n * 65535 + w, 2 * (int64_t)w);
-    *z = (int32_t)(n < 0 ? 0 : n > 65535 ? 65535 : n);
+     * is): as project_div */
+    N = floor_div_q(((int64_t)zc + w) * 65535 + w, 2 * (int64_t)w);
+    *z = (int32_t)(N < 0 ? 0 : N > 65535 ? 65535 : N);
 }
 
-void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
-                 int32_t *y, int32_t *z)
+/* fxli_project for every other w (w <= 0 taken as 1): the divisions */
+static FXLI_NOINLINE void project_div(const fxl_raster *r, const fxl_fixed c[4],
+                                      int32_t *x, int32_t *y, int32_t *z)
 {
     int32_t w = c[3] > 0 ? c[3] : 1;
     /* 2 w < 2^32; width, height <= 2^12: 2 hw, 2 hh <= 2^16 */
@@ -247,14 +270,9 @@ void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
     int32_t hw = r->cfg.width * 8, hh = r->cfg.height * 8;
     int64_t n = (int64_t)c[2] + w, q;
 
-    if (w >= ((int32_t)1 << 15) && w <= ((int32_t)1 << 23)) {
-        project_recip(r, c, x, y, z);
-        return;
-    }
-
     /* x/w in [-G, G] after clipping: |result| < 2^19 */
-    *x = (int32_t)(hw + floor_div_d(smul_u16(c[0], 2 * hw) + w, d, 0, 0));
-    *y = (int32_t)(hh - floor_div_d(smul_u16(c[1], 2 * hh) + w, d, 0, 0));
+    *x = (int32_t)(hw + floor_div_d(smul_u16(c[0], 2 * hw) + w, d));
+    *y = (int32_t)(hh - floor_div_d(smul_u16(c[1], 2 * hh) + w, d));
     /* window depth (z/w + 1) / 2 in 0..65535: between the near and far
      * planes (0 <= z + w <= 2 w, every vertex drawn unclipped)
      * floor((65535 n + w) / 2w) is in 0..65535 and n < 2^32, so the
@@ -269,4 +287,13 @@ void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
     }
     q = floor_div_q(n * 65535 + w, 2 * (int64_t)w);
     *z = (int32_t)(q < 0 ? 0 : q > 65535 ? 65535 : q);
+}
+
+void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
+                 int32_t *y, int32_t *z)
+{
+    if (c[3] >= ((int32_t)1 << 15) && c[3] <= ((int32_t)1 << 23))
+        project_recip(r, c, x, y, z);
+    else
+        project_div(r, c, x, y, z);
 }

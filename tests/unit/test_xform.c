@@ -420,6 +420,58 @@ static void test_project_recip(void **state)
     }
 }
 
+
+/* fxli_project's 32-bit quotients of the reciprocal path at their edges,
+ * every one, not by chance: x's numerator 2 hw x + w at +-(2^32 - 1)
+ * (the last taken in 32 bits) and +-2^32 (the first that is not) and
+ * the values about them, for w of every residue modulo 2 hw = 16 (so that
+ * each numerator is met exactly) at both ends of the reciprocal's range and
+ * one step outside it (the dispatch); z + w at 0 and 2w and one step
+ * either side, at w = 2^23 too (where n = 2w would wrap n 2^8). */
+static void test_project_edges(void **state)
+{
+    static const int32_t w0[] = {((int32_t)1 << 15) - 16, (int32_t)1 << 15,
+                                 ((int32_t)1 << 23) - 15, ((int32_t)1 << 23) - 31,
+                                 ((int32_t)1 << 23) + 1, 3 << 20};
+    static const int64_t edge[] = {((int64_t)1 << 32) - 1, (int64_t)1 << 32};
+    unsigned a, e, sgn;
+    int32_t dw, k;
+    long checked = 0;
+
+    (void)state;
+    for (a = 0; a < sizeof w0 / sizeof w0[0]; a++)
+        for (dw = 0; dw < 16; dw++)
+            for (e = 0; e < 2; e++)
+                for (sgn = 0; sgn < 2; sgn++)
+                    for (k = -3; k <= 3; k++) {
+                        fxl_raster r;
+                        fxl_fixed c[4];
+                        int32_t x, y, z, wx, wy, wz;
+                        int64_t w = w0[a] + dw, t, d;
+
+                        memset(&r, 0, sizeof r);
+                        r.cfg.width = 1; /* 2 hw = 16 */
+                        r.cfg.height = 1;
+                        t = sgn ? -edge[e] : edge[e];
+                        c[3] = (fxl_fixed)w;
+                        /* 16 c0 + w = t + 16 k + residue in [0, 16) */
+                        c[0] = (fxl_fixed)(ref_floor_div(t - w, 16) + k);
+                        c[1] = (fxl_fixed)(ref_floor_div(-t - w, 16) - k);
+                        c[2] = (fxl_fixed)((k & 1 ? -w : w) + k / 2);
+                        wx = (int32_t)(8 + ref_floor_div(16 * (int64_t)c[0] + w, 2 * w));
+                        wy = (int32_t)(8 - ref_floor_div(16 * (int64_t)c[1] + w, 2 * w));
+                        d = ref_floor_div(((int64_t)c[2] + w) * 65535 + w, 2 * w);
+                        wz = (int32_t)(d < 0 ? 0 : d > 65535 ? 65535 : d);
+                        fxli_project(&r, c, &x, &y, &z);
+                        if (x != wx || y != wy || z != wz)
+                            fail_msg("fxli_project(%ld %ld %ld %ld) on 1x1 = (%ld %ld %ld), want (%ld %ld %ld)",
+                                     (long)c[0], (long)c[1], (long)c[2], (long)c[3], (long)x,
+                                     (long)y, (long)z, (long)wx, (long)wy, (long)wz);
+                        checked++;
+                    }
+    assert_true(checked > 0);
+}
+
 /* A coordinate difference: below 2^14 (fxli_front's 32-bit products)
  * mostly, at the edges of that range, or any up to 2^19 */
 static int32_t any_diff(void)
@@ -853,6 +905,7 @@ int main(void)
         cmocka_unit_test(test_small),
         cmocka_unit_test(test_project),
         cmocka_unit_test(test_project_recip),
+        cmocka_unit_test(test_project_edges),
         cmocka_unit_test(test_front),
         cmocka_unit_test(test_persp),
         cmocka_unit_test(test_ranges),
