@@ -194,16 +194,31 @@ static FXLI_ALWAYS_INLINE int64_t floor_div_d(int64_t a, uint32_t d)
     return floor_div_q(a, d);
 }
 
-/* floor(N / d) into *q for |N| < 2^32 (the viewport's numerators nearly
- * always: a vertex's x, y of a few units in Q16.16 times 2 hw <= 2^16),
- * given R = fxli_recip32(d), d in [2^16, 2^24]; 0 for other N (the
- * caller takes floor_div_q). The quotient's magnitude is below 2^32 /
- * 2^16 = 2^16: it and the caller's sum with the viewport's half size
- * (<= 2^15) stay in 32 bits, no 64-bit negation or addition. */
-static FXLI_ALWAYS_INLINE int vp_floor32(int64_t N, uint32_t d, uint32_t R,
-                                         int32_t *q)
+/* floor(N / d) into *q for N = a H + w (H = 2 hw or 2 hh <= 2^16), given
+ * R = fxli_recip32(d), d = 2w in [2^16, 2^24], when |N| < 2^32 (the
+ * viewport's numerators nearly always: a vertex's x, y of a few units in
+ * Q16.16); 0 where the caller takes floor_div_q of the 64-bit N. The
+ * quotient's magnitude is below 2^32 / 2^16 = 2^16: it and the caller's
+ * sum with the viewport's half size (<= 2^15) stay in 32 bits.
+ *
+ * Without FXL_MUL64 (Cortex-M0+: each 64-bit addition, test and negation
+ * of N cost a few instructions and spilled registers) N is never formed:
+ * a H = 2^16 g + f exactly with g = (a >> 16) H + (lo >> 16), f = lo mod
+ * 2^16, lo = (a mod 2^16) H (smul_u16's two products; g <= (2^15 - 1)
+ * 2^16 + 2^16 - 1 < 2^31, no overflow), so N = 2^16 g + s with s = f + w
+ * in [0, 2^16 + 2^23). For g in [0, 2^16 - 2^8), N in [0, 2^32): u = N in
+ * 32 bits. For g in (-2^16, 0), N in (-2^32, 2^24): N mod 2^32 in 32 bits,
+ * and N < 0 exactly when s < -g 2^16 (below 2^32), then |N| = -(N mod
+ * 2^32) mod 2^32. Every other g: 0 (the 64-bit N, where |N| may still be
+ * below 2^32; floor_div_q is exact for it too). tests/unit/test_xform.c
+ * (test_project_edges) takes every g boundary and N = +-(2^32 - 1),
+ * +-2^32 and their neighbours. */
+static FXLI_ALWAYS_INLINE int vp_floor32(int32_t a, int32_t H, int32_t w,
+                                         uint32_t d, uint32_t R, int32_t *q)
 {
     uint32_t m, e;
+#if FXL_MUL64
+    int64_t N = fxli_smul_wide(a, H) + w;
 
     if (N >= 0 && N <= (int64_t)0xffffffff) {
         *q = (int32_t)fxli_div32_recip((uint32_t)N, d, R, &m);
@@ -216,6 +231,28 @@ static FXLI_ALWAYS_INLINE int vp_floor32(int64_t N, uint32_t d, uint32_t R,
         return 1;
     }
     return 0;
+#else
+    uint32_t lo = ((uint32_t)a & 0xffffu) * (uint32_t)H, s, u;
+    int32_t g = (a >> 16) * H + (int32_t)(lo >> 16);
+
+    s = (lo & 0xffffu) + (uint32_t)w;
+    if ((uint32_t)g < 0xff00u) {
+        *q = (int32_t)fxli_div32_recip(((uint32_t)g << 16) + s, d, R, &m);
+        return 1;
+    }
+    if (g < 0 && g > -65536) {
+        u = ((uint32_t)g << 16) + s; /* N mod 2^32 */
+        if (s >= (uint32_t)(-g) << 16) { /* N >= 0 */
+            *q = (int32_t)fxli_div32_recip(u, d, R, &m);
+            return 1;
+        }
+        /* floor(-u / d) = -ceil(u / d) */
+        e = fxli_div32_recip(0u - u, d, R, &m);
+        *q = -(int32_t)e - (m != 0 ? 1 : 0);
+        return 1;
+    }
+    return 0;
+#endif
 }
 
 /* fxli_project for w in [2^15, 2^23] (d = 2w in [2^16, 2^24]), inlined
@@ -231,10 +268,12 @@ static FXLI_ALWAYS_INLINE void project_recip(const fxl_raster *r,
     int32_t hw = r->cfg.width * 8, hh = r->cfg.height * 8, s;
     int64_t N;
 
-    N = smul_u16(c[0], 2 * hw) + w;
-    *x = vp_floor32(N, d, R, &q) ? hw + q : (int32_t)(hw + floor_div_q(N, d));
-    N = smul_u16(c[1], 2 * hh) + w;
-    *y = vp_floor32(N, d, R, &q) ? hh - q : (int32_t)(hh - floor_div_q(N, d));
+    *x = vp_floor32(c[0], 2 * hw, w, d, R, &q)
+             ? hw + q
+             : (int32_t)(hw + floor_div_q(smul_u16(c[0], 2 * hw) + w, d));
+    *y = vp_floor32(c[1], 2 * hh, w, d, R, &q)
+             ? hh - q
+             : (int32_t)(hh - floor_div_q(smul_u16(c[1], 2 * hh) + w, d));
     /* the depth floor((65535 n + w) / d), n = z + w: for 0 <= n < d
      * (-w <= z < w, so z + w does not overflow: w <= 2^23),
      * floor(2^16 n / d) = 2^8 q1 + q2 by two steps of long division in

@@ -422,18 +422,23 @@ static void test_project_recip(void **state)
 
 
 /* fxli_project's 32-bit quotients of the reciprocal path at their edges,
- * every one, not by chance: x's numerator 2 hw x + w at +-(2^32 - 1)
- * (the last taken in 32 bits) and +-2^32 (the first that is not) and
- * the values about them, for w of every residue modulo 2 hw = 16 (so that
- * each numerator is met exactly) at both ends of the reciprocal's range and
- * one step outside it (the dispatch); z + w at 0 and 2w and one step
- * either side, at w = 2^23 too (where n = 2w would wrap n 2^8). */
+ * every one, not by chance: x's and y's numerator N = 2 hw x + w at
+ * +-(2^32 - 1) (the last taken in 32 bits), +-2^32 (the first that is
+ * not) and 0, and the values about them, for w of every residue modulo
+ * 2 hw = 16 (so that each N is met exactly) at both ends of the
+ * reciprocal's range and one step outside it (the dispatch); the product
+ * 2 hw x = 2^16 g + f about the FXL_MUL64=0 split's g boundaries (g =
+ * 2^16 - 2^8, 0, -(2^16 - 1), -2^16: vp_floor32); z + w at 0 and 2w and
+ * one step either side, at w = 2^23 too (where n = 2w would wrap n 2^8). */
 static void test_project_edges(void **state)
 {
     static const int32_t w0[] = {((int32_t)1 << 15) - 16, (int32_t)1 << 15,
                                  ((int32_t)1 << 23) - 15, ((int32_t)1 << 23) - 31,
                                  ((int32_t)1 << 23) + 1, 3 << 20};
-    static const int64_t edge[] = {((int64_t)1 << 32) - 1, (int64_t)1 << 32};
+    /* N's edges (its sign taken both ways), then the product's */
+    static const int64_t edge[] = {((int64_t)1 << 32) - 1, (int64_t)1 << 32, 0,
+                                   (int64_t)0xff00 << 16, 0,
+                                   -((int64_t)0xffff << 16), -((int64_t)1 << 32)};
     unsigned a, e, sgn;
     int32_t dw, k;
     long checked = 0;
@@ -441,7 +446,7 @@ static void test_project_edges(void **state)
     (void)state;
     for (a = 0; a < sizeof w0 / sizeof w0[0]; a++)
         for (dw = 0; dw < 16; dw++)
-            for (e = 0; e < 2; e++)
+            for (e = 0; e < sizeof edge / sizeof edge[0]; e++)
                 for (sgn = 0; sgn < 2; sgn++)
                     for (k = -3; k <= 3; k++) {
                         fxl_raster r;
@@ -454,9 +459,10 @@ static void test_project_edges(void **state)
                         r.cfg.height = 1;
                         t = sgn ? -edge[e] : edge[e];
                         c[3] = (fxl_fixed)w;
-                        /* 16 c0 + w = t + 16 k + residue in [0, 16) */
-                        c[0] = (fxl_fixed)(ref_floor_div(t - w, 16) + k);
-                        c[1] = (fxl_fixed)(ref_floor_div(-t - w, 16) - k);
+                        /* e < 3: 16 c0 + w = t + 16 k + residue in [0, 16);
+                         * else 16 c0 = t + 16 k */
+                        c[0] = (fxl_fixed)(ref_floor_div(t - (e < 3 ? w : 0), 16) + k);
+                        c[1] = (fxl_fixed)(ref_floor_div(-t - (e < 3 ? w : 0), 16) - k);
                         c[2] = (fxl_fixed)((k & 1 ? -w : w) + k / 2);
                         wx = (int32_t)(8 + ref_floor_div(16 * (int64_t)c[0] + w, 2 * w));
                         wy = (int32_t)(8 - ref_floor_div(16 * (int64_t)c[1] + w, 2 * w));
