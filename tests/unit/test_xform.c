@@ -15,7 +15,8 @@
  * transform's three floor divisions: 32-bit divides when the numerators
  * fit, one divlu for a depth between the planes, else the 64-bit floor)
  * against the divisions done plainly here (and its reciprocal for w in
- * [0.5, 128.0]). And fxli_front, the facing test the bins and the cull use
+ * [0.5, 128.0], with every edge of its 32-bit quotients: test_project_edges).
+ * And fxli_front, the facing test the bins and the cull use
  * (the FXL_MUL64=0 build: its 32-bit products and fxli_front_wide beyond
  * them), against the doubled area in plain 64-bit C.
  */
