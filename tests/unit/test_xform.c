@@ -15,7 +15,8 @@
  * transform's three floor divisions: 32-bit divides when the numerators
  * fit, one divlu for a depth between the planes, else the 64-bit floor)
  * against the divisions done plainly here (and its reciprocal for w in
- * [0.5, 128.0]). And fxli_front, the facing test the bins and the cull use
+ * [0.5, 128.0], with every edge of its 32-bit quotients: test_project_edges).
+ * And fxli_front, the facing test the bins and the cull use
  * (the FXL_MUL64=0 build: its 32-bit products and fxli_front_wide beyond
  * them), against the doubled area in plain 64-bit C.
  */
@@ -418,6 +419,64 @@ static void test_project_recip(void **state)
                      (long)c[0], (long)c[1], (long)c[2], (long)c[3], r.cfg.width, r.cfg.height,
                      (long)x, (long)y, (long)z, (long)wx, (long)wy, (long)wz);
     }
+}
+
+
+/* fxli_project's 32-bit quotients of the reciprocal path at their edges,
+ * every one, not by chance: x's and y's numerator N = 2 hw x + w at
+ * +-(2^32 - 1) (the last taken in 32 bits), +-2^32 (the first that is
+ * not) and 0, and the values about them, for w of every residue modulo
+ * 2 hw = 16 (so that each N is met exactly) at both ends of the
+ * reciprocal's range and one step outside it (the dispatch); the product
+ * 2 hw x = 2^16 g + f about the FXL_MUL64=0 split's g boundaries (g =
+ * 2^16 - 2^8, 0, -(2^16 - 1), -2^16: vp_floor32); z + w at 0 and 2w and
+ * one step either side, at w = 2^23 too (where n = 2w would wrap n 2^8). */
+static void test_project_edges(void **state)
+{
+    static const int32_t w0[] = {((int32_t)1 << 15) - 16, (int32_t)1 << 15,
+                                 ((int32_t)1 << 23) - 15, ((int32_t)1 << 23) - 31,
+                                 ((int32_t)1 << 23) + 1, 3 << 20};
+    /* N's edges (its sign taken both ways), then the product's */
+    static const int64_t edge[] = {((int64_t)1 << 32) - 1, (int64_t)1 << 32, 0,
+                                   (int64_t)0xff00 << 16, 0,
+                                   -((int64_t)0xffff << 16), -((int64_t)1 << 32)};
+    unsigned a, e, sgn;
+    int32_t dw, k;
+    long checked = 0;
+
+    (void)state;
+    for (a = 0; a < sizeof w0 / sizeof w0[0]; a++)
+        for (dw = 0; dw < 16; dw++)
+            for (e = 0; e < sizeof edge / sizeof edge[0]; e++)
+                for (sgn = 0; sgn < 2; sgn++)
+                    for (k = -3; k <= 3; k++) {
+                        fxl_raster r;
+                        fxl_fixed c[4];
+                        int32_t x, y, z, wx, wy, wz;
+                        int64_t w = w0[a] + dw, t, d;
+
+                        memset(&r, 0, sizeof r);
+                        r.cfg.width = 1; /* 2 hw = 16 */
+                        r.cfg.height = 1;
+                        t = sgn ? -edge[e] : edge[e];
+                        c[3] = (fxl_fixed)w;
+                        /* e < 3: 16 c0 + w = t + 16 k + residue in [0, 16);
+                         * else 16 c0 = t + 16 k */
+                        c[0] = (fxl_fixed)(ref_floor_div(t - (e < 3 ? w : 0), 16) + k);
+                        c[1] = (fxl_fixed)(ref_floor_div(-t - (e < 3 ? w : 0), 16) - k);
+                        c[2] = (fxl_fixed)((k & 1 ? -w : w) + k / 2);
+                        wx = (int32_t)(8 + ref_floor_div(16 * (int64_t)c[0] + w, 2 * w));
+                        wy = (int32_t)(8 - ref_floor_div(16 * (int64_t)c[1] + w, 2 * w));
+                        d = ref_floor_div(((int64_t)c[2] + w) * 65535 + w, 2 * w);
+                        wz = (int32_t)(d < 0 ? 0 : d > 65535 ? 65535 : d);
+                        fxli_project(&r, c, &x, &y, &z);
+                        if (x != wx || y != wy || z != wz)
+                            fail_msg("fxli_project(%ld %ld %ld %ld) on 1x1 = (%ld %ld %ld), want (%ld %ld %ld)",
+                                     (long)c[0], (long)c[1], (long)c[2], (long)c[3], (long)x,
+                                     (long)y, (long)z, (long)wx, (long)wy, (long)wz);
+                        checked++;
+                    }
+    assert_true(checked > 0);
 }
 
 /* A coordinate difference: below 2^14 (fxli_front's 32-bit products)
@@ -853,6 +912,7 @@ int main(void)
         cmocka_unit_test(test_small),
         cmocka_unit_test(test_project),
         cmocka_unit_test(test_project_recip),
+        cmocka_unit_test(test_project_edges),
         cmocka_unit_test(test_front),
         cmocka_unit_test(test_persp),
         cmocka_unit_test(test_ranges),
