@@ -105,6 +105,16 @@
 #define FXLI_PLANE_MUL32 (!FXL_MUL64)
 #endif
 
+/* FXLI_PLANE_MUL32's shorter products (fxli_dot2_15s, fxli_lin16s) where
+ * the vertex differences and steps allow: each is a second copy of the
+ * step or base code, about 2 KB of flash on armv6-m, so not at -Os (the
+ * same values either way) */
+#if FXLI_PLANE_MUL32 && !defined(__OPTIMIZE_SIZE__)
+#define FXLI_PLANE_SHORT 1
+#else
+#define FXLI_PLANE_SHORT 0
+#endif
+
 /* max c_k - min c_k of channel k over the three vertices */
 static uint32_t channel_range(const fxl_tri *t, int k)
 {
@@ -199,7 +209,7 @@ static FXLI_ALWAYS_INLINE void plane_bases(fxl_tri *t, int32_t zx,
                                            int32_t zy, const int32_t *gx,
                                            const int32_t *gy, const int cs)
 {
-#if FXLI_PLANE_MUL32
+#if FXLI_PLANE_SHORT
     int sz = fxli_short26(zx, zy, zx, zy);
 
     if (cs || (fxli_short26(gx[0], gy[0], gx[1], gy[1]) &&
@@ -440,7 +450,8 @@ void fxli_plane_setup(fxl_tri *t)
      * triangles across half the range of a colour or of the depth) */
 #if FXLI_PLANE_MUL32
     if (steps_below_2p29(dbx0, dbx1, dby0, dby1)) {
-        if (fxli_short15(dz1, dz2, t->gd1[0], t->gd2[0]) &&
+        if (FXLI_PLANE_SHORT &&
+            fxli_short15(dz1, dz2, t->gd1[0], t->gd2[0]) &&
             fxli_short15(t->gd1[1], t->gd2[1], t->gd1[2], t->gd2[2]))
             ok = plane_steps(t, dbx0, dbx1, dby0, dby1, dz1, dz2, 2);
         else
