@@ -919,32 +919,32 @@ typedef char m4rows_layout[M4_AT(py, 0) && M4_AT(pyend, 4) &&
 /* One pixel with the threshold of row operand N's byte J (its immediate:
  * the assembler takes the byte from the packed row), then the count: at
  * i > 0 the end of the span (the next line), else the steps. Registers:
- * i r1, the rows at hi r2 (depth), r12 (pixels), zq r3, R G B r4-r6,
+ * i r1, the rows at hi r3 (depth), r12 (pixels), zq r4, R G B r5 r6 r2,
  * their steps r8-r11, temporaries lr and r0. The channel's shift 26 is
  * 16 + FXLI_PLANE_F (checked below). */
 #define M4_TH(N, J) "#(((%c" N " >> (8 * " J ")) & 255) << 21)"
 #define M4_PIX(N, J)                                                         \
-    "ldrh lr, [r2, r1, lsl #1]\n\t" /* d */                                  \
-    "cmp lr, r3, lsr #16\n\t"                                                \
+    "ldrh lr, [r3, r1, lsl #1]\n\t" /* d */                                  \
+    "cmp lr, r4, lsr #16\n\t"                                                \
     "bls 2f\n\t"                    /* d <= z: not nearer */                 \
-    "lsr lr, r3, #16\n\t"                                                    \
-    "strh lr, [r2, r1, lsl #1]\n\t"                                          \
-    "add lr, r5, " M4_TH(N, J) "\n\t"                                        \
+    "lsr lr, r4, #16\n\t"                                                    \
+    "strh lr, [r3, r1, lsl #1]\n\t"                                          \
+    "add lr, r6, " M4_TH(N, J) "\n\t"                                        \
     "lsr lr, lr, #26\n\t"                                                    \
-    "add r0, r4, " M4_TH(N, J) "\n\t"                                        \
+    "add r0, r5, " M4_TH(N, J) "\n\t"                                        \
     "lsl lr, lr, #5\n\t"                                                     \
     "lsr r0, r0, #26\n\t"                                                    \
     "orr lr, lr, r0, lsl #11\n\t"                                            \
-    "add r0, r6, " M4_TH(N, J) "\n\t"                                        \
+    "add r0, r2, " M4_TH(N, J) "\n\t"                                        \
     "orr lr, lr, r0, lsr #26\n\t"                                            \
     "strh lr, [r12, r1, lsl #1]\n"                                           \
     "2:\n\t"                                                                 \
     "adds r1, #1\n\t"                                                        \
     "bgt .Lm4e%=\n\t"                                                        \
-    "add r3, r8\n\t"                                                         \
-    "add r4, r9\n\t"                                                         \
-    "add r5, r10\n\t"                                                        \
-    "add r6, r11\n\t"
+    "add r4, r8\n\t"                                                         \
+    "add r5, r9\n\t"                                                         \
+    "add r6, r10\n\t"                                                        \
+    "add r2, r11\n\t"
 
 /* Row K's loop (its thresholds: operand N): its four copies. */
 #define M4_ROW(K, N)                                                         \
@@ -952,11 +952,12 @@ typedef char m4rows_layout[M4_AT(py, 0) && M4_AT(pyend, 4) &&
     M4_PIX(N, "1") ".Lm4_" K "2%=:\n\t" M4_PIX(N, "2")                     \
     ".Lm4_" K "3%=:\n\t" M4_PIX(N, "3") "b .Lm4_" K "0%=\n\t"
 
-#define M4_TAB(K)                                                            \
-    ".hword (.Lm4_" K "0%= - .Lm4t%=) / 2\n\t"                               \
-    ".hword (.Lm4_" K "1%= - .Lm4t%=) / 2\n\t"                               \
-    ".hword (.Lm4_" K "2%= - .Lm4t%=) / 2\n\t"                               \
-    ".hword (.Lm4_" K "3%= - .Lm4t%=) / 2\n\t"
+/* The table's entries 4 c .. 4 c + 3: column c (lo & 3) of rows 0..3 */
+#define M4_TAB(C)                                                            \
+    ".hword (.Lm4_0" C "%= - .Lm4t%=) / 2\n\t"                               \
+    ".hword (.Lm4_1" C "%= - .Lm4t%=) / 2\n\t"                               \
+    ".hword (.Lm4_2" C "%= - .Lm4t%=) / 2\n\t"                               \
+    ".hword (.Lm4_3" C "%= - .Lm4t%=) / 2\n\t"
 
 /* a row's four thresholds q (1..31) packed in one immediate operand, byte
  * j that of x & 3 = j (as plane_thr); q 2^(11 + F) = q 2^21 */
@@ -1001,47 +1002,49 @@ static FXLI_ALWAYS_INLINE void plane_rows_m4(m4rows *L, uint32_t dz,
         "str r3, [lr, #-20]\n\t"
         "str r4, [lr, #-16]\n\t"
         "ldm lr, {r3, r4, r5, r6, r12}\n\t" /* right edge: b r s sr e */
-        "cmp r3, r2\n\t"
-        "it lt\n\t"
-        "movlt r2, r3\n\t"            /* hi = min(b, wm1) */
         "add r4, r6\n\t"
         "cmp r4, r12\n\t"             /* C: r >= e (both in [0, 2^31)) */
         "it cs\n\t"
         "subcs r4, r4, r12\n\t"       /* (no flags in an IT block) */
-        "adc r3, r3, r5\n\t"          /* b + s + the carry */
-        "str r3, [lr]\n\t"
+        "adc r5, r3, r5\n\t"          /* b + s + the carry */
+        "str r5, [lr]\n\t"
         "str r4, [lr, #4]\n\t"
-        "cmp r1, r2\n\t"
+        "cmp r3, r2\n\t"
+        "bgt .Lclamp%=\n"             /* b > wm1: hi = wm1, out of line */
+        ".Lhi%=:\n\t"                 /* hi = min(b, wm1) in r3 */
+        "cmp r1, r3\n\t"
         "bgt .Lm4e%=\n\t"             /* lo > hi: no pixel */
-        /* the span lo..hi (r1, r2) of line py (r0): zq, R, G, B (r3-r6)
-         * = W + py GY + lo GX modulo 2^32 */
-        "ldrd r3, r12, [lr, #28]\n\t"
+        /* the span lo..hi (r1, r3) of line py (r0): zq, R, G, B (r4, r5,
+         * r6, r2) = W + py GY + lo GX modulo 2^32 */
+        "ldrd r4, r12, [lr, #28]\n\t"
         "mul r12, r0, r12\n\t"
-        "umaal r3, r12, r1, r8\n\t"
-        "ldrd r4, r12, [lr, #36]\n\t"
+        "umaal r4, r12, r1, r8\n\t"
+        "ldrd r5, r12, [lr, #36]\n\t"
         "mul r12, r0, r12\n\t"
-        "umaal r4, r12, r1, r9\n\t"
-        "ldrd r5, r12, [lr, #44]\n\t"
+        "umaal r5, r12, r1, r9\n\t"
+        "ldrd r6, r12, [lr, #44]\n\t"
         "mul r12, r0, r12\n\t"
-        "umaal r5, r12, r1, r10\n\t"
-        "ldrd r6, r12, [lr, #52]\n\t"
+        "umaal r6, r12, r1, r10\n\t"
+        "ldrd r2, r12, [lr, #52]\n\t"
         "mul r12, r0, r12\n\t"
-        "umaal r6, r12, r1, r11\n\t"
+        "umaal r2, r12, r1, r11\n\t"
         "ldr r12, [lr, #60]\n\t"
         "mul r12, r0, r12\n\t"        /* py stride */
-        "lsl r0, r0, #30\n\t"
-        "lsr r0, r0, #28\n\t"
-        "bfi r0, r1, #0, #2\n\t"      /* k = 4 (py & 3) + (lo & 3) */
-        "sub r1, r1, r2\n\t"          /* i = lo - hi */
-        "add r12, r12, r2, lsl #1\n\t"
-        "ldrd r2, lr, [lr, #64]\n\t"  /* dbase, pbase */
-        "add r2, r2, r12\n\t"         /* the depth row at hi */
+        "bfi r0, r1, #2, #2\n\t"
+        "and r0, r0, #15\n\t"         /* k = 4 (lo & 3) + (py & 3) */
+        "sub r1, r1, r3\n\t"          /* i = lo - hi */
+        "add r12, r12, r3, lsl #1\n\t"
+        "ldrd r3, lr, [lr, #64]\n\t"  /* dbase, pbase */
+        "add r3, r3, r12\n\t"         /* the depth row at hi */
         "add r12, r12, lr\n\t"        /* the pixel row at hi */
         "tbh [pc, r0, lsl #1]\n"
         ".Lm4t%=:\n\t"
         M4_TAB("0") M4_TAB("1") M4_TAB("2") M4_TAB("3")
         M4_ROW("0", "6") M4_ROW("1", "7") M4_ROW("2", "8")
         M4_ROW("3", "9")
+        ".Lclamp%=:\n\t"
+        "mov r3, r2\n\t"
+        "b .Lhi%=\n"
         ".Ldone%=:\n\t"
         "add sp, #4"
         : "+r"(r0)
