@@ -851,37 +851,39 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
  * triangle's plane every line: 68 instructions from a line's start to
  * the span's TBH and 17 at its end, a third of them loads.
  *
- * Here a line is one LDM of py, pyend, wm1 and the left edge (b, r, s,
- * sr, e: m4rows puts the three just before the walk for that), its bound
- * (BIC) and step, one LDM of the right edge, its bound and step (the
- * carry into the bound by ADC), and the stores of both edges' b and r and
- * of py + 1: 28 instructions (a line without a pixel ends there: 995 of
- * the 8,566). A line with pixels then takes zq, R, G, B at (lo, py) as
- * W + py GY + lo GX, one LDRD (W, GY), MUL and UMAAL a channel (UMAAL adds
- * both 32-bit addends to the product: its low word is the C's sum modulo
- * 2^32; MLA is 2 cycles on Cortex-M4, UMAAL 1), the rows' addresses from
- * py stride (both rows addressed from pixel hi as [row, i, lsl #1], i
- * from lo - hi up to 0, the loop's only count) and a TBH on k = 4 (py &
- * 3) + (lo & 3) into one of the four rows' loops (four copies of the
- * pixel each, the thresholds immediates as in PLANE_RUN4) at the copy of
- * column lo & 3: 51 instructions a line in all; 9 a rejected pixel, 20 a
- * written one. The pixel steps GX stay in r8-r11 for all the lines of the
- * block; everything else a line needs is loaded again after each span
- * (the pixel loop has every one of r0-r6, r8-r12 and lr) from m4rows,
- * whose address the block keeps at [sp] (one word pushed: fewer than the
- * frame of fxli_pwalk_init, which the function calls outside the block;
- * sp stays 4-byte aligned, nothing is called inside, and an exception
- * entry aligns its own frame). m4rows makes rows_plane_dither's frame 152
- * bytes on Cortex-M4 (128 with the C walk), not on the deepest path (make
- * stack: fxl_raster_draw's 4,008 bytes, through the per-pixel rows,
- * unchanged). Cortex-M4 frame: 4,581,408 -> 4,410,395 instructions,
- * 6,386,400 -> 6,135,323 cycles (rows_plane_dither 1,329,428 -> 1,158,415
- * instructions); Cortex-M7: 4,585,632 -> 4,402,264 instructions. No r7
- * (GCC's Thumb frame pointer under -fno-omit-frame-pointer: see PLANE_M0;
- * `make test` draws the M4 frames built that way too); r9 is one of its
- * registers, hence not under __PIC__ (-msingle-pic-base's PIC base); a
- * firmware that reserves a register by -ffixed-<reg> builds with FXL_ASM
- * 0 (see PLANE_M0). */
+ * Here a line is one LDM of py, pyend, wm1 and the left edge (b, r, s, sr,
+ * e: m4rows puts the three just before the walk for that), its bound (BIC)
+ * and step, one LDM of the right edge, its step (the carry into the bound by
+ * ADC) and bound (a branch to a MOV out of line where b > wm1, rare: not an
+ * IT block and a MOV every line), and the stores of both edges' b and r and
+ * of py + 1: 27 instructions (a line without a pixel ends there: 995 of the
+ * 8,566). A line with pixels then takes zq, R, G, B at (lo, py) as W + py GY
+ * + lo GX, one LDRD (W, GY), MUL and UMAAL a channel (UMAAL adds both 32-bit
+ * addends to the product: its low word is the C's sum modulo 2^32; MLA is 2
+ * cycles on Cortex-M4, UMAAL 1), the rows' addresses from py stride (both
+ * rows addressed from pixel hi as [row, i, lsl #1], i from lo - hi up to 0,
+ * the loop's only count) and a TBH on k = 4 (lo & 3) + (py & 3) (py with
+ * bits 2, 3 from lo by BFI, then AND: one instruction fewer than 4 (py & 3)
+ * + (lo & 3)) into one of the four rows' loops (four copies of the pixel
+ * each, the thresholds immediates as in PLANE_RUN4) at the copy of column lo
+ * & 3: 49 instructions a line in all (Cortex-M4 frame: 5,662,947 ->
+ * 5,646,810 cycles, against 51); 9 a rejected pixel, 20 a written one. The
+ * pixel steps GX stay in r8-r11 for all the lines of the block; everything
+ * else a line needs is loaded again after each span (the pixel loop has
+ * every one of r0-r6, r8-r12 and lr) from m4rows, whose address the block
+ * keeps at [sp] (one word pushed: fewer than the frame of fxli_pwalk_init,
+ * which the function calls outside the block; sp stays 4-byte aligned,
+ * nothing is called inside, and an exception entry aligns its own frame).
+ * m4rows makes rows_plane_dither's frame 152 bytes on Cortex-M4 (128 with
+ * the C walk), not on the deepest path (make stack: fxl_raster_draw's 4,008
+ * bytes, through the per-pixel rows, unchanged). Cortex-M4 frame: 4,581,408
+ * -> 4,410,395 instructions, 6,386,400 -> 6,135,323 cycles
+ * (rows_plane_dither 1,329,428 -> 1,158,415 instructions); Cortex-M7:
+ * 4,585,632 -> 4,402,264 instructions. No r7 (GCC's Thumb frame pointer
+ * under -fno-omit-frame-pointer: see PLANE_M0; `make test` draws the M4
+ * frames built that way too); r9 is one of its registers, hence not under
+ * __PIC__ (-msingle-pic-base's PIC base); a firmware that reserves a
+ * register by -ffixed-<reg> builds with FXL_ASM 0 (see PLANE_M0). */
 #if FXL_ASM && defined(__ARM_ARCH_7EM__) && defined(__thumb2__) &&          \
     defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) &&     \
     !defined(__OPTIMIZE_SIZE__) && !defined(__PIC__)
