@@ -544,9 +544,14 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
  * from the stack, where the span's start pushes four words of its row of
  * plane_thq (a row's four thresholds times 2^(11 + F), then its first three
  * again, so that any four in a row start at column lo & 3): no threshold
- * word to rotate, two loads where the pixel is written. The depth test is
- * z < d as d 2^16 > zq (zq < 2^32, d < 2^16: the same test without the
- * shift of zq). A line takes zq, R, G, B at lo as v[k] + lo v[8 + k]
+ * word to rotate, two loads where the pixel is written (the four taken
+ * by one LDM and one PUSH). The depth test is z < d with z = zq >> 16
+ * shifted before the load of d, the value then stored (one instruction a
+ * written pixel fewer than d 2^16 > zq, which shifted both). The pixel row
+ * is addressed from the depth row's end by their distance (one per band),
+ * so that a line steps one row address, not two (M0+ frame: 8,054,308 ->
+ * 7,989,796 instructions, 10,846,548 -> 10,764,904 cycles, the three
+ * together). A line takes zq, R, G, B at lo as v[k] + lo v[8 + k]
  * (MULS: one cycle) from their values at column 0, v[0..3], stepped a line
  * by v[4..7]; the pixel steps v[8..11] stay in r10-r12, lr for all the
  * lines of the block. The block pushes at most 5 words (the rows' state and the
@@ -588,13 +593,15 @@ static const uint32_t plane_thq_all[5][8] = {FXLI_DITHER_ROWS(PLANE_Q)};
 
 /* What the assembly reads and steps, at the offsets it names (checked
  * below): the walk (its two edges' b, r, s, sr, e at 0 and 20), v, the
- * depth and pixel rows of line py (bytes), the rows' stride in bytes, the
+ * depth row of line py (bytes) and the pixel row's distance from it (the
+ * same for every line), the rows' stride in bytes, the
  * last column, the line and the segment's last line, the thresholds. */
 typedef struct {
     fxli_pwalk w;          /* 0 */
     uint32_t v[12];        /* 48: zq, R, G, B at column 0 of line py,
                               their steps a line, their steps a pixel */
-    uint8_t *drow, *prow;  /* 96, 100 */
+    uint8_t *drow;         /* 96 */
+    uint32_t pdist;        /* 100: pixel row - depth row, bytes mod 2^32 */
     int32_t stride, wm1;   /* 104, 108 */
     int32_t py, pyend;     /* 112, 116 */
     const uint32_t *thq;   /* 120: plane_thq_all[1] */
@@ -603,7 +610,7 @@ typedef struct {
 #define M0_AT(f, off) (offsetof(m0rows, f) == (off))
 typedef char m0rows_layout[M0_AT(w.l, 0) && M0_AT(w.r, 20) &&
                                    M0_AT(v, 48) && M0_AT(drow, 96) &&
-                                   M0_AT(prow, 100) && M0_AT(stride, 104) &&
+                                   M0_AT(pdist, 100) && M0_AT(stride, 104) &&
                                    M0_AT(wm1, 108) && M0_AT(py, 112) &&
                                    M0_AT(pyend, 116) && M0_AT(thq, 120) &&
                                    sizeof(fxli_pedge) == 20
@@ -618,12 +625,11 @@ typedef char m0rows_layout[M0_AT(w.l, 0) && M0_AT(w.r, 20) &&
  * (G in a high register: ADD's two-operand form) and loaded again for
  * B's. zq in a low register stores its depth in one shift. */
 #define PLANE_M0_PIX(OFF, NEXT)                                              \
+    "lsrs r5, r4, #16\n\t"  /* z = zq >> 16 */                               \
     "ldrh r6, [r1, r0]\n\t" /* d, the depth there */                         \
-    "lsls r6, r6, #16\n\t"                                                   \
-    "cmp r6, r4\n\t"                                                         \
-    "bls 2f\n\t"            /* d 2^16 <= zq: not nearer */                   \
-    "lsrs r6, r4, #16\n\t"                                                   \
-    "strh r6, [r1, r0]\n\t" /* z = zq >> 16 */                               \
+    "cmp r5, r6\n\t"                                                         \
+    "bhs 2f\n\t"            /* z >= d: not nearer */                         \
+    "strh r5, [r1, r0]\n\t"                                                  \
     "ldr r5, [sp, #" OFF "]\n\t" /* th */                                    \
     "adds r6, r5, r3\n\t"                                                    \
     "lsrs r6, r6, #26\n\t"                                                   \
@@ -716,12 +722,9 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "subs r6, #32\n\t"
         "stm r6!, {r0, r1, r2, r3}\n\t" /* r6: L + 64 */
         "ldr r0, [r6, #32]\n\t"
-        "ldr r1, [r6, #36]\n\t"
-        "ldr r2, [r6, #40]\n\t"    /* drow, prow, stride */
+        "ldr r2, [r6, #40]\n\t"    /* drow, stride */
         "adds r0, r2\n\t"
-        "adds r1, r2\n\t"
         "str r0, [r6, #32]\n\t"
-        "str r1, [r6, #36]\n\t"
         "ldr r3, [r6, #48]\n\t"    /* py */
         "ldr r4, [r6, #52]\n\t"    /* pyend */
         "adds r3, #1\n\t"
@@ -739,10 +742,9 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "adds r5, r0\n\t"
         "ldr r0, [r6, #120]\n\t"
         "adds r5, r0\n\t"          /* the thresholds of lo, lo + 1, ... */
-        "ldr r0, [r5, #12]\n\t"
-        "push {r0}\n\t"            /* th of pixel lo + 3 at [sp, #12] */
-        "ldm r5!, {r0, r1, r2}\n\t"
-        "push {r0, r1, r2}\n\t"    /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
+        /* the base in the list: no write-back */
+        "ldm r5, {r0, r1, r2, r5}\n\t"
+        "push {r0, r1, r2, r5}\n\t" /* lo .. lo + 3 at [sp, #0, 4, 8, 12] */
         "subs r0, r3, r4\n\t"
         "subs r0, #1\n\t"
         "lsls r0, r0, #1\n\t"      /* i = 2 (lo - hi - 1) */
@@ -751,7 +753,7 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "ldr r1, [r6, #96]\n\t"
         "adds r1, r4\n\t"          /* de: the depth row past hi */
         "ldr r2, [r6, #100]\n\t"
-        "adds r2, r4\n\t"          /* pe: the pixel row past hi */
+        "adds r2, r1\n\t"          /* pe: the pixel row past hi */
         "mov r5, lr\n\t"
         "muls r5, r3\n\t"
         "ldr r4, [r6, #60]\n\t"
@@ -818,7 +820,9 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
     L.v[2] = t->pb[1] * 63u + uy * L.v[6];
     L.v[3] = t->pb[2] * 31u + uy * L.v[7];
     L.drow = (uint8_t *)(r->depth + row);
-    L.prow = (uint8_t *)((uint16_t *)r->pixels + row);
+    /* the same row and column of both bands: a fixed distance apart
+     * (as integers: no pointer difference between two objects) */
+    L.pdist = (uint32_t)((uintptr_t)r->pixels - (uintptr_t)r->depth);
     L.stride = (int32_t)(2 * width);
     L.wm1 = (int32_t)width - 1;
     L.py = py0;
