@@ -178,6 +178,40 @@ static FXLI_ALWAYS_INLINE uint64_t span_start(const g565 *g, int py, int lo,
     return span_start_q(g, py, lo, e1, e2, &q1, &q2);
 }
 
+/* span_start for a triangle whose depth needs no clamp (g->zsafe), the
+ * same value. Without FXL_MUL64 (armv6-m: no 32 x 32 -> 64-bit multiply)
+ * the two products q_k dz_k are taken from 32-bit ones, not from
+ * fxli_mul_us64's four 16 x 16-bit products with the signs fixed up:
+ * the depths are in [1, 65534] (fxli_depth_safe), so |dz_k| <= 65533, and
+ * with q_k = 2^15 h_k + l_k (0 <= l_k < 2^15) each of h_k dz_k, l_k dz_k
+ * is below 2^15 65533 < 2^31 in magnitude, as is h_1 dz_1 + h_2 dz_2
+ * (h_1 + h_2 <= (q_1 + q_2) / 2^15 <= 2^15); the l_k products are summed
+ * in 64 bits (up to 2^32). Cortex-M0+: about 60 instructions a span
+ * fewer. */
+static FXLI_ALWAYS_INLINE uint64_t span_start_safe(const g565 *g, int py,
+                                                   int lo, int32_t *e1,
+                                                   int32_t *e2)
+{
+#if FXL_MUL64
+    return span_start(g, py, lo, e1, e2);
+#else
+    uint32_t q1, q2;
+    int32_t h, dz1 = g->dz1, dz2 = g->dz2;
+    int64_t l;
+
+    fxli_edges_g32(g->t, lo, py, e1, e2);
+    /* 0 <= q_k, q_1 + q_2 <= 2^30 (span_start_q) */
+    q1 = (uint32_t)fxli_weight_g32(g->t, *e1);
+    q2 = (uint32_t)fxli_weight_g32(g->t, *e2);
+    h = (int32_t)(q1 >> 15) * dz1 + (int32_t)(q2 >> 15) * dz2;
+    l = (int64_t)((int32_t)(q1 & 0x7fffu) * dz1) +
+        (int32_t)(q2 & 0x7fffu) * dz2;
+    /* 0 <= the sum < 2^46, as span_start_q's */
+    return ((uint64_t)((int64_t)g->za * FXL_Q30 + (int64_t)h * 32768 + l))
+           << 2;
+#endif
+}
+
 /* The colour steps of a segment n pixels long between two perspective
  * points (the generic span's seg_step: truncated; n == 1 needs none). */
 static FXLI_ALWAYS_INLINE void seg_steps(const int32_t *cur,
@@ -266,7 +300,7 @@ static FXLI_ALWAYS_INLINE void span_fast(const g565 *g, int py, int lo,
     int x = lo;
     uint32_t z;
 
-    zq = span_start(g, py, lo, &e1, &e2);
+    zq = span_start_safe(g, py, lo, &e1, &e2);
     VARY_G(t, e1, e2, cur);
     clamp3(cur);
     if (hi - lo <= FXL_RASTER_SEG) {
