@@ -52,6 +52,18 @@ typedef uint32_t __attribute__((may_alias)) fill_word;
 #define FILL_WORDS 0
 #endif
 
+/* FILL_STM (armv6-m, GCC optimising; FXL_ASM): the fill's words by STM of
+ * four low registers (r3-r6: not r7, the Thumb frame pointer under
+ * -fno-omit-frame-pointer; no high register, so FXL_ASM 0's guarantee
+ * holds either way). Not on armv7-m, where a STR takes 1 cycle and an STM
+ * of four 5. */
+#if FILL_WORDS && FXL_ASM && defined(__ARM_ARCH_6M__) && defined(__GNUC__) && \
+    !defined(__clang__) && defined(__OPTIMIZE__)
+#define FILL_STM 1
+#else
+#define FILL_STM 0
+#endif
+
 /* n 16-bit words of the value px[0], px[1] (native byte order), from
  * pixels (2-byte aligned): the RGB565 band's background, and the depth
  * band's far value (fxli_clear_band). Two words a 32-bit store where the
@@ -78,6 +90,26 @@ void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4])
 
         fill_word *qe = q + m, *q8 = q + (m & ~(size_t)7);
 
+#if FILL_STM
+        /* two STMs of four words a trip: 5 cycles for four words on
+         * Cortex-M0+, where a STR takes 2 (a 240 x 16 band's colour and
+         * depth: 960 trips of 14 cycles, not 20) */
+        if (q < q8) {
+            __asm__ volatile(".syntax unified\n\t"
+                             "movs r3, %[w]\n\t"
+                             "movs r4, %[w]\n\t"
+                             "movs r5, %[w]\n\t"
+                             "movs r6, %[w]\n"
+                             "1:\n\t"
+                             "stm %[q]!, {r3, r4, r5, r6}\n\t"
+                             "stm %[q]!, {r3, r4, r5, r6}\n\t"
+                             "cmp %[q], %[e]\n\t"
+                             "bne 1b"
+                             : [q] "+l"(q)
+                             : [w] "l"(w), [e] "l"(q8)
+                             : "r3", "r4", "r5", "r6", "cc", "memory");
+        }
+#else
         /* FXL_OPAQUE between the stores keeps them single STRs (GCC
          * pairs neighbours into STRD, 3 cycles for two words on
          * Cortex-M4 against 1 a STR) */
@@ -99,6 +131,7 @@ void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4])
             q[7] = w;
             q += 8;
         }
+#endif
         while (q < qe)
             *q++ = w;
         i = 2 * m;
