@@ -88,12 +88,13 @@ void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4])
         fill_word w = (uint32_t)v * 0x10001u, *q = (fill_word *)(void *)p;
         size_t m = n / 2; /* words */
 
-        fill_word *qe = q + m, *q8 = q + (m & ~(size_t)7);
-
 #if FILL_STM
-        /* two STMs of four words a trip: 5 cycles for four words on
+        fill_word *qe = q + m, *q8 = q + (m & ~(size_t)15);
+
+        /* four STMs of four words a trip: 5 cycles for four words on
          * Cortex-M0+, where a STR takes 2 (a 240 x 16 band's colour and
-         * depth: 960 trips of 14 cycles, not 20) */
+         * depth: 240 trips of 23 cycles, not 480 of 20; M0+ frame:
+         * fxli_rgb565_fill 80,130 -> 23,400 instructions) */
         if (q < q8) {
             __asm__ volatile(".syntax unified\n\t"
                              "movs r3, %[w]\n\t"
@@ -103,6 +104,8 @@ void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4])
                              "1:\n\t"
                              "stm %[q]!, {r3, r4, r5, r6}\n\t"
                              "stm %[q]!, {r3, r4, r5, r6}\n\t"
+                             "stm %[q]!, {r3, r4, r5, r6}\n\t"
+                             "stm %[q]!, {r3, r4, r5, r6}\n\t"
                              "cmp %[q], %[e]\n\t"
                              "bne 1b"
                              : [q] "+l"(q)
@@ -110,6 +113,8 @@ void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4])
                              : "r3", "r4", "r5", "r6", "cc", "memory");
         }
 #else
+        fill_word *qe = q + m, *q8 = q + (m & ~(size_t)7);
+
         /* FXL_OPAQUE between the stores keeps them single STRs (GCC
          * pairs neighbours into STRD, 3 cycles for two words on
          * Cortex-M4 against 1 a STR) */
@@ -618,10 +623,13 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
  * is addressed from the depth row's end by their distance (one per band),
  * so that a line steps one row address, not two (M0+ frame: 8,054,308 ->
  * 7,989,796 instructions, 10,846,548 -> 10,764,904 cycles, the three
- * together). A line takes zq, R, G, B at lo as v[k] + lo v[8 + k]
+ * together). A line takes zq, R, G, B at lo as v[k] + lo vx[k]
  * (MULS: one cycle) from their values at column 0, v[0..3], stepped a line
- * by v[4..7]; the pixel steps v[8..11] stay in r10-r12, lr for all the
- * lines of the block. The block pushes at most 5 words (the rows' state and the
+ * by v[4..7]; the pixel steps vx stay in r10-r12, lr for all the lines of
+ * the block. The line's step takes the depth row, the stride, py and
+ * pyend by one LDM and stores the first three by one STM (m0rows puts
+ * them together; 2 instructions a line fewer than their loads and
+ * stores one by one). The block pushes at most 5 words (the rows' state and the
  * thresholds): fewer than the frame of fxli_pwalk_init, which its
  * function calls outside the block, so the deepest stack path (make
  * stack) is unchanged; sp stays 4-byte aligned (nothing is called inside;
@@ -665,21 +673,24 @@ static const uint32_t plane_thq_all[5][8] = {FXLI_DITHER_ROWS(PLANE_Q)};
  * last column, the line and the segment's last line, the thresholds. */
 typedef struct {
     fxli_pwalk w;          /* 0 */
-    uint32_t v[12];        /* 48: zq, R, G, B at column 0 of line py,
-                              their steps a line, their steps a pixel */
-    uint8_t *drow;         /* 96 */
-    uint32_t pdist;        /* 100: pixel row - depth row, bytes mod 2^32 */
-    int32_t stride, wm1;   /* 104, 108 */
-    int32_t py, pyend;     /* 112, 116 */
+    uint32_t v[8];         /* 48: zq, R, G, B at column 0 of line py,
+                              their steps a line */
+    uint8_t *drow;         /* 80 */
+    int32_t stride;        /* 84 */
+    int32_t py, pyend;     /* 88, 92 */
+    uint32_t vx[4];        /* 96: zq, R, G, B's steps a pixel */
+    uint32_t pdist;        /* 112: pixel row - depth row, bytes mod 2^32 */
+    int32_t wm1;           /* 116 */
     const uint32_t *thq;   /* 120: plane_thq_all[1] */
 } m0rows;
 
 #define M0_AT(f, off) (offsetof(m0rows, f) == (off))
 typedef char m0rows_layout[M0_AT(w.l, 0) && M0_AT(w.r, 20) &&
-                                   M0_AT(v, 48) && M0_AT(drow, 96) &&
-                                   M0_AT(pdist, 100) && M0_AT(stride, 104) &&
-                                   M0_AT(wm1, 108) && M0_AT(py, 112) &&
-                                   M0_AT(pyend, 116) && M0_AT(thq, 120) &&
+                                   M0_AT(v, 48) && M0_AT(drow, 80) &&
+                                   M0_AT(stride, 84) && M0_AT(py, 88) &&
+                                   M0_AT(pyend, 92) && M0_AT(vx, 96) &&
+                                   M0_AT(pdist, 112) && M0_AT(wm1, 116) &&
+                                   M0_AT(thq, 120) &&
                                    sizeof(fxli_pedge) == 20
                                ? 1
                                : -1];
@@ -733,13 +744,13 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
          * switches back to unified after it */
         ".syntax unified\n\t"
         "push {r0}\n\t"            /* L, at [sp, #16] in the pixel loop */
-        "ldr r1, [r0, #80]\n\t"
+        "ldr r1, [r0, #96]\n\t"
         "mov r10, r1\n\t"          /* dz */
-        "ldr r1, [r0, #84]\n\t"
+        "ldr r1, [r0, #100]\n\t"
         "mov r11, r1\n\t"          /* dR */
-        "ldr r1, [r0, #88]\n\t"
+        "ldr r1, [r0, #104]\n\t"
         "mov r12, r1\n\t"          /* dG */
-        "ldr r1, [r0, #92]\n\t"
+        "ldr r1, [r0, #108]\n\t"
         "mov lr, r1\n"             /* dB: the four for all the lines */
         "ldr r6, [sp]\n"           /* L */
         "6:\n\t"                   /* line py, r6 = L */
@@ -761,7 +772,7 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         /* the base in the list: no write-back, r5 = e */
         "ldm r5, {r0, r1, r2, r4, r5}\n\t" /* right edge: b, r, s, sr, e */
         "adds r1, r4\n\t"
-        "ldr r4, [r6, #108]\n\t"   /* wm1 */
+        "ldr r4, [r6, #116]\n\t"   /* wm1 */
         "cmp r0, r4\n\t"
         "bge 2f\n\t"
         "movs r4, r0\n"            /* hi = min(b, wm1) */
@@ -788,20 +799,18 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "adds r3, r5\n\t"          /* + v[4..7] */
         "subs r6, #32\n\t"
         "stm r6!, {r0, r1, r2, r3}\n\t" /* r6: L + 64 */
-        "ldr r0, [r6, #32]\n\t"
-        "ldr r2, [r6, #40]\n\t"    /* drow, stride */
-        "adds r0, r2\n\t"
-        "str r0, [r6, #32]\n\t"
-        "ldr r3, [r6, #48]\n\t"    /* py */
-        "ldr r4, [r6, #52]\n\t"    /* pyend */
-        "adds r3, #1\n\t"
-        "str r3, [r6, #48]\n\t"
-        "subs r6, #64\n\t"         /* L, for line py */
-        "cmp r3, r4\n\t"
+        "adds r6, #16\n\t"
+        "ldm r6!, {r0, r1, r2, r3}\n\t" /* drow, stride, py, pyend */
+        "adds r0, r1\n\t"
+        "adds r2, #1\n\t"
+        "subs r6, #16\n\t"
+        "stm r6!, {r0, r1, r2}\n\t" /* drow + stride, stride, py + 1 */
+        "subs r6, #92\n\t"         /* L, for line py */
+        "cmp r2, r3\n\t"
         "ble 6b\n\t"
         "b 9f\n"
         "7:\n\t"                   /* the span lo..hi (r3, r4) of line py */
-        "ldr r5, [r6, #112]\n\t"
+        "ldr r5, [r6, #88]\n\t"
         "lsls r5, r5, #30\n\t"
         "lsrs r5, r5, #25\n\t"     /* 32 (py & 3) */
         "lsls r0, r3, #30\n\t"
@@ -812,14 +821,13 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         /* the base in the list: no write-back */
         "ldm r5, {r0, r1, r2, r5}\n\t"
         "push {r0, r1, r2, r5}\n\t" /* lo .. lo + 3 at [sp, #0, 4, 8, 12] */
+        "adds r4, #1\n\t"          /* hi + 1 */
         "subs r0, r3, r4\n\t"
-        "subs r0, #1\n\t"
         "lsls r0, r0, #1\n\t"      /* i = 2 (lo - hi - 1) */
-        "adds r4, #1\n\t"
         "lsls r4, r4, #1\n\t"
-        "ldr r1, [r6, #96]\n\t"
+        "ldr r1, [r6, #80]\n\t"
         "adds r1, r4\n\t"          /* de: the depth row past hi */
-        "ldr r2, [r6, #100]\n\t"
+        "ldr r2, [r6, #112]\n\t"
         "adds r2, r1\n\t"          /* pe: the pixel row past hi */
         "mov r5, lr\n\t"
         "muls r5, r3\n\t"
@@ -874,10 +882,10 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
     uy = (uint32_t)py0;
     row = (size_t)(py0 - c->y0) * width;
     /* the plane times 31, 63, 31 modulo 2^32 (rows_plane) */
-    L.v[8] = (uint32_t)t->pzx;
-    L.v[9] = (uint32_t)t->pgx[0] * 31u;
-    L.v[10] = (uint32_t)t->pgx[1] * 63u;
-    L.v[11] = (uint32_t)t->pgx[2] * 31u;
+    L.vx[0] = (uint32_t)t->pzx;
+    L.vx[1] = (uint32_t)t->pgx[0] * 31u;
+    L.vx[2] = (uint32_t)t->pgx[1] * 63u;
+    L.vx[3] = (uint32_t)t->pgx[2] * 31u;
     L.v[4] = (uint32_t)t->pzy;
     L.v[5] = (uint32_t)t->pgy[0] * 31u;
     L.v[6] = (uint32_t)t->pgy[1] * 63u;
