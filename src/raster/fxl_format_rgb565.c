@@ -52,6 +52,18 @@ typedef uint32_t __attribute__((may_alias)) fill_word;
 #define FILL_WORDS 0
 #endif
 
+/* FILL_STM (armv6-m, GCC optimising; FXL_ASM): the fill's words by STM of
+ * four low registers (r3-r6: not r7, the Thumb frame pointer under
+ * -fno-omit-frame-pointer; no high register, so FXL_ASM 0's guarantee
+ * holds either way). Not on armv7-m, where a STR takes 1 cycle and an STM
+ * of four 5. */
+#if FILL_WORDS && FXL_ASM && defined(__ARM_ARCH_6M__) && defined(__GNUC__) && \
+    !defined(__clang__) && defined(__OPTIMIZE__)
+#define FILL_STM 1
+#else
+#define FILL_STM 0
+#endif
+
 /* n 16-bit words of the value px[0], px[1] (native byte order), from
  * pixels (2-byte aligned): the RGB565 band's background, and the depth
  * band's far value (fxli_clear_band). Two words a 32-bit store where the
@@ -76,6 +88,31 @@ void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4])
         fill_word w = (uint32_t)v * 0x10001u, *q = (fill_word *)(void *)p;
         size_t m = n / 2; /* words */
 
+#if FILL_STM
+        fill_word *qe = q + m, *q8 = q + (m & ~(size_t)15);
+
+        /* four STMs of four words a trip: 5 cycles for four words on
+         * Cortex-M0+, where a STR takes 2 (a 240 x 16 band's colour and
+         * depth: 240 trips of 23 cycles, not 480 of 20; M0+ frame:
+         * fxli_rgb565_fill 80,130 -> 23,400 instructions) */
+        if (q < q8) {
+            __asm__ volatile(".syntax unified\n\t"
+                             "movs r3, %[w]\n\t"
+                             "movs r4, %[w]\n\t"
+                             "movs r5, %[w]\n\t"
+                             "movs r6, %[w]\n"
+                             "1:\n\t"
+                             "stm %[q]!, {r3, r4, r5, r6}\n\t"
+                             "stm %[q]!, {r3, r4, r5, r6}\n\t"
+                             "stm %[q]!, {r3, r4, r5, r6}\n\t"
+                             "stm %[q]!, {r3, r4, r5, r6}\n\t"
+                             "cmp %[q], %[e]\n\t"
+                             "bne 1b"
+                             : [q] "+l"(q)
+                             : [w] "l"(w), [e] "l"(q8)
+                             : "r3", "r4", "r5", "r6", "cc", "memory");
+        }
+#else
         fill_word *qe = q + m, *q8 = q + (m & ~(size_t)7);
 
         /* FXL_OPAQUE between the stores keeps them single STRs (GCC
@@ -99,6 +136,7 @@ void fxli_rgb565_fill(void *pixels, size_t n, const uint8_t px[4])
             q[7] = w;
             q += 8;
         }
+#endif
         while (q < qe)
             *q++ = w;
         i = 2 * m;
@@ -176,6 +214,40 @@ static FXLI_ALWAYS_INLINE uint64_t span_start(const g565 *g, int py, int lo,
     int32_t q1, q2;
 
     return span_start_q(g, py, lo, e1, e2, &q1, &q2);
+}
+
+/* span_start for a triangle whose depth needs no clamp (g->zsafe), the
+ * same value. Without FXL_MUL64 (armv6-m: no 32 x 32 -> 64-bit multiply)
+ * the two products q_k dz_k are taken from 32-bit ones, not from
+ * fxli_mul_us64's four 16 x 16-bit products with the signs fixed up:
+ * the depths are in [1, 65534] (fxli_depth_safe), so |dz_k| <= 65533, and
+ * with q_k = 2^15 h_k + l_k (0 <= l_k < 2^15) each of h_k dz_k, l_k dz_k
+ * is below 2^15 65533 < 2^31 in magnitude, as is h_1 dz_1 + h_2 dz_2
+ * (h_1 + h_2 <= (q_1 + q_2) / 2^15 <= 2^15); the l_k products are summed
+ * in 64 bits (up to 2^32). Cortex-M0+: about 60 instructions a span
+ * fewer. */
+static FXLI_ALWAYS_INLINE uint64_t span_start_safe(const g565 *g, int py,
+                                                   int lo, int32_t *e1,
+                                                   int32_t *e2)
+{
+#if FXL_MUL64
+    return span_start(g, py, lo, e1, e2);
+#else
+    uint32_t q1, q2;
+    int32_t h, dz1 = g->dz1, dz2 = g->dz2;
+    int64_t l;
+
+    fxli_edges_g32(g->t, lo, py, e1, e2);
+    /* 0 <= q_k, q_1 + q_2 <= 2^30 (span_start_q) */
+    q1 = (uint32_t)fxli_weight_g32(g->t, *e1);
+    q2 = (uint32_t)fxli_weight_g32(g->t, *e2);
+    h = (int32_t)(q1 >> 15) * dz1 + (int32_t)(q2 >> 15) * dz2;
+    l = (int64_t)((int32_t)(q1 & 0x7fffu) * dz1) +
+        (int32_t)(q2 & 0x7fffu) * dz2;
+    /* 0 <= the sum < 2^46, as span_start_q's */
+    return ((uint64_t)((int64_t)g->za * FXL_Q30 + (int64_t)h * 32768 + l))
+           << 2;
+#endif
 }
 
 /* The colour steps of a segment n pixels long between two perspective
@@ -266,7 +338,7 @@ static FXLI_ALWAYS_INLINE void span_fast(const g565 *g, int py, int lo,
     int x = lo;
     uint32_t z;
 
-    zq = span_start(g, py, lo, &e1, &e2);
+    zq = span_start_safe(g, py, lo, &e1, &e2);
     VARY_G(t, e1, e2, cur);
     clamp3(cur);
     if (hi - lo <= FXL_RASTER_SEG) {
@@ -544,12 +616,20 @@ static const uint32_t plane_thr[5] = {FXLI_DITHER_ROWS(PLANE_W)};
  * from the stack, where the span's start pushes four words of its row of
  * plane_thq (a row's four thresholds times 2^(11 + F), then its first three
  * again, so that any four in a row start at column lo & 3): no threshold
- * word to rotate, two loads where the pixel is written. The depth test is
- * z < d as d 2^16 > zq (zq < 2^32, d < 2^16: the same test without the
- * shift of zq). A line takes zq, R, G, B at lo as v[k] + lo v[8 + k]
+ * word to rotate, two loads where the pixel is written (the four taken
+ * by one LDM and one PUSH). The depth test is z < d with z = zq >> 16
+ * shifted before the load of d, the value then stored (one instruction a
+ * written pixel fewer than d 2^16 > zq, which shifted both). The pixel row
+ * is addressed from the depth row's end by their distance (one per band),
+ * so that a line steps one row address, not two (M0+ frame: 8,054,308 ->
+ * 7,989,796 instructions, 10,846,548 -> 10,764,904 cycles, the three
+ * together). A line takes zq, R, G, B at lo as v[k] + lo vx[k]
  * (MULS: one cycle) from their values at column 0, v[0..3], stepped a line
- * by v[4..7]; the pixel steps v[8..11] stay in r10-r12, lr for all the
- * lines of the block. The block pushes at most 5 words (the rows' state and the
+ * by v[4..7]; the pixel steps vx stay in r10-r12, lr for all the lines of
+ * the block. The line's step takes the depth row, the stride, py and
+ * pyend by one LDM and stores the first three by one STM (m0rows puts
+ * them together; 2 instructions a line fewer than their loads and
+ * stores one by one). The block pushes at most 5 words (the rows' state and the
  * thresholds): fewer than the frame of fxli_pwalk_init, which its
  * function calls outside the block, so the deepest stack path (make
  * stack) is unchanged; sp stays 4-byte aligned (nothing is called inside;
@@ -588,24 +668,29 @@ static const uint32_t plane_thq_all[5][8] = {FXLI_DITHER_ROWS(PLANE_Q)};
 
 /* What the assembly reads and steps, at the offsets it names (checked
  * below): the walk (its two edges' b, r, s, sr, e at 0 and 20), v, the
- * depth and pixel rows of line py (bytes), the rows' stride in bytes, the
+ * depth row of line py (bytes) and the pixel row's distance from it (the
+ * same for every line), the rows' stride in bytes, the
  * last column, the line and the segment's last line, the thresholds. */
 typedef struct {
     fxli_pwalk w;          /* 0 */
-    uint32_t v[12];        /* 48: zq, R, G, B at column 0 of line py,
-                              their steps a line, their steps a pixel */
-    uint8_t *drow, *prow;  /* 96, 100 */
-    int32_t stride, wm1;   /* 104, 108 */
-    int32_t py, pyend;     /* 112, 116 */
+    uint32_t v[8];         /* 48: zq, R, G, B at column 0 of line py,
+                              their steps a line */
+    uint8_t *drow;         /* 80 */
+    int32_t stride;        /* 84 */
+    int32_t py, pyend;     /* 88, 92 */
+    uint32_t vx[4];        /* 96: zq, R, G, B's steps a pixel */
+    uint32_t pdist;        /* 112: pixel row - depth row, bytes mod 2^32 */
+    int32_t wm1;           /* 116 */
     const uint32_t *thq;   /* 120: plane_thq_all[1] */
 } m0rows;
 
 #define M0_AT(f, off) (offsetof(m0rows, f) == (off))
 typedef char m0rows_layout[M0_AT(w.l, 0) && M0_AT(w.r, 20) &&
-                                   M0_AT(v, 48) && M0_AT(drow, 96) &&
-                                   M0_AT(prow, 100) && M0_AT(stride, 104) &&
-                                   M0_AT(wm1, 108) && M0_AT(py, 112) &&
-                                   M0_AT(pyend, 116) && M0_AT(thq, 120) &&
+                                   M0_AT(v, 48) && M0_AT(drow, 80) &&
+                                   M0_AT(stride, 84) && M0_AT(py, 88) &&
+                                   M0_AT(pyend, 92) && M0_AT(vx, 96) &&
+                                   M0_AT(pdist, 112) && M0_AT(wm1, 116) &&
+                                   M0_AT(thq, 120) &&
                                    sizeof(fxli_pedge) == 20
                                ? 1
                                : -1];
@@ -618,12 +703,11 @@ typedef char m0rows_layout[M0_AT(w.l, 0) && M0_AT(w.r, 20) &&
  * (G in a high register: ADD's two-operand form) and loaded again for
  * B's. zq in a low register stores its depth in one shift. */
 #define PLANE_M0_PIX(OFF, NEXT)                                              \
+    "lsrs r5, r4, #16\n\t"  /* z = zq >> 16 */                               \
     "ldrh r6, [r1, r0]\n\t" /* d, the depth there */                         \
-    "lsls r6, r6, #16\n\t"                                                   \
-    "cmp r6, r4\n\t"                                                         \
-    "bls 2f\n\t"            /* d 2^16 <= zq: not nearer */                   \
-    "lsrs r6, r4, #16\n\t"                                                   \
-    "strh r6, [r1, r0]\n\t" /* z = zq >> 16 */                               \
+    "cmp r5, r6\n\t"                                                         \
+    "bhs 2f\n\t"            /* z >= d: not nearer */                         \
+    "strh r5, [r1, r0]\n\t"                                                  \
     "ldr r5, [sp, #" OFF "]\n\t" /* th */                                    \
     "adds r6, r5, r3\n\t"                                                    \
     "lsrs r6, r6, #26\n\t"                                                   \
@@ -660,13 +744,13 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
          * switches back to unified after it */
         ".syntax unified\n\t"
         "push {r0}\n\t"            /* L, at [sp, #16] in the pixel loop */
-        "ldr r1, [r0, #80]\n\t"
+        "ldr r1, [r0, #96]\n\t"
         "mov r10, r1\n\t"          /* dz */
-        "ldr r1, [r0, #84]\n\t"
+        "ldr r1, [r0, #100]\n\t"
         "mov r11, r1\n\t"          /* dR */
-        "ldr r1, [r0, #88]\n\t"
+        "ldr r1, [r0, #104]\n\t"
         "mov r12, r1\n\t"          /* dG */
-        "ldr r1, [r0, #92]\n\t"
+        "ldr r1, [r0, #108]\n\t"
         "mov lr, r1\n"             /* dB: the four for all the lines */
         "ldr r6, [sp]\n"           /* L */
         "6:\n\t"                   /* line py, r6 = L */
@@ -688,7 +772,7 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         /* the base in the list: no write-back, r5 = e */
         "ldm r5, {r0, r1, r2, r4, r5}\n\t" /* right edge: b, r, s, sr, e */
         "adds r1, r4\n\t"
-        "ldr r4, [r6, #108]\n\t"   /* wm1 */
+        "ldr r4, [r6, #116]\n\t"   /* wm1 */
         "cmp r0, r4\n\t"
         "bge 2f\n\t"
         "movs r4, r0\n"            /* hi = min(b, wm1) */
@@ -715,23 +799,18 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "adds r3, r5\n\t"          /* + v[4..7] */
         "subs r6, #32\n\t"
         "stm r6!, {r0, r1, r2, r3}\n\t" /* r6: L + 64 */
-        "ldr r0, [r6, #32]\n\t"
-        "ldr r1, [r6, #36]\n\t"
-        "ldr r2, [r6, #40]\n\t"    /* drow, prow, stride */
-        "adds r0, r2\n\t"
-        "adds r1, r2\n\t"
-        "str r0, [r6, #32]\n\t"
-        "str r1, [r6, #36]\n\t"
-        "ldr r3, [r6, #48]\n\t"    /* py */
-        "ldr r4, [r6, #52]\n\t"    /* pyend */
-        "adds r3, #1\n\t"
-        "str r3, [r6, #48]\n\t"
-        "subs r6, #64\n\t"         /* L, for line py */
-        "cmp r3, r4\n\t"
+        "adds r6, #16\n\t"
+        "ldm r6!, {r0, r1, r2, r3}\n\t" /* drow, stride, py, pyend */
+        "adds r0, r1\n\t"
+        "adds r2, #1\n\t"
+        "subs r6, #16\n\t"
+        "stm r6!, {r0, r1, r2}\n\t" /* drow + stride, stride, py + 1 */
+        "subs r6, #92\n\t"         /* L, for line py */
+        "cmp r2, r3\n\t"
         "ble 6b\n\t"
         "b 9f\n"
         "7:\n\t"                   /* the span lo..hi (r3, r4) of line py */
-        "ldr r5, [r6, #112]\n\t"
+        "ldr r5, [r6, #88]\n\t"
         "lsls r5, r5, #30\n\t"
         "lsrs r5, r5, #25\n\t"     /* 32 (py & 3) */
         "lsls r0, r3, #30\n\t"
@@ -739,19 +818,17 @@ static FXLI_ALWAYS_INLINE void plane_rows_m0(m0rows *L)
         "adds r5, r0\n\t"
         "ldr r0, [r6, #120]\n\t"
         "adds r5, r0\n\t"          /* the thresholds of lo, lo + 1, ... */
-        "ldr r0, [r5, #12]\n\t"
-        "push {r0}\n\t"            /* th of pixel lo + 3 at [sp, #12] */
-        "ldm r5!, {r0, r1, r2}\n\t"
-        "push {r0, r1, r2}\n\t"    /* lo, lo + 1, lo + 2 at [sp, #0, 4, 8] */
+        /* the base in the list: no write-back */
+        "ldm r5, {r0, r1, r2, r5}\n\t"
+        "push {r0, r1, r2, r5}\n\t" /* lo .. lo + 3 at [sp, #0, 4, 8, 12] */
+        "adds r4, #1\n\t"          /* hi + 1 */
         "subs r0, r3, r4\n\t"
-        "subs r0, #1\n\t"
         "lsls r0, r0, #1\n\t"      /* i = 2 (lo - hi - 1) */
-        "adds r4, #1\n\t"
         "lsls r4, r4, #1\n\t"
-        "ldr r1, [r6, #96]\n\t"
+        "ldr r1, [r6, #80]\n\t"
         "adds r1, r4\n\t"          /* de: the depth row past hi */
-        "ldr r2, [r6, #100]\n\t"
-        "adds r2, r4\n\t"          /* pe: the pixel row past hi */
+        "ldr r2, [r6, #112]\n\t"
+        "adds r2, r1\n\t"          /* pe: the pixel row past hi */
         "mov r5, lr\n\t"
         "muls r5, r3\n\t"
         "ldr r4, [r6, #60]\n\t"
@@ -805,10 +882,10 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
     uy = (uint32_t)py0;
     row = (size_t)(py0 - c->y0) * width;
     /* the plane times 31, 63, 31 modulo 2^32 (rows_plane) */
-    L.v[8] = (uint32_t)t->pzx;
-    L.v[9] = (uint32_t)t->pgx[0] * 31u;
-    L.v[10] = (uint32_t)t->pgx[1] * 63u;
-    L.v[11] = (uint32_t)t->pgx[2] * 31u;
+    L.vx[0] = (uint32_t)t->pzx;
+    L.vx[1] = (uint32_t)t->pgx[0] * 31u;
+    L.vx[2] = (uint32_t)t->pgx[1] * 63u;
+    L.vx[3] = (uint32_t)t->pgx[2] * 31u;
     L.v[4] = (uint32_t)t->pzy;
     L.v[5] = (uint32_t)t->pgy[0] * 31u;
     L.v[6] = (uint32_t)t->pgy[1] * 63u;
@@ -818,7 +895,9 @@ static FXLI_ALWAYS_INLINE void rows_plane_m0(const fxl_tri_ctx *c,
     L.v[2] = t->pb[1] * 63u + uy * L.v[6];
     L.v[3] = t->pb[2] * 31u + uy * L.v[7];
     L.drow = (uint8_t *)(r->depth + row);
-    L.prow = (uint8_t *)((uint16_t *)r->pixels + row);
+    /* the same row and column of both bands: a fixed distance apart
+     * (as integers: no pointer difference between two objects) */
+    L.pdist = (uint32_t)((uintptr_t)r->pixels - (uintptr_t)r->depth);
     L.stride = (int32_t)(2 * width);
     L.wm1 = (int32_t)width - 1;
     L.py = py0;
