@@ -14,12 +14,42 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
+#include <math.h>
 #include <cmocka.h>
 
 #include "fixlight/fixlight.h"
 #include "light/fxl_program.h" /* FXL_PG_KERNEL (tests are built with -Isrc) */
 #include "common/fxl_internal.h" /* fxli_pow_zero_cut, fxli_pow_q30 */
 #include "test_rng.h"
+
+/* fxl_shade.c again, for its static attenuation steps (test_attenuation):
+ * its external functions renamed, as the library's are linked too */
+#define fxl_shade tk_shade
+#define fxl_shade_batch tk_shade_batch
+#define fxli_shade_batch_checked tk_shade_batch_checked
+#define fxl_shade_batch_general tk_shade_batch_general
+#define fxl_shade_batch_dir tk_shade_batch_dir
+#define fxl_shade_batch_dir_spec tk_shade_batch_dir_spec
+#define fxl_shade_batch_point tk_shade_batch_point
+#define fxl_shade_batch_att_spot tk_shade_batch_att_spot
+#define fxli_shade_batch_separate tk_shade_batch_separate
+#define fxl_program_kernel_name tk_program_kernel_name
+/* (fxl_shade calls it before its definition: the header's prototype is of
+ * the library's name) */
+fxl_status fxl_shade_batch(const fxl_program *prog, size_t count, const fxl_vec3 *positions,
+                           const fxl_vec3 *normals, const fxl_color *vcolors, fxl_color *front,
+                           fxl_color *back);
+#include "light/fxl_shade.c"
+#undef fxl_shade
+#undef fxl_shade_batch
+#undef fxli_shade_batch_checked
+#undef fxl_shade_batch_general
+#undef fxl_shade_batch_dir
+#undef fxl_shade_batch_dir_spec
+#undef fxl_shade_batch_point
+#undef fxl_shade_batch_att_spot
+#undef fxli_shade_batch_separate
+#undef fxl_program_kernel_name
 
 #define NV 48
 #define SCENES 400
@@ -429,6 +459,100 @@ static void test_batch_constants(void **state)
     printf("batch constants: %u programs, largest difference %d / 65536\n", chosen, worst);
 }
 
+/* The att_spot kernel's attenuation (attenuation_unrolled: its fast path
+ * for the usual light, k0, k1 and k2 all nonzero, and its general case)
+ * against attenuation(), the general kernel's, compared as mantissa and
+ * exponent, not through colours: a colour rounds att to 2^-16 or coarser,
+ * so a term wrong by a few units of its 26 to 30 bits (2^-27 relative)
+ * shows in one colour of thousands, if any. Compared so, a term off by 1
+ * changes the sum whenever that term is the largest (unshifted), and the
+ * sweep makes every term the largest: for each light (k each 0 now and
+ * then, else log-uniform over 2^-16..2^10, or a power of two), every
+ * distance exponent from -80 to 0, which walks each term's alignment
+ * shift emax - e through 0..31 (kept), 32 and beyond (dropped, the
+ * boundary of `d < 32`), at mantissas 2^30, 2^31 - 1 and random ones.
+ * Also within 2^-21 of the exact 1 / (k0 + k1 d + k2 d^2) (the terms'
+ * truncations and the reciprocal's error are far smaller) while the sum
+ * has not lost a nonzero term entirely. */
+static double k_value(void)
+{
+    switch (next() % 8) {
+    case 0:
+        return 0;
+    case 1: /* a power of two, 2^-16..2^10 */
+        return ldexp(1.0, (int)(next() % 27) - 16);
+    default: /* log-uniform (quantised to Q16.16 by the caller) */
+        return ldexp(1.0 + (double)next() / 16777216.0, (int)(next() % 26) - 16);
+    }
+}
+
+static void test_attenuation(void **state)
+{
+#ifndef __OPTIMIZE_SIZE__
+    static fxl_state st;
+    static fxl_program prog;
+    const fxl_fixed pos[4] = {FXL_ONE, 0, 0, FXL_ONE};
+    unsigned s, i, fast = 0, checked = 0;
+    double worst = 0;
+    (void)state;
+    for (s = 0; s < 3000; s++) {
+        fxl_fixed k[3];
+        const fxl_program_light *pl;
+        int le;
+        for (i = 0; i < 3; i++)
+            k[i] = (fxl_fixed)(k_value() * 65536.0);
+        if (k[1] == 0 && k[2] == 0)
+            k[1 + next() % 2] = 1 + (fxl_fixed)(next() % 65536); /* FXL_PL_ATT */
+        fxl_state_init(&st);
+        fxl_lightv(&st, 0, FXL_POSITION, pos);
+        fxl_light_attenuation(&st, 0, k[0], k[1], k[2]);
+        fxl_light_enable(&st, 0, 1);
+        assert_int_equal(fxl_compile(&st, &prog), FXL_OK);
+        pl = &prog.light[0];
+        assert_true(prog.nlights == 1 && (pl->flags & FXL_PL_ATT));
+        for (le = -80; le <= 0; le++)
+            for (i = 0; i < 4; i++) {
+                fxl_ufloat len;
+                uint32_t m1, m2;
+                int e1, e2;
+                len.m = i == 0 ? 1u << 30 : i == 1 ? 0x7fffffffu : (1u << 30) | (next() << 6);
+                len.e = le;
+                attenuation(pl, &len, &m1, &e1);
+                attenuation_unrolled(pl, &len, &m2, &e2);
+                if (m1 != m2 || e1 != e2)
+                    fail_msg("k %d %d %d, d = %u 2^%d: kernel %u 2^%d, general %u 2^%d", k[0],
+                             k[1], k[2], len.m, len.e, m2, e2, m1, e1);
+                fast += k[0] && k[1] && k[2];
+                if (e1 < 100) {
+                    double d = ldexp((double)len.m, len.e), kk[3], sum = 0, t, err;
+                    int lost = 0;
+                    unsigned j;
+                    for (j = 0; j < 3; j++)
+                        kk[j] = k[j] / 65536.0 * (j == 0 ? 1 : j == 1 ? d : d * d);
+                    for (j = 0; j < 3; j++)
+                        sum += kk[j];
+                    for (j = 0; j < 3; j++)
+                        lost |= kk[j] != 0 && kk[j] < sum * ldexp(1.0, -28);
+                    t = ldexp((double)m1, e1 - 30) * sum;
+                    err = fabs(t - 1);
+                    if (!lost) {
+                        checked++;
+                        worst = err > worst ? err : worst;
+                        if (err > ldexp(1.0, -21))
+                            fail_msg("k %d %d %d, d = %u 2^%d: att %u 2^%d, %g off", k[0], k[1],
+                                     k[2], len.m, len.e, m1, e1, err);
+                    }
+                }
+            }
+    }
+    assert_true(fast > 100000);
+    printf("attenuation: %u fast-path cases, %u checked against the exact value (worst %.2g)\n",
+           fast, checked, worst);
+#else
+    (void)state;
+#endif
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -436,6 +560,7 @@ int main(void)
         cmocka_unit_test(test_dir_spec),
         cmocka_unit_test(test_point),
         cmocka_unit_test(test_att_spot),
+        cmocka_unit_test(test_attenuation),
         cmocka_unit_test(test_entries),
         cmocka_unit_test(test_general_choice),
         cmocka_unit_test(test_pow_zero_cut),
