@@ -39,28 +39,36 @@ extern const uint32_t fxli_rsqrt_table[49];
 extern const uint32_t fxli_recip_table[33];
 
 /* Leading zero bits of x != 0 without a count-leading-zeros instruction:
- * three halving steps and the last four bits' count from a 32-bit constant,
- * two bits an entry (FXLI_CLZ4: entry v = clz of the 4-bit value v,
- * v = 1..15; after the steps x >= 2^28, so v != 0). */
-#define FXLI_CLZ4 0x55acu /* v: 1 -> 3, 2..3 -> 2, 4..7 -> 1, 8..15 -> 0 */
+ * two halving steps and the last eight bits' count from a byte table
+ * (fxli_clz8_table, fxl_math.c: entry v = clz of the 8-bit value v,
+ * v = 1..255; after the steps x >= 2^24, so v != 0). Against three steps
+ * and a 4-bit count from a 32-bit constant (two bits an entry), one step
+ * and its branch fewer for 256 bytes of flash: Cortex-M0+ frame
+ * 8,047,133 -> 7,993,312 instructions, 10,836,489 -> 10,783,823 cycles
+ * (the normalisations, the attenuation's sum, the rasteriser's divides). */
+extern const uint8_t fxli_clz8_table[256];
 static inline int fxli_clz32_soft(uint32_t x)
 {
     int n = 0;
     if ((x >> 16) == 0) { n = 16; x <<= 16; }
     if ((x >> 24) == 0) { n += 8; x <<= 8; }
-    if ((x >> 28) == 0) { n += 4; x <<= 4; }
-    return n + (int)((FXLI_CLZ4 >> ((x >> 28) * 2)) & 3u);
+    return n + fxli_clz8_table[x >> 24];
 }
 
 /* Leading zero bits; x != 0. On armv6-m (Cortex-M0/M0+, no CLZ) and
  * RISC-V without Zbb __builtin_clz is a call of libgcc's __clzsi2 (about
  * 17 instructions, and the argument registers lost to the call): there
  * fxli_clz32_soft, inline. */
-static inline int fxli_clz32(uint32_t x)
-{
 #if (defined(__GNUC__) || defined(__clang__)) && \
     (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__) || \
      (defined(__riscv) && !defined(__riscv_zbb)))
+#define FXLI_CLZ_SOFT 1 /* fxli_clz32 is fxli_clz32_soft: worth a test to skip */
+#else
+#define FXLI_CLZ_SOFT 0 /* one instruction (CLZ), or the portable loop */
+#endif
+static inline int fxli_clz32(uint32_t x)
+{
+#if FXLI_CLZ_SOFT
     return fxli_clz32_soft(x);
 #elif defined(__GNUC__) || defined(__clang__)
     return __builtin_clz(x);

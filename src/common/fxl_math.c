@@ -6,6 +6,17 @@
 #define FXLI_NORMALIZE_HOME /* fxli_normalize_len is defined here */
 #include "fxl_vec.h"
 
+/* clz of the byte v (v = 1..255; 8 for 0, never read): fxli_clz32_soft */
+#define CLZ8_2(n) n, n
+#define CLZ8_4(n) CLZ8_2(n), CLZ8_2(n)
+#define CLZ8_8(n) CLZ8_4(n), CLZ8_4(n)
+#define CLZ8_16(n) CLZ8_8(n), CLZ8_8(n)
+#define CLZ8_32(n) CLZ8_16(n), CLZ8_16(n)
+#define CLZ8_64(n) CLZ8_32(n), CLZ8_32(n)
+#define CLZ8_128(n) CLZ8_64(n), CLZ8_64(n)
+const uint8_t fxli_clz8_table[256] = {8, 7, CLZ8_2(6), CLZ8_4(5), CLZ8_8(4), CLZ8_16(3),
+                                      CLZ8_32(2), CLZ8_64(1), CLZ8_128(0)};
+
 uint32_t fxli_rsqrt_norm(uint32_t t)
 {
     return fxli_rsqrt_inline(t);

@@ -25,8 +25,14 @@ static inline int32_t fxli_pow_pos_inline(int32_t x, fxl_fixed s)
     if (x >= FXL_Q30_ONE)
         return FXL_Q30_ONE;
 
-    /* x = m/2^31 * 2^-k with m in [2^30, 2^31), k in 0..29 */
-    k = fxli_clz32((uint32_t)x) - 1;
+    /* x = m/2^31 * 2^-k with m in [2^30, 2^31), k in 0..29. x >= 2^29
+     * (x >= 1/2) is the usual case: every power the kernels take above
+     * fxli_pow_zero_cut for an exponent of 24 or more (cut-off 0.506 and
+     * up), and the steep end of the others; there clz is 2, without the
+     * count where it is fxli_clz32_soft (armv6-m, RV32 without Zbb: a
+     * dozen instructions and branches; M0+ frame 8,054,308 -> 8,047,133
+     * instructions; with CLZ the test only adds). The same k. */
+    k = FXLI_CLZ_SOFT && x >= (1 << 29) ? 1 : fxli_clz32((uint32_t)x) - 1;
     m = (uint32_t)x << k;
     k--;
     d = (1u << 31) - m; /* 1 - m in Q1.31, (0, 2^30] */
