@@ -662,16 +662,26 @@ static FXLI_ALWAYS_INLINE void mac3(int32_t s[3], int32_t k, const int32_t col[3
     s[2] += fxli_mulhi(k, col[2]);
 }
 
-/* The three 32-bit sums of shade_simple() to Q16.16 colour, into front[v]
- * (and back[v]: one-sided, the same colour). */
-static FXLI_ALWAYS_INLINE void store_simple(const int32_t s[3], int sh, int32_t rnd,
-                                            fxl_fixed alpha, fxl_color *front,
-                                            fxl_color *back, size_t v)
+/* A sum shifted to Q16.16, clamped to [0, 1]: one unsigned compare for
+ * the usual value inside (a negative one is above FXL_ONE unsigned). */
+static FXLI_ALWAYS_INLINE fxl_fixed clamp_simple(int32_t s, int sh)
 {
-    int32_t r = (s[0] + rnd) >> sh, g = (s[1] + rnd) >> sh, b = (s[2] + rnd) >> sh;
-    front[v].r = r < 0 ? 0 : r > FXL_ONE ? FXL_ONE : r;
-    front[v].g = g < 0 ? 0 : g > FXL_ONE ? FXL_ONE : g;
-    front[v].b = b < 0 ? 0 : b > FXL_ONE ? FXL_ONE : b;
+    int32_t r = s >> sh;
+    if ((uint32_t)r > (uint32_t)FXL_ONE)
+        r = r < 0 ? 0 : FXL_ONE;
+    return r;
+}
+
+/* The three 32-bit sums of shade_simple() to Q16.16 colour, into front[v]
+ * (and back[v]: one-sided, the same colour). The sums started from
+ * batch_setup.s0, which holds shade_simple()'s rounding term too
+ * (batch_begin), so each is shifted as it is. */
+static FXLI_ALWAYS_INLINE void store_simple(const int32_t s[3], int sh, fxl_fixed alpha,
+                                            fxl_color *front, fxl_color *back, size_t v)
+{
+    front[v].r = clamp_simple(s[0], sh);
+    front[v].g = clamp_simple(s[1], sh);
+    front[v].b = clamp_simple(s[2], sh);
     front[v].a = alpha;
     if (back)
         back[v] = front[v];
@@ -699,9 +709,8 @@ static void simple_shift(const fxl_program *p, int *sh, int32_t *rnd)
 
 /* What every vertex of a one-sided batch shares (each kernel's set-up) */
 typedef struct {
-    int32_t s0[3];      /* simple_start() */
-    int32_t rnd;        /* simple_shift() */
-    int sh;
+    int32_t s0[3];      /* simple_start() plus simple_shift()'s rnd */
+    int sh;             /* simple_shift() */
     int unit, local;    /* FXL_PG_UNIT_NORMALS, FXL_PG_LOCAL_VIEWER */
     fxl_fixed shin, alpha;
     int32_t pow_cut;    /* p->pow_cut, fxli_pow_zero_cut(shin) (fxl_compile.c):
@@ -710,8 +719,17 @@ typedef struct {
 
 static FXLI_ALWAYS_INLINE void batch_begin(const fxl_program *p, batch_setup *b)
 {
+    int32_t rnd;
     simple_start(p, b->s0);
-    simple_shift(p, &b->sh, &b->rnd);
+    simple_shift(p, &b->sh, &rnd);
+    /* shade_simple()'s (sum + rnd) >> sh with rnd added first: the same
+     * integer sums, as none can overflow (each term and base32 are below
+     * 2^26 in magnitude, at most 25 of them: below 25 2^26 + rnd, rnd <=
+     * 2^13, far inside 2^31; fxl_compile.c, fold_batch_constants), and
+     * per vertex three additions and the loads of rnd fewer */
+    b->s0[0] += rnd;
+    b->s0[1] += rnd;
+    b->s0[2] += rnd;
     b->unit = (p->flags & FXL_PG_UNIT_NORMALS) != 0;
     b->local = (p->flags & FXL_PG_LOCAL_VIEWER) != 0;
     b->shin = p->shininess[0];
@@ -823,7 +841,7 @@ static FXLI_ALWAYS_INLINE void dir_kernel(const fxl_program *p, size_t count,
 #endif
             }
         }
-        store_simple(s, b.sh, b.rnd, b.alpha, front, back, v);
+        store_simple(s, b.sh, b.alpha, front, back, v);
     }
 }
 
@@ -1095,7 +1113,7 @@ static FXLI_ALWAYS_INLINE size_t local_kernel(const fxl_program *p, size_t v0, s
             light_terms(s, pl, n, lp, eh, ka, ndl, b.shin, b.pow_cut, 1);
 #endif
         }
-        store_simple(s, b.sh, b.rnd, b.alpha, front, back, v);
+        store_simple(s, b.sh, b.alpha, front, back, v);
     }
     return count;
 }

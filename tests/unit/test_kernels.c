@@ -142,6 +142,8 @@ static void scene(fxl_state *st, int cl)
         }
         fxl_lightv(st, i, FXL_POSITION, v);
         colour(v, 1);
+        if (next() % 6 == 0) /* negative now and then: sums below 0, clamped */
+            v[next() % 3] = -rnd(0, 2);
         fxl_lightv(st, i, FXL_DIFFUSE, v);
         colour(v, next() % 3 ? 0 : 0.5);
         fxl_lightv(st, i, FXL_AMBIENT, v);
@@ -553,6 +555,27 @@ static void test_attenuation(void **state)
 #endif
 }
 
+/* The one-sided kernels' final clamp (clamp_simple: one unsigned compare
+ * for a value inside) against the plain one, at every shift, at and next
+ * to both ends and at the extremes; and the random scenes (negative light
+ * colours now and then) reach both ends. */
+static void test_clamp(void **state)
+{
+    int sh, i;
+    (void)state;
+    for (sh = 0; sh <= 14; sh++) {
+        const int32_t edge[] = {0, 1, -1, FXL_ONE, FXL_ONE - 1, FXL_ONE + 1, INT32_MAX >> 14,
+                                -(INT32_MAX >> 14)};
+        for (i = 0; i < (int)(sizeof edge / sizeof edge[0]) * 3 + 2; i++) {
+            int32_t v = i == 0 ? INT32_MAX : i == 1 ? INT32_MIN
+                                          : edge[(i - 2) / 3] * (1 << sh) + (i - 2) % 3 - 1;
+            int32_t r = v >> sh, want = r < 0 ? 0 : r > FXL_ONE ? FXL_ONE : r;
+            if (clamp_simple(v, sh) != want)
+                fail_msg("clamp_simple(%d, %d) = %d, want %d", v, sh, clamp_simple(v, sh), want);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -561,6 +584,7 @@ int main(void)
         cmocka_unit_test(test_point),
         cmocka_unit_test(test_att_spot),
         cmocka_unit_test(test_attenuation),
+        cmocka_unit_test(test_clamp),
         cmocka_unit_test(test_entries),
         cmocka_unit_test(test_general_choice),
         cmocka_unit_test(test_pow_zero_cut),
