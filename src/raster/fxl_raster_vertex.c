@@ -194,7 +194,6 @@ static FXLI_NOINLINE void clip_frustum_call(const fxl_mat4 *p, const fxl_vec3 *e
  * (fxl_raster_xform.h): the choice is for speed only, so a vertex's eye
  * position and normal are the bits the one pass that did both gave. */
 typedef struct {
-    fxl_mat4 normal; /* the object's normal matrix (the light pass) */
     /* FXL_MUL64: entries within about +-64.0 (fxli_pre3x3_ok; the normal
      * matrix's are within 1.0): the rows of prescaled words (pre), else
      * within +-16384.0 the rows of small entries (small); without
@@ -207,16 +206,23 @@ typedef struct {
 #endif
 #if !FXL_MUL64 && !defined(__OPTIMIZE_SIZE__)
     /* the matrices split into halves (fxli_split3x3, fxli_split_frustum):
-     * modelview and projection (the vertex pass), normal matrix (the
-     * light pass) */
-    fxli_split3x3 mv, nm;
+     * the 3x3 rows a pass applies (m3: the modelview in the vertex pass,
+     * the normal matrix in the light pass; one field, so that both
+     * passes find it at the frame's small offsets) and the projection
+     * (the vertex pass) */
+    fxli_split3x3 m3;
     fxli_split_frustum pr;
 #elif !defined(__OPTIMIZE_SIZE__)
     int pre;
     /* prescaled (fxli_pre_3x3_of, fxli_pre_frustum_of), as above */
-    fxli_pre3x3 mv, nm;
+    fxli_pre3x3 m3;
     fxli_pre_frustum pr;
 #endif
+    /* the object's normal matrix (the light pass); last: on armv6-m the
+     * vertex pass's rows (mv, pr) sit at the frame's small offsets, each
+     * load one LDR from SP (first, behind it, GCC reached them with three
+     * instructions more each) */
+    fxl_mat4 normal;
 } xf_mats;
 
 /* Object o's matrices into s: for the light pass (light) its normal
@@ -240,13 +246,13 @@ static void xf_setup(const fxl_raster *r, const fxl_raster_object *o, int light,
     if (light) {
         s->small = fxli_narrow3x3(&s->normal);
         if (s->small)
-            fxli_split_3x3(&s->normal, &s->nm);
+            fxli_split_3x3(&s->normal, &s->m3);
         return;
     }
     s->small = frustum && fxli_narrow_frustum(&r->cfg.projection) &&
                fxli_narrow3x3(&o->modelview);
     if (s->small) {
-        fxli_split_3x3(&o->modelview, &s->mv);
+        fxli_split_3x3(&o->modelview, &s->m3);
         fxli_split_frustum_of(&r->cfg.projection, &s->pr);
     }
 #else
@@ -254,14 +260,14 @@ static void xf_setup(const fxl_raster *r, const fxl_raster_object *o, int light,
     if (light) {
         s->pre = fxli_pre3x3_ok(&s->normal);
         if (s->pre)
-            fxli_pre_3x3_of(&s->normal, &s->nm);
+            fxli_pre_3x3_of(&s->normal, &s->m3);
         s->small = !s->pre && fxli_small3x3(&s->normal);
         return;
     }
     s->pre = frustum && fxli_pre_frustum_ok(&r->cfg.projection) &&
              fxli_pre3x3_ok(&o->modelview);
     if (s->pre) {
-        fxli_pre_3x3_of(&o->modelview, &s->mv);
+        fxli_pre_3x3_of(&o->modelview, &s->m3);
         fxli_pre_frustum_of(&r->cfg.projection, &s->pr);
     }
     s->small = !s->pre && frustum && fxli_small_frustum(&r->cfg.projection) &&
@@ -279,7 +285,7 @@ static FXLI_XF_INLINE void xf_eye_pre(const fxl_raster_object *o, const xf_mats 
     const fxl_vec3 *p = &o->mesh->positions[i];
 
     if (fxli_pre_vec(p))
-        fxli_apply_point_pre(&s->mv, p, eye);
+        fxli_apply_point_pre(&s->m3, p, eye);
     else
         fxl_mat4_apply_point(&o->modelview, p, eye);
 }
@@ -290,7 +296,7 @@ static FXLI_XF_INLINE void xf_normal_pre(const fxl_raster_object *o, const xf_ma
     const fxl_vec3 *n = &o->mesh->normals[i];
 
     if (fxli_pre_vec(n))
-        fxli_apply_point_pre(&s->nm, n, nrm);
+        fxli_apply_point_pre(&s->m3, n, nrm);
     else
         fxl_mat4_apply_point(&s->normal, n, nrm);
 }
@@ -340,7 +346,7 @@ static FXLI_XF_INLINE void xf_eye_narrow(const fxl_raster_object *o, const xf_ma
     const fxl_vec3 *p = &o->mesh->positions[i];
 
     if (fxli_narrow_vec(p))
-        fxli_apply_point_split(&s->mv, p, eye);
+        fxli_apply_point_split(&s->m3, p, eye);
     else
         fxl_mat4_apply_point(&o->modelview, p, eye);
 }
@@ -352,7 +358,7 @@ static FXLI_XF_INLINE void xf_normal_narrow(const fxl_raster_object *o,
     const fxl_vec3 *n = &o->mesh->normals[i];
 
     if (fxli_narrow_vec(n))
-        fxli_apply_point_split(&s->nm, n, nrm);
+        fxli_apply_point_split(&s->m3, n, nrm);
     else
         fxl_mat4_apply_point(&s->normal, n, nrm);
 }
