@@ -568,19 +568,32 @@ static FXLI_XF_INLINE int fxli_narrow_vec(const fxl_vec3 *p)
 static FXLI_XF_INLINE void fxli_apply_point_split(const fxli_split3x3 *s, const fxl_vec3 *p,
                                                       fxl_vec3 *out)
 {
-    int32_t x = p->x, y = p->y, z = p->z;
-    int32_t xh = x >> 16, yh = y >> 16, zh = z >> 16;
-    uint32_t xl = (uint32_t)x & 0xffffu, yl = (uint32_t)y & 0xffffu, zl = (uint32_t)z & 0xffffu;
+    int32_t o0 = s->c[0], o1 = s->c[1], o2 = s->c[2], v, vh;
+    uint32_t vl;
 
-    out->x = s->c[0] + fxli_qmul_halves(s->h[0][0], s->l[0][0], x, xh, xl) +
-             fxli_qmul_halves(s->h[0][1], s->l[0][1], y, yh, yl) +
-             fxli_qmul_halves(s->h[0][2], s->l[0][2], z, zh, zl);
-    out->y = s->c[1] + fxli_qmul_halves(s->h[1][0], s->l[1][0], x, xh, xl) +
-             fxli_qmul_halves(s->h[1][1], s->l[1][1], y, yh, yl) +
-             fxli_qmul_halves(s->h[1][2], s->l[1][2], z, zh, zl);
-    out->z = s->c[2] + fxli_qmul_halves(s->h[2][0], s->l[2][0], x, xh, xl) +
-             fxli_qmul_halves(s->h[2][1], s->l[2][1], y, yh, yl) +
-             fxli_qmul_halves(s->h[2][2], s->l[2][2], z, zh, zl);
+    /* a column at a time: on armv6-m (eight low registers) the three sums
+     * and one input's three words are live, not all nine words */
+    v = p->x;
+    vh = v >> 16;
+    vl = (uint32_t)v & 0xffffu;
+    o0 += fxli_qmul_halves(s->h[0][0], s->l[0][0], v, vh, vl);
+    o1 += fxli_qmul_halves(s->h[1][0], s->l[1][0], v, vh, vl);
+    o2 += fxli_qmul_halves(s->h[2][0], s->l[2][0], v, vh, vl);
+    v = p->y;
+    vh = v >> 16;
+    vl = (uint32_t)v & 0xffffu;
+    o0 += fxli_qmul_halves(s->h[0][1], s->l[0][1], v, vh, vl);
+    o1 += fxli_qmul_halves(s->h[1][1], s->l[1][1], v, vh, vl);
+    o2 += fxli_qmul_halves(s->h[2][1], s->l[2][1], v, vh, vl);
+    v = p->z;
+    vh = v >> 16;
+    vl = (uint32_t)v & 0xffffu;
+    o0 += fxli_qmul_halves(s->h[0][2], s->l[0][2], v, vh, vl);
+    o1 += fxli_qmul_halves(s->h[1][2], s->l[1][2], v, vh, vl);
+    o2 += fxli_qmul_halves(s->h[2][2], s->l[2][2], v, vh, vl);
+    out->x = o0;
+    out->y = o1;
+    out->z = o2;
 }
 
 /* fxli_clip_frustum for p of fxli_narrow_frustum (split by
