@@ -344,15 +344,52 @@ static int32_t band_div(int32_t a, int32_t B16, int sh)
     return sh >= 0 ? a >> sh : floor_div(a, B16);
 }
 
+/* Whether every two unclipped vertices of r's frames are near enough for
+ * front_small. An unclipped vertex has -G w <= x <= G w (its outcode), so
+ * fxli_project's floor((2 hw x + w) / 2w) is in [-G hw, G hw] and sx in
+ * [hw - G hw, hw + G hw] (hw = 8 width): two differ by at most 2 G hw =
+ * 16 G width = 128 width sixteenths (FXL_GUARD 8), their sy by 128
+ * height. A product of an x and a y difference is then at most
+ * (16 G)^2 width height, below 2^31 for width height <= 131,071 (362 x
+ * 362: 46,336^2 < 2^31; 240 x 240: 57,600). */
+#define FRONT_SMALL_AREA                                                   \
+    ((uint32_t)INT32_MAX / ((uint32_t)(16 * FXL_GUARD) * (16 * FXL_GUARD)))
+
+static int front_small_ok(const fxl_raster *r)
+{
+    return (uint32_t)r->cfg.width * (uint32_t)r->cfg.height <= FRONT_SMALL_AREA;
+}
+
+/* fxli_front(a, b, c) for an unclipped triangle of a frame of
+ * front_small_ok: the products of its differences fit int32 (above), so
+ * p q < r s is the sign of the doubled area exactly, two 32-bit multiplies
+ * and no range test (Cortex-M0+: fxli_front's test of the four
+ * differences is about 12 instructions; Cortex-M4: two SMULLs and a
+ * 64-bit compare). */
+static FXLI_ALWAYS_INLINE int front_small(const fxl_raster_vertex *a,
+                                          const fxl_raster_vertex *b,
+                                          const fxl_raster_vertex *c)
+{
+    int32_t p = b->sx - a->sx, q = c->sy - a->sy, r = b->sy - a->sy,
+            s = c->sx - a->sx;
+
+    return p * q < r * s;
+}
+
+/* tri_bands_cull's cull: none (r->cfg.cull 0), fxli_front, front_small */
+#define CULL_NONE 0
+#define CULL_ANY 1
+#define CULL_SMALL 2
+
 /* The bands *b0..*b1 (of nb, band_height lines each) in which band_may_draw
  * draws the triangle a b c; returns 0 for none. A band's pixel-centre rows
  * are top = 16 y0 + 8 .. bot = 16 y1 + 8 (1/16 pixel); an unclipped
  * triangle is in it unless all its y are above top or below bot. sh: as
  * band_div. Inline in both passes of bins_build (a call with its
  * arguments on the stack cost a sixth of it). */
-static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_vertex *va,
+static FXLI_ALWAYS_INLINE int tri_bands_cull(const fxl_raster *r, const fxl_raster_vertex *va,
                      const fxl_raster_vertex *vb, const fxl_raster_vertex *vc,
-                     int nb, int sh, int *b0, int *b1)
+                     int nb, int sh, int cull, int *b0, int *b1)
 {
     unsigned o0 = va->out, o1 = vb->out, o2 = vc->out;
     int32_t ya = va->sy, yb = vb->sy, yc = vc->sy, mn, mx, B16, lo, hi;
@@ -364,7 +401,8 @@ static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_ve
         *b1 = nb - 1;
         return 1;
     }
-    if (r->cfg.cull && !fxli_front(va, vb, vc))
+    if (cull == CULL_SMALL ? !front_small(va, vb, vc)
+                           : cull == CULL_ANY && !fxli_front(va, vb, vc))
         return 0;
     mn = ya < yb ? ya : yb;
     mn = mn < yc ? mn : yc;
@@ -391,6 +429,49 @@ static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_ve
     *b0 = (int)lo;
     *b1 = (int)hi;
     return 1;
+}
+
+static int cull_mode(const fxl_raster *r)
+{
+    return !r->cfg.cull ? CULL_NONE : front_small_ok(r) ? CULL_SMALL : CULL_ANY;
+}
+
+/* tri_bands_cull with r's cull */
+static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_vertex *va,
+                     const fxl_raster_vertex *vb, const fxl_raster_vertex *vc,
+                     int nb, int sh, int *b0, int *b1)
+{
+    return tri_bands_cull(r, va, vb, vc, nb, sh, r->cfg.cull ? CULL_ANY : CULL_NONE,
+                          b0, b1);
+}
+
+/* Pass 1 of bins_build over the triangles of object o, not band-style, whose
+ * first frame number is g (code: as bins_build's), with cull a constant
+ * where it is inlined: each cull mode its own loop, the work array's
+ * records found from the indices directly. */
+static FXLI_ALWAYS_INLINE void pass1_object(const fxl_raster *r,
+                                            const fxl_raster_object *o,
+                                            uint16_t *start, unsigned char *code,
+                                            int nb, int sh, int cull)
+{
+    const fxl_mesh *m = o->mesh;
+    const uint16_t *ix = m->indices, *end = ix + 3 * (size_t)m->triangle_count;
+    fxl_raster_vertex *wk = o->work;
+    int b, b0 = 0, b1 = 0;
+
+    for (; ix != end; ix += 3) {
+        fxl_raster_vertex *va = &wk[ix[0]], *vb = &wk[ix[1]], *vc = &wk[ix[2]];
+        int has = tri_bands_cull(r, va, vb, vc, nb, sh, cull, &b0, &b1);
+        if (has) {
+            for (b = b0; b <= b1; b++)
+                start[b]++;
+            va->pad = 1; /* its vertices to be lit (fxli_mark_drawn) */
+            vb->pad = 1;
+            vc->pad = 1;
+        }
+        if (code != 0)
+            *code++ = (unsigned char)tri_code(has, b0, b1, nb);
+    }
 }
 
 /* Sorts the frame's triangles into r's bins (nb bands); returns 0 (bins
@@ -432,6 +513,19 @@ static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_objec
         int bs = fxli_band_style(c, &objects[o]);
         uint32_t t;
 
+        if (!bs) {
+            /* the work array's records (nearly every frame) */
+            unsigned char *cg = code != 0 ? code + g : 0;
+            int cm = cull_mode(r);
+            if (cm == CULL_SMALL)
+                pass1_object(r, &objects[o], start, cg, nb, sh, CULL_SMALL);
+            else if (cm == CULL_ANY)
+                pass1_object(r, &objects[o], start, cg, nb, sh, CULL_ANY);
+            else
+                pass1_object(r, &objects[o], start, cg, nb, sh, CULL_NONE);
+            g += m->triangle_count;
+            continue;
+        }
         for (t = 0; t < m->triangle_count; t++, ix += 3, g++) {
             fxl_tri_work tw;
             int has;

@@ -1277,6 +1277,81 @@ static fxl_program green_program(void)
     return pg;
 }
 
+/* The bins' facing test for frames of at most 131,071 pixels (width x
+ * height: fxl_raster.c's front_small, the sign of the doubled area from
+ * two 32-bit products, with no range test), at its ends: a triangle and
+ * its reverse (the back one), both with two vertices on the guard band's
+ * corners (x/w, y/w = +-8: screen differences of 128 width and 128 height
+ * sixteenths, products up to 46,336^2 in 362 x 362, just below 2^31) and
+ * a right angle there, drawn with cull 1 in 362 x 362 (the largest square
+ * frame of the test), 363 x 362 and 362 x 363 (just past it: the
+ * products would pass 2^31, fxli_front's wide products instead), with
+ * and without bins: the same pixels, the front one drawn (about half the
+ * frame lit), and in the bins only the front one, in every band. Fails
+ * (checked, by breaking fxl_raster.c) with the bound 1,000 pixels larger
+ * (a product wraps: the front one leaves the bins, the 363-wide frames'
+ * pixels differ) or the facing test's sign turned (p q > r s). */
+static void test_bins_front_bound(void **state)
+{
+    static const int dims[3][2] = {{362, 362}, {363, 362}, {362, 363}};
+    fxl_program pg = green_program();
+    static const fxl_vec3 pos[3] = {
+        {-FXL_INT(8), -FXL_INT(8), 0}, {-FXL_INT(8), FXL_INT(8), 0}, {FXL_INT(8), -FXL_INT(8), 0}};
+    static const fxl_vec3 nrm[3] = {{0, 0, FXL_ONE}, {0, 0, FXL_ONE}, {0, 0, FXL_ONE}};
+    /* 0 1 2 clockwise on screen (culled), 0 2 1 counter-clockwise */
+    static const uint16_t idx[6] = {0, 1, 2, 0, 2, 1};
+    fxl_raster_vertex work[3];
+    fxl_mesh m;
+    fxl_raster_object o;
+    int d;
+
+    (void)state;
+    memset(&m, 0, sizeof m);
+    m.positions = pos;
+    m.normals = nrm;
+    m.indices = idx;
+    m.vertex_count = 3;
+    m.triangle_count = 2;
+    memset(&o, 0, sizeof o);
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    for (d = 0; d < 3; d++) {
+        fxl_raster_config c;
+        frame ref, f;
+        size_t bands, all;
+        uint16_t *bins;
+        int x, y, n = 0;
+
+        base_config(&c, dims[d][0], dims[d][1], 16);
+        bands = FXL_RASTER_BANDS(c.height, c.band_height);
+        render_bins = NULL;
+        render_bin_bytes = 0;
+        assert_int_equal(render(&c, &pg, &o, 1, &ref), 0);
+        for (y = 0; y < c.height; y++)
+            for (x = 0; x < c.width; x++)
+                n += lit(&ref, x, y) != 0;
+        /* the front one: the frame's half below its diagonal */
+        assert_true(n > c.width * c.height / 3 && n < 2 * c.width * c.height / 3);
+        all = FXL_RASTER_BIN_BYTES(2 * bands + 2, bands);
+        bins = malloc(all);
+        assert_non_null(bins);
+        render_bins = bins;
+        render_bin_bytes = all;
+        assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+        assert_memory_equal(f.rgb, ref.rgb, (size_t)c.width * c.height * 3);
+        /* the front one (number 1) in every band, the back one in none */
+        assert_int_equal(bins[bands], bands);
+        for (x = 0; x < (int)bands; x++)
+            assert_int_equal(bins[bands + 1 + x], 1);
+        render_bins = NULL;
+        render_bin_bytes = 0;
+        free(bins);
+        free(f.rgb);
+        free(ref.rgb);
+    }
+}
+
 static void test_carry_same_pixels(void **state)
 {
     static const int bh[] = {1, 2, 5, 16};
@@ -1716,6 +1791,7 @@ int main(void)
         cmocka_unit_test(test_separate_specular),
         cmocka_unit_test(test_object_programs),
         cmocka_unit_test(test_bins_same_pixels),
+        cmocka_unit_test(test_bins_front_bound),
         cmocka_unit_test(test_carry_same_pixels),
         cmocka_unit_test(test_band_vertices),
         cmocka_unit_test(test_span_walk),
