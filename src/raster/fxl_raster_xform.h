@@ -458,17 +458,21 @@ static FXLI_XF_INLINE int32_t fxli_qmul_halves(int32_t mh, int32_t ml, int32_t x
 
 /* A matrix's entries split once a frame (the vertex pass): on armv6-m, with
  * eight low registers, splitting every entry for every vertex cost three
- * instructions a product and the spills of the halves. */
+ * instructions a product and the spills of the halves. The constants
+ * first: on armv6-m GCC reaches a local more than about 128 bytes into
+ * the frame with an address computed (three instructions more a load),
+ * and the constants, one load each a row, sat last (Cortex-M0+ frame: 7 k
+ * instructions). */
 typedef struct {
-    int32_t h[3][3], l[3][3]; /* rows 0..2, columns 0..2: m >> 16, m & 0xffff */
     int32_t c[3];             /* column 3 */
+    int32_t h[3][3], l[3][3]; /* rows 0..2, columns 0..2: m >> 16, m & 0xffff */
 } fxli_split3x3;
 
 typedef struct {
+    int32_t c[4]; /* column 3 */
     /* the six entries fxli_clip_frustum multiplies: [0][0], [0][2],
      * [1][1], [1][2], [2][2], [3][2] */
     int32_t h[6], l[6];
-    int32_t c[4]; /* column 3 */
 } fxli_split_frustum;
 
 static inline void fxli_split_entry(fxl_fixed m, int32_t *h, int32_t *l)
