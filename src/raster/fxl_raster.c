@@ -628,7 +628,8 @@ static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
 
 /* The frame's carry (fxl_raster_prim.c's ring), emptied. Counted (the
  * slots an unbounded ring would hold, for fxl_raster_bins_needed) in a
- * Gouraud frame whose bins' need is counted (needed > 0); kept, drawn from
+ * Gouraud frame of more than one band whose bins' need is counted (needed
+ * > 0; the last band keeps nothing: carry_band); kept, drawn from
  * its bins, in the bin memory past the bins' entries (its last bytes kept
  * the sort's codes, unread once the bins are built): as many whole slots
  * as it holds (cap; 0: none). */
@@ -642,8 +643,9 @@ static void carry_setup(fxl_tri_ctx *c, int binned, int nb, size_t needed)
     c->carry_next = 0xffffffffu;
     c->carry_live = c->carry_peak = c->carry_band = 0;
     c->g = 0;
-    /* needed > 0: at most 65,535 triangles (the slots' 16-bit numbers) */
-    c->carry_on = FXL_RASTER_AFFINE && needed > 0 &&
+    /* needed > 0: at most 65,535 triangles (the slots' 16-bit numbers);
+     * one band: no band after it to read a slot */
+    c->carry_on = FXL_RASTER_AFFINE && needed > 0 && nb > 1 &&
                   r->cfg.shading == FXL_SHADE_GOURAUD;
     if (c->carry_on && binned) {
         /* the entries end at start[nb] (the pairs) */
@@ -656,12 +658,17 @@ static void carry_setup(fxl_tri_ctx *c, int binned, int nb, size_t needed)
 /* A new band: the slots the band before kept for it are the ring's (the
  * ones it was given by the band before that and left unread are
  * dropped: never, as the bands' tests agree); so are an unbounded ring's. */
-static void carry_band(fxl_tri_ctx *c)
+static void carry_band(fxl_tri_ctx *c, int last)
 {
     uint32_t h = c->carry_head + c->carry_in;
 
     if (!c->carry_on)
         return;
+    /* the last band reads the slots kept for it (carry_next) and keeps
+     * none: no band reads them (counted, a frame crossing the bottom
+     * edge overstated its need) */
+    if (last)
+        c->carry_on = 0;
     c->carry_head = h >= c->carry_cap ? h - c->carry_cap : h;
     c->carry_count -= c->carry_in;
     c->carry_in = c->carry_count;
@@ -736,7 +743,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
     fxl_tri_ctx c;
     tri_runs tr;
     size_t o, pairs = 0;
-    int y0, b, nb, binned;
+    int y0, b, nb, binned, carry;
     fxl_status st;
 
     if (r == 0 || prog == 0 || flush == 0 || (objects == 0 && count > 0))
@@ -774,6 +781,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
     nb = (int)FXL_RASTER_BANDS(r->cfg.height, r->cfg.band_height);
     binned = bins_build(&c, objects, count, nb, &r->bins_needed, &pairs);
     carry_setup(&c, binned, nb, r->bins_needed);
+    carry = c.carry_on; /* (off in the last band) */
     tr.run = 1;
     if (!binned)
         runs_setup(&c, objects, count, &tr);
@@ -795,7 +803,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
         if (c.y1 > r->cfg.height - 1)
             c.y1 = r->cfg.height - 1;
         fxli_clear_band(r, c.y0, c.y1);
-        carry_band(&c);
+        carry_band(&c, b == nb - 1);
         if (binned && count > 0) {
             band_bin(&c, objects, prog, nb, b);
         } else {
@@ -808,7 +816,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
         if (rc != 0)
             return rc;
     }
-    if (c.carry_on) {
+    if (carry) {
         /* the bins' need with the slots the carry needed */
         size_t cn = FXL_RASTER_BIN_BYTES(pairs, nb) +
                     FXL_RASTER_CARRY_BYTES(c.carry_peak);

@@ -1102,8 +1102,9 @@ static void bins_canary(const uint16_t *bins, size_t give, size_t all)
  * frames, in the Gouraud ones those past the whole slots that fit (whole
  * FXL_RASTER_CARRY_BYTES from the pairs' end, FXL_RASTER_BIN_BYTES(pairs,
  * bands); the ring goes round them all and overwrites the codes there once
- * the bins are sorted, even with one band: a triangle whose rows go on
- * below the frame is kept too). Fails (checked, by breaking fxl_raster.c)
+ * the bins are sorted; the last band, keeping no slot for a band after
+ * it, may still write one for a triangle whose rows go on below the
+ * frame). Fails (checked, by breaking fxl_raster.c)
  * with the codes one byte further on, one slot more than fits, the codes
  * kept only with a byte more than the need. */
 static void test_bins_same_pixels(void **state)
@@ -1350,6 +1351,106 @@ static void test_bins_front_bound(void **state)
         free(f.rgb);
         free(ref.rgb);
     }
+}
+
+/* The carry's count (fxl_raster_bins_needed) leaves out what no band
+ * reads: the slots a single band or a frame's last band would keep for
+ * triangles going on below the frame's bottom. The coarse torus of
+ * test_carry_same_pixels (parallel projection: every triangle a plane
+ * one), a quarter of its size, across the bottom edge and wholly in the
+ * last band (rows 40..47 of bands of 40 lines, or one band of 48), cull 0
+ * and 1: the need is the sort's alone, the pairs and a byte a triangle
+ * (the slots those triangles would take are more bytes: checked), and
+ * the pixels are those drawn without bins. Fails (checked, by breaking
+ * fxl_raster.c) with the last band keeping slots (counted), and so with
+ * a single band's carry on as well (carry_setup's test: a single band is
+ * also the last, the same rule). */
+static void test_carry_last_band(void **state)
+{
+    static const int bh[] = {40, H};
+    fxl_program pg = lit_program(1, 1);
+    host_mesh hm, chm;
+    fxl_mesh fm, cfm;
+    fxl_raster_object pair[2], o;
+    int b, cull, i, j, checked = 0;
+
+    (void)state;
+    torus_pair(&hm, &fm, pair);
+    memset(&chm, 0, sizeof chm);
+    assert_int_equal(mesh_torus(&chm, 1.0, 0.4, 10, 4), 0);
+    cfm = mesh_fxl(&chm);
+    o = pair[0];
+    o.mesh = &cfm;
+    o.work = malloc(chm.nv * sizeof *o.work);
+    assert_non_null(o.work);
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            o.modelview.m[i][j] /= 4;
+    o.modelview.m[0][3] = 0;
+    o.modelview.m[1][3] = -FXL_C(1.2); /* eye y -1.2: the bottom edge */
+    for (cull = 0; cull < 2; cull++)
+        for (b = 0; b < 2; b++) {
+            frame ref, f;
+            fxl_raster_config c;
+            size_t bands = FXL_RASTER_BANDS(H, bh[b]), tris = chm.nt, all, pairs;
+            uint16_t *bins;
+            int x, y, n = 0;
+
+            pair_config(&c, bh[b], 1, cull);
+            assert_int_equal(fxl_mat4_ortho(&c.projection, FXL_C(-1.6), FXL_C(1.6), FXL_C(-1.2),
+                                            FXL_C(1.2), FXL_INT(1), FXL_INT(10)),
+                             FXL_OK);
+            render_bins = NULL;
+            render_bin_bytes = 0;
+            assert_int_equal(render(&c, &pg, &o, 1, &ref), 0);
+            /* drawn: on the bottom line, none above row 40 */
+            for (y = 0; y < H; y++)
+                for (x = 0; x < W; x++)
+                    if (lit(&ref, x, y)) {
+                        assert_true(y >= 40);
+                        n += y == H - 1;
+                    }
+            assert_true(n > 0);
+            all = FXL_RASTER_BIN_BYTES(tris * bands + tris, bands) + FXL_RASTER_CARRY_BYTES(tris);
+            bins = malloc(all);
+            assert_non_null(bins);
+            render_bins = bins;
+            render_bin_bytes = all;
+            assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+            assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
+            pairs = bins[bands];
+            assert_int_equal(render_bins_needed,
+                             FXL_RASTER_BIN_BYTES(pairs + (tris + 1) / 2, bands));
+            /* the triangles across the bottom line: more bytes of slots
+             * than the codes (were they counted, the need would show them) */
+            {
+                size_t t, across = 0;
+                for (t = 0; t < tris; t++) {
+                    int32_t ymin = INT32_MAX, ymax = INT32_MIN;
+                    int k, out = 0;
+                    for (k = 0; k < 3; k++) {
+                        const fxl_raster_vertex *v = &o.work[cfm.indices[3 * t + k]];
+                        out |= v->out;
+                        ymin = v->sy < ymin ? v->sy : ymin;
+                        ymax = v->sy > ymax ? v->sy : ymax;
+                    }
+                    /* rows: ceil((ymin - 8) / 16) <= H - 1 < floor((ymax - 8) / 16) */
+                    if (!out && ymin <= 16 * (H - 1) + 8 && ymax >= 16 * H + 8)
+                        across++;
+                }
+                if (FXL_RASTER_CARRY_BYTES(across / (cull ? 2 : 1)) > (tris + 1) / 2 * 2)
+                    checked++;
+            }
+            render_bins = NULL;
+            render_bin_bytes = 0;
+            free(bins);
+            free(f.rgb);
+            free(ref.rgb);
+        }
+    assert_int_equal(checked, 4);
+    free(o.work);
+    mesh_free(&hm);
+    mesh_free(&chm);
 }
 
 static void test_carry_same_pixels(void **state)
@@ -1793,6 +1894,7 @@ int main(void)
         cmocka_unit_test(test_bins_same_pixels),
         cmocka_unit_test(test_bins_front_bound),
         cmocka_unit_test(test_carry_same_pixels),
+        cmocka_unit_test(test_carry_last_band),
         cmocka_unit_test(test_band_vertices),
         cmocka_unit_test(test_span_walk),
         cmocka_unit_test(test_setup_quotients),
