@@ -144,7 +144,7 @@ static void shade_gouraud(const fxl_tri_ctx *c, fxl_raster_vertex *const *wp,
 static FXLI_XF_INLINE void classify_vertex(const fxl_raster *r, const fxl_fixed clip[4],
                                            fxl_raster_vertex *v)
 {
-    int32_t x, y, z;
+    int32_t z;
     unsigned o;
 
     if (!fxli_outcode32(clip, &o)) /* inline; the call for a huge |w| */
@@ -154,10 +154,10 @@ static FXLI_XF_INLINE void classify_vertex(const fxl_raster *r, const fxl_fixed 
     v->sx = v->sy = 0;
     v->w = clip[3];
     v->sz = 0;
-    if (v->out == 0) {
-        fxli_project(r, clip, &x, &y, &z);
-        v->sx = x;
-        v->sy = y;
+    if (o == 0) {
+        /* x and y straight into the record (through the stack and copied
+         * cost 4 instructions a vertex) */
+        fxli_project(r, clip, &v->sx, &v->sy, &z);
         v->sz = (uint16_t)z;
     }
 }
