@@ -614,12 +614,23 @@ static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
             bs = fxli_band_style(c, o);
         }
         ix = o->mesh->indices + 3 * (size_t)(g - base);
-        fxli_tri_place(c, o, bs, ix, &tw);
-        fxli_tri_shade(c, o, bs, ix, &tw);
         idx[0] = ix[0];
         idx[1] = ix[1];
         idx[2] = ix[2];
         c->g = g;
+        if (!bs) {
+            /* the work array's records (fxli_tri_place's, without the
+             * copy into tw) */
+            const fxl_raster_vertex *wv[3];
+            wv[0] = &o->work[idx[0]];
+            wv[1] = &o->work[idx[1]];
+            wv[2] = &o->work[idx[2]];
+            fxli_draw_triangle(c, o, idx, wv,
+                               (unsigned)(wv[0]->out | wv[1]->out | wv[2]->out));
+            continue;
+        }
+        fxli_tri_place(c, o, bs, ix, &tw);
+        fxli_tri_shade(c, o, bs, ix, &tw);
         fxli_draw_triangle(c, o, idx, tw.v,
                            (unsigned)(tw.v[0]->out | tw.v[1]->out |
                                       tw.v[2]->out));
