@@ -112,7 +112,7 @@ static FXLI_NOINLINE fxl_status check_objects(const fxl_raster *r, const fxl_pro
 
     for (o = 0; o < count; o++) {
         const fxl_mesh *m = objects[o].mesh;
-        uint32_t i, n, mx = 0;
+        uint32_t i, n, last, bad = 0;
         if (m == 0 || m->positions == 0 ||
             (objects[o].work == 0 && r->cfg.vertices != FXL_VERTICES_BAND &&
              !fxli_separate4(r, objects[o].program ? objects[o].program : prog)) ||
@@ -120,20 +120,20 @@ static FXLI_NOINLINE fxl_status check_objects(const fxl_raster *r, const fxl_pro
             return FXL_ERR_NULL;
         if (m->vertex_count < 1 || m->vertex_count > 65536u)
             return FXL_ERR_RANGE;
-        /* the largest index (branch-free, four a trip: every frame
-         * checks every index) */
+        /* every index at most the last vertex's: last - index, both in
+         * 0..65535, wraps to 2^32 - 65535 or more (the top bit set) for
+         * an index past it, and the top bits are ORed (a subtraction and
+         * an OR an index, four a trip, no branch: every frame checks
+         * every index; the largest index by compares cost 4.1
+         * instructions an index on Cortex-M0+, 4.8 on M4) */
         n = 3 * m->triangle_count;
-        for (i = 0; i + 4 <= n; i += 4) {
-            uint32_t a = m->indices[i], b = m->indices[i + 1],
-                     c = m->indices[i + 2], d = m->indices[i + 3];
-            a = a > b ? a : b;
-            c = c > d ? c : d;
-            a = a > c ? a : c;
-            mx = a > mx ? a : mx;
-        }
+        last = m->vertex_count - 1;
+        for (i = 0; i + 4 <= n; i += 4)
+            bad |= (last - m->indices[i]) | (last - m->indices[i + 1]) |
+                   (last - m->indices[i + 2]) | (last - m->indices[i + 3]);
         for (; i < n; i++)
-            mx = m->indices[i] > mx ? m->indices[i] : mx;
-        if (n > 0 && mx >= m->vertex_count)
+            bad |= last - m->indices[i];
+        if (bad >> 31)
             return FXL_ERR_RANGE;
     }
     return FXL_OK;

@@ -726,6 +726,66 @@ static void test_bad_arguments(void **state)
     assert_int_equal(fxl_raster_init(&r, &c, NULL, depth), FXL_ERR_NULL);
 }
 
+/* fxl_raster_draw's index check (check_objects: an index past the last
+ * vertex is FXL_ERR_RANGE, before anything is drawn), at every position
+ * of the four-a-trip loop and its tail (5 triangles: 15 indices, three
+ * trips and three more), with the index one past the last vertex and
+ * 65,535, and the last vertex itself allowed; a mesh of 65,536 vertices
+ * takes index 65,535. Fails (checked, by breaking fxl_raster.c) with the
+ * last trip's fourth index or the tail left out, or the bound one
+ * further. */
+static void test_index_range(void **state)
+{
+    enum { NV = 4, NT = 5 };
+    fxl_vec3 *pos = calloc(65536, sizeof *pos), *nrm = calloc(65536, sizeof *nrm);
+    fxl_raster_vertex *work = malloc(65536 * sizeof *work);
+    uint16_t idx[3 * NT];
+    fxl_mesh m;
+    fxl_raster_object o;
+    fxl_raster_config c;
+    fxl_program pg = lit_program(0, 0);
+    frame f;
+    int p, k, v;
+
+    (void)state;
+    assert_non_null(pos);
+    assert_non_null(nrm);
+    assert_non_null(work);
+    memset(&m, 0, sizeof m);
+    m.positions = pos;
+    m.normals = nrm;
+    m.indices = idx;
+    m.vertex_count = NV;
+    m.triangle_count = NT;
+    memset(&o, 0, sizeof o);
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    base_config(&c, W, H, 16);
+    for (p = 0; p < 3 * NT; p++)
+        for (v = 0; v < 3; v++) {
+            for (k = 0; k < 3 * NT; k++)
+                idx[k] = (uint16_t)(k % NV);
+            idx[p] = (uint16_t)(v == 0 ? NV - 1 : v == 1 ? NV : 65535);
+            if (v == 0) {
+                assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+                free(f.rgb);
+            } else {
+                assert_int_equal(render(&c, &pg, &o, 1, &f), FXL_ERR_RANGE);
+                assert_int_equal(f.bands, 0);
+                free(f.rgb);
+            }
+        }
+    m.vertex_count = 65536;
+    idx[3 * NT - 1] = 65535;
+    idx[0] = 65535;
+    assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+    free(f.rgb);
+    free(pos);
+    free(nrm);
+    free(work);
+}
+
 static int stop_at_second(void *user, int x0, int y0, int x1, int y1, const void *p)
 {
     int *n = user;
@@ -1885,6 +1945,7 @@ int main(void)
         cmocka_unit_test(test_cull_and_back_colour),
         cmocka_unit_test(test_degenerate_huge_zero_normals),
         cmocka_unit_test(test_bad_arguments),
+        cmocka_unit_test(test_index_range),
         cmocka_unit_test(test_flush_abort),
         cmocka_unit_test(test_rgb565_and_dither),
         cmocka_unit_test(test_shading_modes),
