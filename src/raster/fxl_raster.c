@@ -112,7 +112,7 @@ static FXLI_NOINLINE fxl_status check_objects(const fxl_raster *r, const fxl_pro
 
     for (o = 0; o < count; o++) {
         const fxl_mesh *m = objects[o].mesh;
-        uint32_t i, n, mx = 0;
+        uint32_t i, n, last, bad = 0;
         if (m == 0 || m->positions == 0 ||
             (objects[o].work == 0 && r->cfg.vertices != FXL_VERTICES_BAND &&
              !fxli_separate4(r, objects[o].program ? objects[o].program : prog)) ||
@@ -120,20 +120,20 @@ static FXLI_NOINLINE fxl_status check_objects(const fxl_raster *r, const fxl_pro
             return FXL_ERR_NULL;
         if (m->vertex_count < 1 || m->vertex_count > 65536u)
             return FXL_ERR_RANGE;
-        /* the largest index (branch-free, four a trip: every frame
-         * checks every index) */
+        /* every index at most the last vertex's: last - index, both in
+         * 0..65535, wraps to 2^32 - 65535 or more (the top bit set) for
+         * an index past it, and the top bits are ORed (a subtraction and
+         * an OR an index, four a trip, no branch: every frame checks
+         * every index; the largest index by compares cost 4.1
+         * instructions an index on Cortex-M0+, 4.8 on M4) */
         n = 3 * m->triangle_count;
-        for (i = 0; i + 4 <= n; i += 4) {
-            uint32_t a = m->indices[i], b = m->indices[i + 1],
-                     c = m->indices[i + 2], d = m->indices[i + 3];
-            a = a > b ? a : b;
-            c = c > d ? c : d;
-            a = a > c ? a : c;
-            mx = a > mx ? a : mx;
-        }
+        last = m->vertex_count - 1;
+        for (i = 0; i + 4 <= n; i += 4)
+            bad |= (last - m->indices[i]) | (last - m->indices[i + 1]) |
+                   (last - m->indices[i + 2]) | (last - m->indices[i + 3]);
         for (; i < n; i++)
-            mx = m->indices[i] > mx ? m->indices[i] : mx;
-        if (n > 0 && mx >= m->vertex_count)
+            bad |= last - m->indices[i];
+        if (bad >> 31)
             return FXL_ERR_RANGE;
     }
     return FXL_OK;
@@ -344,15 +344,52 @@ static int32_t band_div(int32_t a, int32_t B16, int sh)
     return sh >= 0 ? a >> sh : floor_div(a, B16);
 }
 
+/* Whether every two unclipped vertices of r's frames are near enough for
+ * front_small. An unclipped vertex has -G w <= x <= G w (its outcode), so
+ * fxli_project's floor((2 hw x + w) / 2w) is in [-G hw, G hw] and sx in
+ * [hw - G hw, hw + G hw] (hw = 8 width): two differ by at most 2 G hw =
+ * 16 G width = 128 width sixteenths (FXL_GUARD 8), their sy by 128
+ * height. A product of an x and a y difference is then at most
+ * (16 G)^2 width height, below 2^31 for width height <= 131,071 (362 x
+ * 362: 46,336^2 < 2^31; 240 x 240: 57,600). */
+#define FRONT_SMALL_AREA                                                   \
+    ((uint32_t)INT32_MAX / ((uint32_t)(16 * FXL_GUARD) * (16 * FXL_GUARD)))
+
+static int front_small_ok(const fxl_raster *r)
+{
+    return (uint32_t)r->cfg.width * (uint32_t)r->cfg.height <= FRONT_SMALL_AREA;
+}
+
+/* fxli_front(a, b, c) for an unclipped triangle of a frame of
+ * front_small_ok: the products of its differences fit int32 (above), so
+ * p q < r s is the sign of the doubled area exactly, two 32-bit multiplies
+ * and no range test (Cortex-M0+: fxli_front's test of the four
+ * differences is about 12 instructions; Cortex-M4: two SMULLs and a
+ * 64-bit compare). */
+static FXLI_ALWAYS_INLINE int front_small(const fxl_raster_vertex *a,
+                                          const fxl_raster_vertex *b,
+                                          const fxl_raster_vertex *c)
+{
+    int32_t p = b->sx - a->sx, q = c->sy - a->sy, r = b->sy - a->sy,
+            s = c->sx - a->sx;
+
+    return p * q < r * s;
+}
+
+/* tri_bands_cull's cull: none (r->cfg.cull 0), fxli_front, front_small */
+#define CULL_NONE 0
+#define CULL_ANY 1
+#define CULL_SMALL 2
+
 /* The bands *b0..*b1 (of nb, band_height lines each) in which band_may_draw
  * draws the triangle a b c; returns 0 for none. A band's pixel-centre rows
  * are top = 16 y0 + 8 .. bot = 16 y1 + 8 (1/16 pixel); an unclipped
  * triangle is in it unless all its y are above top or below bot. sh: as
  * band_div. Inline in both passes of bins_build (a call with its
  * arguments on the stack cost a sixth of it). */
-static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_vertex *va,
+static FXLI_ALWAYS_INLINE int tri_bands_cull(const fxl_raster *r, const fxl_raster_vertex *va,
                      const fxl_raster_vertex *vb, const fxl_raster_vertex *vc,
-                     int nb, int sh, int *b0, int *b1)
+                     int nb, int sh, int cull, int *b0, int *b1)
 {
     unsigned o0 = va->out, o1 = vb->out, o2 = vc->out;
     int32_t ya = va->sy, yb = vb->sy, yc = vc->sy, mn, mx, B16, lo, hi;
@@ -364,7 +401,8 @@ static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_ve
         *b1 = nb - 1;
         return 1;
     }
-    if (r->cfg.cull && !fxli_front(va, vb, vc))
+    if (cull == CULL_SMALL ? !front_small(va, vb, vc)
+                           : cull == CULL_ANY && !fxli_front(va, vb, vc))
         return 0;
     mn = ya < yb ? ya : yb;
     mn = mn < yc ? mn : yc;
@@ -391,6 +429,49 @@ static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_ve
     *b0 = (int)lo;
     *b1 = (int)hi;
     return 1;
+}
+
+static int cull_mode(const fxl_raster *r)
+{
+    return !r->cfg.cull ? CULL_NONE : front_small_ok(r) ? CULL_SMALL : CULL_ANY;
+}
+
+/* tri_bands_cull with r's cull */
+static FXLI_ALWAYS_INLINE int tri_bands(const fxl_raster *r, const fxl_raster_vertex *va,
+                     const fxl_raster_vertex *vb, const fxl_raster_vertex *vc,
+                     int nb, int sh, int *b0, int *b1)
+{
+    return tri_bands_cull(r, va, vb, vc, nb, sh, r->cfg.cull ? CULL_ANY : CULL_NONE,
+                          b0, b1);
+}
+
+/* Pass 1 of bins_build over the triangles of object o, not band-style, whose
+ * first frame number is g (code: as bins_build's), with cull a constant
+ * where it is inlined: each cull mode its own loop, the work array's
+ * records found from the indices directly. */
+static FXLI_ALWAYS_INLINE void pass1_object(const fxl_raster *r,
+                                            const fxl_raster_object *o,
+                                            uint16_t *start, unsigned char *code,
+                                            int nb, int sh, int cull)
+{
+    const fxl_mesh *m = o->mesh;
+    const uint16_t *ix = m->indices, *end = ix + 3 * (size_t)m->triangle_count;
+    fxl_raster_vertex *wk = o->work;
+    int b, b0 = 0, b1 = 0;
+
+    for (; ix != end; ix += 3) {
+        fxl_raster_vertex *va = &wk[ix[0]], *vb = &wk[ix[1]], *vc = &wk[ix[2]];
+        int has = tri_bands_cull(r, va, vb, vc, nb, sh, cull, &b0, &b1);
+        if (has) {
+            for (b = b0; b <= b1; b++)
+                start[b]++;
+            va->pad = 1; /* its vertices to be lit (fxli_mark_drawn) */
+            vb->pad = 1;
+            vc->pad = 1;
+        }
+        if (code != 0)
+            *code++ = (unsigned char)tri_code(has, b0, b1, nb);
+    }
 }
 
 /* Sorts the frame's triangles into r's bins (nb bands); returns 0 (bins
@@ -432,6 +513,19 @@ static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_objec
         int bs = fxli_band_style(c, &objects[o]);
         uint32_t t;
 
+        if (!bs) {
+            /* the work array's records (nearly every frame) */
+            unsigned char *cg = code != 0 ? code + g : 0;
+            int cm = cull_mode(r);
+            if (cm == CULL_SMALL)
+                pass1_object(r, &objects[o], start, cg, nb, sh, CULL_SMALL);
+            else if (cm == CULL_ANY)
+                pass1_object(r, &objects[o], start, cg, nb, sh, CULL_ANY);
+            else
+                pass1_object(r, &objects[o], start, cg, nb, sh, CULL_NONE);
+            g += m->triangle_count;
+            continue;
+        }
         for (t = 0; t < m->triangle_count; t++, ix += 3, g++) {
             fxl_tri_work tw;
             int has;
@@ -520,12 +614,23 @@ static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
             bs = fxli_band_style(c, o);
         }
         ix = o->mesh->indices + 3 * (size_t)(g - base);
-        fxli_tri_place(c, o, bs, ix, &tw);
-        fxli_tri_shade(c, o, bs, ix, &tw);
         idx[0] = ix[0];
         idx[1] = ix[1];
         idx[2] = ix[2];
         c->g = g;
+        if (!bs) {
+            /* the work array's records (fxli_tri_place's, without the
+             * copy into tw) */
+            const fxl_raster_vertex *wv[3];
+            wv[0] = &o->work[idx[0]];
+            wv[1] = &o->work[idx[1]];
+            wv[2] = &o->work[idx[2]];
+            fxli_draw_triangle(c, o, idx, wv,
+                               (unsigned)(wv[0]->out | wv[1]->out | wv[2]->out));
+            continue;
+        }
+        fxli_tri_place(c, o, bs, ix, &tw);
+        fxli_tri_shade(c, o, bs, ix, &tw);
         fxli_draw_triangle(c, o, idx, tw.v,
                            (unsigned)(tw.v[0]->out | tw.v[1]->out |
                                       tw.v[2]->out));
@@ -534,7 +639,8 @@ static void band_bin(fxl_tri_ctx *c, const fxl_raster_object *objects,
 
 /* The frame's carry (fxl_raster_prim.c's ring), emptied. Counted (the
  * slots an unbounded ring would hold, for fxl_raster_bins_needed) in a
- * Gouraud frame whose bins' need is counted (needed > 0); kept, drawn from
+ * Gouraud frame of more than one band whose bins' need is counted (needed
+ * > 0; the last band keeps nothing: carry_band); kept, drawn from
  * its bins, in the bin memory past the bins' entries (its last bytes kept
  * the sort's codes, unread once the bins are built): as many whole slots
  * as it holds (cap; 0: none). */
@@ -548,8 +654,9 @@ static void carry_setup(fxl_tri_ctx *c, int binned, int nb, size_t needed)
     c->carry_next = 0xffffffffu;
     c->carry_live = c->carry_peak = c->carry_band = 0;
     c->g = 0;
-    /* needed > 0: at most 65,535 triangles (the slots' 16-bit numbers) */
-    c->carry_on = FXL_RASTER_AFFINE && needed > 0 &&
+    /* needed > 0: at most 65,535 triangles (the slots' 16-bit numbers);
+     * one band: no band after it to read a slot */
+    c->carry_on = FXL_RASTER_AFFINE && needed > 0 && nb > 1 &&
                   r->cfg.shading == FXL_SHADE_GOURAUD;
     if (c->carry_on && binned) {
         /* the entries end at start[nb] (the pairs) */
@@ -562,12 +669,17 @@ static void carry_setup(fxl_tri_ctx *c, int binned, int nb, size_t needed)
 /* A new band: the slots the band before kept for it are the ring's (the
  * ones it was given by the band before that and left unread are
  * dropped: never, as the bands' tests agree); so are an unbounded ring's. */
-static void carry_band(fxl_tri_ctx *c)
+static void carry_band(fxl_tri_ctx *c, int last)
 {
     uint32_t h = c->carry_head + c->carry_in;
 
     if (!c->carry_on)
         return;
+    /* the last band reads the slots kept for it (carry_next) and keeps
+     * none: no band reads them (counted, a frame crossing the bottom
+     * edge overstated its need) */
+    if (last)
+        c->carry_on = 0;
     c->carry_head = h >= c->carry_cap ? h - c->carry_cap : h;
     c->carry_count -= c->carry_in;
     c->carry_in = c->carry_count;
@@ -642,7 +754,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
     fxl_tri_ctx c;
     tri_runs tr;
     size_t o, pairs = 0;
-    int y0, b, nb, binned;
+    int y0, b, nb, binned, carry;
     fxl_status st;
 
     if (r == 0 || prog == 0 || flush == 0 || (objects == 0 && count > 0))
@@ -680,6 +792,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
     nb = (int)FXL_RASTER_BANDS(r->cfg.height, r->cfg.band_height);
     binned = bins_build(&c, objects, count, nb, &r->bins_needed, &pairs);
     carry_setup(&c, binned, nb, r->bins_needed);
+    carry = c.carry_on; /* (off in the last band) */
     tr.run = 1;
     if (!binned)
         runs_setup(&c, objects, count, &tr);
@@ -701,7 +814,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
         if (c.y1 > r->cfg.height - 1)
             c.y1 = r->cfg.height - 1;
         fxli_clear_band(r, c.y0, c.y1);
-        carry_band(&c);
+        carry_band(&c, b == nb - 1);
         if (binned && count > 0) {
             band_bin(&c, objects, prog, nb, b);
         } else {
@@ -714,7 +827,7 @@ int fxl_raster_draw(fxl_raster *r, const fxl_program *prog,
         if (rc != 0)
             return rc;
     }
-    if (c.carry_on) {
+    if (carry) {
         /* the bins' need with the slots the carry needed */
         size_t cn = FXL_RASTER_BIN_BYTES(pairs, nb) +
                     FXL_RASTER_CARRY_BYTES(c.carry_peak);

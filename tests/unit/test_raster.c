@@ -726,6 +726,66 @@ static void test_bad_arguments(void **state)
     assert_int_equal(fxl_raster_init(&r, &c, NULL, depth), FXL_ERR_NULL);
 }
 
+/* fxl_raster_draw's index check (check_objects: an index past the last
+ * vertex is FXL_ERR_RANGE, before anything is drawn), at every position
+ * of the four-a-trip loop and its tail (5 triangles: 15 indices, three
+ * trips and three more), with the index one past the last vertex and
+ * 65,535, and the last vertex itself allowed; a mesh of 65,536 vertices
+ * takes index 65,535. Fails (checked, by breaking fxl_raster.c) with the
+ * last trip's fourth index or the tail left out, or the bound one
+ * further. */
+static void test_index_range(void **state)
+{
+    enum { NV = 4, NT = 5 };
+    fxl_vec3 *pos = calloc(65536, sizeof *pos), *nrm = calloc(65536, sizeof *nrm);
+    fxl_raster_vertex *work = malloc(65536 * sizeof *work);
+    uint16_t idx[3 * NT];
+    fxl_mesh m;
+    fxl_raster_object o;
+    fxl_raster_config c;
+    fxl_program pg = lit_program(0, 0);
+    frame f;
+    int p, k, v;
+
+    (void)state;
+    assert_non_null(pos);
+    assert_non_null(nrm);
+    assert_non_null(work);
+    memset(&m, 0, sizeof m);
+    m.positions = pos;
+    m.normals = nrm;
+    m.indices = idx;
+    m.vertex_count = NV;
+    m.triangle_count = NT;
+    memset(&o, 0, sizeof o);
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    base_config(&c, W, H, 16);
+    for (p = 0; p < 3 * NT; p++)
+        for (v = 0; v < 3; v++) {
+            for (k = 0; k < 3 * NT; k++)
+                idx[k] = (uint16_t)(k % NV);
+            idx[p] = (uint16_t)(v == 0 ? NV - 1 : v == 1 ? NV : 65535);
+            if (v == 0) {
+                assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+                free(f.rgb);
+            } else {
+                assert_int_equal(render(&c, &pg, &o, 1, &f), FXL_ERR_RANGE);
+                assert_int_equal(f.bands, 0);
+                free(f.rgb);
+            }
+        }
+    m.vertex_count = 65536;
+    idx[3 * NT - 1] = 65535;
+    idx[0] = 65535;
+    assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+    free(f.rgb);
+    free(pos);
+    free(nrm);
+    free(work);
+}
+
 static int stop_at_second(void *user, int x0, int y0, int x1, int y1, const void *p)
 {
     int *n = user;
@@ -1102,8 +1162,9 @@ static void bins_canary(const uint16_t *bins, size_t give, size_t all)
  * frames, in the Gouraud ones those past the whole slots that fit (whole
  * FXL_RASTER_CARRY_BYTES from the pairs' end, FXL_RASTER_BIN_BYTES(pairs,
  * bands); the ring goes round them all and overwrites the codes there once
- * the bins are sorted, even with one band: a triangle whose rows go on
- * below the frame is kept too). Fails (checked, by breaking fxl_raster.c)
+ * the bins are sorted; the last band, keeping no slot for a band after
+ * it, may still write one for a triangle whose rows go on below the
+ * frame). Fails (checked, by breaking fxl_raster.c)
  * with the codes one byte further on, one slot more than fits, the codes
  * kept only with a byte more than the need. */
 static void test_bins_same_pixels(void **state)
@@ -1275,6 +1336,181 @@ static fxl_program green_program(void)
     assert_int_equal(fxl_materialv(&st, FXL_FRONT_AND_BACK, FXL_DIFFUSE, dif), FXL_OK);
     assert_int_equal(fxl_compile(&st, &pg), FXL_OK);
     return pg;
+}
+
+/* The bins' facing test for frames of at most 131,071 pixels (width x
+ * height: fxl_raster.c's front_small, the sign of the doubled area from
+ * two 32-bit products, with no range test), at its ends: a triangle and
+ * its reverse (the back one), both with two vertices on the guard band's
+ * corners (x/w, y/w = +-8: screen differences of 128 width and 128 height
+ * sixteenths, products up to 46,336^2 in 362 x 362, just below 2^31) and
+ * a right angle there, drawn with cull 1 in 362 x 362 (the largest square
+ * frame of the test), 363 x 362 and 362 x 363 (just past it: the
+ * products would pass 2^31, fxli_front's wide products instead), with
+ * and without bins: the same pixels, the front one drawn (about half the
+ * frame lit), and in the bins only the front one, in every band. Fails
+ * (checked, by breaking fxl_raster.c) with the bound 1,000 pixels larger
+ * (a product wraps: the front one leaves the bins, the 363-wide frames'
+ * pixels differ) or the facing test's sign turned (p q > r s). */
+static void test_bins_front_bound(void **state)
+{
+    static const int dims[3][2] = {{362, 362}, {363, 362}, {362, 363}};
+    fxl_program pg = green_program();
+    static const fxl_vec3 pos[3] = {
+        {-FXL_INT(8), -FXL_INT(8), 0}, {-FXL_INT(8), FXL_INT(8), 0}, {FXL_INT(8), -FXL_INT(8), 0}};
+    static const fxl_vec3 nrm[3] = {{0, 0, FXL_ONE}, {0, 0, FXL_ONE}, {0, 0, FXL_ONE}};
+    /* 0 1 2 clockwise on screen (culled), 0 2 1 counter-clockwise */
+    static const uint16_t idx[6] = {0, 1, 2, 0, 2, 1};
+    fxl_raster_vertex work[3];
+    fxl_mesh m;
+    fxl_raster_object o;
+    int d;
+
+    (void)state;
+    memset(&m, 0, sizeof m);
+    m.positions = pos;
+    m.normals = nrm;
+    m.indices = idx;
+    m.vertex_count = 3;
+    m.triangle_count = 2;
+    memset(&o, 0, sizeof o);
+    o.mesh = &m;
+    o.work = work;
+    fxl_mat4_identity(&o.modelview);
+    for (d = 0; d < 3; d++) {
+        fxl_raster_config c;
+        frame ref, f;
+        size_t bands, all;
+        uint16_t *bins;
+        int x, y, n = 0;
+
+        base_config(&c, dims[d][0], dims[d][1], 16);
+        bands = FXL_RASTER_BANDS(c.height, c.band_height);
+        render_bins = NULL;
+        render_bin_bytes = 0;
+        assert_int_equal(render(&c, &pg, &o, 1, &ref), 0);
+        for (y = 0; y < c.height; y++)
+            for (x = 0; x < c.width; x++)
+                n += lit(&ref, x, y) != 0;
+        /* the front one: the frame's half below its diagonal */
+        assert_true(n > c.width * c.height / 3 && n < 2 * c.width * c.height / 3);
+        all = FXL_RASTER_BIN_BYTES(2 * bands + 2, bands);
+        bins = malloc(all);
+        assert_non_null(bins);
+        render_bins = bins;
+        render_bin_bytes = all;
+        assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+        assert_memory_equal(f.rgb, ref.rgb, (size_t)c.width * c.height * 3);
+        /* the front one (number 1) in every band, the back one in none */
+        assert_int_equal(bins[bands], bands);
+        for (x = 0; x < (int)bands; x++)
+            assert_int_equal(bins[bands + 1 + x], 1);
+        render_bins = NULL;
+        render_bin_bytes = 0;
+        free(bins);
+        free(f.rgb);
+        free(ref.rgb);
+    }
+}
+
+/* The carry's count (fxl_raster_bins_needed) leaves out what no band
+ * reads: the slots a single band or a frame's last band would keep for
+ * triangles going on below the frame's bottom. The coarse torus of
+ * test_carry_same_pixels (parallel projection: every triangle a plane
+ * one), a quarter of its size, across the bottom edge and wholly in the
+ * last band (rows 40..47 of bands of 40 lines, or one band of 48), cull 0
+ * and 1: the need is the sort's alone, the pairs and a byte a triangle
+ * (the slots those triangles would take are more bytes: checked), and
+ * the pixels are those drawn without bins. Fails (checked, by breaking
+ * fxl_raster.c) with the last band keeping slots (counted), and so with
+ * a single band's carry on as well (carry_setup's test: a single band is
+ * also the last, the same rule). */
+static void test_carry_last_band(void **state)
+{
+    static const int bh[] = {40, H};
+    fxl_program pg = lit_program(1, 1);
+    host_mesh hm, chm;
+    fxl_mesh fm, cfm;
+    fxl_raster_object pair[2], o;
+    int b, cull, i, j, checked = 0;
+
+    (void)state;
+    torus_pair(&hm, &fm, pair);
+    memset(&chm, 0, sizeof chm);
+    assert_int_equal(mesh_torus(&chm, 1.0, 0.4, 10, 4), 0);
+    cfm = mesh_fxl(&chm);
+    o = pair[0];
+    o.mesh = &cfm;
+    o.work = malloc(chm.nv * sizeof *o.work);
+    assert_non_null(o.work);
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            o.modelview.m[i][j] /= 4;
+    o.modelview.m[0][3] = 0;
+    o.modelview.m[1][3] = -FXL_C(1.2); /* eye y -1.2: the bottom edge */
+    for (cull = 0; cull < 2; cull++)
+        for (b = 0; b < 2; b++) {
+            frame ref, f;
+            fxl_raster_config c;
+            size_t bands = FXL_RASTER_BANDS(H, bh[b]), tris = chm.nt, all, pairs;
+            uint16_t *bins;
+            int x, y, n = 0;
+
+            pair_config(&c, bh[b], 1, cull);
+            assert_int_equal(fxl_mat4_ortho(&c.projection, FXL_C(-1.6), FXL_C(1.6), FXL_C(-1.2),
+                                            FXL_C(1.2), FXL_INT(1), FXL_INT(10)),
+                             FXL_OK);
+            render_bins = NULL;
+            render_bin_bytes = 0;
+            assert_int_equal(render(&c, &pg, &o, 1, &ref), 0);
+            /* drawn: on the bottom line, none above row 40 */
+            for (y = 0; y < H; y++)
+                for (x = 0; x < W; x++)
+                    if (lit(&ref, x, y)) {
+                        assert_true(y >= 40);
+                        n += y == H - 1;
+                    }
+            assert_true(n > 0);
+            all = FXL_RASTER_BIN_BYTES(tris * bands + tris, bands) + FXL_RASTER_CARRY_BYTES(tris);
+            bins = malloc(all);
+            assert_non_null(bins);
+            render_bins = bins;
+            render_bin_bytes = all;
+            assert_int_equal(render(&c, &pg, &o, 1, &f), 0);
+            assert_memory_equal(f.rgb, ref.rgb, (size_t)W * H * 3);
+            pairs = bins[bands];
+            assert_int_equal(render_bins_needed,
+                             FXL_RASTER_BIN_BYTES(pairs + (tris + 1) / 2, bands));
+            /* the triangles across the bottom line: more bytes of slots
+             * than the codes (were they counted, the need would show them) */
+            {
+                size_t t, across = 0;
+                for (t = 0; t < tris; t++) {
+                    int32_t ymin = INT32_MAX, ymax = INT32_MIN;
+                    int k, out = 0;
+                    for (k = 0; k < 3; k++) {
+                        const fxl_raster_vertex *v = &o.work[cfm.indices[3 * t + k]];
+                        out |= v->out;
+                        ymin = v->sy < ymin ? v->sy : ymin;
+                        ymax = v->sy > ymax ? v->sy : ymax;
+                    }
+                    /* rows: ceil((ymin - 8) / 16) <= H - 1 < floor((ymax - 8) / 16) */
+                    if (!out && ymin <= 16 * (H - 1) + 8 && ymax >= 16 * H + 8)
+                        across++;
+                }
+                if (FXL_RASTER_CARRY_BYTES(across / (cull ? 2 : 1)) > (tris + 1) / 2 * 2)
+                    checked++;
+            }
+            render_bins = NULL;
+            render_bin_bytes = 0;
+            free(bins);
+            free(f.rgb);
+            free(ref.rgb);
+        }
+    assert_int_equal(checked, 4);
+    free(o.work);
+    mesh_free(&hm);
+    mesh_free(&chm);
 }
 
 static void test_carry_same_pixels(void **state)
@@ -1709,6 +1945,7 @@ int main(void)
         cmocka_unit_test(test_cull_and_back_colour),
         cmocka_unit_test(test_degenerate_huge_zero_normals),
         cmocka_unit_test(test_bad_arguments),
+        cmocka_unit_test(test_index_range),
         cmocka_unit_test(test_flush_abort),
         cmocka_unit_test(test_rgb565_and_dither),
         cmocka_unit_test(test_shading_modes),
@@ -1716,7 +1953,9 @@ int main(void)
         cmocka_unit_test(test_separate_specular),
         cmocka_unit_test(test_object_programs),
         cmocka_unit_test(test_bins_same_pixels),
+        cmocka_unit_test(test_bins_front_bound),
         cmocka_unit_test(test_carry_same_pixels),
+        cmocka_unit_test(test_carry_last_band),
         cmocka_unit_test(test_band_vertices),
         cmocka_unit_test(test_span_walk),
         cmocka_unit_test(test_setup_quotients),
