@@ -127,6 +127,23 @@ static void shade_gouraud(const fxl_tri_ctx *c, fxl_raster_vertex *const *wp,
         shade_separate(c, wp, bk, n, pos, nrm, vc, front, back);
         return;
     }
+    if (!(c->prog->flags & FXL_PG_TWO_SIDE)) {
+        /* one-sided: the back colour is the front one (fxl_shade_batch
+         * would copy it into back[] a vertex), converted once */
+        fxl_shade_batch(c->prog, n, pos, nrm, vc, front, 0);
+        for (j = 0; j < n; j++) {
+            fxl_raster_vertex *v = wp[j];
+            uint16_t r = col16(front[j].r), g = col16(front[j].g),
+                     b = col16(front[j].b);
+            v->col[0][0] = r;
+            v->col[0][1] = g;
+            v->col[0][2] = b;
+            v->col[1][0] = r;
+            v->col[1][1] = g;
+            v->col[1][2] = b;
+        }
+        return;
+    }
     fxl_shade_batch(c->prog, n, pos, nrm, vc, front, back);
     for (j = 0; j < n; j++) {
         fxl_raster_vertex *v = wp[j];
