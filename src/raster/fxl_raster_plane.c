@@ -132,11 +132,11 @@ static uint32_t channel_range(const fxl_tri *t, int k)
  * remainder corrects it, no divide; the remainder 16 |dx| 2^30 - q A is
  * below 4 A < 2^32, so its low word is all of it); 0 with *ok cleared when
  * it is 2^31 or more (16 |dx| >= 2 A: a weight changing by 2 a line). */
-static FXLI_ALWAYS_INLINE int32_t line_step(const fxl_tri *t,
+static FXLI_ALWAYS_INLINE int32_t line_step(const fxl_tri *t, uint32_t A,
                                             const fxl_edge *e, int *ok)
 {
     int32_t n = 16 * (int32_t)e->dx;
-    uint32_t m = (uint32_t)(n < 0 ? -n : n), A = (uint32_t)t->area, q, r;
+    uint32_t m = (uint32_t)(n < 0 ? -n : n), q, r;
 
     if ((m >> 1) >= A) {
         *ok = 0;
@@ -388,14 +388,14 @@ static FXLI_ALWAYS_INLINE int plane_steps(fxl_tri *t, int32_t bx0,
     return 1;
 }
 
-void fxli_plane_setup(fxl_tri *t)
+int fxli_plane_setup(fxl_tri *t, uint32_t A, int32_t dbx0, int32_t dbx1)
 {
     const fxl_svert *v0 = t->v[0];
     fxl_fixed w0 = v0->w, w1 = t->v[1]->w, w2 = t->v[2]->w;
     fxl_fixed wmin = w0 < w1 ? w0 : w1, wmax = w0 > w1 ? w0 : w1;
     uint32_t d = channel_range(t, 0), dk;
     int32_t dz1 = t->v[1]->z - v0->z, dz2 = t->v[2]->z - v0->z;
-    int32_t dbx0, dbx1, dby0, dby1;
+    int32_t dby0, dby1;
     int32_t zmin = v0->z, zmax = v0->z;
     int k, ok = 1;
 
@@ -410,7 +410,7 @@ void fxli_plane_setup(fxl_tri *t)
      * 2^16), the weight steps a pixel below 2^32 (taken below: below
      * 2^31) */
     if (wmin <= 0 || zmin < 1 || zmax > 65534)
-        return;
+        return 0;
     for (k = 1; k < 3; k++) {
         dk = channel_range(t, k);
         d = dk > d ? dk : d;
@@ -423,27 +423,23 @@ void fxli_plane_setup(fxl_tri *t)
 #if FXLI_PLANE_MUL32
     if ((uint32_t)(wmax - wmin) < (1u << 15) && (uint32_t)wmin < (1u << 22)) {
         if (d * (uint32_t)(wmax - wmin) > (uint32_t)PLANE_K * (uint32_t)wmin)
-            return;
+            return 0;
     } else
 #endif
     if (fxli_umul_wide(d, (uint32_t)(wmax - wmin)) >
         (uint64_t)PLANE_K * (uint32_t)wmin)
-        return;
-    /* the weights' steps a pixel and a line below 2^31 (else no plane: a
-     * weight changing by 2 a pixel or a line, a sliver) */
-    if (t->db[0] >= ((int64_t)1 << 31) || t->db[0] < -((int64_t)1 << 31) ||
-        t->db[1] >= ((int64_t)1 << 31) || t->db[1] < -((int64_t)1 << 31))
-        return;
-    dbx0 = (int32_t)t->db[0];
-    dbx1 = (int32_t)t->db[1];
-    /* int32 to the compiler too: one SMULL a product, not the 64-bit
-     * value's three multiplies */
+        return 0;
+    /* the weights' steps a pixel below 2^31 (the caller's test), and a
+     * line (else no plane: a weight changing by 2 a pixel or a line, a
+     * sliver) */
+    /* opaque: GCC knew them int64 values cut to int32 once (three
+     * multiplies a product instead of one SMULL); kept so */
     FXL_OPAQUE(dbx0);
     FXL_OPAQUE(dbx1);
-    dby0 = line_step(t, &t->e[1], &ok);
-    dby1 = line_step(t, &t->e[2], &ok);
+    dby0 = line_step(t, A, &t->e[1], &ok);
+    dby1 = line_step(t, A, &t->e[2], &ok);
     if (!ok)
-        return;
+        return 0;
     /* every step below 2^29 (all but slivers: a weight changing by 1/2 a
      * pixel or a line): the 32-bit sums where they pay, the shorter ones
      * where besides each vertex difference is in [-2^15, 2^15) (all but
@@ -460,6 +456,7 @@ void fxli_plane_setup(fxl_tri *t)
 #endif
         ok = plane_steps(t, dbx0, dbx1, dby0, dby1, dz1, dz2, 0);
     t->plane = ok;
+    return ok;
 }
 
 void fxli_plane_restore(fxl_tri *t, const uint16_t *h)
@@ -481,9 +478,13 @@ void fxli_plane_restore(fxl_tri *t, const uint16_t *h)
     t->plane = 1;
 }
 #else
-void fxli_plane_setup(fxl_tri *t)
+int fxli_plane_setup(fxl_tri *t, uint32_t A, int32_t dbx0, int32_t dbx1)
 {
+    (void)A;
+    (void)dbx0;
+    (void)dbx1;
     t->plane = 0;
+    return 0;
 }
 
 void fxli_plane_restore(fxl_tri *t, const uint16_t *h)

@@ -26,28 +26,34 @@ static void edge_setup(fxl_edge *e, const fxl_svert *a, const fxl_svert *b)
     e->bias = (e->dy < 0 || (e->dy == 0 && e->dx > 0)) ? 0 : 1;
 }
 
-/* Orders a b cc so that the area is positive (t->v, t->area, t->back);
- * returns 0 for a degenerate or culled triangle. */
+/* Orders a b cc so that the area is positive (t->v; the area and whether
+ * the triangle is drawn with its back colours in *area, *back: stored
+ * into t only where the spans read them, past the 124 bytes a Cortex-M0+
+ * load reaches, fxl_raster_tri.h); returns 0 for a degenerate or culled
+ * triangle. */
 static FXLI_ALWAYS_INLINE int orient(const fxl_tri_ctx *c, fxl_tri *t,
                                      const fxl_svert *a, const fxl_svert *b,
-                                     const fxl_svert *cc)
+                                     const fxl_svert *cc, int64_t *area,
+                                     int *back)
 {
     /* |coordinates| < 2^19 (fxl_raster_clip.c): the differences fit
      * int32, so fxli_area2 (no 64-bit multiply call on armv6-m) */
-    t->area = fxli_area2(b->x - a->x, cc->y - a->y, b->y - a->y,
-                         cc->x - a->x);
-    if (t->area == 0)
+    int64_t A = fxli_area2(b->x - a->x, cc->y - a->y, b->y - a->y,
+                           cc->x - a->x);
+    int bk;
+
+    if (A == 0)
         return 0; /* degenerate: no pixel centre is strictly inside */
     /* y grows downwards on screen, so GL's counter-clockwise front face
      * has a negative area here */
-    t->back = t->area > 0;
-    if (t->back && c->r->cfg.cull)
+    bk = A > 0;
+    if (bk && c->r->cfg.cull)
         return 0;
     t->v[0] = a;
-    t->v[1] = t->back ? b : cc;
-    t->v[2] = t->back ? cc : b;
-    if (!t->back)
-        t->area = -t->area;
+    t->v[1] = bk ? b : cc;
+    t->v[2] = bk ? cc : b;
+    *area = bk ? A : -A;
+    *back = bk;
     return 1;
 }
 
@@ -74,10 +80,12 @@ static FXLI_ALWAYS_INLINE int band_rows(const fxl_tri_ctx *c, int32_t ymin,
 }
 
 /* The band rows *py0..*py1 whose pixel centres the triangle's box covers,
- * and t->g32; returns band_rows's bits. In 32 bits: |coordinates| < 2^19
- * (fxl_raster_clip.c), so the box's sides are below 2^20. */
-static FXLI_ALWAYS_INLINE int cover_rows(const fxl_tri_ctx *c, fxl_tri *t,
-                                         int *py0, int *py1)
+ * and whether it is g32 (*g32); returns band_rows's bits. In 32 bits:
+ * |coordinates| < 2^19 (fxl_raster_clip.c), so the box's sides are below
+ * 2^20. */
+static FXLI_ALWAYS_INLINE int cover_rows(const fxl_tri_ctx *c,
+                                         const fxl_tri *t, int *py0,
+                                         int *py1, int *g32)
 {
     int32_t x0 = t->v[0]->x, x1 = t->v[1]->x, x2 = t->v[2]->x;
     int32_t y0 = t->v[0]->y, y1 = t->v[1]->y, y2 = t->v[2]->y;
@@ -88,7 +96,7 @@ static FXLI_ALWAYS_INLINE int cover_rows(const fxl_tri_ctx *c, fxl_tri *t,
     xmax = x2 > xmax ? x2 : xmax;
     ymin = y2 < ymin ? y2 : ymin;
     ymax = y2 > ymax ? y2 : ymax;
-    t->g32 = xmax - xmin < 32768 && ymax - ymin < 32768;
+    *g32 = xmax - xmin < 32768 && ymax - ymin < 32768;
     return band_rows(c, ymin, ymax, py0, py1);
 }
 
@@ -212,36 +220,39 @@ static int64_t step_times(int64_t db, int32_t dz)
     return db * dz;
 }
 
-/* Edges, the area's scalings, the weights' steps. */
-static void weights_setup(fxl_tri *t)
+/* The edges. */
+static FXLI_ALWAYS_INLINE void edges_setup(fxl_tri *t)
 {
-    int k;
-
     edge_setup(&t->e[0], t->v[1], t->v[2]);
     edge_setup(&t->e[1], t->v[2], t->v[0]);
     edge_setup(&t->e[2], t->v[0], t->v[1]);
+}
+
+/* A g32 triangle's area reciprocal (t->inva, t->es) and its weights'
+ * steps a pixel (db[0], db[1]); area < 2^30 (the doubled area is at most
+ * the box's, below 2^15 each way). */
+static FXLI_ALWAYS_INLINE void weights_g32(fxl_tri *t, uint32_t A,
+                                           int64_t db[2])
+{
+    t->inva = inva_g32(A, &t->es);
+    db[0] = fxli_step_g32(A, t->inva, t->es, t->e[1].dy);
+    db[1] = fxli_step_g32(A, t->inva, t->es, t->e[2].dy);
+}
+
+/* The area's scalings and the weights' steps of a triangle beyond g32
+ * (t->area set). */
+static void weights_wide(fxl_tri *t)
+{
+    int k;
+
     t->inva = 0;
     t->es = 0;
-    if (t->g32) {
-        /* area < 2^30 (the doubled area is at most the box's, below 2^15
-         * each way): no shift to 32 bits */
+    t->rs = fxli_bitlen64((uint64_t)t->area) - 32;
+    if (t->rs < 0)
         t->rs = 0;
-        t->area_s = t->area;
-        t->inva = inva_g32((uint32_t)t->area, &t->es);
-    } else {
-        t->rs = fxli_bitlen64((uint64_t)t->area) - 32;
-        if (t->rs < 0)
-            t->rs = 0;
-        t->area_s = t->area >> t->rs;
-    }
-    if (t->g32) {
-        uint32_t A = (uint32_t)t->area;
-        t->db[0] = fxli_step_g32(A, t->inva, t->es, t->e[1].dy);
-        t->db[1] = fxli_step_g32(A, t->inva, t->es, t->e[2].dy);
-    } else {
-        for (k = 0; k < 2; k++)
-            t->db[k] = weight_step(t, &t->e[k + 1]);
-    }
+    t->area_s = t->area >> t->rs;
+    for (k = 0; k < 2; k++)
+        t->db[k] = weight_step(t, &t->e[k + 1]);
 }
 
 /* The depth's step a pixel, Q30 (the spans but the plane's: a plane
@@ -254,27 +265,28 @@ static void depth_step(fxl_tri *t)
              step_times(t->db[1], t->v[2]->z - za);
 }
 
-/* Which varyings the spans interpolate (t->off, t->n), whether they are
- * small, and whether fxli_vary_g can take them (t->g16). */
-static void varyings_setup(const fxl_tri_ctx *c, fxl_tri *t)
+/* Which varyings the spans interpolate (*off, *n), whether they are
+ * small (*small), and whether fxli_vary_g can take them (returned: g16,
+ * with t->gc0, gd1, gd2 set); back: the triangle's face, g32 its box. */
+static FXLI_ALWAYS_INLINE int varyings_setup(const fxl_tri_ctx *c,
+                                             fxl_tri *t, int back, int g32,
+                                             int *off, int *n, int *small)
 {
-    int nonneg = 1, k, j;
+    int nonneg = 1, sm = 1, k, j;
     const int32_t *v0, *v1, *v2;
 
-    t->off = 0;
-    t->n = c->nv;
-    t->small = 0;
-    t->g16 = 0;
+    *off = 0;
+    *n = c->nv;
+    *small = 0;
     if (c->r->cfg.shading != FXL_SHADE_GOURAUD)
-        return;
+        return 0;
     /* the face's colour, or with separate specular the face's primary and
      * secondary colours (fxl_raster_prim.c chose the face) */
-    t->off = c->separate ? 0 : t->back ? 3 : 0;
-    t->n = c->separate ? 6 : 3;
-    v0 = t->v[0]->v + t->off;
-    v1 = t->v[1]->v + t->off;
-    v2 = t->v[2]->v + t->off;
-    t->small = 1;
+    *off = c->separate ? 0 : back ? 3 : 0;
+    *n = c->separate ? 6 : 3;
+    v0 = t->v[0]->v + *off;
+    v1 = t->v[1]->v + *off;
+    v2 = t->v[2]->v + *off;
     if (!c->separate) {
         /* three colours (the common case, written out): nearly always
          * each one 0..65535 (the work array's), one test of their bits */
@@ -287,16 +299,15 @@ static void varyings_setup(const fxl_tri_ctx *c, fxl_tri *t)
               (uint32_t)c2) >> 16) != 0) {
             for (j = 0; j < 3; j++) {
                 int32_t p = v0[j], q = v1[j], r = v2[j];
-                t->small = t->small && p > -65536 && p < 65536 &&
-                           q > -65536 && q < 65536 && r > -65536 &&
-                           r < 65536;
+                sm = sm && p > -65536 && p < 65536 && q > -65536 &&
+                     q < 65536 && r > -65536 && r < 65536;
                 nonneg = nonneg && p >= 0 && q >= 0 && r >= 0;
             }
         }
+        *small = sm;
         /* fxli_vary_g: colours in 0..65535 (differences below 2^16) */
-        t->g16 = t->small && t->g32 && nonneg;
-        if (!t->g16)
-            return;
+        if (!(sm && g32 && nonneg))
+            return 0;
         t->gc0[0] = a0;
         t->gc0[1] = a1;
         t->gc0[2] = a2;
@@ -306,15 +317,17 @@ static void varyings_setup(const fxl_tri_ctx *c, fxl_tri *t)
         t->gd2[0] = c0 - a0;
         t->gd2[1] = c1 - a1;
         t->gd2[2] = c2 - a2;
-        return;
+        return 1;
     }
     /* separate specular: six, small when each is below 2^16 in
      * magnitude; never g16 */
     for (k = 0; k < 3; k++)
         for (j = 0; j < 6; j++) {
             int32_t q = t->v[k]->v[j];
-            t->small = t->small && q > -65536 && q < 65536;
+            sm = sm && q > -65536 && q < 65536;
         }
+    *small = sm;
+    return 0;
 }
 
 /* The perspective weights rw (t->affine: all 1). */
@@ -341,18 +354,20 @@ static void perspective_setup(fxl_tri *t)
         sh = fxli_bitlen64(mx) - 30;
         if (sh < 0)
             sh = 0;
-        t->rw[0] = (int64_t)(p0 >> sh);
-        t->rw[1] = (int64_t)(p1 >> sh);
-        t->rw[2] = (int64_t)(p2 >> sh);
+        t->rw[0] = (int32_t)(p0 >> sh); /* below 2^30 */
+        t->rw[1] = (int32_t)(p1 >> sh);
+        t->rw[2] = (int32_t)(p2 >> sh);
     } else {
         for (k = 1; k < 3; k++)
             if (t->v[k]->w < wmin)
                 wmin = t->v[k]->w;
         for (k = 0; k < 3; k++)
+            /* wmin / w_k <= 1 (w >= FXL_W_MIN > 0: clipped) */
             t->rw[k] = t->v[k]->w == wmin && wmin > 0
-                           ? Q30
-                           : fxli_div64(wmin * Q30,
-                                        t->v[k]->w > 0 ? t->v[k]->w : 1);
+                           ? (int32_t)Q30
+                           : (int32_t)fxli_div64(wmin * Q30,
+                                                 t->v[k]->w > 0 ? t->v[k]->w
+                                                                : 1);
     }
     t->affine = t->rw[0] == Q30 && t->rw[1] == Q30 && t->rw[2] == Q30;
 }
@@ -374,32 +389,53 @@ int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
                          const fxl_svert *b, const fxl_svert *cc)
 {
     fxl_tri t;
-    int py0, py1, more, k;
+    int64_t area, db[2] = {0, 0};
+    int py0, py1, more, k, back, g32, g16, off, n, small, plane = 0;
     fxli_rows_fn rows = 0;
 
-    if (!orient(c, &t, a, b, cc))
+    if (!orient(c, &t, a, b, cc, &area, &back))
         return 0;
-    more = cover_rows(c, &t, &py0, &py1);
+    more = cover_rows(c, &t, &py0, &py1, &g32);
     if (py0 > py1)
         return 0;
-    weights_setup(&t);
-    varyings_setup(c, &t);
+    edges_setup(&t);
+    if (g32)
+        weights_g32(&t, (uint32_t)area, db);
+    g16 = varyings_setup(c, &t, back, g32, &off, &n, &small);
     /* the format's own Gouraud loop where it has one, else the generic
      * (called directly: `make stack` sees the deepest path, through
      * fxl_shade; the format's loops through the table are shallower) */
-    t.plane = 0;
-    if (t.g16) {
+    if (g16) {
         const fxli_format *f = fxli_format_of(c->r->cfg.format);
 #if FXL_RASTER_AFFINE
         /* the colour plane where the format has its rows and the
          * triangle's perspective allows (fxl_raster_plane.c): no
          * perspective weights needed */
-        if (f->rows_plane)
-            fxli_plane_setup(&t);
+        if (f->rows_plane && fxli_plane_steps_fit(db[0], db[1]))
+            plane = fxli_plane_setup(&t, (uint32_t)area, (int32_t)db[0],
+                                     (int32_t)db[1]);
 #endif
-        rows = t.plane ? f->rows_plane : f->rows_gouraud;
+        rows = plane ? f->rows_plane : f->rows_gouraud;
     }
-    if (!t.plane) {
+    if (!plane) {
+        /* what the other spans read besides (a plane triangle's rows
+         * read its edges and plane only) */
+        t.area = area;
+        t.back = back;
+        t.g32 = g32;
+        t.g16 = g16;
+        t.off = off;
+        t.n = n;
+        t.small = small;
+        t.plane = 0;
+        if (g32) {
+            t.rs = 0;
+            t.area_s = area;
+            t.db[0] = db[0];
+            t.db[1] = db[1];
+        } else {
+            weights_wide(&t);
+        }
         more = 0; /* only plane triangles are carried */
         depth_step(&t);
         perspective_setup(&t);
@@ -434,8 +470,9 @@ int fxli_raster_carried(const fxl_tri_ctx *c,
 {
     fxl_svert s[3];
     fxl_tri t;
+    int64_t area;
     int32_t ymin, ymax;
-    int py0, py1, more, k;
+    int py0, py1, more, k, back;
 
     /* what the spans of a plane triangle read: positions, depth, w */
     for (k = 0; k < 3; k++) {
@@ -446,29 +483,24 @@ int fxli_raster_carried(const fxl_tri_ctx *c,
     }
     /* the band before oriented it (nonzero area, not culled): the same
      * order again (the test never fails) */
-    if (!orient(c, &t, &s[0], &s[1], &s[2]))
+    if (!orient(c, &t, &s[0], &s[1], &s[2], &area, &back))
         return FXLI_CARRY_FROM;
     /* its rows (the band before found it g32) */
     ymin = s[0].y < s[1].y ? s[0].y : s[1].y;
     ymax = s[0].y < s[1].y ? s[1].y : s[0].y;
     ymin = s[2].y < ymin ? s[2].y : ymin;
     ymax = s[2].y > ymax ? s[2].y : ymax;
-    t.g32 = 1;
     more = band_rows(c, ymin, ymax, &py0, &py1) | FXLI_CARRY_FROM;
     if (py0 > py1)
         return more;
-    edge_setup(&t.e[0], t.v[1], t.v[2]);
-    edge_setup(&t.e[1], t.v[2], t.v[0]);
-    edge_setup(&t.e[2], t.v[0], t.v[1]);
-    /* its set-up found: g32 (cover_rows again), g16, the face's colours
-     * from v[0] (varyings_setup: back 3.., front 0.., the work record's
-     * col[1] and col[0]), the plane */
-    t.g16 = 1;
-    t.small = 1;
-    t.off = t.back ? 3 : 0;
-    t.n = 3;
+    edges_setup(&t);
+    /* its set-up found it g32 (cover_rows again) and g16; a plane
+     * triangle's rows read its edges and its plane only (fxli_raster_
+     * triangle sets no more): the plane's bases from the face's colours
+     * of v[0] (varyings_setup: back 3.., front 0.., the work record's
+     * col[1] and col[0]) */
     for (k = 0; k < 3; k++)
-        t.gc0[k] = wv[0]->col[t.back][k];
+        t.gc0[k] = wv[0]->col[back][k];
     fxli_plane_restore(&t, slot + 1);
     fxli_format_of(c->r->cfg.format)->rows_plane(c, &t, py0, py1);
     return more;

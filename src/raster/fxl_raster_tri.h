@@ -33,27 +33,34 @@ typedef void (*fxli_rows_fn)(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
                              int py1);
 
 struct fxl_tri {
+    /* In the order of the most frequent loads through a pointer: on
+     * Cortex-M0+ an LDR/STR's immediate offset reaches 124 bytes, a field
+     * beyond costs an instruction more each time (a MOVS of its offset),
+     * so the first 128 bytes hold what the walks (e), fxli_vary_g (rw,
+     * es, gc0, gd1, gd2: a call every few pixels of a perspective
+     * triangle) and fxli_plane_setup read most. */
     const fxl_svert *v[3];
     fxl_edge e[3];        /* v1->v2, v2->v0, v0->v1 */
-    int64_t area, area_s; /* doubled area; area >> rs */
+    int32_t rw[3];        /* perspective weights, Q2.30 (0 < rw <= 2^30) */
+    /* g32: edge values e (0 <= e <= area < 2^30) are scaled by 2^es so
+     * that the area is in [2^29, 2^30); e 2^30 / area is then
+     * (e 2^es) inva >> 31 or one less, inva = floor((2^61 - 1) / (area 2^es)) */
+    int es;
+    int32_t gc0[3], gd1[3], gd2[3]; /* g16: colour of v[0], v[k] - v[0] */
+    uint32_t inva;
+    int64_t area;         /* doubled area */
+    int64_t db[2];        /* per-pixel steps of the weights of v[1], v[2] */
+    int64_t dzq;          /* per-pixel step of the depth, Q30 (not set for a
+                             plane triangle: its spans take pzx) */
+    int64_t area_s;       /* area >> rs */
     int rs;
     int back;             /* drawn with the back colours */
-    int64_t db[2];        /* per-pixel steps of the weights of v[1], v[2] */
-    int64_t rw[3];        /* perspective weights, Q2.30 */
     int affine;           /* all rw are 1: perspective weights = weights */
     int small;            /* every varying's magnitude is below 2^16 */
     int g32;              /* bounding box below 2^15 (1/16 pixel) each way:
                              edge functions inside it fit 32 bits */
-    int64_t dzq;          /* per-pixel step of the depth, Q30 (not set for a
-                             plane triangle: its spans take pzx) */
     int off, n;           /* varyings interpolated: v[off .. off + n - 1] */
-    /* g32: edge values e (0 <= e <= area < 2^30) are scaled by 2^es so
-     * that the area is in [2^29, 2^30); e 2^30 / area is then
-     * (e 2^es) inva >> 31 or one less, inva = floor((2^61 - 1) / (area 2^es)) */
-    uint32_t inva;
-    int es;
     int g16;              /* Gouraud with small varyings (fxli_vary_g) */
-    int32_t gc0[3], gd1[3], gd2[3]; /* g16: colour of v[0], v[k] - v[0] */
     /* plane (FXL_RASTER_AFFINE, fxli_plane_setup): the colours and the
      * depth as integer linear functions of the pixel, P(x, y) = p0 + x gx
      * + y gy modulo 2^32 at the centre of screen pixel (x, y): colours in
@@ -70,11 +77,26 @@ struct fxl_tri {
  * [0, 2^16] are below 2^26, times 63 (RGB565 green) below 2^32. */
 #define FXLI_PLANE_F 10
 
-/* Sets t->plane (and pb, pgx, pgy, pz0, pzx, pzy) when g16 triangle t may
- * take the plane: its perspective deviation is within the bound
- * fxl_raster_plane.c states, its depth needs no clamp (fxli_depth_safe)
- * and its weights' steps a pixel and a line are below 2^31 (Q2.30). */
-void fxli_plane_setup(fxl_tri *t);
+/* Sets t->plane (and pb, pgx, pgy, pz0, pzx, pzy) and returns it when
+ * g16 triangle t (v, e, es, inva, gc0, gd1, gd2 set) of area A (< 2^30,
+ * g32) whose weights' steps a pixel are dbx0, dbx1 (t->db[0], t->db[1]:
+ * the caller takes only triangles where they fit int32) may take the
+ * plane: its perspective deviation is within the bound fxl_raster_plane.c
+ * states, its depth needs no clamp (fxli_depth_safe) and its weights'
+ * steps a pixel and a line are below 2^31 (Q2.30). The area and the steps
+ * as arguments: fxl_raster_setup.c stores them into t (past the 124 bytes
+ * a Cortex-M0+ load reaches in one instruction) only for the other
+ * spans. */
+int fxli_plane_setup(fxl_tri *t, uint32_t A, int32_t dbx0, int32_t dbx1);
+
+/* Whether the weights' steps a pixel db0, db1 of a g16 triangle are below
+ * 2^31 in magnitude, as fxli_plane_setup takes them (else no plane: a
+ * weight changing by 2 a pixel, a sliver). */
+static inline int fxli_plane_steps_fit(int64_t db0, int64_t db1)
+{
+    return db0 < ((int64_t)1 << 31) && db0 >= -((int64_t)1 << 31) &&
+           db1 < ((int64_t)1 << 31) && db1 >= -((int64_t)1 << 31);
+}
 
 /* a / b (truncated like C's), b > 0, exactly; 32-bit divides when b and
  * the quotient fit 32 bits, else the 64-bit divide (fxl_raster_span.c). */

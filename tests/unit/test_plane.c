@@ -67,7 +67,7 @@ static long n_range;
 #include "../../src/raster/fxl_raster_plane.c"
 #undef fxli_plane_setup
 #undef fxli_plane_restore
-void plane_setup_m32(fxl_tri *t);
+int plane_setup_m32(fxl_tri *t, uint32_t A, int32_t dbx0, int32_t dbx1);
 void plane_restore_m32(fxl_tri *t, const uint16_t *h);
 
 #define PD_W 96
@@ -577,43 +577,6 @@ static int plane_differs(const fxl_tri *a, const fxl_tri *b)
     return d;
 }
 
-/* t from s as fxli_raster_triangle sets up a g32, g16 triangle (0: not
- * one) */
-static int short_set_up(fxl_tri *t, const fxl_svert *s)
-{
-    int32_t xmin = s[0].x, xmax = s[0].x, ymin = s[0].y, ymax = s[0].y;
-    int64_t A;
-    int k, j;
-
-    for (k = 1; k < 3; k++) {
-        xmin = s[k].x < xmin ? s[k].x : xmin;
-        xmax = s[k].x > xmax ? s[k].x : xmax;
-        ymin = s[k].y < ymin ? s[k].y : ymin;
-        ymax = s[k].y > ymax ? s[k].y : ymax;
-    }
-    if (xmax - xmin >= 32768 || ymax - ymin >= 32768)
-        return 0;
-    A = test_tri_orient(t, s);
-    if (A == 0)
-        return 0;
-    t->back = A > 0;
-    t->area = A > 0 ? A : -A;
-    t->area_s = t->area;
-    t->g32 = 1;
-    t->g16 = 1;
-    t->small = 1;
-    t->n = 3;
-    t->inva = fxli_inva_g32((uint32_t)t->area, &t->es);
-    t->db[0] = fxli_step_g32((uint32_t)t->area, t->inva, t->es, t->e[1].dy);
-    t->db[1] = fxli_step_g32((uint32_t)t->area, t->inva, t->es, t->e[2].dy);
-    for (j = 0; j < 3; j++) {
-        t->gc0[j] = t->v[0]->v[j];
-        t->gd1[j] = t->v[1]->v[j] - t->v[0]->v[j];
-        t->gd2[j] = t->v[2]->v[j] - t->v[0]->v[j];
-    }
-    return 1;
-}
-
 /* counts of the bounds' two sides (each must occur) */
 static long n_dshort, n_dlong, n_zin, n_zout, n_zfar, n_cin, n_cout,
     n_pdiff;
@@ -622,15 +585,15 @@ static void check_short(const fxl_svert *s)
 {
     fxl_tri t, u;
     uint16_t h[16];
-    int k, j, dmax = 0;
+    int k, j, dmax = 0, pt, pu;
     int32_t zx;
 
-    if (!short_set_up(&t, s))
+    if (!test_tri_plane_set_up(&t, s))
         return;
     u = t;
-    fxli_plane_setup(&t);
-    plane_setup_m32(&u);
-    if (plane_differs(&t, &u) && n_pdiff++ < 10)
+    pt = test_tri_plane(fxli_plane_setup, &t);
+    pu = test_tri_plane(plane_setup_m32, &u);
+    if ((plane_differs(&t, &u) || pt != pu || pt < 0) && n_pdiff++ < 10)
         printf("plane set-up differs: (%d %d %d) (%d %d %d) (%d %d %d)\n",
                (int)s[0].x, (int)s[0].y, (int)s[0].z, (int)s[1].x,
                (int)s[1].y, (int)s[1].z, (int)s[2].x, (int)s[2].y,

@@ -48,7 +48,7 @@
 #include "../../src/raster/fxl_raster_plane.c"
 #undef fxli_plane_setup
 #undef fxli_plane_restore
-void plane_setup_mul32(fxl_tri *t);
+int plane_setup_mul32(fxl_tri *t, uint32_t A, int32_t dbx0, int32_t dbx1);
 
 #define NRAND 200000
 
@@ -185,42 +185,6 @@ static void reference(const fxl_tri *t, ref_out *o)
     }
 }
 
-/* t set up from s[0..2] as fxli_raster_triangle sets up a g16 triangle
- * for fxli_plane_setup; 0 when degenerate or beyond the g32 box */
-static int set_up(fxl_tri *t, const fxl_svert *s)
-{
-    int32_t xmin = s[0].x, xmax = s[0].x, ymin = s[0].y, ymax = s[0].y;
-    int64_t A;
-    int k, j;
-
-    for (k = 1; k < 3; k++) {
-        xmin = s[k].x < xmin ? s[k].x : xmin;
-        xmax = s[k].x > xmax ? s[k].x : xmax;
-        ymin = s[k].y < ymin ? s[k].y : ymin;
-        ymax = s[k].y > ymax ? s[k].y : ymax;
-    }
-    if (xmax - xmin >= 32768 || ymax - ymin >= 32768)
-        return 0;
-    A = test_tri_orient(t, s);
-    if (A == 0)
-        return 0;
-    t->back = A > 0;
-    t->area = A > 0 ? A : -A;
-    t->g32 = 1;
-    t->g16 = 1;
-    t->n = 3;
-    t->area_s = t->area;
-    t->inva = fxli_inva_g32((uint32_t)t->area, &t->es);
-    t->db[0] = fxli_step_g32((uint32_t)t->area, t->inva, t->es, t->e[1].dy);
-    t->db[1] = fxli_step_g32((uint32_t)t->area, t->inva, t->es, t->e[2].dy);
-    for (j = 0; j < 3; j++) {
-        t->gc0[j] = t->v[0]->v[j];
-        t->gd1[j] = t->v[1]->v[j] - t->v[0]->v[j];
-        t->gd2[j] = t->v[2]->v[j] - t->v[0]->v[j];
-    }
-    return 1;
-}
-
 /* the outcome counts (each must occur) */
 static long n_narrow, n_wide, n_why[6];
 static long n_fail;
@@ -229,19 +193,20 @@ static void check_one(const fxl_svert *s)
 {
     fxl_tri t, u;
     ref_out r;
-    int j, pass;
+    int j, pass, pt, pu;
 
-    if (!set_up(&t, s))
+    if (!test_tri_plane_set_up(&t, s))
         return;
     reference(&t, &r);
     u = t;
-    fxli_plane_setup(&t);
-    plane_setup_mul32(&u);
+    pt = test_tri_plane(fxli_plane_setup, &t);
+    pu = test_tri_plane(plane_setup_mul32, &u);
     if (r.plane)
         r.narrow ? n_narrow++ : n_wide++;
     else
         n_why[r.why]++;
-    pass = t.plane == r.plane && u.plane == r.plane;
+    pass = t.plane == r.plane && u.plane == r.plane && pt == t.plane &&
+           pu == u.plane;
     if (pass && r.plane) {
         pass = t.pzx == r.pzx && t.pzy == r.pzy && t.pz0 == r.pz0 &&
                u.pzx == r.pzx && u.pzy == r.pzy && u.pz0 == r.pz0;

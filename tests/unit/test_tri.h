@@ -104,4 +104,65 @@ static inline int64_t test_tri_range(const fxl_svert *a, const fxl_svert *b,
     return D;
 }
 
+/* fxli_plane_setup's signature (the library's, or a test's copy of
+ * fxl_raster_plane.c built with other options). */
+typedef int (*test_plane_fn)(fxl_tri *t, uint32_t A, int32_t dbx0,
+                             int32_t dbx1);
+
+/* t set up from s[0..2] as fxli_raster_triangle sets up a g16 triangle
+ * for fxli_plane_setup (test_tri_orient, the area's reciprocal inva and
+ * es, the weights' steps a pixel db, the colours v[0..2] of the oriented
+ * vertices as gc0, gd1, gd2; besides, back, area, g32, g16, small, n,
+ * area_s as the other spans take them); 0 when degenerate or beyond the
+ * g32 box (fxli_raster_triangle's cover_rows). */
+static inline int test_tri_plane_set_up(fxl_tri *t, const fxl_svert *s)
+{
+    int32_t xmin = s[0].x, xmax = s[0].x, ymin = s[0].y, ymax = s[0].y;
+    int64_t A;
+    int k, j;
+
+    for (k = 1; k < 3; k++) {
+        xmin = s[k].x < xmin ? s[k].x : xmin;
+        xmax = s[k].x > xmax ? s[k].x : xmax;
+        ymin = s[k].y < ymin ? s[k].y : ymin;
+        ymax = s[k].y > ymax ? s[k].y : ymax;
+    }
+    if (xmax - xmin >= 32768 || ymax - ymin >= 32768)
+        return 0;
+    A = test_tri_orient(t, s);
+    if (A == 0)
+        return 0;
+    t->back = A > 0;
+    t->area = A > 0 ? A : -A;
+    t->area_s = t->area;
+    t->g32 = 1;
+    t->g16 = 1;
+    t->small = 1;
+    t->n = 3;
+    t->inva = fxli_inva_g32((uint32_t)t->area, &t->es);
+    t->db[0] = fxli_step_g32((uint32_t)t->area, t->inva, t->es, t->e[1].dy);
+    t->db[1] = fxli_step_g32((uint32_t)t->area, t->inva, t->es, t->e[2].dy);
+    for (j = 0; j < 3; j++) {
+        t->gc0[j] = t->v[0]->v[j];
+        t->gd1[j] = t->v[1]->v[j] - t->v[0]->v[j];
+        t->gd2[j] = t->v[2]->v[j] - t->v[0]->v[j];
+    }
+    return 1;
+}
+
+/* fn (fxli_plane_setup or a copy) on t as fxli_raster_triangle calls it:
+ * only when the weights' steps a pixel fit (fxli_plane_steps_fit), the
+ * area and the steps from t; else no plane (t->plane 0). Returns
+ * t->plane, which must be what fn returned. */
+static inline int test_tri_plane(test_plane_fn fn, fxl_tri *t)
+{
+    int p;
+
+    t->plane = 0;
+    if (!fxli_plane_steps_fit(t->db[0], t->db[1]))
+        return 0;
+    p = fn(t, (uint32_t)t->area, (int32_t)t->db[0], (int32_t)t->db[1]);
+    return p == t->plane ? p : -1;
+}
+
 #endif
