@@ -385,6 +385,39 @@ static void draw_rows(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
             fxli_draw_span(c, t, py, lo, hi);
 }
 
+/* What the spans but a plane triangle's read besides the edges, the
+ * colours and the area's reciprocal (a plane triangle's rows read its
+ * edges and plane only): the area, the face, the kind, the varyings, the
+ * area's scalings and the weights' steps (db: a g32 triangle's). Stored
+ * only for a triangle that does not take the plane: past the first 124
+ * bytes of fxl_tri (fxl_raster_tri.h) a Cortex-M0+ store through GCC's
+ * address of the local record is four instructions (the M0+ bench frame
+ * measured 72 k instructions fewer). For the Cortex-M4 too: stored for
+ * every triangle as soon as known, its frame measured 4,082,924
+ * instructions against 4,053,007. */
+static FXLI_ALWAYS_INLINE void rest_setup(fxl_tri *t, int64_t area,
+                                          int back, int g32, int g16,
+                                          int off, int n, int small,
+                                          const int64_t db[2])
+{
+    t->area = area;
+    t->back = back;
+    t->g32 = g32;
+    t->g16 = g16;
+    t->off = off;
+    t->n = n;
+    t->small = small;
+    t->plane = 0;
+    if (g32) {
+        t->rs = 0;
+        t->area_s = area;
+        t->db[0] = db[0];
+        t->db[1] = db[1];
+    } else {
+        weights_wide(t);
+    }
+}
+
 int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
                          const fxl_svert *b, const fxl_svert *cc)
 {
@@ -402,6 +435,8 @@ int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
     if (g32)
         weights_g32(&t, (uint32_t)area, db);
     g16 = varyings_setup(c, &t, back, g32, &off, &n, &small);
+    if (!g16)
+        rest_setup(&t, area, back, g32, g16, off, n, small, db);
     /* the format's own Gouraud loop where it has one, else the generic
      * (called directly: `make stack` sees the deepest path, through
      * fxl_shade; the format's loops through the table are shallower) */
@@ -418,24 +453,8 @@ int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
         rows = plane ? f->rows_plane : f->rows_gouraud;
     }
     if (!plane) {
-        /* what the other spans read besides (a plane triangle's rows
-         * read its edges and plane only) */
-        t.area = area;
-        t.back = back;
-        t.g32 = g32;
-        t.g16 = g16;
-        t.off = off;
-        t.n = n;
-        t.small = small;
-        t.plane = 0;
-        if (g32) {
-            t.rs = 0;
-            t.area_s = area;
-            t.db[0] = db[0];
-            t.db[1] = db[1];
-        } else {
-            weights_wide(&t);
-        }
+        if (g16)
+            rest_setup(&t, area, back, g32, g16, off, n, small, db);
         more = 0; /* only plane triangles are carried */
         depth_step(&t);
         perspective_setup(&t);

@@ -41,7 +41,7 @@ struct fxl_tri {
      * triangle) and fxli_plane_setup read most. */
     const fxl_svert *v[3];
     fxl_edge e[3];        /* v1->v2, v2->v0, v0->v1 */
-    int32_t rw[3];        /* perspective weights, Q2.30 (0 < rw <= 2^30) */
+    int32_t rw[3];        /* perspective weights, Q2.30, in [0, 2^30] */
     /* g32: edge values e (0 <= e <= area < 2^30) are scaled by 2^es so
      * that the area is in [2^29, 2^30); e 2^30 / area is then
      * (e 2^es) inva >> 31 or one less, inva = floor((2^61 - 1) / (area 2^es)) */
@@ -94,8 +94,10 @@ int fxli_plane_setup(fxl_tri *t, uint32_t A, int32_t dbx0, int32_t dbx1);
  * weight changing by 2 a pixel, a sliver). */
 static inline int fxli_plane_steps_fit(int64_t db0, int64_t db1)
 {
-    return db0 < ((int64_t)1 << 31) && db0 >= -((int64_t)1 << 31) &&
-           db1 < ((int64_t)1 << 31) && db1 >= -((int64_t)1 << 31);
+    /* db + 2^31 in [0, 2^32) for both, one test of the high words (|db|
+     * <= 2^32: no wrap) */
+    return ((((uint64_t)db0 + 0x80000000u) | ((uint64_t)db1 + 0x80000000u)) >>
+            32) == 0;
 }
 
 /* a / b (truncated like C's), b > 0, exactly; 32-bit divides when b and
