@@ -187,6 +187,15 @@ void fxli_project(const fxl_raster *r, const fxl_fixed c[4], int32_t *x,
 int fxli_raster_triangle(const fxl_tri_ctx *t, const fxl_svert *a,
                          const fxl_svert *b, const fxl_svert *c);
 
+/* fxli_raster_triangle of an unclipped Gouraud triangle without separate
+ * specular (not separate4) whose work records are wv, s[k] holding wv[k]'s
+ * position (x, y, z, w) only: the face's colours are read from the records,
+ * and put into s[k].v[0..5] only where a span reads them there (a
+ * triangle beyond g32). The same bits as fxli_raster_triangle of the
+ * vertices with their colours (fxl_raster_setup.c). */
+int fxli_raster_work(const fxl_tri_ctx *c, fxl_svert s[3],
+                     const fxl_raster_vertex *const wv[3]);
+
 /* A plane triangle's steps from a carry slot's halves h (after its
  * number: pgx[3], pgy[3], pzx, pzy, each fxli_unpack16's two halves, as
  * fxli_plane_setup found them) and its bases (pb, pz0) from them, its

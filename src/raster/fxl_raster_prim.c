@@ -205,28 +205,18 @@ static int draw_unclipped(const fxl_tri_ctx *c, const fxl_raster_object *o,
     fxl_svert s[3];
     int k, j;
 
-    if (!c->separate4 && c->r->cfg.shading == FXL_SHADE_GOURAUD) {
-        /* the common case written out: position, front and back colour
-         * (fxli_raster_triangle takes the face's: with cull and without
-         * separate specular only the front's, v[0..2], is ever read, a
-         * back-facing triangle being culled first) */
-        int both = c->separate || !c->r->cfg.cull;
+    if (!c->separate4 && !c->separate &&
+        c->r->cfg.shading == FXL_SHADE_GOURAUD) {
+        /* the common case: the positions, the colours read from the
+         * work records themselves (fxli_raster_work) */
         for (k = 0; k < 3; k++) {
             const fxl_raster_vertex *v = wv[k];
             s[k].x = v->sx;
             s[k].y = v->sy;
             s[k].z = v->sz;
             s[k].w = v->w;
-            s[k].v[0] = v->col[0][0];
-            s[k].v[1] = v->col[0][1];
-            s[k].v[2] = v->col[0][2];
-            if (both) {
-                s[k].v[3] = v->col[1][0];
-                s[k].v[4] = v->col[1][1];
-                s[k].v[5] = v->col[1][2];
-            }
         }
-        return fxli_raster_triangle(c, &s[0], &s[1], &s[2]);
+        return fxli_raster_work(c, s, wv);
     }
     for (k = 0; k < 3; k++) {
         const fxl_raster_vertex *v = wv[k];

@@ -385,6 +385,45 @@ static void draw_rows(const fxl_tri_ctx *c, const fxl_tri *t, int py0,
             fxli_draw_span(c, t, py, lo, hi);
 }
 
+/* varyings_setup for an unclipped Gouraud triangle without separate
+ * specular (fxli_raster_work): the face's colours straight from its work
+ * records wv (orient's a, b, cc are s[0..2], wv's positions), each
+ * 0..65535 (uint16_t): small, and g16 when g32, without a test. One
+ * beyond g32 goes to the generic span, which reads the colours from the
+ * vertices: both faces' into s (v[0..5], as draw_unclipped copies them
+ * for fxli_raster_triangle). */
+static FXLI_ALWAYS_INLINE int varyings_work(fxl_tri *t, int back, int g32,
+                                            int *off, int *n, int *small,
+                                            const fxl_raster_vertex *const wv[3],
+                                            fxl_svert *s)
+{
+    /* orient: v[1] = b (s[1]) and v[2] = cc (s[2]) when back, else
+     * swapped */
+    const uint16_t *c0 = wv[0]->col[back],
+                   *c1 = (back ? wv[1] : wv[2])->col[back],
+                   *c2 = (back ? wv[2] : wv[1])->col[back];
+    int k, j;
+
+    *off = back ? 3 : 0;
+    *n = 3;
+    *small = 1;
+    if (!g32) {
+        for (k = 0; k < 3; k++)
+            for (j = 0; j < 3; j++) {
+                s[k].v[j] = wv[k]->col[0][j];
+                s[k].v[3 + j] = wv[k]->col[1][j];
+            }
+        return 0;
+    }
+    for (j = 0; j < 3; j++) {
+        int32_t a0 = c0[j];
+        t->gc0[j] = a0;
+        t->gd1[j] = (int32_t)c1[j] - a0;
+        t->gd2[j] = (int32_t)c2[j] - a0;
+    }
+    return 1;
+}
+
 /* What the spans but a plane triangle's read besides the edges, the
  * colours and the area's reciprocal (a plane triangle's rows read its
  * edges and plane only): the area, the face, the kind, the varyings, the
@@ -418,8 +457,10 @@ static FXLI_ALWAYS_INLINE void rest_setup(fxl_tri *t, int64_t area,
     }
 }
 
-int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
-                         const fxl_svert *b, const fxl_svert *cc)
+/* fxli_raster_triangle, or with wv (s[0..2] = a, b, cc) fxli_raster_work */
+static int raster_tri(const fxl_tri_ctx *c, const fxl_svert *a,
+                      const fxl_svert *b, const fxl_svert *cc, fxl_svert *s,
+                      const fxl_raster_vertex *const *wv)
 {
     fxl_tri t;
     int64_t area, db[2] = {0, 0};
@@ -434,7 +475,8 @@ int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
     edges_setup(&t);
     if (g32)
         weights_g32(&t, (uint32_t)area, db);
-    g16 = varyings_setup(c, &t, back, g32, &off, &n, &small);
+    g16 = wv ? varyings_work(&t, back, g32, &off, &n, &small, wv, s)
+             : varyings_setup(c, &t, back, g32, &off, &n, &small);
     if (!g16)
         rest_setup(&t, area, back, g32, g16, off, n, small, db);
     /* the format's own Gouraud loop where it has one, else the generic
@@ -481,6 +523,18 @@ int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
     else
         draw_rows(c, &t, py0, py1);
     return more;
+}
+
+int fxli_raster_triangle(const fxl_tri_ctx *c, const fxl_svert *a,
+                         const fxl_svert *b, const fxl_svert *cc)
+{
+    return raster_tri(c, a, b, cc, 0, 0);
+}
+
+int fxli_raster_work(const fxl_tri_ctx *c, fxl_svert s[3],
+                     const fxl_raster_vertex *const wv[3])
+{
+    return raster_tri(c, &s[0], &s[1], &s[2], s, wv);
 }
 
 int fxli_raster_carried(const fxl_tri_ctx *c,
