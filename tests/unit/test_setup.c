@@ -23,6 +23,11 @@
  * at the plane's limits (1, 65534 in; 0, 65535 out), equal colours.
  * Each kind of outcome must occur: taken by the 32-bit path, taken by
  * the 64-bit one only (a step of 2^29 or more), refused for each reason.
+ *
+ * And fxli_raster_work (the colours read from the work records) against
+ * fxli_raster_triangle (the colours copied into the vertices): the same
+ * pixels and depths for random Gouraud triangles, small and beyond the
+ * g32 box, both facings, cull on and off.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -367,10 +372,118 @@ static void random_triangles(void **state)
 #endif
 }
 
+/* ---- fxli_raster_work against fxli_raster_triangle -------------------- */
+
+#define WW 64 /* the frame, one band */
+#define WH 40
+
+/* Draws work-record triangle wv into pix, dep (cleared first), cull as
+ * given: by fxli_raster_work (its vertices' colours poisoned: the
+ * records' must be the ones read) or by fxli_raster_triangle (the
+ * vertices with both faces' colours, as draw_unclipped copied them). */
+static void draw_work(const fxl_raster_vertex *const wv[3], int cull,
+                      fxl_pixel_format format, int work, uint8_t *pix,
+                      uint16_t *dep)
+{
+    fxl_raster_config cfg;
+    fxl_raster r;
+    fxl_tri_ctx c;
+    fxl_svert s[3];
+    int k, j;
+
+    memset(&cfg, 0, sizeof cfg);
+    cfg.width = WW;
+    cfg.height = WH;
+    cfg.band_height = WH;
+    cfg.format = format;
+    cfg.shading = FXL_SHADE_GOURAUD;
+    cfg.cull = cull;
+    assert_int_equal(fxl_raster_init(&r, &cfg, pix, dep), FXL_OK);
+    fxli_clear_band(&r, 0, WH - 1);
+    memset(&c, 0, sizeof c);
+    c.r = &r;
+    c.y0 = 0;
+    c.y1 = WH - 1;
+    c.nv = 6;
+    c.carry_next = 0xffffffffu;
+    for (k = 0; k < 3; k++) {
+        s[k].x = wv[k]->sx;
+        s[k].y = wv[k]->sy;
+        s[k].z = wv[k]->sz;
+        s[k].w = wv[k]->w;
+        for (j = 0; j < FXL_RV_MAX; j++)
+            s[k].v[j] = work ? 0x5a5a5a + 977 * (3 * k + j)
+                             : j < 6 ? wv[k]->col[j / 3][j % 3] : 0;
+    }
+    if (work)
+        fxli_raster_work(&c, s, wv);
+    else
+        fxli_raster_triangle(&c, &s[0], &s[1], &s[2]);
+}
+
+/* Random triangles over the frame, small ones (the plane, or the
+ * format's Gouraud rows: g16) and ones beyond the g32 box (2^15
+ * sixteenths of a pixel each way: the generic span, which reads the
+ * vertices' colours), both facings, cull on and off, colours at 0 and
+ * 65535 too: fxli_raster_work draws what fxli_raster_triangle draws, bit
+ * for bit. */
+static void work_records(void **state)
+{
+    static uint8_t pa[WW * WH * 3], pb[WW * WH * 3];
+    static uint16_t da[WW * WH], db[WW * WH];
+    fxl_raster_vertex rec[3];
+    const fxl_raster_vertex *wv[3] = {&rec[0], &rec[1], &rec[2]};
+    long n_wide = 0, n_drawn = 0;
+    int i, k, j;
+
+    (void)state;
+    for (i = 0; i < 4000; i++) {
+        int wide = i % 3 == 0, cull = (i >> 1) & 1;
+        fxl_pixel_format format = i % 5 == 0 ? FXL_PIXEL_RGB888
+                                             : FXL_PIXEL_RGB565;
+        int32_t span = wide ? 200000 : 16 * 48;
+        int32_t cx = below(16 * WW), cy = below(16 * WH);
+
+        memset(rec, 0, sizeof rec);
+        for (k = 0; k < 3; k++) {
+            rec[k].sx = cx + below(2 * span + 1) - span;
+            rec[k].sy = cy + below(2 * span + 1) - span;
+            rec[k].sz = (uint16_t)(i % 7 == 0 ? below(65536)
+                                              : 20000 + below(2000));
+            rec[k].w = 65536 + (i % 4 == 0 ? below(1 << 20) : below(2000));
+            for (j = 0; j < 3; j++) {
+                rec[k].col[0][j] = (uint16_t)colour();
+                rec[k].col[1][j] = (uint16_t)colour();
+            }
+        }
+        {
+            int32_t xmin = rec[0].sx, xmax = rec[0].sx;
+            for (k = 1; k < 3; k++) {
+                xmin = rec[k].sx < xmin ? rec[k].sx : xmin;
+                xmax = rec[k].sx > xmax ? rec[k].sx : xmax;
+            }
+            n_wide += xmax - xmin >= 32768;
+        }
+        draw_work(wv, cull, format, 0, pa, da);
+        draw_work(wv, cull, format, 1, pb, db);
+        assert_memory_equal(pa, pb, sizeof pa);
+        assert_memory_equal(da, db, sizeof da);
+        for (k = 0; k < WW * WH; k++)
+            if (da[k] != 0xffff) {
+                n_drawn++;
+                break;
+            }
+    }
+    /* both kinds drawn */
+    assert_true(n_wide > 500);
+    assert_true(n_drawn > 1000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(random_triangles),
+        cmocka_unit_test(work_records),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
