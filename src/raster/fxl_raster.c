@@ -517,12 +517,18 @@ static FXLI_NOINLINE int bins_build(const fxl_tri_ctx *c, const fxl_raster_objec
             /* the work array's records (nearly every frame) */
             unsigned char *cg = code != 0 ? code + g : 0;
             int cm = cull_mode(r);
+#ifdef __OPTIMIZE_SIZE__
+            /* one loop, the mode tested a triangle (-Os: each loop is
+             * about 400 B on Cortex-M0+) */
+            pass1_object(r, &objects[o], start, cg, nb, sh, cm);
+#else
             if (cm == CULL_SMALL)
                 pass1_object(r, &objects[o], start, cg, nb, sh, CULL_SMALL);
             else if (cm == CULL_ANY)
                 pass1_object(r, &objects[o], start, cg, nb, sh, CULL_ANY);
             else
                 pass1_object(r, &objects[o], start, cg, nb, sh, CULL_NONE);
+#endif
             g += m->triangle_count;
             continue;
         }
