@@ -52,7 +52,7 @@
  *                                              a byte a triangle more sorts faster
  *   FXL_RASTER_VCACHE_BYTES(entries)           FXL_VERTICES_BAND's vertex cache,
  *                                              optional (fxl_raster_set_vertex_cache)
- *   and 4,320 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
+ *   and 4,344 bytes of stack below fxl_raster_draw on Cortex-M0+ -Os
  *   (clip polygons, a shading batch, per-pixel lighting; `make stack`), plus
  *   the flush callback's. 240 x 240 RGB565 with B = 16: 7680 + 7680 bytes
  *   of band.
